@@ -1,0 +1,787 @@
+/*
+ * canon.c: the canonical form.
+ *
+ * Requires: any DAG.  Produces: for every expression, a node that encodes its normal form, so
+ * that two expressions with the same normal form give the same pointer.
+ *
+ * The normal form is a sum of terms  c * m * t  with c an exact rational, m a monomial (product of
+ * variables with nonzero integer exponents: symbols and atoms) and t either nothing or one sin or
+ * cos of a normalised linear combination of coordinates, parameters, pi and 1.  Products of trig
+ * factors are turned into sums, so every trig polynomial has exactly one such form.  Functions
+ * outside that class (tan, exp, log, sqrt, non-integer powers, negative powers of sums, sin or cos
+ * of nonlinear arguments) become atoms: variables whose arguments are themselves canonical.  A
+ * form with atoms is still a valid rewriting, but two equal expressions may then have different
+ * forms; canon_has_atoms says when that can happen.
+ *
+ * A linear argument L is normalised as follows: its first term (in symbol order, constant last)
+ * has a positive coefficient, sin(-L) = -sin(L), cos(-L) = cos(L); and its multiple of pi lies in
+ * [0, 1/2) by the shifts sin(L + pi) = -sin(L) and sin(L + pi/2) = cos(L), cos(L + pi/2) = -sin(L).
+ */
+#include "eomgen.h"
+
+#include <assert.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- a map from 64-bit keys to pointers, for interning and caches ---- */
+
+typedef struct {
+	uint64_t *key;
+	void **val;
+	uint32_t cap, count;
+} Map;
+
+static uint32_t hash64(uint64_t k)
+{
+	k ^= k >> 33;
+	k *= 0xff51afd7ed558ccdull;
+	k ^= k >> 33;
+	k *= 0xc4ceb9fe1a85ec53ull;
+	k ^= k >> 33;
+	return (uint32_t)k;
+}
+
+static void map_free(Map *m)
+{
+	free(m->key);
+	free(m->val);
+	memset(m, 0, sizeof *m);
+}
+
+static void map_grow(Map *m)
+{
+	uint32_t ncap = m->cap ? m->cap * 2 : 1u << 12;
+	uint64_t *nk = calloc(ncap, sizeof *nk);
+	void **nv = calloc(ncap, sizeof *nv);
+	if (!nk || !nv)
+		fatal("out of memory");
+	for (uint32_t i = 0; i < m->cap; i++) {
+		if (!m->val[i])
+			continue;
+		uint32_t j = hash64(m->key[i]) & (ncap - 1);
+		while (nv[j])
+			j = (j + 1) & (ncap - 1);
+		nk[j] = m->key[i];
+		nv[j] = m->val[i];
+	}
+	free(m->key);
+	free(m->val);
+	m->key = nk;
+	m->val = nv;
+	m->cap = ncap;
+}
+
+static void *map_get(const Map *m, uint64_t key)
+{
+	if (!m->cap)
+		return NULL;
+	for (uint32_t i = hash64(key) & (m->cap - 1); m->val[i]; i = (i + 1) & (m->cap - 1))
+		if (m->key[i] == key)
+			return m->val[i];
+	return NULL;
+}
+
+static void map_put(Map *m, uint64_t key, void *val)
+{
+	if ((m->count + 1) * 2 > m->cap)
+		map_grow(m);
+	uint32_t i = hash64(key) & (m->cap - 1);
+	while (m->val[i] && m->key[i] != key)
+		i = (i + 1) & (m->cap - 1);
+	if (!m->val[i])
+		m->count++;
+	m->key[i] = key;
+	m->val[i] = val;
+}
+
+/* ---- monomials ---- */
+
+typedef struct {
+	Node *v;
+	int64_t e;
+} Factor;
+
+typedef struct Mono Mono;
+struct Mono {
+	uint32_t id;
+	uint64_t hash;
+	int n;
+	Factor *f;          /* ordered by v->id */
+	Node *node;
+	Mono *chain;        /* next in its interning bucket list */
+};
+
+/* ---- linear arguments of sin and cos ---- */
+
+typedef struct {
+	Node *v;            /* a symbol (coordinate, parameter, pi); NULL for the constant 1 */
+	Rat c;
+} LinTerm;
+
+typedef struct Lin Lin;
+struct Lin {
+	uint32_t id;
+	uint64_t hash;
+	int n;
+	LinTerm *t;         /* ordered by v->id, constant last */
+	Node *node;
+	Lin *chain;
+};
+
+enum { TRIG_NONE, TRIG_SIN, TRIG_COS };
+
+typedef struct {
+	Rat c;
+	Mono *m;
+	int trig;
+	Lin *arg;           /* NULL iff trig == TRIG_NONE */
+} Term;
+
+typedef struct {
+	int n;
+	Term *t;            /* ordered by (arg id, trig, mono id), like terms merged, no zeros */
+	Node *node;
+} Poly;
+
+/* A normalised trig factor: sign * kind(arg); kind TRIG_NONE means the constant sign. */
+typedef struct {
+	int sign, kind;
+	Lin *arg;
+} Trig;
+
+static Map mono_tab, lin_tab, mono_mul_cache, lin_cache;
+static uint32_t nmono, nlin;
+static Mono *one;
+static Poly **memo;     /* by node id */
+static uint32_t memo_cap;
+
+static uint64_t hash_words(uint64_t h, uint64_t v)
+{
+	return (h ^ v) * 0x100000001b3ull + (h >> 29);
+}
+
+/* ---- interning ---- */
+
+static Mono *mono_intern(Factor *f, int n)
+{
+	uint64_t h = 0xcbf29ce484222325ull;
+	for (int i = 0; i < n; i++)
+		h = hash_words(hash_words(h, f[i].v->id), (uint64_t)f[i].e);
+	Mono *head = map_get(&mono_tab, h);
+	for (Mono *m = head; m; m = m->chain) {
+		if (m->n != n)
+			continue;
+		int same = 1;
+		for (int i = 0; i < n && same; i++)
+			same = m->f[i].v == f[i].v && m->f[i].e == f[i].e;
+		if (same)
+			return m;
+	}
+	Mono *m = arena_alloc(sizeof *m);
+	m->id = nmono++;
+	m->hash = h;
+	m->n = n;
+	m->f = arena_alloc(sizeof(Factor) * (size_t)(n ? n : 1));
+	memcpy(m->f, f, sizeof(Factor) * (size_t)n);
+	m->chain = head;
+	map_put(&mono_tab, h, m);
+	return m;
+}
+
+static Mono *mono_var(Node *v, int64_t e)
+{
+	Factor f = {v, e};
+	return mono_intern(&f, 1);
+}
+
+static Mono *mono_mul(Mono *a, Mono *b)
+{
+	if (a == one)
+		return b;
+	if (b == one)
+		return a;
+	if (a->id > b->id) {
+		Mono *t = a;
+		a = b;
+		b = t;
+	}
+	uint64_t key = (uint64_t)a->id << 32 | b->id;
+	Mono *r = map_get(&mono_mul_cache, key);
+	if (r)
+		return r;
+	Factor buf[32];
+	int cap = a->n + b->n;
+	Factor *f = cap > 32 ? arena_alloc(sizeof *f * (size_t)cap) : buf;
+	int i = 0, j = 0, n = 0;
+	while (i < a->n || j < b->n) {
+		if (j == b->n || (i < a->n && a->f[i].v->id < b->f[j].v->id))
+			f[n++] = a->f[i++];
+		else if (i == a->n || b->f[j].v->id < a->f[i].v->id)
+			f[n++] = b->f[j++];
+		else {
+			int64_t e;
+			if (__builtin_add_overflow(a->f[i].e, b->f[j].e, &e))
+				fatal("exponent overflow");
+			if (e)
+				f[n++] = (Factor){a->f[i].v, e};
+			i++;
+			j++;
+		}
+	}
+	r = mono_intern(f, n);
+	map_put(&mono_mul_cache, key, r);
+	return r;
+}
+
+static Mono *mono_pow(Mono *a, int64_t k)
+{
+	Factor buf[32];
+	Factor *f = a->n > 32 ? arena_alloc(sizeof *f * (size_t)a->n) : buf;
+	for (int i = 0; i < a->n; i++) {
+		f[i].v = a->f[i].v;
+		if (__builtin_mul_overflow(a->f[i].e, k, &f[i].e))
+			fatal("exponent overflow");
+	}
+	return mono_intern(f, a->n);
+}
+
+static int lt_order(const LinTerm *a, const LinTerm *b)
+{
+	if (!a->v || !b->v)
+		return !a->v - !b->v;
+	return (a->v->id > b->v->id) - (a->v->id < b->v->id);
+}
+
+static Lin *lin_intern(LinTerm *t, int n)
+{
+	uint64_t h = 0x84222325cbf29ce4ull;
+	for (int i = 0; i < n; i++) {
+		h = hash_words(h, t[i].v ? t[i].v->id + 1u : 0);
+		h = hash_words(hash_words(h, (uint64_t)t[i].c.num), (uint64_t)t[i].c.den);
+	}
+	Lin *head = map_get(&lin_tab, h);
+	for (Lin *l = head; l; l = l->chain) {
+		if (l->n != n)
+			continue;
+		int same = 1;
+		for (int i = 0; i < n && same; i++)
+			same = l->t[i].v == t[i].v && l->t[i].c.num == t[i].c.num &&
+			       l->t[i].c.den == t[i].c.den;
+		if (same)
+			return l;
+	}
+	Lin *l = arena_alloc(sizeof *l);
+	l->id = nlin++;
+	l->hash = h;
+	l->n = n;
+	l->t = arena_alloc(sizeof(LinTerm) * (size_t)(n ? n : 1));
+	memcpy(l->t, t, sizeof(LinTerm) * (size_t)n);
+	l->chain = head;
+	map_put(&lin_tab, h, l);
+	return l;
+}
+
+static int is_pi(const Node *v)
+{
+	return v && v->kind == EX_SYM && ex_sym_info(v->op)->cls == SYM_PI;
+}
+
+/* Normalise kind(sum t[0..n)) into sign * kind'(L); t is ordered and merged, may be changed. */
+static Trig trig_normalize(int kind, LinTerm *t, int n)
+{
+	Rat pc = rat(0, 1);
+	int w = 0;
+	for (int i = 0; i < n; i++) {
+		if (!t[i].c.num)
+			continue;
+		if (is_pi(t[i].v))
+			pc = t[i].c;
+		else
+			t[w++] = t[i];
+	}
+	n = w;
+	int sign = 1;
+	if (n && t[0].c.num < 0) {
+		for (int i = 0; i < n; i++)
+			t[i].c = rat_neg(t[i].c);
+		pc = rat_neg(pc);
+		if (kind == TRIG_SIN)
+			sign = -sign;
+	}
+	/* pc mod 2 into [0, 2), then the shifts by pi and pi/2. */
+	int64_t q = pc.num / (2 * pc.den);
+	pc = rat_sub(pc, rat(2 * q, 1));
+	if (pc.num < 0)
+		pc = rat_add(pc, rat(2, 1));
+	if (rat_cmp(pc, rat(1, 1)) >= 0) {
+		pc = rat_sub(pc, rat(1, 1));
+		sign = -sign;
+	}
+	if (rat_cmp(pc, rat(1, 2)) >= 0) {
+		pc = rat_sub(pc, rat(1, 2));
+		if (kind == TRIG_COS)
+			sign = -sign;
+		kind = kind == TRIG_SIN ? TRIG_COS : TRIG_SIN;
+	}
+	if (!n && !pc.num)
+		return (Trig){kind == TRIG_COS ? sign : 0, TRIG_NONE, NULL};
+	if (pc.num) {
+		/* pi goes in symbol order among the other terms; the constant stays last. */
+		LinTerm *u = arena_alloc(sizeof *u * (size_t)(n + 1));
+		int k = 0, placed = 0;
+		for (int i = 0; i < n; i++) {
+			if (!placed && (!t[i].v || t[i].v->id > ex_sym(0)->id)) {
+				u[k++] = (LinTerm){ex_sym(0), pc};
+				placed = 1;
+			}
+			u[k++] = t[i];
+		}
+		if (!placed)
+			u[k++] = (LinTerm){ex_sym(0), pc};
+		return (Trig){sign, kind, lin_intern(u, k)};
+	}
+	return (Trig){sign, kind, lin_intern(t, n)};
+}
+
+/* a + s*b, normalised, for kind; cached since the same angle sums recur across cells. */
+static Trig lin_combine(int kind, Lin *a, Lin *b, int s)
+{
+	uint64_t key = (uint64_t)a->id << 34 | (uint64_t)b->id << 2 | (uint64_t)(s < 0) << 1 |
+	               (uint64_t)(kind == TRIG_COS);
+	Trig *hit = map_get(&lin_cache, key);
+	if (hit)
+		return *hit;
+	LinTerm buf[32];
+	int cap = a->n + b->n;
+	LinTerm *t = cap > 32 ? arena_alloc(sizeof *t * (size_t)cap) : buf;
+	int i = 0, j = 0, n = 0;
+	while (i < a->n || j < b->n) {
+		int c = i == a->n ? 1 : j == b->n ? -1 : lt_order(&a->t[i], &b->t[j]);
+		if (c < 0)
+			t[n++] = a->t[i++];
+		else if (c > 0) {
+			t[n] = b->t[j++];
+			if (s < 0)
+				t[n].c = rat_neg(t[n].c);
+			n++;
+		} else {
+			t[n] = a->t[i];
+			t[n].c = s < 0 ? rat_sub(a->t[i].c, b->t[j].c) : rat_add(a->t[i].c, b->t[j].c);
+			if (t[n].c.num)
+				n++;
+			i++;
+			j++;
+		}
+	}
+	Trig r = trig_normalize(kind, t, n);
+	Trig *store = arena_alloc(sizeof *store);
+	*store = r;
+	map_put(&lin_cache, key, store);
+	return r;
+}
+
+/* ---- polynomials ---- */
+
+static int term_order(const void *pa, const void *pb)
+{
+	const Term *a = pa, *b = pb;
+	uint32_t xa = a->arg ? a->arg->id + 1 : 0, xb = b->arg ? b->arg->id + 1 : 0;
+	if (xa != xb)
+		return xa < xb ? -1 : 1;
+	if (a->trig != b->trig)
+		return a->trig < b->trig ? -1 : 1;
+	return (a->m->id > b->m->id) - (a->m->id < b->m->id);
+}
+
+/* Sort and merge like terms in place; returns the new count. */
+static int collect(Term *t, int n)
+{
+	qsort(t, (size_t)n, sizeof *t, term_order);
+	int w = 0;
+	for (int i = 0; i < n; i++) {
+		if (w && term_order(&t[w - 1], &t[i]) == 0)
+			t[w - 1].c = rat_add(t[w - 1].c, t[i].c);
+		else
+			t[w++] = t[i];
+	}
+	int k = 0;
+	for (int i = 0; i < w; i++)
+		if (t[i].c.num)
+			t[k++] = t[i];
+	return k;
+}
+
+static Poly *poly_make(Term *t, int n)
+{
+	Poly *p = arena_alloc(sizeof *p);
+	p->n = n;
+	p->t = arena_alloc(sizeof(Term) * (size_t)(n ? n : 1));
+	memcpy(p->t, t, sizeof(Term) * (size_t)n);
+	return p;
+}
+
+static Poly *poly_const(Rat c)
+{
+	Term t = {c, one, TRIG_NONE, NULL};
+	return poly_make(&t, c.num ? 1 : 0);
+}
+
+static Poly *poly_var(Node *v)
+{
+	Term t = {rat(1, 1), mono_var(v, 1), TRIG_NONE, NULL};
+	return poly_make(&t, 1);
+}
+
+/* Append the product of two terms (one or two terms, by product-to-sum) to out. */
+static int term_mul(const Term *a, const Term *b, Term *out)
+{
+	Rat c = rat_mul(a->c, b->c);
+	Mono *m = mono_mul(a->m, b->m);
+	if (a->trig == TRIG_NONE || b->trig == TRIG_NONE) {
+		const Term *t = a->trig == TRIG_NONE ? b : a;
+		out[0] = (Term){c, m, t->trig, t->arg};
+		return 1;
+	}
+	/*
+	 * sin a sin b = (cos(a-b) - cos(a+b))/2    cos a cos b = (cos(a-b) + cos(a+b))/2
+	 * sin a cos b = (sin(a+b) + sin(a-b))/2    cos a sin b = (sin(a+b) - sin(a-b))/2
+	 */
+	Rat h = rat_mul(c, rat(1, 2));
+	int ka, sa, sd;
+	if (a->trig == TRIG_SIN && b->trig == TRIG_SIN)
+		ka = TRIG_COS, sa = -1, sd = 1;
+	else if (a->trig == TRIG_COS && b->trig == TRIG_COS)
+		ka = TRIG_COS, sa = 1, sd = 1;
+	else if (a->trig == TRIG_SIN)
+		ka = TRIG_SIN, sa = 1, sd = 1;
+	else
+		ka = TRIG_SIN, sa = 1, sd = -1;
+	Trig s = lin_combine(ka, a->arg, b->arg, 1);
+	Trig d = lin_combine(ka, a->arg, b->arg, -1);
+	int n = 0;
+	if (s.sign)
+		out[n++] = (Term){sa * s.sign > 0 ? h : rat_neg(h), m, s.kind, s.arg};
+	if (d.sign)
+		out[n++] = (Term){sd * d.sign > 0 ? h : rat_neg(h), m, d.kind, d.arg};
+	return n;
+}
+
+static Poly *poly_mul(const Poly *a, const Poly *b)
+{
+	if (!a->n || !b->n)
+		return poly_const(rat(0, 1));
+	size_t cap = (size_t)a->n * (size_t)b->n * 2;
+	if (cap > 50000000)
+		fatal("expression too large: a product of %d by %d terms", a->n, b->n);
+	Term *t = malloc(sizeof *t * cap);
+	if (!t)
+		fatal("out of memory");
+	int n = 0;
+	for (int i = 0; i < a->n; i++)
+		for (int j = 0; j < b->n; j++)
+			n += term_mul(&a->t[i], &b->t[j], t + n);
+	n = collect(t, n);
+	Poly *p = poly_make(t, n);
+	free(t);
+	return p;
+}
+
+static Poly *poly_sum(Poly **ps, int np)
+{
+	size_t cap = 0;
+	for (int i = 0; i < np; i++)
+		cap += (size_t)ps[i]->n;
+	Term *t = malloc(sizeof *t * (cap ? cap : 1));
+	if (!t)
+		fatal("out of memory");
+	int n = 0;
+	for (int i = 0; i < np; i++) {
+		memcpy(t + n, ps[i]->t, sizeof *t * (size_t)ps[i]->n);
+		n += ps[i]->n;
+	}
+	n = collect(t, n);
+	Poly *p = poly_make(t, n);
+	free(t);
+	return p;
+}
+
+static Poly *poly_pow(const Poly *b, int64_t n)
+{
+	assert(n > 0);
+	Poly *r = NULL;
+	Poly *x = (Poly *)b;
+	while (n) {
+		if (n & 1)
+			r = r ? poly_mul(r, x) : x;
+		n >>= 1;
+		if (n)
+			x = poly_mul(x, x);
+	}
+	return r;
+}
+
+/* ---- back to nodes ---- */
+
+static Node *mono_node(Mono *m)
+{
+	if (m->node)
+		return m->node;
+	Node *buf[32];
+	Node **f = m->n > 32 ? arena_alloc(sizeof *f * (size_t)m->n) : buf;
+	for (int i = 0; i < m->n; i++) {
+		Node *args[2] = {m->f[i].v, ex_int(m->f[i].e)};
+		f[i] = m->f[i].e == 1 ? m->f[i].v : ex_raw(EX_POW, 0, args, 2);
+	}
+	m->node = m->n ? ex_raw(EX_MUL, 0, f, m->n) : ex_int(1);
+	return m->node;
+}
+
+static Node *lin_node(Lin *l)
+{
+	if (l->node)
+		return l->node;
+	Node **t = arena_alloc(sizeof *t * (size_t)l->n);
+	for (int i = 0; i < l->n; i++) {
+		Node *v = l->t[i].v;
+		Rat c = l->t[i].c;
+		if (!v)
+			t[i] = ex_num(c);
+		else if (rat_is(c, 1))
+			t[i] = v;
+		else {
+			Node *args[2] = {ex_num(c), v};
+			t[i] = ex_raw(EX_MUL, 0, args, 2);
+		}
+	}
+	l->node = ex_raw(EX_ADD, 0, t, l->n);
+	return l->node;
+}
+
+static Node *coef_term(Rat c, Mono *m)
+{
+	if (m == one)
+		return ex_num(c);
+	Node *mn = mono_node(m);
+	if (rat_is(c, 1))
+		return mn;
+	Node *args[2] = {ex_num(c), mn};
+	return ex_raw(EX_MUL, 0, args, 2);
+}
+
+static void memo_set(Node *e, Poly *p);
+
+/* Terms sharing a trig factor are grouped: (sum of c*m) * trig. */
+static Node *poly_node(Poly *p)
+{
+	if (p->node)
+		return p->node;
+	if (!p->n) {
+		p->node = ex_int(0);
+		return p->node;
+	}
+	Node **groups = arena_alloc(sizeof *groups * (size_t)p->n);
+	Node **terms = malloc(sizeof *terms * (size_t)p->n);
+	if (!terms)
+		fatal("out of memory");
+	int ng = 0;
+	for (int i = 0; i < p->n;) {
+		int j = i, nt = 0;
+		while (j < p->n && p->t[j].arg == p->t[i].arg && p->t[j].trig == p->t[i].trig) {
+			terms[nt++] = coef_term(p->t[j].c, p->t[j].m);
+			j++;
+		}
+		Node *coef = ex_raw(EX_ADD, 0, terms, nt);
+		if (p->t[i].trig == TRIG_NONE) {
+			groups[ng++] = coef;
+		} else {
+			/* c*m*trig for a single term, so that its sign stays visible to the emitter */
+			Node *tr = ex_fn(p->t[i].trig == TRIG_SIN ? FN_SIN : FN_COS, lin_node(p->t[i].arg));
+			Node *args[3];
+			int na = 0;
+			if (nt == 1 && !rat_is(p->t[i].c, 1))
+				args[na++] = ex_num(p->t[i].c);
+			if (nt > 1 || p->t[i].m != one)
+				args[na++] = nt > 1 ? coef : mono_node(p->t[i].m);
+			args[na++] = tr;
+			groups[ng++] = ex_raw(EX_MUL, 0, args, na);
+		}
+		i = j;
+	}
+	free(terms);
+	p->node = ex_raw(EX_ADD, 0, groups, ng);
+	memo_set(p->node, p);
+	return p->node;
+}
+
+/* ---- from nodes ---- */
+
+static Poly *to_poly(Node *e);
+
+static void memo_set(Node *e, Poly *p)
+{
+	if (e->id >= memo_cap) {
+		uint32_t ncap = memo_cap ? memo_cap : 1u << 14;
+		while (ncap <= e->id)
+			ncap *= 2;
+		Poly **nm = calloc(ncap, sizeof *nm);
+		if (!nm)
+			fatal("out of memory");
+		if (memo_cap)
+			memcpy(nm, memo, sizeof *nm * memo_cap);
+		free(memo);
+		memo = nm;
+		memo_cap = ncap;
+	}
+	memo[e->id] = p;
+}
+
+static Poly *atom(Node *a)
+{
+	return a->kind == EX_NUM ? poly_const(a->num) : to_poly(a);
+}
+
+/* The linear combination that p is, or 0 when p is not linear in q, p, pi with rational
+ * coefficients. */
+static int as_linear(const Poly *p, LinTerm *out)
+{
+	for (int i = 0; i < p->n; i++) {
+		const Term *t = &p->t[i];
+		if (t->trig != TRIG_NONE)
+			return 0;
+		if (t->m == one) {
+			out[i] = (LinTerm){NULL, t->c};
+			continue;
+		}
+		if (t->m->n != 1 || t->m->f[0].e != 1 || t->m->f[0].v->kind != EX_SYM)
+			return 0;
+		SymClass c = ex_sym_info(t->m->f[0].v->op)->cls;
+		if (c != SYM_Q && c != SYM_P && c != SYM_PI)
+			return 0;
+		out[i] = (LinTerm){t->m->f[0].v, t->c};
+	}
+	return 1;
+}
+
+static Poly *trig_poly(FnKind fn, Poly *arg)
+{
+	LinTerm *lt = arena_alloc(sizeof *lt * (size_t)(arg->n ? arg->n : 1));
+	if (!as_linear(arg, lt))
+		return poly_var(ex_fn(fn, poly_node(arg)));
+	qsort(lt, (size_t)arg->n, sizeof *lt, (int (*)(const void *, const void *))lt_order);
+	Trig tr = trig_normalize(fn == FN_SIN ? TRIG_SIN : TRIG_COS, lt, arg->n);
+	if (tr.kind == TRIG_NONE)
+		return poly_const(rat(tr.sign, 1));
+	Term t = {rat(tr.sign, 1), one, tr.kind, tr.arg};
+	return poly_make(&t, 1);
+}
+
+/* p^n for a negative n: exact for a single term without trig, otherwise an atom 1/P' with P'
+ * the base divided by its leading coefficient. */
+static Poly *poly_negpow(Poly *b, int64_t n)
+{
+	if (!b->n)
+		fatal("division by zero");
+	Rat c = b->t[0].c;
+	if (b->n == 1 && b->t[0].trig == TRIG_NONE) {
+		Term t = {rat_pow(c, n), mono_pow(b->t[0].m, n), TRIG_NONE, NULL};
+		return poly_make(&t, 1);
+	}
+	Term *t = arena_alloc(sizeof *t * (size_t)b->n);
+	for (int i = 0; i < b->n; i++) {
+		t[i] = b->t[i];
+		t[i].c = rat_div(b->t[i].c, c);
+	}
+	Node *inv = ex_pow(poly_node(poly_make(t, b->n)), ex_int(-1));
+	Term r = {rat_pow(c, n), mono_var(inv, -n), TRIG_NONE, NULL};
+	return poly_make(&r, 1);
+}
+
+static Poly *to_poly_uncached(Node *e)
+{
+	switch (e->kind) {
+	case EX_NUM:
+		return poly_const(e->num);
+	case EX_SYM:
+		return poly_var(e);
+	case EX_ADD: {
+		Poly **ps = malloc(sizeof *ps * (size_t)e->nargs);
+		if (!ps)
+			fatal("out of memory");
+		for (int i = 0; i < e->nargs; i++)
+			ps[i] = to_poly(e->args[i]);
+		Poly *r = poly_sum(ps, e->nargs);
+		free(ps);
+		return r;
+	}
+	case EX_MUL: {
+		Poly *r = to_poly(e->args[0]);
+		for (int i = 1; i < e->nargs; i++)
+			r = poly_mul(r, to_poly(e->args[i]));
+		return r;
+	}
+	case EX_POW: {
+		Poly *b = to_poly(e->args[0]);
+		Node *x = e->args[1];
+		if (x->kind == EX_NUM && x->num.den == 1) {
+			int64_t n = x->num.num;
+			if (n > 0)
+				return poly_pow(b, n);
+			return poly_negpow(b, n);
+		}
+		return poly_var(ex_pow(poly_node(b), poly_node(atom(x))));
+	}
+	case EX_FN: {
+		Poly *a = to_poly(e->args[0]);
+		if (e->op == FN_SIN || e->op == FN_COS)
+			return trig_poly((FnKind)e->op, a);
+		Node *f = ex_fn((FnKind)e->op, poly_node(a));
+		return f->kind == EX_NUM ? poly_const(f->num) : poly_var(f);
+	}
+	}
+	assert(0);
+	return NULL;
+}
+
+static Poly *to_poly(Node *e)
+{
+	if (e->id < memo_cap && memo[e->id])
+		return memo[e->id];
+	Poly *p = to_poly_uncached(e);
+	memo_set(e, p);
+	return p;
+}
+
+/* ---- interface ---- */
+
+void canon_reset(void)
+{
+	map_free(&mono_tab);
+	map_free(&lin_tab);
+	map_free(&mono_mul_cache);
+	map_free(&lin_cache);
+	free(memo);
+	memo = NULL;
+	memo_cap = 0;
+	nmono = nlin = 0;
+	one = mono_intern(NULL, 0);
+}
+
+Node *canon(Node *e)
+{
+	return poly_node(to_poly(e));
+}
+
+size_t canon_terms(Node *e)
+{
+	return (size_t)to_poly(e)->n;
+}
+
+int canon_has_atoms(Node *e)
+{
+	Poly *p = to_poly(e);
+	for (int i = 0; i < p->n; i++)
+		for (int k = 0; k < p->t[i].m->n; k++)
+			if (p->t[i].m->f[k].v->kind != EX_SYM)
+				return 1;
+	return 0;
+}

@@ -1,0 +1,346 @@
+/*
+ * cse.c: common subexpressions and the flat C of one function body.
+ *
+ * Requires: root nodes (canonical forms of the cells).  Produces: C statements that compute
+ * out[i] = root i, with every node used more than once computed once into a local temporary.
+ * Because nodes are hash-consed, a shared subexpression is a shared pointer: CSE is counting
+ * parents and scheduling, not searching.  Every sin and cos is its own temporary, integer powers
+ * become products (squares of temporaries for large exponents), constants are printed with the
+ * fewest digits that read back to the same value.
+ */
+#include "eomgen.h"
+
+#include <assert.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+typedef struct {
+	Str *out;
+	const RealType *rt;
+	uint32_t *uses;     /* by node id */
+	int *temp;          /* by node id: temporary number, or -1 */
+	int ntemp;
+	OpCount *ops;
+} Cse;
+
+static void print_real(Str *s, const RealType *rt, double v)
+{
+	str_real(s, v, rt->suffix[0] == 'f');
+}
+
+static void print_num(Cse *c, Rat r)
+{
+	double v = (double)r.num / (double)r.den;
+	if (c->rt->suffix[0] == 'f')
+		v = (double)(float)((double)r.num / (double)r.den);
+	print_real(c->out, c->rt, v);
+}
+
+static int needs_temp(const Cse *c, const Node *e)
+{
+	if (e->kind == EX_NUM || e->kind == EX_SYM)
+		return 0;
+	if (e->kind == EX_FN || (e->kind == EX_POW && !(e->args[1]->kind == EX_NUM &&
+	                                                e->args[1]->num.den == 1)))
+		return 1;
+	return c->uses[e->id] > 1;
+}
+
+static void expr(Cse *c, Node *e, int prec);
+
+static const char *array_of(SymClass cls)
+{
+	switch (cls) {
+	case SYM_Q: return "q";
+	case SYM_QD: return "qd";
+	case SYM_P: return "p";
+	case SYM_U: return "u";
+	case SYM_PI: break;
+	}
+	return NULL;
+}
+
+static void leaf(Cse *c, Node *e)
+{
+	if (e->kind == EX_NUM) {
+		print_num(c, e->num);
+		return;
+	}
+	Symbol *s = ex_sym_info(e->op);
+	if (s->cls == SYM_PI) {
+		print_real(c->out, c->rt, EX_PI);
+		return;
+	}
+	str_printf(c->out, "%s[%d]", array_of(s->cls), s->index);
+}
+
+/* base^n for n >= 1 as a product of the base; the base is a leaf or a temporary. */
+static void power(Cse *c, Node *base, int64_t n)
+{
+	for (int64_t i = 0; i < n; i++) {
+		if (i) {
+			str_putc(c->out, '*');
+			c->ops->muls++;
+		}
+		expr(c, base, 3);
+	}
+}
+
+static int is_denominator(const Node *f)
+{
+	return f->kind == EX_POW && f->args[1]->kind == EX_NUM && f->args[1]->num.den == 1 &&
+	       f->args[1]->num.num < 0;
+}
+
+/* Precedence: 1 sum, 2 product, 3 atom.  A factor with a negative integer exponent goes to the
+ * denominator.  flip prints the product negated (its sign was printed as a " - "). */
+static void product(Cse *c, Node *e, int prec, int flip)
+{
+	int start = 0;
+	Rat k = rat(1, 1);
+	if (e->args[0]->kind == EX_NUM) {
+		k = e->args[0]->num;
+		start = 1;
+	}
+	if (flip)
+		k = rat_neg(k);
+	int neg = k.num < 0;
+	if (neg) {
+		k = rat_neg(k);
+		if (prec > 1)
+			str_putc(c->out, '(');
+		str_putc(c->out, '-');
+	}
+	int nnum = 0, nden = 0, paren = 0;
+	if (!rat_is(k, 1)) {
+		print_num(c, k);
+		nnum++;
+	}
+	for (int i = start; i < e->nargs; i++) {
+		Node *f = e->args[i];
+		if (is_denominator(f)) {
+			nden++;
+			paren |= f->args[1]->num.num < -1;
+			continue;
+		}
+		if (nnum++) {
+			str_putc(c->out, '*');
+			c->ops->muls++;
+		}
+		expr(c, f, 2);
+	}
+	if (!nnum)
+		print_real(c->out, c->rt, 1.0);
+	if (nden) {
+		paren |= nden > 1;
+		str_puts(c->out, paren ? "/(" : "/");
+		c->ops->divs++;
+		int d = 0;
+		for (int i = start; i < e->nargs; i++) {
+			Node *f = e->args[i];
+			if (!is_denominator(f))
+				continue;
+			if (d++) {
+				str_putc(c->out, '*');
+				c->ops->muls++;
+			}
+			power(c, f->args[0], -f->args[1]->num.num);
+		}
+		if (paren)
+			str_putc(c->out, ')');
+	}
+	if (neg && prec > 1)
+		str_putc(c->out, ')');
+}
+
+static int is_negative_term(const Node *t)
+{
+	if (t->kind == EX_NUM)
+		return t->num.num < 0;
+	return t->kind == EX_MUL && t->args[0]->kind == EX_NUM && t->args[0]->num.num < 0;
+}
+
+static void sum(Cse *c, Node *e, int prec)
+{
+	if (prec > 1)
+		str_putc(c->out, '(');
+	for (int i = 0; i < e->nargs; i++) {
+		Node *t = e->args[i];
+		int neg = i > 0 && is_negative_term(t) && c->temp[t->id] < 0;
+		if (i) {
+			str_puts(c->out, neg ? " - " : " + ");
+			c->ops->adds++;
+		}
+		if (!neg)
+			expr(c, t, 1);
+		else if (t->kind == EX_NUM)
+			print_num(c, rat_neg(t->num));
+		else
+			product(c, t, 1, 1);
+	}
+	if (prec > 1)
+		str_putc(c->out, ')');
+}
+
+static void body(Cse *c, Node *e, int prec);
+
+static void expr(Cse *c, Node *e, int prec)
+{
+	if (e->kind == EX_NUM || e->kind == EX_SYM) {
+		if (e->kind == EX_NUM && e->num.num < 0 && prec > 1) {
+			str_putc(c->out, '(');
+			leaf(c, e);
+			str_putc(c->out, ')');
+			return;
+		}
+		leaf(c, e);
+		return;
+	}
+	int t = c->temp[e->id];
+	if (t >= 0) {
+		str_printf(c->out, "t%d", t);
+		return;
+	}
+	body(c, e, prec);
+}
+
+static void body(Cse *c, Node *e, int prec)
+{
+	switch (e->kind) {
+	case EX_NUM:
+	case EX_SYM:
+		expr(c, e, prec);
+		return;
+	case EX_ADD:
+		sum(c, e, prec);
+		return;
+	case EX_MUL:
+		product(c, e, prec, 0);
+		return;
+	case EX_POW: {
+		Node *x = e->args[1];
+		if (x->kind == EX_NUM && x->num.den == 1) {
+			int64_t n = x->num.num;
+			if (n < 0) {
+				if (prec > 2)
+					str_putc(c->out, '(');
+				print_real(c->out, c->rt, 1.0);
+				str_putc(c->out, '/');
+				c->ops->divs++;
+				if (n < -1)
+					str_putc(c->out, '(');
+				power(c, e->args[0], -n);
+				if (n < -1)
+					str_putc(c->out, ')');
+				if (prec > 2)
+					str_putc(c->out, ')');
+				return;
+			}
+			if (prec > 2 && n > 1)
+				str_putc(c->out, '(');
+			power(c, e->args[0], n);
+			if (prec > 2 && n > 1)
+				str_putc(c->out, ')');
+			return;
+		}
+		str_printf(c->out, "pow%s(", c->rt->suffix);
+		c->ops->calls++;
+		expr(c, e->args[0], 0);
+		str_puts(c->out, ", ");
+		expr(c, x, 0);
+		str_putc(c->out, ')');
+		return;
+	}
+	case EX_FN:
+		str_printf(c->out, "%s%s(", fn_names[e->op], c->rt->suffix);
+		c->ops->calls++;
+		expr(c, e->args[0], 0);
+		str_putc(c->out, ')');
+		return;
+	}
+}
+
+/* Count parents in the subgraph reachable from the roots; visit order is the schedule. */
+static void count(Cse *c, Node **roots, int n, Node ***order, int *norder)
+{
+	uint32_t cap = ex_count();
+	unsigned char *state = calloc(cap, 1);     /* 0 new, 1 open, 2 done */
+	size_t scap = 1024, sp = 0;
+	Node **stack = malloc(sizeof *stack * scap);
+	Node **ord = malloc(sizeof *ord * cap);
+	if (!state || !stack || !ord)
+		fatal("out of memory");
+	int no = 0;
+	for (int r = 0; r < n; r++) {
+		c->uses[roots[r]->id]++;
+		stack[sp++] = roots[r];
+		while (sp) {
+			Node *e = stack[sp - 1];
+			if (state[e->id] == 2) {
+				sp--;
+				continue;
+			}
+			if (state[e->id] == 0) {
+				state[e->id] = 1;
+				for (int i = e->nargs - 1; i >= 0; i--) {
+					Node *a = e->args[i];
+					c->uses[a->id]++;
+					if (state[a->id])
+						continue;
+					if (sp == scap) {
+						scap *= 2;
+						stack = realloc(stack, sizeof *stack * scap);
+						if (!stack)
+							fatal("out of memory");
+					}
+					stack[sp++] = a;
+				}
+				continue;
+			}
+			state[e->id] = 2;
+			ord[no++] = e;
+			sp--;
+		}
+	}
+	free(state);
+	free(stack);
+	*order = ord;
+	*norder = no;
+}
+
+void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealType *rt,
+              OpCount *ops)
+{
+	Cse c = {0};
+	c.out = code;
+	c.rt = rt;
+	c.ops = ops;
+	uint32_t cap = ex_count() + 4096;
+	c.uses = calloc(cap, sizeof *c.uses);
+	c.temp = malloc(sizeof *c.temp * cap);
+	if (!c.uses || !c.temp)
+		fatal("out of memory");
+	for (uint32_t i = 0; i < cap; i++)
+		c.temp[i] = -1;
+	Node **order;
+	int norder;
+	count(&c, roots, n, &order, &norder);
+	for (int i = 0; i < norder; i++) {
+		Node *e = order[i];
+		if (!needs_temp(&c, e))
+			continue;
+		str_printf(code, "\tconst %s t%d = ", rt->real, c.ntemp);
+		body(&c, e, 0);
+		str_puts(code, ";\n");
+		c.temp[e->id] = c.ntemp++;
+	}
+	for (int i = 0; i < n; i++) {
+		str_printf(code, "\t%s[%d] = ", outname, i);
+		expr(&c, roots[i], 0);
+		str_puts(code, ";\n");
+	}
+	free(order);
+	free(c.uses);
+	free(c.temp);
+}

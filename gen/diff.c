@@ -1,0 +1,176 @@
+/*
+ * diff.c: symbolic differentiation on the DAG.
+ *
+ * diff(e, s) is the partial derivative of e with respect to symbol s; diff_time(e) is the
+ * derivative along the motion with velocities held fixed, sum_k de/dq_k qd_k: for a velocity-free
+ * e that is de/dt, and for the momenta of Lagrange's equations it is (d2T/dqd dq) qd.  Results are memoised per
+ * (node, variable), so differentiating a shared DAG costs its size, not the size of its tree.
+ */
+#include "eomgen.h"
+
+#include <assert.h>
+#include <stdlib.h>
+
+#define TIME (-1)
+
+typedef struct {
+	uint32_t id;
+	int var;
+	Node *val;
+} Memo;
+
+static Memo *memo;
+static uint32_t mcap, mcount;
+
+static uint32_t memo_hash(uint32_t id, int var)
+{
+	uint32_t h = id * 2654435761u ^ (uint32_t)(var + 7) * 40503u;
+	return h ^ (h >> 15);
+}
+
+static void memo_grow(void)
+{
+	uint32_t ncap = mcap ? mcap * 2 : 1u << 14;
+	Memo *nm = calloc(ncap, sizeof *nm);
+	if (!nm)
+		fatal("out of memory");
+	for (uint32_t i = 0; i < mcap; i++) {
+		if (!memo[i].val)
+			continue;
+		uint32_t j = memo_hash(memo[i].id, memo[i].var) & (ncap - 1);
+		while (nm[j].val)
+			j = (j + 1) & (ncap - 1);
+		nm[j] = memo[i];
+	}
+	free(memo);
+	memo = nm;
+	mcap = ncap;
+}
+
+static Node *memo_get(uint32_t id, int var)
+{
+	if (!mcap)
+		return NULL;
+	uint32_t i = memo_hash(id, var) & (mcap - 1);
+	for (; memo[i].val; i = (i + 1) & (mcap - 1))
+		if (memo[i].id == id && memo[i].var == var)
+			return memo[i].val;
+	return NULL;
+}
+
+static void memo_put(uint32_t id, int var, Node *val)
+{
+	if ((mcount + 1) * 2 > mcap)
+		memo_grow();
+	uint32_t i = memo_hash(id, var) & (mcap - 1);
+	while (memo[i].val)
+		i = (i + 1) & (mcap - 1);
+	memo[i] = (Memo){id, var, val};
+	mcount++;
+}
+
+static Node *d(Node *e, int var);
+
+/* Derivative of fn(a) with respect to a, times da. */
+static Node *chain(Node *e, Node *da)
+{
+	Node *a = e->args[0];
+	Node *outer = NULL;
+	switch ((FnKind)e->op) {
+	case FN_SIN: outer = ex_fn(FN_COS, a); break;
+	case FN_COS: outer = ex_neg(ex_fn(FN_SIN, a)); break;
+	case FN_TAN: outer = ex_add(ex_int(1), ex_powi(e, 2)); break;
+	case FN_EXP: outer = e; break;
+	case FN_LOG: outer = ex_powi(a, -1); break;
+	case FN_SQRT: outer = ex_div(ex_num(rat(1, 2)), e); break;
+	case FN_COUNT: assert(0);
+	}
+	return ex_mul(outer, da);
+}
+
+static Node *d_leaf(Node *e, int var)
+{
+	if (var != TIME)
+		return ex_int(e->op == var);
+	Symbol *s = ex_sym_info(e->op);
+	return s->cls == SYM_Q ? ex_sym(s->vel) : ex_int(0);
+}
+
+static Node *d_uncached(Node *e, int var)
+{
+	switch (e->kind) {
+	case EX_NUM:
+		return ex_int(0);
+	case EX_SYM:
+		return d_leaf(e, var);
+	case EX_ADD: {
+		Node *buf[64];
+		Node **t = e->nargs > 64 ? arena_alloc((size_t)e->nargs * sizeof *t) : buf;
+		for (int i = 0; i < e->nargs; i++)
+			t[i] = d(e->args[i], var);
+		return ex_addv(t, e->nargs);
+	}
+	case EX_MUL: {
+		int n = e->nargs;
+		Node *buf[64], *fbuf[64];
+		Node **t = n > 64 ? arena_alloc((size_t)n * sizeof *t) : buf;
+		Node **f = n > 64 ? arena_alloc((size_t)n * sizeof *f) : fbuf;
+		int nt = 0;
+		for (int i = 0; i < n; i++) {
+			Node *di = d(e->args[i], var);
+			if (ex_is_zero(di))
+				continue;
+			for (int k = 0; k < n; k++)
+				f[k] = k == i ? di : e->args[k];
+			t[nt++] = ex_mulv(f, n);
+		}
+		return ex_addv(t, nt);
+	}
+	case EX_POW: {
+		Node *b = e->args[0], *x = e->args[1];
+		Node *db = d(b, var), *dx = d(x, var);
+		Node *r = ex_int(0);
+		if (!ex_is_zero(db))
+			r = ex_mul(ex_mul(x, ex_pow(b, ex_sub(x, ex_int(1)))), db);
+		if (!ex_is_zero(dx))
+			r = ex_add(r, ex_mul(ex_mul(e, ex_fn(FN_LOG, b)), dx));
+		return r;
+	}
+	case EX_FN: {
+		Node *da = d(e->args[0], var);
+		return ex_is_zero(da) ? da : chain(e, da);
+	}
+	}
+	assert(0);
+	return NULL;
+}
+
+static Node *d(Node *e, int var)
+{
+	if (e->kind == EX_NUM)
+		return ex_int(0);
+	Node *r = memo_get(e->id, var);
+	if (!r) {
+		r = d_uncached(e, var);
+		memo_put(e->id, var, r);
+	}
+	return r;
+}
+
+Node *diff(Node *e, int sym)
+{
+	assert(sym >= 0);
+	return d(e, sym);
+}
+
+Node *diff_time(Node *e)
+{
+	return d(e, TIME);
+}
+
+void diff_reset(void)
+{
+	free(memo);
+	memo = NULL;
+	mcap = mcount = 0;
+}

@@ -1,0 +1,781 @@
+/*
+ * expr.c: exact rational arithmetic and the hash-consed expression DAG.
+ *
+ * Every node is made by intern(): structurally equal nodes are one node, so equality is pointer
+ * equality.  The constructors apply only local, always-valid rewrites (flattening, constant
+ * folding, collecting equal terms and equal bases, integer powers of powers); the canonical form
+ * (canon.c) is where expressions are normalised for real.  Arguments of sums and products are
+ * ordered by node id (numbers first), which makes the constructors commutative.
+ */
+#include "eomgen.h"
+
+#include <assert.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* ---- rationals ---- */
+
+static int64_t gcd64(int64_t a, int64_t b)
+{
+	if (a < 0)
+		a = -a;
+	if (b < 0)
+		b = -b;
+	while (b) {
+		int64_t t = a % b;
+		a = b;
+		b = t;
+	}
+	return a;
+}
+
+static NORETURN void overflow(void)
+{
+	fatal("coefficient overflow: an exact rational exceeds 64 bits");
+}
+
+static int64_t mul64(int64_t a, int64_t b)
+{
+	int64_t r;
+	if (__builtin_mul_overflow(a, b, &r))
+		overflow();
+	return r;
+}
+
+static int64_t add64(int64_t a, int64_t b)
+{
+	int64_t r;
+	if (__builtin_add_overflow(a, b, &r))
+		overflow();
+	return r;
+}
+
+Rat rat(int64_t num, int64_t den)
+{
+	assert(den != 0);
+	if (num == INT64_MIN || den == INT64_MIN)
+		overflow();
+	if (den < 0) {
+		num = -num;
+		den = -den;
+	}
+	int64_t g = gcd64(num, den);
+	if (g > 1) {
+		num /= g;
+		den /= g;
+	}
+	if (num == 0)
+		den = 1;
+	return (Rat){num, den};
+}
+
+Rat rat_add(Rat a, Rat b)
+{
+	if (a.den == 1 && b.den == 1)
+		return rat(add64(a.num, b.num), 1);
+	int64_t g = gcd64(a.den, b.den);
+	int64_t da = a.den / g, db = b.den / g;
+	return rat(add64(mul64(a.num, db), mul64(b.num, da)), mul64(a.den, db));
+}
+
+Rat rat_neg(Rat a)
+{
+	return rat(-a.num, a.den);
+}
+
+Rat rat_sub(Rat a, Rat b)
+{
+	return rat_add(a, rat_neg(b));
+}
+
+Rat rat_mul(Rat a, Rat b)
+{
+	int64_t g1 = gcd64(a.num, b.den), g2 = gcd64(b.num, a.den);
+	if (g1 == 0)
+		g1 = 1;
+	if (g2 == 0)
+		g2 = 1;
+	return rat(mul64(a.num / g1, b.num / g2), mul64(a.den / g2, b.den / g1));
+}
+
+Rat rat_div(Rat a, Rat b)
+{
+	assert(b.num != 0);
+	return rat_mul(a, rat(b.den, b.num));
+}
+
+Rat rat_pow(Rat a, int64_t n)
+{
+	Rat r = rat(1, 1);
+	if (n < 0) {
+		assert(a.num != 0);
+		a = rat(a.den, a.num);
+		n = -n;
+	}
+	while (n) {
+		if (n & 1)
+			r = rat_mul(r, a);
+		n >>= 1;
+		if (n)
+			a = rat_mul(a, a);
+	}
+	return r;
+}
+
+int rat_cmp(Rat a, Rat b)
+{
+	Rat d = rat_sub(a, b);
+	return (d.num > 0) - (d.num < 0);
+}
+
+int rat_is(Rat a, int64_t n)
+{
+	return a.den == 1 && a.num == n;
+}
+
+double rat_to_double(Rat a)
+{
+	return (double)a.num / (double)a.den;
+}
+
+/* Decimal literal (digits, optional fraction, optional exponent) to an exact rational.
+ * Returns 0 when it does not fit in 64 bits. */
+int rat_from_decimal(const char *s, size_t len, Rat *out)
+{
+	int64_t num = 0, den = 1;
+	long exp = 0;
+	size_t i = 0;
+	int frac = 0;
+	for (; i < len && (s[i] == '.' || (s[i] >= '0' && s[i] <= '9')); i++) {
+		if (s[i] == '.') {
+			frac = 1;
+			continue;
+		}
+		if (__builtin_mul_overflow(num, 10, &num) || __builtin_add_overflow(num, s[i] - '0', &num))
+			return 0;
+		if (frac)
+			exp--;
+	}
+	if (i < len && (s[i] == 'e' || s[i] == 'E')) {
+		int neg = 0;
+		long e = 0;
+		i++;
+		if (i < len && (s[i] == '+' || s[i] == '-'))
+			neg = s[i++] == '-';
+		for (; i < len; i++) {
+			e = e * 10 + (s[i] - '0');
+			if (e > 40)
+				return 0;
+		}
+		exp += neg ? -e : e;
+	}
+	/* Strip trailing zeros of the mantissa so that 1.000e-20 does not overflow needlessly. */
+	while (exp < 0 && num % 10 == 0 && num != 0) {
+		num /= 10;
+		exp++;
+	}
+	if (num == 0)
+		exp = 0;
+	for (; exp > 0; exp--)
+		if (__builtin_mul_overflow(num, 10, &num))
+			return 0;
+	for (; exp < 0; exp++)
+		if (__builtin_mul_overflow(den, 10, &den))
+			return 0;
+	*out = rat(num, den);
+	return 1;
+}
+
+/* ---- symbols ---- */
+
+const char *const fn_names[FN_COUNT] = {"sin", "cos", "tan", "exp", "log", "sqrt"};
+
+static Symbol *syms;
+static int nsyms, capsyms;
+
+/* ---- the node table ---- */
+
+static Node **table;
+static uint32_t tcap, tcount;
+
+void ex_init(void)
+{
+	tcap = 1u << 16;
+	table = arena_alloc(tcap * sizeof *table);
+	tcount = 0;
+	diff_reset();
+	canon_reset();
+	syms = NULL;
+	nsyms = capsyms = 0;
+	ex_symbol("pi", SYM_PI, 0);
+}
+
+uint32_t ex_count(void)
+{
+	return tcount;
+}
+
+static uint32_t mix(uint32_t h, uint64_t v)
+{
+	h ^= (uint32_t)v + 0x9e3779b9u + (h << 6) + (h >> 2);
+	h ^= (uint32_t)(v >> 32) + 0x9e3779b9u + (h << 6) + (h >> 2);
+	return h;
+}
+
+static uint32_t hash_of(ExKind kind, int op, Rat num, Node **args, int nargs)
+{
+	uint32_t h = mix((uint32_t)kind * 31u, (uint64_t)(uint32_t)op);
+	h = mix(h, (uint64_t)num.num);
+	h = mix(h, (uint64_t)num.den);
+	for (int i = 0; i < nargs; i++)
+		h = mix(h, args[i]->id);
+	return h;
+}
+
+static void grow_table(void)
+{
+	uint32_t ncap = tcap * 2;
+	Node **nt = arena_alloc(ncap * sizeof *nt);
+	for (uint32_t i = 0; i < tcap; i++) {
+		Node *n = table[i];
+		if (!n)
+			continue;
+		uint32_t j = n->hash & (ncap - 1);
+		while (nt[j])
+			j = (j + 1) & (ncap - 1);
+		nt[j] = n;
+	}
+	table = nt;
+	tcap = ncap;
+}
+
+static Node *intern(ExKind kind, int op, Rat num, Node **args, int nargs)
+{
+	uint32_t h = hash_of(kind, op, num, args, nargs);
+	uint32_t i = h & (tcap - 1);
+	for (Node *n; (n = table[i]); i = (i + 1) & (tcap - 1)) {
+		if (n->hash != h || n->kind != kind || n->op != op || n->nargs != nargs ||
+		    n->num.num != num.num || n->num.den != num.den)
+			continue;
+		int same = 1;
+		for (int k = 0; k < nargs && same; k++)
+			same = n->args[k] == args[k];
+		if (same)
+			return n;
+	}
+	Node *n = arena_alloc(sizeof *n);
+	n->kind = kind;
+	n->op = op;
+	n->num = num;
+	n->hash = h;
+	n->id = tcount++;
+	n->nargs = nargs;
+	if (nargs) {
+		n->args = arena_alloc((size_t)nargs * sizeof *args);
+		memcpy(n->args, args, (size_t)nargs * sizeof *args);
+	}
+	table[i] = n;
+	if (tcount * 2 > tcap)
+		grow_table();
+	return n;
+}
+
+int ex_symbol(const char *name, SymClass cls, int index)
+{
+	if (nsyms == capsyms) {
+		int ncap = capsyms ? capsyms * 2 : 64;
+		Symbol *ns = arena_alloc((size_t)ncap * sizeof *ns);
+		if (nsyms)
+			memcpy(ns, syms, (size_t)nsyms * sizeof *ns);
+		syms = ns;
+		capsyms = ncap;
+	}
+	Symbol *s = &syms[nsyms];
+	s->name = name;
+	s->cls = cls;
+	s->index = index;
+	s->node = intern(EX_SYM, nsyms, rat(0, 1), NULL, 0);
+	return nsyms++;
+}
+
+Symbol *ex_sym_info(int sym)
+{
+	assert(sym >= 0 && sym < nsyms);
+	return &syms[sym];
+}
+
+int ex_nsyms(void)
+{
+	return nsyms;
+}
+
+/* ---- constructors ---- */
+
+/* A node exactly as given: the canonical form encodes its own structure with these. */
+Node *ex_raw(ExKind kind, int op, Node **args, int n)
+{
+	if (n == 1 && (kind == EX_ADD || kind == EX_MUL))
+		return args[0];
+	return intern(kind, op, rat(0, 1), args, n);
+}
+
+Node *ex_num(Rat r)
+{
+	return intern(EX_NUM, 0, r, NULL, 0);
+}
+
+Node *ex_int(int64_t n)
+{
+	return ex_num(rat(n, 1));
+}
+
+Node *ex_sym(int sym)
+{
+	return ex_sym_info(sym)->node;
+}
+
+int ex_is_zero(const Node *e)
+{
+	return e->kind == EX_NUM && e->num.num == 0;
+}
+
+int ex_is_num(const Node *e, int64_t n)
+{
+	return e->kind == EX_NUM && rat_is(e->num, n);
+}
+
+/* Numbers first, then creation order. */
+static int order(const void *a, const void *b)
+{
+	const Node *x = *(Node *const *)a, *y = *(Node *const *)b;
+	int nx = x->kind != EX_NUM, ny = y->kind != EX_NUM;
+	if (nx != ny)
+		return nx - ny;
+	return (x->id > y->id) - (x->id < y->id);
+}
+
+typedef struct {
+	Node *base;
+	Rat c;          /* coefficient in sums, integer exponent in products */
+} Pair;
+
+static int pair_order(const void *a, const void *b)
+{
+	const Pair *x = a, *y = b;
+	return (x->base->id > y->base->id) - (x->base->id < y->base->id);
+}
+
+/* Scratch arrays for the constructors; they recurse only through ex_pow of a product. */
+static Pair *scratch(int n)
+{
+	return arena_alloc((size_t)(n > 0 ? n : 1) * sizeof(Pair));
+}
+
+static Node *split_coef(Node *t, Rat *c)
+{
+	if (t->kind == EX_MUL && t->args[0]->kind == EX_NUM) {
+		*c = t->args[0]->num;
+		if (t->nargs == 2)
+			return t->args[1];
+		return intern(EX_MUL, 0, rat(0, 1), t->args + 1, t->nargs - 1);
+	}
+	*c = rat(1, 1);
+	return t;
+}
+
+Node *ex_addv(Node **args, int n)
+{
+	int total = 0;
+	for (int i = 0; i < n; i++)
+		total += args[i]->kind == EX_ADD ? args[i]->nargs : 1;
+	Pair *p = total > 64 ? scratch(total) : (Pair[64]){{0}};
+	Rat k = rat(0, 1);
+	int np = 0;
+	for (int i = 0; i < n; i++) {
+		Node *a = args[i];
+		int m = a->kind == EX_ADD ? a->nargs : 1;
+		Node **aa = a->kind == EX_ADD ? a->args : &args[i];
+		for (int j = 0; j < m; j++) {
+			if (aa[j]->kind == EX_NUM) {
+				k = rat_add(k, aa[j]->num);
+				continue;
+			}
+			p[np].base = split_coef(aa[j], &p[np].c);
+			np++;
+		}
+	}
+	qsort(p, (size_t)np, sizeof *p, pair_order);
+	int w = 0;
+	for (int i = 0; i < np; i++) {
+		if (w && p[w - 1].base == p[i].base)
+			p[w - 1].c = rat_add(p[w - 1].c, p[i].c);
+		else
+			p[w++] = p[i];
+	}
+	Node *buf[64];
+	Node **out = w + 1 > 64 ? arena_alloc((size_t)(w + 1) * sizeof *out) : buf;
+	int no = 0;
+	if (k.num)
+		out[no++] = ex_num(k);
+	for (int i = 0; i < w; i++)
+		if (p[i].c.num)
+			out[no++] = rat_is(p[i].c, 1) ? p[i].base : ex_mul(ex_num(p[i].c), p[i].base);
+	if (no == 0)
+		return ex_int(0);
+	if (no == 1)
+		return out[0];
+	qsort(out, (size_t)no, sizeof *out, order);
+	return intern(EX_ADD, 0, rat(0, 1), out, no);
+}
+
+static Node *raw_pow(Node *b, int64_t e)
+{
+	if (e == 1)
+		return b;
+	Node *args[2] = {b, ex_int(e)};
+	return intern(EX_POW, 0, rat(0, 1), args, 2);
+}
+
+Node *ex_mulv(Node **args, int n)
+{
+	int total = 0;
+	for (int i = 0; i < n; i++)
+		total += args[i]->kind == EX_MUL ? args[i]->nargs : 1;
+	Pair *p = total > 64 ? scratch(total) : (Pair[64]){{0}};
+	Rat k = rat(1, 1);
+	int np = 0;
+	for (int i = 0; i < n; i++) {
+		Node *a = args[i];
+		int m = a->kind == EX_MUL ? a->nargs : 1;
+		Node **aa = a->kind == EX_MUL ? a->args : &args[i];
+		for (int j = 0; j < m; j++) {
+			Node *f = aa[j];
+			if (f->kind == EX_NUM) {
+				if (f->num.num == 0)
+					return f;
+				k = rat_mul(k, f->num);
+				continue;
+			}
+			if (f->kind == EX_POW && f->args[1]->kind == EX_NUM && f->args[1]->num.den == 1) {
+				p[np].base = f->args[0];
+				p[np].c = f->args[1]->num;
+			} else {
+				p[np].base = f;
+				p[np].c = rat(1, 1);
+			}
+			np++;
+		}
+	}
+	qsort(p, (size_t)np, sizeof *p, pair_order);
+	int w = 0;
+	for (int i = 0; i < np; i++) {
+		if (w && p[w - 1].base == p[i].base)
+			p[w - 1].c = rat_add(p[w - 1].c, p[i].c);
+		else
+			p[w++] = p[i];
+	}
+	Node *buf[64];
+	Node **out = w + 1 > 64 ? arena_alloc((size_t)(w + 1) * sizeof *out) : buf;
+	int no = 0;
+	if (!rat_is(k, 1))
+		out[no++] = ex_num(k);
+	for (int i = 0; i < w; i++)
+		if (p[i].c.num)
+			out[no++] = raw_pow(p[i].base, p[i].c.num);
+	if (no == 0)
+		return ex_int(1);
+	if (no == 1)
+		return out[0];
+	qsort(out, (size_t)no, sizeof *out, order);
+	return intern(EX_MUL, 0, rat(0, 1), out, no);
+}
+
+Node *ex_add(Node *a, Node *b)
+{
+	if (ex_is_zero(a))
+		return b;
+	if (ex_is_zero(b))
+		return a;
+	Node *v[2] = {a, b};
+	return ex_addv(v, 2);
+}
+
+Node *ex_mul(Node *a, Node *b)
+{
+	if (ex_is_num(a, 1))
+		return b;
+	if (ex_is_num(b, 1))
+		return a;
+	Node *v[2] = {a, b};
+	return ex_mulv(v, 2);
+}
+
+Node *ex_neg(Node *a)
+{
+	return ex_mul(ex_int(-1), a);
+}
+
+Node *ex_sub(Node *a, Node *b)
+{
+	return ex_add(a, ex_neg(b));
+}
+
+Node *ex_powi(Node *a, int64_t n)
+{
+	return ex_pow(a, ex_int(n));
+}
+
+Node *ex_div(Node *a, Node *b)
+{
+	return ex_mul(a, ex_powi(b, -1));
+}
+
+Node *ex_pow(Node *a, Node *b)
+{
+	if (b->kind == EX_NUM && b->num.den == 1) {
+		int64_t n = b->num.num;
+		if (n == 0)
+			return ex_int(1);
+		if (n == 1)
+			return a;
+		if (a->kind == EX_NUM) {
+			if (a->num.num == 0 && n < 0)
+				fatal("division by zero");
+			return ex_num(rat_pow(a->num, n));
+		}
+		if (a->kind == EX_POW && a->args[1]->kind == EX_NUM && a->args[1]->num.den == 1)
+			return ex_powi(a->args[0], mul64(a->args[1]->num.num, n));
+		if (a->kind == EX_MUL) {
+			Node *buf[64];
+			Node **f = a->nargs > 64 ? arena_alloc((size_t)a->nargs * sizeof *f) : buf;
+			for (int i = 0; i < a->nargs; i++)
+				f[i] = ex_powi(a->args[i], n);
+			return ex_mulv(f, a->nargs);
+		}
+		return raw_pow(a, n);
+	}
+	if (b->kind == EX_NUM && rat_is(rat_mul(b->num, rat(2, 1)), 1))
+		return ex_fn(FN_SQRT, a);
+	if (ex_is_zero(a) && b->kind == EX_NUM && b->num.num > 0)
+		return a;
+	if (ex_is_num(a, 1))
+		return a;
+	Node *args[2] = {a, b};
+	return intern(EX_POW, 0, rat(0, 1), args, 2);
+}
+
+static int isqrt64(int64_t v, int64_t *r)
+{
+	if (v < 0)
+		return 0;
+	int64_t s = (int64_t)sqrt((double)v);
+	while (s > 0 && s * s > v)
+		s--;
+	while ((s + 1) * (s + 1) <= v)
+		s++;
+	*r = s;
+	return s * s == v;
+}
+
+Node *ex_fn(FnKind fn, Node *a)
+{
+	if (a->kind == EX_NUM) {
+		Rat v = a->num;
+		int64_t rn, rd;
+		switch (fn) {
+		case FN_SIN:
+		case FN_TAN:
+			if (v.num == 0)
+				return a;
+			break;
+		case FN_COS:
+		case FN_EXP:
+			if (v.num == 0)
+				return ex_int(1);
+			break;
+		case FN_LOG:
+			if (rat_is(v, 1))
+				return ex_int(0);
+			break;
+		case FN_SQRT:
+			if (isqrt64(v.num, &rn) && isqrt64(v.den, &rd))
+				return ex_num(rat(rn, rd));
+			break;
+		case FN_COUNT:
+			assert(0);
+		}
+	}
+	Node *args[1] = {a};
+	return intern(EX_FN, (int)fn, rat(0, 1), args, 1);
+}
+
+/* ---- queries ---- */
+
+int ex_depends_on_class(Node *e, SymClass cls)
+{
+	if (e->kind == EX_SYM)
+		return ex_sym_info(e->op)->cls == cls;
+	for (int i = 0; i < e->nargs; i++)
+		if (ex_depends_on_class(e->args[i], cls))
+			return 1;
+	return 0;
+}
+
+size_t ex_size(Node **roots, int n)
+{
+	uint32_t cap = tcount;
+	unsigned char *seen = calloc(cap, 1);
+	Node **stack = malloc(sizeof *stack * 1024);
+	size_t sp = 0, scap = 1024, count = 0;
+	if (!seen || !stack)
+		fatal("out of memory");
+	for (int i = 0; i < n; i++) {
+		stack[sp++] = roots[i];
+		while (sp) {
+			Node *e = stack[--sp];
+			if (seen[e->id])
+				continue;
+			seen[e->id] = 1;
+			count++;
+			for (int k = 0; k < e->nargs; k++) {
+				if (sp == scap) {
+					scap *= 2;
+					stack = realloc(stack, sizeof *stack * scap);
+					if (!stack)
+						fatal("out of memory");
+				}
+				stack[sp++] = e->args[k];
+			}
+		}
+	}
+	free(seen);
+	free(stack);
+	return count;
+}
+
+void ex_print(FILE *f, const Node *e)
+{
+	switch (e->kind) {
+	case EX_NUM:
+		if (e->num.den == 1)
+			fprintf(f, "%lld", (long long)e->num.num);
+		else
+			fprintf(f, "(%lld/%lld)", (long long)e->num.num, (long long)e->num.den);
+		return;
+	case EX_SYM: {
+		Symbol *s = ex_sym_info(e->op);
+		fprintf(f, s->cls == SYM_QD ? "dot(%s)" : "%s", s->name);
+		return;
+	}
+	case EX_ADD:
+	case EX_MUL:
+		fputc('(', f);
+		for (int i = 0; i < e->nargs; i++) {
+			if (i)
+				fputs(e->kind == EX_ADD ? " + " : "*", f);
+			ex_print(f, e->args[i]);
+		}
+		fputc(')', f);
+		return;
+	case EX_POW:
+		ex_print(f, e->args[0]);
+		fputc('^', f);
+		ex_print(f, e->args[1]);
+		return;
+	case EX_FN:
+		fprintf(f, "%s(", fn_names[e->op]);
+		ex_print(f, e->args[0]);
+		fputc(')', f);
+		return;
+	}
+}
+
+/* ---- evaluation ---- */
+
+void eval_begin(Eval *ev, const double *vals)
+{
+	ev->vals = vals;
+	ev->cap = tcount + 1024;
+	ev->cache = malloc(ev->cap * sizeof *ev->cache);
+	ev->stamp = calloc(ev->cap, sizeof *ev->stamp);
+	if (!ev->cache || !ev->stamp)
+		fatal("out of memory");
+	ev->cur = 1;
+}
+
+void eval_end(Eval *ev)
+{
+	free(ev->cache);
+	free(ev->stamp);
+	ev->cache = NULL;
+	ev->stamp = NULL;
+}
+
+static double eval_fn(int fn, double x)
+{
+	switch (fn) {
+	case FN_SIN: return sin(x);
+	case FN_COS: return cos(x);
+	case FN_TAN: return tan(x);
+	case FN_EXP: return exp(x);
+	case FN_LOG: return log(x);
+	case FN_SQRT: return sqrt(x);
+	}
+	assert(0);
+	return 0;
+}
+
+double eval(Eval *ev, Node *e)
+{
+	if (e->id >= ev->cap) {
+		uint32_t ncap = tcount + 1024;
+		ev->cache = realloc(ev->cache, ncap * sizeof *ev->cache);
+		ev->stamp = realloc(ev->stamp, ncap * sizeof *ev->stamp);
+		if (!ev->cache || !ev->stamp)
+			fatal("out of memory");
+		memset(ev->stamp + ev->cap, 0, (ncap - ev->cap) * sizeof *ev->stamp);
+		ev->cap = ncap;
+	}
+	if (ev->stamp[e->id] == ev->cur)
+		return ev->cache[e->id];
+	double v = 0;
+	switch (e->kind) {
+	case EX_NUM:
+		v = rat_to_double(e->num);
+		break;
+	case EX_SYM:
+		v = ex_sym_info(e->op)->cls == SYM_PI ? EX_PI : ev->vals[e->op];
+		break;
+	case EX_ADD:
+		for (int i = 0; i < e->nargs; i++)
+			v += eval(ev, e->args[i]);
+		break;
+	case EX_MUL:
+		v = 1;
+		for (int i = 0; i < e->nargs; i++)
+			v *= eval(ev, e->args[i]);
+		break;
+	case EX_POW: {
+		double b = eval(ev, e->args[0]);
+		Node *x = e->args[1];
+		if (x->kind == EX_NUM && x->num.den == 1) {
+			int64_t n = x->num.num;
+			double r = 1, bb = n < 0 ? 1 / b : b;
+			for (int64_t k = n < 0 ? -n : n; k; k >>= 1, bb *= bb)
+				if (k & 1)
+					r *= bb;
+			v = r;
+		} else {
+			v = pow(b, eval(ev, x));
+		}
+		break;
+	}
+	case EX_FN:
+		v = eval_fn(e->op, eval(ev, e->args[0]));
+		break;
+	}
+	ev->stamp[e->id] = ev->cur;
+	ev->cache[e->id] = v;
+	return v;
+}

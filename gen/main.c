@@ -1,0 +1,125 @@
+/*
+ * main.c: the eomgen command.
+ *
+ * Reads one model, derives its equations of motion by Lagrange's equations and by the TMT method,
+ * brings every cell of both to canonical form, checks that they agree, and writes the C files.
+ */
+#include "eomgen.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef EOMGEN_TEMPLATES
+#define EOMGEN_TEMPLATES "templates"
+#endif
+
+static const RealType real_double = {"double", ""};
+static const RealType real_float = {"float", "f"};
+
+static NORETURN void usage(int status)
+{
+	FILE *f = status ? stderr : stdout;
+	fputs("usage: eomgen [options] MODEL\n"
+	      "  -o DIR             write the generated files into DIR (default: generated)\n"
+	      "  --check            compare the two derivations cell by cell, write nothing;\n"
+	      "                     exit 0 when all cells agree, 1 when any differ\n"
+	      "  --real double|float  the real type of the generated code (default: double)\n"
+	      "  --templates DIR    read the file templates from DIR\n"
+	      "  -d                 print the size of the DAG after each phase\n"
+	      "  -h, --help         this text\n", f);
+	exit(status);
+}
+
+static Eom copy_eom(const Eom *e)
+{
+	Eom c = *e;
+	size_t n = (size_t)e->n;
+	c.M = arena_alloc(sizeof(Node *) * n * n);
+	c.F = arena_alloc(sizeof(Node *) * n);
+	memcpy(c.M, e->M, sizeof(Node *) * n * n);
+	memcpy(c.F, e->F, sizeof(Node *) * n);
+	return c;
+}
+
+static void phase(int dump, const char *name)
+{
+	if (dump)
+		fprintf(stderr, "eomgen: after %-9s %10u nodes, %8.1f MiB\n", name, ex_count(),
+		        (double)arena_used() / (1 << 20));
+}
+
+int main(int argc, char **argv)
+{
+	const char *model = NULL, *outdir = "generated", *tmpldir = EOMGEN_TEMPLATES;
+	const RealType *rt = &real_double;
+	int check = 0, dump = 0;
+	for (int i = 1; i < argc; i++) {
+		const char *a = argv[i];
+		if (!strcmp(a, "-h") || !strcmp(a, "--help"))
+			usage(0);
+		else if (!strcmp(a, "--check"))
+			check = 1;
+		else if (!strcmp(a, "-d"))
+			dump = 1;
+		else if (!strcmp(a, "-o") || !strcmp(a, "--templates") || !strcmp(a, "--real")) {
+			if (i + 1 == argc) {
+				fprintf(stderr, "eomgen: %s needs a value\n", a);
+				usage(2);
+			}
+			const char *v = argv[++i];
+			if (!strcmp(a, "-o"))
+				outdir = v;
+			else if (!strcmp(a, "--templates"))
+				tmpldir = v;
+			else if (!strcmp(v, "double"))
+				rt = &real_double;
+			else if (!strcmp(v, "float"))
+				rt = &real_float;
+			else {
+				fprintf(stderr, "eomgen: --real takes double or float, not '%s'\n", v);
+				usage(2);
+			}
+		} else if (a[0] == '-' && a[1]) {
+			fprintf(stderr, "eomgen: unknown option '%s'\n", a);
+			usage(2);
+		} else if (model) {
+			fprintf(stderr, "eomgen: one model at a time ('%s' and '%s')\n", model, a);
+			usage(2);
+		} else {
+			model = a;
+		}
+	}
+	if (!model)
+		usage(2);
+
+	ex_init();
+	Model *m = read_model(model);
+	phase(dump, "read");
+	Eom lag, tmt;
+	lagrange_derive(m, &lag);
+	phase(dump, "lagrange");
+	tmt_derive(m, &tmt);
+	phase(dump, "tmt");
+	Eom clag = copy_eom(&lag), ctmt = copy_eom(&tmt);
+	eom_canon(&clag);
+	eom_canon(&ctmt);
+	phase(dump, "canon");
+
+	FILE *table = check ? stdout : fopen("/dev/null", "w");
+	if (!table)
+		fatal("cannot open /dev/null");
+	int differ = check_eoms(table, m, &lag, &tmt, &clag, &ctmt);
+	if (check) {
+		arena_free_all();
+		return differ ? 1 : 0;
+	}
+	fclose(table);
+	if (differ)
+		warn_at((Loc){&m->src, 0, 0}, "the two derivations differ in %d cells; "
+		        "run eomgen --check for the table", differ);
+	EmitOpts eo = {outdir, tmpldir, rt, dump};
+	emit_model(m, &clag, &ctmt, &eo);
+	phase(dump, "emit");
+	arena_free_all();
+	return 0;
+}

@@ -1,0 +1,893 @@
+/*
+ * read.c: the model file.
+ *
+ * Requires: a file.  Produces: a Model whose expressions are DAG nodes over the model's symbols
+ * (coordinates, their velocities, parameters, inputs); lets and body references are substituted,
+ * dot() is applied.  Every user error stops here with FILE:LINE:COL and a caret.
+ *
+ * file  = { line "\n" }                         a '#' starts a comment to the end of the line
+ * line  = "model" IDENT
+ *       | ("coordinates" | "parameters" | "inputs") decl { decl }
+ *       | "let" IDENT "=" expr
+ *       | "body" IDENT { ("mass" | "inertia") expr }
+ *       | ("x" | "y" | "phi") "=" expr        only after a body line
+ *       | "gravity" expr "," expr
+ *       | "force" IDENT expr
+ *       | "potential" expr
+ *       | "load" IDENT expr "," expr [ "," expr ]
+ * decl  = IDENT [ "=" expr ]                    a constant expression
+ * expr  = term { ("+" | "-") term }
+ * term  = unary { ("*" | "/") unary }
+ * unary = ("-" | "+") unary | power
+ * power = primary [ "^" unary ]                 right-associative: 2^3^2 = 2^9, -x^2 = -(x^2)
+ * primary = NUMBER | "pi" | IDENT [ "." IDENT ] | IDENT "(" expr ")" | "(" expr ")"
+ */
+#include "eomgen.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define MAX_FILE (4u << 20)
+#define MAX_LINE 1000000
+#define MAX_DEPTH 200
+#define MAX_NAMES 100000
+
+typedef enum { TK_IDENT, TK_NUM, TK_PUNCT, TK_NL, TK_EOF } TokKind;
+
+typedef struct {
+	TokKind kind;
+	const char *s;
+	int len;
+	Loc loc;
+} Tok;
+
+typedef enum { N_COORD, N_PARAM, N_INPUT, N_LET, N_BODY } NameKind;
+
+typedef struct {
+	const char *name;
+	NameKind kind;
+	int index;          /* symbol, or body index */
+	Node *node;         /* N_LET */
+	Loc loc;
+} Name;
+
+typedef struct {
+	Model *m;
+	Tok *toks;
+	int ntok, pos;
+	Name *names;
+	int nnames, capnames;
+	int dot_ok;         /* dot() allowed in the expression being read */
+	int depth;
+	int cur_body;       /* index of the body whose field lines may follow, or -1 */
+	int capq, capp, capu, capb, capf;
+} Parser;
+
+/* ---- tokens ---- */
+
+static int is_alpha(int c)
+{
+	return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+
+static int is_digit(int c)
+{
+	return c >= '0' && c <= '9';
+}
+
+static void tokenize(Parser *ps)
+{
+	const Source *src = &ps->m->src;
+	const char *p = src->text, *end = p + src->len;
+	int line = 1, col = 1, cap = 1024, linelen = 0;
+	ps->toks = malloc(sizeof(Tok) * (size_t)cap);
+	if (!ps->toks)
+		fatal("out of memory");
+	while (1) {
+		if (ps->ntok + 1 >= cap) {
+			cap *= 2;
+			ps->toks = realloc(ps->toks, sizeof(Tok) * (size_t)cap);
+			if (!ps->toks)
+				fatal("out of memory");
+		}
+		Tok *t = &ps->toks[ps->ntok];
+		t->loc = (Loc){src, line, col};
+		if (p == end) {
+			if (ps->ntok && ps->toks[ps->ntok - 1].kind != TK_NL) {
+				t->kind = TK_NL;
+				t->s = p;
+				t->len = 0;
+				ps->ntok++;
+				continue;
+			}
+			t->kind = TK_EOF;
+			t->s = p;
+			t->len = 0;
+			ps->ntok++;
+			return;
+		}
+		unsigned char c = (unsigned char)*p;
+		if (c == '\n') {
+			t->kind = TK_NL;
+			t->s = p;
+			t->len = 1;
+			ps->ntok++;
+			p++;
+			line++;
+			col = 1;
+			linelen = 0;
+			continue;
+		}
+		if (++linelen > MAX_LINE)
+			fatal_at(t->loc, "line longer than %d characters", MAX_LINE);
+		if (c == ' ' || c == '\t' || c == '\r') {
+			p++;
+			col++;
+			continue;
+		}
+		if (c == '#') {
+			while (p < end && *p != '\n') {
+				if (*p == 0)
+					fatal_at((Loc){src, line, col}, "NUL byte in the model file");
+				p++;
+				col++;
+			}
+			continue;
+		}
+		const char *start = p;
+		if (is_alpha(c)) {
+			while (p < end && (is_alpha(*p) || is_digit(*p)))
+				p++;
+			t->kind = TK_IDENT;
+		} else if (is_digit(c) || (c == '.' && p + 1 < end && is_digit(p[1]))) {
+			int dot = 0, bad = 0;
+			while (p < end && (is_digit(*p) || *p == '.')) {
+				if (*p == '.' && dot++)
+					bad = 1;
+				p++;
+			}
+			if (p < end && (*p == 'e' || *p == 'E')) {
+				p++;
+				if (p < end && (*p == '+' || *p == '-'))
+					p++;
+				if (p == end || !is_digit(*p))
+					bad = 1;
+				while (p < end && is_digit(*p))
+					p++;
+			}
+			while (p < end && (is_alpha(*p) || is_digit(*p) || *p == '.')) {
+				bad = 1;
+				p++;
+			}
+			if (bad)
+				fatal_at(t->loc, "malformed number '%.*s'", (int)(p - start > 40 ? 40 : p - start),
+				         start);
+			t->kind = TK_NUM;
+		} else if (strchr("+-*/^(),=.", c) && c) {
+			p++;
+			t->kind = TK_PUNCT;
+		} else if (c == 0) {
+			fatal_at(t->loc, "NUL byte in the model file");
+		} else if (c < 32 || c >= 127) {
+			fatal_at(t->loc, "non-text byte 0x%02x in the model file", c);
+		} else {
+			fatal_at(t->loc, "unexpected character '%c'", c);
+		}
+		t->s = start;
+		t->len = (int)(p - start);
+		col += t->len;
+		linelen += t->len - 1;
+		ps->ntok++;
+	}
+}
+
+static Tok *peek(Parser *ps)
+{
+	return &ps->toks[ps->pos];
+}
+
+static Tok *next(Parser *ps)
+{
+	Tok *t = &ps->toks[ps->pos];
+	if (t->kind != TK_EOF)
+		ps->pos++;
+	return t;
+}
+
+static int is_punct(const Tok *t, char c)
+{
+	return t->kind == TK_PUNCT && t->s[0] == c;
+}
+
+static int is_word(const Tok *t, const char *w)
+{
+	return t->kind == TK_IDENT && (size_t)t->len == strlen(w) && !memcmp(t->s, w, (size_t)t->len);
+}
+
+static const char *describe(const Tok *t)
+{
+	static char buf[64];
+	switch (t->kind) {
+	case TK_NL: return "end of line";
+	case TK_EOF: return "end of file";
+	default:
+		snprintf(buf, sizeof buf, "'%.*s'", t->len > 40 ? 40 : t->len, t->s);
+		return buf;
+	}
+}
+
+static void expect(Parser *ps, char c)
+{
+	Tok *t = peek(ps);
+	if (!is_punct(t, c))
+		fatal_at(t->loc, "expected '%c' but found %s", c, describe(t));
+	next(ps);
+}
+
+static void expect_eol(Parser *ps)
+{
+	Tok *t = peek(ps);
+	if (t->kind != TK_NL && t->kind != TK_EOF)
+		fatal_at(t->loc, "expected end of line but found %s", describe(t));
+	next(ps);
+}
+
+/* ---- names ---- */
+
+static const char *const keywords[] = {
+	"model", "coordinates", "parameters", "inputs", "let", "body", "gravity", "force",
+	"potential", "load", "mass", "inertia", "dot", "pi",
+};
+
+/* C keywords and the names of <math.h> that a generated file may see. */
+static const char *const reserved_c[] = {
+	"auto", "break", "case", "char", "const", "continue", "default", "do", "double", "else",
+	"enum", "extern", "float", "for", "goto", "if", "inline", "int", "long", "register",
+	"restrict", "return", "short", "signed", "sizeof", "static", "struct", "switch", "typedef",
+	"union", "unsigned", "void", "volatile", "while", "asm", "bool", "true", "false", "NULL",
+	"acos", "asin", "atan", "atan2", "ceil", "cosh", "fabs", "floor", "fmod", "frexp", "ldexp",
+	"log10", "modf", "pow", "sinh", "tanh", "cbrt", "hypot", "round", "trunc", "fma", "fmin",
+	"fmax", "erf", "erfc", "lgamma", "tgamma", "expm1", "log1p", "log2", "exp2", "M_PI",
+	"INFINITY", "NAN", "HUGE_VAL", "main",
+};
+
+static int is_fn_name(const char *s, int len)
+{
+	for (int k = 0; k < FN_COUNT; k++)
+		if ((size_t)len == strlen(fn_names[k]) && !memcmp(s, fn_names[k], (size_t)len))
+			return k;
+	return -1;
+}
+
+static void check_identifier(const Tok *t, const char *what)
+{
+	char buf[64];
+	snprintf(buf, sizeof buf, "%.*s", t->len > 60 ? 60 : t->len, t->s);
+	if (t->len > 60)
+		fatal_at(t->loc, "%s name '%.20s...' is longer than 60 characters", what, buf);
+	for (size_t i = 0; i < sizeof keywords / sizeof *keywords; i++)
+		if (!strcmp(buf, keywords[i]))
+			fatal_at(t->loc, "'%s' is a keyword and cannot be a %s name", buf, what);
+	if (is_fn_name(t->s, t->len) >= 0)
+		fatal_at(t->loc, "'%s' is a function and cannot be a %s name", buf, what);
+	for (size_t i = 0; i < sizeof reserved_c / sizeof *reserved_c; i++)
+		if (!strcmp(buf, reserved_c[i]))
+			fatal_at(t->loc, "'%s' is reserved in C and cannot be a %s name", buf, what);
+	if (buf[0] == '_' && (buf[1] == '_' || (buf[1] >= 'A' && buf[1] <= 'Z')))
+		fatal_at(t->loc, "'%s' is a reserved C identifier and cannot be a %s name", buf, what);
+}
+
+static Name *lookup(Parser *ps, const char *s, int len)
+{
+	for (int i = 0; i < ps->nnames; i++)
+		if ((size_t)len == strlen(ps->names[i].name) && !memcmp(ps->names[i].name, s, (size_t)len))
+			return &ps->names[i];
+	return NULL;
+}
+
+static int edit_distance(const char *a, int la, const char *b, int lb)
+{
+	if (la > 60 || lb > 60)
+		return 99;
+	int row[64];
+	for (int j = 0; j <= lb; j++)
+		row[j] = j;
+	for (int i = 1; i <= la; i++) {
+		int prev = row[0];
+		row[0] = i;
+		for (int j = 1; j <= lb; j++) {
+			int cur = row[j];
+			int sub = prev + (a[i - 1] != b[j - 1]);
+			int best = row[j] + 1 < row[j - 1] + 1 ? row[j] + 1 : row[j - 1] + 1;
+			row[j] = sub < best ? sub : best;
+			prev = cur;
+		}
+	}
+	return row[lb];
+}
+
+/* The declared name nearest to s, when it is near enough to be a likely typo. */
+static const char *nearest(Parser *ps, const char *s, int len)
+{
+	const char *best = NULL;
+	int bd = len <= 3 ? 1 : 2;
+	for (int i = 0; i < ps->nnames; i++) {
+		const char *n = ps->names[i].name;
+		int d = edit_distance(s, len, n, (int)strlen(n));
+		if (d <= bd && (!best || d < bd)) {
+			best = n;
+			bd = d;
+		}
+	}
+	return best;
+}
+
+static NORETURN void unknown(Parser *ps, const Tok *t, const char *what)
+{
+	const char *near = nearest(ps, t->s, t->len);
+	if (near)
+		fatal_at(t->loc, "unknown %s '%.*s'; did you mean '%s'?", what, t->len > 60 ? 60 : t->len,
+		         t->s, near);
+	fatal_at(t->loc, "unknown %s '%.*s'", what, t->len > 60 ? 60 : t->len, t->s);
+}
+
+static Name *declare(Parser *ps, const Tok *t, NameKind kind, const char *what)
+{
+	check_identifier(t, what);
+	Name *old = lookup(ps, t->s, t->len);
+	if (old)
+		fatal_at(t->loc, "'%s' is already declared at line %d", old->name, old->loc.line);
+	if (ps->nnames == MAX_NAMES)
+		fatal_at(t->loc, "more than %d names", MAX_NAMES);
+	if (ps->nnames == ps->capnames) {
+		ps->capnames = ps->capnames ? ps->capnames * 2 : 64;
+		Name *nn = arena_alloc(sizeof *nn * (size_t)ps->capnames);
+		if (ps->nnames)
+			memcpy(nn, ps->names, sizeof *nn * (size_t)ps->nnames);
+		ps->names = nn;
+	}
+	Name *n = &ps->names[ps->nnames++];
+	n->name = arena_strndup(t->s, (size_t)t->len);
+	n->kind = kind;
+	n->loc = t->loc;
+	return n;
+}
+
+/* ---- expressions ---- */
+
+static Node *expr(Parser *ps);
+
+static void enter(Parser *ps, const Tok *t)
+{
+	if (++ps->depth > MAX_DEPTH)
+		fatal_at(t->loc, "expression nested deeper than %d levels", MAX_DEPTH);
+}
+
+static Node *body_field(Parser *ps, Name *n, const Tok *field)
+{
+	Body *b = &ps->m->bodies[n->index];
+	Node *v = NULL;
+	if (is_word(field, "x"))
+		v = b->x;
+	else if (is_word(field, "y"))
+		v = b->y;
+	else if (is_word(field, "phi"))
+		v = b->phi;
+	else
+		fatal_at(field->loc, "a body has fields x, y and phi, not %s", describe(field));
+	if (!v)
+		fatal_at(field->loc, "body '%s' has no %.*s yet", b->name, field->len, field->s);
+	return v;
+}
+
+static Node *primary(Parser *ps)
+{
+	Tok *t = next(ps);
+	if (is_punct(t, '(')) {
+		enter(ps, t);
+		Node *e = expr(ps);
+		Tok *c = peek(ps);
+		if (!is_punct(c, ')'))
+			fatal_at(c->loc, "expected ')' to close the '(' at column %d but found %s", t->loc.col,
+			         describe(c));
+		next(ps);
+		ps->depth--;
+		return e;
+	}
+	if (t->kind == TK_NUM) {
+		Rat r;
+		if (!rat_from_decimal(t->s, (size_t)t->len, &r))
+			fatal_at(t->loc, "number '%.*s' does not fit an exact 64-bit rational",
+			         t->len > 40 ? 40 : t->len, t->s);
+		return ex_num(r);
+	}
+	if (t->kind != TK_IDENT)
+		fatal_at(t->loc, "expected an expression but found %s", describe(t));
+	if (is_word(t, "pi"))
+		return ex_sym(0);
+	if (is_punct(peek(ps), '(')) {
+		Tok *open = next(ps);
+		int fn = is_fn_name(t->s, t->len);
+		int isdot = is_word(t, "dot");
+		if (fn < 0 && !isdot) {
+			if (lookup(ps, t->s, t->len))
+				fatal_at(t->loc, "'%.*s' is not a function", t->len, t->s);
+			fatal_at(t->loc, "unknown function '%.*s' (known: sin cos tan exp log sqrt, and dot "
+			         "in force and load lines)", t->len > 40 ? 40 : t->len, t->s);
+		}
+		if (isdot && !ps->dot_ok)
+			fatal_at(t->loc, "dot() is allowed only in force and load lines");
+		enter(ps, open);
+		Node *a = expr(ps);
+		Tok *c = peek(ps);
+		if (is_punct(c, ','))
+			fatal_at(c->loc, "%.*s() takes one argument", t->len, t->s);
+		if (!is_punct(c, ')'))
+			fatal_at(c->loc, "expected ')' to close the '(' at column %d but found %s",
+			         open->loc.col, describe(c));
+		next(ps);
+		ps->depth--;
+		if (isdot) {
+			if (ex_depends_on_class(a, SYM_QD))
+				fatal_at(t->loc, "dot() of an expression that already holds a velocity");
+			return diff_time(a);
+		}
+		return ex_fn((FnKind)fn, a);
+	}
+	Name *n = lookup(ps, t->s, t->len);
+	if (!n) {
+		if (is_fn_name(t->s, t->len) >= 0 || is_word(t, "dot"))
+			fatal_at(t->loc, "function '%.*s' needs an argument in parentheses", t->len, t->s);
+		unknown(ps, t, "name");
+	}
+	if (n->kind == N_BODY) {
+		if (!is_punct(peek(ps), '.'))
+			fatal_at(t->loc, "'%s' is a body; use %s.x, %s.y or %s.phi", n->name, n->name, n->name,
+			         n->name);
+		next(ps);
+		Tok *f = next(ps);
+		return body_field(ps, n, f);
+	}
+	if (is_punct(peek(ps), '.'))
+		fatal_at(peek(ps)->loc, "'%s' is not a body", n->name);
+	if (n->kind == N_LET)
+		return n->node;
+	return ex_sym(n->index);
+}
+
+static Node *unary(Parser *ps);
+
+static Node *power(Parser *ps)
+{
+	Node *b = primary(ps);
+	Tok *t = peek(ps);
+	if (!is_punct(t, '^'))
+		return b;
+	next(ps);
+	enter(ps, t);
+	Node *e = unary(ps);
+	ps->depth--;
+	if (ex_is_zero(b) && e->kind == EX_NUM && e->num.num < 0)
+		fatal_at(t->loc, "division by zero");
+	if (e->kind == EX_NUM && e->num.den == 1 && (e->num.num > 1000 || e->num.num < -1000))
+		fatal_at(t->loc, "exponent %lld is outside -1000..1000", (long long)e->num.num);
+	util_blame = t->loc;
+	return ex_pow(b, e);
+}
+
+static Node *unary(Parser *ps)
+{
+	Tok *t = peek(ps);
+	if (is_punct(t, '-') || is_punct(t, '+')) {
+		next(ps);
+		enter(ps, t);
+		Node *e = unary(ps);
+		ps->depth--;
+		return t->s[0] == '-' ? ex_neg(e) : e;
+	}
+	return power(ps);
+}
+
+static Node *term(Parser *ps)
+{
+	Node *e = unary(ps);
+	for (;;) {
+		Tok *t = peek(ps);
+		if (!is_punct(t, '*') && !is_punct(t, '/'))
+			return e;
+		next(ps);
+		Node *r = unary(ps);
+		util_blame = t->loc;
+		if (t->s[0] == '*')
+			e = ex_mul(e, r);
+		else if (ex_is_zero(r) || ex_is_zero(canon(r)))
+			fatal_at(t->loc, "division by zero");
+		else
+			e = ex_div(e, r);
+	}
+}
+
+static Node *expr(Parser *ps)
+{
+	Node *e = term(ps);
+	for (;;) {
+		Tok *t = peek(ps);
+		if (!is_punct(t, '+') && !is_punct(t, '-'))
+			return e;
+		next(ps);
+		Node *r = term(ps);
+		util_blame = t->loc;
+		e = t->s[0] == '+' ? ex_add(e, r) : ex_sub(e, r);
+	}
+}
+
+/* An expression with the location of its first token, for later messages. */
+static Node *expr_at(Parser *ps, Loc *loc, int dot_ok)
+{
+	if (loc)
+		*loc = peek(ps)->loc;
+	Tok *t = peek(ps);
+	if (t->kind == TK_NL || t->kind == TK_EOF)
+		fatal_at(t->loc, "expected an expression but found %s", describe(t));
+	ps->dot_ok = dot_ok;
+	ps->depth = 0;
+	Node *e = expr(ps);
+	ps->dot_ok = 0;
+	return e;
+}
+
+/* ---- statements ---- */
+
+static double constant_value(Parser *ps, Node *e, Loc loc)
+{
+	(void)ps;
+	for (int s = 1; s < ex_nsyms(); s++)
+		if (ex_depends_on_class(e, ex_sym_info(s)->cls) && ex_sym_info(s)->cls != SYM_PI)
+			fatal_at(loc, "a default value must be a constant");
+	Eval ev;
+	eval_begin(&ev, NULL);
+	double v = eval(&ev, e);
+	eval_end(&ev);
+	return v;
+}
+
+static Decl *grow_decls(Decl *d, int n, int *cap)
+{
+	if (n < *cap)
+		return d;
+	*cap = *cap ? *cap * 2 : 8;
+	Decl *nd = arena_alloc(sizeof *nd * (size_t)*cap);
+	if (n)
+		memcpy(nd, d, sizeof *nd * (size_t)n);
+	return nd;
+}
+
+static void declarations(Parser *ps, const Tok *kw)
+{
+	Model *m = ps->m;
+	NameKind kind;
+	const char *what;
+	SymClass cls;
+	if (is_word(kw, "coordinates"))
+		kind = N_COORD, what = "coordinate", cls = SYM_Q;
+	else if (is_word(kw, "parameters"))
+		kind = N_PARAM, what = "parameter", cls = SYM_P;
+	else
+		kind = N_INPUT, what = "input", cls = SYM_U;
+	if (peek(ps)->kind != TK_IDENT)
+		fatal_at(peek(ps)->loc, "expected a %s name but found %s", what, describe(peek(ps)));
+	while (peek(ps)->kind == TK_IDENT) {
+		Tok *t = next(ps);
+		Name *n = declare(ps, t, kind, what);
+		Decl d = {0};
+		d.loc = t->loc;
+		if (is_punct(peek(ps), '=')) {
+			next(ps);
+			Loc vl;
+			Node *v = expr_at(ps, &vl, 0);
+			d.init = constant_value(ps, v, vl);
+			d.has_init = 1;
+		}
+		if (cls == SYM_Q) {
+			d.sym = ex_symbol(n->name, SYM_Q, m->nq);
+			Str dn = {0};
+			str_printf(&dn, "%s_dot", n->name);
+			int qd = ex_symbol(dn.buf, SYM_QD, m->nq);
+			ex_sym_info(d.sym)->vel = qd;
+			m->q = grow_decls(m->q, m->nq, &ps->capq);
+			m->q[m->nq++] = d;
+		} else if (cls == SYM_P) {
+			d.sym = ex_symbol(n->name, SYM_P, m->np);
+			m->p = grow_decls(m->p, m->np, &ps->capp);
+			m->p[m->np++] = d;
+		} else {
+			d.sym = ex_symbol(n->name, SYM_U, m->nu);
+			m->u = grow_decls(m->u, m->nu, &ps->capu);
+			m->u[m->nu++] = d;
+		}
+		n->index = d.sym;
+		if (is_punct(peek(ps), ','))
+			next(ps);
+	}
+	expect_eol(ps);
+}
+
+static Body *cur_body(Parser *ps)
+{
+	return ps->cur_body >= 0 ? &ps->m->bodies[ps->cur_body] : NULL;
+}
+
+static void finish_body(Parser *ps)
+{
+	Body *b = cur_body(ps);
+	ps->cur_body = -1;
+	if (!b)
+		return;
+	if (!b->x || !b->y)
+		fatal_at(b->loc, "body '%s' has no %s coordinate", b->name, !b->x ? "x" : "y");
+	if (b->inertia && !b->phi)
+		fatal_at(b->loc, "body '%s' has an inertia but no phi", b->name);
+}
+
+static void body(Parser *ps)
+{
+	Model *m = ps->m;
+	Tok *t = next(ps);
+	if (t->kind != TK_IDENT)
+		fatal_at(t->loc, "expected a body name but found %s", describe(t));
+	Name *n = declare(ps, t, N_BODY, "body");
+	if (m->nbodies == ps->capb) {
+		ps->capb = ps->capb ? ps->capb * 2 : 8;
+		Body *nb = arena_alloc(sizeof *nb * (size_t)ps->capb);
+		if (m->nbodies)
+			memcpy(nb, m->bodies, sizeof *nb * (size_t)m->nbodies);
+		m->bodies = nb;
+	}
+	Body *b = &m->bodies[m->nbodies];
+	memset(b, 0, sizeof *b);
+	b->name = n->name;
+	b->loc = t->loc;
+	n->index = m->nbodies++;
+	while (peek(ps)->kind == TK_IDENT) {
+		Tok *k = next(ps);
+		Node **slot;
+		if (is_word(k, "mass"))
+			slot = &b->mass;
+		else if (is_word(k, "inertia"))
+			slot = &b->inertia;
+		else
+			fatal_at(k->loc, "expected 'mass' or 'inertia' but found %s", describe(k));
+		if (*slot)
+			fatal_at(k->loc, "'%.*s' given twice", k->len, k->s);
+		*slot = expr_at(ps, NULL, 0);
+	}
+	expect_eol(ps);
+	if (!b->mass)
+		fatal_at(t->loc, "body '%s' has no mass", b->name);
+	ps->cur_body = n->index;
+}
+
+static void field(Parser *ps, Tok *k)
+{
+	Body *b = cur_body(ps);
+	if (!b)
+		fatal_at(k->loc, "'%.*s =' outside a body", k->len, k->s);
+	Node **slot = is_word(k, "x") ? &b->x : is_word(k, "y") ? &b->y : &b->phi;
+	if (*slot)
+		fatal_at(k->loc, "body '%s' has %.*s twice", b->name, k->len, k->s);
+	expect(ps, '=');
+	*slot = expr_at(ps, NULL, 0);
+	expect_eol(ps);
+}
+
+static int coordinate(Parser *ps, Tok *t)
+{
+	if (t->kind != TK_IDENT)
+		fatal_at(t->loc, "expected a coordinate name but found %s", describe(t));
+	Name *n = lookup(ps, t->s, t->len);
+	if (!n)
+		unknown(ps, t, "coordinate");
+	if (n->kind != N_COORD)
+		fatal_at(t->loc, "'%s' is not a coordinate", n->name);
+	return ex_sym_info(n->index)->index;
+}
+
+static Node *sum(Node *a, Node *b)
+{
+	return a ? ex_add(a, b) : b;
+}
+
+static void statement(Parser *ps)
+{
+	Model *m = ps->m;
+	Tok *t = next(ps);
+	if (t->kind != TK_IDENT)
+		fatal_at(t->loc, "expected a keyword but found %s", describe(t));
+	int is_field = (is_word(t, "x") || is_word(t, "y") || is_word(t, "phi")) &&
+	               is_punct(peek(ps), '=');
+	if (is_field) {
+		field(ps, t);
+		return;
+	}
+	finish_body(ps);
+	if (is_word(t, "model")) {
+		if (m->name)
+			fatal_at(t->loc, "a second 'model' line (the first is at line %d)", m->name_loc.line);
+		Tok *n = next(ps);
+		if (n->kind != TK_IDENT)
+			fatal_at(n->loc, "expected a model name but found %s", describe(n));
+		check_identifier(n, "model");
+		m->name = arena_strndup(n->s, (size_t)n->len);
+		m->name_loc = n->loc;
+		expect_eol(ps);
+		return;
+	}
+	if (is_word(t, "coordinates") || is_word(t, "parameters") || is_word(t, "inputs")) {
+		declarations(ps, t);
+		return;
+	}
+	if (is_word(t, "let")) {
+		Tok *n = next(ps);
+		if (n->kind != TK_IDENT)
+			fatal_at(n->loc, "expected a name but found %s", describe(n));
+		expect(ps, '=');
+		Node *v = expr_at(ps, NULL, 0);    /* before declaring: not visible in itself */
+		declare(ps, n, N_LET, "let")->node = v;
+		expect_eol(ps);
+		return;
+	}
+	if (is_word(t, "body")) {
+		body(ps);
+		return;
+	}
+	if (is_word(t, "gravity")) {
+		if (m->gx)
+			fatal_at(t->loc, "gravity given twice");
+		m->gx = expr_at(ps, NULL, 0);
+		Tok *c = peek(ps);
+		if (!is_punct(c, ','))
+			fatal_at(c->loc, "gravity takes two components 'gx, gy' but found %s", describe(c));
+		next(ps);
+		m->gy = expr_at(ps, NULL, 0);
+		if (is_punct(peek(ps), ','))
+			fatal_at(peek(ps)->loc, "gravity takes two components 'gx, gy', not more");
+		expect_eol(ps);
+		return;
+	}
+	if (is_word(t, "force")) {
+		Tok *c = next(ps);
+		int i = coordinate(ps, c);
+		m->force[i] = sum(m->force[i], expr_at(ps, NULL, 1));
+		expect_eol(ps);
+		return;
+	}
+	if (is_word(t, "potential")) {
+		m->potential = sum(m->potential, expr_at(ps, NULL, 0));
+		expect_eol(ps);
+		return;
+	}
+	if (is_word(t, "load")) {
+		Tok *bt = next(ps);
+		if (bt->kind != TK_IDENT)
+			fatal_at(bt->loc, "expected a body name but found %s", describe(bt));
+		Name *n = lookup(ps, bt->s, bt->len);
+		if (!n)
+			unknown(ps, bt, "body");
+		if (n->kind != N_BODY)
+			fatal_at(bt->loc, "'%s' is not a body", n->name);
+		Body *b = &m->bodies[n->index];
+		Node *v[3] = {0};
+		int k = 0;
+		for (;;) {
+			v[k++] = expr_at(ps, NULL, 1);
+			if (!is_punct(peek(ps), ','))
+				break;
+			if (k == 3)
+				fatal_at(peek(ps)->loc, "load takes 'fx, fy' or 'fx, fy, tau', not more");
+			next(ps);
+		}
+		if (k < 2)
+			fatal_at(peek(ps)->loc, "load takes 'fx, fy' or 'fx, fy, tau' but found %s",
+			         describe(peek(ps)));
+		if (k == 3 && !b->phi)
+			fatal_at(bt->loc, "a torque on body '%s', which has no phi", b->name);
+		b->fx = sum(b->fx, v[0]);
+		b->fy = sum(b->fy, v[1]);
+		if (k == 3)
+			b->tau = sum(b->tau, v[2]);
+		expect_eol(ps);
+		return;
+	}
+	if (is_word(t, "x") || is_word(t, "y") || is_word(t, "phi"))
+		fatal_at(peek(ps)->loc, "expected '=' but found %s", describe(peek(ps)));
+	static const char *const words[] = {"model", "coordinates", "parameters", "inputs", "let",
+	                                    "body", "gravity", "force", "potential", "load"};
+	const char *best = NULL;
+	int bd = 3;
+	for (size_t i = 0; i < sizeof words / sizeof *words; i++) {
+		int d = edit_distance(t->s, t->len, words[i], (int)strlen(words[i]));
+		if (d < bd) {
+			bd = d;
+			best = words[i];
+		}
+	}
+	if (best)
+		fatal_at(t->loc, "unknown keyword '%.*s'; did you mean '%s'?", t->len > 40 ? 40 : t->len,
+		         t->s, best);
+	fatal_at(t->loc, "unknown keyword '%.*s'", t->len > 40 ? 40 : t->len, t->s);
+}
+
+/* The generalized forces grow with the coordinates, which may be declared on several lines. */
+static void grow_forces(Parser *ps)
+{
+	Model *m = ps->m;
+	if (!m->force || ps->capf < m->nq) {
+		Node **f = arena_alloc(sizeof *f * (size_t)(m->nq + 16));
+		if (m->force)
+			memcpy(f, m->force, sizeof *f * (size_t)ps->capf);
+		m->force = f;
+		ps->capf = m->nq + 16;
+	}
+}
+
+Model *read_model_text(const char *path, const char *text, size_t len)
+{
+	Model *m = arena_alloc(sizeof *m);
+	m->src = (Source){arena_strndup(path, strlen(path)), text, len};
+	Loc whole = {&m->src, 0, 0};
+	util_blame = whole;
+	if (len > MAX_FILE)
+		fatal_at(whole, "file larger than %u bytes", MAX_FILE);
+	Parser ps = {0};
+	ps.m = m;
+	ps.cur_body = -1;
+	tokenize(&ps);
+	int any = 0;
+	for (int i = 0; i < ps.ntok && !any; i++)
+		any = ps.toks[i].kind != TK_NL && ps.toks[i].kind != TK_EOF;
+	if (!any)
+		fatal_at(whole, "empty model: no 'model' line and no coordinates");
+	grow_forces(&ps);
+	while (peek(&ps)->kind != TK_EOF) {
+		if (peek(&ps)->kind == TK_NL) {
+			next(&ps);
+			continue;
+		}
+		statement(&ps);
+		grow_forces(&ps);
+	}
+	finish_body(&ps);
+	Loc first = {&m->src, 1, 1};
+	if (!m->name)
+		fatal_at(first, "missing 'model NAME' line");
+	if (!m->nq)
+		fatal_at(first, "no coordinates: add a 'coordinates' line");
+	if (!m->nbodies)
+		fatal_at(first, "no bodies: add a 'body' line");
+	m->qd = arena_alloc(sizeof(int) * (size_t)m->nq);
+	for (int i = 0; i < m->nq; i++)
+		m->qd[i] = ex_sym_info(m->q[i].sym)->vel;
+	if (!m->gx) {
+		m->gx = ex_int(0);
+		m->gy = ex_int(0);
+	}
+	if (!m->potential)
+		m->potential = ex_int(0);
+	for (int i = 0; i < m->nq; i++)
+		if (!m->force[i])
+			m->force[i] = ex_int(0);
+	free(ps.toks);
+	util_blame = whole;
+	return m;
+}
+
+Model *read_model(const char *path)
+{
+	size_t len;
+	char *text = read_file(path, &len);
+	if (!text) {
+		Source s = {path, "", 0};
+		fatal_at((Loc){&s, 0, 0}, "cannot read the model file");
+	}
+	return read_model_text(path, text, len);
+}

@@ -1,0 +1,283 @@
+/*
+ * util.c: the arena every phase allocates from, diagnostics that point at the model text, growing
+ * strings, and output files that appear only when the whole model succeeded.
+ */
+#include "eomgen.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+/* ---- arena ---- */
+
+typedef struct Chunk Chunk;
+struct Chunk {
+	Chunk *next;
+	size_t used, cap;
+	max_align_t data[];
+};
+
+static Chunk *chunks;
+static size_t total_used;
+
+void *arena_alloc(size_t size)
+{
+	size = (size + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
+	if (!chunks || chunks->cap - chunks->used < size) {
+		size_t cap = size > (1u << 20) ? size : (1u << 20);
+		Chunk *c = malloc(sizeof(Chunk) + cap);
+		if (!c)
+			fatal("out of memory (%zu bytes in use)", total_used);
+		c->next = chunks;
+		c->used = 0;
+		c->cap = cap;
+		chunks = c;
+	}
+	void *p = (char *)chunks->data + chunks->used;
+	chunks->used += size;
+	total_used += size;
+	memset(p, 0, size);
+	return p;
+}
+
+char *arena_strndup(const char *s, size_t n)
+{
+	char *d = arena_alloc(n + 1);
+	memcpy(d, s, n);
+	d[n] = 0;
+	return d;
+}
+
+void arena_free_all(void)
+{
+	while (chunks) {
+		Chunk *next = chunks->next;
+		free(chunks);
+		chunks = next;
+	}
+	total_used = 0;
+}
+
+size_t arena_used(void)
+{
+	return total_used;
+}
+
+/* ---- diagnostics ---- */
+
+Loc util_blame;
+
+static void show_line(Loc loc)
+{
+	if (!loc.src || loc.line <= 0)
+		return;
+	const char *p = loc.src->text, *end = p + loc.src->len;
+	for (int l = 1; l < loc.line && p < end; p++)
+		if (*p == '\n')
+			l++;
+	const char *e = p;
+	while (e < end && *e != '\n')
+		e++;
+	/* Show the line only where it is text: a diagnostic must not copy raw bytes to a terminal. */
+	fputs("  ", stderr);
+	int shown = 0;
+	for (const char *c = p; c < e && shown < 160; c++, shown++)
+		fputc((*c == '\t' || (*c >= 32 && *c < 127)) ? *c : '?', stderr);
+	fputc('\n', stderr);
+	if (loc.col > 0 && loc.col <= shown + 1) {
+		fputs("  ", stderr);
+		for (int i = 1; i < loc.col; i++)
+			fputc(p[i - 1] == '\t' ? '\t' : ' ', stderr);
+		fputs("^\n", stderr);
+	}
+}
+
+/* Temporary output files not yet renamed into place: removed when the program stops on an error,
+ * so that a failing run leaves the output folder as it was. */
+#define MAX_STAGED 64
+static const char *staged[MAX_STAGED];
+static int nstaged;
+
+static void remove_staged(void)
+{
+	for (int i = 0; i < nstaged; i++)
+		remove(staged[i]);
+	nstaged = 0;
+}
+
+static void vdiag(Loc loc, const char *kind, const char *fmt, va_list ap)
+{
+	if (loc.src && loc.line > 0 && loc.col > 0)
+		fprintf(stderr, "%s:%d:%d: %s: ", loc.src->file, loc.line, loc.col, kind);
+	else if (loc.src && loc.line > 0)
+		fprintf(stderr, "%s:%d: %s: ", loc.src->file, loc.line, kind);
+	else if (loc.src)
+		fprintf(stderr, "%s: %s: ", loc.src->file, kind);
+	else
+		fprintf(stderr, "eomgen: %s: ", kind);
+	vfprintf(stderr, fmt, ap);
+	fputc('\n', stderr);
+	show_line(loc);
+}
+
+void fatal_at(Loc loc, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vdiag(loc, "error", fmt, ap);
+	va_end(ap);
+	remove_staged();
+	exit(1);
+}
+
+void warn_at(Loc loc, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vdiag(loc, "warning", fmt, ap);
+	va_end(ap);
+}
+
+void fatal(const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vdiag(util_blame, "error", fmt, ap);
+	va_end(ap);
+	remove_staged();
+	exit(1);
+}
+
+/* ---- strings ---- */
+
+static void str_reserve(Str *s, size_t extra)
+{
+	if (s->len + extra + 1 <= s->cap)
+		return;
+	size_t cap = s->cap ? s->cap : 256;
+	while (cap < s->len + extra + 1)
+		cap *= 2;
+	char *b = arena_alloc(cap);
+	if (s->len)
+		memcpy(b, s->buf, s->len);
+	s->buf = b;
+	s->cap = cap;
+}
+
+void str_putc(Str *s, char c)
+{
+	str_reserve(s, 1);
+	s->buf[s->len++] = c;
+	s->buf[s->len] = 0;
+}
+
+void str_puts(Str *s, const char *t)
+{
+	size_t n = strlen(t);
+	str_reserve(s, n);
+	memcpy(s->buf + s->len, t, n + 1);
+	s->len += n;
+}
+
+void str_printf(Str *s, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	int n = vsnprintf(NULL, 0, fmt, ap);
+	va_end(ap);
+	str_reserve(s, (size_t)n);
+	va_start(ap, fmt);
+	vsnprintf(s->buf + s->len, (size_t)n + 1, fmt, ap);
+	va_end(ap);
+	s->len += (size_t)n;
+}
+
+/* The shortest literal that reads back as v (as a float when single), with a decimal point or
+ * an exponent so that C reads it as floating: 0.05, 10.0, 1e-20, 0.083333333333333329. */
+void str_real(Str *s, double v, int single)
+{
+	char buf[48];
+	if (v == (double)(long long)v && fabs(v) < 1e15) {
+		snprintf(buf, sizeof buf, "%.1f", v);
+	} else {
+		for (int prec = 1; prec <= 17; prec++) {
+			snprintf(buf, sizeof buf, "%.*g", prec, v);
+			double back = strtod(buf, NULL);
+			if (single ? (float)back == (float)v : back == v)
+				break;
+		}
+		if (!strpbrk(buf, ".eEn"))
+			strcat(buf, ".0");
+	}
+	str_puts(s, buf);
+	if (single)
+		str_putc(s, 'f');
+}
+
+/* ---- files ---- */
+
+char *read_file(const char *path, size_t *len)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		return NULL;
+	Str s = {0};
+	char buf[65536];
+	size_t n;
+	while ((n = fread(buf, 1, sizeof buf, f)) > 0) {
+		str_reserve(&s, n);
+		memcpy(s.buf + s.len, buf, n);
+		s.len += n;
+	}
+	int bad = ferror(f);
+	fclose(f);
+	if (bad)
+		return NULL;
+	str_reserve(&s, 0);
+	s.buf[s.len] = 0;
+	*len = s.len;
+	return s.buf;
+}
+
+/* Write content to a temporary file beside its final place; out_commit renames them all. */
+void out_stage(PendingFile *pf, const char *dir, const char *name, const Str *content)
+{
+	Str fin = {0}, tmp = {0};
+	str_printf(&fin, "%s/%s", dir, name);
+	str_printf(&tmp, "%s/.%s.tmp%ld", dir, name, (long)getpid());
+	pf->final_path = fin.buf;
+	pf->tmp_path = tmp.buf;
+	if (nstaged == MAX_STAGED)
+		fatal("more than %d output files at once", MAX_STAGED);
+	staged[nstaged++] = tmp.buf;
+	FILE *f = fopen(tmp.buf, "wb");
+	if (!f)
+		fatal("cannot write '%s': %s", tmp.buf, strerror(errno));
+	size_t n = content->len ? fwrite(content->buf, 1, content->len, f) : 0;
+	if (n != content->len || fclose(f) != 0) {
+		remove(tmp.buf);
+		fatal("cannot write '%s': %s", tmp.buf, strerror(errno));
+	}
+}
+
+void out_commit(PendingFile *pf, int n)
+{
+	for (int i = 0; i < n; i++)
+		if (rename(pf[i].tmp_path, pf[i].final_path) != 0) {
+			int err = errno;
+			out_discard(pf + i, n - i);
+			fatal("cannot rename '%s' to '%s': %s", pf[i].tmp_path, pf[i].final_path,
+			      strerror(err));
+		}
+	nstaged = 0;
+}
+
+void out_discard(PendingFile *pf, int n)
+{
+	for (int i = 0; i < n; i++)
+		remove(pf[i].tmp_path);
+	nstaged = 0;
+}
