@@ -87,9 +87,11 @@ static void power(Cse *c, Node *base, int64_t n)
 	}
 }
 
-static int is_denominator(const Node *f)
+/* A factor printed after '/': a negative integer power with no temporary of its own (a shared
+ * reciprocal is a temporary, multiplied in like any other factor). */
+static int is_denominator(const Cse *c, const Node *f)
 {
-	return f->kind == EX_POW && f->args[1]->kind == EX_NUM && f->args[1]->num.den == 1 &&
+	return c->temp[f->id] < 0 && f->kind == EX_POW && f->args[1]->kind == EX_NUM && f->args[1]->num.den == 1 &&
 	       f->args[1]->num.num < 0;
 }
 
@@ -119,7 +121,7 @@ static void product(Cse *c, Node *e, int prec, int flip)
 	}
 	for (int i = start; i < e->nargs; i++) {
 		Node *f = e->args[i];
-		if (is_denominator(f)) {
+		if (is_denominator(c, f)) {
 			nden++;
 			paren |= f->args[1]->num.num < -1;
 			continue;
@@ -139,7 +141,7 @@ static void product(Cse *c, Node *e, int prec, int flip)
 		int d = 0;
 		for (int i = start; i < e->nargs; i++) {
 			Node *f = e->args[i];
-			if (!is_denominator(f))
+			if (!is_denominator(c, f))
 				continue;
 			if (d++) {
 				str_putc(c->out, '*');

@@ -487,6 +487,14 @@ Node *ex_mulv(Node **args, int n)
 		return ex_int(1);
 	if (no == 1)
 		return out[0];
+	if (no == 2 && out[0]->kind == EX_NUM && out[1]->kind == EX_ADD) {
+		/* k*(a + b) = k*a + k*b, so that sums cancel term by term */
+		Node *s = out[1];
+		Node **t = arena_alloc((size_t)s->nargs * sizeof *t);
+		for (int i = 0; i < s->nargs; i++)
+			t[i] = ex_mul(out[0], s->args[i]);
+		return ex_addv(t, s->nargs);
+	}
 	qsort(out, (size_t)no, sizeof *out, order);
 	return intern(EX_MUL, 0, rat(0, 1), out, no);
 }

@@ -1,0 +1,146 @@
+/*
+ * closed_form.c: generated code against equations derived by hand.
+ *
+ * - biped_seed: every printed cell of the seed assignment's M, F (Lagrange, part a) and
+ *   M-bar, Q-bar (TMT, part b), whose sign convention is gravity along +y;
+ * - elastic: the elastic pendulum, whose x = r sin(theta) mixes two coordinates, so the
+ *   convective term holds the cross term -2 m r rdot thetadot.
+ * Both generated methods are compared with every hand formula at random states.
+ */
+#include "biped_seed_lagrange.h"
+#include "biped_seed_tmt.h"
+#include "elastic_lagrange.h"
+#include "elastic_tmt.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+
+static int failures, checks;
+
+static uint64_t rng = 0x853c49e6748fea9bull;
+
+static double uniform(double lo, double hi)
+{
+	rng ^= rng << 13;
+	rng ^= rng >> 7;
+	rng ^= rng << 17;
+	return lo + (hi - lo) * (double)(rng >> 11) / 9007199254740992.0;
+}
+
+static void expect_close(const char *what, double got, double want)
+{
+	checks++;
+	if (fabs(got - want) <= 1e-12 * fmax(1.0, fabs(want)))
+		return;
+	failures++;
+	if (failures <= 10)
+		fprintf(stderr, "  %s: generated %.17g, by hand %.17g\n", what, got, want);
+}
+
+static void biped(void)
+{
+	typedef void (*MassFn)(const double *, const double *, double *);
+	typedef void (*ForceFn)(const double *, const double *, const double *, const double *,
+	                        double *);
+	MassFn mass[2] = {biped_seed_lagrange_mass, biped_seed_tmt_mass};
+	ForceFn forces[2] = {biped_seed_lagrange_forces, biped_seed_tmt_forces};
+	for (int k = 0; k < 200; k++) {
+		double q[2] = {uniform(-1.5, 1.5), uniform(-1.5, 1.5)};
+		double qd[2] = {uniform(-3, 3), uniform(-3, 3)};
+		double p[5] = {uniform(0.5, 2), uniform(0.5, 8), uniform(1, 12), uniform(1, 10),
+		               uniform(-0.2, 0.2)};
+		double u[2] = {uniform(-5, 5), uniform(-5, 5)};
+		double l = p[0], m = p[1], Mh = p[2], g = p[3], gam = p[4];
+		double al = q[0], be = q[1], ald = qd[0], bed = qd[1], Qa = u[0], Qb = u[1];
+		double I = m * l * l / 12;
+		/* part a, printed M and F */
+		double M11 = I + Mh * l * l + (5 * l * l * m) / 4;
+		double M12 = (l * l * m * cos(al + be)) / 2;
+		double M22 = (m * l * l) / 4 + I;
+		double F1 = (m * sin(al + be) * bed * bed * l * l) / 2 -
+		            (g * sin(al + gam) * (2 * Mh + 3 * m) * l) / 2 + Qa;
+		double F2 = (m * sin(al + be) * ald * ald * l * l) / 2 + (g * m * sin(be - gam) * l) / 2 + Qb;
+		/* part b, printed Q-bar (M-bar is printed equal to M) */
+		double Qb1 = Qa - Mh * g * l * sin(al + gam) - (3 * g * l * m * sin(al + gam)) / 2 +
+		             (bed * bed * l * l * m * sin(al + be)) / 2;
+		double Qb2 = (m * sin(al + be) * ald * ald * l * l) / 2 + (g * m * sin(be - gam) * l) / 2 + Qb;
+		for (int method = 0; method < 2; method++) {
+			double M[4], F[2];
+			mass[method](q, p, M);
+			forces[method](q, qd, p, u, F);
+			const char *nm = method ? "tmt" : "lagrange";
+			char what[64];
+			snprintf(what, sizeof what, "biped %s M[0][0]", nm);
+			expect_close(what, M[0], M11);
+			snprintf(what, sizeof what, "biped %s M[0][1]", nm);
+			expect_close(what, M[1], M12);
+			snprintf(what, sizeof what, "biped %s M[1][0]", nm);
+			expect_close(what, M[2], M12);
+			snprintf(what, sizeof what, "biped %s M[1][1]", nm);
+			expect_close(what, M[3], M22);
+			snprintf(what, sizeof what, "biped %s F[0] (part a)", nm);
+			expect_close(what, F[0], F1);
+			snprintf(what, sizeof what, "biped %s F[1] (part a)", nm);
+			expect_close(what, F[1], F2);
+			snprintf(what, sizeof what, "biped %s F[0] (part b)", nm);
+			expect_close(what, F[0], Qb1);
+			snprintf(what, sizeof what, "biped %s F[1] (part b)", nm);
+			expect_close(what, F[1], Qb2);
+		}
+	}
+}
+
+static void elastic(void)
+{
+	typedef void (*MassFn)(const double *, const double *, double *);
+	typedef void (*ForceFn)(const double *, const double *, const double *, const double *,
+	                        double *);
+	MassFn mass[2] = {elastic_lagrange_mass, elastic_tmt_mass};
+	ForceFn forces[2] = {elastic_lagrange_forces, elastic_tmt_forces};
+	for (int k = 0; k < 200; k++) {
+		double q[2] = {uniform(0.5, 2), uniform(-1.5, 1.5)};
+		double qd[2] = {uniform(-3, 3), uniform(-3, 3)};
+		double p[5] = {uniform(0.5, 3), uniform(1, 50), uniform(0.5, 1.5), uniform(1, 10),
+		               uniform(0, 1)};
+		double m = p[0], kk = p[1], L0 = p[2], g = p[3], c = p[4];
+		double r = q[0], th = q[1], rd = qd[0], thd = qd[1];
+		double Fr = m * r * thd * thd + m * g * cos(th) - kk * (r - L0) - c * rd;
+		double Fth = -2 * m * r * rd * thd - m * g * r * sin(th);
+		for (int method = 0; method < 2; method++) {
+			double M[4], F[2];
+			mass[method](q, p, M);
+			forces[method](q, qd, p, NULL, F);
+			const char *nm = method ? "elastic tmt" : "elastic lagrange";
+			char what[64];
+			snprintf(what, sizeof what, "%s M[0][0]", nm);
+			expect_close(what, M[0], m);
+			snprintf(what, sizeof what, "%s M[0][1]", nm);
+			expect_close(what, M[1], 0);
+			snprintf(what, sizeof what, "%s M[1][0]", nm);
+			expect_close(what, M[2], 0);
+			snprintf(what, sizeof what, "%s M[1][1]", nm);
+			expect_close(what, M[3], m * r * r);
+			snprintf(what, sizeof what, "%s F[r]", nm);
+			expect_close(what, F[0], Fr);
+			snprintf(what, sizeof what, "%s F[theta]", nm);
+			expect_close(what, F[1], Fth);
+		}
+	}
+}
+
+int main(int argc, char **argv)
+{
+	(void)argv;
+	if (argc > 1) {
+		fprintf(stderr, "usage: closed_form\n");
+		return 2;
+	}
+	biped();
+	int bf = failures;
+	printf("%s seed-biped-cells\n", bf ? "not ok" : "ok");
+	elastic();
+	printf("%s elastic-pendulum-closed-form\n", failures > bf ? "not ok" : "ok");
+	fprintf(stderr, "  closed_form: %d comparisons, %d failed\n", checks, failures);
+	return failures != 0;
+}

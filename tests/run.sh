@@ -1,0 +1,161 @@
+#!/bin/sh
+# tests/run.sh: the whole suite, run by `make test` from the top of the tree.
+#
+# Every case prints "ok NAME" or "not ok NAME" (the reason on stderr); the last line counts them
+# as "N passed, N failed[, N skipped]".  Programs under test that report several cases print the
+# same lines themselves.
+set -u
+B=${B:-build}
+CC=${CC:-cc}
+CFLAGS=${CFLAGS:--std=c11 -O2}
+T=$B/tests
+rm -rf "$T"
+mkdir -p "$T/gen" "$T/bin"
+pass=0
+fail=0
+skip=0
+
+result() { # status name [reason]
+	if [ "$1" = 0 ]; then
+		echo "ok $2"
+		pass=$((pass + 1))
+	else
+		echo "not ok $2"
+		[ $# -gt 2 ] && echo "  $3" >&2
+		fail=$((fail + 1))
+	fi
+}
+
+skipped() { # name reason
+	echo "skipped $1 ($2)"
+	skip=$((skip + 1))
+}
+
+# Run a program that prints its own ok/not ok lines, and count them.
+cases() { # name command...
+	name=$1
+	shift
+	out=$("$@")
+	st=$?
+	printf '%s\n' "$out"
+	p=$(printf '%s\n' "$out" | grep -c '^ok ')
+	f=$(printf '%s\n' "$out" | grep -c '^not ok ')
+	pass=$((pass + p))
+	fail=$((fail + f))
+	if [ "$st" != 0 ] && [ "$f" = 0 ]; then
+		result 1 "$name" "exit status $st"
+	fi
+}
+
+upper() { echo "$1" | tr 'a-z' 'A-Z'; }
+
+# ---- the expression engine ----
+if $CC $CFLAGS tests/unit.c "$B/libeomgen.a" -lm -o "$T/bin/unit"; then
+	cases unit "$T/bin/unit"
+else
+	result 1 unit-build
+fi
+
+# ---- every model: generate, check, compile strictly, compare with the numeric reference ----
+for m in models/*.model tests/models/*.model; do
+	n=$(basename "$m" .model)
+	if ! "$B/eomgen" "$m" -o "$T/gen" >"$T/$n.gen.log" 2>&1; then
+		result 1 "generate-$n" "$(head -n 3 "$T/$n.gen.log")"
+		continue
+	fi
+	"$B/eomgen" --check "$m" >"$T/$n.check" 2>&1
+	result $? "symbolic-check-$n" "$(tail -n 1 "$T/$n.check")"
+
+	st=0
+	for cc in gcc clang; do
+		command -v $cc >/dev/null 2>&1 || continue
+		for f in lagrange tmt; do
+			$cc -std=c99 -Wall -Wextra -pedantic -Werror -c "$T/gen/${n}_$f.c" \
+				-o "$T/${n}_$f.$cc.o" 2>>"$T/$n.strict.log" || st=1
+		done
+	done
+	result $st "strict-c99-$n" "$(head -n 5 "$T/$n.strict.log" 2>/dev/null)"
+
+	# The two files differ only where the method is named.
+	for f in c h; do
+		sed -e 's/_lagrange/_METHOD/g; s/LAGRANGE_H/METHOD_H/g; s/by Lagrange.s equations/by METHOD/g' \
+			"$T/gen/${n}_lagrange.$f" >"$T/$n.lag.$f"
+		sed -e 's/_tmt/_METHOD/g; s/TMT_H/METHOD_H/g; s/by the TMT method (virtual power)/by METHOD/g' \
+			"$T/gen/${n}_tmt.$f" >"$T/$n.tmt.$f"
+	done
+	cmp -s "$T/$n.lag.c" "$T/$n.tmt.c" && cmp -s "$T/$n.lag.h" "$T/$n.tmt.h"
+	result $? "methods-differ-only-in-name-$n" "diff $T/gen/${n}_lagrange.c $T/gen/${n}_tmt.c"
+
+	if $CC $CFLAGS -DMODEL="$n" -DMODEL_UPPER="$(upper "$n")" -include "$T/gen/${n}_lagrange.h" \
+		-include "$T/gen/${n}_tmt.h" tests/numeric.c "$T/gen/${n}_lagrange.c" "$T/gen/${n}_tmt.c" \
+		"$B/libeomgen.a" -lm -o "$T/bin/numeric_$n" 2>"$T/$n.numeric.log"; then
+		"$T/bin/numeric_$n" "$m" 100 >>"$T/$n.numeric.log" 2>&1
+		result $? "independent-derivation-$n" "$(tail -n 3 "$T/$n.numeric.log")"
+	else
+		result 1 "independent-derivation-$n" "$(head -n 5 "$T/$n.numeric.log")"
+	fi
+done
+
+# ---- hand derivations: the seed's printed cells, the elastic pendulum ----
+if $CC $CFLAGS -I"$T/gen" tests/closed_form.c "$T/gen/biped_seed_lagrange.c" \
+	"$T/gen/biped_seed_tmt.c" "$T/gen/elastic_lagrange.c" "$T/gen/elastic_tmt.c" -lm \
+	-o "$T/bin/closed_form"; then
+	cases closed-form "$T/bin/closed_form"
+else
+	result 1 closed-form-build
+fi
+
+# ---- golden files, determinism, generated/ in sync ----
+st=0
+for f in biped_lagrange.c biped_lagrange.h biped_tmt.c biped_tmt.h; do
+	diff -u "tests/golden/$f" "$T/gen/$f" >&2 || st=1
+done
+result $st golden-biped
+
+mkdir -p "$T/again"
+"$B/eomgen" models/biped.model -o "$T/again" && cmp -s "$T/again/biped_tmt.c" "$T/gen/biped_tmt.c" &&
+	cmp -s "$T/again/biped_lagrange.c" "$T/gen/biped_lagrange.c"
+result $? deterministic-output
+
+st=0
+for m in models/*.model; do
+	n=$(basename "$m" .model)
+	for f in lagrange.c lagrange.h tmt.c tmt.h; do
+		cmp -s "$T/gen/${n}_$f" "generated/${n}_$f" || { st=1; echo "  generated/${n}_$f is stale: run make gen" >&2; }
+	done
+done
+result $st generated-in-sync
+
+# ---- bad models: exact first line of stderr, exit status 1, the output folder untouched ----
+mkdir -p "$T/keep"
+cp "$T/gen/biped_lagrange.c" "$T/gen/biped_tmt.h" "$T/keep/"
+ls -la "$T/keep" | md5sum >"$T/keep.sum"
+for m in tests/bad/*.model; do
+	n=$(basename "$m" .model)
+	want=$(sed -n '1s/^# expect: //p' "$m")
+	"$B/eomgen" "$m" -o "$T/keep" 2>"$T/bad.$n.err" >/dev/null
+	st=$?
+	got=$(head -n 1 "$T/bad.$n.err")
+	ok=0
+	[ "$st" = 1 ] || ok=1
+	[ "$got" = "$want" ] || ok=1
+	cmp -s "$T/keep/biped_lagrange.c" "$T/gen/biped_lagrange.c" || ok=1
+	ls -la "$T/keep" | md5sum | cmp -s - "$T/keep.sum" || ok=1
+	result $ok "bad-model-$n" "exit $st; want: $want; got: $got"
+done
+
+# ---- optional: SymPy ----
+if python3 -c 'import sympy' 2>/dev/null; then
+	python3 tests/sympy_check.py "$T/gen" models/biped.model tests/models/elastic.model \
+		tests/models/chain5.model >"$T/sympy.log" 2>&1
+	result $? sympy-cross-check "$(tail -n 3 "$T/sympy.log")"
+else
+	skipped sympy-cross-check "python3 with sympy not installed"
+fi
+
+if [ "$skip" -gt 0 ]; then
+	echo "$pass passed, $fail failed, $skip skipped"
+else
+	echo "$pass passed, $fail failed"
+fi
+[ "$fail" = 0 ]

@@ -1,0 +1,286 @@
+/*
+ * unit.c: the expression engine on its own.
+ *
+ * Each test prints "ok NAME" or "not ok NAME" (with the reason on stderr); tests/run.sh counts
+ * them.  Numeric properties are checked at random points: derivatives against central
+ * differences, canonical forms against the expressions they came from.
+ */
+#include "../gen/eomgen.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+static int failures;
+
+#define EXPECT(cond, ...)                                                                        \
+	do {                                                                                     \
+		if (!(cond)) {                                                                   \
+			fprintf(stderr, "  %s:%d: ", __FILE__, __LINE__);                        \
+			fprintf(stderr, __VA_ARGS__);                                            \
+			fputc('\n', stderr);                                                     \
+			failures++;                                                              \
+		}                                                                                \
+	} while (0)
+
+static void run(const char *name, void (*fn)(void))
+{
+	int before = failures;
+	fn();
+	printf("%s %s\n", failures == before ? "ok" : "not ok", name);
+}
+
+/* ---- parsing expressions through a model ---- */
+
+static Model *model;
+
+/* Expressions in a, b, c (coordinates) and k, w (parameters); body i's x is expression i. */
+static Node **parse(const char **exprs, int n)
+{
+	Str s = {0};
+	str_puts(&s, "model t\ncoordinates a b c\nparameters k w\n");
+	for (int i = 0; i < n; i++)
+		str_printf(&s, "body e%d mass 1\n  x = %s\n  y = 0\n", i, exprs[i]);
+	ex_init();
+	model = read_model_text("unit", s.buf, s.len);
+	Node **out = arena_alloc(sizeof *out * (size_t)n);
+	for (int i = 0; i < n; i++)
+		out[i] = model->bodies[i].x;
+	return out;
+}
+
+static Node *parse1(const char *e)
+{
+	return parse(&e, 1)[0];
+}
+
+static uint64_t rng = 0x2545f4914f6cdd1dull;
+
+static double uniform(double lo, double hi)
+{
+	rng ^= rng << 13;
+	rng ^= rng >> 7;
+	rng ^= rng << 17;
+	return lo + (hi - lo) * (double)(rng >> 11) / 9007199254740992.0;
+}
+
+/* A random point, with parameters and coordinates positive so that log and sqrt are defined. */
+static void point(double *v)
+{
+	for (int s = 0; s < ex_nsyms(); s++)
+		v[s] = uniform(0.3, 1.7);
+}
+
+static double value(Node *e, double *v)
+{
+	Eval ev;
+	eval_begin(&ev, v);
+	double r = eval(&ev, e);
+	eval_end(&ev);
+	return r;
+}
+
+static int close_to(double x, double y, double tol)
+{
+	return fabs(x - y) <= tol * fmax(1.0, fmax(fabs(x), fabs(y)));
+}
+
+/* ---- tests ---- */
+
+static void test_rationals(void)
+{
+	Rat r;
+	EXPECT(rat_from_decimal("0.05", 4, &r) && r.num == 1 && r.den == 20, "0.05 is 1/20");
+	EXPECT(rat_from_decimal("1e-3", 4, &r) && r.num == 1 && r.den == 1000, "1e-3");
+	EXPECT(rat_from_decimal("2.50", 4, &r) && r.num == 5 && r.den == 2, "2.50 is 5/2");
+	EXPECT(rat_from_decimal("9.81", 4, &r) && r.num == 981 && r.den == 100, "9.81");
+	EXPECT(rat_from_decimal("1.5E+2", 6, &r) && r.num == 150 && r.den == 1, "1.5E+2");
+	EXPECT(!rat_from_decimal("123456789012345678901234", 24, &r), "24 digits do not fit");
+	EXPECT(!rat_from_decimal("1e-30", 5, &r), "1e-30 does not fit");
+	Rat a = rat(1, 3), b = rat(1, 6);
+	EXPECT(rat_is(rat_mul(rat_add(a, b), rat(2, 1)), 1), "(1/3 + 1/6)*2 == 1");
+	EXPECT(rat_cmp(rat_sub(b, a), rat(-1, 6)) == 0, "1/6 - 1/3 == -1/6");
+	r = rat_pow(rat(-2, 3), -3);
+	EXPECT(r.num == -27 && r.den == 8, "(-2/3)^-3 == -27/8, got %lld/%lld", (long long)r.num,
+	       (long long)r.den);
+}
+
+static void test_hash_consing(void)
+{
+	Node **e = parse((const char *[]){"a + b", "b + a", "a*(b + c)", "(c + b)*a", "a + a", "2*a",
+	                                  "a*a*a", "a^3", "-(-a)", "a"},
+	                 10);
+	EXPECT(e[0] == e[1], "a + b and b + a are one node");
+	EXPECT(e[2] == e[3], "a*(b + c) and (c + b)*a are one node");
+	EXPECT(e[4] == e[5], "a + a is 2*a");
+	EXPECT(e[6] == e[7], "a*a*a is a^3");
+	EXPECT(e[8] == e[9], "-(-a) is a");
+	EXPECT(ex_add(e[0], ex_neg(e[0]))->kind == EX_NUM, "x - x folds to 0");
+}
+
+static const char *const exprs[] = {
+	"sin(a*b) + cos(a)^3",
+	"a^3/b - 2*b/a^2",
+	"sqrt(a^2 + b^2)*c",
+	"exp(a)*log(b) + tan(c)",
+	"b^a",
+	"sin(a + 2*b - k)*cos(a - b)^2*w",
+	"(a + b)^5 - (a - k)^3/(1 + a^2)",
+	"k*sin(a)*sin(b)*sin(c) + w*cos(a/2)^4",
+	"sin(sin(a)*b) + a^(1/3)",
+	"cos(a + pi/3)*sin(2*pi - b) + sin(a)^2*cos(c + pi)",
+};
+#define NEXPR ((int)(sizeof exprs / sizeof *exprs))
+
+static void test_diff_vs_finite_differences(void)
+{
+	Node **e = parse((const char **)exprs, NEXPR);
+	double v[64];
+	int vars[3] = {model->q[0].sym, model->q[1].sym, model->p[0].sym};
+	for (int i = 0; i < NEXPR; i++)
+		for (int k = 0; k < 3; k++) {
+			Node *d = diff(e[i], vars[k]);
+			for (int t = 0; t < 20; t++) {
+				point(v);
+				double h = 1e-5, x0 = v[vars[k]];
+				v[vars[k]] = x0 + h;
+				double fp = value(e[i], v);
+				v[vars[k]] = x0 - h;
+				double fm = value(e[i], v);
+				v[vars[k]] = x0;
+				double fd = (fp - fm) / (2 * h), an = value(d, v);
+				EXPECT(close_to(an, fd, 1e-6), "d/d%s of '%s': %.12g, differences %.12g",
+				       ex_sym_info(vars[k])->name, exprs[i], an, fd);
+			}
+		}
+}
+
+static void test_diff_time(void)
+{
+	Node *e = parse1("a^2*sin(b) + k*c");
+	Node *dt = diff_time(e);
+	double v[64];
+	for (int t = 0; t < 20; t++) {
+		point(v);
+		double want = 0;
+		for (int j = 0; j < 3; j++)
+			want += value(diff(e, model->q[j].sym), v) * v[model->qd[j]];
+		EXPECT(close_to(value(dt, v), want, 1e-12), "diff_time is sum_k de/dq_k qd_k");
+	}
+}
+
+static void test_canon_preserves_value(void)
+{
+	Node **e = parse((const char **)exprs, NEXPR);
+	double v[64];
+	for (int i = 0; i < NEXPR; i++) {
+		Node *c = canon(e[i]);
+		EXPECT(canon(c) == c, "canonical form of '%s' is a fixed point", exprs[i]);
+		for (int t = 0; t < 50; t++) {
+			point(v);
+			double x = value(e[i], v), y = value(c, v);
+			EXPECT(close_to(x, y, 1e-11), "canon('%s') = %.15g, the expression %.15g", exprs[i], y,
+			       x);
+		}
+	}
+}
+
+/* Pairs of equal trig polynomials written differently must reach the same form. */
+static void test_canon_identities(void)
+{
+	static const char *const pairs[][2] = {
+		{"sin(a)^2 + cos(a)^2", "1"},
+		{"sin(a + b)", "sin(a)*cos(b) + cos(a)*sin(b)"},
+		{"cos(2*a)", "cos(a)^2 - sin(a)^2"},
+		{"sin(a)*cos(a)", "sin(2*a)/2"},
+		{"sin(-a)", "-sin(a)"},
+		{"cos(b - a)", "cos(a - b)"},
+		{"cos(a + pi)", "-cos(a)"},
+		{"sin(a + pi/2)", "cos(a)"},
+		{"cos(a - 5*pi/2)", "sin(a)"},
+		{"sin(a/2)^2", "(1 - cos(a))/2"},
+		{"(a + b)^2", "a^2 + 2*a*b + b^2"},
+		{"sin(a + b + k)", "sin(a)*cos(b + k) + cos(a)*sin(b + k)"},
+		{"k*a/a", "k"},
+		{"cos(a)^3", "(3*cos(a) + cos(3*a))/4"},
+		{"0.5*k", "k/2"},
+		{"sin(a - b)*cos(a + b)", "(sin(2*a) - sin(2*b))/2"},
+	};
+	int n = (int)(sizeof pairs / sizeof *pairs);
+	const char **flat = malloc(sizeof *flat * (size_t)(2 * n));
+	for (int i = 0; i < n; i++) {
+		flat[2 * i] = pairs[i][0];
+		flat[2 * i + 1] = pairs[i][1];
+	}
+	Node **e = parse(flat, 2 * n);
+	for (int i = 0; i < n; i++)
+		EXPECT(canon(e[2 * i]) == canon(e[2 * i + 1]), "'%s' and '%s' have one canonical form",
+		       pairs[i][0], pairs[i][1]);
+	/* and unequal ones must not */
+	EXPECT(canon(e[2]) != canon(e[4]), "cos(2a) and sin(a)cos(a) differ");
+	free(flat);
+}
+
+static Eom eom_of(Node **cells, int n, const char *method)
+{
+	Eom e = {method, n, arena_alloc(sizeof(Node *) * (size_t)(n * n)),
+	         arena_alloc(sizeof(Node *) * (size_t)n), 0};
+	for (int i = 0; i < n * n; i++)
+		e.M[i] = cells[i];
+	for (int i = 0; i < n; i++)
+		e.F[i] = cells[n * n + i];
+	return e;
+}
+
+static void test_check_detects(void)
+{
+	/* model t has 3 coordinates: 9 cells of M and 3 of F */
+	Node **e = parse((const char *[]){"sin(a)^2", "1 - cos(a)^2", "sin(a)", "sqrt(a)^2", "a",
+	                                  "sqrt(a)^2 + b"},
+	                 6);
+	Node *same[12], *other[12], *atoms[12], *atoms_bad[12];
+	for (int i = 0; i < 12; i++)
+		same[i] = other[i] = atoms[i] = atoms_bad[i] = ex_int(i);
+	same[0] = e[0];
+	other[0] = e[1];        /* equal: sin^2 = 1 - cos^2 */
+	Eom a = eom_of(same, 3, "one"), b = eom_of(other, 3, "two");
+	Eom ca = eom_of(same, 3, "one"), cb = eom_of(other, 3, "two");
+	eom_canon(&ca);
+	eom_canon(&cb);
+	FILE *null = fopen("/dev/null", "w");
+	EXPECT(check_eoms(null, model, &a, &b, &ca, &cb) == 0, "equal cells agree");
+	other[11] = e[2];       /* F[c] differs */
+	b = eom_of(other, 3, "two");
+	cb = eom_of(other, 3, "two");
+	eom_canon(&cb);
+	EXPECT(check_eoms(null, model, &a, &b, &ca, &cb) == 1, "one differing cell is found");
+	atoms[4] = e[3];
+	atoms_bad[4] = e[4];    /* sqrt(a)^2 and a: equal, decided numerically */
+	a = eom_of(atoms, 3, "one");
+	b = eom_of(atoms_bad, 3, "two");
+	ca = eom_of(atoms, 3, "one");
+	cb = eom_of(atoms_bad, 3, "two");
+	eom_canon(&ca);
+	eom_canon(&cb);
+	EXPECT(ca.M[4] != cb.M[4], "sqrt(a)^2 and a keep different forms");
+	EXPECT(check_eoms(null, model, &a, &b, &ca, &cb) == 0, "the numeric fallback decides them");
+	atoms_bad[4] = e[5];    /* sqrt(a)^2 + b is not a */
+	b = eom_of(atoms_bad, 3, "two");
+	cb = eom_of(atoms_bad, 3, "two");
+	eom_canon(&cb);
+	EXPECT(check_eoms(null, model, &a, &b, &ca, &cb) == 1, "the numeric fallback finds a difference");
+	fclose(null);
+}
+
+int main(void)
+{
+	run("rationals", test_rationals);
+	run("hash-consing", test_hash_consing);
+	run("derivatives-vs-finite-differences", test_diff_vs_finite_differences);
+	run("diff-time", test_diff_time);
+	run("canonical-form-keeps-value", test_canon_preserves_value);
+	run("canonical-form-identities", test_canon_identities);
+	run("check-detects-differences", test_check_detects);
+	arena_free_all();
+	return failures != 0;
+}
