@@ -1,30 +1,51 @@
 # eomgen: equations of motion of planar multibody models, derived twice, emitted as flat C.
 #
-#   make            build build/eomgen
-#   make gen        regenerate generated/ from every models/*.model
+#   make            build build/eomgen, regenerate what models/ changed, build build/eomsim
+#   make run        simulate the biped with both derivations: summary, CSV and plot in build/run
 #   make test       run the test suite (last line: N passed, N failed)
+#   make gen        regenerate all of generated/ from models/*.model
 #   make bench      generation times and operation counts
+#
+# Options: SANITIZE=1 (AddressSanitizer and UBSan), SUNDIALS=0 (eomsim with RK4 only).
 
-CC      ?= cc
-OPT     ?= -O2
-WARN     = -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes -Wmissing-prototypes
-CFLAGS  ?= $(OPT) -g
+CC       ?= cc
+OPT      ?= -O2
+CFLAGS   ?= $(OPT) -g
+WARN      = -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes -Wmissing-prototypes
 ALL_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(SAN)
-LDLIBS   = -lm
-B        = build
+LDLIBS    = -lm
+B         = build
+SUNDIALS ?= 1
 
 ifeq ($(SANITIZE),1)
 SAN = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 endif
 
-GEN_SRC  = $(wildcard gen/*.c)
-GEN_OBJ  = $(GEN_SRC:gen/%.c=$(B)/gen/%.o)
-LIB_OBJ  = $(filter-out $(B)/gen/main.o,$(GEN_OBJ))
-MODELS   = $(wildcard models/*.model)
-NAMES    = $(MODELS:models/%.model=%)
+GEN_SRC   = $(wildcard gen/*.c)
+GEN_OBJ   = $(GEN_SRC:gen/%.c=$(B)/gen/%.o)
+LIB_OBJ   = $(filter-out $(B)/gen/main.o,$(GEN_OBJ))
+TEMPLATES = $(wildcard templates/*.in)
+MODELS    = $(wildcard models/*.model)
+NAMES     = $(MODELS:models/%.model=%)
+GEN_C     = $(foreach n,$(NAMES),generated/$(n)_lagrange.c generated/$(n)_tmt.c generated/$(n)_energy.c)
+GEN_OUT   = $(GEN_C) generated/eom_models.c
 
-.PHONY: all gen test bench clean
-all: $(B)/eomgen
+RT_SRC    = runtime/sim.c runtime/cvode.c
+RT_OBJ    = $(RT_SRC:runtime/%.c=$(B)/rt/%.o) $(GEN_OUT:generated/%.c=$(B)/rt/gen/%.o)
+ifeq ($(SUNDIALS),1)
+RT_LIBS   = -lsundials_cvode
+RT_DEFS   =
+RT_NEED   = $(B)/sundials.ok
+else
+RT_LIBS   =
+RT_DEFS   = -DRT_NO_CVODE
+RT_NEED   =
+endif
+RT_CFLAGS = -std=c99 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wshadow $(CFLAGS) $(SAN) \
+            -Iruntime -Igenerated $(RT_DEFS)
+
+.PHONY: all gen run test bench clean
+all: $(B)/eomgen $(B)/eomsim
 
 $(B)/gen/%.o: gen/%.c gen/eomgen.h
 	@mkdir -p $(dir $@)
@@ -37,10 +58,60 @@ $(B)/libeomgen.a: $(LIB_OBJ)
 	rm -f $@
 	ar rcs $@ $^
 
+# One model's files, when it or the generator changed.  A failing model keeps its old files.
+generated/%_lagrange.c generated/%_lagrange.h generated/%_tmt.c generated/%_tmt.h \
+generated/%_energy.c generated/%_energy.h: models/%.model $(B)/eomgen $(TEMPLATES)
+	$(B)/eomgen $< -o generated
+
+generated/eom_models.c: $(MODELS) $(B)/eomgen $(TEMPLATES)
+	$(B)/eomgen --registry -o generated $(MODELS)
+
+# Everything, and the files of models that are gone removed.
 gen: $(B)/eomgen
 	@status=0; for m in $(MODELS); do \
 		$(B)/eomgen $$m -o generated || { echo "make gen: $$m failed; its files are kept as they were" >&2; status=1; }; \
-	done; exit $$status
+	done; \
+	for f in generated/*_lagrange.c; do \
+		n=$$(basename $$f _lagrange.c); [ -f models/$$n.model ] || \
+		rm -f generated/$${n}_lagrange.[ch] generated/$${n}_tmt.[ch] generated/$${n}_energy.[ch]; \
+	done; \
+	$(B)/eomgen --registry -o generated $(MODELS) || status=1; exit $$status
+
+# CVODE's headers, installed with apt-get when missing and possible.
+$(B)/sundials.ok:
+	@mkdir -p $(B)
+	@if ! printf '#include <cvode/cvode.h>\n' | $(CC) -E -x c - >/dev/null 2>&1; then \
+		echo "SUNDIALS (CVODE) headers not found: installing libsundials-dev"; \
+		if [ "$$(id -u)" = 0 ]; then \
+			DEBIAN_FRONTEND=noninteractive apt-get update -qq && \
+			DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libsundials-dev; \
+		elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then \
+			sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libsundials-dev; \
+		else \
+			echo "Run: sudo apt-get install libsundials-dev   (or build without CVODE: make SUNDIALS=0)"; \
+			exit 1; \
+		fi; \
+	fi
+	@touch $@
+
+$(B)/rt/%.o: runtime/%.c runtime/eom.h $(RT_NEED)
+	@mkdir -p $(dir $@)
+	$(CC) $(RT_CFLAGS) -c $< -o $@
+
+$(B)/rt/gen/%.o: generated/%.c runtime/eom.h
+	@mkdir -p $(dir $@)
+	$(CC) $(RT_CFLAGS) -c $< -o $@
+
+$(B)/libeomrt.a: $(RT_OBJ)
+	rm -f $@
+	ar rcs $@ $^
+
+$(B)/eomsim: $(B)/rt/eomsim.o $(B)/libeomrt.a
+	$(CC) $(RT_CFLAGS) $^ -o $@ $(RT_LIBS) $(LDLIBS)
+
+run: $(B)/eomsim
+	@mkdir -p $(B)/run
+	$(B)/eomsim biped --csv $(B)/run/biped.csv --plot $(B)/run/biped.png
 
 clean:
 	rm -rf $(B)

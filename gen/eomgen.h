@@ -205,6 +205,7 @@ typedef struct {
 } Eom;
 
 void lagrange_derive(const Model *m, Eom *out);
+void lagrange_energy(const Model *m, Node **kinetic, Node **potential);
 void tmt_derive(const Model *m, Eom *out);
 void eom_canon(Eom *e);     /* replace every cell by its canonical form */
 
@@ -237,7 +238,9 @@ typedef struct {
 	int verbose;
 } EmitOpts;
 
-void emit_model(const Model *m, const Eom *lag, const Eom *tmt, const EmitOpts *o);
+void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V,
+                const EmitOpts *o);
+void emit_registry(const char *const *names, int n, const EmitOpts *o);
 
 /* ---- util.c: file output ---- */
 

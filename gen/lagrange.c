@@ -28,9 +28,8 @@ static Node *generalized_force(const Model *m, int j)
 	return Q;
 }
 
-void lagrange_derive(const Model *m, Eom *out)
+void lagrange_energy(const Model *m, Node **kinetic, Node **potential)
 {
-	int n = m->nq;
 	Node *half = ex_num(rat(1, 2));
 	Node *T = ex_int(0), *V = m->potential;
 	for (int b = 0; b < m->nbodies; b++) {
@@ -44,6 +43,15 @@ void lagrange_derive(const Model *m, Eom *out)
 		Node *pot = ex_add(ex_mul(m->gx, bd->x), ex_mul(m->gy, bd->y));
 		V = ex_sub(V, ex_mul(bd->mass, pot));
 	}
+	*kinetic = T;
+	*potential = V;
+}
+
+void lagrange_derive(const Model *m, Eom *out)
+{
+	int n = m->nq;
+	Node *T, *V;
+	lagrange_energy(m, &T, &V);
 	out->method = "lagrange";
 	out->n = n;
 	out->M = arena_alloc(sizeof(Node *) * (size_t)(n * n));

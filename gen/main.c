@@ -25,6 +25,7 @@ static NORETURN void usage(int status)
 	      "                     exit 0 when all cells agree, 1 when any differ\n"
 	      "  --real double|float  the real type of the generated code (default: double)\n"
 	      "  --templates DIR    read the file templates from DIR\n"
+	      "  --registry MODEL...  write DIR/eom_models.c, the runtime's table of these models\n"
 	      "  -d                 print the size of the DAG after each phase\n"
 	      "  -h, --help         this text\n", f);
 	exit(status);
@@ -48,11 +49,39 @@ static void phase(int dump, const char *name)
 		        (double)arena_used() / (1 << 20));
 }
 
+/* The registry names each model by its model line, which must match its file name, so that the
+ * runtime's name for models/foo.model is foo. */
+static int write_registry(const char **paths, int n, const char *outdir, const char *tmpldir,
+                          const RealType *rt)
+{
+	const char **names = arena_alloc(sizeof *names * (size_t)(n ? n : 1));
+	for (int i = 0; i < n; i++) {
+		ex_init();
+		Model *m = read_model(paths[i]);
+		const char *base = strrchr(paths[i], '/');
+		base = base ? base + 1 : paths[i];
+		size_t len = strlen(base);
+		if (len > 6 && !strcmp(base + len - 6, ".model"))
+			len -= 6;
+		if (strlen(m->name) != len || strncmp(m->name, base, len))
+			fatal_at(m->name_loc, "model '%s' must be in a file named %s.model", m->name,
+			         m->name);
+		names[i] = m->name;
+	}
+	EmitOpts eo = {outdir, tmpldir, rt, 0};
+	emit_registry(names, n, &eo);
+	arena_free_all();
+	return 0;
+}
+
 int main(int argc, char **argv)
 {
 	const char *model = NULL, *outdir = "generated", *tmpldir = EOMGEN_TEMPLATES;
 	const RealType *rt = &real_double;
-	int check = 0, dump = 0;
+	int check = 0, dump = 0, registry = 0, nmodels = 0;
+	const char **models = calloc((size_t)argc, sizeof *models);
+	if (!models)
+		fatal("out of memory");
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i];
 		if (!strcmp(a, "-h") || !strcmp(a, "--help"))
@@ -61,6 +90,8 @@ int main(int argc, char **argv)
 			check = 1;
 		else if (!strcmp(a, "-d"))
 			dump = 1;
+		else if (!strcmp(a, "--registry"))
+			registry = 1;
 		else if (!strcmp(a, "-o") || !strcmp(a, "--templates") || !strcmp(a, "--real")) {
 			if (i + 1 == argc) {
 				fprintf(stderr, "eomgen: %s needs a value\n", a);
@@ -82,15 +113,20 @@ int main(int argc, char **argv)
 		} else if (a[0] == '-' && a[1]) {
 			fprintf(stderr, "eomgen: unknown option '%s'\n", a);
 			usage(2);
-		} else if (model) {
-			fprintf(stderr, "eomgen: one model at a time ('%s' and '%s')\n", model, a);
-			usage(2);
 		} else {
-			model = a;
+			models[nmodels++] = a;
 		}
 	}
-	if (!model)
+	if (registry)
+		return write_registry(models, nmodels, outdir, tmpldir, rt);
+	if (nmodels != 1) {
+		if (nmodels)
+			fprintf(stderr, "eomgen: one model at a time ('%s' and '%s')\n", models[0],
+			        models[1]);
 		usage(2);
+	}
+	model = models[0];
+	free(models);
 
 	ex_init();
 	Model *m = read_model(model);
@@ -117,8 +153,10 @@ int main(int argc, char **argv)
 	if (differ)
 		warn_at((Loc){&m->src, 0, 0}, "the two derivations differ in %d cells; "
 		        "run eomgen --check for the table", differ);
+	Node *T, *V;
+	lagrange_energy(m, &T, &V);
 	EmitOpts eo = {outdir, tmpldir, rt, dump};
-	emit_model(m, &clag, &ctmt, &eo);
+	emit_model(m, &clag, &ctmt, canon(T), canon(V), &eo);
 	phase(dump, "emit");
 	arena_free_all();
 	return 0;
