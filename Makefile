@@ -45,6 +45,8 @@ RT_CFLAGS = -std=c99 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wshadow $(CFLAGS) 
             -Iruntime -Igenerated $(RT_DEFS)
 
 .PHONY: all gen run test bench clean
+# The generated files are sources of their own (committed), never intermediates to delete.
+.SECONDARY: $(GEN_OUT) $(GEN_OUT:.c=.h)
 all: $(B)/eomgen $(B)/eomsim
 
 $(B)/gen/%.o: gen/%.c gen/eomgen.h

@@ -65,14 +65,9 @@ static void numbers(const char *opt, const char *s, double *out, int n,
 {
 	char *copy = strdup(s);
 	int k = 0;
-	for (char *tok = strtok(copy, ","); tok; tok = strtok(NULL, ",")) {
-		if (k == n) {
-			char buf[64];
-			snprintf(buf, sizeof buf, "%d", n);
-			die("%s: more than %s values", opt, buf);
-		}
-		out[k++] = number(opt, tok);
-	}
+	for (char *tok = strtok(copy, ","); tok; tok = strtok(NULL, ","), k++)
+		if (k < n)
+			out[k] = number(opt, tok);
 	if (k != n) {
 		char want[256] = "";
 		for (int i = 0; i < n; i++) {

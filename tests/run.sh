@@ -126,6 +126,12 @@ for m in models/*.model; do
 done
 result $st generated-in-sync
 
+# In CI the tree is a fresh clone: generated/ must be committed as make leaves it.
+if [ "${CI:-}" = true ] && git rev-parse --git-dir >/dev/null 2>&1; then
+	[ -z "$(git status --porcelain -- generated/)" ]
+	result $? generated-committed "$(git status --porcelain -- generated/ | head -n 5)"
+fi
+
 # ---- bad models: exact first line of stderr, exit status 1, the output folder untouched ----
 mkdir -p "$T/keep"
 cp "$T/gen/biped_lagrange.c" "$T/gen/biped_tmt.h" "$T/keep/"
@@ -143,6 +149,66 @@ for m in tests/bad/*.model; do
 	ls -la "$T/keep" | md5sum | cmp -s - "$T/keep.sum" || ok=1
 	result $ok "bad-model-$n" "exit $st; want: $want; got: $got"
 done
+
+# ---- the runtime ----
+if $CC $CFLAGS -Iruntime tests/runtime.c "$B/libeomrt.a" ${RT_LIBS:-} -lm -o "$T/bin/runtime"; then
+	cases runtime "$T/bin/runtime"
+else
+	result 1 runtime-build
+fi
+
+# eomsim: the CSV's rows, bad options with exit status 2
+sim=$B/eomsim
+"$sim" biped --t-end 0.25 --every 0.1 --csv "$T/b.csv" --set gamma=0.1,Qa=0 --q0 0.1,0 >"$T/sim.log" 2>&1
+st=$?
+[ "$st" = 0 ] && [ "$(head -n 1 "$T/b.csv")" = "t,alpha,beta,alpha_dot,beta_dot,T,V" ] &&
+	[ "$(wc -l <"$T/b.csv")" = 5 ] && [ "$(tail -n 1 "$T/b.csv" | cut -d, -f1)" = 0.25 ] &&
+	[ -f "$T/b_tmt.csv" ] && [ "$(sed -n 2p "$T/b.csv" | cut -d, -f2)" = 0.10000000000000001 ]
+result $? eomsim-csv "exit $st; $(head -n 3 "$T/b.csv" 2>/dev/null)"
+
+bad_option() { # name expected-message args...
+	name=$1
+	want=$2
+	shift 2
+	"$sim" "$@" >/dev/null 2>"$T/opt.err"
+	st=$?
+	[ "$st" = 2 ] && grep -qF -- "$want" "$T/opt.err"
+	result $? "eomsim-rejects-$name" "exit $st: $(tail -n 1 "$T/opt.err")"
+}
+bad_option unknown-model "no model 'bipd' in this build" bipd
+bad_option unknown-option "unknown option '--frobnicate'" biped --frobnicate
+bad_option unknown-name "no parameter or input 'lx'" biped --set lx=2
+bad_option set-syntax "expected name=value" biped --set l
+bad_option q0-count "expected one value for each of alpha,beta" biped --q0 1,2,3
+bad_option qd0-count "expected one value for each of alpha_dot,beta_dot" biped --qd0 1
+bad_option bad-number "'1x' is not a finite number" biped --t-end 1x
+bad_option nan "'nan' is not a finite number" biped --q0 nan,0
+bad_option method "--method takes lagrange, tmt or both" biped --method euler
+bad_option integrator "--integrator takes cvode or rk4" biped --integrator euler
+bad_option every "--every must be positive" biped --every 0
+bad_option missing-value "--csv needs a value" biped --csv
+
+# RK4 alone, in a build without SUNDIALS: no CVODE symbol, and the same trajectory as CVODE's
+if make -s B="$T/nosun" SUNDIALS=0 "$T/nosun/eomsim" >"$T/nosun.log" 2>&1; then
+	! nm "$T/nosun/eomsim" | grep -q CVode &&
+		"$T/nosun/eomsim" biped --integrator rk4 --step 1e-3 --csv "$T/rk4.csv" --method lagrange >/dev/null &&
+		"$sim" biped --csv "$T/cv.csv" --method lagrange >/dev/null &&
+		awk -F, 'NR == FNR { a[FNR] = $2 } NR != FNR && FNR > 1 { d = $2 - a[FNR]; if (d < 0) d = -d; if (d > m) m = d }
+			END { exit !(m < 1e-9) }' "$T/rk4.csv" "$T/cv.csv"
+	result $? rk4-without-sundials
+else
+	result 1 rk4-without-sundials "$(tail -n 5 "$T/nosun.log")"
+fi
+
+# A model copied into models/ is simulated after make, with no other step.
+rm -rf "$T/tree" && mkdir -p "$T/tree"
+cp -r Makefile gen runtime templates models generated tests "$T/tree/" 2>/dev/null
+sed -e 's/^model pendulum/model newpend/' models/pendulum.model >"$T/tree/models/newpend.model"
+if make -s -C "$T/tree" >"$T/tree.log" 2>&1 && "$T/tree/build/eomsim" newpend --quiet >>"$T/tree.log" 2>&1; then
+	result 0 new-model-needs-only-make
+else
+	result 1 new-model-needs-only-make "$(tail -n 5 "$T/tree.log")"
+fi
 
 # ---- optional: SymPy ----
 if python3 -c 'import sympy' 2>/dev/null; then
