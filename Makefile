@@ -13,7 +13,7 @@ OPT      ?= -O2
 CFLAGS   ?= $(OPT) -g
 WARN      = -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes -Wmissing-prototypes
 ALL_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(SAN)
-LDLIBS    = -lm
+LDLIBS    = -lm -pthread
 B         = build
 SUNDIALS ?= 1
 

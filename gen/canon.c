@@ -413,6 +413,8 @@ static int collect(Term *t, int n)
 
 static Poly *poly_make(Term *t, int n)
 {
+	if (n > CANON_MAX_TERMS)
+		fatal("expression too large: more than %d terms in canonical form", CANON_MAX_TERMS);
 	Poly *p = arena_alloc(sizeof *p);
 	p->n = n;
 	p->t = arena_alloc(sizeof(Term) * (size_t)(n ? n : 1));
@@ -471,8 +473,9 @@ static Poly *poly_mul(const Poly *a, const Poly *b)
 	if (!a->n || !b->n)
 		return poly_const(rat(0, 1));
 	size_t cap = (size_t)a->n * (size_t)b->n * 2;
-	if (cap > 50000000)
-		fatal("expression too large: a product of %d by %d terms", a->n, b->n);
+	if (cap > 4 * (size_t)CANON_MAX_TERMS)
+		fatal("expression too large: a product of %d by %d terms is over the limit of %d "
+		      "terms", a->n, b->n, 2 * CANON_MAX_TERMS);
 	Term *t = malloc(sizeof *t * cap);
 	if (!t)
 		fatal("out of memory");

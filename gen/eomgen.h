@@ -9,6 +9,7 @@
 #ifndef EOMGEN_H
 #define EOMGEN_H
 
+#include <setjmp.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -35,6 +36,8 @@ void *arena_alloc(size_t size);
 char *arena_strndup(const char *s, size_t n);
 void arena_free_all(void);
 size_t arena_used(void);
+extern size_t util_max_memory;          /* bytes the arena may hold before a clear error */
+void util_time_limit(unsigned seconds); /* end with an error after this long; 0: no limit */
 
 NORETURN void fatal_at(Loc loc, const char *fmt, ...) PRINTF(2, 3);
 void warn_at(Loc loc, const char *fmt, ...) PRINTF(2, 3);
@@ -42,6 +45,10 @@ NORETURN void fatal(const char *fmt, ...) PRINTF(1, 2);
 
 /* The location blamed by errors raised deep inside the engine (coefficient overflow). */
 extern Loc util_blame;
+
+/* When set, an error jumps here (after its message) instead of ending the program: the fuzzing
+ * harness and the tests take errors this way.  The caller then frees the arena. */
+extern jmp_buf *util_on_error;
 
 typedef struct {
 	char *buf;
@@ -93,6 +100,7 @@ struct Node {
 	int op;             /* EX_SYM: symbol index; EX_FN: FnKind */
 	uint32_t id;        /* creation order: the canonical argument order */
 	uint32_t hash;
+	uint32_t depth;     /* longest path to a leaf */
 	int nargs;
 	Rat num;            /* EX_NUM */
 	Node **args;
@@ -130,6 +138,12 @@ Node *ex_mulv(Node **args, int n);
 int ex_is_zero(const Node *e);
 int ex_is_num(const Node *e, int64_t n);
 int ex_depends_on_class(Node *e, SymClass cls);
+void ex_mark_symbols(Node **roots, int n, unsigned char *mark);
+
+/* Limits that end in an error instead of exhausting memory or the stack. */
+#define EX_MAX_NODES 40000000u
+#define EX_MAX_DEPTH 1000       /* of a model's expressions, through lets and body fields */
+#define CANON_MAX_TERMS 2000000
 size_t ex_size(Node **roots, int n);
 void ex_print(FILE *f, const Node *e);
 

@@ -269,8 +269,13 @@ static Node *intern(ExKind kind, int op, Rat num, Node **args, int nargs)
 	n->op = op;
 	n->num = num;
 	n->hash = h;
+	if (tcount == EX_MAX_NODES)
+		fatal("expression too large: more than %u nodes", EX_MAX_NODES);
 	n->id = tcount++;
 	n->nargs = nargs;
+	for (int k = 0; k < nargs; k++)
+		if (args[k]->depth >= n->depth)
+			n->depth = args[k]->depth + 1;
 	if (nargs) {
 		n->args = arena_alloc((size_t)nargs * sizeof *args);
 		memcpy(n->args, args, (size_t)nargs * sizeof *args);
@@ -620,14 +625,51 @@ Node *ex_fn(FnKind fn, Node *a)
 
 /* ---- queries ---- */
 
+/* Mark mark[s] for every symbol s that the roots reach; each node is visited once. */
+void ex_mark_symbols(Node **roots, int n, unsigned char *mark)
+{
+	unsigned char *seen = calloc(tcount, 1);
+	size_t scap = 256, sp = 0;
+	Node **stack = malloc(sizeof *stack * scap);
+	if (!seen || !stack)
+		fatal("out of memory");
+	for (int i = 0; i < n; i++) {
+		if (!roots[i])
+			continue;
+		stack[sp++] = roots[i];
+		while (sp) {
+			Node *e = stack[--sp];
+			if (seen[e->id])
+				continue;
+			seen[e->id] = 1;
+			if (e->kind == EX_SYM)
+				mark[e->op] = 1;
+			for (int k = 0; k < e->nargs; k++) {
+				if (sp == scap) {
+					scap *= 2;
+					stack = realloc(stack, sizeof *stack * scap);
+					if (!stack)
+						fatal("out of memory");
+				}
+				stack[sp++] = e->args[k];
+			}
+		}
+	}
+	free(seen);
+	free(stack);
+}
+
 int ex_depends_on_class(Node *e, SymClass cls)
 {
-	if (e->kind == EX_SYM)
-		return ex_sym_info(e->op)->cls == cls;
-	for (int i = 0; i < e->nargs; i++)
-		if (ex_depends_on_class(e->args[i], cls))
-			return 1;
-	return 0;
+	unsigned char *mark = calloc((size_t)nsyms, 1);
+	if (!mark)
+		fatal("out of memory");
+	ex_mark_symbols(&e, 1, mark);
+	int r = 0;
+	for (int s = 0; s < nsyms && !r; s++)
+		r = mark[s] && syms[s].cls == cls;
+	free(mark);
+	return r;
 }
 
 size_t ex_size(Node **roots, int n)

@@ -6,6 +6,7 @@
  */
 #include "eomgen.h"
 
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -26,6 +27,8 @@ static NORETURN void usage(int status)
 	      "  --real double|float  the real type of the generated code (default: double)\n"
 	      "  --templates DIR    read the file templates from DIR\n"
 	      "  --registry MODEL...  write DIR/eom_models.c, the runtime's table of these models\n"
+	      "  --time-limit S     stop with an error after S seconds (default 60; 0: none)\n"
+	      "  --max-memory MIB   stop with an error past MIB MiB of expressions (default 3072)\n"
 	      "  -d                 print the size of the DAG after each phase\n"
 	      "  -h, --help         this text\n", f);
 	exit(status);
@@ -74,11 +77,41 @@ static int write_registry(const char **paths, int n, const char *outdir, const c
 	return 0;
 }
 
+typedef struct {
+	int argc;
+	char **argv;
+	int status;
+} Args;
+
+static int eomgen(int argc, char **argv);
+
+static void *thread_main(void *p)
+{
+	Args *a = p;
+	a->status = eomgen(a->argc, a->argv);
+	return NULL;
+}
+
+/* The phases recurse over expressions whose depth the reader bounds (EX_MAX_DEPTH), and a
+ * derivative is deeper than its expression: they run on a stack sized for that, not the
+ * default 8 MiB. */
 int main(int argc, char **argv)
+{
+	Args a = {argc, argv, 0};
+	pthread_attr_t attr;
+	pthread_t th;
+	if (pthread_attr_init(&attr) || pthread_attr_setstacksize(&attr, (size_t)1 << 30) ||
+	    pthread_create(&th, &attr, thread_main, &a) || pthread_join(th, NULL))
+		return eomgen(argc, argv);
+	return a.status;
+}
+
+static int eomgen(int argc, char **argv)
 {
 	const char *model = NULL, *outdir = "generated", *tmpldir = EOMGEN_TEMPLATES;
 	const RealType *rt = &real_double;
 	int check = 0, dump = 0, registry = 0, nmodels = 0;
+	unsigned time_limit = 60;
 	const char **models = calloc((size_t)argc, sizeof *models);
 	if (!models)
 		fatal("out of memory");
@@ -92,7 +125,19 @@ int main(int argc, char **argv)
 			dump = 1;
 		else if (!strcmp(a, "--registry"))
 			registry = 1;
-		else if (!strcmp(a, "-o") || !strcmp(a, "--templates") || !strcmp(a, "--real")) {
+		else if (!strcmp(a, "--time-limit") || !strcmp(a, "--max-memory")) {
+			char *end;
+			long v = i + 1 < argc ? strtol(argv[i + 1], &end, 10) : -1;
+			if (i + 1 == argc || *end || v < 0 || v > 1000000) {
+				fprintf(stderr, "eomgen: %s takes a whole number\n", a);
+				usage(2);
+			}
+			i++;
+			if (!strcmp(a, "--time-limit"))
+				time_limit = (unsigned)v;
+			else
+				util_max_memory = (size_t)v << 20;
+		} else if (!strcmp(a, "-o") || !strcmp(a, "--templates") || !strcmp(a, "--real")) {
 			if (i + 1 == argc) {
 				fprintf(stderr, "eomgen: %s needs a value\n", a);
 				usage(2);
@@ -117,6 +162,7 @@ int main(int argc, char **argv)
 			models[nmodels++] = a;
 		}
 	}
+	util_time_limit(time_limit);
 	if (registry)
 		return write_registry(models, nmodels, outdir, tmpldir, rt);
 	if (nmodels != 1) {

@@ -27,8 +27,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#define MAX_FILE (4u << 20)
-#define MAX_LINE 1000000
+#define MAX_FILE (16u << 20)
+#define MAX_LINE (4 << 20)
 #define MAX_DEPTH 200
 #define MAX_NAMES 100000
 
@@ -80,15 +80,13 @@ static void tokenize(Parser *ps)
 	const Source *src = &ps->m->src;
 	const char *p = src->text, *end = p + src->len;
 	int line = 1, col = 1, cap = 1024, linelen = 0;
-	ps->toks = malloc(sizeof(Tok) * (size_t)cap);
-	if (!ps->toks)
-		fatal("out of memory");
+	ps->toks = arena_alloc(sizeof(Tok) * (size_t)cap);
 	while (1) {
 		if (ps->ntok + 1 >= cap) {
+			Tok *nt = arena_alloc(sizeof(Tok) * (size_t)cap * 2);
+			memcpy(nt, ps->toks, sizeof(Tok) * (size_t)cap);
+			ps->toks = nt;
 			cap *= 2;
-			ps->toks = realloc(ps->toks, sizeof(Tok) * (size_t)cap);
-			if (!ps->toks)
-				fatal("out of memory");
 		}
 		Tok *t = &ps->toks[ps->ntok];
 		t->loc = (Loc){src, line, col};
@@ -353,6 +351,19 @@ static Name *declare(Parser *ps, const Tok *t, NameKind kind, const char *what)
 	return n;
 }
 
+/* The line of a body named like t that is declared after t, or 0. */
+static int later_body(Parser *ps, const Tok *t)
+{
+	for (int i = ps->pos; i + 1 < ps->ntok; i++) {
+		Tok *k = &ps->toks[i];
+		if (is_word(k, "body") && (i == 0 || ps->toks[i - 1].kind == TK_NL) &&
+		    ps->toks[i + 1].kind == TK_IDENT && ps->toks[i + 1].len == t->len &&
+		    !memcmp(ps->toks[i + 1].s, t->s, (size_t)t->len))
+			return k->loc.line;
+	}
+	return 0;
+}
+
 /* ---- expressions ---- */
 
 static Node *expr(Parser *ps);
@@ -438,6 +449,10 @@ static Node *primary(Parser *ps)
 	if (!n) {
 		if (is_fn_name(t->s, t->len) >= 0 || is_word(t, "dot"))
 			fatal_at(t->loc, "function '%.*s' needs an argument in parentheses", t->len, t->s);
+		int later = later_body(ps, t);
+		if (later)
+			fatal_at(t->loc, "body '%.*s' is defined later, at line %d; a body may use only "
+			         "earlier bodies", t->len, t->s, later);
 		unknown(ps, t, "name");
 	}
 	if (n->kind == N_BODY) {
@@ -488,37 +503,61 @@ static Node *unary(Parser *ps)
 	return power(ps);
 }
 
+/* A growing list of operands, so that a sum or product of n operands is made once, not n times. */
+typedef struct {
+	Node **v;
+	int n, cap;
+	Node *buf[16];
+} Operands;
+
+static void push(Operands *o, Node *e)
+{
+	if (o->n == o->cap) {
+		int cap = o->cap ? o->cap * 2 : 16;
+		Node **v = arena_alloc(sizeof *v * (size_t)cap);
+		if (o->n)
+			memcpy(v, o->v, sizeof *v * (size_t)o->n);
+		o->v = v;
+		o->cap = cap;
+	}
+	o->v[o->n++] = e;
+}
+
 static Node *term(Parser *ps)
 {
-	Node *e = unary(ps);
+	Operands f = {0};
+	push(&f, unary(ps));
 	for (;;) {
 		Tok *t = peek(ps);
 		if (!is_punct(t, '*') && !is_punct(t, '/'))
-			return e;
+			break;
 		next(ps);
 		Node *r = unary(ps);
 		util_blame = t->loc;
 		if (t->s[0] == '*')
-			e = ex_mul(e, r);
+			push(&f, r);
 		else if (ex_is_zero(r) || ex_is_zero(canon(r)))
 			fatal_at(t->loc, "division by zero");
 		else
-			e = ex_div(e, r);
+			push(&f, ex_powi(r, -1));
 	}
+	return f.n == 1 ? f.v[0] : ex_mulv(f.v, f.n);
 }
 
 static Node *expr(Parser *ps)
 {
-	Node *e = term(ps);
+	Operands t = {0};
+	push(&t, term(ps));
 	for (;;) {
-		Tok *t = peek(ps);
-		if (!is_punct(t, '+') && !is_punct(t, '-'))
-			return e;
+		Tok *op = peek(ps);
+		if (!is_punct(op, '+') && !is_punct(op, '-'))
+			break;
 		next(ps);
 		Node *r = term(ps);
-		util_blame = t->loc;
-		e = t->s[0] == '+' ? ex_add(e, r) : ex_sub(e, r);
+		util_blame = op->loc;
+		push(&t, op->s[0] == '+' ? r : ex_neg(r));
 	}
+	return t.n == 1 ? t.v[0] : ex_addv(t.v, t.n);
 }
 
 /* An expression with the location of its first token, for later messages. */
@@ -531,19 +570,25 @@ static Node *expr_at(Parser *ps, Loc *loc, int dot_ok)
 		fatal_at(t->loc, "expected an expression but found %s", describe(t));
 	ps->dot_ok = dot_ok;
 	ps->depth = 0;
+	Loc start = t->loc;
 	Node *e = expr(ps);
 	ps->dot_ok = 0;
+	if (e->depth > EX_MAX_DEPTH)
+		fatal_at(start, "expression nested deeper than %d levels (counting lets and body "
+		         "fields)", EX_MAX_DEPTH);
 	return e;
 }
 
 /* ---- statements ---- */
 
-static double constant_value(Parser *ps, Node *e, Loc loc)
+static double constant_value(Node *e, Loc loc)
 {
-	(void)ps;
-	for (int s = 1; s < ex_nsyms(); s++)
-		if (ex_depends_on_class(e, ex_sym_info(s)->cls) && ex_sym_info(s)->cls != SYM_PI)
-			fatal_at(loc, "a default value must be a constant");
+	unsigned char *mark = arena_alloc((size_t)ex_nsyms());
+	ex_mark_symbols(&e, 1, mark);
+	for (int s = 0; s < ex_nsyms(); s++)
+		if (mark[s] && ex_sym_info(s)->cls != SYM_PI)
+			fatal_at(loc, "a default value must be a constant, not use '%s'",
+			         ex_sym_info(s)->name);
 	Eval ev;
 	eval_begin(&ev, NULL);
 	double v = eval(&ev, e);
@@ -585,7 +630,7 @@ static void declarations(Parser *ps, const Tok *kw)
 			next(ps);
 			Loc vl;
 			Node *v = expr_at(ps, &vl, 0);
-			d.init = constant_value(ps, v, vl);
+			d.init = constant_value(v, vl);
 			d.has_init = 1;
 		}
 		if (cls == SYM_Q) {
@@ -717,6 +762,8 @@ static void statement(Parser *ps)
 		if (n->kind != TK_IDENT)
 			fatal_at(n->loc, "expected a model name but found %s", describe(n));
 		check_identifier(n, "model");
+		if ((n->len >= 3 && !memcmp(n->s, "rt_", 3)) || is_word(n, "rt") || is_word(n, "eom"))
+			fatal_at(n->loc, "model names 'rt', 'eom' and 'rt_...' are the runtime's");
 		m->name = arena_strndup(n->s, (size_t)n->len);
 		m->name_loc = n->loc;
 		expect_eol(ps);
@@ -771,6 +818,9 @@ static void statement(Parser *ps)
 		if (bt->kind != TK_IDENT)
 			fatal_at(bt->loc, "expected a body name but found %s", describe(bt));
 		Name *n = lookup(ps, bt->s, bt->len);
+		if (!n && later_body(ps, bt))
+			fatal_at(bt->loc, "body '%.*s' is defined later, at line %d; a load follows its body",
+			         bt->len, bt->s, later_body(ps, bt));
 		if (!n)
 			unknown(ps, bt, "body");
 		if (n->kind != N_BODY)
@@ -830,6 +880,45 @@ static void grow_forces(Parser *ps)
 	}
 }
 
+/* A coordinate that moves no body leaves M singular; a parameter never read is likely a typo. */
+static void warn_unused(const Model *m)
+{
+	int ns = ex_nsyms();
+	unsigned char *moved = arena_alloc((size_t)ns), *used = arena_alloc((size_t)ns);
+	Node **r = arena_alloc(sizeof *r * (size_t)(8 * m->nbodies + m->nq + 3));
+	int n = 0;
+	for (int b = 0; b < m->nbodies; b++) {
+		const Body *bd = &m->bodies[b];
+		r[n++] = bd->x;
+		r[n++] = bd->y;
+		if (bd->inertia)
+			r[n++] = bd->phi;
+	}
+	ex_mark_symbols(r, n, moved);
+	for (int b = 0; b < m->nbodies; b++) {
+		const Body *bd = &m->bodies[b];
+		Node *more[5] = {bd->mass, bd->inertia, bd->fx, bd->fy, bd->tau};
+		for (int k = 0; k < 5; k++)
+			r[n++] = more[k];
+	}
+	r[n++] = m->gx;
+	r[n++] = m->gy;
+	r[n++] = m->potential;
+	for (int i = 0; i < m->nq; i++)
+		r[n++] = m->force[i];
+	ex_mark_symbols(r, n, used);
+	for (int i = 0; i < m->nq; i++)
+		if (!moved[m->q[i].sym])
+			warn_at(m->q[i].loc, "coordinate '%s' moves no body, so the mass matrix is singular",
+			        ex_sym_info(m->q[i].sym)->name);
+	for (int i = 0; i < m->np; i++)
+		if (!used[m->p[i].sym])
+			warn_at(m->p[i].loc, "parameter '%s' is never used", ex_sym_info(m->p[i].sym)->name);
+	for (int i = 0; i < m->nu; i++)
+		if (!used[m->u[i].sym])
+			warn_at(m->u[i].loc, "input '%s' is never used", ex_sym_info(m->u[i].sym)->name);
+}
+
 Model *read_model_text(const char *path, const char *text, size_t len)
 {
 	Model *m = arena_alloc(sizeof *m);
@@ -876,7 +965,7 @@ Model *read_model_text(const char *path, const char *text, size_t len)
 	for (int i = 0; i < m->nq; i++)
 		if (!m->force[i])
 			m->force[i] = ex_int(0);
-	free(ps.toks);
+	warn_unused(m);
 	util_blame = whole;
 	return m;
 }

@@ -6,6 +6,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -22,12 +23,16 @@ struct Chunk {
 
 static Chunk *chunks;
 static size_t total_used;
+size_t util_max_memory = (size_t)3 << 30;
 
 void *arena_alloc(size_t size)
 {
 	size = (size + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
 	if (!chunks || chunks->cap - chunks->used < size) {
 		size_t cap = size > (1u << 20) ? size : (1u << 20);
+		if (total_used + cap > util_max_memory)
+			fatal("model too large: the derivation needs more than %zu MiB (the limit)",
+			      util_max_memory >> 20);
 		Chunk *c = malloc(sizeof(Chunk) + cap);
 		if (!c)
 			fatal("out of memory (%zu bytes in use)", total_used);
@@ -69,6 +74,7 @@ size_t arena_used(void)
 /* ---- diagnostics ---- */
 
 Loc util_blame;
+jmp_buf *util_on_error;
 
 static void show_line(Loc loc)
 {
@@ -101,11 +107,33 @@ static void show_line(Loc loc)
 static const char *staged[MAX_STAGED];
 static int nstaged;
 
-static void remove_staged(void)
+/* The time limit: SIGALRM ends the run from a signal handler, so only async-signal-safe calls. */
+static void out_of_time(int sig)
+{
+	(void)sig;
+	static const char msg[] = "eomgen: error: the model took longer than the time limit "
+	                          "(--time-limit SECONDS)\n";
+	for (int i = 0; i < nstaged; i++)
+		unlink(staged[i]);
+	if (write(2, msg, sizeof msg - 1) < 0)
+		_exit(1);
+	_exit(1);
+}
+
+void util_time_limit(unsigned seconds)
+{
+	signal(SIGALRM, out_of_time);
+	alarm(seconds);
+}
+
+static NORETURN void stop(void)
 {
 	for (int i = 0; i < nstaged; i++)
 		remove(staged[i]);
 	nstaged = 0;
+	if (util_on_error)
+		longjmp(*util_on_error, 1);
+	exit(1);
 }
 
 static void vdiag(Loc loc, const char *kind, const char *fmt, va_list ap)
@@ -129,8 +157,7 @@ void fatal_at(Loc loc, const char *fmt, ...)
 	va_start(ap, fmt);
 	vdiag(loc, "error", fmt, ap);
 	va_end(ap);
-	remove_staged();
-	exit(1);
+	stop();
 }
 
 void warn_at(Loc loc, const char *fmt, ...)
@@ -147,8 +174,7 @@ void fatal(const char *fmt, ...)
 	va_start(ap, fmt);
 	vdiag(util_blame, "error", fmt, ap);
 	va_end(ap);
-	remove_staged();
-	exit(1);
+	stop();
 }
 
 /* ---- strings ---- */
