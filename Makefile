@@ -19,6 +19,7 @@ SUNDIALS ?= 1
 
 ifeq ($(SANITIZE),1)
 SAN = -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+B   = build/san
 endif
 
 GEN_SRC   = $(wildcard gen/*.c)

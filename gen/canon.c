@@ -182,10 +182,21 @@ static Mono *mono_intern(Factor *f, int n)
 	m->hash = h;
 	m->n = n;
 	m->f = arena_alloc(sizeof(Factor) * (size_t)(n ? n : 1));
-	memcpy(m->f, f, sizeof(Factor) * (size_t)n);
+	if (n)
+		memcpy(m->f, f, sizeof(Factor) * (size_t)n);
 	m->chain = head;
 	map_put(&mono_tab, h, m);
+	if (!n)
+		one = m;
 	return m;
+}
+
+/* The monomial 1 lives in the arena: made anew after every reset. */
+static Mono *unit(void)
+{
+	if (!one)
+		one = mono_intern(NULL, 0);
+	return one;
 }
 
 static Mono *mono_var(Node *v, int64_t e)
@@ -418,13 +429,14 @@ static Poly *poly_make(Term *t, int n)
 	Poly *p = arena_alloc(sizeof *p);
 	p->n = n;
 	p->t = arena_alloc(sizeof(Term) * (size_t)(n ? n : 1));
-	memcpy(p->t, t, sizeof(Term) * (size_t)n);
+	if (n)
+		memcpy(p->t, t, sizeof(Term) * (size_t)n);
 	return p;
 }
 
 static Poly *poly_const(Rat c)
 {
-	Term t = {c, one, TRIG_NONE, NULL};
+	Term t = {c, unit(), TRIG_NONE, NULL};
 	return poly_make(&t, c.num ? 1 : 0);
 }
 
@@ -674,7 +686,7 @@ static Poly *trig_poly(FnKind fn, Poly *arg)
 	Trig tr = trig_normalize(fn == FN_SIN ? TRIG_SIN : TRIG_COS, lt, arg->n);
 	if (tr.kind == TRIG_NONE)
 		return poly_const(rat(tr.sign, 1));
-	Term t = {rat(tr.sign, 1), one, tr.kind, tr.arg};
+	Term t = {rat(tr.sign, 1), unit(), tr.kind, tr.arg};
 	return poly_make(&t, 1);
 }
 
@@ -766,8 +778,9 @@ void canon_reset(void)
 	memo = NULL;
 	memo_cap = 0;
 	nmono = nlin = 0;
-	one = mono_intern(NULL, 0);
+	one = NULL;
 }
+
 
 Node *canon(Node *e)
 {

@@ -42,6 +42,7 @@ void util_time_limit(unsigned seconds); /* end with an error after this long; 0:
 NORETURN void fatal_at(Loc loc, const char *fmt, ...) PRINTF(2, 3);
 void warn_at(Loc loc, const char *fmt, ...) PRINTF(2, 3);
 NORETURN void fatal(const char *fmt, ...) PRINTF(1, 2);
+void util_flush_warnings(void);
 
 /* The location blamed by errors raised deep inside the engine (coefficient overflow). */
 extern Loc util_blame;
@@ -115,6 +116,7 @@ typedef struct {
 } Symbol;
 
 void ex_init(void);
+void engine_free(void);
 int ex_symbol(const char *name, SymClass cls, int index);
 Symbol *ex_sym_info(int sym);
 int ex_nsyms(void);

@@ -211,6 +211,18 @@ void ex_init(void)
 	ex_symbol("pi", SYM_PI, 0);
 }
 
+/* Everything the engine holds, for a clean exit and for callers that run many models. */
+void engine_free(void)
+{
+	diff_reset();
+	canon_reset();
+	arena_free_all();
+	table = NULL;
+	tcap = tcount = 0;
+	syms = NULL;
+	nsyms = capsyms = 0;
+}
+
 uint32_t ex_count(void)
 {
 	return tcount;

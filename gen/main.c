@@ -73,7 +73,8 @@ static int write_registry(const char **paths, int n, const char *outdir, const c
 	}
 	EmitOpts eo = {outdir, tmpldir, rt, 0};
 	emit_registry(names, n, &eo);
-	arena_free_all();
+	util_flush_warnings();
+	engine_free();
 	return 0;
 }
 
@@ -112,9 +113,7 @@ static int eomgen(int argc, char **argv)
 	const RealType *rt = &real_double;
 	int check = 0, dump = 0, registry = 0, nmodels = 0;
 	unsigned time_limit = 60;
-	const char **models = calloc((size_t)argc, sizeof *models);
-	if (!models)
-		fatal("out of memory");
+	const char **models = arena_alloc(sizeof *models * (size_t)argc);
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i];
 		if (!strcmp(a, "-h") || !strcmp(a, "--help"))
@@ -172,7 +171,6 @@ static int eomgen(int argc, char **argv)
 		usage(2);
 	}
 	model = models[0];
-	free(models);
 
 	ex_init();
 	Model *m = read_model(model);
@@ -192,7 +190,8 @@ static int eomgen(int argc, char **argv)
 		fatal("cannot open /dev/null");
 	int differ = check_eoms(table, m, &lag, &tmt, &clag, &ctmt);
 	if (check) {
-		arena_free_all();
+		util_flush_warnings();
+		engine_free();
 		return differ ? 1 : 0;
 	}
 	fclose(table);
@@ -204,6 +203,7 @@ static int eomgen(int argc, char **argv)
 	EmitOpts eo = {outdir, tmpldir, rt, dump};
 	emit_model(m, &clag, &ctmt, canon(T), canon(V), &eo);
 	phase(dump, "emit");
-	arena_free_all();
+	util_flush_warnings();
+	engine_free();
 	return 0;
 }

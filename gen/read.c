@@ -60,6 +60,7 @@ typedef struct {
 	int dot_ok;         /* dot() allowed in the expression being read */
 	int depth;
 	int cur_body;       /* index of the body whose field lines may follow, or -1 */
+	const char *defining;   /* the name a let line is defining */
 	int capq, capp, capu, capb, capf;
 } Parser;
 
@@ -304,15 +305,18 @@ static int edit_distance(const char *a, int la, const char *b, int lb)
 	return row[lb];
 }
 
-/* The declared name nearest to s, when it is near enough to be a likely typo. */
-static const char *nearest(Parser *ps, const char *s, int len)
+/* The declared name (of kind, or any kind for -1) nearest to s, when it is near enough to be a
+ * likely typo: no suggestion for names of one or two letters, one edit up to five, two above. */
+static const char *nearest(Parser *ps, const char *s, int len, int kind)
 {
 	const char *best = NULL;
-	int bd = len <= 3 ? 1 : 2;
+	int bd = len <= 2 ? 0 : len <= 5 ? 1 : 2;
 	for (int i = 0; i < ps->nnames; i++) {
+		if (kind >= 0 && ps->names[i].kind != (NameKind)kind)
+			continue;
 		const char *n = ps->names[i].name;
 		int d = edit_distance(s, len, n, (int)strlen(n));
-		if (d <= bd && (!best || d < bd)) {
+		if (d && d <= bd && (!best || d < bd)) {
 			best = n;
 			bd = d;
 		}
@@ -320,9 +324,12 @@ static const char *nearest(Parser *ps, const char *s, int len)
 	return best;
 }
 
-static NORETURN void unknown(Parser *ps, const Tok *t, const char *what)
+static NORETURN void unknown(Parser *ps, const Tok *t, const char *what, int kind)
 {
-	const char *near = nearest(ps, t->s, t->len);
+	if (ps->defining && (size_t)t->len == strlen(ps->defining) &&
+	    !memcmp(t->s, ps->defining, (size_t)t->len))
+		fatal_at(t->loc, "'%s' is used in its own definition", ps->defining);
+	const char *near = nearest(ps, t->s, t->len, kind);
 	if (near)
 		fatal_at(t->loc, "unknown %s '%.*s'; did you mean '%s'?", what, t->len > 60 ? 60 : t->len,
 		         t->s, near);
@@ -453,7 +460,7 @@ static Node *primary(Parser *ps)
 		if (later)
 			fatal_at(t->loc, "body '%.*s' is defined later, at line %d; a body may use only "
 			         "earlier bodies", t->len, t->s, later);
-		unknown(ps, t, "name");
+		unknown(ps, t, "name", -1);
 	}
 	if (n->kind == N_BODY) {
 		if (!is_punct(peek(ps), '.'))
@@ -720,7 +727,10 @@ static void field(Parser *ps, Tok *k)
 	Node **slot = is_word(k, "x") ? &b->x : is_word(k, "y") ? &b->y : &b->phi;
 	if (*slot)
 		fatal_at(k->loc, "body '%s' has %.*s twice", b->name, k->len, k->s);
-	expect(ps, '=');
+	if (!is_punct(peek(ps), '='))
+		fatal_at(peek(ps)->loc, "expected '=' after '%.*s' but found %s", k->len, k->s,
+		         describe(peek(ps)));
+	next(ps);
 	*slot = expr_at(ps, NULL, 0);
 	expect_eol(ps);
 }
@@ -731,7 +741,7 @@ static int coordinate(Parser *ps, Tok *t)
 		fatal_at(t->loc, "expected a coordinate name but found %s", describe(t));
 	Name *n = lookup(ps, t->s, t->len);
 	if (!n)
-		unknown(ps, t, "coordinate");
+		unknown(ps, t, "coordinate", N_COORD);
 	if (n->kind != N_COORD)
 		fatal_at(t->loc, "'%s' is not a coordinate", n->name);
 	return ex_sym_info(n->index)->index;
@@ -748,9 +758,8 @@ static void statement(Parser *ps)
 	Tok *t = next(ps);
 	if (t->kind != TK_IDENT)
 		fatal_at(t->loc, "expected a keyword but found %s", describe(t));
-	int is_field = (is_word(t, "x") || is_word(t, "y") || is_word(t, "phi")) &&
-	               is_punct(peek(ps), '=');
-	if (is_field) {
+	int is_field = is_word(t, "x") || is_word(t, "y") || is_word(t, "phi");
+	if (is_field && (is_punct(peek(ps), '=') || cur_body(ps))) {
 		field(ps, t);
 		return;
 	}
@@ -778,7 +787,9 @@ static void statement(Parser *ps)
 		if (n->kind != TK_IDENT)
 			fatal_at(n->loc, "expected a name but found %s", describe(n));
 		expect(ps, '=');
+		ps->defining = arena_strndup(n->s, (size_t)n->len);
 		Node *v = expr_at(ps, NULL, 0);    /* before declaring: not visible in itself */
+		ps->defining = NULL;
 		declare(ps, n, N_LET, "let")->node = v;
 		expect_eol(ps);
 		return;
@@ -822,7 +833,7 @@ static void statement(Parser *ps)
 			fatal_at(bt->loc, "body '%.*s' is defined later, at line %d; a load follows its body",
 			         bt->len, bt->s, later_body(ps, bt));
 		if (!n)
-			unknown(ps, bt, "body");
+			unknown(ps, bt, "body", N_BODY);
 		if (n->kind != N_BODY)
 			fatal_at(bt->loc, "'%s' is not a body", n->name);
 		Body *b = &m->bodies[n->index];
@@ -923,7 +934,7 @@ Model *read_model_text(const char *path, const char *text, size_t len)
 {
 	Model *m = arena_alloc(sizeof *m);
 	m->src = (Source){arena_strndup(path, strlen(path)), text, len};
-	Loc whole = {&m->src, 0, 0};
+	Loc whole = {&m->src, 1, 1};
 	util_blame = whole;
 	if (len > MAX_FILE)
 		fatal_at(whole, "file larger than %u bytes", MAX_FILE);
@@ -966,7 +977,7 @@ Model *read_model_text(const char *path, const char *text, size_t len)
 		if (!m->force[i])
 			m->force[i] = ex_int(0);
 	warn_unused(m);
-	util_blame = whole;
+	util_blame = m->name_loc;
 	return m;
 }
 
@@ -975,8 +986,9 @@ Model *read_model(const char *path)
 	size_t len;
 	char *text = read_file(path, &len);
 	if (!text) {
-		Source s = {path, "", 0};
-		fatal_at((Loc){&s, 0, 0}, "cannot read the model file");
+		Source *s = arena_alloc(sizeof *s);
+		*s = (Source){path, "", 0};
+		fatal_at((Loc){s, 0, 0}, "cannot read the model file");
 	}
 	return read_model_text(path, text, len);
 }

@@ -76,7 +76,7 @@ size_t arena_used(void)
 Loc util_blame;
 jmp_buf *util_on_error;
 
-static void show_line(Loc loc)
+static void show_line(FILE *f, Loc loc)
 {
 	if (!loc.src || loc.line <= 0)
 		return;
@@ -84,20 +84,22 @@ static void show_line(Loc loc)
 	for (int l = 1; l < loc.line && p < end; p++)
 		if (*p == '\n')
 			l++;
+	if (p == end)
+		return;
 	const char *e = p;
 	while (e < end && *e != '\n')
 		e++;
 	/* Show the line only where it is text: a diagnostic must not copy raw bytes to a terminal. */
-	fputs("  ", stderr);
+	fputs("  ", f);
 	int shown = 0;
 	for (const char *c = p; c < e && shown < 160; c++, shown++)
-		fputc((*c == '\t' || (*c >= 32 && *c < 127)) ? *c : '?', stderr);
-	fputc('\n', stderr);
+		fputc((*c == '\t' || (*c >= 32 && *c < 127)) ? *c : '?', f);
+	fputc('\n', f);
 	if (loc.col > 0 && loc.col <= shown + 1) {
-		fputs("  ", stderr);
+		fputs("  ", f);
 		for (int i = 1; i < loc.col; i++)
-			fputc(p[i - 1] == '\t' ? '\t' : ' ', stderr);
-		fputs("^\n", stderr);
+			fputc(p[i - 1] == '\t' ? '\t' : ' ', f);
+		fputs("^\n", f);
 	}
 }
 
@@ -131,40 +133,59 @@ static NORETURN void stop(void)
 	for (int i = 0; i < nstaged; i++)
 		remove(staged[i]);
 	nstaged = 0;
+	util_flush_warnings();
 	if (util_on_error)
 		longjmp(*util_on_error, 1);
 	exit(1);
 }
 
-static void vdiag(Loc loc, const char *kind, const char *fmt, va_list ap)
+static void vdiag(FILE *f, Loc loc, const char *kind, const char *fmt, va_list ap)
 {
 	if (loc.src && loc.line > 0 && loc.col > 0)
-		fprintf(stderr, "%s:%d:%d: %s: ", loc.src->file, loc.line, loc.col, kind);
+		fprintf(f, "%s:%d:%d: %s: ", loc.src->file, loc.line, loc.col, kind);
 	else if (loc.src && loc.line > 0)
-		fprintf(stderr, "%s:%d: %s: ", loc.src->file, loc.line, kind);
+		fprintf(f, "%s:%d: %s: ", loc.src->file, loc.line, kind);
 	else if (loc.src)
-		fprintf(stderr, "%s: %s: ", loc.src->file, kind);
+		fprintf(f, "%s: %s: ", loc.src->file, kind);
 	else
-		fprintf(stderr, "eomgen: %s: ", kind);
-	vfprintf(stderr, fmt, ap);
-	fputc('\n', stderr);
-	show_line(loc);
+		fprintf(f, "eomgen: %s: ", kind);
+	vfprintf(f, fmt, ap);
+	fputc('\n', f);
+	show_line(f, loc);
+}
+
+/* Warnings wait until the run ends, so that an error is always the first line of stderr. */
+static FILE *warnings;
+
+void util_flush_warnings(void)
+{
+	if (!warnings)
+		return;
+	rewind(warnings);
+	char buf[4096];
+	size_t n;
+	while ((n = fread(buf, 1, sizeof buf, warnings)) > 0)
+		fwrite(buf, 1, n, stderr);
+	fclose(warnings);
+	warnings = NULL;
 }
 
 void fatal_at(Loc loc, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	vdiag(loc, "error", fmt, ap);
+	vdiag(stderr, loc, "error", fmt, ap);
 	va_end(ap);
 	stop();
 }
 
 void warn_at(Loc loc, const char *fmt, ...)
 {
+	if (!warnings)
+		warnings = tmpfile();
 	va_list ap;
 	va_start(ap, fmt);
-	vdiag(loc, "warning", fmt, ap);
+	vdiag(warnings ? warnings : stderr, loc, "warning", fmt, ap);
 	va_end(ap);
 }
 
@@ -172,7 +193,7 @@ void fatal(const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	vdiag(util_blame, "error", fmt, ap);
+	vdiag(stderr, util_blame, "error", fmt, ap);
 	va_end(ap);
 	stop();
 }

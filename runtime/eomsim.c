@@ -301,11 +301,15 @@ static int csv_close(Csv *c, int complete, double t)
 	int bad = ferror(c->f) | (fclose(c->f) != 0);
 	if (bad || rename(c->tmp, c->path) != 0) {
 		fprintf(stderr, "eomsim: cannot write '%s': %s\n", c->path, strerror(errno));
+		free(c->path);
+		free(c->tmp);
 		return -1;
 	}
 	if (!complete)
 		fprintf(stderr, "eomsim: %s is incomplete: it holds the trajectory up to t = %.17g\n",
 		        c->path, t);
+	free(c->path);
+	free(c->tmp);
 	return 0;
 }
 

@@ -250,5 +250,9 @@ int main(int argc, char **argv)
 	}
 	printf("%s: %d random states, largest relative error %.2g (bound 1e-10)\n", m->name, points,
 	       worst);
+	void *owned[] = {rows, val, seen, symval, q, qd, p, u, Mr, Fr, Ml, Fl, Mt, Ft, J, g};
+	for (size_t i = 0; i < sizeof owned / sizeof *owned; i++)
+		free(owned[i]);
+	engine_free();
 	return 0;
 }

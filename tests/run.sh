@@ -133,20 +133,24 @@ if [ "${CI:-}" = true ] && git rev-parse --git-dir >/dev/null 2>&1; then
 fi
 
 # ---- bad models: exact first line of stderr, exit status 1, the output folder untouched ----
+snapshot() { (cd "$1" && ls -A && cat ./*) | md5sum; }
 mkdir -p "$T/keep"
 cp "$T/gen/biped_lagrange.c" "$T/gen/biped_tmt.h" "$T/keep/"
-ls -la "$T/keep" | md5sum >"$T/keep.sum"
+snapshot "$T/keep" >"$T/keep.sum"
 for m in tests/bad/*.model; do
 	n=$(basename "$m" .model)
-	want=$(sed -n '1s/^# expect: //p' "$m")
+	if [ -f "tests/bad/$n.err" ]; then
+		want=$(head -n 1 "tests/bad/$n.err")
+	else
+		want=$(sed -n '1s/^# expect: //p' "$m")
+	fi
 	"$B/eomgen" "$m" -o "$T/keep" 2>"$T/bad.$n.err" >/dev/null
 	st=$?
 	got=$(head -n 1 "$T/bad.$n.err")
 	ok=0
 	[ "$st" = 1 ] || ok=1
 	[ "$got" = "$want" ] || ok=1
-	cmp -s "$T/keep/biped_lagrange.c" "$T/gen/biped_lagrange.c" || ok=1
-	ls -la "$T/keep" | md5sum | cmp -s - "$T/keep.sum" || ok=1
+	snapshot "$T/keep" | cmp -s - "$T/keep.sum" || ok=1
 	result $ok "bad-model-$n" "exit $st; want: $want; got: $got"
 done
 
@@ -204,7 +208,7 @@ fi
 rm -rf "$T/tree" && mkdir -p "$T/tree"
 cp -r Makefile gen runtime templates models generated tests "$T/tree/" 2>/dev/null
 sed -e 's/^model pendulum/model newpend/' models/pendulum.model >"$T/tree/models/newpend.model"
-if make -s -C "$T/tree" >"$T/tree.log" 2>&1 && "$T/tree/build/eomsim" newpend --quiet >>"$T/tree.log" 2>&1; then
+if make -s -C "$T/tree" >"$T/tree.log" 2>&1 && "$T/tree/$B/eomsim" newpend --quiet >>"$T/tree.log" 2>&1; then
 	result 0 new-model-needs-only-make
 else
 	result 1 new-model-needs-only-make "$(tail -n 5 "$T/tree.log")"

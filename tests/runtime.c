@@ -63,7 +63,7 @@ static double simulate(const RtModel *m, int method, const RtOptions *o, const d
                        const double *qd0, double t_end, double every, double *x_end)
 {
 	RtSim s;
-	double *u = calloc((size_t)m->nu + 1, sizeof *u);
+	double *u = calloc((size_t)(m->nu + m->nq) + 1, sizeof *u);    /* zero inputs and speeds */
 	int r = rt_sim_init(&s, m, method, m->p_defaults, u, q0 ? q0 : m->q_init,
 	                    qd0 ? qd0 : u, o);
 	EXPECT(r == 0, "init: %s", s.error);

@@ -281,6 +281,6 @@ int main(void)
 	run("canonical-form-keeps-value", test_canon_preserves_value);
 	run("canonical-form-identities", test_canon_identities);
 	run("check-detects-differences", test_check_detects);
-	arena_free_all();
+	engine_free();
 	return failures != 0;
 }
