@@ -25,6 +25,7 @@ endif
 GEN_SRC   = $(wildcard gen/*.c)
 GEN_OBJ   = $(GEN_SRC:gen/%.c=$(B)/gen/%.o)
 LIB_OBJ   = $(filter-out $(B)/gen/main.o,$(GEN_OBJ))
+LIB_SRC   = $(filter-out gen/main.c,$(GEN_SRC))
 TEMPLATES = $(wildcard templates/*.in)
 MODELS    = $(wildcard models/*.model)
 NAMES     = $(MODELS:models/%.model=%)
@@ -45,7 +46,7 @@ endif
 RT_CFLAGS = -std=c99 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wshadow $(CFLAGS) $(SAN) \
             -Iruntime -Igenerated $(RT_DEFS)
 
-.PHONY: all gen run test bench clean
+.PHONY: all gen run test bench fuzz clean
 # The generated files are sources of their own (committed), never intermediates to delete.
 .SECONDARY: $(GEN_OUT) $(GEN_OUT:.c=.h)
 all: $(B)/eomgen $(B)/eomsim

@@ -50,6 +50,7 @@ extern Loc util_blame;
 /* When set, an error jumps here (after its message) instead of ending the program: the fuzzing
  * harness and the tests take errors this way.  The caller then frees the arena. */
 extern jmp_buf *util_on_error;
+extern int util_quiet;      /* no diagnostics at all (fuzzing) */
 
 typedef struct {
 	char *buf;

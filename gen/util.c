@@ -139,8 +139,12 @@ static NORETURN void stop(void)
 	exit(1);
 }
 
+int util_quiet;
+
 static void vdiag(FILE *f, Loc loc, const char *kind, const char *fmt, va_list ap)
 {
+	if (util_quiet)
+		return;
 	if (loc.src && loc.line > 0 && loc.col > 0)
 		fprintf(f, "%s:%d:%d: %s: ", loc.src->file, loc.line, loc.col, kind);
 	else if (loc.src && loc.line > 0)

@@ -154,6 +154,14 @@ for m in tests/bad/*.model; do
 	result $ok "bad-model-$n" "exit $st; want: $want; got: $got"
 done
 
+# ---- the fuzzing corpus, replayed: no crash, no sanitizer report, no leak ----
+if $CC $CFLAGS -DFUZZ_REPLAY tests/fuzz/fuzz.c "$B/libeomgen.a" -lm -o "$T/bin/fuzz_replay" 2>"$T/fuzz.log"; then
+	"$T/bin/fuzz_replay" tests/fuzz/corpus/* >>"$T/fuzz.log" 2>&1
+	result $? fuzz-corpus-replay "$(tail -n 5 "$T/fuzz.log")"
+else
+	result 1 fuzz-corpus-replay "$(head -n 5 "$T/fuzz.log")"
+fi
+
 # ---- the runtime ----
 if $CC $CFLAGS -Iruntime tests/runtime.c "$B/libeomrt.a" ${RT_LIBS:-} -lm -o "$T/bin/runtime"; then
 	cases runtime "$T/bin/runtime"
@@ -213,6 +221,40 @@ if make -s -C "$T/tree" >"$T/tree.log" 2>&1 && "$T/tree/$B/eomsim" newpend --qui
 else
 	result 1 new-model-needs-only-make "$(tail -n 5 "$T/tree.log")"
 fi
+
+# ---- valgrind: the generator and eomsim on every shipped model (not under the sanitizers) ----
+if [ -n "${SANITIZE:-}" ] && [ "${SANITIZE:-}" != 0 ]; then
+	skipped valgrind "the sanitized build is checked by its own sanitizers"
+elif command -v valgrind >/dev/null 2>&1; then
+	st=0
+	vg="valgrind -q --error-exitcode=9 --leak-check=full --errors-for-leak-kinds=definite,indirect"
+	mkdir -p "$T/vg"
+	for m in models/*.model; do
+		n=$(basename "$m" .model)
+		$vg "$B/eomgen" "$m" -o "$T/vg" >"$T/vg/$n.log" 2>&1 || { st=1; echo "  valgrind: eomgen $m" >&2; }
+		$vg "$sim" "$n" --t-end 0.1 --quiet >>"$T/vg/$n.log" 2>&1 || { st=1; echo "  valgrind: eomsim $n" >&2; }
+	done
+	result $st valgrind-clean
+else
+	skipped valgrind "valgrind not installed"
+fi
+
+# ---- a template that fails after other files were staged leaves the folder as it was ----
+rm -rf "$T/tmpl" && cp -r templates "$T/tmpl" && printf '{{NO_SUCH_PLACEHOLDER}}\n' >>"$T/tmpl/method.c.in"
+"$B/eomgen" models/biped.model -o "$T/keep" --templates "$T/tmpl" 2>"$T/tmpl.err"
+st=$?
+[ "$st" = 1 ] && grep -q "unknown placeholder '{{NO_SUCH_PLACEHOLDER}}'" "$T/tmpl.err" &&
+	snapshot "$T/keep" | cmp -s - "$T/keep.sum"
+result $? failed-emission-keeps-folder "exit $st: $(head -n 1 "$T/tmpl.err")"
+
+# ---- make gen with one bad model among several: says which, keeps every generated file ----
+cp tests/bad/unknown_name.model "$T/tree/models/aa_bad.model"
+snapshot "$T/tree/generated" >"$T/tree.sum"
+make -s -C "$T/tree" gen >"$T/tree.gen.log" 2>&1
+st=$?
+[ "$st" != 0 ] && grep -q "models/aa_bad.model failed" "$T/tree.gen.log" &&
+	snapshot "$T/tree/generated" | cmp -s - "$T/tree.sum"
+result $? make-gen-keeps-files-of-good-models "exit $st: $(tail -n 3 "$T/tree.gen.log")"
 
 # ---- optional: SymPy ----
 if python3 -c 'import sympy' 2>/dev/null; then
