@@ -128,6 +128,16 @@ static char *names_list(const Decl *d, int n, const char *arr)
 	return s.buf;
 }
 
+/* "l = 1, m = 5" for comments, "l=1,m=5" for the macro. */
+static char *baked_list(const Model *m, const char *sep, const char *none)
+{
+	Str s = {0};
+	for (int i = 0; i < m->nbake; i++)
+		str_printf(&s, "%s%s%s%s", i ? sep : "", m->bake[i].name, sep[1] ? " = " : "=",
+		           m->bake[i].text);
+	return s.buf ? s.buf : (char *)none;
+}
+
 static char *ops_text(const char *what, const OpCount *o)
 {
 	Str s = {0};
@@ -162,10 +172,10 @@ static char *function_body(Node **roots, int n, const char *out, const char *con
 
 static void common_vars(Vars *vs, const char *model, const RealType *rt)
 {
+	set(vs, "EXTRA_INCLUDES", "");
 	set(vs, "MODEL", model);
 	set(vs, "MODEL_UPPER", upper(model));
 	set(vs, "REAL", rt->real);
-	set(vs, "EXTRA_INCLUDES", "");
 }
 
 static void stage(PendingFile *pf, const EmitOpts *o, const char *tmpl, const char *tpath,
@@ -179,6 +189,7 @@ static void stage(PendingFile *pf, const EmitOpts *o, const char *tmpl, const ch
 void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V,
                 const EmitOpts *o)
 {
+	util_blame = (Loc){0};  /* from here on, errors are about files, not the model */
 	char *hpath, *cpath, *ehpath, *ecpath;
 	char *htmpl = load_template(o->tmpldir, "method.h.in", &hpath);
 	char *ctmpl = load_template(o->tmpldir, "method.c.in", &cpath);
@@ -215,6 +226,9 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 		set(&vs, "Q_LIST", names_list(m->q, m->nq, "q"));
 		set(&vs, "P_LIST", names_list(m->p, m->np, "p"));
 		set(&vs, "U_LIST", names_list(m->u, m->nu, "u"));
+		set(&vs, "EXTRA_INCLUDES", o->includes);
+		set(&vs, "BAKED_LIST", baked_list(m, ", ", "none"));
+		set(&vs, "BAKED", baked_list(m, ",", ""));
 		OpCount mo = {0}, fo = {0};
 		static const char *const mass_in[] = {"q", "p", NULL};
 		static const char *const force_in[] = {"q", "qd", "p", "u", NULL};
@@ -258,6 +272,7 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
  * registry.c.in. */
 void emit_registry(const char *const *names, int n, const EmitOpts *o)
 {
+	util_blame = (Loc){0};
 	char *rpath, *mpath;
 	char *rtmpl = load_template(o->tmpldir, "registry.c.in", &rpath);
 	char *mtmpl = load_template(o->tmpldir, "registry_model.c.in", &mpath);

@@ -194,6 +194,14 @@ typedef struct {
 	Node *fx, *fy, *tau;            /* loads (summed); NULL when none */
 } Body;
 
+/* A parameter folded into a constant (--bake name=value). */
+typedef struct {
+	const char *name;
+	const char *text;       /* the value as given */
+	Rat value;
+	int used;
+} Bake;
+
 typedef struct {
 	Source src;
 	const char *name;
@@ -206,10 +214,12 @@ typedef struct {
 	Node *gx, *gy;
 	Node *potential;                /* extra potential energy */
 	Node **force;                   /* generalized force of each coordinate */
+	Bake *bake;                     /* the parameters baked in, nbake of them */
+	int nbake;
 } Model;
 
-Model *read_model(const char *path);
-Model *read_model_text(const char *path, const char *text, size_t len);
+Model *read_model(const char *path, Bake *bake, int nbake);
+Model *read_model_text(const char *path, const char *text, size_t len, Bake *bake, int nbake);
 
 /* ---- lagrange.c, tmt.c: the two derivations ---- */
 
@@ -253,6 +263,7 @@ typedef struct {
 	const char *tmpldir;
 	const RealType *rt;
 	int verbose;
+	const char *includes;   /* extra #include lines for the headers */
 } EmitOpts;
 
 void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V,

@@ -26,12 +26,54 @@ static NORETURN void usage(int status)
 	      "                     exit 0 when all cells agree, 1 when any differ\n"
 	      "  --real double|float  the real type of the generated code (default: double)\n"
 	      "  --templates DIR    read the file templates from DIR\n"
+	      "  --bake NAME=VALUE[,NAME=VALUE...]  fold these parameters into constants\n"
+	      "  --include FILE     add #include \"FILE\" to the generated headers (repeatable)\n"
 	      "  --registry MODEL...  write DIR/eom_models.c, the runtime's table of these models\n"
 	      "  --time-limit S     stop with an error after S seconds (default 60; 0: none)\n"
 	      "  --max-memory MIB   stop with an error past MIB MiB of expressions (default 3072)\n"
 	      "  -d                 print the size of the DAG after each phase\n"
 	      "  -h, --help         this text\n", f);
 	exit(status);
+}
+
+/* "l=1,m=-0.5": exact decimal values; a malformed list is a usage error. */
+static int parse_bake(const char *arg, Bake **bake, int n)
+{
+	char *s = arena_strndup(arg, strlen(arg));
+	for (char *tok = strtok(s, ","); tok; tok = strtok(NULL, ",")) {
+		char *eq = strchr(tok, '=');
+		const char *v = eq ? eq + 1 : "";
+		int neg = *v == '-';
+		Rat r;
+		if (!eq || eq == tok || !rat_from_decimal(v + neg, strlen(v + neg), &r) || !v[neg] ||
+		    strspn(v + neg, "0123456789.eE+-") != strlen(v + neg)) {
+			fprintf(stderr, "eomgen: --bake takes NAME=NUMBER[,NAME=NUMBER...], not '%s'\n", tok);
+			exit(2);
+		}
+		*eq = 0;
+		Bake *nb = arena_alloc(sizeof *nb * (size_t)(n + 1));
+		if (n)
+			memcpy(nb, *bake, sizeof *nb * (size_t)n);
+		nb[n] = (Bake){tok, v, neg ? rat_neg(r) : r, 0};
+		*bake = nb;
+		n++;
+	}
+	return n;
+}
+
+/* A header name for #include "...": printable, without quotes or backslashes. */
+static void add_include(Str *s, const char *file)
+{
+	for (const char *c = file; *c; c++)
+		if (*c < 32 || *c > 126 || *c == '"' || *c == '\\') {
+			fprintf(stderr, "eomgen: --include: '%s' is not a plain header name\n", file);
+			exit(2);
+		}
+	if (!*file) {
+		fprintf(stderr, "eomgen: --include needs a header name\n");
+		exit(2);
+	}
+	str_printf(s, "#include \"%s\"\n", file);
 }
 
 static Eom copy_eom(const Eom *e)
@@ -60,7 +102,7 @@ static int write_registry(const char **paths, int n, const char *outdir, const c
 	const char **names = arena_alloc(sizeof *names * (size_t)(n ? n : 1));
 	for (int i = 0; i < n; i++) {
 		ex_init();
-		Model *m = read_model(paths[i]);
+		Model *m = read_model(paths[i], NULL, 0);
 		const char *base = strrchr(paths[i], '/');
 		base = base ? base + 1 : paths[i];
 		size_t len = strlen(base);
@@ -71,7 +113,7 @@ static int write_registry(const char **paths, int n, const char *outdir, const c
 			         m->name);
 		names[i] = m->name;
 	}
-	EmitOpts eo = {outdir, tmpldir, rt, 0};
+	EmitOpts eo = {outdir, tmpldir, rt, 0, ""};
 	emit_registry(names, n, &eo);
 	util_flush_warnings();
 	engine_free();
@@ -111,7 +153,9 @@ static int eomgen(int argc, char **argv)
 {
 	const char *model = NULL, *outdir = "generated", *tmpldir = EOMGEN_TEMPLATES;
 	const RealType *rt = &real_double;
-	int check = 0, dump = 0, registry = 0, nmodels = 0;
+	int check = 0, dump = 0, registry = 0, nmodels = 0, nbake = 0;
+	Bake *bake = NULL;
+	Str includes = {0};
 	unsigned time_limit = 60;
 	const char **models = arena_alloc(sizeof *models * (size_t)argc);
 	for (int i = 1; i < argc; i++) {
@@ -136,6 +180,15 @@ static int eomgen(int argc, char **argv)
 				time_limit = (unsigned)v;
 			else
 				util_max_memory = (size_t)v << 20;
+		} else if (!strcmp(a, "--bake") || !strcmp(a, "--include")) {
+			if (i + 1 == argc) {
+				fprintf(stderr, "eomgen: %s needs a value\n", a);
+				usage(2);
+			}
+			if (!strcmp(a, "--bake"))
+				nbake = parse_bake(argv[++i], &bake, nbake);
+			else
+				add_include(&includes, argv[++i]);
 		} else if (!strcmp(a, "-o") || !strcmp(a, "--templates") || !strcmp(a, "--real")) {
 			if (i + 1 == argc) {
 				fprintf(stderr, "eomgen: %s needs a value\n", a);
@@ -173,7 +226,7 @@ static int eomgen(int argc, char **argv)
 	model = models[0];
 
 	ex_init();
-	Model *m = read_model(model);
+	Model *m = read_model(model, bake, nbake);
 	phase(dump, "read");
 	Eom lag, tmt;
 	lagrange_derive(m, &lag);
@@ -200,7 +253,7 @@ static int eomgen(int argc, char **argv)
 		        "run eomgen --check for the table", differ);
 	Node *T, *V;
 	lagrange_energy(m, &T, &V);
-	EmitOpts eo = {outdir, tmpldir, rt, dump};
+	EmitOpts eo = {outdir, tmpldir, rt, dump, includes.buf ? includes.buf : ""};
 	emit_model(m, &clag, &ctmt, canon(T), canon(V), &eo);
 	phase(dump, "emit");
 	util_flush_warnings();

@@ -614,6 +614,14 @@ static Decl *grow_decls(Decl *d, int n, int *cap)
 	return nd;
 }
 
+static Bake *baked(Model *m, const Tok *t)
+{
+	for (int i = 0; i < m->nbake; i++)
+		if (strlen(m->bake[i].name) == (size_t)t->len && !memcmp(m->bake[i].name, t->s, (size_t)t->len))
+			return &m->bake[i];
+	return NULL;
+}
+
 static void declarations(Parser *ps, const Tok *kw)
 {
 	Model *m = ps->m;
@@ -630,7 +638,8 @@ static void declarations(Parser *ps, const Tok *kw)
 		fatal_at(peek(ps)->loc, "expected a %s name but found %s", what, describe(peek(ps)));
 	while (peek(ps)->kind == TK_IDENT) {
 		Tok *t = next(ps);
-		Name *n = declare(ps, t, kind, what);
+		Bake *bk = cls == SYM_P ? baked(m, t) : NULL;
+		Name *n = declare(ps, t, bk ? N_LET : kind, what);
 		Decl d = {0};
 		d.loc = t->loc;
 		if (is_punct(peek(ps), '=')) {
@@ -640,7 +649,10 @@ static void declarations(Parser *ps, const Tok *kw)
 			d.init = constant_value(v, vl);
 			d.has_init = 1;
 		}
-		if (cls == SYM_Q) {
+		if (bk) {
+			n->node = ex_num(bk->value);
+			bk->used = 1;
+		} else if (cls == SYM_Q) {
 			d.sym = ex_symbol(n->name, SYM_Q, m->nq);
 			Str dn = {0};
 			str_printf(&dn, "%s_dot", n->name);
@@ -657,7 +669,8 @@ static void declarations(Parser *ps, const Tok *kw)
 			m->u = grow_decls(m->u, m->nu, &ps->capu);
 			m->u[m->nu++] = d;
 		}
-		n->index = d.sym;
+		if (!bk)
+			n->index = d.sym;
 		if (is_punct(peek(ps), ','))
 			next(ps);
 	}
@@ -930,9 +943,11 @@ static void warn_unused(const Model *m)
 			warn_at(m->u[i].loc, "input '%s' is never used", ex_sym_info(m->u[i].sym)->name);
 }
 
-Model *read_model_text(const char *path, const char *text, size_t len)
+Model *read_model_text(const char *path, const char *text, size_t len, Bake *bake, int nbake)
 {
 	Model *m = arena_alloc(sizeof *m);
+	m->bake = bake;
+	m->nbake = nbake;
 	m->src = (Source){arena_strndup(path, strlen(path)), text, len};
 	Loc whole = {&m->src, 1, 1};
 	util_blame = whole;
@@ -976,12 +991,18 @@ Model *read_model_text(const char *path, const char *text, size_t len)
 	for (int i = 0; i < m->nq; i++)
 		if (!m->force[i])
 			m->force[i] = ex_int(0);
+	for (int i = 0; i < nbake; i++)
+		if (!bake[i].used) {
+			fprintf(stderr, "eomgen: --bake: model '%s' has no parameter '%s'\n", m->name,
+			        bake[i].name);
+			exit(2);
+		}
 	warn_unused(m);
 	util_blame = m->name_loc;
 	return m;
 }
 
-Model *read_model(const char *path)
+Model *read_model(const char *path, Bake *bake, int nbake)
 {
 	size_t len;
 	char *text = read_file(path, &len);
@@ -990,5 +1011,5 @@ Model *read_model(const char *path)
 		*s = (Source){path, "", 0};
 		fatal_at((Loc){s, 0, 0}, "cannot read the model file");
 	}
-	return read_model_text(path, text, len);
+	return read_model_text(path, text, len, bake, nbake);
 }

@@ -306,11 +306,11 @@ void out_stage(PendingFile *pf, const char *dir, const char *name, const Str *co
 	staged[nstaged++] = tmp.buf;
 	FILE *f = fopen(tmp.buf, "wb");
 	if (!f)
-		fatal("cannot write '%s': %s", tmp.buf, strerror(errno));
+		fatal("cannot write '%s': %s", fin.buf, strerror(errno));
 	size_t n = content->len ? fwrite(content->buf, 1, content->len, f) : 0;
 	if (n != content->len || fclose(f) != 0) {
 		remove(tmp.buf);
-		fatal("cannot write '%s': %s", tmp.buf, strerror(errno));
+		fatal("cannot write '%s': %s", fin.buf, strerror(errno));
 	}
 }
 

@@ -9,8 +9,10 @@
  * Coordinates q: q[0] alpha, q[1] beta
  * Parameters  p: p[0] l, p[1] m, p[2] M, p[3] g, p[4] gamma
  * Inputs      u: u[0] Qa, u[1] Qb
+ * Baked parameters (constants in the code, not in p): none
  */
 
+#define BIPED_REAL double
 #define BIPED_NQ 2
 #define BIPED_NP 5
 #define BIPED_NU 2
@@ -20,6 +22,7 @@
 #define BIPED_Q_INIT { 0.0, 0.0 }
 #define BIPED_P_DEFAULTS { 1.0, 5.0, 10.0, 9.81, 0.05 }
 #define BIPED_U_DEFAULTS { 0.0, 0.0 }
+#define BIPED_BAKED ""
 
 /* M: NQ*NQ, row-major. */
 void biped_tmt_mass(const double *q, const double *p, double *M);

@@ -9,8 +9,10 @@
  * Coordinates q: q[0] s, q[1] theta
  * Parameters  p: p[0] mc, p[1] mp, p[2] l, p[3] g, p[4] b, p[5] c
  * Inputs      u: u[0] push
+ * Baked parameters (constants in the code, not in p): none
  */
 
+#define CARTPOLE_REAL double
 #define CARTPOLE_NQ 2
 #define CARTPOLE_NP 6
 #define CARTPOLE_NU 1
@@ -20,6 +22,7 @@
 #define CARTPOLE_Q_INIT { 0.0, 3.0 }
 #define CARTPOLE_P_DEFAULTS { 1.0, 0.2, 0.6, 9.81, 0.1, 0.01 }
 #define CARTPOLE_U_DEFAULTS { 0.0 }
+#define CARTPOLE_BAKED ""
 
 /* M: NQ*NQ, row-major. */
 void cartpole_tmt_mass(const double *q, const double *p, double *M);

@@ -9,8 +9,10 @@
  * Coordinates q: q[0] th1, q[1] th2, q[2] th3, q[3] th4
  * Parameters  p: p[0] l, p[1] m, p[2] g
  * Inputs      u: none
+ * Baked parameters (constants in the code, not in p): none
  */
 
+#define CHAIN4_REAL double
 #define CHAIN4_NQ 4
 #define CHAIN4_NP 3
 #define CHAIN4_NU 0
@@ -20,6 +22,7 @@
 #define CHAIN4_Q_INIT { 0.5, 0.3, -0.2, 0.4 }
 #define CHAIN4_P_DEFAULTS { 0.5, 0.4, 9.81 }
 #define CHAIN4_U_DEFAULTS { 0 }
+#define CHAIN4_BAKED ""
 
 /* M: NQ*NQ, row-major. */
 void chain4_tmt_mass(const double *q, const double *p, double *M);

@@ -9,8 +9,10 @@
  * Coordinates q: q[0] theta
  * Parameters  p: p[0] m, p[1] L, p[2] g
  * Inputs      u: none
+ * Baked parameters (constants in the code, not in p): none
  */
 
+#define PENDULUM_REAL double
 #define PENDULUM_NQ 1
 #define PENDULUM_NP 3
 #define PENDULUM_NU 0
@@ -20,6 +22,7 @@
 #define PENDULUM_Q_INIT { 0.1 }
 #define PENDULUM_P_DEFAULTS { 1.0, 1.0, 9.81 }
 #define PENDULUM_U_DEFAULTS { 0 }
+#define PENDULUM_BAKED ""
 
 /* M: NQ*NQ, row-major. */
 void pendulum_tmt_mass(const double *q, const double *p, double *M);

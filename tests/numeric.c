@@ -150,7 +150,7 @@ int main(int argc, char **argv)
 	}
 	int points = argc > 2 ? atoi(argv[2]) : 100;
 	ex_init();
-	Model *m = read_model(argv[1]);
+	Model *m = read_model(argv[1], NULL, 0);
 	int n = m->nq, ns = ex_nsyms();
 	if (n != XCAT3(MODEL_UPPER, _, NQ)) {
 		fprintf(stderr, "FAIL: the model has %d coordinates, the generated code %d\n", n,

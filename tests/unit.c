@@ -42,7 +42,7 @@ static Node **parse(const char **exprs, int n)
 	for (int i = 0; i < n; i++)
 		str_printf(&s, "body e%d mass 1\n  x = %s\n  y = 0\n", i, exprs[i]);
 	ex_init();
-	model = read_model_text("unit", s.buf, s.len);
+	model = read_model_text("unit", s.buf, s.len, NULL, 0);
 	Node **out = arena_alloc(sizeof *out * (size_t)n);
 	for (int i = 0; i < n; i++)
 		out[i] = model->bodies[i].x;

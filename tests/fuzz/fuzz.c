@@ -17,7 +17,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
 static void generate(const char *text, size_t size)
 {
 	ex_init();
-	Model *m = read_model_text("fuzz.model", text, size);
+	Model *m = read_model_text("fuzz.model", text, size, NULL, 0);
 	Eom lag, tmt;
 	lagrange_derive(m, &lag);
 	tmt_derive(m, &tmt);
