@@ -38,3 +38,24 @@ time_gen "$D/chain50.model" 10
 echo
 echo "operations of the emitted code"
 for m in models/*.model "$D/chain20.model" "$D/chain50.model"; do ops "$m"; done
+
+echo
+echo "firmware loop (runtime/firmware/fw_step.c with the biped) for a Cortex-M4, -O2"
+if command -v arm-none-eabi-gcc >/dev/null 2>&1; then
+	M4="-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16"
+	for real in float double; do
+		d=$D/fw_$real
+		mkdir -p "$d"
+		"$B/eomgen" --real $real models/biped.model -o "$d" >/dev/null
+		(cd "$d" && arm-none-eabi-gcc -std=c99 -O2 $M4 -fstack-usage -I. -c "$OLDPWD/runtime/firmware/fw_step.c" biped_lagrange.c) || continue
+		set -- $(arm-none-eabi-size "$d/fw_step.o" "$d/biped_lagrange.o" | awk 'NR > 1 { t += $1; dd += $2; b += $3 } END { print t, dd, b }')
+		# the deepest call chain: fw_step -> accel -> the larger of mass and forces
+		stack=$(awk -F'\t' '{ split($1, a, ":"); s[a[4]] = $2 }
+			END { m = s["biped_lagrange_mass"]; f = s["biped_lagrange_forces"];
+			      print s["fw_step"] + s["accel"] + (m > f ? m : f) }' "$d"/*.su)
+		printf '  %-6s .text %5d  .data %d  .bss %d   worst stack %d bytes (fw_step + accel + forces)\n' \
+			"$real" "$1" "$2" "$3" "$stack"
+	done
+else
+	echo "  skipped: arm-none-eabi-gcc not installed (apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi)"
+fi

@@ -49,6 +49,10 @@ cases() { # name command...
 
 upper() { echo "$1" | tr 'a-z' 'A-Z'; }
 
+STRICT="-std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Wshadow -Wcast-qual -Werror"
+M4="-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16"
+ARMCC=arm-none-eabi-gcc
+
 # ---- the expression engine ----
 if $CC $CFLAGS tests/unit.c "$B/libeomgen.a" -lm -o "$T/bin/unit"; then
 	cases unit "$T/bin/unit"
@@ -66,15 +70,19 @@ for m in models/*.model tests/models/*.model; do
 	"$B/eomgen" --check "$m" >"$T/$n.check" 2>&1
 	result $? "symbolic-check-$n" "$(tail -n 1 "$T/$n.check")"
 
+	# Strict builds of everything eomgen emits, double and float, with gcc and clang.
+	mkdir -p "$T/float"
+	"$B/eomgen" --real float "$m" -o "$T/float" >/dev/null 2>&1
 	st=0
 	for cc in gcc clang; do
 		command -v $cc >/dev/null 2>&1 || continue
-		for f in lagrange tmt; do
-			$cc -std=c99 -Wall -Wextra -pedantic -Werror -c "$T/gen/${n}_$f.c" \
-				-o "$T/${n}_$f.$cc.o" 2>>"$T/$n.strict.log" || st=1
+		for dir in "$T/gen" "$T/float"; do
+			for f in lagrange tmt energy; do
+				$cc $STRICT -c "$dir/${n}_$f.c" -o "$T/${n}_$f.$cc.o" 2>>"$T/$n.strict.log" || st=1
+			done
 		done
 	done
-	result $st "strict-c99-$n" "$(head -n 5 "$T/$n.strict.log" 2>/dev/null)"
+	result $st "strict-builds-$n" "$(head -n 5 "$T/$n.strict.log" 2>/dev/null)"
 
 	# The two files differ only where the method is named.
 	for f in c h; do
@@ -93,6 +101,82 @@ for m in models/*.model tests/models/*.model; do
 		result $? "independent-derivation-$n" "$(tail -n 3 "$T/$n.numeric.log")"
 	else
 		result 1 "independent-derivation-$n" "$(head -n 5 "$T/$n.numeric.log")"
+	fi
+done
+
+# ---- firmware: float against double, the Cortex-M4, the firmware-style loop ----
+for m in models/*.model; do
+	n=$(basename "$m" .model)
+	R=""
+	for f in lagrange_mass lagrange_forces tmt_mass tmt_forces; do R="$R -D${n}_$f=f_${n}_$f"; done
+	if $CC $CFLAGS $R -c "$T/float/${n}_lagrange.c" -o "$T/f_${n}_l.o" &&
+		$CC $CFLAGS $R -c "$T/float/${n}_tmt.c" -o "$T/f_${n}_t.o" &&
+		$CC $CFLAGS -DMODEL="$n" -DMODEL_UPPER="$(upper "$n")" -DMODEL_STR="\"$n\"" \
+			-include "$T/gen/${n}_lagrange.h" -include "$T/gen/${n}_tmt.h" tests/float_check.c \
+			"$T/gen/${n}_lagrange.c" "$T/gen/${n}_tmt.c" "$T/f_${n}_l.o" "$T/f_${n}_t.o" -lm \
+			-o "$T/bin/float_$n" 2>"$T/$n.float.log"; then
+		"$T/bin/float_$n" >>"$T/$n.float.log" 2>&1
+		st=$?
+		sed 's/^/  /' "$T/$n.float.log" >&2
+		result $st "float-agrees-with-double-$n" "$(tail -n 2 "$T/$n.float.log")"
+	else
+		result 1 "float-agrees-with-double-$n" "$(head -n 5 "$T/$n.float.log")"
+	fi
+done
+
+if command -v $ARMCC >/dev/null 2>&1; then
+	mkdir -p "$T/m4"
+	# Objects may reference math functions and, for double on a single-precision FPU, the
+	# compiler's own arithmetic helpers (__aeabi_d*); no writable data at all.
+	allowed='^(sinf?|cosf?|tanf?|expf?|logf?|sqrtf?|powf?|__aeabi_[a-z0-9]+)$'
+	for m in models/*.model; do
+		n=$(basename "$m" .model)
+		st=0
+		for dir in "$T/gen" "$T/float"; do
+			for f in lagrange tmt energy; do
+				o="$T/m4/${n}_$f.$(basename "$dir").o"
+				if ! $ARMCC $STRICT $M4 -O2 -c "$dir/${n}_$f.c" -o "$o" 2>>"$T/m4/$n.log"; then
+					st=1
+					continue
+				fi
+				bad=$(arm-none-eabi-nm -u "$o" | awk '{print $2}' | grep -Ev "$allowed")
+				[ -z "$bad" ] || { st=1; echo "  $o references: $bad" >&2; }
+				data=$(arm-none-eabi-nm "$o" | awk '$2 ~ /^[DdBbCc]$/')
+				[ -z "$data" ] || { st=1; echo "  $o has writable data: $data" >&2; }
+				set -- $(arm-none-eabi-size "$o" | tail -n 1)
+				[ "$2" = 0 ] && [ "$3" = 0 ] || { st=1; echo "  $o: .data $2, .bss $3" >&2; }
+			done
+		done
+		result $st "cortex-m4-$n" "$(head -n 5 "$T/m4/$n.log" 2>/dev/null)"
+	done
+	st=0
+	for dir in "$T/gen" "$T/float"; do
+		$ARMCC $STRICT $M4 -O2 -I"$dir" -c runtime/firmware/fw_step.c -o "$T/m4/fw_step.o" \
+			2>>"$T/m4/fw.log" || st=1
+		bad=$(arm-none-eabi-nm -u "$T/m4/fw_step.o" | awk '{print $2}' |
+			grep -Ev "$allowed|^biped_lagrange_(mass|forces)$")
+		[ -z "$bad" ] || { st=1; echo "  fw_step.o references: $bad" >&2; }
+	done
+	result $st cortex-m4-firmware-loop "$(head -n 5 "$T/m4/fw.log" 2>/dev/null)"
+else
+	skipped cortex-m4 "arm-none-eabi-gcc not installed: apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi"
+fi
+
+# The firmware loop on the host, double and float, against CVODE.
+"$B/eomsim" biped --q0 0.05,-0.1 --qd0 0.2,-0.3 --method lagrange --rtol 1e-12 --atol 1e-14 \
+	--csv "$T/fw_cvode.csv" --quiet >/dev/null
+for v in gen float; do
+	tol=1e-8
+	[ $v = float ] && tol=1e-4
+	if $CC $CFLAGS -I"$T/$v" runtime/firmware/fw_step.c runtime/firmware/host_main.c \
+		"$T/$v/biped_lagrange.c" -lm -o "$T/bin/fw_host_$v" 2>"$T/fw_$v.log" &&
+		"$T/bin/fw_host_$v" 1 0.001 0.05 -0.1 0.2 -0.3 >"$T/fw_$v.out" 2>>"$T/fw_$v.log"; then
+		tail -n 1 "$T/fw_cvode.csv" | tr ',' ' ' | cut -d' ' -f2-5 | paste -d' ' - "$T/fw_$v.out" |
+			awk -v tol=$tol -v v=$v '{ m = 0; for (i = 1; i <= 4; i++) { d = $i - $(i + 4); if (d < 0) d = -d; if (d > m) m = d }
+				printf "  firmware loop (%s) against CVODE at t = 1: %.3g\n", v, m > "/dev/stderr"; exit !(m < tol) }'
+		result $? "firmware-loop-vs-cvode-$v"
+	else
+		result 1 "firmware-loop-vs-cvode-$v" "$(head -n 5 "$T/fw_$v.log")"
 	fi
 done
 
@@ -246,6 +330,51 @@ st=$?
 [ "$st" = 1 ] && grep -q "unknown placeholder '{{NO_SUCH_PLACEHOLDER}}'" "$T/tmpl.err" &&
 	snapshot "$T/keep" | cmp -s - "$T/keep.sum"
 result $? failed-emission-keeps-folder "exit $st: $(head -n 1 "$T/tmpl.err")"
+
+# ---- user templates: their own banner and a naming prefix, without touching the generator ----
+rm -rf "$T/mytmpl" "$T/myout" && cp -r templates "$T/mytmpl" && mkdir -p "$T/myout"
+for f in method.h.in method.c.in; do
+	sed -e 's|{{BANNER}}|/* Copyright ACME Robotics. Licensed under the ACME firmware license. */|' \
+		-e 's/{{PREFIX}}_mass/acme_{{PREFIX}}_mass/; s/{{PREFIX}}_forces/acme_{{PREFIX}}_forces/' \
+		"templates/$f" >"$T/mytmpl/$f"
+done
+"$B/eomgen" models/biped.model -o "$T/myout" --templates "$T/mytmpl" --include stdint.h >"$T/myout.log" 2>&1 &&
+	grep -q "Copyright ACME Robotics" "$T/myout/biped_tmt.c" &&
+	grep -q "^void acme_biped_lagrange_mass(const double \*q" "$T/myout/biped_lagrange.c" &&
+	grep -q '#include "stdint.h"' "$T/myout/biped_lagrange.h" &&
+	! grep -q "Generated by eomgen" "$T/myout/biped_lagrange.c" &&
+	$CC $STRICT -c "$T/myout/biped_lagrange.c" -o "$T/myout/l.o" 2>>"$T/myout.log"
+result $? user-templates "$(tail -n 3 "$T/myout.log")"
+
+# ---- baked parameters: fewer parameters, fewer operations, the same values ----
+mkdir -p "$T/baked"
+"$B/eomgen" models/biped.model --bake l=1,m=5 -o "$T/baked" >"$T/baked.log" 2>&1 &&
+	grep -q '#define BIPED_NP 3' "$T/baked/biped_lagrange.h" &&
+	grep -q '#define BIPED_P_NAMES { "M", "g", "gamma" }' "$T/baked/biped_lagrange.h" &&
+	grep -q '#define BIPED_BAKED "l=1,m=5"' "$T/baked/biped_lagrange.h" &&
+	grep -q 'Baked parameters (constants in the code, not in p): l = 1, m = 5' "$T/baked/biped_tmt.h"
+st=$?
+if [ $st = 0 ]; then
+	R=""
+	for f in lagrange_mass lagrange_forces tmt_mass tmt_forces; do R="$R -Dbiped_$f=baked_biped_$f"; done
+	$CC $CFLAGS $R -c "$T/baked/biped_lagrange.c" -o "$T/baked/l.o" &&
+		$CC $CFLAGS -Iruntime -I"$T/gen" tests/baked_check.c "$T/gen/biped_lagrange.c" \
+			"$T/baked/l.o" -lm -o "$T/bin/baked_check" 2>>"$T/baked.log" &&
+		"$T/bin/baked_check" >>"$T/baked.log" 2>&1
+	st=$?
+	sed 's/^/  /' "$T/baked.log" >&2
+fi
+result $st baked-parameters "$(tail -n 3 "$T/baked.log")"
+bad_bake() { # name args...
+	name=$1
+	shift
+	"$B/eomgen" models/biped.model "$@" -o "$T/baked" >/dev/null 2>"$T/bake.err"
+	result $([ $? = 2 ] && echo 0 || echo 1) "eomgen-rejects-$name" "$(head -n 1 "$T/bake.err")"
+}
+bad_bake bake-unknown --bake lx=1
+bad_bake bake-syntax --bake l
+bad_bake bake-number --bake l=1x
+bad_bake include-quote --include 'a"b.h'
 
 # ---- make gen with one bad model among several: says which, keeps every generated file ----
 cp tests/bad/unknown_name.model "$T/tree/models/aa_bad.model"
