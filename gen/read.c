@@ -450,6 +450,10 @@ static Node *primary(Parser *ps)
 				fatal_at(t->loc, "dot() of an expression that already holds a velocity");
 			return diff_time(a);
 		}
+		if (a->kind == EX_NUM && ((fn == FN_SQRT && a->num.num < 0) ||
+		                          (fn == FN_LOG && a->num.num <= 0)))
+			fatal_at(t->loc, "%s of the constant %g is not a real number", fn_names[fn],
+			         rat_to_double(a->num));
 		return ex_fn((FnKind)fn, a);
 	}
 	Name *n = lookup(ps, t->s, t->len);

@@ -68,9 +68,11 @@ static int failed(RtSim *sim, const char *call, int flag)
 	size_t len = strlen(sim->error);
 	if (len)    /* the right-hand side said why */
 		snprintf(sim->error + len, sizeof sim->error - len, " [%s: %s]", call, name);
-	else
-		snprintf(sim->error, sizeof sim->error, "%s failed with %s at t = %.17g", call, name,
-		         sim->t);
+	else {
+		char msg[128];
+		snprintf(msg, sizeof msg, "%s failed with %s", call, name);
+		rt_describe_state(sim, sim->t, sim->x, msg);
+	}
 	free(name);
 	return -1;
 }

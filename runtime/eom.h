@@ -87,6 +87,9 @@ void rt_sim_free(RtSim *sim);
  * step can be retried smaller), or -1 when M is not positive definite (message in sim->error). */
 int rt_rhs(RtSim *sim, double t, const double *x, double *xdot);
 
+/* sim->error = msg, the method, the time and every coordinate and velocity by name. */
+void rt_describe_state(RtSim *sim, double t, const double *x, const char *msg);
+
 /* Whether this build has CVODE. */
 int rt_have_cvode(void);
 

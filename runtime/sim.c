@@ -55,7 +55,7 @@ void rt_cholesky_solve(int n, const double *L, double *b)
 }
 
 /* "t = 0.5, alpha = 0.1, beta = -0.2, alpha_dot = 0, beta_dot = 1" into sim->error after msg. */
-static void describe_state(RtSim *sim, double t, const double *x, const char *msg)
+void rt_describe_state(RtSim *sim, double t, const double *x, const char *msg)
 {
 	const RtModel *m = sim->model;
 	size_t len = (size_t)snprintf(sim->error, sizeof sim->error, "%s (%s) at t = %.17g", msg,
@@ -79,7 +79,7 @@ int rt_rhs(RtSim *sim, double t, const double *x, double *xdot)
 		char msg[128];
 		snprintf(msg, sizeof msg, "the mass matrix is not positive definite (pivot %d, %s)", bad,
 		         sim->model->q_names[bad - 1]);
-		describe_state(sim, t, x, msg);
+		rt_describe_state(sim, t, x, msg);
 		return -1;
 	}
 	rt_cholesky_solve(nq, M, F);
@@ -112,14 +112,14 @@ int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const
 	memcpy(sim->x + m->nq, qd0, sizeof(double) * (size_t)m->nq);
 	for (int i = 0; i < sim->n; i++)
 		if (!isfinite(sim->x[i])) {
-			describe_state(sim, 0, sim->x, "the initial state is not finite");
+			rt_describe_state(sim, 0, sim->x, "the initial state is not finite");
 			return -1;
 		}
 	double *k = sim->work + m->nq * m->nq + m->nq;
 	int r = rt_rhs(sim, 0, sim->x, k);
 	if (r) {
 		if (r > 0)
-			describe_state(sim, 0, sim->x, "the accelerations are not finite");
+			rt_describe_state(sim, 0, sim->x, "the accelerations are not finite");
 		return -1;
 	}
 	if (opt->integrator == RT_CVODE)
@@ -160,7 +160,7 @@ static int rk4_advance(RtSim *sim, double tout)
 		r = r ? r : rt_rhs(sim, t + h, y, k4);
 		if (r) {
 			if (r > 0)
-				describe_state(sim, t, x, "the state or its derivative is not finite");
+				rt_describe_state(sim, t, x, "the state or its derivative is not finite");
 			return -1;
 		}
 		for (int i = 0; i < n; i++)
@@ -179,7 +179,7 @@ int rt_sim_advance(RtSim *sim, double tout)
 	int r = sim->opt.integrator == RT_CVODE ? rt_cvode_advance(sim, tout) : rk4_advance(sim, tout);
 	for (int i = 0; i < sim->n && !r; i++)
 		if (!isfinite(sim->x[i])) {
-			describe_state(sim, sim->t, sim->x, "the state is not finite");
+			rt_describe_state(sim, sim->t, sim->x, "the state is not finite");
 			r = -1;
 		}
 	return r;
