@@ -389,6 +389,20 @@ static Pair *scratch(int n)
 	return arena_alloc((size_t)(n > 0 ? n : 1) * sizeof(Pair));
 }
 
+/* Order pairs by base and add up the numbers of equal bases; returns how many remain. */
+static int merge_pairs(Pair *p, int np)
+{
+	qsort(p, (size_t)np, sizeof *p, pair_order);
+	int w = 0;
+	for (int i = 0; i < np; i++) {
+		if (w && p[w - 1].base == p[i].base)
+			p[w - 1].c = rat_add(p[w - 1].c, p[i].c);
+		else
+			p[w++] = p[i];
+	}
+	return w;
+}
+
 static Node *split_coef(Node *t, Rat *c)
 {
 	if (t->kind == EX_MUL && t->args[0]->kind == EX_NUM) {
@@ -422,14 +436,7 @@ Node *ex_addv(Node **args, int n)
 			np++;
 		}
 	}
-	qsort(p, (size_t)np, sizeof *p, pair_order);
-	int w = 0;
-	for (int i = 0; i < np; i++) {
-		if (w && p[w - 1].base == p[i].base)
-			p[w - 1].c = rat_add(p[w - 1].c, p[i].c);
-		else
-			p[w++] = p[i];
-	}
+	int w = merge_pairs(p, np);
 	Node *buf[64];
 	Node **out = w + 1 > 64 ? arena_alloc((size_t)(w + 1) * sizeof *out) : buf;
 	int no = 0;
@@ -484,14 +491,7 @@ Node *ex_mulv(Node **args, int n)
 			np++;
 		}
 	}
-	qsort(p, (size_t)np, sizeof *p, pair_order);
-	int w = 0;
-	for (int i = 0; i < np; i++) {
-		if (w && p[w - 1].base == p[i].base)
-			p[w - 1].c = rat_add(p[w - 1].c, p[i].c);
-		else
-			p[w++] = p[i];
-	}
+	int w = merge_pairs(p, np);
 	Node *buf[64];
 	Node **out = w + 1 > 64 ? arena_alloc((size_t)(w + 1) * sizeof *out) : buf;
 	int no = 0;

@@ -38,6 +38,16 @@ static void expect_close(const char *what, double got, double want)
 		fprintf(stderr, "  %s: generated %.17g, by hand %.17g\n", what, got, want);
 }
 
+static void expect_cells(const char *what, const char *const *cells, const double *got,
+                         const double *want, int n)
+{
+	char name[96];
+	for (int i = 0; i < n; i++) {
+		snprintf(name, sizeof name, "%s %s", what, cells[i]);
+		expect_close(name, got[i], want[i]);
+	}
+}
+
 static void biped(void)
 {
 	typedef void (*MassFn)(const double *, const double *, double *);
@@ -65,28 +75,17 @@ static void biped(void)
 		double Qb1 = Qa - Mh * g * l * sin(al + gam) - (3 * g * l * m * sin(al + gam)) / 2 +
 		             (bed * bed * l * l * m * sin(al + be)) / 2;
 		double Qb2 = (m * sin(al + be) * ald * ald * l * l) / 2 + (g * m * sin(be - gam) * l) / 2 + Qb;
+		static const char *const cells[8] = {"M[0][0]", "M[0][1]", "M[1][0]", "M[1][1]",
+		                                     "F[0] (part a)", "F[1] (part a)",
+		                                     "F[0] (part b)", "F[1] (part b)"};
+		double want[8] = {M11, M12, M12, M22, F1, F2, Qb1, Qb2};
 		for (int method = 0; method < 2; method++) {
-			double M[4], F[2];
-			mass[method](q, p, M);
-			forces[method](q, qd, p, u, F);
-			const char *nm = method ? "tmt" : "lagrange";
-			char what[64];
-			snprintf(what, sizeof what, "biped %s M[0][0]", nm);
-			expect_close(what, M[0], M11);
-			snprintf(what, sizeof what, "biped %s M[0][1]", nm);
-			expect_close(what, M[1], M12);
-			snprintf(what, sizeof what, "biped %s M[1][0]", nm);
-			expect_close(what, M[2], M12);
-			snprintf(what, sizeof what, "biped %s M[1][1]", nm);
-			expect_close(what, M[3], M22);
-			snprintf(what, sizeof what, "biped %s F[0] (part a)", nm);
-			expect_close(what, F[0], F1);
-			snprintf(what, sizeof what, "biped %s F[1] (part a)", nm);
-			expect_close(what, F[1], F2);
-			snprintf(what, sizeof what, "biped %s F[0] (part b)", nm);
-			expect_close(what, F[0], Qb1);
-			snprintf(what, sizeof what, "biped %s F[1] (part b)", nm);
-			expect_close(what, F[1], Qb2);
+			double got[8];
+			mass[method](q, p, got);
+			forces[method](q, qd, p, u, got + 4);
+			got[6] = got[4];
+			got[7] = got[5];
+			expect_cells(method ? "biped tmt" : "biped lagrange", cells, got, want, 8);
 		}
 	}
 }
@@ -107,24 +106,14 @@ static void elastic(void)
 		double r = q[0], th = q[1], rd = qd[0], thd = qd[1];
 		double Fr = m * r * thd * thd + m * g * cos(th) - kk * (r - L0) - c * rd;
 		double Fth = -2 * m * r * rd * thd - m * g * r * sin(th);
+		static const char *const cells[6] = {"M[0][0]", "M[0][1]", "M[1][0]", "M[1][1]", "F[r]",
+		                                     "F[theta]"};
+		double want[6] = {m, 0, 0, m * r * r, Fr, Fth};
 		for (int method = 0; method < 2; method++) {
-			double M[4], F[2];
-			mass[method](q, p, M);
-			forces[method](q, qd, p, NULL, F);
-			const char *nm = method ? "elastic tmt" : "elastic lagrange";
-			char what[64];
-			snprintf(what, sizeof what, "%s M[0][0]", nm);
-			expect_close(what, M[0], m);
-			snprintf(what, sizeof what, "%s M[0][1]", nm);
-			expect_close(what, M[1], 0);
-			snprintf(what, sizeof what, "%s M[1][0]", nm);
-			expect_close(what, M[2], 0);
-			snprintf(what, sizeof what, "%s M[1][1]", nm);
-			expect_close(what, M[3], m * r * r);
-			snprintf(what, sizeof what, "%s F[r]", nm);
-			expect_close(what, F[0], Fr);
-			snprintf(what, sizeof what, "%s F[theta]", nm);
-			expect_close(what, F[1], Fth);
+			double got[6];
+			mass[method](q, p, got);
+			forces[method](q, qd, p, NULL, got + 4);
+			expect_cells(method ? "elastic tmt" : "elastic lagrange", cells, got, want, 6);
 		}
 	}
 }

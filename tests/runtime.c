@@ -12,24 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-static int failures;
-
-#define EXPECT(cond, ...)                                                                        \
-	do {                                                                                     \
-		if (!(cond)) {                                                                   \
-			fprintf(stderr, "  %s:%d: ", __FILE__, __LINE__);                        \
-			fprintf(stderr, __VA_ARGS__);                                            \
-			fputc('\n', stderr);                                                     \
-			failures++;                                                              \
-		}                                                                                \
-	} while (0)
-
-static void run(const char *name, void (*fn)(void))
-{
-	int before = failures;
-	fn();
-	printf("%s %s\n", failures == before ? "ok" : "not ok", name);
-}
+#include "check.h"
 
 static void skip(const char *name, const char *why)
 {
