@@ -585,6 +585,98 @@ static Node *coef_term(Rat c, Mono *m)
 
 static void memo_set(Node *e, Poly *p);
 
+typedef struct {
+	Rat c;
+	Mono *m;
+} CoefTerm;
+
+/* m / v^k; v's exponent in m is at least k > 0. */
+static Mono *mono_divide(Mono *m, Node *v, int64_t k)
+{
+	Factor buf[32];
+	Factor *f = m->n > 32 ? arena_alloc(sizeof *f * (size_t)m->n) : buf;
+	int n = 0;
+	for (int i = 0; i < m->n; i++) {
+		f[n] = m->f[i];
+		if (f[n].v == v)
+			f[n].e -= k;
+		if (f[n].e)
+			n++;
+	}
+	return mono_intern(f, n);
+}
+
+static int64_t exponent_of(const Mono *m, const Node *v)
+{
+	for (int i = 0; i < m->n; i++)
+		if (m->f[i].v == v)
+			return m->f[i].e;
+	return 0;
+}
+
+#define FACTOR_MAX_TERMS 2000
+
+/*
+ * sum c_i m_i as a node, factored for evaluation: a variable that every term holds is pulled out
+ * (to its smallest power), otherwise the variable that most terms hold splits the sum as
+ * v*(...) + (...), recursively.  Shared sub-sums are then shared nodes.  The node expands back to
+ * exactly this sum, so the form stays one per polynomial.
+ */
+static Node *factor_sum(CoefTerm *t, int n)
+{
+	if (n == 1)
+		return coef_term(t[0].c, t[0].m);
+	Node *best = NULL;
+	int best_count = 1;
+	if (n <= FACTOR_MAX_TERMS)
+		for (int i = 0; i < n; i++)
+			for (int k = 0; k < t[i].m->n; k++) {
+				Node *v = t[i].m->f[k].v;
+				if (t[i].m->f[k].e <= 0)
+					continue;
+				int seen = 0;
+				for (int j = 0; j < i && !seen; j++)
+					seen = exponent_of(t[j].m, v) > 0;
+				if (seen)
+					continue;
+				int count = 0;
+				for (int j = i; j < n; j++)
+					count += exponent_of(t[j].m, v) > 0;
+				if (count > best_count || (count == best_count && best && v->id < best->id)) {
+					best = v;
+					best_count = count;
+				}
+			}
+	if (!best) {
+		Node **terms = arena_alloc(sizeof *terms * (size_t)n);
+		for (int i = 0; i < n; i++)
+			terms[i] = coef_term(t[i].c, t[i].m);
+		return ex_raw(EX_ADD, 0, terms, n);
+	}
+	CoefTerm *with = arena_alloc(sizeof *with * (size_t)n), *rest = arena_alloc(sizeof *rest * (size_t)n);
+	int nw = 0, nr = 0;
+	int64_t k = INT64_MAX;
+	for (int i = 0; i < n; i++) {
+		int64_t e = exponent_of(t[i].m, best);
+		if (e > 0 && e < k)
+			k = e;
+	}
+	if (best_count < n)
+		k = 1;
+	for (int i = 0; i < n; i++) {
+		if (exponent_of(t[i].m, best) > 0)
+			with[nw++] = (CoefTerm){t[i].c, mono_divide(t[i].m, best, k)};
+		else
+			rest[nr++] = t[i];
+	}
+	Node *args[2] = {mono_node(mono_var(best, k)), factor_sum(with, nw)};
+	Node *prod = ex_raw(EX_MUL, 0, args, 2);
+	if (!nr)
+		return prod;
+	Node *sum[2] = {prod, factor_sum(rest, nr)};
+	return ex_raw(EX_ADD, 0, sum, 2);
+}
+
 /* Terms sharing a trig factor are grouped: (sum of c*m) * trig. */
 static Node *poly_node(Poly *p)
 {
@@ -595,17 +687,17 @@ static Node *poly_node(Poly *p)
 		return p->node;
 	}
 	Node **groups = arena_alloc(sizeof *groups * (size_t)p->n);
-	Node **terms = malloc(sizeof *terms * (size_t)p->n);
+	CoefTerm *terms = malloc(sizeof *terms * (size_t)p->n);
 	if (!terms)
 		fatal("out of memory");
 	int ng = 0;
 	for (int i = 0; i < p->n;) {
 		int j = i, nt = 0;
 		while (j < p->n && p->t[j].arg == p->t[i].arg && p->t[j].trig == p->t[i].trig) {
-			terms[nt++] = coef_term(p->t[j].c, p->t[j].m);
+			terms[nt++] = (CoefTerm){p->t[j].c, p->t[j].m};
 			j++;
 		}
-		Node *coef = ex_raw(EX_ADD, 0, terms, nt);
+		Node *coef = factor_sum(terms, nt);
 		if (p->t[i].trig == TRIG_NONE) {
 			groups[ng++] = coef;
 		} else {

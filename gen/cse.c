@@ -37,9 +37,17 @@ static void print_num(Cse *c, Rat r)
 	print_real(c->out, c->rt, v);
 }
 
+static int is_leaf(const Node *e)
+{
+	return e->kind == EX_NUM || e->kind == EX_SYM;
+}
+
+/* Shared nodes get temporaries, but a scaled leaf (-q[2], 0.5*p[1]) is cheaper to repeat. */
 static int needs_temp(const Cse *c, const Node *e)
 {
-	if (e->kind == EX_NUM || e->kind == EX_SYM)
+	if (is_leaf(e))
+		return 0;
+	if (e->kind == EX_MUL && e->nargs == 2 && e->args[0]->kind == EX_NUM && is_leaf(e->args[1]))
 		return 0;
 	if (e->kind == EX_FN || (e->kind == EX_POW && !(e->args[1]->kind == EX_NUM &&
 	                                                e->args[1]->num.den == 1)))

@@ -3,15 +3,13 @@
 
 #include <math.h>
 
-/* energy: 8 additions, 25 multiplications, 0 divisions, 3 function calls */
+/* energy: 8 additions, 22 multiplications, 0 divisions, 3 function calls */
 void biped_energy(const double *q, const double *qd, const double *p, double *TV)
 {
 	const double t0 = p[0]*p[0];
-	const double t1 = qd[0]*qd[0];
-	const double t2 = cos(q[0] + q[1]);
-	const double t3 = p[0]*p[1]*p[3];
-	const double t4 = cos(q[0] + p[4]);
-	const double t5 = cos(q[1] - p[4]);
-	TV[0] = 0.16666666666666666*qd[1]*qd[1]*t0*p[1] + 0.6666666666666666*t1*t0*p[1] + 0.5*t1*t0*p[2] + 0.5*qd[0]*qd[1]*t0*p[1]*t2;
-	TV[1] = (p[0]*p[2]*p[3] + 1.5*t3)*t4 - 0.5*t3*t5;
+	const double t1 = cos(q[0] + q[1]);
+	const double t2 = cos(q[0] + p[4]);
+	const double t3 = cos(q[1] - p[4]);
+	TV[0] = t0*(qd[0]*qd[0]*(0.6666666666666666*p[1] + 0.5*p[2]) + 0.16666666666666666*qd[1]*qd[1]*p[1]) + 0.5*qd[0]*qd[1]*t0*p[1]*t1;
+	TV[1] = p[0]*p[3]*(p[2] + 1.5*p[1])*t2 - 0.5*p[0]*p[1]*p[3]*t3;
 }

@@ -10,7 +10,7 @@ void biped_lagrange_mass(const double *q, const double *p, double *M)
 	const double t1 = t0*p[1];
 	const double t2 = cos(q[0] + q[1]);
 	const double t3 = 0.5*t1*t2;
-	M[0] = 1.3333333333333333*t1 + t0*p[2];
+	M[0] = t0*(1.3333333333333333*p[1] + p[2]);
 	M[1] = t3;
 	M[2] = t3;
 	M[3] = 0.3333333333333333*t1;
@@ -20,11 +20,10 @@ void biped_lagrange_mass(const double *q, const double *p, double *M)
 void biped_lagrange_forces(const double *q, const double *qd, const double *p,
         const double *u, double *F)
 {
-	const double t0 = p[0]*p[1]*p[3];
-	const double t1 = sin(q[0] + p[4]);
-	const double t2 = p[0]*p[0];
-	const double t3 = sin(q[0] + q[1]);
-	const double t4 = sin(q[1] - p[4]);
-	F[0] = u[0] + (p[0]*p[2]*p[3] + 1.5*t0)*t1 + 0.5*qd[1]*qd[1]*t2*p[1]*t3;
-	F[1] = u[1] - 0.5*t0*t4 + 0.5*qd[0]*qd[0]*t2*p[1]*t3;
+	const double t0 = sin(q[0] + p[4]);
+	const double t1 = p[0]*p[0];
+	const double t2 = sin(q[0] + q[1]);
+	const double t3 = sin(q[1] - p[4]);
+	F[0] = u[0] + p[0]*p[3]*(p[2] + 1.5*p[1])*t0 + 0.5*qd[1]*qd[1]*t1*p[1]*t2;
+	F[1] = u[1] - 0.5*p[0]*p[1]*p[3]*t3 + 0.5*qd[0]*qd[0]*t1*p[1]*t2;
 }

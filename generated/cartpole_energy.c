@@ -3,11 +3,10 @@
 
 #include <math.h>
 
-/* energy: 3 additions, 19 multiplications, 0 divisions, 1 function calls */
+/* energy: 3 additions, 18 multiplications, 0 divisions, 1 function calls */
 void cartpole_energy(const double *q, const double *qd, const double *p, double *TV)
 {
-	const double t0 = qd[0]*qd[0];
-	const double t1 = cos(q[1]);
-	TV[0] = 0.16666666666666666*qd[1]*qd[1]*p[1]*p[2]*p[2] + 0.5*t0*p[0] + 0.5*t0*p[1] + 0.5*qd[0]*qd[1]*p[1]*p[2]*t1;
-	TV[1] = -0.5*p[1]*p[2]*p[3]*t1;
+	const double t0 = cos(q[1]);
+	TV[0] = qd[0]*qd[0]*(0.5*p[0] + 0.5*p[1]) + 0.16666666666666666*qd[1]*qd[1]*p[1]*p[2]*p[2] + 0.5*qd[0]*qd[1]*p[1]*p[2]*t0;
+	TV[1] = -0.5*p[1]*p[2]*p[3]*t0;
 }

@@ -3,23 +3,21 @@
 
 #include <math.h>
 
-/* energy: 18 additions, 57 multiplications, 0 divisions, 10 function calls */
+/* energy: 18 additions, 51 multiplications, 0 divisions, 10 function calls */
 void chain4_energy(const double *q, const double *qd, const double *p, double *TV)
 {
 	const double t0 = p[0]*p[0];
 	const double t1 = cos(q[0] - q[1]);
-	const double t2 = -q[2];
-	const double t3 = cos(q[0] + t2);
-	const double t4 = -q[3];
-	const double t5 = cos(q[0] + t4);
-	const double t6 = cos(q[1] + t2);
-	const double t7 = cos(q[1] + t4);
-	const double t8 = cos(q[2] + t4);
-	const double t9 = p[0]*p[1]*p[2];
-	const double t10 = cos(q[0]);
-	const double t11 = cos(q[1]);
-	const double t12 = cos(q[2]);
-	const double t13 = cos(q[3]);
-	TV[0] = 1.1666666666666667*qd[1]*qd[1]*t0*p[1] + 0.6666666666666666*qd[2]*qd[2]*t0*p[1] + 0.16666666666666666*qd[3]*qd[3]*t0*p[1] + 1.6666666666666667*qd[0]*qd[0]*t0*p[1] + 2.5*qd[0]*qd[1]*t0*p[1]*t1 + 1.5*qd[0]*qd[2]*t0*p[1]*t3 + 0.5*qd[0]*qd[3]*t0*p[1]*t5 + 1.5*qd[1]*qd[2]*t0*p[1]*t6 + 0.5*qd[1]*qd[3]*t0*p[1]*t7 + 0.5*qd[2]*qd[3]*t0*p[1]*t8;
-	TV[1] = -3.5*t9*t10 - 2.5*t9*t11 - 1.5*t9*t12 - 0.5*t9*t13;
+	const double t2 = cos(q[0] - q[2]);
+	const double t3 = cos(q[0] - q[3]);
+	const double t4 = cos(q[1] - q[2]);
+	const double t5 = cos(q[1] - q[3]);
+	const double t6 = cos(q[2] - q[3]);
+	const double t7 = p[0]*p[1]*p[2];
+	const double t8 = cos(q[0]);
+	const double t9 = cos(q[1]);
+	const double t10 = cos(q[2]);
+	const double t11 = cos(q[3]);
+	TV[0] = t0*p[1]*(1.1666666666666667*qd[1]*qd[1] + 0.6666666666666666*qd[2]*qd[2] + 0.16666666666666666*qd[3]*qd[3] + 1.6666666666666667*qd[0]*qd[0]) + 2.5*qd[0]*qd[1]*t0*p[1]*t1 + 1.5*qd[0]*qd[2]*t0*p[1]*t2 + 0.5*qd[0]*qd[3]*t0*p[1]*t3 + 1.5*qd[1]*qd[2]*t0*p[1]*t4 + 0.5*qd[1]*qd[3]*t0*p[1]*t5 + 0.5*qd[2]*qd[3]*t0*p[1]*t6;
+	TV[1] = -3.5*t7*t8 - 2.5*t7*t9 - 1.5*t7*t10 - 0.5*t7*t11;
 }
