@@ -29,7 +29,7 @@ LIB_SRC   = $(filter-out gen/main.c,$(GEN_SRC))
 TEMPLATES = $(wildcard templates/*.in)
 MODELS    = $(wildcard models/*.model)
 NAMES     = $(MODELS:models/%.model=%)
-GEN_C     = $(foreach n,$(NAMES),generated/$(n)_lagrange.c generated/$(n)_tmt.c generated/$(n)_energy.c)
+GEN_C     = $(foreach n,$(NAMES),generated/$(n)_lagrange.c generated/$(n)_tmt.c generated/$(n)_model.c)
 GEN_OUT   = $(GEN_C) generated/eom_models.c
 
 RT_SRC    = runtime/sim.c runtime/cvode.c
@@ -64,7 +64,7 @@ $(B)/libeomgen.a: $(LIB_OBJ)
 
 # One model's files, when it or the generator changed.  A failing model keeps its old files.
 generated/%_lagrange.c generated/%_lagrange.h generated/%_tmt.c generated/%_tmt.h \
-generated/%_energy.c generated/%_energy.h: models/%.model $(B)/eomgen $(TEMPLATES)
+generated/%_model.c generated/%_model.h: models/%.model $(B)/eomgen $(TEMPLATES)
 	$(B)/eomgen $< -o generated
 
 generated/eom_models.c: $(MODELS) $(B)/eomgen $(TEMPLATES)
@@ -77,7 +77,7 @@ gen: $(B)/eomgen
 	done; \
 	for f in generated/*_lagrange.c; do \
 		n=$$(basename $$f _lagrange.c); [ -f models/$$n.model ] || \
-		rm -f generated/$${n}_lagrange.[ch] generated/$${n}_tmt.[ch] generated/$${n}_energy.[ch]; \
+		rm -f generated/$${n}_lagrange.[ch] generated/$${n}_tmt.[ch] generated/$${n}_model.[ch]; \
 	done; \
 	$(B)/eomgen --registry -o generated $(MODELS) || status=1; exit $$status
 
@@ -115,7 +115,8 @@ $(B)/eomsim: $(B)/rt/eomsim.o $(B)/libeomrt.a
 
 run: $(B)/eomsim
 	@mkdir -p $(B)/run
-	$(B)/eomsim biped --csv $(B)/run/biped.csv --plot $(B)/run/biped.png
+	$(B)/eomsim biped --csv $(B)/run/biped.csv --plot $(B)/run/biped.png \
+		--strip $(B)/run/biped_strip.png
 
 clean:
 	rm -rf $(B)

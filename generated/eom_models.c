@@ -5,7 +5,7 @@
 
 #include "biped_lagrange.h"
 #include "biped_tmt.h"
-#include "biped_energy.h"
+#include "biped_model.h"
 
 static const char *const biped_q_names[] = BIPED_Q_NAMES;
 static const char *const biped_p_names[] = BIPED_P_NAMES;
@@ -13,6 +13,7 @@ static const char *const biped_u_names[] = BIPED_U_NAMES;
 static const double biped_q_init[] = BIPED_Q_INIT;
 static const double biped_p_defaults[] = BIPED_P_DEFAULTS;
 static const double biped_u_defaults[] = BIPED_U_DEFAULTS;
+static const char *const biped_body_names[] = BIPED_BODY_NAMES;
 
 static const RtModel biped_model = {
 	"biped",
@@ -24,11 +25,14 @@ static const RtModel biped_model = {
 		{"tmt", biped_tmt_mass, biped_tmt_forces},
 	},
 	biped_energy,
+	BIPED_NBODIES,
+	biped_body_names,
+	biped_positions,
 };
 
 #include "cartpole_lagrange.h"
 #include "cartpole_tmt.h"
-#include "cartpole_energy.h"
+#include "cartpole_model.h"
 
 static const char *const cartpole_q_names[] = CARTPOLE_Q_NAMES;
 static const char *const cartpole_p_names[] = CARTPOLE_P_NAMES;
@@ -36,6 +40,7 @@ static const char *const cartpole_u_names[] = CARTPOLE_U_NAMES;
 static const double cartpole_q_init[] = CARTPOLE_Q_INIT;
 static const double cartpole_p_defaults[] = CARTPOLE_P_DEFAULTS;
 static const double cartpole_u_defaults[] = CARTPOLE_U_DEFAULTS;
+static const char *const cartpole_body_names[] = CARTPOLE_BODY_NAMES;
 
 static const RtModel cartpole_model = {
 	"cartpole",
@@ -47,11 +52,14 @@ static const RtModel cartpole_model = {
 		{"tmt", cartpole_tmt_mass, cartpole_tmt_forces},
 	},
 	cartpole_energy,
+	CARTPOLE_NBODIES,
+	cartpole_body_names,
+	cartpole_positions,
 };
 
 #include "chain4_lagrange.h"
 #include "chain4_tmt.h"
-#include "chain4_energy.h"
+#include "chain4_model.h"
 
 static const char *const chain4_q_names[] = CHAIN4_Q_NAMES;
 static const char *const chain4_p_names[] = CHAIN4_P_NAMES;
@@ -59,6 +67,7 @@ static const char *const chain4_u_names[] = CHAIN4_U_NAMES;
 static const double chain4_q_init[] = CHAIN4_Q_INIT;
 static const double chain4_p_defaults[] = CHAIN4_P_DEFAULTS;
 static const double chain4_u_defaults[] = CHAIN4_U_DEFAULTS;
+static const char *const chain4_body_names[] = CHAIN4_BODY_NAMES;
 
 static const RtModel chain4_model = {
 	"chain4",
@@ -70,11 +79,14 @@ static const RtModel chain4_model = {
 		{"tmt", chain4_tmt_mass, chain4_tmt_forces},
 	},
 	chain4_energy,
+	CHAIN4_NBODIES,
+	chain4_body_names,
+	chain4_positions,
 };
 
 #include "pendulum_lagrange.h"
 #include "pendulum_tmt.h"
-#include "pendulum_energy.h"
+#include "pendulum_model.h"
 
 static const char *const pendulum_q_names[] = PENDULUM_Q_NAMES;
 static const char *const pendulum_p_names[] = PENDULUM_P_NAMES;
@@ -82,6 +94,7 @@ static const char *const pendulum_u_names[] = PENDULUM_U_NAMES;
 static const double pendulum_q_init[] = PENDULUM_Q_INIT;
 static const double pendulum_p_defaults[] = PENDULUM_P_DEFAULTS;
 static const double pendulum_u_defaults[] = PENDULUM_U_DEFAULTS;
+static const char *const pendulum_body_names[] = PENDULUM_BODY_NAMES;
 
 static const RtModel pendulum_model = {
 	"pendulum",
@@ -93,6 +106,9 @@ static const RtModel pendulum_model = {
 		{"tmt", pendulum_tmt_mass, pendulum_tmt_forces},
 	},
 	pendulum_energy,
+	PENDULUM_NBODIES,
+	pendulum_body_names,
+	pendulum_positions,
 };
 
 const RtModel *const rt_models[] = {

@@ -13,6 +13,7 @@ typedef void (*RtMassFn)(const double *q, const double *p, double *M);
 typedef void (*RtForcesFn)(const double *q, const double *qd, const double *p, const double *u,
                            double *F);
 typedef void (*RtEnergyFn)(const double *q, const double *qd, const double *p, double *TV);
+typedef void (*RtPositionsFn)(const double *q, const double *p, double *xy);
 
 enum { RT_LAGRANGE, RT_TMT, RT_NMETHODS };
 
@@ -29,6 +30,9 @@ typedef struct {
 	const double *q_init, *p_defaults, *u_defaults;
 	RtMethod methods[RT_NMETHODS];
 	RtEnergyFn energy;
+	int nbodies;
+	const char *const *body_names;
+	RtPositionsFn positions;    /* the bodies' centres of mass, x and y of each */
 } RtModel;
 
 /* NULL-terminated, in the order of models/. */

@@ -19,9 +19,11 @@ typedef struct {
 	double t_end, every;
 	double *q0, *qd0, *p, *u;
 	RtOptions opt;
-	const char *csv, *plot;
+	const char *csv, *plot, *strip;
 	int quiet;
 } Run;
+
+#define STRIP_FRAMES 8
 
 static void usage(FILE *f)
 {
@@ -37,6 +39,7 @@ static void usage(FILE *f)
 	      "  --step H                     RK4 step (default min(every, 1e-3))\n"
 	      "  --csv FILE                   write t,q,qd,T,V rows (with both: FILE and FILE_tmt)\n"
 	      "  --plot FILE.png              draw q, qd and T+V of every method with gnuplot\n"
+	      "  --strip FILE.png             a strip of stick figures through the bodies' centres\n"
 	      "  --quiet                      only the summary\n"
 	      "  --list                       the models of this build\n", f);
 }
@@ -145,7 +148,7 @@ static void parse(Run *r, int argc, char **argv)
 		}
 		static const char *const valued[] = {"--method", "--t-end", "--every", "--q0", "--qd0",
 		                                     "--set", "--integrator", "--rtol", "--atol",
-		                                     "--step", "--csv", "--plot", "--lmm", NULL};
+		                                     "--step", "--csv", "--plot", "--strip", "--lmm", NULL};
 		int known = 0;
 		for (int k = 0; valued[k]; k++)
 			known |= !strcmp(a, valued[k]);
@@ -178,6 +181,8 @@ static void parse(Run *r, int argc, char **argv)
 			r->csv = v;
 		else if (!strcmp(a, "--plot"))
 			r->plot = v;
+		else if (!strcmp(a, "--strip"))
+			r->strip = v;
 		else if (!strcmp(a, "--lmm")) {
 			if (strcmp(v, "adams") && strcmp(v, "bdf"))
 				die("--lmm takes adams or bdf, not '%s'%s", v, "");
@@ -358,6 +363,54 @@ static int plot(const Run *r, char *const *csvs)
 	return 0;
 }
 
+/* Stick figures: a polyline from the origin through the bodies' centres of mass, one frame per
+ * snapshot, side by side; xy holds STRIP_FRAMES frames of 2 * nbodies values. */
+static int strip(const Run *r, const double *xy, const double *times, int nframes)
+{
+	const RtModel *m = r->model;
+	int nb = m->nbodies;
+	double lo = 0, hi = 0, ylo = 0, yhi = 0;
+	for (int k = 0; k < nframes * nb; k++) {
+		lo = fmin(lo, xy[2 * k]);
+		hi = fmax(hi, xy[2 * k]);
+		ylo = fmin(ylo, xy[2 * k + 1]);
+		yhi = fmax(yhi, xy[2 * k + 1]);
+	}
+	double gap = (hi - lo) * 1.3 + 0.1 * (yhi - ylo) + 1e-9;
+	if (system("command -v gnuplot >/dev/null 2>&1") != 0) {
+		fprintf(stderr, "eomsim: no strip: gnuplot is not installed (apt-get install gnuplot-nox)\n");
+		return 0;
+	}
+	FILE *g = popen("gnuplot", "w");
+	if (!g) {
+		fprintf(stderr, "eomsim: cannot run gnuplot: %s\n", strerror(errno));
+		return -1;
+	}
+	fprintf(g, "set terminal png size 1200,360\nset output '%s'\nset termoption noenhanced\n",
+	        r->strip);
+	fprintf(g, "set size ratio -1\nunset key\nunset ytics\nunset xtics\n");
+	fprintf(g, "set title '%s (%s): origin and centres of mass, %d snapshots'\n", m->name,
+	        m->methods[r->methods[0]].name, nframes);
+	for (int f = 0; f < nframes; f++)
+		fprintf(g, "set label %d 't = %.3g' at %.17g,%.17g center\n", f + 1, times[f],
+		        f * gap, ylo - 0.14 * (yhi - ylo + 1e-9));
+	fprintf(g, "set yrange [%.17g:%.17g]\n", ylo - 0.25 * (yhi - ylo + 1e-9),
+	        yhi + 0.1 * (yhi - ylo + 1e-9));
+	fprintf(g, "plot '-' with linespoints lw 2 pt 7 ps 1.2\n");
+	for (int f = 0; f < nframes; f++) {
+		fprintf(g, "%.17g 0\n", f * gap);
+		for (int b = 0; b < nb; b++)
+			fprintf(g, "%.17g %.17g\n", f * gap + xy[2 * (f * nb + b)], xy[2 * (f * nb + b) + 1]);
+		fputs("\n", g);
+	}
+	fputs("e\n", g);
+	if (pclose(g) != 0) {
+		fprintf(stderr, "eomsim: gnuplot failed on %s\n", r->strip);
+		return -1;
+	}
+	return 0;
+}
+
 static void print_state(const RtModel *m, const char *label, const double *x)
 {
 	printf("final state (%s):%*s", label, (int)(9 - strlen(label)), "");
@@ -414,6 +467,9 @@ int main(int argc, char **argv)
 	if ((double)nout * r.every < r.t_end * (1 - 1e-12))
 		nout++;
 	long print_every = nout > 10 ? nout / 10 : 1;
+	int nframes = 0;
+	double *frames = r.strip ? calloc((size_t)(STRIP_FRAMES * 2 * m->nbodies), sizeof *frames) : NULL;
+	double frame_t[STRIP_FRAMES];
 	double maxdiff = 0, maxdiff_t = 0;
 	int failed = 0;
 	double t_done = 0;
@@ -438,6 +494,11 @@ int main(int argc, char **argv)
 		if (failed)
 			break;
 		t_done = t;
+		if (frames && nframes < STRIP_FRAMES &&
+		    k == (long)((double)nframes * (double)nout / (STRIP_FRAMES - 1) + 0.5)) {
+			m->positions(sims[0].x, r.p, frames + 2 * m->nbodies * nframes);
+			frame_t[nframes++] = t;
+		}
 		double d = 0;
 		if (nm == 2)
 			for (int i = 0; i < n; i++)
@@ -460,8 +521,10 @@ int main(int argc, char **argv)
 	for (int j = 0; j < nm; j++)
 		if (csvs[j] && csv_close(&csv[j], !failed, t_done))
 			status = 1;
-	if (failed)
+	if (failed) {
+		free(frames);
 		return 1;
+	}
 	for (int j = 0; j < nm; j++)
 		print_state(m, m->methods[r.methods[j]].name, sims[j].x);
 	printf("energy drift (largest |T+V - E0| / max(|E0|, max T)):");
@@ -497,6 +560,13 @@ int main(int argc, char **argv)
 		else if (access(r.plot, F_OK) == 0)
 			printf("wrote %s\n", r.plot);
 	}
+	if (r.strip && !status) {
+		if (strip(&r, frames, frame_t, nframes))
+			status = 1;
+		else if (access(r.strip, F_OK) == 0)
+			printf("wrote %s\n", r.strip);
+	}
+	free(frames);
 	for (int j = 0; j < nm; j++) {
 		rt_sim_free(&sims[j]);
 		free(csvs[j]);

@@ -77,7 +77,7 @@ for m in models/*.model tests/models/*.model; do
 	for cc in gcc clang; do
 		command -v $cc >/dev/null 2>&1 || continue
 		for dir in "$T/gen" "$T/float"; do
-			for f in lagrange tmt energy; do
+			for f in lagrange tmt model; do
 				$cc $STRICT -c "$dir/${n}_$f.c" -o "$T/${n}_$f.$cc.o" 2>>"$T/$n.strict.log" || st=1
 			done
 		done
@@ -133,7 +133,7 @@ if command -v $ARMCC >/dev/null 2>&1; then
 		n=$(basename "$m" .model)
 		st=0
 		for dir in "$T/gen" "$T/float"; do
-			for f in lagrange tmt energy; do
+			for f in lagrange tmt model; do
 				o="$T/m4/${n}_$f.$(basename "$dir").o"
 				if ! $ARMCC $STRICT $M4 -O2 -c "$dir/${n}_$f.c" -o "$o" 2>>"$T/m4/$n.log"; then
 					st=1
@@ -271,6 +271,16 @@ bad_option() { # name expected-message args...
 	[ "$st" = 2 ] && grep -qF -- "$want" "$T/opt.err"
 	result $? "eomsim-rejects-$name" "exit $st: $(tail -n 1 "$T/opt.err")"
 }
+# Pictures, where gnuplot is installed: PNG files that gnuplot wrote.
+if command -v gnuplot >/dev/null 2>&1; then
+	rm -f "$T/p.png" "$T/s.png"
+	"$sim" biped --t-end 0.5 --plot "$T/p.png" --strip "$T/s.png" --quiet >"$T/plot.log" 2>&1 &&
+		[ "$(head -c 4 "$T/p.png" | tail -c 3)" = PNG ] && [ "$(head -c 4 "$T/s.png" | tail -c 3)" = PNG ]
+	result $? eomsim-pictures "$(tail -n 2 "$T/plot.log")"
+else
+	skipped eomsim-pictures "gnuplot not installed: apt-get install gnuplot-nox"
+fi
+
 bad_option unknown-model "no model 'bipd' in this build" bipd
 bad_option unknown-option "unknown option '--frobnicate'" biped --frobnicate
 bad_option unknown-name "no parameter or input 'lx'" biped --set lx=2

@@ -202,6 +202,23 @@ static void test_independent_biped(void)
 	}
 }
 
+/* The bodies' centres of mass, against the biped model's own formulas. */
+static void test_positions(void)
+{
+	const RtModel *m = model("biped");
+	double q[2] = {0.3, -0.4}, xy[6];
+	const double *p = m->p_defaults;
+	double l = p[0], g = p[4];
+	m->positions(q, p, xy);
+	double want[6] = {l / 2 * sin(q[0] + g), l / 2 * cos(q[0] + g), l * sin(q[0] + g),
+	                  l * cos(q[0] + g), l * sin(q[0] + g) + l / 2 * sin(q[1] - g),
+	                  l * cos(q[0] + g) - l / 2 * cos(q[1] - g)};
+	EXPECT(m->nbodies == 3 && !strcmp(m->body_names[2], "swing"), "biped has 3 bodies");
+	for (int i = 0; i < 6; i++)
+		EXPECT(fabs(xy[i] - want[i]) < 1e-15, "position %d: %.17g, by hand %.17g", i, xy[i],
+		       want[i]);
+}
+
 static void indefinite_mass(const double *q, const double *p, double *M)
 {
 	(void)p;
@@ -230,7 +247,7 @@ static void test_errors(void)
 	static const double zero[2] = {0, 0};
 	RtModel bad = {"bad", 2, 0, 0, qn, NULL, NULL, zero, zero, zero,
 	               {{"lagrange", indefinite_mass, some_forces}, {"tmt", indefinite_mass, some_forces}},
-	               no_energy};
+	               no_energy, 0, NULL, NULL};
 	RtSim s;
 	RtOptions r = rk4_opts(1e-2);
 	double q0[2] = {0.5, 0.25};
@@ -264,6 +281,7 @@ int main(void)
 	} else {
 		skip("cvode-runtime", "this build has no CVODE (SUNDIALS=0)");
 	}
+	run("body-positions", test_positions);
 	run("runtime-errors", test_errors);
 	return failures != 0;
 }
