@@ -202,11 +202,18 @@ mkdir -p "$T/again"
 result $? deterministic-output
 
 st=0
+mkdir -p "$T/reg"
+"$B/eomgen" --registry -o "$T/reg" models/*.model && cp "$T/reg/eom_models.c" "$T/gen/"
+expected=""
 for m in models/*.model; do
 	n=$(basename "$m" .model)
-	for f in lagrange.c lagrange.h tmt.c tmt.h; do
-		cmp -s "$T/gen/${n}_$f" "generated/${n}_$f" || { st=1; echo "  generated/${n}_$f is stale: run make gen" >&2; }
-	done
+	for f in lagrange.c lagrange.h tmt.c tmt.h model.c model.h; do expected="$expected ${n}_$f"; done
+done
+for f in $expected eom_models.c; do
+	cmp -s "$T/gen/$f" "generated/$f" || { st=1; echo "  generated/$f is stale or missing: run make gen" >&2; }
+done
+for f in generated/*; do
+	case " $expected eom_models.c " in *" $(basename "$f") "*) ;; *) st=1; echo "  $f belongs to no model" >&2 ;; esac
 done
 result $st generated-in-sync
 
