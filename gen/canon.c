@@ -23,77 +23,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* ---- a map from 64-bit keys to pointers, for interning and caches ---- */
-
-typedef struct {
-	uint64_t *key;
-	void **val;
-	uint32_t cap, count;
-} Map;
-
-static uint32_t hash64(uint64_t k)
-{
-	k ^= k >> 33;
-	k *= 0xff51afd7ed558ccdull;
-	k ^= k >> 33;
-	k *= 0xc4ceb9fe1a85ec53ull;
-	k ^= k >> 33;
-	return (uint32_t)k;
-}
-
-static void map_free(Map *m)
-{
-	free(m->key);
-	free(m->val);
-	memset(m, 0, sizeof *m);
-}
-
-static void map_grow(Map *m)
-{
-	uint32_t ncap = m->cap ? m->cap * 2 : 1u << 12;
-	uint64_t *nk = calloc(ncap, sizeof *nk);
-	void **nv = calloc(ncap, sizeof *nv);
-	if (!nk || !nv)
-		fatal("out of memory");
-	for (uint32_t i = 0; i < m->cap; i++) {
-		if (!m->val[i])
-			continue;
-		uint32_t j = hash64(m->key[i]) & (ncap - 1);
-		while (nv[j])
-			j = (j + 1) & (ncap - 1);
-		nk[j] = m->key[i];
-		nv[j] = m->val[i];
-	}
-	free(m->key);
-	free(m->val);
-	m->key = nk;
-	m->val = nv;
-	m->cap = ncap;
-}
-
-static void *map_get(const Map *m, uint64_t key)
-{
-	if (!m->cap)
-		return NULL;
-	for (uint32_t i = hash64(key) & (m->cap - 1); m->val[i]; i = (i + 1) & (m->cap - 1))
-		if (m->key[i] == key)
-			return m->val[i];
-	return NULL;
-}
-
-static void map_put(Map *m, uint64_t key, void *val)
-{
-	if ((m->count + 1) * 2 > m->cap)
-		map_grow(m);
-	uint32_t i = hash64(key) & (m->cap - 1);
-	while (m->val[i] && m->key[i] != key)
-		i = (i + 1) & (m->cap - 1);
-	if (!m->val[i])
-		m->count++;
-	m->key[i] = key;
-	m->val[i] = val;
-}
-
 /* ---- monomials ---- */
 
 typedef struct {
@@ -862,10 +791,10 @@ static Poly *to_poly(Node *e)
 
 void canon_reset(void)
 {
-	map_free(&mono_tab);
-	map_free(&lin_tab);
-	map_free(&mono_mul_cache);
-	map_free(&lin_cache);
+	map_clear(&mono_tab);
+	map_clear(&lin_tab);
+	map_clear(&mono_mul_cache);
+	map_clear(&lin_cache);
 	free(memo);
 	memo = NULL;
 	memo_cap = 0;

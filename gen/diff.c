@@ -3,70 +3,21 @@
  *
  * diff(e, s) is the partial derivative of e with respect to symbol s; diff_time(e) is the
  * derivative along the motion with velocities held fixed, sum_k de/dq_k qd_k: for a velocity-free
- * e that is de/dt, and for the momenta of Lagrange's equations it is (d2T/dqd dq) qd.  Results are memoised per
- * (node, variable), so differentiating a shared DAG costs its size, not the size of its tree.
+ * e that is de/dt, and for the momenta of Lagrange's equations it is (d2T/dqd dq) qd.  Results
+ * are memoised per (node, variable), so differentiating a shared DAG costs its size, not the
+ * size of its tree.
  */
 #include "eomgen.h"
 
 #include <assert.h>
-#include <stdlib.h>
 
 #define TIME (-1)
 
-typedef struct {
-	uint32_t id;
-	int var;
-	Node *val;
-} Memo;
+static Map memo;     /* (node id, variable) to the derivative */
 
-static Memo *memo;
-static uint32_t mcap, mcount;
-
-static uint32_t memo_hash(uint32_t id, int var)
+static uint64_t memo_key(const Node *e, int var)
 {
-	uint32_t h = id * 2654435761u ^ (uint32_t)(var + 7) * 40503u;
-	return h ^ (h >> 15);
-}
-
-static void memo_grow(void)
-{
-	uint32_t ncap = mcap ? mcap * 2 : 1u << 14;
-	Memo *nm = calloc(ncap, sizeof *nm);
-	if (!nm)
-		fatal("out of memory");
-	for (uint32_t i = 0; i < mcap; i++) {
-		if (!memo[i].val)
-			continue;
-		uint32_t j = memo_hash(memo[i].id, memo[i].var) & (ncap - 1);
-		while (nm[j].val)
-			j = (j + 1) & (ncap - 1);
-		nm[j] = memo[i];
-	}
-	free(memo);
-	memo = nm;
-	mcap = ncap;
-}
-
-static Node *memo_get(uint32_t id, int var)
-{
-	if (!mcap)
-		return NULL;
-	uint32_t i = memo_hash(id, var) & (mcap - 1);
-	for (; memo[i].val; i = (i + 1) & (mcap - 1))
-		if (memo[i].id == id && memo[i].var == var)
-			return memo[i].val;
-	return NULL;
-}
-
-static void memo_put(uint32_t id, int var, Node *val)
-{
-	if ((mcount + 1) * 2 > mcap)
-		memo_grow();
-	uint32_t i = memo_hash(id, var) & (mcap - 1);
-	while (memo[i].val)
-		i = (i + 1) & (mcap - 1);
-	memo[i] = (Memo){id, var, val};
-	mcount++;
+	return (uint64_t)e->id << 32 | (uint32_t)(var - TIME);
 }
 
 static Node *d(Node *e, int var);
@@ -149,10 +100,10 @@ static Node *d(Node *e, int var)
 {
 	if (e->kind == EX_NUM)
 		return ex_int(0);
-	Node *r = memo_get(e->id, var);
+	Node *r = map_get(&memo, memo_key(e, var));
 	if (!r) {
 		r = d_uncached(e, var);
-		memo_put(e->id, var, r);
+		map_put(&memo, memo_key(e, var), r);
 	}
 	return r;
 }
@@ -170,7 +121,5 @@ Node *diff_time(Node *e)
 
 void diff_reset(void)
 {
-	free(memo);
-	memo = NULL;
-	mcap = mcount = 0;
+	map_clear(&memo);
 }

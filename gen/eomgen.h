@@ -57,6 +57,17 @@ typedef struct {
 	size_t len, cap;
 } Str;
 
+/* 64-bit keys to non-NULL pointers; malloc'ed, emptied by map_clear. */
+typedef struct {
+	uint64_t *key;
+	void **val;
+	uint32_t cap, count;
+} Map;
+
+void *map_get(const Map *m, uint64_t key);
+void map_put(Map *m, uint64_t key, void *val);
+void map_clear(Map *m);
+
 void str_putc(Str *s, char c);
 void str_puts(Str *s, const char *t);
 void str_printf(Str *s, const char *fmt, ...) PRINTF(2, 3);

@@ -202,6 +202,71 @@ void fatal(const char *fmt, ...)
 	stop();
 }
 
+/* ---- a map from 64-bit keys to pointers (open addressing), for interning and caches ---- */
+
+static uint32_t hash64(uint64_t k)
+{
+	k ^= k >> 33;
+	k *= 0xff51afd7ed558ccdull;
+	k ^= k >> 33;
+	k *= 0xc4ceb9fe1a85ec53ull;
+	k ^= k >> 33;
+	return (uint32_t)k;
+}
+
+void map_clear(Map *m)
+{
+	free(m->key);
+	free(m->val);
+	memset(m, 0, sizeof *m);
+}
+
+static void map_grow(Map *m)
+{
+	uint32_t ncap = m->cap ? m->cap * 2 : 1u << 12;
+	uint64_t *nk = calloc(ncap, sizeof *nk);
+	void **nv = calloc(ncap, sizeof *nv);
+	if (!nk || !nv)
+		fatal("out of memory");
+	for (uint32_t i = 0; i < m->cap; i++) {
+		if (!m->val[i])
+			continue;
+		uint32_t j = hash64(m->key[i]) & (ncap - 1);
+		while (nv[j])
+			j = (j + 1) & (ncap - 1);
+		nk[j] = m->key[i];
+		nv[j] = m->val[i];
+	}
+	free(m->key);
+	free(m->val);
+	m->key = nk;
+	m->val = nv;
+	m->cap = ncap;
+}
+
+void *map_get(const Map *m, uint64_t key)
+{
+	if (!m->cap)
+		return NULL;
+	for (uint32_t i = hash64(key) & (m->cap - 1); m->val[i]; i = (i + 1) & (m->cap - 1))
+		if (m->key[i] == key)
+			return m->val[i];
+	return NULL;
+}
+
+void map_put(Map *m, uint64_t key, void *val)
+{
+	if ((m->count + 1) * 2 > m->cap)
+		map_grow(m);
+	uint32_t i = hash64(key) & (m->cap - 1);
+	while (m->val[i] && m->key[i] != key)
+		i = (i + 1) & (m->cap - 1);
+	if (!m->val[i])
+		m->count++;
+	m->key[i] = key;
+	m->val[i] = val;
+}
+
 /* ---- strings ---- */
 
 static void str_reserve(Str *s, size_t extra)
