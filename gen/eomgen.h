@@ -246,6 +246,7 @@ void lagrange_derive(const Model *m, Eom *out);
 void lagrange_energy(const Model *m, Node **kinetic, Node **potential);
 void tmt_derive(const Model *m, Eom *out);
 void eom_canon(Eom *e);     /* replace every cell by its canonical form */
+void eom_measure(Eom *e);   /* raw_size: the DAG nodes of all its cells */
 
 /* ---- check.c: cross-check ---- */
 

@@ -67,12 +67,18 @@ void lagrange_derive(const Model *m, Eom *out)
 		F = ex_sub(F, diff_time(p));
 		out->F[j] = F;
 	}
+	eom_measure(out);
+}
+
+void eom_measure(Eom *e)
+{
+	int n = e->n;
 	Node **all = arena_alloc(sizeof(Node *) * (size_t)(n * n + n));
 	for (int i = 0; i < n * n; i++)
-		all[i] = out->M[i];
+		all[i] = e->M[i];
 	for (int i = 0; i < n; i++)
-		all[n * n + i] = out->F[i];
-	out->raw_size = ex_size(all, n * n + n);
+		all[n * n + i] = e->F[i];
+	e->raw_size = ex_size(all, n * n + n);
 }
 
 void eom_canon(Eom *e)

@@ -86,10 +86,5 @@ void tmt_derive(const Model *m, Eom *out)
 		F = ex_sub(F, diff(m->potential, m->q[j].sym));
 		out->F[j] = F;
 	}
-	Node **all = arena_alloc(sizeof(Node *) * (size_t)(n * n + n));
-	for (int i = 0; i < n * n; i++)
-		all[i] = out->M[i];
-	for (int i = 0; i < n; i++)
-		all[n * n + i] = out->F[i];
-	out->raw_size = ex_size(all, n * n + n);
+	eom_measure(out);
 }

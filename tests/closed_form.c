@@ -18,15 +18,7 @@
 
 static int failures, checks;
 
-static uint64_t rng = 0x853c49e6748fea9bull;
-
-static double uniform(double lo, double hi)
-{
-	rng ^= rng << 13;
-	rng ^= rng >> 7;
-	rng ^= rng << 17;
-	return lo + (hi - lo) * (double)(rng >> 11) / 9007199254740992.0;
-}
+#include "random.h"
 
 static void expect_close(const char *what, double got, double want)
 {

@@ -30,15 +30,7 @@ void XCAT3(f_, MODEL, _tmt_mass)(const float *q, const float *p, float *M);
 void XCAT3(f_, MODEL, _tmt_forces)(const float *q, const float *qd, const float *p,
                                    const float *u, float *F);
 
-static uint64_t rng = 0x9e3779b97f4a7c15ull;
-
-static double uniform(double lo, double hi)
-{
-	rng ^= rng << 13;
-	rng ^= rng >> 7;
-	rng ^= rng << 17;
-	return lo + (hi - lo) * (double)(rng >> 11) / 9007199254740992.0;
-}
+#include "random.h"
 
 static double worst_of(const double *d, const float *f, int n)
 {

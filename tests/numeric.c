@@ -127,15 +127,7 @@ static HD at(Node *e)
 	return heval(e);
 }
 
-static uint64_t rng = 88172645463325252ull;
-
-static double uniform(double lo, double hi)
-{
-	rng ^= rng << 13;
-	rng ^= rng >> 7;
-	rng ^= rng << 17;
-	return lo + (hi - lo) * (double)(rng >> 11) / 9007199254740992.0;
-}
+#include "random.h"
 
 typedef struct {
 	Node *x, *mass, *f0, *f1;  /* coordinate, its mass entry, applied force (f0 + gravity part) */

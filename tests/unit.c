@@ -37,15 +37,7 @@ static Node *parse1(const char *e)
 	return parse(&e, 1)[0];
 }
 
-static uint64_t rng = 0x2545f4914f6cdd1dull;
-
-static double uniform(double lo, double hi)
-{
-	rng ^= rng << 13;
-	rng ^= rng >> 7;
-	rng ^= rng << 17;
-	return lo + (hi - lo) * (double)(rng >> 11) / 9007199254740992.0;
-}
+#include "random.h"
 
 /* A random point, with parameters and coordinates positive so that log and sqrt are defined. */
 static void point(double *v)
