@@ -32,6 +32,7 @@ static NORETURN void usage(int status)
 	      "  --time-limit S     stop with an error after S seconds (default 60; 0: none)\n"
 	      "  --max-memory MIB   stop with an error past MIB MiB of expressions (default 3072)\n"
 	      "  -d                 print the size of the DAG after each phase\n"
+	      "  -dd                and every cell of M and F in canonical form\n"
 	      "  -h, --help         this text\n", f);
 	exit(status);
 }
@@ -85,6 +86,20 @@ static Eom copy_eom(const Eom *e)
 	memcpy(c.M, e->M, sizeof(Node *) * n * n);
 	memcpy(c.F, e->F, sizeof(Node *) * n);
 	return c;
+}
+
+static void dump_cells(const Model *m, const Eom *e)
+{
+	for (int i = 0; i < e->n * e->n + e->n; i++) {
+		int r = i < e->n * e->n ? i / e->n : i - e->n * e->n;
+		if (i < e->n * e->n)
+			fprintf(stderr, "M[%s,%s] = ", ex_sym_info(m->q[r].sym)->name,
+			        ex_sym_info(m->q[i % e->n].sym)->name);
+		else
+			fprintf(stderr, "F[%s] = ", ex_sym_info(m->q[r].sym)->name);
+		ex_print(stderr, i < e->n * e->n ? e->M[i] : e->F[r]);
+		fputc('\n', stderr);
+	}
 }
 
 static void phase(int dump, const char *name)
@@ -166,6 +181,8 @@ static int eomgen(int argc, char **argv)
 			check = 1;
 		else if (!strcmp(a, "-d"))
 			dump = 1;
+		else if (!strcmp(a, "-dd"))
+			dump = 2;
 		else if (!strcmp(a, "--registry"))
 			registry = 1;
 		else if (!strcmp(a, "--time-limit") || !strcmp(a, "--max-memory")) {
@@ -237,6 +254,8 @@ static int eomgen(int argc, char **argv)
 	eom_canon(&clag);
 	eom_canon(&ctmt);
 	phase(dump, "canon");
+	if (dump > 1)
+		dump_cells(m, &clag);
 
 	FILE *table = check ? stdout : fopen("/dev/null", "w");
 	if (!table)
