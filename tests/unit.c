@@ -196,6 +196,60 @@ static void test_canon_identities(void)
 	free(flat);
 }
 
+/* A random trig polynomial in the model's symbols: a few terms k * monomial * sin or cos of a
+ * small integer combination of a, b, c and k, written as text so the reader builds it. */
+static void random_poly(Str *s)
+{
+	static const char *const vars[] = {"a", "b", "c", "k", "w", "dot(a)"};
+	int terms = 1 + (int)uniform(0, 3);
+	for (int t = 0; t < terms; t++) {
+		str_printf(s, "%s%d", t ? " + " : "", (int)uniform(-3, 4));
+		int nf = (int)uniform(0, 3);
+		for (int f = 0; f < nf; f++)
+			str_printf(s, "*%s^%d", vars[(int)uniform(0, 5)], 1 + (int)uniform(0, 2));
+		if (uniform(0, 1) < 0.7)
+			str_printf(s, "*%s(%d*a + %d*b + %d*k + %d*pi/2)", uniform(0, 1) < 0.5 ? "sin" : "cos",
+			           (int)uniform(-2, 3), (int)uniform(-2, 3), (int)uniform(-1, 2),
+			           (int)uniform(-3, 4));
+	}
+}
+
+/* Equal trig polynomials reached by different routes must be one node: distributivity,
+ * the binomial square, and the angle sum of two random linear arguments. */
+static void test_canon_unique_random(void)
+{
+	for (int round = 0; round < 60; round++) {
+		Str A = {0}, B = {0}, C = {0};
+		random_poly(&A);
+		random_poly(&B);
+		random_poly(&C);
+		int i = (int)uniform(-2, 3), j = (int)uniform(-2, 3);
+		Str e[8] = {{0}};
+		str_printf(&e[0], "(%s)*((%s) + (%s))", A.buf, B.buf, C.buf);
+		str_printf(&e[1], "(%s)*(%s) + (%s)*(%s)", A.buf, B.buf, A.buf, C.buf);
+		str_printf(&e[2], "((%s) + (%s))^2", A.buf, B.buf);
+		str_printf(&e[3], "(%s)^2 + 2*(%s)*(%s) + (%s)^2", A.buf, A.buf, B.buf, B.buf);
+		str_printf(&e[4], "sin(%d*a + b - %d*c)*(%s)", i, j, C.buf);
+		str_printf(&e[5], "(sin(%d*a)*cos(b - %d*c) + cos(%d*a)*sin(b - %d*c))*(%s)", i, j, i, j,
+		           C.buf);
+		str_printf(&e[6], "cos(%d*a - b)^2*(%s) - (%s)", i, A.buf, A.buf);
+		str_printf(&e[7], "-sin(b - %d*a)^2*(%s)", i, A.buf);
+		/* each pair goes into the loads of two bodies (dot() is allowed there), read together */
+		for (int k = 0; k < 8; k += 2) {
+			Str pair = {0};
+			str_printf(&pair, "model t\ncoordinates a b c\nparameters k w\nbody e mass 1\n"
+			           "  x = a\n  y = b\nbody f mass 1\n  x = b\n  y = a\n"
+			           "load e %s, 0\nload f %s, 0\n", e[k].buf, e[k + 1].buf);
+			ex_init();
+			util_quiet = 1;
+			Model *mp = read_model_text("unit", pair.buf, pair.len, NULL, 0);
+			util_quiet = 0;
+			EXPECT(canon(mp->bodies[0].fx) == canon(mp->bodies[1].fx),
+			       "one canonical form for\n    %s\n    %s", e[k].buf, e[k + 1].buf);
+		}
+	}
+}
+
 static Eom eom_of(Node **cells, int n, const char *method)
 {
 	Eom e = {method, n, arena_alloc(sizeof(Node *) * (size_t)(n * n)),
@@ -255,6 +309,7 @@ int main(void)
 	run("diff-time", test_diff_time);
 	run("canonical-form-keeps-value", test_canon_preserves_value);
 	run("canonical-form-identities", test_canon_identities);
+	run("canonical-form-unique-random", test_canon_unique_random);
 	run("check-detects-differences", test_check_detects);
 	engine_free();
 	return failures != 0;
