@@ -681,6 +681,32 @@ static void declarations(Parser *ps, const Tok *kw)
 	expect_eol(ps);
 }
 
+/* The first symbol of e whose class is in the mask (1 << SymClass), or -1. */
+static int symbol_of_class(Node *e, unsigned mask)
+{
+	unsigned char *mark = arena_alloc((size_t)ex_nsyms());
+	ex_mark_symbols(&e, 1, mark);
+	for (int s = 0; s < ex_nsyms(); s++)
+		if (mark[s] && (mask >> ex_sym_info(s)->cls & 1))
+			return s;
+	return -1;
+}
+
+static const char *const class_names[] = {"coordinate", "velocity", "parameter", "input", "pi"};
+
+/* An expression that may not use some classes of symbols: what it is and what it may use. */
+static void restrict_to(Node *e, Loc loc, unsigned forbidden, const char *what, const char *may)
+{
+	int s = symbol_of_class(e, forbidden);
+	if (s >= 0)
+		fatal_at(loc, "%s depends on the %s '%s': %s", what, class_names[ex_sym_info(s)->cls],
+		         ex_sym_info(s)->name, may);
+}
+
+/* Masses, inertias and gravity are constants of the motion; they and the potential enter the
+ * energy function, which takes (q, qd, p): no inputs either. */
+#define CONSTANT_IN_MOTION (1u << SYM_Q | 1u << SYM_QD | 1u << SYM_U)
+
 static Body *cur_body(Parser *ps)
 {
 	return ps->cur_body >= 0 ? &ps->m->bodies[ps->cur_body] : NULL;
@@ -728,7 +754,12 @@ static void body(Parser *ps)
 			fatal_at(k->loc, "expected 'mass' or 'inertia' but found %s", describe(k));
 		if (*slot)
 			fatal_at(k->loc, "'%.*s' given twice", k->len, k->s);
-		*slot = expr_at(ps, NULL, 0);
+		Loc at;
+		*slot = expr_at(ps, &at, 0);
+		Str what = {0};
+		str_printf(&what, "the %.*s of body '%s'", k->len, k->s, b->name);
+		restrict_to(*slot, at, CONSTANT_IN_MOTION, what.buf,
+		            "masses and inertias may use parameters only");
 	}
 	expect_eol(ps);
 	if (!b->mass)
@@ -748,7 +779,12 @@ static void field(Parser *ps, Tok *k)
 		fatal_at(peek(ps)->loc, "expected '=' after '%.*s' but found %s", k->len, k->s,
 		         describe(peek(ps)));
 	next(ps);
-	*slot = expr_at(ps, NULL, 0);
+	Loc at;
+	*slot = expr_at(ps, &at, 0);
+	Str what = {0};
+	str_printf(&what, "%.*s of body '%s'", k->len, k->s, b->name);
+	restrict_to(*slot, at, 1u << SYM_U, what.buf,
+	            "body coordinates are functions of coordinates and parameters");
 	expect_eol(ps);
 }
 
@@ -818,14 +854,19 @@ static void statement(Parser *ps)
 	if (is_word(t, "gravity")) {
 		if (m->gx)
 			fatal_at(t->loc, "gravity given twice");
-		m->gx = expr_at(ps, NULL, 0);
+		Loc gxl, gyl;
+		m->gx = expr_at(ps, &gxl, 0);
 		Tok *c = peek(ps);
 		if (!is_punct(c, ','))
 			fatal_at(c->loc, "gravity takes two components 'gx, gy' but found %s", describe(c));
 		next(ps);
-		m->gy = expr_at(ps, NULL, 0);
+		m->gy = expr_at(ps, &gyl, 0);
 		if (is_punct(peek(ps), ','))
 			fatal_at(peek(ps)->loc, "gravity takes two components 'gx, gy', not more");
+		restrict_to(m->gx, gxl, CONSTANT_IN_MOTION, "gravity", "a uniform field may use "
+		            "parameters only");
+		restrict_to(m->gy, gyl, CONSTANT_IN_MOTION, "gravity", "a uniform field may use "
+		            "parameters only");
 		expect_eol(ps);
 		return;
 	}
@@ -837,7 +878,11 @@ static void statement(Parser *ps)
 		return;
 	}
 	if (is_word(t, "potential")) {
-		m->potential = sum(m->potential, expr_at(ps, NULL, 0));
+		Loc at;
+		Node *v = expr_at(ps, &at, 0);
+		restrict_to(v, at, 1u << SYM_U, "the potential", "it is a function V(q, p) of "
+		            "coordinates and parameters");
+		m->potential = sum(m->potential, v);
 		expect_eol(ps);
 		return;
 	}
