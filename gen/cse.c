@@ -5,13 +5,11 @@
  * out[i] = root i, with every node used more than once computed once into a local temporary.
  * Because nodes are hash-consed, a shared subexpression is a shared pointer: CSE is counting
  * parents and scheduling, not searching.  Every sin and cos is its own temporary, integer powers
- * become products (squares of temporaries for large exponents), constants are printed with the
+ * become products (a shared power is a temporary of its own), constants are printed with the
  * fewest digits that read back to the same value.
  */
 #include "eomgen.h"
 
-#include <assert.h>
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 

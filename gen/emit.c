@@ -10,7 +10,6 @@
 #include "eomgen.h"
 
 #include <ctype.h>
-#include <stdlib.h>
 #include <string.h>
 
 typedef struct {
