@@ -230,6 +230,7 @@ typedef struct {
 } Model;
 
 Model *read_model(const char *path, Bake *bake, int nbake);
+void read_reset(void);      /* free what a failed read left */
 Model *read_model_text(const char *path, const char *text, size_t len, Bake *bake, int nbake);
 
 /* ---- lagrange.c, tmt.c: the two derivations ---- */

@@ -214,6 +214,7 @@ void ex_init(void)
 /* Everything the engine holds, for a clean exit and for callers that run many models. */
 void engine_free(void)
 {
+	read_reset();
 	diff_reset();
 	canon_reset();
 	arena_free_all();

@@ -49,6 +49,7 @@ typedef struct {
 	int index;          /* symbol, or body index */
 	Node *node;         /* N_LET */
 	Loc loc;
+	int next;           /* the next name with the same hash, + 1; 0 ends the chain */
 } Name;
 
 typedef struct {
@@ -276,11 +277,31 @@ static void check_identifier(const Tok *t, const char *what)
 		fatal_at(t->loc, "'%s' is a reserved C identifier and cannot be a %s name", buf, what);
 }
 
+/* Name hash to the index + 1 of the latest name with that hash; one parse at a time, emptied by
+ * read_reset (also after an error). */
+static Map by_hash;
+
+void read_reset(void)
+{
+	map_clear(&by_hash);
+}
+
+static uint64_t name_hash(const char *s, int len)
+{
+	uint64_t h = 0xcbf29ce484222325ull;
+	for (int i = 0; i < len; i++)
+		h = (h ^ (unsigned char)s[i]) * 0x100000001b3ull;
+	return h | 1;
+}
+
 static Name *lookup(Parser *ps, const char *s, int len)
 {
-	for (int i = 0; i < ps->nnames; i++)
-		if ((size_t)len == strlen(ps->names[i].name) && !memcmp(ps->names[i].name, s, (size_t)len))
-			return &ps->names[i];
+	uintptr_t i = (uintptr_t)map_get(&by_hash, name_hash(s, len));
+	for (; i; i = (uintptr_t)ps->names[i - 1].next) {
+		Name *n = &ps->names[i - 1];
+		if ((size_t)len == strlen(n->name) && !memcmp(n->name, s, (size_t)len))
+			return n;
+	}
 	return NULL;
 }
 
@@ -355,6 +376,9 @@ static Name *declare(Parser *ps, const Tok *t, NameKind kind, const char *what)
 	n->name = arena_strndup(t->s, (size_t)t->len);
 	n->kind = kind;
 	n->loc = t->loc;
+	uint64_t h = name_hash(t->s, t->len);
+	n->next = (int)(uintptr_t)map_get(&by_hash, h);
+	map_put(&by_hash, h, (void *)(uintptr_t)ps->nnames);
 	return n;
 }
 
@@ -1003,6 +1027,7 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 	if (len > MAX_FILE)
 		fatal_at(whole, "file larger than %u bytes", MAX_FILE);
 	Parser ps = {0};
+	read_reset();
 	ps.m = m;
 	ps.cur_body = -1;
 	tokenize(&ps);
@@ -1047,6 +1072,7 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 			exit(2);
 		}
 	warn_unused(m);
+	read_reset();
 	util_blame = m->name_loc;
 	return m;
 }
