@@ -70,6 +70,32 @@ Rat rat(int64_t num, int64_t den)
 	return (Rat){num, den};
 }
 
+#ifdef __SIZEOF_INT128__
+__extension__ typedef __int128 Wide;
+
+/* With 128-bit intermediates a sum overflows only when its reduced value does not fit. */
+Rat rat_add(Rat a, Rat b)
+{
+	if (a.den == 1 && b.den == 1)
+		return rat(add64(a.num, b.num), 1);
+	int64_t g = gcd64(a.den, b.den);
+	int64_t da = a.den / g, db = b.den / g;
+	Wide num = (Wide)a.num * db + (Wide)b.num * da, den = (Wide)a.den * db;
+	Wide x = num < 0 ? -num : num, y = den;
+	while (y) {
+		Wide t = x % y;
+		x = y;
+		y = t;
+	}
+	if (x > 1) {
+		num /= x;
+		den /= x;
+	}
+	if (num > INT64_MAX || num <= INT64_MIN || den > INT64_MAX)
+		overflow();
+	return rat((int64_t)num, (int64_t)den);
+}
+#else
 Rat rat_add(Rat a, Rat b)
 {
 	if (a.den == 1 && b.den == 1)
@@ -78,6 +104,7 @@ Rat rat_add(Rat a, Rat b)
 	int64_t da = a.den / g, db = b.den / g;
 	return rat(add64(mul64(a.num, db), mul64(b.num, da)), mul64(a.den, db));
 }
+#endif
 
 Rat rat_neg(Rat a)
 {

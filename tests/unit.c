@@ -75,6 +75,9 @@ static void test_rationals(void)
 	Rat a = rat(1, 3), b = rat(1, 6);
 	EXPECT(rat_is(rat_mul(rat_add(a, b), rat(2, 1)), 1), "(1/3 + 1/6)*2 == 1");
 	EXPECT(rat_cmp(rat_sub(b, a), rat(-1, 6)) == 0, "1/6 - 1/3 == -1/6");
+	r = rat_add(rat(INT64_MAX, 2), rat(INT64_MAX - 2, 2));
+	EXPECT(r.num == INT64_MAX - 1 && r.den == 1,
+	       "a sum whose intermediate overflows but whose value fits is exact");
 	r = rat_pow(rat(-2, 3), -3);
 	EXPECT(r.num == -27 && r.den == 8, "(-2/3)^-3 == -27/8, got %lld/%lld", (long long)r.num,
 	       (long long)r.den);
