@@ -665,11 +665,12 @@ Node *ex_fn(FnKind fn, Node *a)
 
 /* ---- queries ---- */
 
-/* Mark mark[s] for every symbol s that the roots reach; each node is visited once. */
-void ex_mark_symbols(Node **roots, int n, unsigned char *mark)
+/* Visit every node the roots reach, once each; mark[s] = 1 for each symbol s met when mark is
+ * given.  Returns the number of nodes. */
+static size_t walk(Node **roots, int n, unsigned char *mark)
 {
 	unsigned char *seen = calloc(tcount, 1);
-	size_t scap = 256, sp = 0;
+	size_t scap = 256, sp = 0, count = 0;
 	Node **stack = malloc(sizeof *stack * scap);
 	if (!seen || !stack)
 		fatal("out of memory");
@@ -682,7 +683,8 @@ void ex_mark_symbols(Node **roots, int n, unsigned char *mark)
 			if (seen[e->id])
 				continue;
 			seen[e->id] = 1;
-			if (e->kind == EX_SYM)
+			count++;
+			if (mark && e->kind == EX_SYM)
 				mark[e->op] = 1;
 			for (int k = 0; k < e->nargs; k++) {
 				if (sp == scap) {
@@ -697,6 +699,12 @@ void ex_mark_symbols(Node **roots, int n, unsigned char *mark)
 	}
 	free(seen);
 	free(stack);
+	return count;
+}
+
+void ex_mark_symbols(Node **roots, int n, unsigned char *mark)
+{
+	walk(roots, n, mark);
 }
 
 int ex_depends_on_class(Node *e, SymClass cls)
@@ -714,34 +722,7 @@ int ex_depends_on_class(Node *e, SymClass cls)
 
 size_t ex_size(Node **roots, int n)
 {
-	uint32_t cap = tcount;
-	unsigned char *seen = calloc(cap, 1);
-	Node **stack = malloc(sizeof *stack * 1024);
-	size_t sp = 0, scap = 1024, count = 0;
-	if (!seen || !stack)
-		fatal("out of memory");
-	for (int i = 0; i < n; i++) {
-		stack[sp++] = roots[i];
-		while (sp) {
-			Node *e = stack[--sp];
-			if (seen[e->id])
-				continue;
-			seen[e->id] = 1;
-			count++;
-			for (int k = 0; k < e->nargs; k++) {
-				if (sp == scap) {
-					scap *= 2;
-					stack = realloc(stack, sizeof *stack * scap);
-					if (!stack)
-						fatal("out of memory");
-				}
-				stack[sp++] = e->args[k];
-			}
-		}
-	}
-	free(seen);
-	free(stack);
-	return count;
+	return walk(roots, n, NULL);
 }
 
 void ex_print(FILE *f, const Node *e)

@@ -318,18 +318,31 @@ static int csv_close(Csv *c, int complete, double t)
 	return 0;
 }
 
-static int plot(const Run *r, char *const *csvs)
+/* A pipe to gnuplot, or NULL with *status 0 when gnuplot is not installed (which is said, with
+ * how to get it) and -1 when it cannot be run. */
+static FILE *open_gnuplot(const char *what, int *status)
 {
-	const RtModel *m = r->model;
+	*status = 0;
 	if (system("command -v gnuplot >/dev/null 2>&1") != 0) {
-		fprintf(stderr, "eomsim: no plot: gnuplot is not installed (apt-get install gnuplot-nox)\n");
-		return 0;
+		fprintf(stderr, "eomsim: no %s: gnuplot is not installed (apt-get install gnuplot-nox)\n",
+		        what);
+		return NULL;
 	}
 	FILE *g = popen("gnuplot", "w");
 	if (!g) {
 		fprintf(stderr, "eomsim: cannot run gnuplot: %s\n", strerror(errno));
-		return -1;
+		*status = -1;
 	}
+	return g;
+}
+
+static int plot(const Run *r, char *const *csvs)
+{
+	const RtModel *m = r->model;
+	int status;
+	FILE *g = open_gnuplot("plot", &status);
+	if (!g)
+		return status;
 	fprintf(g, "set terminal png size 1000,1000\nset output '%s'\n", r->plot);
 	fprintf(g, "set datafile separator ','\nset key outside right\nset grid\nset termoption noenhanced\n");
 	fprintf(g, "set multiplot layout 3,1 title '%s: %s'\n", m->name,
@@ -377,15 +390,10 @@ static int strip(const Run *r, const double *xy, const double *times, int nframe
 		yhi = fmax(yhi, xy[2 * k + 1]);
 	}
 	double gap = (hi - lo) * 1.3 + 0.1 * (yhi - ylo) + 1e-9;
-	if (system("command -v gnuplot >/dev/null 2>&1") != 0) {
-		fprintf(stderr, "eomsim: no strip: gnuplot is not installed (apt-get install gnuplot-nox)\n");
-		return 0;
-	}
-	FILE *g = popen("gnuplot", "w");
-	if (!g) {
-		fprintf(stderr, "eomsim: cannot run gnuplot: %s\n", strerror(errno));
-		return -1;
-	}
+	int status;
+	FILE *g = open_gnuplot("strip", &status);
+	if (!g)
+		return status;
 	fprintf(g, "set terminal png size 1200,360\nset output '%s'\nset termoption noenhanced\n",
 	        r->strip);
 	fprintf(g, "set size ratio -1\nunset key\nunset ytics\nunset xtics\n");
