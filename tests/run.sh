@@ -49,6 +49,55 @@ cases() { # name command...
 
 upper() { echo "$1" | tr 'a-z' 'A-Z'; }
 
+# A command-line case: tests/cli/NAME.t, its header lines say what to run and what must hold.
+#   # run: COMMAND          run by sh from the top of the tree; $EOMGEN, $EOMSIM, $B, $CC, the
+#                          case's scratch folder $W and the case file itself $CASE are set
+#   # status: N            the exit status (default 0)
+#   # stderr-first: TEXT   the exact first line of stderr
+#   # stderr: TEXT         a line of stderr contains TEXT (repeatable)
+#   # stdout: TEXT         a line of stdout contains TEXT (repeatable)
+#   # no-stderr: TEXT      no line of stderr contains TEXT (repeatable)
+#   # then: COMMAND        run after, must exit 0 (repeatable): checks on the files it wrote
+# The rest of the file is free: a model, for example, read as $CASE.
+cli_case() { # file
+	n=$(basename "$1" .t)
+	W=$T/cli/$n
+	rm -rf "$W" && mkdir -p "$W"
+	hdr() { sed -n "s/^# $1: //p" "$2"; }
+	want=$(hdr status "$1")
+	want=${want:-0}
+	EOMGEN=$B/eomgen EOMSIM=$B/eomsim W=$W CASE=$1 B=$B CC=$CC \
+		sh -c "$(hdr run "$1")" >"$W/stdout" 2>"$W/stderr" </dev/null
+	st=$?
+	why=""
+	[ "$st" = "$want" ] || why="exit $st, want $want"
+	first=$(hdr stderr-first "$1")
+	[ -z "$first" ] || [ "$(head -n 1 "$W/stderr")" = "$first" ] || why="$why; first line of stderr is not: $first"
+	while IFS= read -r t; do
+		[ -z "$t" ] || grep -qF -- "$t" "$W/stderr" || why="$why; stderr lacks: $t"
+	done <<-EOF
+	$(hdr stderr "$1")
+	EOF
+	while IFS= read -r t; do
+		[ -z "$t" ] || grep -qF -- "$t" "$W/stdout" || why="$why; stdout lacks: $t"
+	done <<-EOF
+	$(hdr stdout "$1")
+	EOF
+	while IFS= read -r t; do
+		[ -z "$t" ] || ! grep -qF -- "$t" "$W/stderr" || why="$why; stderr has: $t"
+	done <<-EOF
+	$(hdr no-stderr "$1")
+	EOF
+	while IFS= read -r t; do
+		[ -z "$t" ] || EOMGEN=$B/eomgen EOMSIM=$B/eomsim W=$W CASE=$1 B=$B CC=$CC sh -c "$t" \
+			>>"$W/then.log" 2>&1 </dev/null || why="$why; failed: $t"
+	done <<-EOF
+	$(hdr then "$1")
+	EOF
+	[ -z "$why" ]
+	result $? "cli-$n" "${why#; } ($(head -n 1 "$W/stderr"))"
+}
+
 STRICT="-std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Wshadow -Wcast-qual -Werror"
 M4="-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16"
 ARMCC=arm-none-eabi-gcc
@@ -287,6 +336,10 @@ if command -v gnuplot >/dev/null 2>&1; then
 else
 	skipped eomsim-pictures "gnuplot not installed: apt-get install gnuplot-nox"
 fi
+
+for c in tests/cli/*.t; do
+	[ -f "$c" ] && cli_case "$c"
+done
 
 bad_option unknown-model "no model 'bipd' in this build" bipd
 bad_option unknown-option "unknown option '--frobnicate'" biped --frobnicate
