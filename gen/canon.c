@@ -417,16 +417,15 @@ static Poly *poly_mul(const Poly *a, const Poly *b)
 	if (cap > 4 * (size_t)CANON_MAX_TERMS)
 		fatal("expression too large: a product of %d by %d terms is over the limit of %d "
 		      "terms", a->n, b->n, 2 * CANON_MAX_TERMS);
-	Term *t = malloc(sizeof *t * cap);
-	if (!t)
-		fatal("out of memory");
+	size_t top = scratch_mark();
+	Term *t = scratch_alloc(sizeof *t * cap);
 	int n = 0;
 	for (int i = 0; i < a->n; i++)
 		for (int j = 0; j < b->n; j++)
 			n += term_mul(&a->t[i], &b->t[j], t + n);
 	n = collect(t, n);
 	Poly *p = poly_make(t, n);
-	free(t);
+	scratch_release(top);
 	return p;
 }
 
@@ -435,9 +434,8 @@ static Poly *poly_sum(Poly **ps, int np)
 	size_t cap = 0;
 	for (int i = 0; i < np; i++)
 		cap += (size_t)ps[i]->n;
-	Term *t = malloc(sizeof *t * (cap ? cap : 1));
-	if (!t)
-		fatal("out of memory");
+	size_t top = scratch_mark();
+	Term *t = scratch_alloc(sizeof *t * cap);
 	int n = 0;
 	for (int i = 0; i < np; i++) {
 		memcpy(t + n, ps[i]->t, sizeof *t * (size_t)ps[i]->n);
@@ -445,7 +443,7 @@ static Poly *poly_sum(Poly **ps, int np)
 	}
 	n = collect(t, n);
 	Poly *p = poly_make(t, n);
-	free(t);
+	scratch_release(top);
 	return p;
 }
 
@@ -577,12 +575,17 @@ static Node *factor_sum(CoefTerm *t, int n)
 				}
 			}
 	if (!best) {
-		Node **terms = arena_alloc(sizeof *terms * (size_t)n);
+		size_t top = scratch_mark();
+		Node **terms = scratch_alloc(sizeof *terms * (size_t)n);
 		for (int i = 0; i < n; i++)
 			terms[i] = coef_term(t[i].c, t[i].m);
-		return ex_raw(EX_ADD, 0, terms, n);
+		Node *sum = ex_raw(EX_ADD, 0, terms, n);
+		scratch_release(top);
+		return sum;
 	}
-	CoefTerm *with = arena_alloc(sizeof *with * (size_t)n), *rest = arena_alloc(sizeof *rest * (size_t)n);
+	size_t top = scratch_mark();
+	CoefTerm *with = scratch_alloc(sizeof *with * (size_t)n);
+	CoefTerm *rest = scratch_alloc(sizeof *rest * (size_t)n);
 	int nw = 0, nr = 0;
 	int64_t k = INT64_MAX;
 	for (int i = 0; i < n; i++) {
@@ -600,10 +603,12 @@ static Node *factor_sum(CoefTerm *t, int n)
 	}
 	Node *args[2] = {mono_node(mono_var(best, k)), factor_sum(with, nw)};
 	Node *prod = ex_raw(EX_MUL, 0, args, 2);
-	if (!nr)
-		return prod;
-	Node *sum[2] = {prod, factor_sum(rest, nr)};
-	return ex_raw(EX_ADD, 0, sum, 2);
+	if (nr) {
+		Node *sum[2] = {prod, factor_sum(rest, nr)};
+		prod = ex_raw(EX_ADD, 0, sum, 2);
+	}
+	scratch_release(top);
+	return prod;
 }
 
 /* Terms sharing a trig factor are grouped: (sum of c*m) * trig. */
@@ -615,10 +620,9 @@ static Node *poly_node(Poly *p)
 		p->node = ex_int(0);
 		return p->node;
 	}
-	Node **groups = arena_alloc(sizeof *groups * (size_t)p->n);
-	CoefTerm *terms = malloc(sizeof *terms * (size_t)p->n);
-	if (!terms)
-		fatal("out of memory");
+	size_t top = scratch_mark();
+	Node **groups = scratch_alloc(sizeof *groups * (size_t)p->n);
+	CoefTerm *terms = scratch_alloc(sizeof *terms * (size_t)p->n);
 	int ng = 0;
 	for (int i = 0; i < p->n;) {
 		int j = i, nt = 0;
@@ -643,8 +647,8 @@ static Node *poly_node(Poly *p)
 		}
 		i = j;
 	}
-	free(terms);
 	p->node = ex_raw(EX_ADD, 0, groups, ng);
+	scratch_release(top);
 	memo_set(p->node, p);
 	return p->node;
 }
@@ -740,13 +744,12 @@ static Poly *to_poly_uncached(Node *e)
 	case EX_SYM:
 		return poly_var(e);
 	case EX_ADD: {
-		Poly **ps = malloc(sizeof *ps * (size_t)e->nargs);
-		if (!ps)
-			fatal("out of memory");
+		size_t top = scratch_mark();
+		Poly **ps = scratch_alloc(sizeof *ps * (size_t)e->nargs);
 		for (int i = 0; i < e->nargs; i++)
 			ps[i] = to_poly(e->args[i]);
 		Poly *r = poly_sum(ps, e->nargs);
-		free(ps);
+		scratch_release(top);
 		return r;
 	}
 	case EX_MUL: {

@@ -1,15 +1,15 @@
 /*
  * check.c: the cross-check of the two derivations, cell by cell.
  *
- * Requires: the raw and the canonical Eoms of both methods.  Produces: a table on out and the
- * number of cells that differ.  Canonical forms decide equality exactly for trig polynomials;
- * where a form holds atoms (sqrt, exp, ...), unequal forms may still be equal expressions, and
- * the raw cells are then compared at random points.
+ * Requires: the raw and the canonical Eoms of both methods.  Produces: a verdict per cell and
+ * the number of cells that differ (check_eoms), and the table a user reads (check_print).
+ * Canonical forms decide equality exactly for trig polynomials; where a form holds atoms (sqrt,
+ * exp, ...), unequal forms may still be equal expressions, and the raw cells are then compared
+ * at random points.  Breaks nothing.
  */
 #include "eomgen.h"
 
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #define POINTS 200
@@ -42,9 +42,8 @@ static void random_point(double *vals, int n)
 static int numeric_agree(Node *a, Node *b)
 {
 	int n = ex_nsyms(), ok = 0;
-	double *vals = malloc(sizeof *vals * (size_t)n);
-	if (!vals)
-		fatal("out of memory");
+	size_t top = scratch_mark();
+	double *vals = scratch_alloc(sizeof *vals * (size_t)n);
 	Eval ev;
 	eval_begin(&ev, vals);
 	for (int k = 0; k < POINTS; k++) {
@@ -61,7 +60,7 @@ static int numeric_agree(Node *a, Node *b)
 		ok++;
 	}
 	eval_end(&ev);
-	free(vals);
+	scratch_release(top);
 	return ok;
 }
 
@@ -73,10 +72,38 @@ static void cell_name(Str *s, const Model *m, int i, int j)
 		str_printf(s, "M[%s,%s]", ex_sym_info(m->q[i].sym)->name, ex_sym_info(m->q[j].sym)->name);
 }
 
-int check_eoms(FILE *out, const Model *m, const Eom *a, const Eom *b, const Eom *ca,
-               const Eom *cb)
+/* Cell c of an Eom: M row-major, then F. */
+static Node *cell(const Eom *e, int c)
 {
-	int n = m->nq, differ = 0, numeric = 0;
+	return c < e->n * e->n ? e->M[c] : e->F[c - e->n * e->n];
+}
+
+Check check_eoms(const Eom *a, const Eom *b, const Eom *ca, const Eom *cb)
+{
+	int n = a->n;
+	Check r = {n * n + n, 0, 0, arena_alloc(sizeof(CellCheck) * (size_t)(n * n + n))};
+	for (int c = 0; c < r.ncells; c++) {
+		Node *xa = cell(ca, c), *xb = cell(cb, c);
+		CellCheck *k = &r.cells[c];
+		if (xa == xb) {
+			k->verdict = CELL_EQUAL;
+		} else if (!canon_has_atoms(xa) && !canon_has_atoms(xb)) {
+			k->verdict = CELL_DIFFER;
+		} else {
+			k->points = numeric_agree(cell(a, c), cell(b, c));
+			k->verdict = k->points > 0 ? CELL_NUMERIC : k->points < 0 ? CELL_NUMERIC_DIFFER
+			                                                          : CELL_UNDECIDED;
+			r.numeric++;
+		}
+		r.differ += k->verdict != CELL_EQUAL && k->verdict != CELL_NUMERIC;
+	}
+	return r;
+}
+
+void check_print(FILE *out, const Model *m, const Eom *a, const Eom *b, const Eom *ca,
+                 const Check *r)
+{
+	int n = m->nq;
 	fprintf(out, "model %s: %d coordinates, %d bodies\n", m->name, n, m->nbodies);
 	fprintf(out, "raw derivations (DAG nodes of M and F): %s %zu, %s %zu\n\n", a->method,
 	        a->raw_size, b->method, b->raw_size);
@@ -90,39 +117,31 @@ int check_eoms(FILE *out, const Model *m, const Eom *a, const Eom *b, const Eom 
 		}
 	fprintf(out, "%-*s  %9s  %9s  %6s  %s\n", width, "cell", a->method, b->method, "terms",
 	        "agreement");
-	for (int c = 0; c < n * n + n; c++) {
+	for (int c = 0; c < r->ncells; c++) {
 		int i = c < n * n ? c / n : c - n * n, j = c < n * n ? c % n : -1;
-		Node *ra = c < n * n ? a->M[c] : a->F[i], *rb = c < n * n ? b->M[c] : b->F[i];
-		Node *xa = c < n * n ? ca->M[c] : ca->F[i], *xb = c < n * n ? cb->M[c] : cb->F[i];
+		Node *ra = cell(a, c), *rb = cell(b, c), *xa = cell(ca, c);
 		Str name = {0};
 		cell_name(&name, m, i, j);
-		const char *verdict;
+		const CellCheck *k = &r->cells[c];
 		char buf[128];
-		if (xa == xb) {
-			verdict = "equal (canonical form)";
-		} else if (!canon_has_atoms(xa) && !canon_has_atoms(xb)) {
-			verdict = "DIFFER";
-			differ++;
-		} else {
-			int k = numeric_agree(ra, rb);
-			numeric++;
-			if (k > 0) {
-				snprintf(buf, sizeof buf, "equal numerically at %d points (outside the "
-				         "trig-polynomial class)", k);
-				verdict = buf;
-			} else {
-				verdict = k < 0 ? "DIFFER numerically" : "UNDECIDED (no finite point)";
-				differ++;
-			}
+		const char *verdict = buf;
+		switch (k->verdict) {
+		case CELL_EQUAL: verdict = "equal (canonical form)"; break;
+		case CELL_DIFFER: verdict = "DIFFER"; break;
+		case CELL_NUMERIC:
+			snprintf(buf, sizeof buf, "equal numerically at %d points (outside the "
+			         "trig-polynomial class)", k->points);
+			break;
+		case CELL_NUMERIC_DIFFER: verdict = "DIFFER numerically"; break;
+		case CELL_UNDECIDED: verdict = "UNDECIDED (no finite point)"; break;
 		}
 		fprintf(out, "%-*s  %9zu  %9zu  %6zu  %s\n", width, name.buf, ex_size(&ra, 1),
 		        ex_size(&rb, 1), canon_terms(xa), verdict);
 	}
-	if (differ)
-		fprintf(out, "\n%d of %d cells differ\n", differ, n * n + n);
-	else if (numeric)
-		fprintf(out, "\nall %d cells agree (%d decided numerically)\n", n * n + n, numeric);
+	if (r->differ)
+		fprintf(out, "\n%d of %d cells differ\n", r->differ, r->ncells);
+	else if (r->numeric)
+		fprintf(out, "\nall %d cells agree (%d decided numerically)\n", r->ncells, r->numeric);
 	else
-		fprintf(out, "\nall %d cells agree symbolically\n", n * n + n);
-	return differ;
+		fprintf(out, "\nall %d cells agree symbolically\n", r->ncells);
 }

@@ -188,7 +188,7 @@ static void stage(PendingFile *pf, const EmitOpts *o, const char *tmpl, const ch
 void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V,
                 const EmitOpts *o)
 {
-	util_blame = (Loc){0};  /* from here on, errors are about files, not the model */
+	ctx_enter((Loc){0});  /* from here on, errors are about files, not the model */
 	char *hpath, *cpath, *ehpath, *ecpath;
 	char *htmpl = load_template(o->tmpldir, "method.h.in", &hpath);
 	char *ctmpl = load_template(o->tmpldir, "method.c.in", &cpath);
@@ -287,7 +287,7 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
  * registry.c.in. */
 void emit_registry(const char *const *names, int n, const EmitOpts *o)
 {
-	util_blame = (Loc){0};
+	ctx_enter((Loc){0});
 	char *rpath, *mpath;
 	char *rtmpl = load_template(o->tmpldir, "registry.c.in", &rpath);
 	char *mtmpl = load_template(o->tmpldir, "registry_model.c.in", &mpath);

@@ -36,19 +36,33 @@ void *arena_alloc(size_t size);
 char *arena_strndup(const char *s, size_t n);
 void arena_free_all(void);
 size_t arena_used(void);
-extern size_t util_max_memory;          /* bytes the arena may hold before a clear error */
+extern size_t util_max_memory;          /* bytes both arenas may hold before a clear error */
 void util_time_limit(unsigned seconds); /* end with an error after this long; 0: no limit */
+void util_poll(void);                   /* raise the time-limit error once it is due */
+
+/* The scratch arena: temporaries that may be live when an error jumps back.  Released in LIFO
+ * order to a mark; the pipeline frees all of it after an error. */
+size_t scratch_mark(void);
+void *scratch_alloc(size_t size);                       /* zeroed */
+void *scratch_grow(void *p, size_t old, size_t size);   /* in place when p is the newest */
+void scratch_release(size_t mark);
+void scratch_free_all(void);
 
 NORETURN void fatal_at(Loc loc, const char *fmt, ...) PRINTF(2, 3);
 void warn_at(Loc loc, const char *fmt, ...) PRINTF(2, 3);
-NORETURN void fatal(const char *fmt, ...) PRINTF(1, 2);
+NORETURN void fatal(const char *fmt, ...) PRINTF(1, 2);   /* at the current context */
+NORETURN void fatal_usage(const char *fmt, ...) PRINTF(1, 2); /* "eomgen: ...", exit status 2 */
+int util_error_status(void);    /* of the last error: 1 for the model, 2 for usage */
 void util_flush_warnings(void);
+FILE *util_deferred(void);      /* the stream held back until the end: warnings, -d output */
 
-/* The location blamed by errors raised deep inside the engine (coefficient overflow). */
-extern Loc util_blame;
+/* The model text a phase works on: errors raised deep inside the engine (coefficient overflow,
+ * limits) point at it.  ctx_enter returns the context it replaces, for ctx_leave. */
+Loc ctx_enter(Loc at);
+void ctx_leave(Loc prev);
 
-/* When set, an error jumps here (after its message) instead of ending the program: the fuzzing
- * harness and the tests take errors this way.  The caller then frees the arena. */
+/* An error jumps here after its message: the pipeline sets it, and so do tests that call the
+ * engine directly.  The jumper then frees the engine (engine_free). */
 extern jmp_buf *util_on_error;
 extern int util_quiet;      /* no diagnostics at all (fuzzing) */
 
@@ -127,8 +141,8 @@ typedef struct {
 	Node *node;
 } Symbol;
 
-void ex_init(void);
-void engine_free(void);
+void ex_init(void);          /* an empty node table and the symbol pi */
+void ex_reset(void);         /* forget the table, before the arena is freed */
 int ex_symbol(const char *name, SymClass cls, int index);
 Symbol *ex_sym_info(int sym);
 int ex_nsyms(void);
@@ -157,6 +171,7 @@ void ex_mark_symbols(Node **roots, int n, unsigned char *mark);
 /* Limits that end in an error instead of exhausting memory or the stack. */
 #define EX_MAX_NODES 40000000u
 #define EX_MAX_DEPTH 1000       /* of a model's expressions, through lets and body fields */
+#define EX_MAX_EXPONENT 1000    /* of an integer power, as written and as simplified */
 #define CANON_MAX_TERMS 2000000
 size_t ex_size(Node **roots, int n);
 void ex_print(FILE *f, const Node *e);
@@ -169,6 +184,7 @@ typedef struct {
 	uint32_t *stamp;
 	uint32_t cur;
 	uint32_t cap;
+	size_t mark;        /* the scratch arena's mark, released by eval_end */
 } Eval;
 
 void eval_begin(Eval *ev, const double *vals);
@@ -203,6 +219,7 @@ typedef struct {
 	Node *mass, *inertia;           /* inertia NULL: point mass */
 	Node *x, *y, *phi;              /* phi NULL iff inertia NULL */
 	Node *fx, *fy, *tau;            /* loads (summed); NULL when none */
+	Loc load_loc;                   /* the first load line on it */
 } Body;
 
 /* A parameter folded into a constant (--bake name=value). */
@@ -225,6 +242,7 @@ typedef struct {
 	Node *gx, *gy;
 	Node *potential;                /* extra potential energy */
 	Node **force;                   /* generalized force of each coordinate */
+	Loc potential_loc;              /* the first potential line; src NULL when none */
 	Bake *bake;                     /* the parameters baked in, nbake of them */
 	int nbake;
 } Model;
@@ -246,13 +264,40 @@ typedef struct {
 void lagrange_derive(const Model *m, Eom *out);
 void lagrange_energy(const Model *m, Node **kinetic, Node **potential);
 void tmt_derive(const Model *m, Eom *out);
-void eom_canon(Eom *e);     /* replace every cell by its canonical form */
+
+/* ---- eom.c: operations on either derivation's result ---- */
+
 void eom_measure(Eom *e);   /* raw_size: the DAG nodes of all its cells */
+Eom eom_copy(const Eom *e); /* the same cells in new arrays */
+void eom_canon(Eom *e);     /* replace every cell by its canonical form */
+void eom_dump(FILE *f, const Model *m, const Eom *e);   /* "M[a,b] = ..." per cell */
 
 /* ---- check.c: cross-check ---- */
 
-int check_eoms(FILE *out, const Model *m, const Eom *a, const Eom *b,
-               const Eom *ca, const Eom *cb);
+/* ORDER CellVerdict check_print */
+typedef enum {
+	CELL_EQUAL,             /* one canonical form */
+	CELL_NUMERIC,           /* forms with atoms, equal at every random point */
+	CELL_DIFFER,            /* different trig polynomials */
+	CELL_NUMERIC_DIFFER,    /* forms with atoms, different at a random point */
+	CELL_UNDECIDED,         /* forms with atoms, no point where both are finite */
+} CellVerdict;
+
+typedef struct {
+	CellVerdict verdict;
+	int points;             /* CELL_NUMERIC: the points compared */
+} CellCheck;
+
+typedef struct {
+	int ncells;             /* n*n + n: M row-major, then F */
+	int differ;             /* cells not shown equal */
+	int numeric;            /* cells decided (or not) at random points */
+	CellCheck *cells;
+} Check;
+
+Check check_eoms(const Eom *a, const Eom *b, const Eom *ca, const Eom *cb);
+void check_print(FILE *out, const Model *m, const Eom *a, const Eom *b, const Eom *ca,
+                 const Check *r);
 
 /* ---- cse.c: scheduling of shared subexpressions ---- */
 
@@ -282,6 +327,36 @@ typedef struct {
 void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V,
                 const EmitOpts *o);
 void emit_registry(const char *const *names, int n, const EmitOpts *o);
+
+/* ---- pipeline.c: the engine's lifetime and the phases in order ---- */
+
+typedef struct {
+	const char *path;           /* the model file, or the name of text */
+	const char *text;           /* when not NULL: the model itself, len bytes */
+	size_t len;
+	Bake *bake;
+	int nbake;
+	int dump;                   /* -d: sizes after each phase; 2: and every canonical cell */
+	int check_only;             /* stop after the cross-check */
+	const EmitOpts *emit;       /* write the files; NULL: write nothing */
+	const RealType *schedule;   /* schedule M and F of both methods in each of these types, */
+	int nschedule;              /* in memory (the fuzz harness) */
+} PipeOpts;
+
+typedef struct {
+	Model *m;
+	Eom lag, tmt;               /* raw */
+	Eom clag, ctmt;             /* canonical */
+	Check check;
+	Node *T, *V;                /* canonical energy; NULL with check_only */
+} Pipe;
+
+void engine_init(void);         /* a fresh engine; the arena is kept */
+void engine_free(void);         /* everything the engine holds, the arena too */
+/* 0, or the error's status (1 model, 2 usage) after its message, the engine freed.  On 0 the
+ * engine stays alive for the caller until engine_free. */
+int pipeline_run(const PipeOpts *o, Pipe *p);
+int pipeline_registry(const char *const *paths, int n, const EmitOpts *o);
 
 /* ---- util.c: file output ---- */
 

@@ -226,25 +226,20 @@ static int nsyms, capsyms;
 static Node **table;
 static uint32_t tcap, tcount;
 
+/* The node table and the symbols live in the arena: ex_init starts them afresh, ex_reset forgets
+ * them before the arena is freed. */
 void ex_init(void)
 {
 	tcap = 1u << 16;
 	table = arena_alloc(tcap * sizeof *table);
 	tcount = 0;
-	diff_reset();
-	canon_reset();
 	syms = NULL;
 	nsyms = capsyms = 0;
 	ex_symbol("pi", SYM_PI, 0);
 }
 
-/* Everything the engine holds, for a clean exit and for callers that run many models. */
-void engine_free(void)
+void ex_reset(void)
 {
-	read_reset();
-	diff_reset();
-	canon_reset();
-	arena_free_all();
 	table = NULL;
 	tcap = tcount = 0;
 	syms = NULL;
@@ -481,10 +476,15 @@ Node *ex_addv(Node **args, int n)
 	return intern(EX_ADD, 0, rat(0, 1), out, no);
 }
 
+/* Every integer power node is made here, so the exponent limit holds for what the algebra
+ * builds ((x^1000)^1000, x^600*x^600) as well as for what the model text says. */
 static Node *raw_pow(Node *b, int64_t e)
 {
 	if (e == 1)
 		return b;
+	if (e > EX_MAX_EXPONENT || e < -EX_MAX_EXPONENT)
+		fatal("exponent %lld is outside -%d..%d after simplification", (long long)e,
+		      EX_MAX_EXPONENT, EX_MAX_EXPONENT);
 	Node *args[2] = {b, ex_int(e)};
 	return intern(EX_POW, 0, rat(0, 1), args, 2);
 }
@@ -612,6 +612,12 @@ Node *ex_pow(Node *a, Node *b)
 		return ex_fn(FN_SQRT, a);
 	if (ex_is_zero(a) && b->kind == EX_NUM && b->num.num > 0)
 		return a;
+	/* Constant singularities the algebra reaches, refused like those the text writes. */
+	if (ex_is_zero(a) && b->kind == EX_NUM)
+		fatal("division by zero");
+	if (a->kind == EX_NUM && a->num.num < 0 && b->kind == EX_NUM)
+		fatal("the constant %g to the power %g is not a real number",
+		      rat_to_double(a->num), rat_to_double(b->num));
 	if (ex_is_num(a, 1))
 		return a;
 	Node *args[2] = {a, b};
@@ -648,10 +654,14 @@ Node *ex_fn(FnKind fn, Node *a)
 				return ex_int(1);
 			break;
 		case FN_LOG:
+			if (v.num <= 0)
+				fatal("log of the constant %g is not a real number", rat_to_double(v));
 			if (rat_is(v, 1))
 				return ex_int(0);
 			break;
 		case FN_SQRT:
+			if (v.num < 0)
+				fatal("sqrt of the constant %g is not a real number", rat_to_double(v));
 			if (isqrt64(v.num, &rn) && isqrt64(v.den, &rd))
 				return ex_num(rat(rn, rd));
 			break;
@@ -669,11 +679,10 @@ Node *ex_fn(FnKind fn, Node *a)
  * given.  Returns the number of nodes. */
 static size_t walk(Node **roots, int n, unsigned char *mark)
 {
-	unsigned char *seen = calloc(tcount, 1);
+	size_t top = scratch_mark();
+	unsigned char *seen = scratch_alloc(tcount);
 	size_t scap = 256, sp = 0, count = 0;
-	Node **stack = malloc(sizeof *stack * scap);
-	if (!seen || !stack)
-		fatal("out of memory");
+	Node **stack = scratch_alloc(sizeof *stack * scap);
 	for (int i = 0; i < n; i++) {
 		if (!roots[i])
 			continue;
@@ -688,17 +697,15 @@ static size_t walk(Node **roots, int n, unsigned char *mark)
 				mark[e->op] = 1;
 			for (int k = 0; k < e->nargs; k++) {
 				if (sp == scap) {
+					stack = scratch_grow(stack, sizeof *stack * scap,
+					                     sizeof *stack * scap * 2);
 					scap *= 2;
-					stack = realloc(stack, sizeof *stack * scap);
-					if (!stack)
-						fatal("out of memory");
 				}
 				stack[sp++] = e->args[k];
 			}
 		}
 	}
-	free(seen);
-	free(stack);
+	scratch_release(top);
 	return count;
 }
 
@@ -709,14 +716,13 @@ void ex_mark_symbols(Node **roots, int n, unsigned char *mark)
 
 int ex_depends_on_class(Node *e, SymClass cls)
 {
-	unsigned char *mark = calloc((size_t)nsyms, 1);
-	if (!mark)
-		fatal("out of memory");
+	size_t top = scratch_mark();
+	unsigned char *mark = scratch_alloc((size_t)nsyms);
 	ex_mark_symbols(&e, 1, mark);
 	int r = 0;
 	for (int s = 0; s < nsyms && !r; s++)
 		r = mark[s] && syms[s].cls == cls;
-	free(mark);
+	scratch_release(top);
 	return r;
 }
 
@@ -767,18 +773,16 @@ void ex_print(FILE *f, const Node *e)
 void eval_begin(Eval *ev, const double *vals)
 {
 	ev->vals = vals;
+	ev->mark = scratch_mark();
 	ev->cap = tcount + 1024;
-	ev->cache = malloc(ev->cap * sizeof *ev->cache);
-	ev->stamp = calloc(ev->cap, sizeof *ev->stamp);
-	if (!ev->cache || !ev->stamp)
-		fatal("out of memory");
+	ev->cache = scratch_alloc(ev->cap * sizeof *ev->cache);
+	ev->stamp = scratch_alloc(ev->cap * sizeof *ev->stamp);
 	ev->cur = 1;
 }
 
 void eval_end(Eval *ev)
 {
-	free(ev->cache);
-	free(ev->stamp);
+	scratch_release(ev->mark);
 	ev->cache = NULL;
 	ev->stamp = NULL;
 }
@@ -801,11 +805,10 @@ double eval(Eval *ev, Node *e)
 {
 	if (e->id >= ev->cap) {
 		uint32_t ncap = tcount + 1024;
-		ev->cache = realloc(ev->cache, ncap * sizeof *ev->cache);
-		ev->stamp = realloc(ev->stamp, ncap * sizeof *ev->stamp);
-		if (!ev->cache || !ev->stamp)
-			fatal("out of memory");
-		memset(ev->stamp + ev->cap, 0, (ncap - ev->cap) * sizeof *ev->stamp);
+		ev->cache = scratch_grow(ev->cache, ev->cap * sizeof *ev->cache,
+		                         ncap * sizeof *ev->cache);
+		ev->stamp = scratch_grow(ev->stamp, ev->cap * sizeof *ev->stamp,
+		                         ncap * sizeof *ev->stamp);
 		ev->cap = ncap;
 	}
 	if (ev->stamp[e->id] == ev->cur)

@@ -6,7 +6,8 @@
  *   M = d2T/dqd dqd,   F = Q + dT/dq - dV/dq - (d2T/dqd dq) qd.
  * The last term is computed as the derivative of the momenta dT/dqd along qd (diff_time), which is
  * that sum without forming every second partial.  Q holds the force lines and the loads mapped
- * through the body Jacobians.
+ * through the body Jacobians.  Breaks nothing: the Model is read only.  Errors deep in the
+ * algebra point at the body whose energy is being built, or at the potential.
  */
 #include "eomgen.h"
 
@@ -34,7 +35,7 @@ void lagrange_energy(const Model *m, Node **kinetic, Node **potential)
 	Node *T = ex_int(0), *V = m->potential;
 	for (int b = 0; b < m->nbodies; b++) {
 		const Body *bd = &m->bodies[b];
-		util_blame = bd->loc;
+		Loc prev = ctx_enter(bd->loc);
 		Node *xd = diff_time(bd->x), *yd = diff_time(bd->y);
 		Node *v2 = ex_add(ex_powi(xd, 2), ex_powi(yd, 2));
 		T = ex_add(T, ex_mul(ex_mul(half, bd->mass), v2));
@@ -42,6 +43,7 @@ void lagrange_energy(const Model *m, Node **kinetic, Node **potential)
 			T = ex_add(T, ex_mul(ex_mul(half, bd->inertia), ex_powi(diff_time(bd->phi), 2)));
 		Node *pot = ex_add(ex_mul(m->gx, bd->x), ex_mul(m->gy, bd->y));
 		V = ex_sub(V, ex_mul(bd->mass, pot));
+		ctx_leave(prev);
 	}
 	*kinetic = T;
 	*potential = V;
@@ -52,6 +54,7 @@ void lagrange_derive(const Model *m, Eom *out)
 	int n = m->nq;
 	Node *T, *V;
 	lagrange_energy(m, &T, &V);
+	Loc outer = ctx_enter(m->name_loc);
 	out->method = "lagrange";
 	out->n = n;
 	out->M = arena_alloc(sizeof(Node *) * (size_t)(n * n));
@@ -68,23 +71,5 @@ void lagrange_derive(const Model *m, Eom *out)
 		out->F[j] = F;
 	}
 	eom_measure(out);
-}
-
-void eom_measure(Eom *e)
-{
-	int n = e->n;
-	Node **all = arena_alloc(sizeof(Node *) * (size_t)(n * n + n));
-	for (int i = 0; i < n * n; i++)
-		all[i] = e->M[i];
-	for (int i = 0; i < n; i++)
-		all[n * n + i] = e->F[i];
-	e->raw_size = ex_size(all, n * n + n);
-}
-
-void eom_canon(Eom *e)
-{
-	for (int i = 0; i < e->n * e->n; i++)
-		e->M[i] = canon(e->M[i]);
-	for (int i = 0; i < e->n; i++)
-		e->F[i] = canon(e->F[i]);
+	ctx_leave(outer);
 }

@@ -1,8 +1,9 @@
 /*
  * main.c: the eomgen command.
  *
- * Reads one model, derives its equations of motion by Lagrange's equations and by the TMT method,
- * brings every cell of both to canonical form, checks that they agree, and writes the C files.
+ * Requires: the command line.  Produces: the options of one run, handed to the pipeline
+ * (pipeline.c), which reads the model, derives it both ways, checks and writes the C files;
+ * the exit status (0, 1 for the model's errors or differing cells under --check, 2 for usage).
  */
 #include "eomgen.h"
 
@@ -77,64 +78,6 @@ static void add_include(Str *s, const char *file)
 	str_printf(s, "#include \"%s\"\n", file);
 }
 
-static Eom copy_eom(const Eom *e)
-{
-	Eom c = *e;
-	size_t n = (size_t)e->n;
-	c.M = arena_alloc(sizeof(Node *) * n * n);
-	c.F = arena_alloc(sizeof(Node *) * n);
-	memcpy(c.M, e->M, sizeof(Node *) * n * n);
-	memcpy(c.F, e->F, sizeof(Node *) * n);
-	return c;
-}
-
-static void dump_cells(const Model *m, const Eom *e)
-{
-	for (int i = 0; i < e->n * e->n + e->n; i++) {
-		int r = i < e->n * e->n ? i / e->n : i - e->n * e->n;
-		if (i < e->n * e->n)
-			fprintf(stderr, "M[%s,%s] = ", ex_sym_info(m->q[r].sym)->name,
-			        ex_sym_info(m->q[i % e->n].sym)->name);
-		else
-			fprintf(stderr, "F[%s] = ", ex_sym_info(m->q[r].sym)->name);
-		ex_print(stderr, i < e->n * e->n ? e->M[i] : e->F[r]);
-		fputc('\n', stderr);
-	}
-}
-
-static void phase(int dump, const char *name)
-{
-	if (dump)
-		fprintf(stderr, "eomgen: after %-9s %10u nodes, %8.1f MiB\n", name, ex_count(),
-		        (double)arena_used() / (1 << 20));
-}
-
-/* The registry names each model by its model line, which must match its file name, so that the
- * runtime's name for models/foo.model is foo. */
-static int write_registry(const char **paths, int n, const char *outdir, const char *tmpldir,
-                          const RealType *rt)
-{
-	const char **names = arena_alloc(sizeof *names * (size_t)(n ? n : 1));
-	for (int i = 0; i < n; i++) {
-		ex_init();
-		Model *m = read_model(paths[i], NULL, 0);
-		const char *base = strrchr(paths[i], '/');
-		base = base ? base + 1 : paths[i];
-		size_t len = strlen(base);
-		if (len > 6 && !strcmp(base + len - 6, ".model"))
-			len -= 6;
-		if (strlen(m->name) != len || strncmp(m->name, base, len))
-			fatal_at(m->name_loc, "model '%s' must be in a file named %s.model", m->name,
-			         m->name);
-		names[i] = m->name;
-	}
-	EmitOpts eo = {outdir, tmpldir, rt, 0, ""};
-	emit_registry(names, n, &eo);
-	util_flush_warnings();
-	engine_free();
-	return 0;
-}
-
 typedef struct {
 	int argc;
 	char **argv;
@@ -166,7 +109,7 @@ int main(int argc, char **argv)
 
 static int eomgen(int argc, char **argv)
 {
-	const char *model = NULL, *outdir = "generated", *tmpldir = EOMGEN_TEMPLATES;
+	const char *outdir = "generated", *tmpldir = EOMGEN_TEMPLATES;
 	const RealType *rt = &real_double;
 	int check = 0, dump = 0, registry = 0, nmodels = 0, nbake = 0;
 	Bake *bake = NULL;
@@ -232,50 +175,24 @@ static int eomgen(int argc, char **argv)
 		}
 	}
 	util_time_limit(time_limit);
+	EmitOpts eo = {outdir, tmpldir, rt, dump, includes.buf ? includes.buf : ""};
 	if (registry)
-		return write_registry(models, nmodels, outdir, tmpldir, rt);
+		return pipeline_registry(models, nmodels, &eo);
 	if (nmodels != 1) {
 		if (nmodels)
 			fprintf(stderr, "eomgen: one model at a time ('%s' and '%s')\n", models[0],
 			        models[1]);
 		usage(2);
 	}
-	model = models[0];
-
-	ex_init();
-	Model *m = read_model(model, bake, nbake);
-	phase(dump, "read");
-	Eom lag, tmt;
-	lagrange_derive(m, &lag);
-	phase(dump, "lagrange");
-	tmt_derive(m, &tmt);
-	phase(dump, "tmt");
-	Eom clag = copy_eom(&lag), ctmt = copy_eom(&tmt);
-	eom_canon(&clag);
-	eom_canon(&ctmt);
-	phase(dump, "canon");
-	if (dump > 1)
-		dump_cells(m, &clag);
-
-	FILE *table = check ? stdout : fopen("/dev/null", "w");
-	if (!table)
-		fatal("cannot open /dev/null");
-	int differ = check_eoms(table, m, &lag, &tmt, &clag, &ctmt);
-	if (check) {
-		util_flush_warnings();
-		engine_free();
-		return differ ? 1 : 0;
-	}
-	fclose(table);
-	if (differ)
-		warn_at((Loc){&m->src, 0, 0}, "the two derivations differ in %d cells; "
-		        "run eomgen --check for the table", differ);
-	Node *T, *V;
-	lagrange_energy(m, &T, &V);
-	EmitOpts eo = {outdir, tmpldir, rt, dump, includes.buf ? includes.buf : ""};
-	emit_model(m, &clag, &ctmt, canon(T), canon(V), &eo);
-	phase(dump, "emit");
-	util_flush_warnings();
+	PipeOpts po = {.path = models[0], .bake = bake, .nbake = nbake, .dump = dump,
+	               .check_only = check, .emit = check ? NULL : &eo};
+	Pipe p;
+	int status = pipeline_run(&po, &p);
+	if (status)
+		return status;
+	if (check)
+		check_print(stdout, p.m, &p.lag, &p.tmt, &p.clag, &p.check);
+	status = check && p.check.differ ? 1 : 0;
 	engine_free();
-	return 0;
+	return status;
 }

@@ -521,7 +521,7 @@ static Node *power(Parser *ps)
 		fatal_at(t->loc, "division by zero");
 	if (e->kind == EX_NUM && e->num.den == 1 && (e->num.num > 1000 || e->num.num < -1000))
 		fatal_at(t->loc, "exponent %lld is outside -1000..1000", (long long)e->num.num);
-	util_blame = t->loc;
+	ctx_enter(t->loc);
 	return ex_pow(b, e);
 }
 
@@ -568,7 +568,7 @@ static Node *term(Parser *ps)
 			break;
 		next(ps);
 		Node *r = unary(ps);
-		util_blame = t->loc;
+		ctx_enter(t->loc);
 		if (t->s[0] == '*')
 			push(&f, r);
 		else if (ex_is_zero(r) || ex_is_zero(canon(r)))
@@ -589,7 +589,7 @@ static Node *expr(Parser *ps)
 			break;
 		next(ps);
 		Node *r = term(ps);
-		util_blame = op->loc;
+		ctx_enter(op->loc);
 		push(&t, op->s[0] == '+' ? r : ex_neg(r));
 	}
 	return t.n == 1 ? t.v[0] : ex_addv(t.v, t.n);
@@ -907,6 +907,8 @@ static void statement(Parser *ps)
 		restrict_to(v, at, 1u << SYM_U, "the potential", "it is a function V(q, p) of "
 		            "coordinates and parameters");
 		m->potential = sum(m->potential, v);
+		if (!m->potential_loc.src)
+			m->potential_loc = at;
 		expect_eol(ps);
 		return;
 	}
@@ -938,6 +940,8 @@ static void statement(Parser *ps)
 			         describe(peek(ps)));
 		if (k == 3 && !b->phi)
 			fatal_at(bt->loc, "a torque on body '%s', which has no phi", b->name);
+		if (!b->load_loc.src)
+			b->load_loc = bt->loc;
 		b->fx = sum(b->fx, v[0]);
 		b->fy = sum(b->fy, v[1]);
 		if (k == 3)
@@ -1023,7 +1027,7 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 	m->nbake = nbake;
 	m->src = (Source){arena_strndup(path, strlen(path)), text, len};
 	Loc whole = {&m->src, 1, 1};
-	util_blame = whole;
+	ctx_enter(whole);
 	if (len > MAX_FILE)
 		fatal_at(whole, "file larger than %u bytes", MAX_FILE);
 	Parser ps = {0};
@@ -1067,13 +1071,11 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 			m->force[i] = ex_int(0);
 	for (int i = 0; i < nbake; i++)
 		if (!bake[i].used) {
-			fprintf(stderr, "eomgen: --bake: model '%s' has no parameter '%s'\n", m->name,
-			        bake[i].name);
-			exit(2);
+			fatal_usage("--bake: model '%s' has no parameter '%s'", m->name, bake[i].name);
 		}
 	warn_unused(m);
 	read_reset();
-	util_blame = m->name_loc;
+	ctx_enter(m->name_loc);
 	return m;
 }
 

@@ -1,9 +1,16 @@
 /*
- * util.c: the arena every phase allocates from, diagnostics that point at the model text, growing
- * strings, and output files that appear only when the whole model succeeded.
+ * util.c: the memory, diagnostics and strings every phase uses.
+ *
+ * Requires: nothing of the generator.  Produces: the arena (everything a model needs, freed
+ * once), the scratch arena (temporaries of a phase, released in LIFO order, and all at once by
+ * the pipeline when an error jumps back), the error context (which model text is being worked
+ * on), diagnostics that point at the model text, growing strings, and output files that appear
+ * only when the whole model succeeded.  Breaks: an error longjmps to util_on_error, past every
+ * frame between; nothing a frame malloc'ed may be live then (the memory rule).
  */
 #include "eomgen.h"
 
+#include <assert.h>
 #include <errno.h>
 #include <math.h>
 #include <signal.h>
@@ -23,14 +30,16 @@ struct Chunk {
 
 static Chunk *chunks;
 static size_t total_used;
+static size_t scratch_total;    /* bytes held by scratch chunks, for the memory limit */
 size_t util_max_memory = (size_t)3 << 30;
 
 void *arena_alloc(size_t size)
 {
 	size = (size + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
+	util_poll();
 	if (!chunks || chunks->cap - chunks->used < size) {
 		size_t cap = size > (1u << 20) ? size : (1u << 20);
-		if (total_used + cap > util_max_memory)
+		if (total_used + scratch_total + cap > util_max_memory)
 			fatal("model too large: the derivation needs more than %zu MiB (the limit)",
 			      util_max_memory >> 20);
 		Chunk *c = malloc(sizeof(Chunk) + cap);
@@ -71,10 +80,112 @@ size_t arena_used(void)
 	return total_used;
 }
 
+/* ---- scratch: temporaries, released to a mark ---- */
+
+typedef struct ScratchChunk ScratchChunk;
+struct ScratchChunk {
+	ScratchChunk *prev;
+	size_t start;       /* the scratch offset of data[0] */
+	size_t used, cap;
+	max_align_t data[];
+};
+
+static ScratchChunk *scratch_top;
+
+static size_t align_up(size_t n)
+{
+	return (n + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
+}
+
+size_t scratch_mark(void)
+{
+	return scratch_top ? scratch_top->start + scratch_top->used : 0;
+}
+
+void *scratch_alloc(size_t size)
+{
+	size = align_up(size ? size : 1);
+	util_poll();
+	ScratchChunk *c = scratch_top;
+	if (!c || c->cap - c->used < size) {
+		size_t cap = size > (1u << 20) ? size : (1u << 20);
+		if (total_used + scratch_total + cap > util_max_memory)
+			fatal("model too large: the derivation needs more than %zu MiB (the limit)",
+			      util_max_memory >> 20);
+		ScratchChunk *n = malloc(sizeof(ScratchChunk) + cap);
+		if (!n)
+			fatal("out of memory (%zu bytes in use)", total_used + scratch_total);
+		n->prev = c;
+		n->start = scratch_mark();
+		n->used = 0;
+		n->cap = cap;
+		scratch_total += cap;
+		scratch_top = c = n;
+	}
+	void *p = (char *)c->data + c->used;
+	c->used += size;
+	memset(p, 0, size);
+	return p;
+}
+
+void *scratch_grow(void *p, size_t old, size_t size)
+{
+	ScratchChunk *c = scratch_top;
+	size_t a = align_up(old);
+	if (p && c && (char *)p + a == (char *)c->data + c->used &&
+	    c->cap - (c->used - a) >= align_up(size)) {
+		c->used = c->used - a + align_up(size);
+		if (size > old)
+			memset((char *)p + old, 0, size - old);
+		return p;
+	}
+	void *q = scratch_alloc(size);
+	if (p && old)
+		memcpy(q, p, old < size ? old : size);
+	return q;
+}
+
+void scratch_release(size_t mark)
+{
+	while (scratch_top && scratch_top->start >= mark && scratch_top->prev) {
+		ScratchChunk *prev = scratch_top->prev;
+		scratch_total -= scratch_top->cap;
+		free(scratch_top);
+		scratch_top = prev;
+	}
+	if (scratch_top)
+		scratch_top->used = mark > scratch_top->start ? mark - scratch_top->start : 0;
+}
+
+void scratch_free_all(void)
+{
+	while (scratch_top) {
+		ScratchChunk *prev = scratch_top->prev;
+		free(scratch_top);
+		scratch_top = prev;
+	}
+	scratch_total = 0;
+}
+
 /* ---- diagnostics ---- */
 
-Loc util_blame;
 jmp_buf *util_on_error;
+
+/* The model text the running phase works on: errors raised deep inside the engine (coefficient
+ * overflow, limits) point here. */
+static Loc context;
+
+Loc ctx_enter(Loc at)
+{
+	Loc prev = context;
+	context = at;
+	return prev;
+}
+
+void ctx_leave(Loc prev)
+{
+	context = prev;
+}
 
 static void show_line(FILE *f, Loc loc)
 {
@@ -109,10 +220,21 @@ static void show_line(FILE *f, Loc loc)
 static const char *staged[MAX_STAGED];
 static int nstaged;
 
-/* The time limit: SIGALRM ends the run from a signal handler, so only async-signal-safe calls. */
-static void out_of_time(int sig)
+/* The time limit.  SIGALRM only sets a flag; the engine polls it wherever it allocates, so the
+ * error takes the ordinary path (message, staged files removed, jump back).  A second alarm a
+ * few seconds later ends a run that does not poll, from the handler, with async-signal-safe
+ * calls only. */
+static volatile sig_atomic_t out_of_time;
+static unsigned time_limit;
+
+static void on_alarm(int sig)
 {
 	(void)sig;
+	if (!out_of_time) {
+		out_of_time = 1;
+		alarm(5);
+		return;
+	}
 	static const char msg[] = "eomgen: error: the model took longer than the time limit "
 	                          "(--time-limit SECONDS)\n";
 	for (int i = 0; i < nstaged; i++)
@@ -124,8 +246,27 @@ static void out_of_time(int sig)
 
 void util_time_limit(unsigned seconds)
 {
-	signal(SIGALRM, out_of_time);
+	time_limit = seconds;
+	out_of_time = 0;
+	signal(SIGALRM, on_alarm);
 	alarm(seconds);
+}
+
+void util_poll(void)
+{
+	if (out_of_time) {
+		out_of_time = 0;
+		alarm(0);
+		fatal_at((Loc){0}, "the model took longer than the time limit of %u s "
+		         "(--time-limit SECONDS)", time_limit);
+	}
+}
+
+static int error_status;    /* 1 for the model's errors, 2 for usage errors */
+
+int util_error_status(void)
+{
+	return error_status;
 }
 
 static NORETURN void stop(void)
@@ -134,9 +275,9 @@ static NORETURN void stop(void)
 		remove(staged[i]);
 	nstaged = 0;
 	util_flush_warnings();
-	if (util_on_error)
-		longjmp(*util_on_error, 1);
-	exit(1);
+	/* Errors return to the pipeline (or a test's handler), which frees what the model held. */
+	assert(util_on_error);
+	longjmp(*util_on_error, 1);
 }
 
 int util_quiet;
@@ -180,16 +321,36 @@ void fatal_at(Loc loc, const char *fmt, ...)
 	va_start(ap, fmt);
 	vdiag(stderr, loc, "error", fmt, ap);
 	va_end(ap);
+	error_status = 1;
 	stop();
+}
+
+void fatal_usage(const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	if (!util_quiet) {
+		fputs("eomgen: ", stderr);
+		vfprintf(stderr, fmt, ap);
+		fputc('\n', stderr);
+	}
+	va_end(ap);
+	error_status = 2;
+	stop();
+}
+
+FILE *util_deferred(void)
+{
+	if (!warnings)
+		warnings = tmpfile();
+	return warnings ? warnings : stderr;
 }
 
 void warn_at(Loc loc, const char *fmt, ...)
 {
-	if (!warnings)
-		warnings = tmpfile();
 	va_list ap;
 	va_start(ap, fmt);
-	vdiag(warnings ? warnings : stderr, loc, "warning", fmt, ap);
+	vdiag(util_deferred(), loc, "warning", fmt, ap);
 	va_end(ap);
 }
 
@@ -197,8 +358,9 @@ void fatal(const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	vdiag(stderr, util_blame, "error", fmt, ap);
+	vdiag(stderr, context, "error", fmt, ap);
 	va_end(ap);
+	error_status = 1;
 	stop();
 }
 

@@ -24,7 +24,7 @@ static Node **parse(const char **exprs, int n)
 	str_puts(&s, "model t\ncoordinates a b c\nparameters k w\n");
 	for (int i = 0; i < n; i++)
 		str_printf(&s, "body e%d mass 1\n  x = %s\n  y = 0\n", i, exprs[i]);
-	ex_init();
+	engine_init();
 	model = read_model_text("unit", s.buf, s.len, NULL, 0);
 	Node **out = arena_alloc(sizeof *out * (size_t)n);
 	for (int i = 0; i < n; i++)
@@ -243,7 +243,7 @@ static void test_canon_unique_random(void)
 			str_printf(&pair, "model t\ncoordinates a b c\nparameters k w\nbody e mass 1\n"
 			           "  x = a\n  y = b\nbody f mass 1\n  x = b\n  y = a\n"
 			           "load e %s, 0\nload f %s, 0\n", e[k].buf, e[k + 1].buf);
-			ex_init();
+			engine_init();
 			util_quiet = 1;
 			Model *mp = read_model_text("unit", pair.buf, pair.len, NULL, 0);
 			util_quiet = 0;
@@ -279,13 +279,12 @@ static void test_check_detects(void)
 	Eom ca = eom_of(same, 3, "one"), cb = eom_of(other, 3, "two");
 	eom_canon(&ca);
 	eom_canon(&cb);
-	FILE *null = fopen("/dev/null", "w");
-	EXPECT(check_eoms(null, model, &a, &b, &ca, &cb) == 0, "equal cells agree");
+	EXPECT(check_eoms(&a, &b, &ca, &cb).differ == 0, "equal cells agree");
 	other[11] = e[2];       /* F[c] differs */
 	b = eom_of(other, 3, "two");
 	cb = eom_of(other, 3, "two");
 	eom_canon(&cb);
-	EXPECT(check_eoms(null, model, &a, &b, &ca, &cb) == 1, "one differing cell is found");
+	EXPECT(check_eoms(&a, &b, &ca, &cb).differ == 1, "one differing cell is found");
 	atoms[4] = e[3];
 	atoms_bad[4] = e[4];    /* sqrt(a)^2 and a: equal, decided numerically */
 	a = eom_of(atoms, 3, "one");
@@ -295,13 +294,12 @@ static void test_check_detects(void)
 	eom_canon(&ca);
 	eom_canon(&cb);
 	EXPECT(ca.M[4] != cb.M[4], "sqrt(a)^2 and a keep different forms");
-	EXPECT(check_eoms(null, model, &a, &b, &ca, &cb) == 0, "the numeric fallback decides them");
+	EXPECT(check_eoms(&a, &b, &ca, &cb).differ == 0, "the numeric fallback decides them");
 	atoms_bad[4] = e[5];    /* sqrt(a)^2 + b is not a */
 	b = eom_of(atoms_bad, 3, "two");
 	cb = eom_of(atoms_bad, 3, "two");
 	eom_canon(&cb);
-	EXPECT(check_eoms(null, model, &a, &b, &ca, &cb) == 1, "the numeric fallback finds a difference");
-	fclose(null);
+	EXPECT(check_eoms(&a, &b, &ca, &cb).differ == 1, "the numeric fallback finds a difference");
 }
 
 int main(void)

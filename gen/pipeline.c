@@ -1,0 +1,167 @@
+/*
+ * pipeline.c: the one owner of the engine's lifetime and of the sequence of phases.
+ *
+ * Requires: options (PipeOpts).  Produces: read -> derive (Lagrange, TMT) -> canonical form ->
+ * cross-check -> energy -> emission or scheduling, in that order, as one call; the eomgen
+ * command, the fuzz harness and the tests all run a model through it.  Every phase below it is
+ * reset from here (no phase resets another): after an error, pipeline_run frees the engine and
+ * the scratch arena and returns the error's status; after success the engine stays alive for
+ * the caller to inspect until engine_free.  Breaks: the previous model's nodes (engine_init).
+ */
+#include "eomgen.h"
+
+#include <string.h>
+
+void engine_init(void)
+{
+	read_reset();
+	diff_reset();
+	canon_reset();
+	scratch_free_all();
+	ex_init();
+}
+
+/* Everything the engine holds, for a clean exit and for callers that run many models. */
+void engine_free(void)
+{
+	read_reset();
+	diff_reset();
+	canon_reset();
+	scratch_free_all();
+	ex_reset();
+	arena_free_all();
+}
+
+static void phase(int dump, const char *name)
+{
+	if (dump)
+		fprintf(util_deferred(), "eomgen: after %-9s %10u nodes, %8.1f MiB\n", name, ex_count(),
+		        (double)arena_used() / (1 << 20));
+}
+
+/* The model's own expressions that the cells combine, each in canonical form under its own
+ * location, so that a limit reached by one of them (a coefficient that overflows) points at
+ * its line rather than at a cell.  The forms are memoised: the cells reuse them. */
+static void canon_sources(const Model *m)
+{
+	Loc prev = ctx_enter(m->potential_loc.src ? m->potential_loc : m->name_loc);
+	if (!ex_is_zero(m->potential))
+		canon(m->potential);
+	for (int b = 0; b < m->nbodies; b++) {
+		const Body *bd = &m->bodies[b];
+		ctx_enter(bd->loc);
+		Node *own[6] = {bd->x, bd->y, bd->phi, bd->fx, bd->fy, bd->tau};
+		for (int k = 0; k < 6; k++) {
+			if (k == 3 && bd->load_loc.src)
+				ctx_enter(bd->load_loc);
+			if (own[k])
+				canon(own[k]);
+		}
+	}
+	ctx_leave(prev);
+}
+
+static void run(const PipeOpts *o, Pipe *p)
+{
+	engine_init();
+	p->m = o->text ? read_model_text(o->path, o->text, o->len, o->bake, o->nbake)
+	               : read_model(o->path, o->bake, o->nbake);
+	const Model *m = p->m;
+	ctx_enter(m->name_loc);
+	phase(o->dump, "read");
+	lagrange_derive(m, &p->lag);
+	phase(o->dump, "lagrange");
+	tmt_derive(m, &p->tmt);
+	phase(o->dump, "tmt");
+
+	canon_sources(m);
+	p->clag = eom_copy(&p->lag);
+	p->ctmt = eom_copy(&p->tmt);
+	eom_canon(&p->clag);
+	eom_canon(&p->ctmt);
+	phase(o->dump, "canon");
+	if (o->dump > 1)
+		eom_dump(util_deferred(), m, &p->clag);
+
+	p->check = check_eoms(&p->lag, &p->tmt, &p->clag, &p->ctmt);
+	if (o->check_only)
+		return;
+	if (p->check.differ)
+		warn_at((Loc){&m->src, 0, 0}, "the two derivations differ in %d cells; "
+		        "run eomgen --check for the table", p->check.differ);
+
+	Node *T, *V;
+	lagrange_energy(m, &T, &V);
+	p->T = canon(T);
+	p->V = canon(V);
+	if (o->emit) {
+		emit_model(m, &p->clag, &p->ctmt, p->T, p->V, o->emit);
+		phase(o->dump, "emit");
+	}
+	for (int k = 0; k < o->nschedule; k++)
+		for (int meth = 0; meth < 2; meth++) {
+			const Eom *e = meth ? &p->ctmt : &p->clag;
+			Str code = {0};
+			OpCount ops = {0};
+			cse_emit(&code, e->M, e->n * e->n, "M", &o->schedule[k], &ops);
+			cse_emit(&code, e->F, e->n, "F", &o->schedule[k], &ops);
+		}
+}
+
+int pipeline_run(const PipeOpts *o, Pipe *p)
+{
+	jmp_buf on_error, *outer = util_on_error;
+	memset(p, 0, sizeof *p);
+	util_on_error = &on_error;
+	if (setjmp(on_error)) {
+		util_on_error = outer;
+		ctx_enter((Loc){0});
+		engine_free();
+		memset(p, 0, sizeof *p);
+		return util_error_status();
+	}
+	run(o, p);
+	ctx_enter((Loc){0});
+	util_on_error = outer;
+	util_flush_warnings();
+	return 0;
+}
+
+/* The registry names each model by its model line, which must match its file name, so that the
+ * runtime's name for models/foo.model is foo. */
+static void registry(const char *const *paths, int n, const EmitOpts *o)
+{
+	const char **names = arena_alloc(sizeof *names * (size_t)(n ? n : 1));
+	for (int i = 0; i < n; i++) {
+		engine_init();
+		Model *m = read_model(paths[i], NULL, 0);
+		const char *base = strrchr(paths[i], '/');
+		base = base ? base + 1 : paths[i];
+		size_t len = strlen(base);
+		if (len > 6 && !strcmp(base + len - 6, ".model"))
+			len -= 6;
+		if (strlen(m->name) != len || strncmp(m->name, base, len))
+			fatal_at(m->name_loc, "model '%s' must be in a file named %s.model", m->name,
+			         m->name);
+		names[i] = arena_strndup(m->name, strlen(m->name));
+	}
+	emit_registry(names, n, o);
+}
+
+int pipeline_registry(const char *const *paths, int n, const EmitOpts *o)
+{
+	jmp_buf on_error, *outer = util_on_error;
+	util_on_error = &on_error;
+	if (setjmp(on_error)) {
+		util_on_error = outer;
+		ctx_enter((Loc){0});
+		engine_free();
+		return util_error_status();
+	}
+	registry(paths, n, o);
+	util_on_error = outer;
+	ctx_enter((Loc){0});
+	util_flush_warnings();
+	engine_free();
+	return 0;
+}
