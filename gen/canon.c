@@ -771,7 +771,7 @@ static Poly *to_poly_uncached(Node *e)
 	}
 	case EX_FN: {
 		Poly *a = to_poly(e->args[0]);
-		if (e->op == FN_SIN || e->op == FN_COS)
+		if (e->op == FN_SIN || e->op == FN_COS)   /* ORDER FnKind: the trig class */
 			return trig_poly((FnKind)e->op, a);
 		Node *f = ex_fn((FnKind)e->op, poly_node(a));
 		return f->kind == EX_NUM ? poly_const(f->num) : poly_var(f);

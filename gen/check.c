@@ -28,7 +28,7 @@ static double uniform(double lo, double hi)
 static void random_point(double *vals, int n)
 {
 	for (int s = 0; s < n; s++) {
-		switch (ex_sym_info(s)->cls) {
+		switch (ex_sym_info(s)->cls) {    /* ORDER SymClass */
 		case SYM_Q: vals[s] = uniform(-1.5, 1.5); break;
 		case SYM_QD: vals[s] = uniform(-2, 2); break;
 		case SYM_P: vals[s] = uniform(0.5, 2); break;

@@ -261,7 +261,7 @@ static void body(Cse *c, Node *e, int prec)
 		return;
 	}
 	case EX_FN:
-		str_printf(c->out, "%s%s(", fn_names[e->op], c->rt->suffix);
+		str_printf(c->out, "%s%s(", fn_info[e->op].name, c->rt->suffix);
 		c->ops->calls++;
 		expr(c, e->args[0], 0);
 		str_putc(c->out, ')');

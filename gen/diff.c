@@ -27,7 +27,7 @@ static Node *chain(Node *e, Node *da)
 {
 	Node *a = e->args[0];
 	Node *outer = NULL;
-	switch ((FnKind)e->op) {
+	switch ((FnKind)e->op) {  /* ORDER FnKind */
 	case FN_SIN: outer = ex_fn(FN_COS, a); break;
 	case FN_COS: outer = ex_neg(ex_fn(FN_SIN, a)); break;
 	case FN_TAN: outer = ex_add(ex_int(1), ex_powi(e, 2)); break;

@@ -105,21 +105,40 @@ int rat_is(Rat a, int64_t n);
 int rat_from_decimal(const char *s, size_t len, Rat *out);
 double rat_to_double(Rat a);
 
+/* Sums and products come in two kinds of node.  Those the constructors (ex_add, ex_mulv, ...)
+ * make are flattened, folded and have their arguments ordered by id, so the constructors are
+ * commutative.  Those ex_raw makes keep the order and nesting their caller gives: the canonical
+ * form encodes its own normal form with them (terms in its term order, factored sums), and
+ * canonical nodes are compared only with canonical nodes.  So one sum can exist as two nodes,
+ * one of each kind; pointer equality decides equality within each kind. */
 typedef enum {
 	EX_NUM,   /* rational constant */
 	EX_SYM,   /* a symbol of the model */
-	EX_ADD,   /* n-ary sum, arguments ordered by id */
-	EX_MUL,   /* n-ary product, arguments ordered by id */
+	EX_ADD,   /* n-ary sum */
+	EX_MUL,   /* n-ary product */
 	EX_POW,   /* args[0] ^ args[1] */
 	EX_FN,    /* fn(args[0]) */
 } ExKind;
 
-/* ORDER FnKind fn_names */
+/* ORDER FnKind: fn_info (expr.c), chain (diff.c), to_poly_uncached (canon.c), ex_fn's constant
+ * folding (expr.c) and the reader's function names (read.c) follow this order or switch on it. */
 typedef enum { FN_SIN, FN_COS, FN_TAN, FN_EXP, FN_LOG, FN_SQRT, FN_COUNT } FnKind;
-extern const char *const fn_names[FN_COUNT];
 
-/* ORDER SymClass */
+typedef struct {
+	const char *name;           /* in the model language and in <math.h> (plus "f" for float) */
+	double (*eval)(double);
+} FnInfo;
+extern const FnInfo fn_info[FN_COUNT];
+
+/* ORDER SymClass: sym_classes (expr.c), random_point (check.c). */
 typedef enum { SYM_Q, SYM_QD, SYM_P, SYM_U, SYM_PI } SymClass;
+enum { SYM_NCLASSES = SYM_PI + 1 };
+
+typedef struct {
+	const char *what;           /* "coordinate", for messages */
+	const char *array;          /* the generated code's array ("q"), NULL for pi */
+} SymClassInfo;
+extern const SymClassInfo sym_classes[SYM_NCLASSES];
 
 typedef struct Node Node;
 struct Node {

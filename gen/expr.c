@@ -216,7 +216,15 @@ int rat_from_decimal(const char *s, size_t len, Rat *out)
 
 /* ---- symbols ---- */
 
-const char *const fn_names[FN_COUNT] = {"sin", "cos", "tan", "exp", "log", "sqrt"};
+/* ORDER FnKind */
+const FnInfo fn_info[FN_COUNT] = {
+	{"sin", sin}, {"cos", cos}, {"tan", tan}, {"exp", exp}, {"log", log}, {"sqrt", sqrt},
+};
+
+/* ORDER SymClass */
+const SymClassInfo sym_classes[SYM_NCLASSES] = {
+	{"coordinate", "q"}, {"velocity", "qd"}, {"parameter", "p"}, {"input", "u"}, {"pi", NULL},
+};
 
 static Symbol *syms;
 static int nsyms, capsyms;
@@ -642,7 +650,7 @@ Node *ex_fn(FnKind fn, Node *a)
 	if (a->kind == EX_NUM) {
 		Rat v = a->num;
 		int64_t rn, rd;
-		switch (fn) {
+		switch (fn) {   /* ORDER FnKind */
 		case FN_SIN:
 		case FN_TAN:
 			if (v.num == 0)
@@ -761,7 +769,7 @@ void ex_print(FILE *f, const Node *e)
 		ex_print(f, e->args[1]);
 		return;
 	case EX_FN:
-		fprintf(f, "%s(", fn_names[e->op]);
+		fprintf(f, "%s(", fn_info[e->op].name);
 		ex_print(f, e->args[0]);
 		fputc(')', f);
 		return;
@@ -785,20 +793,6 @@ void eval_end(Eval *ev)
 	scratch_release(ev->mark);
 	ev->cache = NULL;
 	ev->stamp = NULL;
-}
-
-static double eval_fn(int fn, double x)
-{
-	switch (fn) {
-	case FN_SIN: return sin(x);
-	case FN_COS: return cos(x);
-	case FN_TAN: return tan(x);
-	case FN_EXP: return exp(x);
-	case FN_LOG: return log(x);
-	case FN_SQRT: return sqrt(x);
-	}
-	assert(0);
-	return 0;
 }
 
 double eval(Eval *ev, Node *e)
@@ -846,7 +840,7 @@ double eval(Eval *ev, Node *e)
 		break;
 	}
 	case EX_FN:
-		v = eval_fn(e->op, eval(ev, e->args[0]));
+		v = fn_info[e->op].eval(eval(ev, e->args[0]));
 		break;
 	}
 	ev->stamp[e->id] = ev->cur;

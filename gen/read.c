@@ -254,7 +254,7 @@ static const char *const reserved_c[] = {
 static int is_fn_name(const char *s, int len)
 {
 	for (int k = 0; k < FN_COUNT; k++)
-		if ((size_t)len == strlen(fn_names[k]) && !memcmp(s, fn_names[k], (size_t)len))
+		if ((size_t)len == strlen(fn_info[k].name) && !memcmp(s, fn_info[k].name, (size_t)len))
 			return k;
 	return -1;
 }
@@ -476,7 +476,7 @@ static Node *primary(Parser *ps)
 		}
 		if (a->kind == EX_NUM && ((fn == FN_SQRT && a->num.num < 0) ||
 		                          (fn == FN_LOG && a->num.num <= 0)))
-			fatal_at(t->loc, "%s of the constant %g is not a real number", fn_names[fn],
+			fatal_at(t->loc, "%s of the constant %g is not a real number", fn_info[fn].name,
 			         rat_to_double(a->num));
 		return ex_fn((FnKind)fn, a);
 	}

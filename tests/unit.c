@@ -302,8 +302,37 @@ static void test_check_detects(void)
 	EXPECT(check_eoms(&a, &b, &ca, &cb).differ == 1, "the numeric fallback finds a difference");
 }
 
+/* The scratch arena: zeroed memory, growth in place for the newest block, copies otherwise, and
+ * release back to a mark, across chunk boundaries. */
+static void test_scratch(void)
+{
+	size_t m0 = scratch_mark();
+	unsigned char *a = scratch_alloc(100);
+	int zero = 1;
+	for (int i = 0; i < 100; i++)
+		zero &= a[i] == 0;
+	EXPECT(zero, "scratch_alloc returns zeroed memory");
+	memset(a, 7, 100);
+	unsigned char *g = scratch_grow(a, 100, 300);
+	EXPECT(g == a, "the newest block grows in place");
+	EXPECT(g[99] == 7 && g[100] == 0 && g[299] == 0, "growth keeps the old bytes, zeroes the new");
+	memset(g, 7, 300);
+	size_t m1 = scratch_mark();
+	unsigned char *b = scratch_alloc(3u << 20);    /* a chunk of its own */
+	b[0] = 1;
+	unsigned char *c = scratch_grow(g, 300, 600);
+	EXPECT(c != g && c[0] == 7 && c[299] == 7 && c[599] == 0, "an older block is copied");
+	scratch_release(m1);
+	EXPECT(scratch_mark() == m1, "release returns to the mark (%zu, want %zu)", scratch_mark(), m1);
+	unsigned char *d = scratch_alloc(16);
+	EXPECT(d[0] == 0, "memory reused after a release is zeroed again");
+	scratch_release(m0);
+	EXPECT(scratch_mark() == m0, "release to the first mark");
+}
+
 int main(void)
 {
+	run("scratch-arena", test_scratch);
 	run("rationals", test_rationals);
 	run("hash-consing", test_hash_consing);
 	run("derivatives-vs-finite-differences", test_diff_vs_finite_differences);
