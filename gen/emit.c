@@ -177,12 +177,12 @@ static void common_vars(Vars *vs, const char *model, const RealType *rt)
 	set(vs, "REAL", rt->real);
 }
 
-static void stage(PendingFile *pf, const EmitOpts *o, const char *tmpl, const char *tpath,
+static void stage(const EmitOpts *o, const char *tmpl, const char *tpath,
                   const Vars *vs, const char *name)
 {
 	Str text = {0};
 	fill(&text, tmpl, tpath, vs);
-	out_stage(pf, o->outdir, name, &text);
+	out_stage(o->outdir, name, &text);
 }
 
 void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V,
@@ -197,8 +197,6 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 	const Eom *eoms[2] = {lag, tmt};
 	static const char *const titles[2] = {"Lagrange's equations",
 	                                      "the TMT method (virtual power)"};
-	PendingFile pf[6];
-	int npf = 0;
 	for (int k = 0; k < 2; k++) {
 		const Eom *e = eoms[k];
 		Vars vs = {0};
@@ -241,8 +239,8 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 		Str hn = {0}, cn = {0};
 		str_printf(&hn, "%s.h", prefix.buf);
 		str_printf(&cn, "%s.c", prefix.buf);
-		stage(&pf[npf++], o, htmpl, hpath, &vs, hn.buf);
-		stage(&pf[npf++], o, ctmpl, cpath, &vs, cn.buf);
+		stage(o, htmpl, hpath, &vs, hn.buf);
+		stage(o, ctmpl, cpath, &vs, cn.buf);
 	}
 
 	Vars vs = {0};
@@ -278,9 +276,9 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 	set(&vs, "BODY_LIST", blist.buf);
 	str_printf(&hn, "%s.h", prefix.buf);
 	str_printf(&cn, "%s.c", prefix.buf);
-	stage(&pf[npf++], o, ehtmpl, ehpath, &vs, hn.buf);
-	stage(&pf[npf++], o, ectmpl, ecpath, &vs, cn.buf);
-	out_commit(pf, npf);
+	stage(o, ehtmpl, ehpath, &vs, hn.buf);
+	stage(o, ectmpl, ecpath, &vs, cn.buf);
+	out_commit();
 }
 
 /* eom_models.c: one descriptor per model, from registry_model.c.in, in the table of
@@ -301,7 +299,6 @@ void emit_registry(const char *const *names, int n, const EmitOpts *o)
 	Vars vs = {0};
 	set(&vs, "MODELS", models.buf ? models.buf : "");
 	set(&vs, "TABLE", table.buf ? table.buf : "");
-	PendingFile pf;
-	stage(&pf, o, rtmpl, rpath, &vs, "eom_models.c");
-	out_commit(&pf, 1);
+	stage(o, rtmpl, rpath, &vs, "eom_models.c");
+	out_commit();
 }

@@ -379,14 +379,11 @@ int pipeline_registry(const char *const *paths, int n, const EmitOpts *o);
 
 /* ---- util.c: file output ---- */
 
-typedef struct {
-	char *final_path;
-	char *tmp_path;
-} PendingFile;
-
-void out_stage(PendingFile *pf, const char *dir, const char *name, const Str *content);
-void out_commit(PendingFile *pf, int n);
-void out_discard(PendingFile *pf, int n);
+/* Files of one output set, staged in memory order and committed all together: either every
+ * target is replaced or none is (an error discards the set). */
+void out_stage(const char *dir, const char *name, const Str *content);
+void out_commit(void);
+void out_discard(void);
 char *read_file(const char *path, size_t *len);
 
 #endif

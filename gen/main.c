@@ -6,10 +6,13 @@
  * the exit status (0, 1 for the model's errors or differing cells under --check, 2 for usage).
  */
 #include "eomgen.h"
+#include "outset.h"
 
+#include <errno.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #ifndef EOMGEN_TEMPLATES
 #define EOMGEN_TEMPLATES "templates"
@@ -76,6 +79,39 @@ static void add_include(Str *s, const char *file)
 		exit(2);
 	}
 	str_printf(s, "#include \"%s\"\n", file);
+}
+
+/* The -o folder, checked before any work: created when missing (with its parents), refused
+ * with the reason when it cannot be one. */
+static int prepare_outdir(const char *dir)
+{
+	char shown[512];
+	struct stat st;
+	if (!*dir) {
+		fprintf(stderr, "eomgen: error: -o needs a folder name, not an empty one\n");
+		return 0;
+	}
+	if (stat(dir, &st) == 0) {
+		if (S_ISDIR(st.st_mode))
+			return 1;
+		errno = ENOTDIR;
+	} else if (errno == ENOENT) {
+		char *p = arena_strndup(dir, strlen(dir));
+		for (char *c = p + 1;; c++) {
+			if (*c && *c != '/')
+				continue;
+			char keep = *c;
+			*c = 0;
+			if (mkdir(p, 0777) != 0 && errno != EEXIST)
+				break;
+			*c = keep;
+			if (!keep)
+				return 1;
+		}
+	}
+	fprintf(stderr, "eomgen: error: cannot use '%s' as the output folder: %s\n",
+	        outset_escape(shown, sizeof shown, dir), strerror(errno));
+	return 0;
 }
 
 typedef struct {
@@ -174,6 +210,8 @@ static int eomgen(int argc, char **argv)
 			models[nmodels++] = a;
 		}
 	}
+	if (!check && !prepare_outdir(outdir))
+		return 1;
 	util_time_limit(time_limit);
 	EmitOpts eo = {outdir, tmpldir, rt, dump, includes.buf ? includes.buf : ""};
 	if (registry)

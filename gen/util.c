@@ -5,10 +5,11 @@
  * once), the scratch arena (temporaries of a phase, released in LIFO order, and all at once by
  * the pipeline when an error jumps back), the error context (which model text is being worked
  * on), diagnostics that point at the model text, growing strings, and output files that appear
- * only when the whole model succeeded.  Breaks: an error longjmps to util_on_error, past every
+ * only when the whole model succeeded, all together (outset.c).  Breaks: an error longjmps to util_on_error, past every
  * frame between; nothing a frame malloc'ed may be live then (the memory rule).
  */
 #include "eomgen.h"
+#include "outset.h"
 
 #include <assert.h>
 #include <errno.h>
@@ -17,6 +18,8 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <unistd.h>
 
 /* ---- arena ---- */
@@ -214,12 +217,6 @@ static void show_line(FILE *f, Loc loc)
 	}
 }
 
-/* Temporary output files not yet renamed into place: removed when the program stops on an error,
- * so that a failing run leaves the output folder as it was. */
-#define MAX_STAGED 64
-static const char *staged[MAX_STAGED];
-static int nstaged;
-
 /* The time limit.  SIGALRM only sets a flag; the engine polls it wherever it allocates, so the
  * error takes the ordinary path (message, staged files removed, jump back).  A second alarm a
  * few seconds later ends a run that does not poll, from the handler, with async-signal-safe
@@ -237,10 +234,10 @@ static void on_alarm(int sig)
 	}
 	static const char msg[] = "eomgen: error: the model took longer than the time limit "
 	                          "(--time-limit SECONDS)\n";
-	for (int i = 0; i < nstaged; i++)
-		unlink(staged[i]);
 	if (write(2, msg, sizeof msg - 1) < 0)
 		_exit(1);
+	/* SIGTERM's handler (outset.c) removes the staged temporaries, then ends the program. */
+	raise(SIGTERM);
 	_exit(1);
 }
 
@@ -271,9 +268,7 @@ int util_error_status(void)
 
 static NORETURN void stop(void)
 {
-	for (int i = 0; i < nstaged; i++)
-		remove(staged[i]);
-	nstaged = 0;
+	out_discard();
 	util_flush_warnings();
 	/* Errors return to the pipeline (or a test's handler), which frees what the model held. */
 	assert(util_on_error);
@@ -520,42 +515,46 @@ char *read_file(const char *path, size_t *len)
 	return s.buf;
 }
 
-/* Write content to a temporary file beside its final place; out_commit renames them all. */
-void out_stage(PendingFile *pf, const char *dir, const char *name, const Str *content)
+/* The output set being staged: one per model (or registry), committed all together. */
+static Outset *pending;
+static char pending_err[1024];
+static char *pending_dir;
+
+void out_stage(const char *dir, const char *name, const Str *content)
 {
-	Str fin = {0}, tmp = {0};
-	str_printf(&fin, "%s/%s", dir, name);
-	str_printf(&tmp, "%s/.%s.tmp%ld", dir, name, (long)getpid());
-	pf->final_path = fin.buf;
-	pf->tmp_path = tmp.buf;
-	if (nstaged == MAX_STAGED)
-		fatal("more than %d output files at once", MAX_STAGED);
-	staged[nstaged++] = tmp.buf;
-	FILE *f = fopen(tmp.buf, "wb");
-	if (!f)
-		fatal("cannot write '%s': %s", fin.buf, strerror(errno));
-	size_t n = content->len ? fwrite(content->buf, 1, content->len, f) : 0;
-	if (n != content->len || fclose(f) != 0) {
-		remove(tmp.buf);
-		fatal("cannot write '%s': %s", fin.buf, strerror(errno));
+	if (!pending) {
+		pending = outset_new(pending_err, sizeof pending_err);
+		if (!pending)
+			fatal_at((Loc){0}, "%s", pending_err);
+		pending_dir = arena_strndup(dir, strlen(dir));
 	}
+	Str path = {0};
+	str_printf(&path, "%s/%s", dir, name);
+	int i = outset_add(pending, path.buf);
+	FILE *f = i < 0 ? NULL : outset_file(pending, i);
+	if (!f || (content->len && fwrite(content->buf, 1, content->len, f) != content->len))
+		fatal_at((Loc){0}, "%s", f ? "cannot write the output" : pending_err);
 }
 
-void out_commit(PendingFile *pf, int n)
+/* Concurrent runs into one folder commit one after the other (a lock on the folder itself,
+ * so no file is added to it): a set never mixes with another run's. */
+void out_commit(void)
 {
-	for (int i = 0; i < n; i++)
-		if (rename(pf[i].tmp_path, pf[i].final_path) != 0) {
-			int err = errno;
-			out_discard(pf + i, n - i);
-			fatal("cannot rename '%s' to '%s': %s", pf[i].tmp_path, pf[i].final_path,
-			      strerror(err));
-		}
-	nstaged = 0;
+	int dfd = open(pending_dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+	if (dfd >= 0)
+		while (flock(dfd, LOCK_EX) != 0 && errno == EINTR)
+			;
+	int bad = outset_commit(pending);
+	if (dfd >= 0)
+		close(dfd);
+	outset_free(pending);
+	pending = NULL;
+	if (bad)
+		fatal_at((Loc){0}, "%s", pending_err);
 }
 
-void out_discard(PendingFile *pf, int n)
+void out_discard(void)
 {
-	for (int i = 0; i < n; i++)
-		remove(pf[i].tmp_path);
-	nstaged = 0;
+	outset_free(pending);
+	pending = NULL;
 }

@@ -1,0 +1,3 @@
+# Runs of one model with different real types into one folder, at the same time: each header
+# always sits beside the sources of its own run (sets commit one after the other)
+# run: for i in 1 2 3 4 5 6; do $EOMGEN models/chain4.model -o $W/o & $EOMGEN --real float models/chain4.model -o $W/o & wait; n=0; grep -q 'CHAIN4_REAL float' $W/o/chain4_lagrange.h && n=$((n+1)); grep -q 'const float \*q' $W/o/chain4_lagrange.c && n=$((n+1)); grep -q 'const float \*q' $W/o/chain4_model.c && n=$((n+1)); grep -q 'CHAIN4_REAL float' $W/o/chain4_tmt.h && n=$((n+1)); case $n in 0|4) ;; *) echo "a mixed set: $n of 4 files are float" >&2; exit 1;; esac; done
