@@ -5,7 +5,8 @@
  *   M-bar, Q-bar (TMT, part b), whose sign convention is gravity along +y;
  * - elastic: the elastic pendulum, whose x = r sin(theta) mixes two coordinates, so the
  *   convective term holds the cross term -2 m r rdot thetadot.
- * Both generated methods are compared with every hand formula at random states.
+ * Both generated methods are compared with every hand formula at random states; each of the
+ * two is one case of check.h (a reason on stderr for each differing cell).
  */
 #include "biped_seed_lagrange.h"
 #include "biped_seed_tmt.h"
@@ -16,18 +17,16 @@
 #include <stdint.h>
 #include <stdio.h>
 
-static int failures, checks;
-
+#include "check.h"
 #include "random.h"
+
+static int checks;
 
 static void expect_close(const char *what, double got, double want)
 {
 	checks++;
-	if (fabs(got - want) <= 1e-12 * fmax(1.0, fabs(want)))
-		return;
-	failures++;
-	if (failures <= 10)
-		fprintf(stderr, "  %s: generated %.17g, by hand %.17g\n", what, got, want);
+	EXPECT(fabs(got - want) <= 1e-12 * fmax(1.0, fabs(want)), "%s: generated %.17g, by hand %.17g",
+	       what, got, want);
 }
 
 static void expect_cells(const char *what, const char *const *cells, const double *got,
@@ -117,11 +116,8 @@ int main(int argc, char **argv)
 		fprintf(stderr, "usage: closed_form\n");
 		return 2;
 	}
-	biped();
-	int bf = failures;
-	printf("%s seed-biped-cells\n", bf ? "not ok" : "ok");
-	elastic();
-	printf("%s elastic-pendulum-closed-form\n", failures > bf ? "not ok" : "ok");
+	run("seed-biped-cells", biped);
+	run("elastic-pendulum-closed-form", elastic);
 	fprintf(stderr, "  closed_form: %d comparisons, %d failed\n", checks, failures);
 	return failures != 0;
 }

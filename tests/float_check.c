@@ -3,7 +3,8 @@
  *
  * Built with -DMODEL=name and the double headers forced in; the float objects are compiled with
  * their functions renamed to f_NAME_... .  M and F of both methods must agree to 1e-5 relative
- * to the largest entry; the worst error is printed.
+ * to the largest entry: one case of check.h, float-agrees-with-double-NAME; the worst error
+ * goes to stderr.
  *
  * usage: float_check [POINTS]
  */
@@ -30,7 +31,14 @@ void XCAT3(f_, MODEL, _tmt_mass)(const float *q, const float *p, float *M);
 void XCAT3(f_, MODEL, _tmt_forces)(const float *q, const float *qd, const float *p,
                                    const float *u, float *F);
 
+#include "check.h"
 #include "random.h"
+
+/* The larger of a and b, NaN once either is NaN (fmax would drop it). */
+static double worse(double a, double b)
+{
+	return isnan(a) || b <= a ? a : b;
+}
 
 static double worst_of(const double *d, const float *f, int n)
 {
@@ -38,13 +46,14 @@ static double worst_of(const double *d, const float *f, int n)
 	for (int i = 0; i < n; i++)
 		scale = fmax(scale, fabs(d[i]));
 	for (int i = 0; i < n; i++)
-		err = fmax(err, fabs(d[i] - (double)f[i]) / scale);
+		err = worse(err, fabs(d[i] - (double)f[i]) / scale);
 	return err;
 }
 
-int main(int argc, char **argv)
+static int points = 1000;
+
+static void float_agrees(void)
 {
-	int points = argc > 1 ? atoi(argv[1]) : 1000;
 	MassD md[2] = {XCAT3(MODEL, _lagrange, _mass), XCAT3(MODEL, _tmt, _mass)};
 	ForcesD fd[2] = {XCAT3(MODEL, _lagrange, _forces), XCAT3(MODEL, _tmt, _forces)};
 	MassF mf[2] = {XCAT3(f_, MODEL, _lagrange_mass), XCAT3(f_, MODEL, _tmt_mass)};
@@ -69,10 +78,18 @@ int main(int argc, char **argv)
 			fd[m](q, qd, p, u, F);
 			mf[m](qf, pf, Mf);
 			ff[m](qf, qdf, pf, uf, Ff);
-			worst = fmax(worst, fmax(worst_of(M, Mf, NQ * NQ), worst_of(F, Ff, NQ)));
+			worst = worse(worst, worse(worst_of(M, Mf, NQ * NQ), worst_of(F, Ff, NQ)));
 		}
 	}
-	printf("%s: float against double at %d states, worst relative error %.2g (bound 1e-5)\n",
-	       MODEL_STR, points, worst);
-	return !(worst <= 1e-5);
+	fprintf(stderr, "  %s: float against double at %d states, worst relative error %.2g\n",
+	        MODEL_STR, points, worst);
+	EXPECT(worst <= 1e-5, "worst relative error %.2g, bound 1e-5", worst);
+}
+
+int main(int argc, char **argv)
+{
+	if (argc > 1)
+		points = atoi(argv[1]);
+	run("float-agrees-with-double-" MODEL_STR, float_agrees);
+	return failures != 0;
 }

@@ -6,7 +6,8 @@
  * coordinates in hyper-dual arithmetic: exact first and second derivatives with no symbolic
  * differentiation and no canonical form.  From those, M = J' diag(m, m, I) J and
  * F = Q - dV/dq + J' (f - diag(m) * qd'H qd) at random states, compared with both generated
- * functions to 1e-10 relative to the largest entry.
+ * functions to 1e-10 relative to the largest entry.  One case of check.h,
+ * independent-derivation-MODEL; the worst error goes to stderr.
  *
  * usage: numeric MODEL_FILE [POINTS]
  */
@@ -18,6 +19,8 @@
 
 #define CAT3(a, b, c) a##b##c
 #define XCAT3(a, b, c) CAT3(a, b, c)
+#define STR(a) #a
+#define XSTR(a) STR(a)
 #define LAG_MASS XCAT3(MODEL, _lagrange, _mass)
 #define LAG_FORCES XCAT3(MODEL, _lagrange, _forces)
 #define TMT_MASS XCAT3(MODEL, _tmt, _mass)
@@ -127,6 +130,7 @@ static HD at(Node *e)
 	return heval(e);
 }
 
+#include "check.h"
 #include "random.h"
 
 typedef struct {
@@ -134,21 +138,17 @@ typedef struct {
 	int grav;                  /* 0 none, 1 gx, 2 gy */
 } Row;
 
-int main(int argc, char **argv)
+static const char *model_file;
+static int points = 100;
+
+static void independent_derivation(void)
 {
-	if (argc < 2) {
-		fprintf(stderr, "usage: numeric MODEL_FILE [POINTS]\n");
-		return 2;
-	}
-	int points = argc > 2 ? atoi(argv[2]) : 100;
-	ex_init();
-	Model *m = read_model(argv[1], NULL, 0);
+	Model *m = read_model(model_file, NULL, 0);
 	int n = m->nq, ns = ex_nsyms();
-	if (n != XCAT3(MODEL_UPPER, _, NQ)) {
-		fprintf(stderr, "FAIL: the model has %d coordinates, the generated code %d\n", n,
-		        XCAT3(MODEL_UPPER, _, NQ));
-		return 1;
-	}
+	EXPECT(n == XCAT3(MODEL_UPPER, _, NQ), "the model has %d coordinates, the generated code %d",
+	       n, XCAT3(MODEL_UPPER, _, NQ));
+	if (n != XCAT3(MODEL_UPPER, _, NQ))
+		return;
 	Row *rows = calloc((size_t)(3 * m->nbodies), sizeof *rows);
 	int nr = 0;
 	for (int b = 0; b < m->nbodies; b++) {
@@ -231,20 +231,32 @@ int main(int argc, char **argv)
 		for (int i = 0; i < n; i++)
 			ferr = fmax(ferr, fmax(fabs(Fl[i] - Fr[i]), fabs(Ft[i] - Fr[i])) / fscale);
 		err = fmax(err, ferr);
-		if (!(err <= 1e-10)) {
-			fprintf(stderr, "FAIL: %s at point %d: relative error %.3g\n", m->name, k, err);
-			for (int i = 0; i < n; i++)
-				fprintf(stderr, "  F[%d]: reference %.17g lagrange %.17g tmt %.17g\n", i, Fr[i],
-				        Fl[i], Ft[i]);
-			return 1;
-		}
 		worst = fmax(worst, err);
+		EXPECT(err <= 1e-10, "%s at point %d: relative error %.3g", m->name, k, err);
+		for (int i = 0; i < n && !(err <= 1e-10); i++)
+			fprintf(stderr, "    F[%d]: reference %.17g lagrange %.17g tmt %.17g\n", i, Fr[i],
+			        Fl[i], Ft[i]);
+		if (!(err <= 1e-10))
+			break;
 	}
-	printf("%s: %d random states, largest relative error %.2g (bound 1e-10)\n", m->name, points,
-	       worst);
+	fprintf(stderr, "  %s: %d random states, largest relative error %.2g (bound 1e-10)\n",
+	        m->name, points, worst);
 	void *owned[] = {rows, val, seen, symval, q, qd, p, u, Mr, Fr, Ml, Fl, Mt, Ft, J, g};
 	for (size_t i = 0; i < sizeof owned / sizeof *owned; i++)
 		free(owned[i]);
+}
+
+int main(int argc, char **argv)
+{
+	if (argc < 2) {
+		fprintf(stderr, "usage: numeric MODEL_FILE [POINTS]\n");
+		return 2;
+	}
+	model_file = argv[1];
+	if (argc > 2)
+		points = atoi(argv[2]);
+	ex_init();
+	run("independent-derivation-" XSTR(MODEL), independent_derivation);
 	engine_free();
-	return 0;
+	return failures != 0;
 }
