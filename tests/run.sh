@@ -2,8 +2,13 @@
 # tests/run.sh: the whole suite, run by `make test` from the top of the tree.
 #
 # Every case prints "ok NAME" or "not ok NAME" (the reason on stderr); the last line counts them
-# as "N passed, N failed[, N skipped]".  Programs under test that report several cases print the
-# same lines themselves.
+# as "N passed, N failed[, N skipped]".  The C test programs print the same lines themselves,
+# through tests/check.h, and are counted by `cases`.  To add a case, prefer a file:
+#   tests/cli/NAME.t        a command line and what must hold (see cli_case below);
+#   tests/bad/NAME.model    a bad model, "# expect: " and the exact first line of stderr;
+#   tests/models/NAME.model a model run through every per-model check;
+#   tests/golden/FILE       a reviewed generated file, compared with the fresh one.
+# What is left here are the loops over those folders and the cases that need a build.
 set -u
 B=${B:-build}
 CC=${CC:-cc}
@@ -49,60 +54,85 @@ cases() { # name command...
 
 upper() { echo "$1" | tr 'a-z' 'A-Z'; }
 
-# A command-line case: tests/cli/NAME.t, its header lines say what to run and what must hold.
-#   # run: COMMAND          run by sh from the top of the tree; $EOMGEN, $EOMSIM, $B, $CC, the
-#                          case's scratch folder $W and the case file itself $CASE are set
-#   # status: N            the exit status (default 0)
-#   # stderr-first: TEXT   the exact first line of stderr
-#   # stderr: TEXT         a line of stderr contains TEXT (repeatable)
-#   # stdout: TEXT         a line of stdout contains TEXT (repeatable)
-#   # no-stderr: TEXT      no line of stderr contains TEXT (repeatable)
+# A command-line case: tests/cli/NAME.t, reported as cli-NAME; its header lines say what to run
+# and what must hold.  Every command is run by sh from the top of the tree, stdin empty, with
+# $EOMGEN, $EOMSIM, $B, $CC, $STRICT (the strict C flags), the case's empty scratch folder $W
+# and the case file itself $CASE set.
+#   # needs: COMMAND HINT  skip the case unless COMMAND is installed; HINT says how to get it
+#   # setup: COMMAND       run first, must exit 0 (repeatable): the files the case starts from
+#   # run: COMMAND         the command under test, whose status and output are checked
+#   # status: N            its exit status (default 0)
+#   # stderr-first: TEXT   the exact first line of its stderr
+#   # stderr: TEXT         a line of its stderr contains TEXT (repeatable)
+#   # stdout: TEXT         a line of its stdout contains TEXT (repeatable)
+#   # no-stderr: TEXT      no line of its stderr contains TEXT (repeatable)
 #   # then: COMMAND        run after, must exit 0 (repeatable): checks on the files it wrote
-# The rest of the file is free: a model, for example, read as $CASE.
+# The first line is a comment saying what the case shows.  The rest of the file is free: a
+# model, for example, read as $CASE.
 cli_case() { # file
-	n=$(basename "$1" .t)
+	CASE=$1
+	n=$(basename "$CASE" .t)
 	W=$T/cli/$n
 	rm -rf "$W" && mkdir -p "$W"
-	hdr() { sed -n "s/^# $1: //p" "$2"; }
-	want=$(hdr status "$1")
-	want=${want:-0}
-	EOMGEN=$B/eomgen EOMSIM=$B/eomsim W=$W CASE=$1 B=$B CC=$CC \
-		sh -c "$(hdr run "$1")" >"$W/stdout" 2>"$W/stderr" </dev/null
-	st=$?
+	need=$(hdr needs "$CASE")
+	if [ -n "$need" ] && ! command -v "${need%% *}" >/dev/null 2>&1; then
+		skipped "cli-$n" "${need%% *} not installed: ${need#* }"
+		return
+	fi
 	why=""
-	[ "$st" = "$want" ] || why="exit $st, want $want"
-	first=$(hdr stderr-first "$1")
+	each setup "setup failed:"
+	if [ -n "$why" ]; then
+		result 1 "cli-$n" "${why#; } ($(tail -n 1 "$W/setup.log"))"
+		return
+	fi
+	[ -n "$(hdr run "$CASE")" ] || why="no # run: line"
+	want=$(hdr status "$CASE")
+	want=${want:-0}
+	in_case "$(hdr run "$CASE")" >"$W/stdout" 2>"$W/stderr" </dev/null
+	st=$?
+	[ "$st" = "$want" ] || why="$why; exit $st, want $want"
+	first=$(hdr stderr-first "$CASE")
 	[ -z "$first" ] || [ "$(head -n 1 "$W/stderr")" = "$first" ] || why="$why; first line of stderr is not: $first"
-	while IFS= read -r t; do
-		[ -z "$t" ] || grep -qF -- "$t" "$W/stderr" || why="$why; stderr lacks: $t"
-	done <<-EOF
-	$(hdr stderr "$1")
-	EOF
-	while IFS= read -r t; do
-		[ -z "$t" ] || grep -qF -- "$t" "$W/stdout" || why="$why; stdout lacks: $t"
-	done <<-EOF
-	$(hdr stdout "$1")
-	EOF
-	while IFS= read -r t; do
-		[ -z "$t" ] || ! grep -qF -- "$t" "$W/stderr" || why="$why; stderr has: $t"
-	done <<-EOF
-	$(hdr no-stderr "$1")
-	EOF
-	while IFS= read -r t; do
-		[ -z "$t" ] || EOMGEN=$B/eomgen EOMSIM=$B/eomsim W=$W CASE=$1 B=$B CC=$CC sh -c "$t" \
-			>>"$W/then.log" 2>&1 </dev/null || why="$why; failed: $t"
-	done <<-EOF
-	$(hdr then "$1")
-	EOF
+	contains stderr "$W/stderr" "stderr lacks:"
+	contains stdout "$W/stdout" "stdout lacks:"
+	contains no-stderr "$W/stderr" "stderr has:" not
+	each then "failed:"
 	[ -z "$why" ]
 	result $? "cli-$n" "${why#; } ($(head -n 1 "$W/stderr"))"
 }
+
+# cli_case's helpers.  The values of the header lines "# KEY: " of a file.
+hdr() { sed -n "s/^# $1: //p" "$2"; } # key file
+# Run each "# KEY:" line of the case by sh with the case's variables, output to $W/KEY.log; add
+# "LABEL COMMAND" to $why for each that fails.
+each() { # key label
+	while IFS= read -r t; do
+		[ -z "$t" ] || in_case "$t" >>"$W/$1.log" 2>&1 </dev/null || why="$why; $2 $t"
+	done <<-EOF
+	$(hdr "$1" "$CASE")
+	EOF
+}
+# Each "# KEY: TEXT" line of the case: TEXT must be (with "not", must not be) in FILE.
+contains() { # key file label [not]
+	while IFS= read -r t; do
+		[ -z "$t" ] && continue
+		if grep -qF -- "$t" "$2"; then [ $# = 3 ]; else [ $# = 4 ]; fi || why="$why; $3 $t"
+	done <<-EOF
+	$(hdr "$1" "$CASE")
+	EOF
+}
+in_case() { # command: run by sh with the case's variables, from the top of the tree
+	EOMGEN=$B/eomgen EOMSIM=$B/eomsim W=$W CASE=$CASE B=$B CC=$CC STRICT=$STRICT sh -c "$1"
+}
+
+# The names and contents of a folder's files, as one checksum.
+snapshot() { (cd "$1" && ls -A && cat ./*) | md5sum; }
 
 STRICT="-std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Wshadow -Wcast-qual -Werror"
 M4="-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16"
 ARMCC=arm-none-eabi-gcc
 
-# ---- the expression engine ----
+# ---- the expression engine: tests/unit.c ----
 if $CC $CFLAGS tests/unit.c "$B/libeomgen.a" -lm -o "$T/bin/unit"; then
 	cases unit "$T/bin/unit"
 else
@@ -146,14 +176,13 @@ for m in models/*.model tests/models/*.model; do
 	if $CC $CFLAGS -DMODEL="$n" -DMODEL_UPPER="$(upper "$n")" -include "$T/gen/${n}_lagrange.h" \
 		-include "$T/gen/${n}_tmt.h" tests/numeric.c "$T/gen/${n}_lagrange.c" "$T/gen/${n}_tmt.c" \
 		"$B/libeomgen.a" -lm -o "$T/bin/numeric_$n" 2>"$T/$n.numeric.log"; then
-		"$T/bin/numeric_$n" "$m" 100 >>"$T/$n.numeric.log" 2>&1
-		result $? "independent-derivation-$n" "$(tail -n 3 "$T/$n.numeric.log")"
+		cases "independent-derivation-$n" "$T/bin/numeric_$n" "$m" 100
 	else
 		result 1 "independent-derivation-$n" "$(head -n 5 "$T/$n.numeric.log")"
 	fi
 done
 
-# ---- firmware: float against double, the Cortex-M4, the firmware-style loop ----
+# ---- float against double, every shipped model: tests/float_check.c ----
 for m in models/*.model; do
 	n=$(basename "$m" .model)
 	R=""
@@ -164,15 +193,13 @@ for m in models/*.model; do
 			-include "$T/gen/${n}_lagrange.h" -include "$T/gen/${n}_tmt.h" tests/float_check.c \
 			"$T/gen/${n}_lagrange.c" "$T/gen/${n}_tmt.c" "$T/f_${n}_l.o" "$T/f_${n}_t.o" -lm \
 			-o "$T/bin/float_$n" 2>"$T/$n.float.log"; then
-		"$T/bin/float_$n" >>"$T/$n.float.log" 2>&1
-		st=$?
-		sed 's/^/  /' "$T/$n.float.log" >&2
-		result $st "float-agrees-with-double-$n" "$(tail -n 2 "$T/$n.float.log")"
+		cases "float-agrees-with-double-$n" "$T/bin/float_$n"
 	else
 		result 1 "float-agrees-with-double-$n" "$(head -n 5 "$T/$n.float.log")"
 	fi
 done
 
+# ---- the Cortex-M4: every file eomgen emits and the firmware loop, no writable data ----
 if command -v $ARMCC >/dev/null 2>&1; then
 	mkdir -p "$T/m4"
 	# Objects may reference math functions and, for double on a single-precision FPU, the
@@ -211,7 +238,7 @@ else
 	skipped cortex-m4 "arm-none-eabi-gcc not installed: apt-get install gcc-arm-none-eabi libnewlib-arm-none-eabi"
 fi
 
-# The firmware loop on the host, double and float, against CVODE.
+# ---- the firmware loop on the host, double and float, against CVODE ----
 "$B/eomsim" biped --q0 0.05,-0.1 --qd0 0.2,-0.3 --method lagrange --rtol 1e-12 --atol 1e-14 \
 	--csv "$T/fw_cvode.csv" --quiet >/dev/null
 for v in gen float; do
@@ -229,7 +256,7 @@ for v in gen float; do
 	fi
 done
 
-# ---- hand derivations: the seed's printed cells, the elastic pendulum ----
+# ---- hand derivations, the seed's printed cells and the elastic pendulum: tests/closed_form.c ----
 if $CC $CFLAGS -I"$T/gen" tests/closed_form.c "$T/gen/biped_seed_lagrange.c" \
 	"$T/gen/biped_seed_tmt.c" "$T/gen/elastic_lagrange.c" "$T/gen/elastic_tmt.c" -lm \
 	-o "$T/bin/closed_form"; then
@@ -238,18 +265,27 @@ else
 	result 1 closed-form-build
 fi
 
-# ---- golden files, determinism, generated/ in sync ----
-st=0
-for f in biped_lagrange.c biped_lagrange.h biped_tmt.c biped_tmt.h; do
-	diff -u "tests/golden/$f" "$T/gen/$f" >&2 || st=1
+# ---- golden files: every file of tests/golden/ against the same file freshly generated ----
+# A golden file is named like the generator's output, MODEL_lagrange.c, MODEL_tmt.h,
+# MODEL_model.c and so on, and is compared (case golden-FILE) with that file as generated above
+# from models/MODEL.model or tests/models/MODEL.model.  A golden file whose name fits no model
+# is a failure, not a skip.  Golden files are reviewed by hand, never refreshed blindly.
+for g in tests/golden/*; do
+	[ -f "$g" ] || continue
+	f=$(basename "$g")
+	n=""
+	for s in _lagrange.c _lagrange.h _tmt.c _tmt.h _model.c _model.h; do
+		case $f in *"$s") n=${f%"$s"} ;; esac
+	done
+	if [ -z "$n" ] || { [ ! -f "models/$n.model" ] && [ ! -f "tests/models/$n.model" ]; }; then
+		result 1 "golden-$f" "tests/golden/$f: named like no output of models/ or tests/models/"
+		continue
+	fi
+	diff -u "$g" "$T/gen/$f" >&2
+	result $? "golden-$f" "tests/golden/$f differs from $T/gen/$f"
 done
-result $st golden-biped
 
-mkdir -p "$T/again"
-"$B/eomgen" models/biped.model -o "$T/again" && cmp -s "$T/again/biped_tmt.c" "$T/gen/biped_tmt.c" &&
-	cmp -s "$T/again/biped_lagrange.c" "$T/gen/biped_lagrange.c"
-result $? deterministic-output
-
+# ---- generated/ in sync with models/, and committed in CI ----
 st=0
 mkdir -p "$T/reg"
 "$B/eomgen" --registry -o "$T/reg" models/*.model && cp "$T/reg/eom_models.c" "$T/gen/"
@@ -273,7 +309,6 @@ if [ "${CI:-}" = true ] && git rev-parse --git-dir >/dev/null 2>&1; then
 fi
 
 # ---- bad models: exact first line of stderr, exit status 1, the output folder untouched ----
-snapshot() { (cd "$1" && ls -A && cat ./*) | md5sum; }
 mkdir -p "$T/keep"
 cp "$T/gen/biped_lagrange.c" "$T/gen/biped_tmt.h" "$T/keep/"
 snapshot "$T/keep" >"$T/keep.sum"
@@ -302,63 +337,18 @@ else
 	result 1 fuzz-corpus-replay "$(head -n 5 "$T/fuzz.log")"
 fi
 
-# ---- the runtime ----
+# ---- the runtime: tests/runtime.c ----
 if $CC $CFLAGS -Iruntime tests/runtime.c "$B/libeomrt.a" ${RT_LIBS:-} -lm -o "$T/bin/runtime"; then
 	cases runtime "$T/bin/runtime"
 else
 	result 1 runtime-build
 fi
 
-# eomsim: the CSV's rows, bad options with exit status 2
-sim=$B/eomsim
-"$sim" biped --t-end 0.25 --every 0.1 --csv "$T/b.csv" --set gamma=0.1,Qa=0 --q0 0.1,0 >"$T/sim.log" 2>&1
-st=$?
-[ "$st" = 0 ] && [ "$(head -n 1 "$T/b.csv")" = "t,alpha,beta,alpha_dot,beta_dot,T,V" ] &&
-	[ "$(wc -l <"$T/b.csv")" = 5 ] && [ "$(tail -n 1 "$T/b.csv" | cut -d, -f1)" = 0.25 ] &&
-	[ -f "$T/b_tmt.csv" ] && [ "$(sed -n 2p "$T/b.csv" | cut -d, -f2)" = 0.10000000000000001 ]
-result $? eomsim-csv "exit $st; $(head -n 3 "$T/b.csv" 2>/dev/null)"
-
-bad_option() { # name expected-message args...
-	name=$1
-	want=$2
-	shift 2
-	"$sim" "$@" >/dev/null 2>"$T/opt.err"
-	st=$?
-	[ "$st" = 2 ] && grep -qF -- "$want" "$T/opt.err"
-	result $? "eomsim-rejects-$name" "exit $st: $(tail -n 1 "$T/opt.err")"
-}
-# Pictures, where gnuplot is installed: PNG files that gnuplot wrote.
-if command -v gnuplot >/dev/null 2>&1; then
-	rm -f "$T/p.png" "$T/s.png"
-	"$sim" biped --t-end 0.5 --plot "$T/p.png" --strip "$T/s.png" --quiet >"$T/plot.log" 2>&1 &&
-		[ "$(head -c 4 "$T/p.png" | tail -c 3)" = PNG ] && [ "$(head -c 4 "$T/s.png" | tail -c 3)" = PNG ]
-	result $? eomsim-pictures "$(tail -n 2 "$T/plot.log")"
-else
-	skipped eomsim-pictures "gnuplot not installed: apt-get install gnuplot-nox"
-fi
-
-for c in tests/cli/*.t; do
-	[ -f "$c" ] && cli_case "$c"
-done
-
-bad_option unknown-model "no model 'bipd' in this build" bipd
-bad_option unknown-option "unknown option '--frobnicate'" biped --frobnicate
-bad_option unknown-name "no parameter or input 'lx'" biped --set lx=2
-bad_option set-syntax "expected name=value" biped --set l
-bad_option q0-count "expected one value for each of alpha,beta" biped --q0 1,2,3
-bad_option qd0-count "expected one value for each of alpha_dot,beta_dot" biped --qd0 1
-bad_option bad-number "'1x' is not a finite number" biped --t-end 1x
-bad_option nan "'nan' is not a finite number" biped --q0 nan,0
-bad_option method "--method takes lagrange, tmt or both" biped --method euler
-bad_option integrator "--integrator takes cvode or rk4" biped --integrator euler
-bad_option every "--every must be positive" biped --every 0
-bad_option missing-value "--csv needs a value" biped --csv
-
-# RK4 alone, in a build without SUNDIALS: no CVODE symbol, and the same trajectory as CVODE's
+# ---- RK4 alone, in a build without SUNDIALS: no CVODE symbol, the same trajectory as CVODE's ----
 if make -s B="$T/nosun" SUNDIALS=0 "$T/nosun/eomsim" >"$T/nosun.log" 2>&1; then
 	! nm "$T/nosun/eomsim" | grep -q CVode &&
 		"$T/nosun/eomsim" biped --integrator rk4 --step 1e-3 --csv "$T/rk4.csv" --method lagrange >/dev/null &&
-		"$sim" biped --csv "$T/cv.csv" --method lagrange >/dev/null &&
+		"$B/eomsim" biped --csv "$T/cv.csv" --method lagrange >/dev/null &&
 		awk -F, 'NR == FNR { a[FNR] = $2 } NR != FNR && FNR > 1 { d = $2 - a[FNR]; if (d < 0) d = -d; if (d > m) m = d }
 			END { exit !(m < 1e-9) }' "$T/rk4.csv" "$T/cv.csv"
 	result $? rk4-without-sundials
@@ -366,7 +356,26 @@ else
 	result 1 rk4-without-sundials "$(tail -n 5 "$T/nosun.log")"
 fi
 
-# A model copied into models/ is simulated after make, with no other step.
+# ---- baked parameters: the same values as the full model (the headers: tests/cli/gen_bake_headers.t) ----
+mkdir -p "$T/baked"
+R=""
+for f in lagrange_mass lagrange_forces tmt_mass tmt_forces; do R="$R -Dbiped_$f=baked_biped_$f"; done
+if "$B/eomgen" models/biped.model --bake l=1,m=5 -o "$T/baked" >"$T/baked.log" 2>&1 &&
+	$CC $CFLAGS $R -c "$T/baked/biped_lagrange.c" -o "$T/baked/l.o" 2>>"$T/baked.log" &&
+	$CC $CFLAGS $R -c "$T/baked/biped_tmt.c" -o "$T/baked/t.o" 2>>"$T/baked.log" &&
+	$CC $CFLAGS -I"$T/gen" tests/baked_check.c "$T/gen/biped_lagrange.c" "$T/gen/biped_tmt.c" \
+		"$T/baked/l.o" "$T/baked/t.o" -lm -o "$T/bin/baked_check" 2>>"$T/baked.log"; then
+	cases baked-parameters "$T/bin/baked_check"
+else
+	result 1 baked-parameters "$(tail -n 3 "$T/baked.log")"
+fi
+
+# ---- command-line cases: tests/cli/*.t (see cli_case) ----
+for c in tests/cli/*.t; do
+	[ -f "$c" ] && cli_case "$c"
+done
+
+# ---- a copy of the tree: a model added to models/ needs only make; make gen with a bad one ----
 rm -rf "$T/tree" && mkdir -p "$T/tree"
 cp -r Makefile gen runtime templates models generated tests "$T/tree/" 2>/dev/null
 sed -e 's/^model pendulum/model newpend/' models/pendulum.model >"$T/tree/models/newpend.model"
@@ -375,6 +384,14 @@ if make -s -C "$T/tree" >"$T/tree.log" 2>&1 && "$T/tree/$B/eomsim" newpend --qui
 else
 	result 1 new-model-needs-only-make "$(tail -n 5 "$T/tree.log")"
 fi
+
+cp tests/bad/unknown_name.model "$T/tree/models/aa_bad.model"
+snapshot "$T/tree/generated" >"$T/tree.sum"
+make -s -C "$T/tree" gen >"$T/tree.gen.log" 2>&1
+st=$?
+[ "$st" != 0 ] && grep -q "models/aa_bad.model failed" "$T/tree.gen.log" &&
+	snapshot "$T/tree/generated" | cmp -s - "$T/tree.sum"
+result $? make-gen-keeps-files-of-good-models "exit $st: $(tail -n 3 "$T/tree.gen.log")"
 
 # ---- valgrind: the generator and eomsim on every shipped model (not under the sanitizers) ----
 if [ -n "${SANITIZE:-}" ] && [ "${SANITIZE:-}" != 0 ]; then
@@ -386,74 +403,12 @@ elif command -v valgrind >/dev/null 2>&1; then
 	for m in models/*.model; do
 		n=$(basename "$m" .model)
 		$vg "$B/eomgen" "$m" -o "$T/vg" >"$T/vg/$n.log" 2>&1 || { st=1; echo "  valgrind: eomgen $m" >&2; }
-		$vg "$sim" "$n" --t-end 0.1 --quiet >>"$T/vg/$n.log" 2>&1 || { st=1; echo "  valgrind: eomsim $n" >&2; }
+		$vg "$B/eomsim" "$n" --t-end 0.1 --quiet >>"$T/vg/$n.log" 2>&1 || { st=1; echo "  valgrind: eomsim $n" >&2; }
 	done
 	result $st valgrind-clean
 else
 	skipped valgrind "valgrind not installed"
 fi
-
-# ---- a template that fails after other files were staged leaves the folder as it was ----
-rm -rf "$T/tmpl" && cp -r templates "$T/tmpl" && printf '{{NO_SUCH_PLACEHOLDER}}\n' >>"$T/tmpl/method.c.in"
-"$B/eomgen" models/biped.model -o "$T/keep" --templates "$T/tmpl" 2>"$T/tmpl.err"
-st=$?
-[ "$st" = 1 ] && grep -q "unknown placeholder '{{NO_SUCH_PLACEHOLDER}}'" "$T/tmpl.err" &&
-	snapshot "$T/keep" | cmp -s - "$T/keep.sum"
-result $? failed-emission-keeps-folder "exit $st: $(head -n 1 "$T/tmpl.err")"
-
-# ---- user templates: their own banner and a naming prefix, without touching the generator ----
-rm -rf "$T/mytmpl" "$T/myout" && cp -r templates "$T/mytmpl" && mkdir -p "$T/myout"
-for f in method.h.in method.c.in; do
-	sed -e 's|{{BANNER}}|/* Copyright ACME Robotics. Licensed under the ACME firmware license. */|' \
-		-e 's/{{PREFIX}}_mass/acme_{{PREFIX}}_mass/; s/{{PREFIX}}_forces/acme_{{PREFIX}}_forces/' \
-		"templates/$f" >"$T/mytmpl/$f"
-done
-"$B/eomgen" models/biped.model -o "$T/myout" --templates "$T/mytmpl" --include stdint.h >"$T/myout.log" 2>&1 &&
-	grep -q "Copyright ACME Robotics" "$T/myout/biped_tmt.c" &&
-	grep -q "^void acme_biped_lagrange_mass(const double \*q" "$T/myout/biped_lagrange.c" &&
-	grep -q '#include "stdint.h"' "$T/myout/biped_lagrange.h" &&
-	! grep -q "Generated by eomgen" "$T/myout/biped_lagrange.c" &&
-	$CC $STRICT -c "$T/myout/biped_lagrange.c" -o "$T/myout/l.o" 2>>"$T/myout.log"
-result $? user-templates "$(tail -n 3 "$T/myout.log")"
-
-# ---- baked parameters: fewer parameters, fewer operations, the same values ----
-mkdir -p "$T/baked"
-"$B/eomgen" models/biped.model --bake l=1,m=5 -o "$T/baked" >"$T/baked.log" 2>&1 &&
-	grep -q '#define BIPED_NP 3' "$T/baked/biped_lagrange.h" &&
-	grep -q '#define BIPED_P_NAMES { "M", "g", "gamma" }' "$T/baked/biped_lagrange.h" &&
-	grep -q '#define BIPED_BAKED "l=1,m=5"' "$T/baked/biped_lagrange.h" &&
-	grep -q 'Baked parameters (constants in the code, not in p): l = 1, m = 5' "$T/baked/biped_tmt.h"
-st=$?
-if [ $st = 0 ]; then
-	R=""
-	for f in lagrange_mass lagrange_forces tmt_mass tmt_forces; do R="$R -Dbiped_$f=baked_biped_$f"; done
-	$CC $CFLAGS $R -c "$T/baked/biped_lagrange.c" -o "$T/baked/l.o" &&
-		$CC $CFLAGS -Iruntime -I"$T/gen" tests/baked_check.c "$T/gen/biped_lagrange.c" \
-			"$T/baked/l.o" -lm -o "$T/bin/baked_check" 2>>"$T/baked.log" &&
-		"$T/bin/baked_check" >>"$T/baked.log" 2>&1
-	st=$?
-	sed 's/^/  /' "$T/baked.log" >&2
-fi
-result $st baked-parameters "$(tail -n 3 "$T/baked.log")"
-bad_bake() { # name args...
-	name=$1
-	shift
-	"$B/eomgen" models/biped.model "$@" -o "$T/baked" >/dev/null 2>"$T/bake.err"
-	result $([ $? = 2 ] && echo 0 || echo 1) "eomgen-rejects-$name" "$(head -n 1 "$T/bake.err")"
-}
-bad_bake bake-unknown --bake lx=1
-bad_bake bake-syntax --bake l
-bad_bake bake-number --bake l=1x
-bad_bake include-quote --include 'a"b.h'
-
-# ---- make gen with one bad model among several: says which, keeps every generated file ----
-cp tests/bad/unknown_name.model "$T/tree/models/aa_bad.model"
-snapshot "$T/tree/generated" >"$T/tree.sum"
-make -s -C "$T/tree" gen >"$T/tree.gen.log" 2>&1
-st=$?
-[ "$st" != 0 ] && grep -q "models/aa_bad.model failed" "$T/tree.gen.log" &&
-	snapshot "$T/tree/generated" | cmp -s - "$T/tree.sum"
-result $? make-gen-keeps-files-of-good-models "exit $st: $(tail -n 3 "$T/tree.gen.log")"
 
 # ---- optional: SymPy ----
 if python3 -c 'import sympy' 2>/dev/null; then

@@ -1,0 +1,6 @@
+# --bake takes NAME=NUMBER pairs; nothing is written
+# setup: mkdir $W/out
+# run: $EOMGEN models/biped.model --bake l -o $W/out
+# status: 2
+# stderr-first: eomgen: --bake takes NAME=NUMBER[,NAME=NUMBER...], not 'l'
+# then: [ -z "$(ls -A $W/out)" ]

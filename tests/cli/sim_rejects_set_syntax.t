@@ -1,0 +1,4 @@
+# --set takes name=value
+# run: $EOMSIM biped --set l
+# status: 2
+# stderr: expected name=value
