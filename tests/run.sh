@@ -329,10 +329,14 @@ for m in tests/bad/*.model; do
 	result $ok "bad-model-$n" "exit $st; want: $want; got: $got"
 done
 
-# ---- the fuzzing corpus, replayed: no crash, no sanitizer report, no leak ----
+# ---- the fuzzing corpus and every bad model, replayed in one process through the pipeline's
+# error path: no crash, no sanitizer report; under SANITIZE=1 LeakSanitizer checks that no error
+# leaves memory behind ----
 if $CC $CFLAGS -DFUZZ_REPLAY tests/fuzz/fuzz.c "$B/libeomgen.a" -lm -o "$T/bin/fuzz_replay" 2>"$T/fuzz.log"; then
-	"$T/bin/fuzz_replay" tests/fuzz/corpus/* >>"$T/fuzz.log" 2>&1
+	ASAN_OPTIONS=detect_leaks=1 "$T/bin/fuzz_replay" tests/fuzz/corpus/* >>"$T/fuzz.log" 2>&1
 	result $? fuzz-corpus-replay "$(tail -n 5 "$T/fuzz.log")"
+	ASAN_OPTIONS=detect_leaks=1 "$T/bin/fuzz_replay" tests/bad/*.model >"$T/bad-replay.log" 2>&1
+	result $? bad-models-replay-leak-free "$(tail -n 5 "$T/bad-replay.log")"
 else
 	result 1 fuzz-corpus-replay "$(head -n 5 "$T/fuzz.log")"
 fi
