@@ -190,6 +190,8 @@ size_t canon_terms(Node *e);
 
 /* ---- read.c: the model file ---- */
 
+#include "number.h"    /* the model's numbers, also those of --bake */
+
 typedef struct {
 	int sym;
 	Loc loc;
@@ -203,6 +205,7 @@ typedef struct {
 	Node *mass, *inertia;           /* inertia NULL: point mass */
 	Node *x, *y, *phi;              /* phi NULL iff inertia NULL */
 	Node *fx, *fy, *tau;            /* loads (summed); NULL when none */
+	Loc load_loc;                   /* the first expression of its last load line */
 } Body;
 
 /* A parameter folded into a constant (--bake name=value). */
@@ -224,7 +227,9 @@ typedef struct {
 	Body *bodies;
 	Node *gx, *gy;
 	Node *potential;                /* extra potential energy */
+	Loc potential_loc;              /* its last potential line's expression; line 0: none */
 	Node **force;                   /* generalized force of each coordinate */
+	Loc *force_loc;                 /* the expression of each one's last force line */
 	Bake *bake;                     /* the parameters baked in, nbake of them */
 	int nbake;
 } Model;
@@ -232,6 +237,16 @@ typedef struct {
 Model *read_model(const char *path, Bake *bake, int nbake);
 void read_reset(void);      /* free what a failed read left */
 Model *read_model_text(const char *path, const char *text, size_t len, Bake *bake, int nbake);
+
+/* The first --bake entry naming no parameter of m, or NULL.  A usage error, not a model error:
+ * the caller prints "eomgen: --bake: model 'M' has no parameter 'N'" and exits with status 2. */
+const Bake *read_unused_bake(const Model *m);
+
+/* The error context: errors raised deep in the engine (coefficient overflow) point at `at`
+ * until ctx_leave(prev), prev being what ctx_enter returned.  Provisional definitions at the end
+ * of read.c until util.c has them. */
+Loc ctx_enter(Loc at);
+void ctx_leave(Loc prev);
 
 /* ---- lagrange.c, tmt.c: the two derivations ---- */
 

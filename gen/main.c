@@ -37,25 +37,30 @@ static NORETURN void usage(int status)
 	exit(status);
 }
 
-/* "l=1,m=-0.5": exact decimal values; a malformed list is a usage error. */
+/* "l=1,m=-0.5": exact decimal values as number_parse reads them, with an optional sign; a
+ * malformed list is a usage error. */
 static int parse_bake(const char *arg, Bake **bake, int n)
 {
 	char *s = arena_strndup(arg, strlen(arg));
 	for (char *tok = strtok(s, ","); tok; tok = strtok(NULL, ",")) {
 		char *eq = strchr(tok, '=');
 		const char *v = eq ? eq + 1 : "";
-		int neg = *v == '-';
-		Rat r;
-		if (!eq || eq == tok || !rat_from_decimal(v + neg, strlen(v + neg), &r) || !v[neg] ||
-		    strspn(v + neg, "0123456789.eE+-") != strlen(v + neg)) {
-			fprintf(stderr, "eomgen: --bake takes NAME=NUMBER[,NAME=NUMBER...], not '%s'\n", tok);
+		const char *why = "no '=' between a name and a number";
+		Number num;
+		if (eq && eq == tok)
+			why = "no name before '='";
+		else if (eq && number_parse(v, strlen(v), NUMBER_SIGN, &num, &why) == NUMBER_OK)
+			why = num.exact ? NULL : "the number does not fit an exact 64-bit rational";
+		if (why) {
+			fprintf(stderr, "eomgen: --bake takes NAME=NUMBER[,NAME=NUMBER...], not '%s' (%s)\n",
+			        tok, why);
 			exit(2);
 		}
 		*eq = 0;
 		Bake *nb = arena_alloc(sizeof *nb * (size_t)(n + 1));
 		if (n)
 			memcpy(nb, *bake, sizeof *nb * (size_t)n);
-		nb[n] = (Bake){tok, v, neg ? rat_neg(r) : r, 0};
+		nb[n] = (Bake){tok, v, rat(num.num, num.den), 0};
 		*bake = nb;
 		n++;
 	}
@@ -244,6 +249,11 @@ static int eomgen(int argc, char **argv)
 
 	ex_init();
 	Model *m = read_model(model, bake, nbake);
+	const Bake *unused = read_unused_bake(m);
+	if (unused) {
+		fprintf(stderr, "eomgen: --bake: model '%s' has no parameter '%s'\n", m->name, unused->name);
+		return 2;
+	}
 	phase(dump, "read");
 	Eom lag, tmt;
 	lagrange_derive(m, &lag);

@@ -1,36 +1,40 @@
 /*
  * read.c: the model file.
  *
- * Requires: a file.  Produces: a Model whose expressions are DAG nodes over the model's symbols
- * (coordinates, their velocities, parameters, inputs); lets and body references are substituted,
- * dot() is applied.  Every user error stops here with FILE:LINE:COL and a caret.
+ * Requires: a file, and ex_init (the symbols and nodes it makes are the engine's).  Produces: a
+ * Model whose expressions are DAG nodes over the model's symbols (coordinates, their velocities,
+ * parameters, inputs); lets and body references are substituted, dot() is applied.  Every user
+ * error stops here with FILE:LINE:COL and a caret; while an expression is built, the error
+ * context (ctx_enter) is its own line, so an overflow deep in the engine points there too.
+ * Breaks: the error context is left at the model line for the phases after.
  *
- * file  = { line "\n" }                         a '#' starts a comment to the end of the line
- * line  = "model" IDENT
- *       | ("coordinates" | "parameters" | "inputs") decl { decl }
- *       | "let" IDENT "=" expr
- *       | "body" IDENT { ("mass" | "inertia") expr }
- *       | ("x" | "y" | "phi") "=" expr        only after a body line
- *       | "gravity" expr "," expr
- *       | "force" IDENT expr
- *       | "potential" expr
- *       | "load" IDENT expr "," expr [ "," expr ]
- * decl  = IDENT [ "=" expr ]                    a constant expression
- * expr  = term { ("+" | "-") term }
- * term  = unary { ("*" | "/") unary }
- * unary = ("-" | "+") unary | power
- * power = primary [ "^" unary ]                 right-associative: 2^3^2 = 2^9, -x^2 = -(x^2)
- * primary = NUMBER | "pi" | IDENT [ "." IDENT ] | IDENT "(" expr ")" | "(" expr ")"
+ * The grammar, one rule above each function that reads it:
+ *
+ * file      = { [statement] NEWLINE }            '#' starts a comment to the end of the line
+ * statement = a line that starts with a word of the table `words`, which dispatches it
+ * expr      = term { ("+" | "-") term }
+ * NUMBER    = as number.h says, without a sign (a sign is an operator)
  */
 #include "eomgen.h"
 
+#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
 
-#define MAX_FILE (16u << 20)
-#define MAX_LINE (4 << 20)
+#define MAX_FILE (16u << 20)    /* bytes of a model file, checked while reading it */
+#define MAX_LINE (4 << 20)      /* bytes of one line, comments included */
+#define MAX_NAMES 100000        /* declared names of all kinds */
+#define MAX_IDENT 60            /* characters of a name (and of the edit distance's row) */
+#define SHOW_TOKEN 40           /* characters of a token quoted in a message */
+#define SHOW_NAME 20            /* characters quoted of a name that is too long */
+#define READ_CHUNK 65536        /* bytes read at a time, so the size limit comes before memory */
+
+/* Two depth limits, for two different things.  MAX_DEPTH bounds the nesting of one expression's
+ * text (parentheses, signs, powers): it is the reader's own recursion, five C frames a level, and
+ * what a person writes.  EX_MAX_DEPTH bounds the depth of the DAG an expression becomes once lets
+ * and body fields are substituted: lets compose, so it is larger, and it is what the phases after
+ * the reader recurse over (on the stack main sizes for it). */
 #define MAX_DEPTH 200
-#define MAX_NAMES 100000
 
 typedef enum { TK_IDENT, TK_NUM, TK_PUNCT, TK_NL, TK_EOF } TokKind;
 
@@ -63,6 +67,9 @@ typedef struct {
 	int cur_body;       /* index of the body whose field lines may follow, or -1 */
 	const char *defining;   /* the name a let line is defining */
 	int capq, capp, capu, capb, capf;
+	uint32_t *seen, capseen, stamp;     /* symbol_of_class: a stamp per node */
+	Node **stack;
+	size_t capstack;
 } Parser;
 
 /* ---- tokens ---- */
@@ -77,13 +84,36 @@ static int is_digit(int c)
 	return c >= '0' && c <= '9';
 }
 
+/* The end of the number that starts at p: the longest run of what a number is made of, and any
+ * letters, digits or dots glued to it, so that "2a" and "1.2.3" are one malformed number rather
+ * than a number and a name. */
+static const char *number_end(const char *p, const char *end)
+{
+	while (p < end && (is_digit(*p) || *p == '.'))
+		p++;
+	if (p < end && (*p == 'e' || *p == 'E')) {
+		p++;
+		if (p < end && (*p == '+' || *p == '-'))
+			p++;
+		while (p < end && is_digit(*p))
+			p++;
+	}
+	while (p < end && (is_alpha(*p) || is_digit(*p) || *p == '.'))
+		p++;
+	return p;
+}
+
+/* Tokens of the whole file, so that a later line can be looked at (later_body).  Every line,
+ * comments and its last token included, is held to MAX_LINE bytes. */
 static void tokenize(Parser *ps)
 {
 	const Source *src = &ps->m->src;
 	const char *p = src->text, *end = p + src->len;
-	int line = 1, col = 1, cap = 1024, linelen = 0;
+	int line = 1, col = 1, cap = 1024;
 	ps->toks = arena_alloc(sizeof(Tok) * (size_t)cap);
 	while (1) {
+		if (col - 1 > MAX_LINE)
+			fatal_at((Loc){src, line, MAX_LINE + 1}, "line longer than %d characters", MAX_LINE);
 		if (ps->ntok + 1 >= cap) {
 			Tok *nt = arena_alloc(sizeof(Tok) * (size_t)cap * 2);
 			memcpy(nt, ps->toks, sizeof(Tok) * (size_t)cap);
@@ -115,18 +145,15 @@ static void tokenize(Parser *ps)
 			p++;
 			line++;
 			col = 1;
-			linelen = 0;
 			continue;
 		}
-		if (++linelen > MAX_LINE)
-			fatal_at(t->loc, "line longer than %d characters", MAX_LINE);
 		if (c == ' ' || c == '\t' || c == '\r') {
 			p++;
 			col++;
 			continue;
 		}
 		if (c == '#') {
-			while (p < end && *p != '\n') {
+			while (p < end && *p != '\n' && col - 1 <= MAX_LINE) {
 				if (*p == 0)
 					fatal_at((Loc){src, line, col}, "NUL byte in the model file");
 				p++;
@@ -140,28 +167,11 @@ static void tokenize(Parser *ps)
 				p++;
 			t->kind = TK_IDENT;
 		} else if (is_digit(c) || (c == '.' && p + 1 < end && is_digit(p[1]))) {
-			int dot = 0, bad = 0;
-			while (p < end && (is_digit(*p) || *p == '.')) {
-				if (*p == '.' && dot++)
-					bad = 1;
-				p++;
-			}
-			if (p < end && (*p == 'e' || *p == 'E')) {
-				p++;
-				if (p < end && (*p == '+' || *p == '-'))
-					p++;
-				if (p == end || !is_digit(*p))
-					bad = 1;
-				while (p < end && is_digit(*p))
-					p++;
-			}
-			while (p < end && (is_alpha(*p) || is_digit(*p) || *p == '.')) {
-				bad = 1;
-				p++;
-			}
-			if (bad)
-				fatal_at(t->loc, "malformed number '%.*s'", (int)(p - start > 40 ? 40 : p - start),
-				         start);
+			p = number_end(p, end);
+			Number n;
+			if (number_parse(start, (size_t)(p - start), 0, &n, NULL) != NUMBER_OK)
+				fatal_at(t->loc, "malformed number '%.*s'",
+				         (int)(p - start > SHOW_TOKEN ? SHOW_TOKEN : p - start), start);
 			t->kind = TK_NUM;
 		} else if (strchr("+-*/^(),=.", c) && c) {
 			p++;
@@ -176,9 +186,14 @@ static void tokenize(Parser *ps)
 		t->s = start;
 		t->len = (int)(p - start);
 		col += t->len;
-		linelen += t->len - 1;
 		ps->ntok++;
 	}
+}
+
+/* A length cut to at most max, for quoting the start of a long token. */
+static int clip(int len, int max)
+{
+	return len > max ? max : len;
 }
 
 static Tok *peek(Parser *ps)
@@ -206,12 +221,12 @@ static int is_word(const Tok *t, const char *w)
 
 static const char *describe(const Tok *t)
 {
-	static char buf[64];
+	static char buf[SHOW_TOKEN + 3];
 	switch (t->kind) {
 	case TK_NL: return "end of line";
 	case TK_EOF: return "end of file";
 	default:
-		snprintf(buf, sizeof buf, "'%.*s'", t->len > 40 ? 40 : t->len, t->s);
+		snprintf(buf, sizeof buf, "'%.*s'", clip(t->len, SHOW_TOKEN), t->s);
 		return buf;
 	}
 }
@@ -234,10 +249,7 @@ static void expect_eol(Parser *ps)
 
 /* ---- names ---- */
 
-static const char *const keywords[] = {
-	"model", "coordinates", "parameters", "inputs", "let", "body", "gravity", "force",
-	"potential", "load", "mass", "inertia", "dot", "pi",
-};
+static int is_keyword(const char *s, int len);
 
 /* C keywords and the names of <math.h> that a generated file may see. */
 static const char *const reserved_c[] = {
@@ -261,13 +273,13 @@ static int is_fn_name(const char *s, int len)
 
 static void check_identifier(const Tok *t, const char *what)
 {
-	char buf[64];
-	snprintf(buf, sizeof buf, "%.*s", t->len > 60 ? 60 : t->len, t->s);
-	if (t->len > 60)
-		fatal_at(t->loc, "%s name '%.20s...' is longer than 60 characters", what, buf);
-	for (size_t i = 0; i < sizeof keywords / sizeof *keywords; i++)
-		if (!strcmp(buf, keywords[i]))
-			fatal_at(t->loc, "'%s' is a keyword and cannot be a %s name", buf, what);
+	char buf[MAX_IDENT + 1];
+	snprintf(buf, sizeof buf, "%.*s", clip(t->len, MAX_IDENT), t->s);
+	if (t->len > MAX_IDENT)
+		fatal_at(t->loc, "%s name '%.*s...' is longer than %d characters", what, SHOW_NAME, buf,
+		         MAX_IDENT);
+	if (is_keyword(t->s, t->len))
+		fatal_at(t->loc, "'%s' is a keyword and cannot be a %s name", buf, what);
 	if (is_fn_name(t->s, t->len) >= 0)
 		fatal_at(t->loc, "'%s' is a function and cannot be a %s name", buf, what);
 	for (size_t i = 0; i < sizeof reserved_c / sizeof *reserved_c; i++)
@@ -281,9 +293,15 @@ static void check_identifier(const Tok *t, const char *what)
  * read_reset (also after an error). */
 static Map by_hash;
 
+static Eval constants;
+static int constants_on;
+
 void read_reset(void)
 {
 	map_clear(&by_hash);
+	if (constants_on)
+		eval_end(&constants);
+	constants_on = 0;
 }
 
 static uint64_t name_hash(const char *s, int len)
@@ -307,9 +325,9 @@ static Name *lookup(Parser *ps, const char *s, int len)
 
 static int edit_distance(const char *a, int la, const char *b, int lb)
 {
-	if (la > 60 || lb > 60)
+	if (la > MAX_IDENT || lb > MAX_IDENT)
 		return 99;
-	int row[64];
+	int row[MAX_IDENT + 1];
 	for (int j = 0; j <= lb; j++)
 		row[j] = j;
 	for (int i = 1; i <= la; i++) {
@@ -352,9 +370,9 @@ static NORETURN void unknown(Parser *ps, const Tok *t, const char *what, int kin
 		fatal_at(t->loc, "'%s' is used in its own definition", ps->defining);
 	const char *near = nearest(ps, t->s, t->len, kind);
 	if (near)
-		fatal_at(t->loc, "unknown %s '%.*s'; did you mean '%s'?", what, t->len > 60 ? 60 : t->len,
+		fatal_at(t->loc, "unknown %s '%.*s'; did you mean '%s'?", what, clip(t->len, MAX_IDENT),
 		         t->s, near);
-	fatal_at(t->loc, "unknown %s '%.*s'", what, t->len > 60 ? 60 : t->len, t->s);
+	fatal_at(t->loc, "unknown %s '%.*s'", what, clip(t->len, MAX_IDENT), t->s);
 }
 
 static Name *declare(Parser *ps, const Tok *t, NameKind kind, const char *what)
@@ -405,6 +423,7 @@ static void enter(Parser *ps, const Tok *t)
 		fatal_at(t->loc, "expression nested deeper than %d levels", MAX_DEPTH);
 }
 
+/* field_ref = IDENT "." ("x" | "y" | "phi")      IDENT a body declared earlier */
 static Node *body_field(Parser *ps, Name *n, const Tok *field)
 {
 	Body *b = &ps->m->bodies[n->index];
@@ -422,6 +441,63 @@ static Node *body_field(Parser *ps, Name *n, const Tok *field)
 	return v;
 }
 
+/* NUMBER, exactly: a model's numbers are rationals (the text was checked by tokenize). */
+static Node *number(const Tok *t)
+{
+	Number n;
+	if (number_parse(t->s, (size_t)t->len, 0, &n, NULL) != NUMBER_OK || !n.exact)
+		fatal_at(t->loc, "number '%.*s' does not fit an exact 64-bit rational",
+		         clip(t->len, SHOW_TOKEN), t->s);
+	return ex_num(rat(n.num, n.den));
+}
+
+static int symbol_of_class(Parser *ps, Node *e, unsigned mask);
+
+/* call = (FUNCTION | "dot") "(" expr ")"         dot() only in force and load lines */
+static Node *call(Parser *ps, Tok *t)
+{
+	Tok *open = next(ps);
+	int fn = is_fn_name(t->s, t->len);
+	int isdot = is_word(t, "dot");
+	if (fn < 0 && !isdot) {
+		if (lookup(ps, t->s, t->len))
+			fatal_at(t->loc, "'%.*s' is not a function", t->len, t->s);
+		fatal_at(t->loc, "unknown function '%.*s' (known: sin cos tan exp log sqrt, and dot "
+		         "in force and load lines)", clip(t->len, SHOW_TOKEN), t->s);
+	}
+	if (isdot && !ps->dot_ok)
+		fatal_at(t->loc, "dot() is allowed only in force and load lines");
+	enter(ps, open);
+	Node *a = expr(ps);
+	Tok *c = peek(ps);
+	if (is_punct(c, ','))
+		fatal_at(c->loc, "%.*s() takes one argument", t->len, t->s);
+	if (!is_punct(c, ')'))
+		fatal_at(c->loc, "expected ')' to close the '(' at column %d but found %s",
+		         open->loc.col, describe(c));
+	next(ps);
+	ps->depth--;
+	if (isdot) {
+		if (symbol_of_class(ps, a, 1u << SYM_QD) >= 0)
+			fatal_at(t->loc, "dot() of an expression that already holds a velocity");
+		/* diff_time holds inputs fixed: their derivative is unknown, not zero. */
+		int u = symbol_of_class(ps, a, 1u << SYM_U);
+		if (u >= 0)
+			fatal_at(t->loc, "dot() of an expression that holds the input '%s', whose time "
+			         "derivative is unknown", ex_sym_info(u)->name);
+		Loc prev = ctx_enter(t->loc);
+		Node *d = diff_time(a);
+		ctx_leave(prev);
+		return d;
+	}
+	if (a->kind == EX_NUM && ((fn == FN_SQRT && a->num.num < 0) ||
+	                          (fn == FN_LOG && a->num.num <= 0)))
+		fatal_at(t->loc, "%s of the constant %g is not a real number", fn_names[fn],
+		         rat_to_double(a->num));
+	return ex_fn((FnKind)fn, a);
+}
+
+/* primary = NUMBER | "pi" | call | IDENT | field_ref | "(" expr ")" */
 static Node *primary(Parser *ps)
 {
 	Tok *t = next(ps);
@@ -436,50 +512,14 @@ static Node *primary(Parser *ps)
 		ps->depth--;
 		return e;
 	}
-	if (t->kind == TK_NUM) {
-		Rat r;
-		if (!rat_from_decimal(t->s, (size_t)t->len, &r))
-			fatal_at(t->loc, "number '%.*s' does not fit an exact 64-bit rational",
-			         t->len > 40 ? 40 : t->len, t->s);
-		return ex_num(r);
-	}
+	if (t->kind == TK_NUM)
+		return number(t);
 	if (t->kind != TK_IDENT)
 		fatal_at(t->loc, "expected an expression but found %s", describe(t));
 	if (is_word(t, "pi"))
 		return ex_sym(0);
-	if (is_punct(peek(ps), '(')) {
-		Tok *open = next(ps);
-		int fn = is_fn_name(t->s, t->len);
-		int isdot = is_word(t, "dot");
-		if (fn < 0 && !isdot) {
-			if (lookup(ps, t->s, t->len))
-				fatal_at(t->loc, "'%.*s' is not a function", t->len, t->s);
-			fatal_at(t->loc, "unknown function '%.*s' (known: sin cos tan exp log sqrt, and dot "
-			         "in force and load lines)", t->len > 40 ? 40 : t->len, t->s);
-		}
-		if (isdot && !ps->dot_ok)
-			fatal_at(t->loc, "dot() is allowed only in force and load lines");
-		enter(ps, open);
-		Node *a = expr(ps);
-		Tok *c = peek(ps);
-		if (is_punct(c, ','))
-			fatal_at(c->loc, "%.*s() takes one argument", t->len, t->s);
-		if (!is_punct(c, ')'))
-			fatal_at(c->loc, "expected ')' to close the '(' at column %d but found %s",
-			         open->loc.col, describe(c));
-		next(ps);
-		ps->depth--;
-		if (isdot) {
-			if (ex_depends_on_class(a, SYM_QD))
-				fatal_at(t->loc, "dot() of an expression that already holds a velocity");
-			return diff_time(a);
-		}
-		if (a->kind == EX_NUM && ((fn == FN_SQRT && a->num.num < 0) ||
-		                          (fn == FN_LOG && a->num.num <= 0)))
-			fatal_at(t->loc, "%s of the constant %g is not a real number", fn_names[fn],
-			         rat_to_double(a->num));
-		return ex_fn((FnKind)fn, a);
-	}
+	if (is_punct(peek(ps), '('))
+		return call(ps, t);
 	Name *n = lookup(ps, t->s, t->len);
 	if (!n) {
 		if (is_fn_name(t->s, t->len) >= 0 || is_word(t, "dot"))
@@ -507,6 +547,7 @@ static Node *primary(Parser *ps)
 
 static Node *unary(Parser *ps);
 
+/* power = primary [ "^" unary ]            right-associative: 2^3^2 = 2^9, -x^2 = -(x^2) */
 static Node *power(Parser *ps)
 {
 	Node *b = primary(ps);
@@ -521,10 +562,13 @@ static Node *power(Parser *ps)
 		fatal_at(t->loc, "division by zero");
 	if (e->kind == EX_NUM && e->num.den == 1 && (e->num.num > 1000 || e->num.num < -1000))
 		fatal_at(t->loc, "exponent %lld is outside -1000..1000", (long long)e->num.num);
-	util_blame = t->loc;
-	return ex_pow(b, e);
+	Loc prev = ctx_enter(t->loc);
+	Node *r = ex_pow(b, e);
+	ctx_leave(prev);
+	return r;
 }
 
+/* unary = ("-" | "+") unary | power */
 static Node *unary(Parser *ps)
 {
 	Tok *t = peek(ps);
@@ -558,17 +602,23 @@ static void push(Operands *o, Node *e)
 	o->v[o->n++] = e;
 }
 
+/* term = unary { ("*" | "/") unary }
+ * The product is made once, at the end, in the context of its last operator. */
 static Node *term(Parser *ps)
 {
 	Operands f = {0};
 	push(&f, unary(ps));
+	Loc outer = {0};
+	int ops = 0;
 	for (;;) {
 		Tok *t = peek(ps);
 		if (!is_punct(t, '*') && !is_punct(t, '/'))
 			break;
 		next(ps);
 		Node *r = unary(ps);
-		util_blame = t->loc;
+		Loc was = ctx_enter(t->loc);
+		if (!ops++)
+			outer = was;
 		if (t->s[0] == '*')
 			push(&f, r);
 		else if (ex_is_zero(r) || ex_is_zero(canon(r)))
@@ -576,26 +626,39 @@ static Node *term(Parser *ps)
 		else
 			push(&f, ex_powi(r, -1));
 	}
-	return f.n == 1 ? f.v[0] : ex_mulv(f.v, f.n);
+	Node *e = f.n == 1 ? f.v[0] : ex_mulv(f.v, f.n);
+	if (ops)
+		ctx_leave(outer);
+	return e;
 }
 
+/* expr = term { ("+" | "-") term }
+ * The sum is made once, at the end, in the context of its last operator. */
 static Node *expr(Parser *ps)
 {
 	Operands t = {0};
 	push(&t, term(ps));
+	Loc outer = {0};
+	int ops = 0;
 	for (;;) {
 		Tok *op = peek(ps);
 		if (!is_punct(op, '+') && !is_punct(op, '-'))
 			break;
 		next(ps);
 		Node *r = term(ps);
-		util_blame = op->loc;
+		Loc was = ctx_enter(op->loc);
+		if (!ops++)
+			outer = was;
 		push(&t, op->s[0] == '+' ? r : ex_neg(r));
 	}
-	return t.n == 1 ? t.v[0] : ex_addv(t.v, t.n);
+	Node *e = t.n == 1 ? t.v[0] : ex_addv(t.v, t.n);
+	if (ops)
+		ctx_leave(outer);
+	return e;
 }
 
-/* An expression with the location of its first token, for later messages. */
+/* One expression of a statement, in the error context of its first token (which *loc receives,
+ * for later messages). */
 static Node *expr_at(Parser *ps, Loc *loc, int dot_ok)
 {
 	if (loc)
@@ -606,7 +669,9 @@ static Node *expr_at(Parser *ps, Loc *loc, int dot_ok)
 	ps->dot_ok = dot_ok;
 	ps->depth = 0;
 	Loc start = t->loc;
+	Loc prev = ctx_enter(start);
 	Node *e = expr(ps);
+	ctx_leave(prev);
 	ps->dot_ok = 0;
 	if (e->depth > EX_MAX_DEPTH)
 		fatal_at(start, "expression nested deeper than %d levels (counting lets and body "
@@ -614,21 +679,127 @@ static Node *expr_at(Parser *ps, Loc *loc, int dot_ok)
 	return e;
 }
 
-/* ---- statements ---- */
+/* ---- symbols of an expression ---- */
 
-static double constant_value(Node *e, Loc loc)
+/* The lowest-numbered symbol of e whose class is in mask (1 << SymClass), or -1.  It walks e
+ * alone, with a stamp per node kept across calls: n checks of small expressions cost their
+ * size, not n times the model's (100 000 defaults would otherwise take a mark array each). */
+static int symbol_of_class(Parser *ps, Node *e, unsigned mask)
 {
-	unsigned char *mark = arena_alloc((size_t)ex_nsyms());
-	ex_mark_symbols(&e, 1, mark);
-	for (int s = 0; s < ex_nsyms(); s++)
-		if (mark[s] && ex_sym_info(s)->cls != SYM_PI)
-			fatal_at(loc, "a default value must be a constant, not use '%s'",
-			         ex_sym_info(s)->name);
-	Eval ev;
-	eval_begin(&ev, NULL);
-	double v = eval(&ev, e);
-	eval_end(&ev);
-	return v;
+	uint32_t count = ex_count();
+	if (count > ps->capseen) {
+		ps->capseen = count > UINT32_MAX / 2 ? UINT32_MAX : count * 2;
+		ps->seen = arena_alloc(sizeof *ps->seen * ps->capseen);
+		ps->stamp = 0;
+	}
+	uint32_t stamp = ++ps->stamp;
+	int best = -1;
+	size_t sp = 0;
+	if (!ps->capstack) {
+		ps->capstack = 256;
+		ps->stack = arena_alloc(sizeof *ps->stack * ps->capstack);
+	}
+	ps->stack[sp++] = e;
+	while (sp) {
+		Node *n = ps->stack[--sp];
+		if (ps->seen[n->id] == stamp)
+			continue;
+		ps->seen[n->id] = stamp;
+		if (n->kind == EX_SYM && (mask >> ex_sym_info(n->op)->cls & 1) && (best < 0 || n->op < best))
+			best = n->op;
+		if (sp + (size_t)n->nargs > ps->capstack) {
+			Node **ns = arena_alloc(sizeof *ns * ps->capstack * 2);
+			memcpy(ns, ps->stack, sizeof *ns * sp);
+			ps->stack = ns;
+			ps->capstack *= 2;
+		}
+		for (int k = 0; k < n->nargs; k++)
+			ps->stack[sp++] = n->args[k];
+	}
+	return best;
+}
+
+/* ORDER SymClass */
+static const char *const class_names[] = {"coordinate", "velocity", "parameter", "input", "pi"};
+
+/* An expression that may not use some classes of symbols: what it is and what it may use. */
+static void restrict_to(Parser *ps, Node *e, Loc loc, unsigned forbidden, const char *what,
+                        const char *may)
+{
+	int s = symbol_of_class(ps, e, forbidden);
+	if (s >= 0)
+		fatal_at(loc, "%s depends on the %s '%s': %s", what, class_names[ex_sym_info(s)->cls],
+		         ex_sym_info(s)->name, may);
+}
+
+/* Masses, inertias and gravity are constants of the motion; they and the potential enter the
+ * energy function, which takes (q, qd, p): no inputs either. */
+#define CONSTANT_IN_MOTION (1u << SYM_Q | 1u << SYM_QD | 1u << SYM_U)
+
+/* The values of constant expressions (defaults) share one cache (`constants`, beside by_hash)
+ * for the whole read, since a node's value does not change; read_reset frees it. */
+static double constant_value(Parser *ps, Node *e, Loc loc)
+{
+	int s = symbol_of_class(ps, e, CONSTANT_IN_MOTION | 1u << SYM_P);
+	if (s >= 0)
+		fatal_at(loc, "a default value must be a constant, not use '%s'", ex_sym_info(s)->name);
+	if (!constants_on) {
+		eval_begin(&constants, NULL);
+		constants_on = 1;
+	}
+	return eval(&constants, e);
+}
+
+/* ---- statements: one function each, dispatched from the table `words` ---- */
+
+static Body *cur_body(Parser *ps)
+{
+	return ps->cur_body >= 0 ? &ps->m->bodies[ps->cur_body] : NULL;
+}
+
+/* A body's field lines end at the first other statement. */
+static void finish_body(Parser *ps)
+{
+	Body *b = cur_body(ps);
+	ps->cur_body = -1;
+	if (!b)
+		return;
+	if (!b->x || !b->y)
+		fatal_at(b->loc, "body '%s' has no %s coordinate", b->name, !b->x ? "x" : "y");
+	if (b->inertia && !b->phi)
+		fatal_at(b->loc, "body '%s' has an inertia but no phi", b->name);
+}
+
+/* Model names become C identifiers at file scope and, upper-cased, macro names and include
+ * guards beside the runtime's (rt_..., RT_..., EOM_H): what may clash there is refused. */
+static void check_model_name(const Tok *n)
+{
+	char up[MAX_IDENT + 1];
+	int len = clip(n->len, MAX_IDENT);
+	for (int i = 0; i < len; i++)
+		up[i] = n->s[i] >= 'a' && n->s[i] <= 'z' ? (char)(n->s[i] - 'a' + 'A') : n->s[i];
+	up[len] = 0;
+	if (n->s[0] == '_')
+		fatal_at(n->loc, "model name '%.*s' begins with '_': such names are reserved at file "
+		         "scope in C", len, n->s);
+	if (!strncmp(up, "RT_", 3) || !strcmp(up, "RT") || !strcmp(up, "EOM"))
+		fatal_at(n->loc, "model names 'rt', 'eom' and 'rt_...' are the runtime's");
+}
+
+/* model = "model" IDENT NEWLINE */
+static void model_line(Parser *ps, Tok *t)
+{
+	Model *m = ps->m;
+	if (m->name)
+		fatal_at(t->loc, "a second 'model' line (the first is at line %d)", m->name_loc.line);
+	Tok *n = next(ps);
+	if (n->kind != TK_IDENT)
+		fatal_at(n->loc, "expected a model name but found %s", describe(n));
+	check_identifier(n, "model");
+	check_model_name(n);
+	m->name = arena_strndup(n->s, (size_t)n->len);
+	m->name_loc = n->loc;
+	expect_eol(ps);
 }
 
 static Decl *grow_decls(Decl *d, int n, int *cap)
@@ -650,7 +821,9 @@ static Bake *baked(Model *m, const Tok *t)
 	return NULL;
 }
 
-static void declarations(Parser *ps, const Tok *kw)
+/* declarations = ("coordinates" | "parameters" | "inputs") decl { [","] decl } NEWLINE
+ * decl         = IDENT [ "=" expr ]              the default, a constant expression */
+static void declarations(Parser *ps, Tok *kw)
 {
 	Model *m = ps->m;
 	NameKind kind;
@@ -674,7 +847,7 @@ static void declarations(Parser *ps, const Tok *kw)
 			next(ps);
 			Loc vl;
 			Node *v = expr_at(ps, &vl, 0);
-			d.init = constant_value(v, vl);
+			d.init = constant_value(ps, v, vl);
 			d.has_init = 1;
 		}
 		if (bk) {
@@ -705,51 +878,25 @@ static void declarations(Parser *ps, const Tok *kw)
 	expect_eol(ps);
 }
 
-/* The first symbol of e whose class is in the mask (1 << SymClass), or -1. */
-static int symbol_of_class(Node *e, unsigned mask)
+/* let = "let" IDENT "=" expr NEWLINE            the name is visible from the next line on */
+static void let_line(Parser *ps, Tok *t)
 {
-	unsigned char *mark = arena_alloc((size_t)ex_nsyms());
-	ex_mark_symbols(&e, 1, mark);
-	for (int s = 0; s < ex_nsyms(); s++)
-		if (mark[s] && (mask >> ex_sym_info(s)->cls & 1))
-			return s;
-	return -1;
+	(void)t;
+	Tok *n = next(ps);
+	if (n->kind != TK_IDENT)
+		fatal_at(n->loc, "expected a name but found %s", describe(n));
+	expect(ps, '=');
+	ps->defining = arena_strndup(n->s, (size_t)n->len);
+	Node *v = expr_at(ps, NULL, 0);    /* before declaring: not visible in itself */
+	ps->defining = NULL;
+	declare(ps, n, N_LET, "let")->node = v;
+	expect_eol(ps);
 }
 
-static const char *const class_names[] = {"coordinate", "velocity", "parameter", "input", "pi"};
-
-/* An expression that may not use some classes of symbols: what it is and what it may use. */
-static void restrict_to(Node *e, Loc loc, unsigned forbidden, const char *what, const char *may)
+/* body = "body" IDENT { ("mass" | "inertia") expr } NEWLINE { field }     a mass is required */
+static void body_line(Parser *ps, Tok *kw)
 {
-	int s = symbol_of_class(e, forbidden);
-	if (s >= 0)
-		fatal_at(loc, "%s depends on the %s '%s': %s", what, class_names[ex_sym_info(s)->cls],
-		         ex_sym_info(s)->name, may);
-}
-
-/* Masses, inertias and gravity are constants of the motion; they and the potential enter the
- * energy function, which takes (q, qd, p): no inputs either. */
-#define CONSTANT_IN_MOTION (1u << SYM_Q | 1u << SYM_QD | 1u << SYM_U)
-
-static Body *cur_body(Parser *ps)
-{
-	return ps->cur_body >= 0 ? &ps->m->bodies[ps->cur_body] : NULL;
-}
-
-static void finish_body(Parser *ps)
-{
-	Body *b = cur_body(ps);
-	ps->cur_body = -1;
-	if (!b)
-		return;
-	if (!b->x || !b->y)
-		fatal_at(b->loc, "body '%s' has no %s coordinate", b->name, !b->x ? "x" : "y");
-	if (b->inertia && !b->phi)
-		fatal_at(b->loc, "body '%s' has an inertia but no phi", b->name);
-}
-
-static void body(Parser *ps)
-{
+	(void)kw;
 	Model *m = ps->m;
 	Tok *t = next(ps);
 	if (t->kind != TK_IDENT)
@@ -782,7 +929,7 @@ static void body(Parser *ps)
 		*slot = expr_at(ps, &at, 0);
 		Str what = {0};
 		str_printf(&what, "the %.*s of body '%s'", k->len, k->s, b->name);
-		restrict_to(*slot, at, CONSTANT_IN_MOTION, what.buf,
+		restrict_to(ps, *slot, at, CONSTANT_IN_MOTION, what.buf,
 		            "masses and inertias may use parameters only");
 	}
 	expect_eol(ps);
@@ -791,7 +938,8 @@ static void body(Parser *ps)
 	ps->cur_body = n->index;
 }
 
-static void field(Parser *ps, Tok *k)
+/* field = ("x" | "y" | "phi") "=" expr NEWLINE   only after a body line, each at most once */
+static void field_line(Parser *ps, Tok *k)
 {
 	Body *b = cur_body(ps);
 	if (!b)
@@ -807,8 +955,30 @@ static void field(Parser *ps, Tok *k)
 	*slot = expr_at(ps, &at, 0);
 	Str what = {0};
 	str_printf(&what, "%.*s of body '%s'", k->len, k->s, b->name);
-	restrict_to(*slot, at, 1u << SYM_U, what.buf,
+	restrict_to(ps, *slot, at, 1u << SYM_U, what.buf,
 	            "body coordinates are functions of coordinates and parameters");
+	expect_eol(ps);
+}
+
+/* gravity = "gravity" expr "," expr NEWLINE      at most once; (0, 0) when absent */
+static void gravity_line(Parser *ps, Tok *t)
+{
+	Model *m = ps->m;
+	if (m->gx)
+		fatal_at(t->loc, "gravity given twice");
+	Loc gxl, gyl;
+	m->gx = expr_at(ps, &gxl, 0);
+	Tok *c = peek(ps);
+	if (!is_punct(c, ','))
+		fatal_at(c->loc, "gravity takes two components 'gx, gy' but found %s", describe(c));
+	next(ps);
+	m->gy = expr_at(ps, &gyl, 0);
+	if (is_punct(peek(ps), ','))
+		fatal_at(peek(ps)->loc, "gravity takes two components 'gx, gy', not more");
+	restrict_to(ps, m->gx, gxl, CONSTANT_IN_MOTION, "gravity", "a uniform field may use "
+	            "parameters only");
+	restrict_to(ps, m->gy, gyl, CONSTANT_IN_MOTION, "gravity", "a uniform field may use "
+	            "parameters only");
 	expect_eol(ps);
 }
 
@@ -824,145 +994,166 @@ static int coordinate(Parser *ps, Tok *t)
 	return ex_sym_info(n->index)->index;
 }
 
+/* Lines of one kind add up: the sum is made in the context of the line being read. */
 static Node *sum(Node *a, Node *b)
 {
 	return a ? ex_add(a, b) : b;
 }
 
-static void statement(Parser *ps)
+/* force = "force" IDENT expr NEWLINE             IDENT a coordinate; dot() allowed */
+static void force_line(Parser *ps, Tok *t)
 {
+	(void)t;
 	Model *m = ps->m;
-	Tok *t = next(ps);
-	if (t->kind != TK_IDENT)
-		fatal_at(t->loc, "expected a keyword but found %s", describe(t));
-	int is_field = is_word(t, "x") || is_word(t, "y") || is_word(t, "phi");
-	if (is_field && (is_punct(peek(ps), '=') || cur_body(ps))) {
-		field(ps, t);
-		return;
-	}
-	finish_body(ps);
-	if (is_word(t, "model")) {
-		if (m->name)
-			fatal_at(t->loc, "a second 'model' line (the first is at line %d)", m->name_loc.line);
-		Tok *n = next(ps);
-		if (n->kind != TK_IDENT)
-			fatal_at(n->loc, "expected a model name but found %s", describe(n));
-		check_identifier(n, "model");
-		if ((n->len >= 3 && !memcmp(n->s, "rt_", 3)) || is_word(n, "rt") || is_word(n, "eom"))
-			fatal_at(n->loc, "model names 'rt', 'eom' and 'rt_...' are the runtime's");
-		m->name = arena_strndup(n->s, (size_t)n->len);
-		m->name_loc = n->loc;
-		expect_eol(ps);
-		return;
-	}
-	if (is_word(t, "coordinates") || is_word(t, "parameters") || is_word(t, "inputs")) {
-		declarations(ps, t);
-		return;
-	}
-	if (is_word(t, "let")) {
-		Tok *n = next(ps);
-		if (n->kind != TK_IDENT)
-			fatal_at(n->loc, "expected a name but found %s", describe(n));
-		expect(ps, '=');
-		ps->defining = arena_strndup(n->s, (size_t)n->len);
-		Node *v = expr_at(ps, NULL, 0);    /* before declaring: not visible in itself */
-		ps->defining = NULL;
-		declare(ps, n, N_LET, "let")->node = v;
-		expect_eol(ps);
-		return;
-	}
-	if (is_word(t, "body")) {
-		body(ps);
-		return;
-	}
-	if (is_word(t, "gravity")) {
-		if (m->gx)
-			fatal_at(t->loc, "gravity given twice");
-		Loc gxl, gyl;
-		m->gx = expr_at(ps, &gxl, 0);
-		Tok *c = peek(ps);
-		if (!is_punct(c, ','))
-			fatal_at(c->loc, "gravity takes two components 'gx, gy' but found %s", describe(c));
-		next(ps);
-		m->gy = expr_at(ps, &gyl, 0);
-		if (is_punct(peek(ps), ','))
-			fatal_at(peek(ps)->loc, "gravity takes two components 'gx, gy', not more");
-		restrict_to(m->gx, gxl, CONSTANT_IN_MOTION, "gravity", "a uniform field may use "
-		            "parameters only");
-		restrict_to(m->gy, gyl, CONSTANT_IN_MOTION, "gravity", "a uniform field may use "
-		            "parameters only");
-		expect_eol(ps);
-		return;
-	}
-	if (is_word(t, "force")) {
-		Tok *c = next(ps);
-		int i = coordinate(ps, c);
-		m->force[i] = sum(m->force[i], expr_at(ps, NULL, 1));
-		expect_eol(ps);
-		return;
-	}
-	if (is_word(t, "potential")) {
-		Loc at;
-		Node *v = expr_at(ps, &at, 0);
-		restrict_to(v, at, 1u << SYM_U, "the potential", "it is a function V(q, p) of "
-		            "coordinates and parameters");
-		m->potential = sum(m->potential, v);
-		expect_eol(ps);
-		return;
-	}
-	if (is_word(t, "load")) {
-		Tok *bt = next(ps);
-		if (bt->kind != TK_IDENT)
-			fatal_at(bt->loc, "expected a body name but found %s", describe(bt));
-		Name *n = lookup(ps, bt->s, bt->len);
-		if (!n && later_body(ps, bt))
-			fatal_at(bt->loc, "body '%.*s' is defined later, at line %d; a load follows its body",
-			         bt->len, bt->s, later_body(ps, bt));
-		if (!n)
-			unknown(ps, bt, "body", N_BODY);
-		if (n->kind != N_BODY)
-			fatal_at(bt->loc, "'%s' is not a body", n->name);
-		Body *b = &m->bodies[n->index];
-		Node *v[3] = {0};
-		int k = 0;
-		for (;;) {
-			v[k++] = expr_at(ps, NULL, 1);
-			if (!is_punct(peek(ps), ','))
-				break;
-			if (k == 3)
-				fatal_at(peek(ps)->loc, "load takes 'fx, fy' or 'fx, fy, tau', not more");
-			next(ps);
-		}
-		if (k < 2)
-			fatal_at(peek(ps)->loc, "load takes 'fx, fy' or 'fx, fy, tau' but found %s",
-			         describe(peek(ps)));
-		if (k == 3 && !b->phi)
-			fatal_at(bt->loc, "a torque on body '%s', which has no phi", b->name);
-		b->fx = sum(b->fx, v[0]);
-		b->fy = sum(b->fy, v[1]);
+	int i = coordinate(ps, next(ps));
+	m->force[i] = sum(m->force[i], expr_at(ps, &m->force_loc[i], 1));
+	expect_eol(ps);
+}
+
+/* potential = "potential" expr NEWLINE           V(q, p), added to gravity's */
+static void potential_line(Parser *ps, Tok *t)
+{
+	(void)t;
+	Model *m = ps->m;
+	Loc at;
+	Node *v = expr_at(ps, &at, 0);
+	restrict_to(ps, v, at, 1u << SYM_U, "the potential", "it is a function V(q, p) of "
+	            "coordinates and parameters");
+	m->potential = sum(m->potential, v);
+	m->potential_loc = at;
+	expect_eol(ps);
+}
+
+/* load = "load" IDENT expr "," expr [ "," expr ] NEWLINE     fx, fy [, tau] on an earlier body */
+static void load_line(Parser *ps, Tok *t)
+{
+	(void)t;
+	Model *m = ps->m;
+	Tok *bt = next(ps);
+	if (bt->kind != TK_IDENT)
+		fatal_at(bt->loc, "expected a body name but found %s", describe(bt));
+	Name *n = lookup(ps, bt->s, bt->len);
+	if (!n && later_body(ps, bt))
+		fatal_at(bt->loc, "body '%.*s' is defined later, at line %d; a load follows its body",
+		         bt->len, bt->s, later_body(ps, bt));
+	if (!n)
+		unknown(ps, bt, "body", N_BODY);
+	if (n->kind != N_BODY)
+		fatal_at(bt->loc, "'%s' is not a body", n->name);
+	Body *b = &m->bodies[n->index];
+	Node *v[3] = {0};
+	int k = 0;
+	Loc at;
+	for (;;) {
+		v[k] = expr_at(ps, k ? NULL : &at, 1);
+		k++;
+		if (!is_punct(peek(ps), ','))
+			break;
 		if (k == 3)
-			b->tau = sum(b->tau, v[2]);
-		expect_eol(ps);
-		return;
+			fatal_at(peek(ps)->loc, "load takes 'fx, fy' or 'fx, fy, tau', not more");
+		next(ps);
 	}
-	if (is_word(t, "x") || is_word(t, "y") || is_word(t, "phi"))
-		fatal_at(peek(ps)->loc, "expected '=' but found %s", describe(peek(ps)));
-	static const char *const words[] = {"model", "coordinates", "parameters", "inputs", "let",
-	                                    "body", "gravity", "force", "potential", "load"};
+	if (k < 2)
+		fatal_at(peek(ps)->loc, "load takes 'fx, fy' or 'fx, fy, tau' but found %s",
+		         describe(peek(ps)));
+	if (k == 3 && !b->phi)
+		fatal_at(bt->loc, "a torque on body '%s', which has no phi", b->name);
+	b->load_loc = at;
+	b->fx = sum(b->fx, v[0]);
+	b->fy = sum(b->fy, v[1]);
+	if (k == 3)
+		b->tau = sum(b->tau, v[2]);
+	expect_eol(ps);
+}
+
+/* The words of the language, its one list.  A statement word starts a line and names the
+ * function that reads it (and is what a misspelt first word is compared with, in this order); a
+ * field word starts a line inside a body and may still be a name; the other words are reserved
+ * inside lines.  None but the fields may be a name. */
+typedef enum { W_STATEMENT, W_FIELD, W_RESERVED } WordKind;
+
+typedef struct {
+	const char *word;
+	WordKind kind;
+	void (*read)(Parser *ps, Tok *kw);
+} Word;
+
+static const Word words[] = {
+	{"model", W_STATEMENT, model_line},
+	{"coordinates", W_STATEMENT, declarations},
+	{"parameters", W_STATEMENT, declarations},
+	{"inputs", W_STATEMENT, declarations},
+	{"let", W_STATEMENT, let_line},
+	{"body", W_STATEMENT, body_line},
+	{"gravity", W_STATEMENT, gravity_line},
+	{"force", W_STATEMENT, force_line},
+	{"potential", W_STATEMENT, potential_line},
+	{"load", W_STATEMENT, load_line},
+	{"x", W_FIELD, field_line},
+	{"y", W_FIELD, field_line},
+	{"phi", W_FIELD, field_line},
+	{"mass", W_RESERVED, NULL},
+	{"inertia", W_RESERVED, NULL},
+	{"dot", W_RESERVED, NULL},
+	{"pi", W_RESERVED, NULL},
+};
+
+static const Word *find_word(const char *s, int len)
+{
+	for (size_t i = 0; i < sizeof words / sizeof *words; i++)
+		if ((size_t)len == strlen(words[i].word) && !memcmp(s, words[i].word, (size_t)len))
+			return &words[i];
+	return NULL;
+}
+
+static int is_keyword(const char *s, int len)
+{
+	const Word *w = find_word(s, len);
+	return w && w->kind != W_FIELD;
+}
+
+static NORETURN void unknown_keyword(const Tok *t)
+{
 	const char *best = NULL;
 	int bd = 3;
 	for (size_t i = 0; i < sizeof words / sizeof *words; i++) {
-		int d = edit_distance(t->s, t->len, words[i], (int)strlen(words[i]));
+		if (words[i].kind != W_STATEMENT)
+			continue;
+		int d = edit_distance(t->s, t->len, words[i].word, (int)strlen(words[i].word));
 		if (d < bd) {
 			bd = d;
-			best = words[i];
+			best = words[i].word;
 		}
 	}
 	if (best)
-		fatal_at(t->loc, "unknown keyword '%.*s'; did you mean '%s'?", t->len > 40 ? 40 : t->len,
+		fatal_at(t->loc, "unknown keyword '%.*s'; did you mean '%s'?", clip(t->len, SHOW_TOKEN),
 		         t->s, best);
-	fatal_at(t->loc, "unknown keyword '%.*s'", t->len > 40 ? 40 : t->len, t->s);
+	fatal_at(t->loc, "unknown keyword '%.*s'", clip(t->len, SHOW_TOKEN), t->s);
 }
+
+/* statement = model | declarations | let | body | field | gravity | force | potential | load
+ * Everything a line builds is in the error context of its line. */
+static void statement(Parser *ps)
+{
+	Tok *t = next(ps);
+	if (t->kind != TK_IDENT)
+		fatal_at(t->loc, "expected a keyword but found %s", describe(t));
+	const Word *w = find_word(t->s, t->len);
+	Loc prev = ctx_enter(t->loc);
+	if (w && w->kind == W_FIELD && (is_punct(peek(ps), '=') || cur_body(ps))) {
+		w->read(ps, t);
+	} else {
+		finish_body(ps);
+		if (!w || w->kind == W_RESERVED)
+			unknown_keyword(t);
+		if (w->kind == W_FIELD)
+			fatal_at(peek(ps)->loc, "expected '=' but found %s", describe(peek(ps)));
+		w->read(ps, t);
+	}
+	ctx_leave(prev);
+}
+
+static const char *escape_path(const char *path);
 
 /* The generalized forces grow with the coordinates, which may be declared on several lines. */
 static void grow_forces(Parser *ps)
@@ -970,9 +1161,13 @@ static void grow_forces(Parser *ps)
 	Model *m = ps->m;
 	if (!m->force || ps->capf < m->nq) {
 		Node **f = arena_alloc(sizeof *f * (size_t)(m->nq + 16));
-		if (m->force)
+		Loc *fl = arena_alloc(sizeof *fl * (size_t)(m->nq + 16));
+		if (m->force) {
 			memcpy(f, m->force, sizeof *f * (size_t)ps->capf);
+			memcpy(fl, m->force_loc, sizeof *fl * (size_t)ps->capf);
+		}
 		m->force = f;
+		m->force_loc = fl;
 		ps->capf = m->nq + 16;
 	}
 }
@@ -1021,9 +1216,9 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 	Model *m = arena_alloc(sizeof *m);
 	m->bake = bake;
 	m->nbake = nbake;
-	m->src = (Source){arena_strndup(path, strlen(path)), text, len};
+	m->src = (Source){escape_path(path), text, len};
 	Loc whole = {&m->src, 1, 1};
-	util_blame = whole;
+	ctx_enter(whole);
 	if (len > MAX_FILE)
 		fatal_at(whole, "file larger than %u bytes", MAX_FILE);
 	Parser ps = {0};
@@ -1065,26 +1260,93 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 	for (int i = 0; i < m->nq; i++)
 		if (!m->force[i])
 			m->force[i] = ex_int(0);
-	for (int i = 0; i < nbake; i++)
-		if (!bake[i].used) {
-			fprintf(stderr, "eomgen: --bake: model '%s' has no parameter '%s'\n", m->name,
-			        bake[i].name);
-			exit(2);
-		}
 	warn_unused(m);
 	read_reset();
-	util_blame = m->name_loc;
+	/* The phases after work on the whole model: until they enter a context of their own, their
+	 * errors point at its model line. */
+	ctx_enter(m->name_loc);
 	return m;
+}
+
+const Bake *read_unused_bake(const Model *m)
+{
+	for (int i = 0; i < m->nbake; i++)
+		if (!m->bake[i].used)
+			return &m->bake[i];
+	return NULL;
+}
+
+/* A path as messages show it: bytes that are not printable ASCII (a newline, ESC) as \ooo, and
+ * the backslash doubled, so that a name cannot write to the terminal. */
+static const char *escape_path(const char *path)
+{
+	Str s = {0};
+	str_puts(&s, "");
+	for (const unsigned char *c = (const unsigned char *)path; *c; c++) {
+		if (*c == '\\')
+			str_puts(&s, "\\\\");
+		else if (*c < 32 || *c >= 127)
+			str_printf(&s, "\\%03o", *c);
+		else
+			str_putc(&s, (char)*c);
+	}
+	return s.buf;
+}
+
+/* The file in chunks of READ_CHUNK bytes, refused as soon as it passes MAX_FILE: /dev/zero
+ * meets the size limit, not the memory limit.  Every failure says why (strerror). */
+static char *read_text(const char *path, size_t *len)
+{
+	FILE *f = fopen(path, "rb");
+	if (!f)
+		fatal_at((Loc){0}, "cannot read '%s': %s", escape_path(path), strerror(errno));
+	size_t cap = READ_CHUNK, n = 0;
+	char *text = arena_alloc(cap + 1);
+	for (;;) {
+		if (n == cap) {
+			size_t ncap = cap * 2 > MAX_FILE + 1 ? MAX_FILE + 1 : cap * 2;
+			char *t = arena_alloc(ncap + 1);
+			memcpy(t, text, n);
+			text = t;
+			cap = ncap;
+		}
+		size_t want = cap - n < READ_CHUNK ? cap - n : READ_CHUNK;
+		size_t got = fread(text + n, 1, want, f);
+		n += got;
+		if (n > MAX_FILE) {
+			fclose(f);
+			Source *src = arena_alloc(sizeof *src);
+			*src = (Source){escape_path(path), "", 0};
+			fatal_at((Loc){src, 1, 1}, "file larger than %u bytes", MAX_FILE);
+		}
+		if (got < want)
+			break;
+	}
+	int err = ferror(f) ? errno : 0;
+	fclose(f);
+	if (err)
+		fatal_at((Loc){0}, "cannot read '%s': %s", escape_path(path), strerror(err));
+	text[n] = 0;
+	*len = n;
+	return text;
 }
 
 Model *read_model(const char *path, Bake *bake, int nbake)
 {
 	size_t len;
-	char *text = read_file(path, &len);
-	if (!text) {
-		Source *s = arena_alloc(sizeof *s);
-		*s = (Source){path, "", 0};
-		fatal_at((Loc){s, 0, 0}, "cannot read the model file");
-	}
+	char *text = read_text(path, &len);
 	return read_model_text(path, text, len, bake, nbake);
+}
+
+/* ctx_enter/ctx_leave: provisional, until util.c has them */
+Loc ctx_enter(Loc at)
+{
+	Loc prev = util_blame;
+	util_blame = at;
+	return prev;
+}
+
+void ctx_leave(Loc prev)
+{
+	util_blame = prev;
 }
