@@ -72,6 +72,8 @@ typedef struct {
 	size_t capstack;
 } Parser;
 
+static const char *escape_path(const char *path);
+
 /* ---- tokens ---- */
 
 static int is_alpha(int c)
@@ -1152,8 +1154,6 @@ static void statement(Parser *ps)
 	}
 	ctx_leave(prev);
 }
-
-static const char *escape_path(const char *path);
 
 /* The generalized forces grow with the coordinates, which may be declared on several lines. */
 static void grow_forces(Parser *ps)
