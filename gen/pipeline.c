@@ -47,6 +47,10 @@ static void canon_sources(const Model *m)
 	Loc prev = ctx_enter(m->potential_loc.src ? m->potential_loc : m->name_loc);
 	if (!ex_is_zero(m->potential))
 		canon(m->potential);
+	for (int j = 0; j < m->nq; j++) {
+		ctx_enter(m->force_loc[j].src ? m->force_loc[j] : m->name_loc);
+		canon(m->force[j]);
+	}
 	for (int b = 0; b < m->nbodies; b++) {
 		const Body *bd = &m->bodies[b];
 		ctx_enter(bd->loc);
@@ -67,6 +71,9 @@ static void run(const PipeOpts *o, Pipe *p)
 	p->m = o->text ? read_model_text(o->path, o->text, o->len, o->bake, o->nbake)
 	               : read_model(o->path, o->bake, o->nbake);
 	const Model *m = p->m;
+	const Bake *unused = read_unused_bake(m);
+	if (unused)
+		fatal_usage("--bake: model '%s' has no parameter '%s'", m->name, unused->name);
 	ctx_enter(m->name_loc);
 	phase(o->dump, "read");
 	lagrange_derive(m, &p->lag);
