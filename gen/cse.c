@@ -7,17 +7,27 @@
  * parents and scheduling, not searching.  Every sin and cos is its own temporary, integer powers
  * become products (a shared power is a temporary of its own), constants are printed with the
  * fewest digits that read back to the same value.
+ *
+ * Two limits keep every function within what the compilers take: a line nests at most
+ * CSE_MAX_NESTING brackets (a deeper subexpression becomes a temporary of its own, so this only
+ * changes the output of deep expressions), and a function holds at most CSE_MAX_BYTES of C (past
+ * that the model is refused).  Every temporary of the scheduling comes from the scratch arena,
+ * so an error that jumps back to a caller leaks nothing.
  */
 #include "eomgen.h"
 
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
 typedef struct {
 	Str *out;
+	size_t start;       /* out->len when this function began */
+	const char *outname;
 	const RealType *rt;
 	uint32_t *uses;     /* by node id */
 	int *temp;          /* by node id: temporary number, or -1 */
+	uint32_t *nest;     /* by node id: brackets its inline text nests at most */
 	int ntemp;
 	OpCount *ops;
 } Cse;
@@ -195,6 +205,9 @@ static void body(Cse *c, Node *e, int prec);
 
 static void expr(Cse *c, Node *e, int prec)
 {
+	if (c->out->len - c->start > CSE_MAX_BYTES)
+		fatal("the generated function computing %s exceeds the limit of %d bytes of C per "
+		      "function (CSE_MAX_BYTES)", c->outname, CSE_MAX_BYTES);
 	if (e->kind == EX_NUM || e->kind == EX_SYM) {
 		if (e->kind == EX_NUM && e->num.num < 0 && prec > 1) {
 			str_putc(c->out, '(');
@@ -273,12 +286,10 @@ static void body(Cse *c, Node *e, int prec)
 static void count(Cse *c, Node **roots, int n, Node ***order, int *norder)
 {
 	uint32_t cap = ex_count();
-	unsigned char *state = calloc(cap, 1);     /* 0 new, 1 open, 2 done */
+	unsigned char *state = scratch_alloc(cap);     /* 0 new, 1 open, 2 done */
 	size_t scap = 1024, sp = 0;
-	Node **stack = malloc(sizeof *stack * scap);
-	Node **ord = malloc(sizeof *ord * cap);
-	if (!state || !stack || !ord)
-		fatal("out of memory");
+	Node **stack = scratch_alloc(sizeof *stack * scap);
+	Node **ord = scratch_alloc(sizeof *ord * cap);
 	int no = 0;
 	for (int r = 0; r < n; r++) {
 		c->uses[roots[r]->id]++;
@@ -297,10 +308,9 @@ static void count(Cse *c, Node **roots, int n, Node ***order, int *norder)
 					if (state[a->id])
 						continue;
 					if (sp == scap) {
+						stack = scratch_grow(stack, sizeof *stack * scap,
+						                     sizeof *stack * scap * 2);
 						scap *= 2;
-						stack = realloc(stack, sizeof *stack * scap);
-						if (!stack)
-							fatal("out of memory");
 					}
 					stack[sp++] = a;
 				}
@@ -311,24 +321,41 @@ static void count(Cse *c, Node **roots, int n, Node ***order, int *norder)
 			sp--;
 		}
 	}
-	free(state);
-	free(stack);
 	*order = ord;
 	*norder = no;
+}
+
+/* An upper bound on the brackets the inline text of e nests: a leaf is one (q[0], or (-0.5)),
+ * a temporary none, and no node adds more than two around its arguments (the sign and the
+ * denominator of a product, "(1.0/(" of a reciprocal power). */
+static uint32_t nesting(const Cse *c, const Node *e)
+{
+	if (is_leaf(e))
+		return 1;
+	uint32_t d = 0;
+	for (int i = 0; i < e->nargs; i++) {
+		const Node *a = e->args[i];
+		uint32_t da = c->temp[a->id] >= 0 ? 0 : c->nest[a->id];
+		if (da > d)
+			d = da;
+	}
+	return d + 2;
 }
 
 void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealType *rt,
               OpCount *ops)
 {
+	size_t mark = scratch_mark();
 	Cse c = {0};
 	c.out = code;
+	c.start = code->len;
+	c.outname = outname;
 	c.rt = rt;
 	c.ops = ops;
 	uint32_t cap = ex_count() + 4096;
-	c.uses = calloc(cap, sizeof *c.uses);
-	c.temp = malloc(sizeof *c.temp * cap);
-	if (!c.uses || !c.temp)
-		fatal("out of memory");
+	c.uses = scratch_alloc(sizeof *c.uses * cap);
+	c.temp = scratch_alloc(sizeof *c.temp * cap);
+	c.nest = scratch_alloc(sizeof *c.nest * cap);
 	for (uint32_t i = 0; i < cap; i++)
 		c.temp[i] = -1;
 	Node **order;
@@ -336,8 +363,11 @@ void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealTyp
 	count(&c, roots, n, &order, &norder);
 	for (int i = 0; i < norder; i++) {
 		Node *e = order[i];
-		if (!needs_temp(&c, e))
+		uint32_t d = nesting(&c, e);
+		if (!needs_temp(&c, e) && !(d > CSE_MAX_NESTING && !is_leaf(e))) {
+			c.nest[e->id] = d;
 			continue;
+		}
 		str_printf(code, "\tconst %s t%d = ", rt->real, c.ntemp);
 		body(&c, e, 0);
 		str_puts(code, ";\n");
@@ -348,7 +378,78 @@ void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealTyp
 		expr(&c, roots[i], 0);
 		str_puts(code, ";\n");
 	}
-	free(order);
-	free(c.uses);
-	free(c.temp);
+	if (code->len - c.start > CSE_MAX_BYTES)
+		fatal("the generated function computing %s exceeds the limit of %d bytes of C per "
+		      "function (CSE_MAX_BYTES)", outname, CSE_MAX_BYTES);
+	scratch_release(mark);
+}
+
+/* scratch_*: provisional, until util.c has them */
+
+/* A stack of chunks; an allocation never spans two.  scratch_release frees the chunks above the
+ * mark and rewinds the one it falls in. */
+typedef struct Scratch Scratch;
+struct Scratch {
+	Scratch *prev;
+	size_t base;        /* the arena's top at this chunk's first byte */
+	size_t used, cap;
+	max_align_t data[];
+};
+
+static Scratch *scratch_top;
+static void *scratch_last;  /* the newest allocation, which scratch_grow may extend in place */
+
+size_t scratch_mark(void)
+{
+	return scratch_top ? scratch_top->base + scratch_top->used : 0;
+}
+
+void *scratch_alloc(size_t size)
+{
+	size = (size + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
+	if (!scratch_top || scratch_top->cap - scratch_top->used < size) {
+		size_t cap = size > ((size_t)1 << 20) ? size : ((size_t)1 << 20);
+		Scratch *s = malloc(sizeof(Scratch) + cap);
+		if (!s)
+			fatal("out of memory (%zu bytes of scratch space)", size);
+		s->prev = scratch_top;
+		s->base = scratch_mark();
+		s->used = 0;
+		s->cap = cap;
+		scratch_top = s;
+	}
+	void *p = (char *)scratch_top->data + scratch_top->used;
+	scratch_top->used += size;
+	memset(p, 0, size);
+	scratch_last = p;
+	return p;
+}
+
+void *scratch_grow(void *p, size_t old, size_t size)
+{
+	size_t a = sizeof(max_align_t);
+	old = (old + a - 1) / a * a;
+	size_t want = (size + a - 1) / a * a;
+	if (p && p == scratch_last && (char *)p + old == (char *)scratch_top->data + scratch_top->used &&
+	    want >= old && scratch_top->cap - scratch_top->used >= want - old) {
+		memset((char *)p + old, 0, want - old);
+		scratch_top->used += want - old;
+		return p;
+	}
+	void *q = scratch_alloc(size);
+	if (p)
+		memcpy(q, p, old < size ? old : size);
+	return q;
+}
+
+void scratch_release(size_t mark)
+{
+	while (scratch_top && scratch_top->base >= mark) {
+		Scratch *prev = scratch_top->prev;
+		free(scratch_top);
+		scratch_top = prev;
+	}
+	if (scratch_top && scratch_top->base + scratch_top->used > mark)
+		scratch_top->used = mark - scratch_top->base;
+	scratch_last = NULL;
 }

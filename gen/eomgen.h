@@ -265,9 +265,22 @@ typedef struct {
 	const char *suffix;     /* "" or "f" for constants and libm names */
 } RealType;
 
+/* Limits of one generated function.  Brackets per line: clang stops at 256 and a deep line
+ * costs both compilers stack; 32 leaves room and is never reached by the shipped models.  Bytes
+ * per function: gcc -O2 and clang -O2 compile 4 MB of flat statements in about TIME seconds;
+ * larger functions grow superlinearly. */
+#define CSE_MAX_NESTING 32
+#define CSE_MAX_BYTES 4000000
+
 /* Flat C statements computing out[i] = roots[i]; the body of a generated function. */
 void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealType *rt,
               OpCount *ops);
+
+/* A LIFO scratch arena for the temporaries of a phase: nothing to free on the error path. */
+size_t scratch_mark(void);                 /* the current top of the scratch arena */
+void *scratch_alloc(size_t size);          /* zeroed, from the scratch arena */
+void *scratch_grow(void *p, size_t old, size_t size); /* realloc-like */
+void scratch_release(size_t mark);         /* frees everything allocated since mark (LIFO) */
 
 /* ---- emit.c: files through templates ---- */
 
