@@ -23,7 +23,7 @@
 typedef struct {
 	Str *out;
 	size_t start;       /* out->len when this function began */
-	const char *outname;
+	const char *fname;  /* the function's name, for the size limit's error */
 	const RealType *rt;
 	uint32_t *uses;     /* by node id */
 	int *temp;          /* by node id: temporary number, or -1 */
@@ -203,11 +203,16 @@ static void sum(Cse *c, Node *e, int prec)
 
 static void body(Cse *c, Node *e, int prec);
 
+static NORETURN void too_big(const Cse *c)
+{
+	fatal("the generated function %s exceeds the limit of %d bytes of C per function "
+	      "(CSE_MAX_BYTES)", c->fname, CSE_MAX_BYTES);
+}
+
 static void expr(Cse *c, Node *e, int prec)
 {
 	if (c->out->len - c->start > CSE_MAX_BYTES)
-		fatal("the generated function computing %s exceeds the limit of %d bytes of C per "
-		      "function (CSE_MAX_BYTES)", c->outname, CSE_MAX_BYTES);
+		too_big(c);
 	if (e->kind == EX_NUM || e->kind == EX_SYM) {
 		if (e->kind == EX_NUM && e->num.num < 0 && prec > 1) {
 			str_putc(c->out, '(');
@@ -342,14 +347,14 @@ static uint32_t nesting(const Cse *c, const Node *e)
 	return d + 2;
 }
 
-void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealType *rt,
-              OpCount *ops)
+void cse_function(Str *code, Node **roots, int n, const char *outname, const char *fname,
+                  const RealType *rt, OpCount *ops)
 {
 	size_t mark = scratch_mark();
 	Cse c = {0};
 	c.out = code;
 	c.start = code->len;
-	c.outname = outname;
+	c.fname = fname;
 	c.rt = rt;
 	c.ops = ops;
 	uint32_t cap = ex_count() + 4096;
@@ -379,9 +384,16 @@ void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealTyp
 		str_puts(code, ";\n");
 	}
 	if (code->len - c.start > CSE_MAX_BYTES)
-		fatal("the generated function computing %s exceeds the limit of %d bytes of C per "
-		      "function (CSE_MAX_BYTES)", outname, CSE_MAX_BYTES);
+		too_big(&c);
 	scratch_release(mark);
+}
+
+void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealType *rt,
+              OpCount *ops)
+{
+	Str fname = {0};
+	str_printf(&fname, "computing %s", outname);
+	cse_function(code, roots, n, outname, fname.buf, rt, ops);
 }
 
 /* scratch_*: provisional, until util.c has them */

@@ -265,14 +265,20 @@ typedef struct {
 	const char *suffix;     /* "" or "f" for constants and libm names */
 } RealType;
 
-/* Limits of one generated function.  Brackets per line: clang stops at 256 and a deep line
- * costs both compilers stack; 32 leaves room and is never reached by the shipped models.  Bytes
- * per function: gcc -O2 and clang -O2 compile 4 MB of flat statements in about TIME seconds;
- * larger functions grow superlinearly. */
+/* Limits of one generated function, each ending in an error that names it.
+ * CSE_MAX_NESTING: brackets per line.  clang refuses more than 256, and deep lines cost both
+ * compilers stack; 32 leaves room, and the shipped models stay far below it, so it only changes
+ * the output of deep expressions (a Horner chain of 130 powers: a temporary every 8 levels).
+ * CSE_MAX_BYTES: C per function.  Compile time grows faster than the size: at 250 KB, gcc -O2
+ * takes 10 s and clang -O2 19 s for one long sum of power products, 1 MB takes them 47 s and
+ * 132 s, and 105 KB of ordinary statements (a 30-link chain) takes gcc 8 s. */
 #define CSE_MAX_NESTING 32
-#define CSE_MAX_BYTES 4000000
+#define CSE_MAX_BYTES 262144
 
-/* Flat C statements computing out[i] = roots[i]; the body of a generated function. */
+/* Flat C statements computing out[i] = roots[i]; the body of the generated function fname
+ * (named in the size limit's error).  cse_emit names it by its output array. */
+void cse_function(Str *code, Node **roots, int n, const char *outname, const char *fname,
+                  const RealType *rt, OpCount *ops);
 void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealType *rt,
               OpCount *ops);
 
@@ -295,6 +301,9 @@ typedef struct {
 void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V,
                 const EmitOpts *o);
 void emit_registry(const char *const *names, int n, const EmitOpts *o);
+/* Before emit_registry: names that would clash in C (equal, or equal but for case) end in an
+ * error naming both files (paths[i] holds names[i]). */
+void emit_registry_check(const char *const *names, const char *const *paths, int n);
 
 /* ---- util.c: file output ---- */
 

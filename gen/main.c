@@ -128,6 +128,7 @@ static int write_registry(const char **paths, int n, const char *outdir, const c
 			         m->name);
 		names[i] = m->name;
 	}
+	emit_registry_check(names, paths, n);
 	EmitOpts eo = {outdir, tmpldir, rt, 0, ""};
 	emit_registry(names, n, &eo);
 	util_flush_warnings();

@@ -312,11 +312,25 @@ void str_printf(Str *s, const char *fmt, ...)
 }
 
 /* The shortest literal that reads back as v (as a float when single), with a decimal point or
- * an exponent so that C reads it as floating: 0.05, 10.0, 1e-20, 0.083333333333333329. */
+ * an exponent so that C reads it as floating: 0.05, 10.0, 1e-20, 0.083333333333333329.  This is
+ * the one check of every constant the generator prints: finite, within the range of the real
+ * type (FLT_MAX, 0x1.fffffep127), and zero or normal (FLT_MIN 0x1p-126, DBL_MIN 0x1p-1022), so
+ * that it neither fails to compile nor silently turns to zero; an error blames util_blame. */
 void str_real(Str *s, double v, int single)
 {
+	const char *type = single ? "float" : "double";
+	if (isnan(v))
+		fatal("the constant in the generated code is not a number (NaN)");
+	if (isinf(v))
+		fatal("the constant in the generated code is %sinfinite", v < 0 ? "minus " : "");
+	if (single && fabs(v) > 0x1.fffffep127)
+		fatal("the constant %.17g in the generated code is out of the range of float "
+		      "(at most 3.40282347e+38)", v);
+	if (v != 0 && fabs(v) < (single ? 0x1p-126 : 0x1p-1022))
+		fatal("the constant %.17g in the generated code is below the smallest normal %s (%s)",
+		      v, type, single ? "1.17549435e-38" : "2.2250738585072014e-308");
 	char buf[48];
-	if (v == (double)(long long)v && fabs(v) < 1e15) {
+	if (fabs(v) < 1e15 && v == (double)(long long)v) {
 		snprintf(buf, sizeof buf, "%.1f", v);
 	} else {
 		for (int prec = 1; prec <= 17; prec++) {
