@@ -368,8 +368,10 @@ void cse_function(Str *code, Node **roots, int n, const char *outname, const cha
 	count(&c, roots, n, &order, &norder);
 	for (int i = 0; i < norder; i++) {
 		Node *e = order[i];
+		/* Inline text stays two brackets under the bound, so that the body of any temporary
+		 * (its arguments plus at most two) is within it. */
 		uint32_t d = nesting(&c, e);
-		if (!needs_temp(&c, e) && !(d > CSE_MAX_NESTING && !is_leaf(e))) {
+		if (!needs_temp(&c, e) && !(d > CSE_MAX_NESTING - 2 && !is_leaf(e))) {
 			c.nest[e->id] = d;
 			continue;
 		}

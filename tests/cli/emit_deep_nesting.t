@@ -1,7 +1,7 @@
 # A Horner chain 130 powers deep (795 brackets when printed inline): split into temporaries so
 # that no line nests deeper than CSE_MAX_NESTING, and both compilers take it, double and float
 # run: for r in double float; do mkdir -p $W/$r && $EOMGEN --real $r $CASE -o $W/$r || exit 1; for cc in gcc clang; do command -v $cc >/dev/null || continue; for f in $W/$r/*.c; do $cc -std=c99 -Wall -Wextra -Wpedantic -Wconversion -Wdouble-promotion -Wshadow -Wcast-qual -Werror -c $f -o $W/$r.o || exit 1; done; done; done
-# then: ! grep -q '((((((((((((((((((((((((((((((((((' $W/double/deep_lagrange.c
+# then: awk '{ d = 0; for (i = 1; i <= length($0); i++) { c = substr($0, i, 1); if (c == "(" || c == "[") { if (++d > m) m = d } else if (c == ")" || c == "]") d-- } } END { exit !(m > 0 && m <= 32) }' $W/double/*.c $W/float/*.c
 model deep
 coordinates q
 body b mass 1
