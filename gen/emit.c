@@ -145,8 +145,9 @@ static char *baked_list(const Model *m, const char *sep, const char *none)
 	return s.buf ? s.buf : (char *)none;
 }
 
-/* NAME_BAKED is one string literal: C99 compilers need accept no longer one (-Woverlength-strings
- * under -pedantic), and splitting it would not help, the limit is after concatenation. */
+/* NAME_BAKED is one string literal, and C99 compilers need accept none longer than 4095
+ * characters (-Woverlength-strings under -pedantic); splitting it into adjacent literals would not
+ * help, the limit applies after concatenation. */
 #define EMIT_MAX_BAKED 4095
 
 static char *baked_macro(const Model *m)
@@ -154,9 +155,9 @@ static char *baked_macro(const Model *m)
 	char *s = baked_list(m, ",", "");
 	size_t n = strlen(s);
 	if (n > EMIT_MAX_BAKED)
-		fatal("the baked parameters' list 'NAME=VALUE,...' of %s_BAKED is %zu characters long "
-		      "and exceeds the limit of %d characters of a string literal in C99", upper(m->name),
-		      n, EMIT_MAX_BAKED);
+		fatal("the list of baked parameters in %s_BAKED is %zu characters long and exceeds the "
+		      "limit of %d characters of a C99 string literal (EMIT_MAX_BAKED)", upper(m->name), n,
+		      EMIT_MAX_BAKED);
 	return s;
 }
 
