@@ -152,6 +152,7 @@ static void registry(const char *const *paths, int n, const EmitOpts *o)
 			         m->name);
 		names[i] = arena_strndup(m->name, strlen(m->name));
 	}
+	emit_registry_check(names, paths, n);
 	emit_registry(names, n, o);
 }
 
