@@ -333,7 +333,9 @@ done
 # error path: no crash, no sanitizer report; under SANITIZE=1 LeakSanitizer checks that no error
 # leaves memory behind ----
 if $CC $CFLAGS -DFUZZ_REPLAY tests/fuzz/fuzz.c "$B/libeomgen.a" -lm -o "$T/bin/fuzz_replay" 2>"$T/fuzz.log"; then
-	ASAN_OPTIONS=detect_leaks=1 "$T/bin/fuzz_replay" tests/fuzz/corpus/* >>"$T/fuzz.log" 2>&1
+	mkdir -p "$T/fuzz-out"
+	ASAN_OPTIONS=detect_leaks=1 FUZZ_COMPILE_DIR="$T/fuzz-out" FUZZ_TEMPLATES=templates FUZZ_CC=gcc \
+		"$T/bin/fuzz_replay" tests/fuzz/corpus/* >>"$T/fuzz.log" 2>&1
 	result $? fuzz-corpus-replay "$(tail -n 5 "$T/fuzz.log")"
 	ASAN_OPTIONS=detect_leaks=1 "$T/bin/fuzz_replay" tests/bad/*.model >"$T/bad-replay.log" 2>&1
 	result $? bad-models-replay-leak-free "$(tail -n 5 "$T/bad-replay.log")"
