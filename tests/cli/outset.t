@@ -1,0 +1,6 @@
+# gen/outset.c's unit test (tests/outset_test.c), compiled with its fault hooks: all-or-nothing
+# commits, rollback after a failed rename, no .part after a signal, escaped paths
+# run: $CC -std=c11 -D_POSIX_C_SOURCE=200809L -DOUTSET_FAULTS -O1 -g -Wall -Wextra -Wshadow -Wconversion -Wstrict-prototypes -Wmissing-prototypes -Werror -Igen -Itests tests/outset_test.c gen/outset.c -o $W/outset_test && $W/outset_test $W/d
+# stdout: ok outset-failed-rename-restores
+# stdout: ok outset-signal
+# no-stderr: not ok
