@@ -32,7 +32,7 @@ NAMES     = $(MODELS:models/%.model=%)
 GEN_C     = $(foreach n,$(NAMES),generated/$(n)_lagrange.c generated/$(n)_tmt.c generated/$(n)_model.c)
 GEN_OUT   = $(GEN_C) generated/eom_models.c
 
-RT_SRC    = runtime/sim.c runtime/cvode.c
+RT_SRC    = runtime/rhs.c runtime/rk4.c runtime/cvode.c runtime/sim.c
 RT_OBJ    = $(RT_SRC:runtime/%.c=$(B)/rt/%.o) $(GEN_OUT:generated/%.c=$(B)/rt/gen/%.o)
 ifeq ($(SUNDIALS),1)
 RT_LIBS   = -lsundials_cvode
@@ -43,8 +43,8 @@ RT_LIBS   =
 RT_DEFS   = -DRT_NO_CVODE
 RT_NEED   =
 endif
-RT_CFLAGS = -std=c99 -D_POSIX_C_SOURCE=200809L -Wall -Wextra -Wshadow $(CFLAGS) $(SAN) \
-            -Iruntime -Igenerated $(RT_DEFS)
+RT_CFLAGS = -std=c99 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(SAN) \
+            -Iruntime -Igenerated -Igen $(RT_DEFS)
 
 .PHONY: all gen run test bench fuzz clean
 # The generated files are sources of their own (committed), never intermediates to delete.
@@ -110,7 +110,14 @@ $(B)/libeomrt.a: $(RT_OBJ)
 	rm -f $@
 	ar rcs $@ $^
 
-$(B)/eomsim: $(B)/rt/eomsim.o $(B)/libeomrt.a
+# eomsim's output files go through the generator's output-set writer (plain POSIX).
+$(B)/rt/outset.o: gen/outset.c gen/outset.h
+	@mkdir -p $(dir $@)
+	$(CC) $(RT_CFLAGS) -c $< -o $@
+
+$(B)/rt/eomsim.o: gen/outset.h
+
+$(B)/eomsim: $(B)/rt/eomsim.o $(B)/rt/outset.o $(B)/libeomrt.a
 	$(CC) $(RT_CFLAGS) $^ -o $@ $(RT_LIBS) $(LDLIBS)
 
 run: $(B)/eomsim

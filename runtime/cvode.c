@@ -1,9 +1,12 @@
 /*
- * cvode.c: the CVODE integrator (SUNDIALS 6), after the SUNDIALS examples: every call's return
- * checked and reported by its flag name, one cleanup path freeing in reverse order of creation,
- * a right-hand side that returns 1 on a non-finite value so that CVODE retries a smaller step.
+ * cvode.c: the CVODE integrator (SUNDIALS 6), behind RtIntegratorOps, after the SUNDIALS
+ * examples: every call's return checked and reported by its flag name, one cleanup path
+ * freeing in reverse order of creation, a right-hand side that returns 1 on a non-finite value
+ * so that CVODE retries a smaller step.
  *
- * Built with RT_NO_CVODE, it is a stand-in that says CVODE is not in this build.
+ * Requires: eom.h, rhs.c (rt_rhs, rt_describe_state); libsundials_cvode, unless RT_NO_CVODE.
+ * Produces: rt_cvode_ops, rt_have_cvode.  Built with RT_NO_CVODE, a stand-in whose init says
+ *   CVODE is not in this build.
  */
 #include "eom.h"
 
@@ -18,23 +21,30 @@ int rt_have_cvode(void)
 	return 0;
 }
 
-int rt_cvode_init(RtSim *sim)
+static int none_init(RtSim *sim)
 {
 	snprintf(sim->error, sizeof sim->error,
 	         "this build has no CVODE (SUNDIALS); use --integrator rk4");
 	return -1;
 }
 
-int rt_cvode_advance(RtSim *sim, double tout)
+static int none_advance(RtSim *sim, double tout)
 {
 	(void)tout;
-	return rt_cvode_init(sim);
+	return none_init(sim);
 }
 
-void rt_cvode_free(RtSim *sim)
+static void none_stats(RtSim *sim)
 {
 	(void)sim;
 }
+
+static void none_free(RtSim *sim)
+{
+	sim->integ = NULL;
+}
+
+const RtIntegratorOps rt_cvode_ops = {"CVODE", none_init, none_advance, none_stats, none_free};
 
 #else
 
@@ -83,12 +93,12 @@ static int null_failed(RtSim *sim, const char *call)
 	return -1;
 }
 
-int rt_cvode_init(RtSim *sim)
+static int cvode_init(RtSim *sim)
 {
 	Cvode *c = calloc(1, sizeof *c);
 	if (!c)
 		return null_failed(sim, "calloc");
-	sim->cvode = c;
+	sim->integ = c;
 	int flag;
 	if ((flag = SUNContext_Create(NULL, &c->ctx)) != 0)
 		return failed(sim, "SUNContext_Create", flag);
@@ -118,9 +128,11 @@ int rt_cvode_init(RtSim *sim)
 	return 0;
 }
 
-static void stats(RtSim *sim)
+static void cvode_stats(RtSim *sim)
 {
-	Cvode *c = sim->cvode;
+	Cvode *c = sim->integ;
+	if (!c || !c->mem)
+		return;
 	RtStats *s = &sim->stats;
 	long v;
 	int q;
@@ -145,11 +157,9 @@ static void stats(RtSim *sim)
 		s->last_step = h;
 }
 
-int rt_cvode_advance(RtSim *sim, double tout)
+static int cvode_advance(RtSim *sim, double tout)
 {
-	Cvode *c = sim->cvode;
-	if (!c)
-		return rt_cvode_init(sim);
+	Cvode *c = sim->integ;
 	if (tout <= sim->t)
 		return 0;
 	sunrealtype t;
@@ -157,15 +167,14 @@ int rt_cvode_advance(RtSim *sim, double tout)
 	int flag = CVode(c->mem, tout, c->y, &t, CV_NORMAL);
 	memcpy(sim->x, N_VGetArrayPointer(c->y), sizeof(double) * (size_t)sim->n);
 	sim->t = t;
-	stats(sim);
 	if (flag < 0)
 		return failed(sim, "CVode", flag);
 	return 0;
 }
 
-void rt_cvode_free(RtSim *sim)
+static void cvode_free(RtSim *sim)
 {
-	Cvode *c = sim->cvode;
+	Cvode *c = sim->integ;
 	if (!c)
 		return;
 	if (c->mem)
@@ -179,7 +188,10 @@ void rt_cvode_free(RtSim *sim)
 	if (c->ctx)
 		SUNContext_Free(&c->ctx);
 	free(c);
-	sim->cvode = NULL;
+	sim->integ = NULL;
 }
+
+const RtIntegratorOps rt_cvode_ops = {"CVODE", cvode_init, cvode_advance, cvode_stats,
+                                      cvode_free};
 
 #endif

@@ -1,10 +1,18 @@
 /*
  * eom.h: the runtime's public header.
  *
- * A model is a descriptor (sizes, names, defaults, the generated functions of both methods and
- * of the energy); generated/eom_models.c lists every model of models/.  A simulation integrates
- * x = (q, qd) of one method, solving M(q) qdd = F(q, qd, u) by Cholesky at every evaluation,
- * with CVODE or a fixed-step RK4.
+ * Requires: C99; nothing else (SUNDIALS stays inside cvode.c).
+ * Produces: the model descriptor (sizes, names, defaults, the generated functions of both
+ *   methods and of the energy; generated/eom_models.c lists every model of models/), the
+ *   right-hand side and its linear algebra (rhs.c), the integrator interface RtIntegratorOps
+ *   with its two peers (rk4.c, cvode.c), and the simulation driver (sim.c).
+ *
+ * The layers, each calling only those below it:
+ *   sim.c              models by name; init/advance/free of a simulation through an RtIntegratorOps
+ *   rk4.c, cvode.c     the integrators, peers: each a const RtIntegratorOps
+ *   rhs.c              xdot = (qd, M^-1 F) by Cholesky; the state described for errors
+ * A simulation integrates x = (q, qd) of one method, solving M(q) qdd = F(q, qd, u) at every
+ * evaluation.
  */
 #ifndef EOM_H
 #define EOM_H
@@ -50,12 +58,17 @@ void rt_cholesky_solve(int n, const double *L, double *b);
 
 /* ---- simulation ---- */
 
-typedef enum { RT_CVODE, RT_RK4 } RtIntegrator;
+/* Every integrator, in the order of rt_integrators[] (sim.c).  ORDER: rt_integrators */
+typedef enum { RT_CVODE, RT_RK4, RT_NINTEGRATORS } RtIntegrator;
+
+/* The most RK4 steps of one simulation: the steps are counted exactly (below 2^31, so in any
+ * long) and a run that needs more is refused before it starts. */
+#define RT_RK4_MAX_STEPS 1000000000L
 
 typedef struct {
 	RtIntegrator integrator;
 	double rtol, atol;      /* CVODE */
-	double step;            /* RK4: the largest step */
+	double step;            /* RK4: the largest step; an output interval is cut into equal ones */
 	int lmm_bdf;            /* CVODE: BDF instead of Adams-Moulton */
 } RtOptions;
 
@@ -67,6 +80,23 @@ typedef struct {
 } RtStats;
 
 typedef struct RtSim RtSim;
+
+/* An integrator: what sim.c knows of it.  A new one (projection, IDA, root finding) is a file
+ * with one of these and a line in rt_integrators[]. */
+typedef struct {
+	const char *name;       /* "CVODE", "RK4" */
+	/* Start at sim->t from sim->x (already checked finite, its right-hand side evaluated);
+	 * state of its own in sim->integ.  0, or -1 with sim->error. */
+	int (*init)(RtSim *sim);
+	/* Integrate to exactly tout > sim->t, updating sim->x and sim->t.  0, or -1
+	 * with sim->error naming the state. */
+	int (*advance)(RtSim *sim, double tout);
+	/* Fill sim->stats with the counts so far. */
+	void (*stats)(RtSim *sim);
+	/* Release sim->integ (may be half built by a failed init) and set it to NULL. */
+	void (*free)(RtSim *sim);
+} RtIntegratorOps;
+
 struct RtSim {
 	const RtModel *model;
 	const RtMethod *method;
@@ -74,33 +104,39 @@ struct RtSim {
 	int n;                  /* 2 * nq */
 	double t;
 	double *x;              /* current state, n */
-	double *work;           /* M (nq*nq), F (nq), RK4 stages (5 n) */
+	double *work;           /* the right-hand side's M (nq*nq) and F (nq) */
 	RtOptions opt;
 	RtStats stats;
-	void *cvode;            /* the CVODE integrator, when used */
+	const RtIntegratorOps *ops;
+	void *integ;            /* the integrator's own state */
 	char error[512];        /* what went wrong, with the time and the state */
 };
 
-/* 0 on success; otherwise the message is in sim->error. */
+/* 0 on success; otherwise the message is in sim->error (rt_sim_free is still needed). */
 int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const double *u,
                 const double *q0, const double *qd0, const RtOptions *opt);
 int rt_sim_advance(RtSim *sim, double tout);
 void rt_sim_free(RtSim *sim);
 
-/* The right-hand side: xdot = (qd, M^-1 F).  0, or 1 for a non-finite value (recoverable: the
- * step can be retried smaller), or -1 when M is not positive definite (message in sim->error). */
+/* ---- rhs.c ---- */
+
+/* The right-hand side: xdot = (qd, M^-1 F), with sim->work for M and F.  0, or 1 for a
+ * non-finite value (recoverable: the step can be retried smaller), or -1 when M is not
+ * positive definite (message in sim->error). */
 int rt_rhs(RtSim *sim, double t, const double *x, double *xdot);
 
 /* sim->error = msg, the method, the time and every coordinate and velocity by name. */
 void rt_describe_state(RtSim *sim, double t, const double *x, const char *msg);
 
+/* ---- the integrators: rk4.c, cvode.c (a stand-in without SUNDIALS) ---- */
+
+extern const RtIntegratorOps rt_rk4_ops, rt_cvode_ops;
+
 /* Whether this build has CVODE. */
 int rt_have_cvode(void);
 
-/* ---- cvode.c (or its stand-in without SUNDIALS) ---- */
-
-int rt_cvode_init(RtSim *sim);
-int rt_cvode_advance(RtSim *sim, double tout);
-void rt_cvode_free(RtSim *sim);
+/* The number of RK4 steps for span at a largest step h: ceil(span / h), as a double so that it
+ * can be compared with RT_RK4_MAX_STEPS before it is converted. */
+double rt_rk4_steps(double span, double h);
 
 #endif
