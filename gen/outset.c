@@ -37,6 +37,7 @@ struct Entry {
 	FILE *f;
 	int had_old;                /* the target existed when the backup was made */
 	int renamed_aside;          /* the backup was made by rename: the target is gone */
+	int dropped;                /* taken out by outset_drop: not committed */
 	volatile sig_atomic_t live; /* the temporary exists: the signal handler unlinks it */
 	Entry *next_live;           /* every live entry of every set, for the handler */
 };
@@ -230,7 +231,7 @@ int outset_add(Outset *s, const char *path)
 	if (!*base || !strcmp(base, ".") || !strcmp(base, ".."))
 		return fail(s, "cannot write '%s': it names a directory", ESC(e1, path));
 	for (int i = 0; i < s->n; i++)
-		if (!strcmp(s->e[i]->target, path))
+		if (!s->e[i]->dropped && !strcmp(s->e[i]->target, path))
 			return fail(s, "'%s' is written twice", ESC(e1, path));
 	struct stat st;
 	if (lstat(path, &st) == 0 && S_ISDIR(st.st_mode))
@@ -279,7 +280,7 @@ FILE *outset_file(Outset *s, int i)
 	char e1[512];
 	if (e->f)
 		return e->f;
-	if (e->fd < 0) {
+	if (e->fd < 0 || e->dropped) {
 		fail(s, "'%s' is closed", ESC(e1, e->tmp));
 		return NULL;
 	}
@@ -338,6 +339,12 @@ static void remove_temp(Entry *e)
 		unlink(e->tmp);
 		live_remove(e);
 	}
+}
+
+void outset_drop(Outset *s, int i)
+{
+	remove_temp(s->e[i]);
+	s->e[i]->dropped = 1;
 }
 
 void outset_abort(Outset *s)
@@ -405,7 +412,15 @@ int outset_commit(Outset *s)
 		return fail(s, "output set already committed or aborted");
 	sigset_t old;
 	block(&old);
-	int r = 0, kept = 0, moved = 0;
+	int r = 0, kept = 0, moved = 0, n = 0;
+	for (int i = 0; i < s->n; i++)    /* the dropped entries go to the end, out of the count */
+		if (!s->e[i]->dropped) {
+			Entry *e = s->e[i];
+			s->e[i] = s->e[n];
+			s->e[n++] = e;
+		}
+	int all = s->n;
+	s->n = n;
 	for (int i = 0; i < s->n && !r; i++)
 		r = close_entry(s, s->e[i]);
 	for (int i = 0; i < s->n && !r; i++) {
@@ -442,6 +457,7 @@ int outset_commit(Outset *s)
 			unlink(e->tmp);
 		live_remove(e);
 	}
+	s->n = all;
 	s->done = 1;
 	unblock(&old);
 	return r;

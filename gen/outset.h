@@ -45,6 +45,9 @@ const char *outset_temp(Outset *s, int i);
 /* The entry's target path as given. */
 const char *outset_target(const Outset *s, int i);
 
+/* Take entry i out of the set: its temporary is removed and its target left as it is. */
+void outset_drop(Outset *s, int i);
+
 /* Check the whole set, then replace every target or none.  0, or -1 with err set and every old
  * file in place; the temporaries are gone either way. */
 int outset_commit(Outset *s);

@@ -154,6 +154,7 @@ static void test_failed_rename(void)
 		}
 }
 
+/* abort, free without commit, drop */
 static void test_abort(void)
 {
 	Outset *s = three();
@@ -163,6 +164,13 @@ static void test_abort(void)
 	s = three();
 	outset_free(s);    /* freeing an uncommitted set aborts it */
 	all_old("free without commit");
+	s = three();
+	outset_drop(s, 1);
+	EXPECT(outset_commit(s) == 0, "commit without b: %s", err);
+	EXPECT(!strcmp(get("a"), "new a\n") && !strcmp(get("b"), "old b\n") &&
+	       !strcmp(get("c"), "new c\n"), "a dropped entry keeps its old file");
+	EXPECT(hidden() == 0, "drop: nothing left");
+	outset_free(s);
 }
 
 static void test_symlink_not_followed(void)
