@@ -1,29 +1,72 @@
 /*
- * eomsim.c: simulate a model of models/ with one or both of its derivations.
+ * eomsim.c: simulate a model of this build with one or both of its derivations.
  *
- * Integrates x = (q, qd) to every output time, compares the Lagrange and TMT trajectories there,
- * tracks the energy T+V, and writes a CSV and a gnuplot picture on request.
+ * Requires: eom.h (the runtime), gen/outset.h (output sets), gnuplot for the pictures.
+ * Produces: the run's table on stdout; on request the CSV of every method, the plot and the
+ *   strip, all written as one output set: temporaries beside their targets, moved into place
+ *   together once everything succeeded (after a failed integration, the CSVs alone, saying they
+ *   are incomplete).  Bad options exit with status 2, failures with 1, every error on one line
+ *   "eomsim: error: ...".
+ *
+ * main is setup (options, buffers, simulations, output files), run (every output time), report
+ * (summary, pictures, commit) and cleanup, which frees everything setup made, in reverse order,
+ * on every exit after the options are read, die's included.
  */
 #include "eom.h"
+#include "outset.h"
 
 #include <errno.h>
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#define STRIP_FRAMES 8
+
+/* A growing string, for every list of names (sizes from the model, never a fixed buffer). */
 typedef struct {
+	char *s;
+	size_t len, cap;
+} Str;
+
+/* One method's CSV: an entry of the output set, or of the scratch set when only the plot
+ * needs the data. */
+typedef struct {
+	Outset *set;
+	int ix;
+	FILE *f;
+} Csv;
+
+typedef struct {
+	/* the options */
 	const RtModel *model;
 	int methods[RT_NMETHODS], nmethods;
 	double t_end, every;
 	double *q0, *qd0, *p, *u;
 	RtOptions opt;
+	double rk4_step;        /* RK4: the step it really takes over a full output interval */
 	const char *csv, *plot, *strip;
 	int quiet;
+	/* made by setup, in this order; cleanup frees them in reverse */
+	Str msg;                /* scratch for messages */
+	char *scratch;          /* a copy of an option's text while it is split */
+	RtSim sims[RT_NMETHODS];
+	int nsims;
+	char outerr[1024];
+	Outset *out, *data;     /* the files asked for; the plot's data when no CSV is */
+	Csv csvs[RT_NMETHODS];
+	int plot_ix, strip_ix;  /* entries of out, or -1 */
+	double *frames;
+	/* results */
+	double frame_t[STRIP_FRAMES];
+	int nframes;
+	double e0[RT_NMETHODS], drift[RT_NMETHODS], tmax[RT_NMETHODS];
+	double maxdiff, maxdiff_t, t_done;
+	long nout;
 } Run;
-
-#define STRIP_FRAMES 8
 
 static void usage(FILE *f)
 {
@@ -44,12 +87,102 @@ static void usage(FILE *f)
 	      "  --list                       the models of this build\n", f);
 }
 
-static void die(const char *fmt, const char *a, const char *b)
+static Run *current;    /* for die */
+
+static void cleanup(Run *r)
 {
-	fputs("eomsim: ", stderr);
-	fprintf(stderr, fmt, a, b);
+	free(r->frames);
+	r->frames = NULL;
+	outset_free(r->data);
+	outset_free(r->out);
+	r->data = r->out = NULL;
+	for (int k = r->nsims - 1; k >= 0; k--)
+		rt_sim_free(&r->sims[k]);
+	r->nsims = 0;
+	free(r->scratch);
+	free(r->msg.s);
+	free(r->u);
+	free(r->p);
+	free(r->qd0);
+	free(r->q0);
+	r->scratch = r->msg.s = NULL;
+	r->q0 = r->qd0 = r->p = r->u = NULL;
+}
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3), noreturn))
+#endif
+static void fail_with(int status, const char *fmt, ...);
+
+/* "eomsim: error: MESSAGE", everything freed, exit status 2 (a usage error). */
+#if defined(__GNUC__)
+__attribute__((format(printf, 1, 2), noreturn))
+#endif
+static void die(const char *fmt, ...)
+{
+	va_list ap;
+	fputs("eomsim: error: ", stderr);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
 	fputc('\n', stderr);
+	if (current)
+		cleanup(current);
 	exit(2);
+}
+
+static void fail_with(int status, const char *fmt, ...)
+{
+	va_list ap;
+	fputs("eomsim: error: ", stderr);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
+	fputc('\n', stderr);
+	if (current)
+		cleanup(current);
+	exit(status);
+}
+
+static void str_add(Str *b, const char *text)
+{
+	size_t n = strlen(text);
+	if (b->len + n + 1 > b->cap) {
+		size_t cap = b->cap ? b->cap : 64;
+		while (cap < b->len + n + 1)
+			cap *= 2;
+		char *s = realloc(b->s, cap);
+		if (!s)
+			fail_with(1, "out of memory");
+		b->s = s;
+		b->cap = cap;
+	}
+	memcpy(b->s + b->len, text, n + 1);
+	b->len += n;
+}
+
+/* b = prefix, then names[0..n) each followed by suffix, separated by sep. */
+static const char *names_list(Str *b, const char *prefix, const char *const *names, int n,
+                              const char *suffix, const char *sep)
+{
+	b->len = 0;
+	str_add(b, prefix);
+	for (int i = 0; i < n; i++) {
+		if (i)
+			str_add(b, sep);
+		str_add(b, names[i]);
+		str_add(b, suffix);
+	}
+	return b->s;
+}
+
+static char *copy_of(Run *r, const char *s)
+{
+	free(r->scratch);
+	r->scratch = strdup(s);
+	if (!r->scratch)
+		fail_with(1, "out of memory");
+	return r->scratch;
 }
 
 static double number(const char *opt, const char *s)
@@ -62,35 +195,26 @@ static double number(const char *opt, const char *s)
 	return v;
 }
 
-/* Comma-separated values of exactly n numbers. */
-static void numbers(const char *opt, const char *s, double *out, int n,
-                    const char *const *names)
+/* Comma-separated values of exactly n numbers, one for each name (with suffix). */
+static void numbers(Run *r, const char *opt, const char *s, double *out, int n,
+                    const char *const *names, const char *suffix)
 {
-	char *copy = strdup(s);
 	int k = 0;
-	for (char *tok = strtok(copy, ","); tok; tok = strtok(NULL, ","), k++)
+	for (char *tok = strtok(copy_of(r, s), ","); tok; tok = strtok(NULL, ","), k++)
 		if (k < n)
 			out[k] = number(opt, tok);
-	if (k != n) {
-		char want[256] = "";
-		for (int i = 0; i < n; i++) {
-			strncat(want, names[i], sizeof want - strlen(want) - 2);
-			if (i + 1 < n)
-				strncat(want, ",", sizeof want - strlen(want) - 1);
-		}
-		die("%s: expected one value for each of %s", opt, want);
-	}
-	free(copy);
+	if (k != n)
+		die("%s: expected one value for each of %s", opt,
+		    names_list(&r->msg, "", names, n, suffix, ","));
 }
 
 static void set_values(Run *r, const char *s)
 {
 	const RtModel *m = r->model;
-	char *copy = strdup(s);
-	for (char *tok = strtok(copy, ","); tok; tok = strtok(NULL, ",")) {
+	for (char *tok = strtok(copy_of(r, s), ","); tok; tok = strtok(NULL, ",")) {
 		char *eq = strchr(tok, '=');
 		if (!eq)
-			die("--set: expected name=value, not '%s'%s", tok, "");
+			die("--set: expected name=value, not '%s'", tok);
 		*eq = 0;
 		int found = 0;
 		for (int i = 0; i < m->np && !found; i++)
@@ -104,16 +228,30 @@ static void set_values(Run *r, const char *s)
 				found = 1;
 			}
 		if (!found) {
-			char known[512] = "";
-			for (int i = 0; i < m->np + m->nu; i++) {
-				strncat(known, " ", sizeof known - strlen(known) - 1);
-				strncat(known, i < m->np ? m->p_names[i] : m->u_names[i - m->np],
-				        sizeof known - strlen(known) - 1);
-			}
-			die("--set: no parameter or input '%s'; the model has:%s", tok, known);
+			names_list(&r->msg, "", m->p_names, m->np, "", " ");
+			Str inputs = {0};
+			names_list(&inputs, m->np && m->nu ? " " : "", m->u_names, m->nu, "", " ");
+			str_add(&r->msg, inputs.s);
+			free(inputs.s);
+			die("--set: no parameter or input '%s'; the model has:%s%s", tok,
+			    m->np + m->nu ? " " : "", r->msg.s);
 		}
 	}
-	free(copy);
+}
+
+/* A path for an output option: not empty, and for gnuplot without control characters (a
+ * gnuplot string cannot hold them). */
+static void check_path(Run *r, const char *opt, const char *path, int for_gnuplot)
+{
+	if (!*path)
+		die("%s: the file name is empty", opt);
+	for (const char *c = path; for_gnuplot && *c; c++)
+		if ((unsigned char)*c < 0x20) {
+			char esc[1024];
+			(void)r;
+			die("%s: '%s' has a control character, which gnuplot cannot take", opt,
+			    outset_escape(esc, sizeof esc, path));
+		}
 }
 
 static void parse(Run *r, int argc, char **argv)
@@ -154,10 +292,10 @@ static void parse(Run *r, int argc, char **argv)
 			known |= !strcmp(a, valued[k]);
 		if (!known) {
 			usage(stderr);
-			die("unknown option '%s'%s", a, "");
+			die("unknown option '%s'", a);
 		}
 		if (i + 1 == argc)
-			die("%s needs a value%s", a, "");
+			die("%s needs a value", a);
 		const char *v = argv[++i];
 		if (!strcmp(a, "--method"))
 			method = v;
@@ -178,24 +316,24 @@ static void parse(Run *r, int argc, char **argv)
 		else if (!strcmp(a, "--step"))
 			step = v;
 		else if (!strcmp(a, "--csv"))
-			r->csv = v;
+			check_path(r, a, r->csv = v, 1);
 		else if (!strcmp(a, "--plot"))
-			r->plot = v;
+			check_path(r, a, r->plot = v, 1);
 		else if (!strcmp(a, "--strip"))
-			r->strip = v;
+			check_path(r, a, r->strip = v, 1);
 		else if (!strcmp(a, "--lmm")) {
 			if (strcmp(v, "adams") && strcmp(v, "bdf"))
-				die("--lmm takes adams or bdf, not '%s'%s", v, "");
+				die("--lmm takes adams or bdf, not '%s'", v);
 			r->opt.lmm_bdf = !strcmp(v, "bdf");
 		} else if (!strcmp(a, "--integrator")) {
 			if (!strcmp(v, "rk4"))
 				r->opt.integrator = RT_RK4;
 			else if (!strcmp(v, "cvode")) {
 				if (!rt_have_cvode())
-					die("this build has no CVODE (SUNDIALS); use --integrator rk4%s%s", "", "");
+					die("this build has no CVODE (SUNDIALS); use --integrator rk4");
 				r->opt.integrator = RT_CVODE;
 			} else
-				die("--integrator takes cvode or rk4, not '%s'%s", v, "");
+				die("--integrator takes cvode or rk4, not '%s'", v);
 		}
 	}
 	if (!model) {
@@ -204,146 +342,315 @@ static void parse(Run *r, int argc, char **argv)
 	}
 	r->model = rt_find_model(model);
 	if (!r->model) {
-		char known[512] = "";
+		r->msg.len = 0;
 		for (int k = 0; rt_models[k]; k++) {
-			strncat(known, " ", sizeof known - strlen(known) - 1);
-			strncat(known, rt_models[k]->name, sizeof known - strlen(known) - 1);
+			str_add(&r->msg, " ");
+			str_add(&r->msg, rt_models[k]->name);
 		}
-		die("no model '%s' in this build; the models are:%s", model, known);
+		die("no model '%s' in this build; the models are:%s", model, r->msg.s ? r->msg.s : "");
 	}
 	if (!strcmp(method, "lagrange") || !strcmp(method, "both"))
 		r->methods[r->nmethods++] = RT_LAGRANGE;
 	if (!strcmp(method, "tmt") || !strcmp(method, "both"))
 		r->methods[r->nmethods++] = RT_TMT;
 	if (!r->nmethods)
-		die("--method takes lagrange, tmt or both, not '%s'%s", method, "");
+		die("--method takes lagrange, tmt or both, not '%s'", method);
 	if (!(r->t_end > 0))
-		die("--t-end must be positive%s%s", "", "");
+		die("--t-end must be positive");
 	if (!(r->every > 0))
-		die("--every must be positive%s%s", "", "");
+		die("--every must be positive");
 	if (r->t_end / r->every > 1e7)
-		die("--every is too small for --t-end: more than 1e7 output times%s%s", "", "");
+		die("--every is too small for --t-end: more than 1e7 output times");
 	if (!(r->opt.rtol > 0) || !(r->opt.atol > 0))
-		die("--rtol and --atol must be positive%s%s", "", "");
+		die("--rtol and --atol must be positive");
 	r->opt.step = step ? number("--step", step) : fmin(r->every, 1e-3);
 	if (!(r->opt.step > 0))
-		die("--step must be positive%s%s", "", "");
+		die("--step must be positive");
+	if (r->opt.integrator == RT_RK4) {
+		/* every output interval is cut into equal steps of at most --step */
+		double per = rt_rk4_steps(fmin(r->every, r->t_end), r->opt.step);
+		double total = per * ceil(r->t_end / r->every - 1e-9);
+		r->rk4_step = fmin(r->every, r->t_end) / per;
+		if (!(total <= (double)RT_RK4_MAX_STEPS))
+			die("--step %g to --t-end %g takes %.3g RK4 steps, more than the limit of %ld "
+			    "(RT_RK4_MAX_STEPS)", r->rk4_step, r->t_end, total, RT_RK4_MAX_STEPS);
+	}
 	const RtModel *m = r->model;
 	r->q0 = calloc((size_t)m->nq + 1, sizeof(double));
 	r->qd0 = calloc((size_t)m->nq + 1, sizeof(double));
 	r->p = calloc((size_t)m->np + 1, sizeof(double));
 	r->u = calloc((size_t)m->nu + 1, sizeof(double));
+	if (!r->q0 || !r->qd0 || !r->p || !r->u)
+		fail_with(1, "out of memory");
 	memcpy(r->q0, m->q_init, sizeof(double) * (size_t)m->nq);
 	memcpy(r->p, m->p_defaults, sizeof(double) * (size_t)m->np);
 	memcpy(r->u, m->u_defaults, sizeof(double) * (size_t)m->nu);
 	if (q0)
-		numbers("--q0", q0, r->q0, m->nq, m->q_names);
-	if (qd0) {
-		const char *names[64];
-		char buf[64][80];
-		for (int i = 0; i < m->nq && i < 64; i++) {
-			snprintf(buf[i], sizeof buf[i], "%s_dot", m->q_names[i]);
-			names[i] = buf[i];
-		}
-		numbers("--qd0", qd0, r->qd0, m->nq, names);
-	}
+		numbers(r, "--q0", q0, r->q0, m->nq, m->q_names, "");
+	if (qd0)
+		numbers(r, "--qd0", qd0, r->qd0, m->nq, m->q_names, "_dot");
 	if (set)
 		set_values(r, set);
 }
 
-/* The CSV of method k: FILE for the first, FILE with _tmt before its extension for the second. */
-static char *csv_name(const char *file, int k, const char *method)
+/* The CSV of method k: FILE for the first, FILE with _tmt before its extension for the second
+ * (an extension is a dot in the last component). */
+static const char *csv_name(Str *b, const char *file, int k, const char *method)
 {
-	size_t n = strlen(file) + strlen(method) + 8;
-	char *s = malloc(n);
 	const char *dot = strrchr(file, '.');
 	const char *slash = strrchr(file, '/');
-	if (k == 0 || !dot || (slash && dot < slash)) {
-		if (k == 0)
-			snprintf(s, n, "%s", file);
-		else
-			snprintf(s, n, "%s_%s", file, method);
-	} else {
-		snprintf(s, n, "%.*s_%s%s", (int)(dot - file), file, method, dot);
+	b->len = 0;
+	if (k == 0) {
+		str_add(b, file);
+		return b->s;
 	}
-	return s;
+	if (!dot || (slash && dot < slash) || dot == (slash ? slash + 1 : file))
+		dot = file + strlen(file);
+	str_add(b, "");
+	for (const char *c = file; c < dot; c++) {
+		char one[2] = {*c, 0};
+		str_add(b, one);
+	}
+	str_add(b, "_");
+	str_add(b, method);
+	str_add(b, dot);
+	return b->s;
 }
 
-typedef struct {
-	char *path, *tmp;
-	FILE *f;
-} Csv;
-
-static void csv_open(Csv *c, const char *path, const RtModel *m)
+static void csv_header(FILE *f, const RtModel *m)
 {
-	c->path = strdup(path);
-	c->tmp = malloc(strlen(path) + 16);
-	sprintf(c->tmp, "%s.part", path);
-	c->f = fopen(c->tmp, "w");
-	if (!c->f) {
-		fprintf(stderr, "eomsim: cannot write '%s': %s\n", c->tmp, strerror(errno));
-		exit(1);
-	}
-	fputs("t", c->f);
+	fputs("t", f);
 	for (int i = 0; i < m->nq; i++)
-		fprintf(c->f, ",%s", m->q_names[i]);
+		fprintf(f, ",%s", m->q_names[i]);
 	for (int i = 0; i < m->nq; i++)
-		fprintf(c->f, ",%s_dot", m->q_names[i]);
-	fputs(",T,V\n", c->f);
+		fprintf(f, ",%s_dot", m->q_names[i]);
+	fputs(",T,V\n", f);
 }
 
-static void csv_row(Csv *c, double t, const double *x, int n, const double *tv)
+static void csv_row(FILE *f, double t, const double *x, int n, const double *tv)
 {
-	fprintf(c->f, "%.17g", t);
+	fprintf(f, "%.17g", t);
 	for (int i = 0; i < n; i++)
-		fprintf(c->f, ",%.17g", x[i]);
-	fprintf(c->f, ",%.17g,%.17g\n", tv[0], tv[1]);
+		fprintf(f, ",%.17g", x[i]);
+	fprintf(f, ",%.17g,%.17g\n", tv[0], tv[1]);
 }
 
-/* Complete: rename into place.  Incomplete: keep what there is under the final name and say so. */
-static int csv_close(Csv *c, int complete, double t)
+/* An entry of set for path, or exit 1 with the set's reason. */
+static int add_output(Run *r, Outset *set, const char *path)
 {
-	int bad = ferror(c->f) | (fclose(c->f) != 0);
-	if (bad || rename(c->tmp, c->path) != 0) {
-		fprintf(stderr, "eomsim: cannot write '%s': %s\n", c->path, strerror(errno));
-		free(c->path);
-		free(c->tmp);
-		return -1;
-	}
-	if (!complete)
-		fprintf(stderr, "eomsim: %s is incomplete: it holds the trajectory up to t = %.17g\n",
-		        c->path, t);
-	free(c->path);
-	free(c->tmp);
+	int ix = outset_add(set, path);
+	if (ix < 0)
+		fail_with(1, "%s", r->outerr);
+	return ix;
+}
+
+static int have_gnuplot(const char *what)
+{
+	if (system("command -v gnuplot >/dev/null 2>&1") == 0)
+		return 1;
+	fprintf(stderr, "eomsim: no %s: gnuplot is not installed (apt-get install gnuplot-nox)\n",
+	        what);
 	return 0;
 }
 
-/* A pipe to gnuplot, or NULL with *status 0 when gnuplot is not installed (which is said, with
- * how to get it) and -1 when it cannot be run. */
-static FILE *open_gnuplot(const char *what, int *status)
+/* Options, buffers, the simulations and the output files. */
+static void setup(Run *r, int argc, char **argv)
 {
-	*status = 0;
-	if (system("command -v gnuplot >/dev/null 2>&1") != 0) {
-		fprintf(stderr, "eomsim: no %s: gnuplot is not installed (apt-get install gnuplot-nox)\n",
-		        what);
-		return NULL;
+	parse(r, argc, argv);
+	const RtModel *m = r->model;
+	for (int k = 0; k < r->nmethods; k++) {
+		r->nsims = k + 1;
+		if (rt_sim_init(&r->sims[k], m, r->methods[k], r->p, r->u, r->q0, r->qd0, &r->opt))
+			fail_with(1, "%s", r->sims[k].error);
 	}
+	r->plot_ix = r->strip_ix = -1;
+	if (!(r->out = outset_new(r->outerr, sizeof r->outerr)))
+		fail_with(1, "%s", r->outerr);
+	if (r->csv || r->plot) {
+		/* without --csv the plot's data are temporaries beside it, never committed */
+		Outset *set = r->out;
+		if (!r->csv && !(set = r->data = outset_new(r->outerr, sizeof r->outerr)))
+			fail_with(1, "%s", r->outerr);
+		for (int k = 0; k < r->nmethods; k++) {
+			const char *mn = m->methods[r->methods[k]].name;
+			Csv *c = &r->csvs[k];
+			c->set = set;
+			if (r->csv)
+				c->ix = add_output(r, set, csv_name(&r->msg, r->csv, k, mn));
+			else {
+				r->msg.len = 0;
+				str_add(&r->msg, r->plot);
+				str_add(&r->msg, k ? "_tmt.data" : ".data");
+				c->ix = add_output(r, set, r->msg.s);
+			}
+			if (!(c->f = outset_file(set, c->ix)))
+				fail_with(1, "%s", r->outerr);
+			csv_header(c->f, m);
+		}
+	}
+	if (r->plot && have_gnuplot("plot"))
+		r->plot_ix = add_output(r, r->out, r->plot);
+	if (r->strip && have_gnuplot("strip"))
+		r->strip_ix = add_output(r, r->out, r->strip);
+	if (r->strip) {
+		r->frames = calloc((size_t)(STRIP_FRAMES * 2 * m->nbodies) + 1, sizeof *r->frames);
+		if (!r->frames)
+			fail_with(1, "out of memory");
+	}
+}
+
+static void print_banner(const Run *r)
+{
+	const RtModel *m = r->model;
+	int nm = r->nmethods, n = 2 * m->nq;
+	printf("eomsim %s: method %s, ", m->name, nm == 2 ? "both" : m->methods[r->methods[0]].name);
+	if (r->opt.integrator == RT_CVODE)
+		printf("integrator CVODE (%s, rtol %g, atol %g)", r->opt.lmm_bdf ? "BDF" : "Adams",
+		       r->opt.rtol, r->opt.atol);
+	else if (fabs(r->rk4_step - r->opt.step) <= 1e-12 * r->opt.step)
+		printf("integrator RK4 (step %g)", r->rk4_step);
+	else
+		printf("integrator RK4 (step %g: --step %g cut to land on every output time)",
+		       r->rk4_step, r->opt.step);
+	printf(", t = 0 .. %g every %g\n", r->t_end, r->every);
+	printf("%10s", "t");
+	for (int i = 0; i < n; i++) {
+		const char *suffix = i < m->nq ? "" : "_dot";
+		printf(" %*s%s", 13 - (int)strlen(suffix), m->q_names[i % m->nq], suffix);
+	}
+	printf(" %13s%s\n", "T+V", nm == 2 ? "   |lag - tmt|" : "");
+}
+
+/* Every output time; 0, or 1 when an integration failed (said on stderr). */
+static int run(Run *r)
+{
+	const RtModel *m = r->model;
+	int nm = r->nmethods, n = 2 * m->nq;
+	if (!r->quiet)
+		print_banner(r);
+	long nout = (long)floor(r->t_end / r->every + 1e-9);
+	if ((double)nout * r->every < r->t_end * (1 - 1e-12))
+		nout++;
+	r->nout = nout;
+	long print_every = nout > 10 ? nout / 10 : 1;
+	for (long k = 0; k <= nout; k++) {
+		double t = k == nout ? r->t_end : (double)k * r->every;
+		double tv[RT_NMETHODS][2];
+		for (int j = 0; j < nm; j++) {
+			RtSim *s = &r->sims[j];
+			if (k > 0 && rt_sim_advance(s, t)) {
+				fprintf(stderr, "eomsim: error: %s\n", s->error);
+				return 1;
+			}
+			m->energy(s->x, s->x + m->nq, r->p, tv[j]);
+			double e = tv[j][0] + tv[j][1];
+			if (k == 0)
+				r->e0[j] = e;
+			r->tmax[j] = fmax(r->tmax[j], fabs(tv[j][0]));
+			r->drift[j] = fmax(r->drift[j], fabs(e - r->e0[j]));
+			if (r->csvs[j].f)
+				csv_row(r->csvs[j].f, t, s->x, n, tv[j]);
+		}
+		r->t_done = t;
+		if (r->frames && r->nframes < STRIP_FRAMES &&
+		    k == (long)((double)r->nframes * (double)nout / (STRIP_FRAMES - 1) + 0.5)) {
+			m->positions(r->sims[0].x, r->p, r->frames + 2 * m->nbodies * r->nframes);
+			r->frame_t[r->nframes++] = t;
+		}
+		double d = 0;
+		if (nm == 2)
+			for (int i = 0; i < n; i++)
+				d = fmax(d, fabs(r->sims[0].x[i] - r->sims[1].x[i]));
+		if (d > r->maxdiff) {
+			r->maxdiff = d;
+			r->maxdiff_t = t;
+		}
+		if (!r->quiet && (k % print_every == 0 || k == nout)) {
+			printf("%10.4f", t);
+			for (int i = 0; i < n; i++)
+				printf(" %13.6g", r->sims[0].x[i]);
+			printf(" %13.8g", tv[0][0] + tv[0][1]);
+			if (nm == 2)
+				printf("   %.3g", d);
+			putchar('\n');
+		}
+	}
+	return 0;
+}
+
+static void print_state(const RtModel *m, const char *label, const double *x)
+{
+	int pad = 9 - (int)strlen(label);
+	printf("final state (%s):%*s", label, pad > 0 ? pad : 0, "");
+	for (int i = 0; i < 2 * m->nq; i++)
+		printf("%s%s%s = %.10g", i ? ", " : "", m->q_names[i % m->nq], i < m->nq ? "" : "_dot",
+		       x[i]);
+	putchar('\n');
+}
+
+static void print_summary(const Run *r)
+{
+	const RtModel *m = r->model;
+	int nm = r->nmethods;
+	for (int j = 0; j < nm; j++)
+		print_state(m, m->methods[r->methods[j]].name, r->sims[j].x);
+	printf("energy drift (largest |T+V - E0| / max(|E0|, max T)):");
+	for (int j = 0; j < nm; j++)
+		printf(" %s %.3g", m->methods[r->methods[j]].name,
+		       r->drift[j] / fmax(fmax(fabs(r->e0[j]), r->tmax[j]), 1e-300));
+	putchar('\n');
+	if (nm == 2 && r->maxdiff > 0)
+		printf("Lagrange-TMT difference: largest %.3g over %ld output times (at t = %g)\n",
+		       r->maxdiff, r->nout + 1, r->maxdiff_t);
+	else if (nm == 2)
+		printf("Lagrange-TMT difference: 0 at all %ld output times (identical trajectories)\n",
+		       r->nout + 1);
+	for (int j = 0; j < nm; j++) {
+		const RtStats *s = &r->sims[j].stats;
+		if (r->opt.integrator == RT_CVODE)
+			printf("CVODE statistics (%s): %ld steps, %ld rhs evaluations, %ld Jacobian "
+			       "evaluations (%ld rhs for them), %ld error test failures, %ld nonlinear "
+			       "iterations, %ld convergence failures, last order %d, last step %.3g\n",
+			       m->methods[r->methods[j]].name, s->steps, s->rhs_evals, s->jac_evals,
+			       s->lin_rhs_evals, s->err_test_fails, s->nonlin_iters, s->nonlin_fails,
+			       s->order, s->last_step);
+		else
+			printf("RK4 statistics (%s): %ld steps, %ld rhs evaluations\n",
+			       m->methods[r->methods[j]].name, s->steps, s->rhs_evals);
+	}
+}
+
+/* A pipe to gnuplot (whose presence setup checked), or NULL when it cannot be run (said). */
+static FILE *open_gnuplot(void)
+{
 	FILE *g = popen("gnuplot", "w");
-	if (!g) {
-		fprintf(stderr, "eomsim: cannot run gnuplot: %s\n", strerror(errno));
-		*status = -1;
-	}
+	if (!g)
+		fprintf(stderr, "eomsim: error: cannot run gnuplot: %s\n", strerror(errno));
 	return g;
 }
 
-static int plot(const Run *r, char *const *csvs)
+/* A picture's temporary, for gnuplot, quoted for a gnuplot string ('' for a quote; paths with
+ * control characters were refused with the options). */
+static void gp_path(FILE *g, const char *path)
+{
+	fputc('\'', g);
+	for (const char *c = path; *c; c++) {
+		if (*c == '\'')
+			fputc('\'', g);
+		fputc(*c, g);
+	}
+	fputc('\'', g);
+}
+
+static int plot(const Run *r, const char *out, const char *const *csvs)
 {
 	const RtModel *m = r->model;
-	int status;
-	FILE *g = open_gnuplot("plot", &status);
+	FILE *g = open_gnuplot();
 	if (!g)
-		return status;
-	fprintf(g, "set terminal png size 1000,1000\nset output '%s'\n", r->plot);
+		return -1;
+	fputs("set terminal png size 1000,1000\nset output ", g);
+	gp_path(g, out);
+	fputc('\n', g);
 	fprintf(g, "set datafile separator ','\nset key outside right\nset grid\nset termoption noenhanced\n");
 	fprintf(g, "set multiplot layout 3,1 title '%s: %s'\n", m->name,
 	        r->nmethods == 2 ? "Lagrange (lines) and TMT (points)" : m->methods[r->methods[0]].name);
@@ -355,14 +662,18 @@ static int plot(const Run *r, char *const *csvs)
 			const char *style = k == 0 ? "with lines lw 2" : "with points pt 7 ps 0.4";
 			const char *mn = m->methods[r->methods[k]].name;
 			if (panel == 2) {
-				fprintf(g, "%s'%s' using 1:($%d+$%d) %s title 'T+V %s'", first ? "" : ", ",
-				        csvs[k], 2 * m->nq + 2, 2 * m->nq + 3, style, mn);
+				fputs(first ? "" : ", ", g);
+				gp_path(g, csvs[k]);
+				fprintf(g, " using 1:($%d+$%d) %s title 'T+V %s'", 2 * m->nq + 2, 2 * m->nq + 3,
+				        style, mn);
 				first = 0;
 				continue;
 			}
 			for (int i = 0; i < m->nq; i++) {
-				fprintf(g, "%s'%s' using 1:%d %s title '%s%s %s'", first ? "" : ", ", csvs[k],
-				        2 + i + panel * m->nq, style, m->q_names[i], panel ? "_dot" : "", mn);
+				fputs(first ? "" : ", ", g);
+				gp_path(g, csvs[k]);
+				fprintf(g, " using 1:%d %s title '%s%s %s'", 2 + i + panel * m->nq, style,
+				        m->q_names[i], panel ? "_dot" : "", mn);
 				first = 0;
 			}
 		}
@@ -370,7 +681,9 @@ static int plot(const Run *r, char *const *csvs)
 	}
 	fputs("unset multiplot\n", g);
 	if (pclose(g) != 0) {
-		fprintf(stderr, "eomsim: gnuplot failed on %s\n", r->plot);
+		char esc[1024];
+		fprintf(stderr, "eomsim: error: gnuplot failed on %s\n",
+		        outset_escape(esc, sizeof esc, r->plot));
 		return -1;
 	}
 	return 0;
@@ -378,7 +691,8 @@ static int plot(const Run *r, char *const *csvs)
 
 /* Stick figures: a polyline from the origin through the bodies' centres of mass, one frame per
  * snapshot, side by side; xy holds STRIP_FRAMES frames of 2 * nbodies values. */
-static int strip(const Run *r, const double *xy, const double *times, int nframes)
+static int strip(const Run *r, const char *out, const double *xy, const double *times,
+                 int nframes)
 {
 	const RtModel *m = r->model;
 	int nb = m->nbodies;
@@ -390,12 +704,12 @@ static int strip(const Run *r, const double *xy, const double *times, int nframe
 		yhi = fmax(yhi, xy[2 * k + 1]);
 	}
 	double gap = (hi - lo) * 1.3 + 0.1 * (yhi - ylo) + 1e-9;
-	int status;
-	FILE *g = open_gnuplot("strip", &status);
+	FILE *g = open_gnuplot();
 	if (!g)
-		return status;
-	fprintf(g, "set terminal png size 1200,360\nset output '%s'\nset termoption noenhanced\n",
-	        r->strip);
+		return -1;
+	fputs("set terminal png size 1200,360\nset output ", g);
+	gp_path(g, out);
+	fputs("\nset termoption noenhanced\n", g);
 	fprintf(g, "set size ratio -1\nunset key\nunset ytics\nunset xtics\n");
 	fprintf(g, "set title '%s (%s): origin and centres of mass, %d snapshots'\n", m->name,
 	        m->methods[r->methods[0]].name, nframes);
@@ -413,175 +727,89 @@ static int strip(const Run *r, const double *xy, const double *times, int nframe
 	}
 	fputs("e\n", g);
 	if (pclose(g) != 0) {
-		fprintf(stderr, "eomsim: gnuplot failed on %s\n", r->strip);
+		char esc[1024];
+		fprintf(stderr, "eomsim: error: gnuplot failed on %s\n",
+		        outset_escape(esc, sizeof esc, r->strip));
 		return -1;
 	}
 	return 0;
 }
 
-static void print_state(const RtModel *m, const char *label, const double *x)
+/* Whether gnuplot wrote something into entry ix of out; says why not. */
+static int wrote(const Run *r, const char *tmp, int ix)
 {
-	printf("final state (%s):%*s", label, (int)(9 - strlen(label)), "");
-	for (int i = 0; i < 2 * m->nq; i++)
-		printf("%s%s%s = %.10g", i ? ", " : "", m->q_names[i % m->nq], i < m->nq ? "" : "_dot",
-		       x[i]);
-	putchar('\n');
+	struct stat st;
+	char esc[1024];
+	if (stat(tmp, &st) == 0 && st.st_size > 0)
+		return 1;
+	fprintf(stderr, "eomsim: error: gnuplot wrote nothing for '%s'\n",
+	        outset_escape(esc, sizeof esc, outset_target(r->out, ix)));
+	return 0;
+}
+
+/* The summary, the pictures and the commit of every file, or of the CSVs alone after a failed
+ * integration.  The exit status. */
+static int report(Run *r, int failed)
+{
+	const RtModel *m = r->model;
+	char esc[1024];
+	int status = failed;
+	const char *data[RT_NMETHODS] = {0};
+	for (int j = 0; j < r->nmethods && r->csvs[j].f; j++) {
+		Csv *c = &r->csvs[j];
+		c->f = NULL;
+		if (!(data[j] = outset_temp(c->set, c->ix))) {
+			fprintf(stderr, "eomsim: error: %s\n", r->outerr);
+			return 1;
+		}
+	}
+	if (failed) {
+		if (r->plot_ix >= 0)
+			outset_drop(r->out, r->plot_ix);
+		if (r->strip_ix >= 0)
+			outset_drop(r->out, r->strip_ix);
+		r->plot_ix = r->strip_ix = -1;
+	} else {
+		print_summary(r);
+		const char *tmp;
+		if (r->plot_ix >= 0) {
+			if (!(tmp = outset_temp(r->out, r->plot_ix)) || plot(r, tmp, data) ||
+			    !wrote(r, tmp, r->plot_ix))
+				status = 1;
+		}
+		if (r->strip_ix >= 0 && !status) {
+			if (!(tmp = outset_temp(r->out, r->strip_ix)) ||
+			    strip(r, tmp, r->frames, r->frame_t, r->nframes) || !wrote(r, tmp, r->strip_ix))
+				status = 1;
+		}
+		if (status)
+			return status;    /* cleanup removes every temporary: no file changes */
+	}
+	if (outset_commit(r->out)) {
+		fprintf(stderr, "eomsim: error: %s\n", r->outerr);
+		return 1;
+	}
+	for (int j = 0; j < r->nmethods && r->csv; j++) {
+		const char *target = outset_target(r->out, r->csvs[j].ix);
+		if (failed)
+			fprintf(stderr, "eomsim: %s is incomplete: it holds the trajectory up to t = %.17g\n",
+			        outset_escape(esc, sizeof esc, target), r->t_done);
+		else
+			printf("wrote %s (%s)\n", target, m->methods[r->methods[j]].name);
+	}
+	if (r->plot_ix >= 0)
+		printf("wrote %s\n", r->plot);
+	if (r->strip_ix >= 0)
+		printf("wrote %s\n", r->strip);
+	return status;
 }
 
 int main(int argc, char **argv)
 {
-	Run r = {0};
-	parse(&r, argc, argv);
-	const RtModel *m = r.model;
-	int nm = r.nmethods, n = 2 * m->nq;
-	RtSim sims[RT_NMETHODS];
-	Csv csv[RT_NMETHODS];
-	char *csvs[RT_NMETHODS] = {0};
-	double e0[RT_NMETHODS], drift[RT_NMETHODS] = {0}, tmax[RT_NMETHODS] = {0};
-	for (int k = 0; k < nm; k++) {
-		if (rt_sim_init(&sims[k], m, r.methods[k], r.p, r.u, r.q0, r.qd0, &r.opt)) {
-			fprintf(stderr, "eomsim: %s\n", sims[k].error);
-			return 1;
-		}
-		if (r.csv || r.plot) {
-			char tmpl[4096];
-			snprintf(tmpl, sizeof tmpl, "%s", r.csv ? r.csv : r.plot);
-			if (!r.csv) {   /* the plot needs data: next to the picture */
-				char *dot = strrchr(tmpl, '.');
-				if (dot)
-					strcpy(dot, ".csv");
-			}
-			csvs[k] = csv_name(tmpl, k, m->methods[r.methods[k]].name);
-			csv_open(&csv[k], csvs[k], m);
-		}
-	}
-	if (!r.quiet) {
-		printf("eomsim %s: method %s, ", m->name, nm == 2 ? "both" : m->methods[r.methods[0]].name);
-		if (r.opt.integrator == RT_CVODE)
-			printf("integrator CVODE (%s, rtol %g, atol %g)", r.opt.lmm_bdf ? "BDF" : "Adams",
-			       r.opt.rtol, r.opt.atol);
-		else
-			printf("integrator RK4 (step %g)", r.opt.step);
-		printf(", t = 0 .. %g every %g\n", r.t_end, r.every);
-		printf("%10s", "t");
-		for (int i = 0; i < n; i++) {
-			char h[80];
-			snprintf(h, sizeof h, "%s%s", m->q_names[i % m->nq], i < m->nq ? "" : "_dot");
-			printf(" %13s", h);
-		}
-		printf(" %13s%s\n", "T+V", nm == 2 ? "   |lag - tmt|" : "");
-	}
-	long nout = (long)floor(r.t_end / r.every + 1e-9);
-	if ((double)nout * r.every < r.t_end * (1 - 1e-12))
-		nout++;
-	long print_every = nout > 10 ? nout / 10 : 1;
-	int nframes = 0;
-	double *frames = r.strip ? calloc((size_t)(STRIP_FRAMES * 2 * m->nbodies), sizeof *frames) : NULL;
-	double frame_t[STRIP_FRAMES];
-	double maxdiff = 0, maxdiff_t = 0;
-	int failed = 0;
-	double t_done = 0;
-	for (long k = 0; k <= nout && !failed; k++) {
-		double t = k == nout ? r.t_end : (double)k * r.every;
-		double tv[RT_NMETHODS][2];
-		for (int j = 0; j < nm; j++) {
-			if (k > 0 && rt_sim_advance(&sims[j], t)) {
-				fprintf(stderr, "eomsim: %s\n", sims[j].error);
-				failed = 1;
-				break;
-			}
-			m->energy(sims[j].x, sims[j].x + m->nq, r.p, tv[j]);
-			double e = tv[j][0] + tv[j][1];
-			if (k == 0)
-				e0[j] = e;
-			tmax[j] = fmax(tmax[j], fabs(tv[j][0]));
-			drift[j] = fmax(drift[j], fabs(e - e0[j]));
-			if (csvs[j])
-				csv_row(&csv[j], t, sims[j].x, n, tv[j]);
-		}
-		if (failed)
-			break;
-		t_done = t;
-		if (frames && nframes < STRIP_FRAMES &&
-		    k == (long)((double)nframes * (double)nout / (STRIP_FRAMES - 1) + 0.5)) {
-			m->positions(sims[0].x, r.p, frames + 2 * m->nbodies * nframes);
-			frame_t[nframes++] = t;
-		}
-		double d = 0;
-		if (nm == 2)
-			for (int i = 0; i < n; i++)
-				d = fmax(d, fabs(sims[0].x[i] - sims[1].x[i]));
-		if (d > maxdiff) {
-			maxdiff = d;
-			maxdiff_t = t;
-		}
-		if (!r.quiet && (k % print_every == 0 || k == nout)) {
-			printf("%10.4f", t);
-			for (int i = 0; i < n; i++)
-				printf(" %13.6g", sims[0].x[i]);
-			printf(" %13.8g", tv[0][0] + tv[0][1]);
-			if (nm == 2)
-				printf("   %.3g", d);
-			putchar('\n');
-		}
-	}
-	int status = failed;
-	for (int j = 0; j < nm; j++)
-		if (csvs[j] && csv_close(&csv[j], !failed, t_done))
-			status = 1;
-	if (failed) {
-		free(frames);
-		return 1;
-	}
-	for (int j = 0; j < nm; j++)
-		print_state(m, m->methods[r.methods[j]].name, sims[j].x);
-	printf("energy drift (largest |T+V - E0| / max(|E0|, max T)):");
-	for (int j = 0; j < nm; j++)
-		printf(" %s %.3g", m->methods[r.methods[j]].name,
-		       drift[j] / fmax(fmax(fabs(e0[j]), tmax[j]), 1e-300));
-	putchar('\n');
-	if (nm == 2 && maxdiff > 0)
-		printf("Lagrange-TMT difference: largest %.3g over %ld output times (at t = %g)\n", maxdiff,
-		       nout + 1, maxdiff_t);
-	else if (nm == 2)
-		printf("Lagrange-TMT difference: 0 at all %ld output times (identical trajectories)\n",
-		       nout + 1);
-	for (int j = 0; j < nm; j++) {
-		RtStats *s = &sims[j].stats;
-		if (r.opt.integrator == RT_CVODE)
-			printf("CVODE statistics (%s): %ld steps, %ld rhs evaluations, %ld Jacobian "
-			       "evaluations (%ld rhs for them), %ld error test failures, %ld nonlinear "
-			       "iterations, %ld convergence failures, last order %d, last step %.3g\n",
-			       m->methods[r.methods[j]].name, s->steps, s->rhs_evals, s->jac_evals,
-			       s->lin_rhs_evals, s->err_test_fails, s->nonlin_iters, s->nonlin_fails,
-			       s->order, s->last_step);
-		else
-			printf("RK4 statistics (%s): %ld steps, %ld rhs evaluations\n",
-			       m->methods[r.methods[j]].name, s->steps, s->rhs_evals);
-	}
-	for (int j = 0; j < nm; j++)
-		if (csvs[j])
-			printf("wrote %s (%s)\n", csvs[j], m->methods[r.methods[j]].name);
-	if (r.plot && !status) {
-		if (plot(&r, csvs))
-			status = 1;
-		else if (access(r.plot, F_OK) == 0)
-			printf("wrote %s\n", r.plot);
-	}
-	if (r.strip && !status) {
-		if (strip(&r, frames, frame_t, nframes))
-			status = 1;
-		else if (access(r.strip, F_OK) == 0)
-			printf("wrote %s\n", r.strip);
-	}
-	free(frames);
-	for (int j = 0; j < nm; j++) {
-		rt_sim_free(&sims[j]);
-		free(csvs[j]);
-	}
-	free(r.q0);
-	free(r.qd0);
-	free(r.p);
-	free(r.u);
+	static Run r;
+	current = &r;
+	setup(&r, argc, argv);
+	int status = report(&r, run(&r));
+	cleanup(&r);
 	return status;
 }

@@ -270,6 +270,30 @@ static void test_errors(void)
 	}
 }
 
+/* RK4 cuts an interval into ceil(span / step) equal steps, counted exactly, and refuses a run
+ * that would pass RT_RK4_MAX_STEPS before taking a step (once a long that overflowed). */
+static void test_rk4_steps(void)
+{
+	const RtModel *m = model("pendulum");
+	double u[1] = {0};
+	RtSim s;
+	RtOptions r = rk4_opts(1e-3);
+	EXPECT(rt_sim_init(&s, m, RT_LAGRANGE, m->p_defaults, u, m->q_init, u, &r) == 0, "%s",
+	       s.error);
+	EXPECT(rt_sim_advance(&s, 0.5) == 0 && s.stats.steps == 500 && s.stats.rhs_evals == 2000,
+	       "0.5 s at 1e-3: %ld steps", s.stats.steps);
+	EXPECT(rt_sim_advance(&s, 0.5035) == 0 && s.stats.steps == 504 &&
+	       fabs(s.stats.last_step - 0.000875) < 1e-15 && s.t == 0.5035,
+	       "3.5e-3 more: 4 steps of 8.75e-4 (%ld, %.17g)", s.stats.steps, s.stats.last_step);
+	rt_sim_free(&s);
+	r = rk4_opts(1e-20);
+	EXPECT(rt_sim_init(&s, m, RT_LAGRANGE, m->p_defaults, u, m->q_init, u, &r) == 0, "%s",
+	       s.error);
+	EXPECT(rt_sim_advance(&s, 1) != 0 && strstr(s.error, "RT_RK4_MAX_STEPS") &&
+	       s.stats.steps == 0 && s.t == 0, "1e20 steps refused: %s", s.error);
+	rt_sim_free(&s);
+}
+
 int main(void)
 {
 	if (rt_have_cvode()) {
@@ -283,5 +307,6 @@ int main(void)
 	}
 	run("body-positions", test_positions);
 	run("runtime-errors", test_errors);
+	run("rk4-step-count", test_rk4_steps);
 	return failures != 0;
 }
