@@ -7,6 +7,8 @@
  *   together once everything succeeded (after a failed integration, the CSVs alone, saying they
  *   are incomplete).  Bad options exit with status 2, failures with 1, every error on one line
  *   "eomsim: error: ...".
+ * Breaks: while its files are written, SIGINT, SIGTERM and SIGHUP remove the temporaries
+ *   before they end the process (outset.c).
  *
  * main is setup (options, buffers, simulations, output files), run (every output time), report
  * (summary, pictures, commit) and cleanup, which frees everything setup made, in reverse order,
@@ -241,14 +243,13 @@ static void set_values(Run *r, const char *s)
 
 /* A path for an output option: not empty, and for gnuplot without control characters (a
  * gnuplot string cannot hold them). */
-static void check_path(Run *r, const char *opt, const char *path, int for_gnuplot)
+static void check_path(const char *opt, const char *path, int for_gnuplot)
 {
 	if (!*path)
 		die("%s: the file name is empty", opt);
 	for (const char *c = path; for_gnuplot && *c; c++)
 		if ((unsigned char)*c < 0x20) {
 			char esc[1024];
-			(void)r;
 			die("%s: '%s' has a control character, which gnuplot cannot take", opt,
 			    outset_escape(esc, sizeof esc, path));
 		}
@@ -316,11 +317,11 @@ static void parse(Run *r, int argc, char **argv)
 		else if (!strcmp(a, "--step"))
 			step = v;
 		else if (!strcmp(a, "--csv"))
-			check_path(r, a, r->csv = v, 1);
+			check_path(a, r->csv = v, 1);
 		else if (!strcmp(a, "--plot"))
-			check_path(r, a, r->plot = v, 1);
+			check_path(a, r->plot = v, 1);
 		else if (!strcmp(a, "--strip"))
-			check_path(r, a, r->strip = v, 1);
+			check_path(a, r->strip = v, 1);
 		else if (!strcmp(a, "--lmm")) {
 			if (strcmp(v, "adams") && strcmp(v, "bdf"))
 				die("--lmm takes adams or bdf, not '%s'", v);

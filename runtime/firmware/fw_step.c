@@ -5,6 +5,9 @@
  * generated code's (BIPED_REAL: float for a single-precision FPU, or double), and M qdd = F is
  * solved by an L D L' factorisation, which needs no square root.  The same source is built for
  * a Cortex-M4 and, on the host, checked against CVODE.
+ *
+ * Requires: generated/biped_lagrange.{h,c} (any --real); nothing of the runtime library.
+ * Produces: fw_step.
  */
 #include "fw_step.h"
 

@@ -1,4 +1,5 @@
-/* fw_step.h: one RK4 step of the biped, for firmware; see fw_step.c. */
+/* fw_step.h: one RK4 step of the biped, for firmware; see fw_step.c.
+ * Requires: biped_lagrange.h.  Produces: fw_real, fw_step. */
 #ifndef FW_STEP_H
 #define FW_STEP_H
 

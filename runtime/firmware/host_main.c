@@ -3,6 +3,8 @@
  * final state, for comparison with CVODE.
  *
  * usage: fw_host T_END STEP alpha beta alpha_dot beta_dot
+ *
+ * Requires: fw_step.c and the generated biped.  Produces: the final state on stdout.
  */
 #include "fw_step.h"
 
