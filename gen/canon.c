@@ -413,10 +413,11 @@ static Poly *poly_mul(const Poly *a, const Poly *b)
 {
 	if (!a->n || !b->n)
 		return poly_const(rat(0, 1));
-	size_t cap = (size_t)a->n * (size_t)b->n * 2;
-	if (cap > 4 * (size_t)CANON_MAX_TERMS)
-		fatal("expression too large: a product of %d by %d terms is over the limit of %d "
-		      "terms", a->n, b->n, 2 * CANON_MAX_TERMS);
+	/* Each pair of terms gives one or two (a product of trig factors is a sum of two). */
+	size_t pairs = (size_t)a->n * (size_t)b->n, cap = pairs * 2;
+	if (pairs > (size_t)CANON_MAX_TERMS)
+		fatal("expression too large: a product of %d by %d terms has more than %d term "
+		      "products, the limit of terms in a canonical form", a->n, b->n, CANON_MAX_TERMS);
 	size_t top = scratch_mark();
 	Term *t = scratch_alloc(sizeof *t * cap);
 	int n = 0;

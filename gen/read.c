@@ -710,10 +710,13 @@ static int symbol_of_class(Parser *ps, Node *e, unsigned mask)
 		if (n->kind == EX_SYM && (mask >> ex_sym_info(n->op)->cls & 1) && (best < 0 || n->op < best))
 			best = n->op;
 		if (sp + (size_t)n->nargs > ps->capstack) {
-			Node **ns = arena_alloc(sizeof *ns * ps->capstack * 2);
+			size_t cap = ps->capstack;
+			while (sp + (size_t)n->nargs > cap)
+				cap *= 2;
+			Node **ns = arena_alloc(sizeof *ns * cap);
 			memcpy(ns, ps->stack, sizeof *ns * sp);
 			ps->stack = ns;
-			ps->capstack *= 2;
+			ps->capstack = cap;
 		}
 		for (int k = 0; k < n->nargs; k++)
 			ps->stack[sp++] = n->args[k];
