@@ -16,6 +16,10 @@
  * A linear argument L is normalised as follows: its first term (in symbol order, constant last)
  * has a positive coefficient, sin(-L) = -sin(L), cos(-L) = cos(L); and its multiple of pi lies in
  * [0, 1/2) by the shifts sin(L + pi) = -sin(L) and sin(L + pi/2) = cos(L), cos(L + pi/2) = -sin(L).
+ *
+ * Breaks: the order of node creation (the forms are memoised per node and built on first use),
+ * which fixes the order of the terms the emitter prints: canonicalise in the same order to get
+ * the same files.  canon_reset (called by the pipeline) forgets every form.
  */
 #include "eomgen.h"
 

@@ -6,6 +6,9 @@
  * e that is de/dt, and for the momenta of Lagrange's equations it is (d2T/dqd dq) qd.  Results
  * are memoised per (node, variable), so differentiating a shared DAG costs its size, not the
  * size of its tree.
+ *
+ * Requires: nodes of the DAG (expr.c).  Produces: derivative nodes, unsimplified beyond what the
+ * constructors do.  Breaks nothing; diff_reset (called by the pipeline) empties the memo.
  */
 #include "eomgen.h"
 

@@ -5,6 +5,11 @@
  * derivations (Lagrange, TMT) build raw DAGs for M and F from the same body coordinates; the
  * canonical form turns every cell into a unique normal form, the cross-check compares those, and
  * the emitter schedules the canonical DAG into flat C through the templates.
+ *
+ * Requires: C11.  Produces: one section per file of gen/, in the order of the layers, lowest
+ * first (util, expr, diff, canon, read, the derivations, eom, check, cse, emit, pipeline); a
+ * file uses only the sections above its own.  outset.h and number.h stand alone so the runtime
+ * can use them too.
  */
 #ifndef EOMGEN_H
 #define EOMGEN_H

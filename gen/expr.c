@@ -6,6 +6,10 @@
  * folding, collecting equal terms and equal bases, integer powers of powers); the canonical form
  * (canon.c) is where expressions are normalised for real.  Arguments of sums and products are
  * ordered by node id (numbers first), which makes the constructors commutative.
+ *
+ * Requires: the arena (util.c).  Produces: rationals that overflow into an error, never wrap;
+ * nodes; queries and evaluation over the DAG.  Breaks: nothing of the phases above it; the limits
+ * of the DAG (nodes, exponents, constant singularities) end in errors at the current context.
  */
 #include "eomgen.h"
 

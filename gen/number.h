@@ -2,7 +2,8 @@
  * number.h: one parser for decimal numbers, shared by the model reader, eomgen's --bake and
  * eomsim's --set and --q0, so that all of them accept and refuse the same texts.
  *
- * Standalone (C99, <stddef.h> and <stdint.h> only): eomsim links number.c as it is.
+ * Requires: C99, <stddef.h> and <stdint.h> only: eomsim links number.c as it is.  Produces: an
+ * exact rational and the nearest double for an accepted text, a reason for a refused one.
  */
 #ifndef NUMBER_H
 #define NUMBER_H
