@@ -821,6 +821,27 @@ size_t canon_terms(Node *e)
 	return (size_t)to_poly(e)->n;
 }
 
+int canon_expand(Node *e, CanonTerm **out)
+{
+	Poly *p = to_poly(e);
+	CanonTerm *t = arena_alloc(sizeof *t * (size_t)(p->n ? p->n : 1));
+	for (int i = 0; i < p->n; i++) {
+		const Term *s = &p->t[i];
+		t[i].c = s->c;
+		t[i].nf = s->m->n;
+		t[i].v = arena_alloc(sizeof *t[i].v * (size_t)(s->m->n ? s->m->n : 1));
+		t[i].e = arena_alloc(sizeof *t[i].e * (size_t)(s->m->n ? s->m->n : 1));
+		for (int k = 0; k < s->m->n; k++) {
+			t[i].v[k] = s->m->f[k].v;
+			t[i].e[k] = s->m->f[k].e;
+		}
+		t[i].trig = s->trig == TRIG_NONE ? NULL
+		            : ex_fn(s->trig == TRIG_SIN ? FN_SIN : FN_COS, lin_node(s->arg));
+	}
+	*out = t;
+	return p->n;
+}
+
 int canon_has_atoms(Node *e)
 {
 	Poly *p = to_poly(e);

@@ -228,6 +228,18 @@ Node *canon(Node *e);           /* a node for e's canonical form: equal forms, e
 int canon_has_atoms(Node *e);   /* does e (canonical) contain functions outside the class? */
 size_t canon_terms(Node *e);
 
+/* One term of a canonical form: c * v[0]^e[0] * ... * trig, trig a sin or cos node (its argument
+ * a sum of rational multiples of symbols and a constant) or NULL. */
+typedef struct {
+	Rat c;
+	int nf;
+	Node **v;           /* symbols and atoms, in the form's order */
+	int64_t *e;         /* nonzero exponents */
+	Node *trig;
+} CanonTerm;
+
+int canon_expand(Node *e, CanonTerm **terms);  /* the terms in canonical order, in the arena */
+
 /* ---- read.c: the model file ---- */
 
 #include "number.h"    /* the model's numbers, also those of --bake */
@@ -329,6 +341,13 @@ typedef struct {
 Check check_eoms(const Eom *a, const Eom *b, const Eom *ca, const Eom *cb);
 void check_print(FILE *out, const Model *m, const Eom *a, const Eom *b, const Eom *ca,
                  const Check *r);
+
+/* ---- print.c: the equations in readable form ---- */
+
+typedef enum { PRINT_TEXT, PRINT_LATEX } PrintStyle;
+
+/* M and F cell by cell from the canonical form: "M[a,b] = ..." lines, or LaTeX bmatrix blocks. */
+void print_eom(FILE *f, const Model *m, const Eom *e, PrintStyle style);
 
 /* ---- cse.c: scheduling of shared subexpressions ---- */
 

@@ -754,7 +754,7 @@ void ex_print(FILE *f, const Node *e)
 		return;
 	case EX_SYM: {
 		Symbol *s = ex_sym_info(e->op);
-		fprintf(f, s->cls == SYM_QD ? "dot(%s)" : "%s", s->name);
+		fputs(s->name, f);
 		return;
 	}
 	case EX_ADD:

@@ -28,6 +28,7 @@ static NORETURN void usage(int status)
 	      "  -o DIR             write the generated files into DIR (default: generated)\n"
 	      "  --check            compare the two derivations cell by cell, write nothing;\n"
 	      "                     exit 0 when all cells agree, 1 when any differ\n"
+	      "  --print text|latex  print M and F cell by cell in readable form, write nothing\n"
 	      "  --real double|float  the real type of the generated code (default: double)\n"
 	      "  --templates DIR    read the file templates from DIR\n"
 	      "  --bake NAME=VALUE[,NAME=VALUE...]  fold these parameters into constants\n"
@@ -152,7 +153,7 @@ static int eomgen(int argc, char **argv)
 {
 	const char *outdir = "generated", *tmpldir = EOMGEN_TEMPLATES;
 	const RealType *rt = &real_double;
-	int check = 0, dump = 0, registry = 0, nmodels = 0, nbake = 0;
+	int check = 0, print = 0, dump = 0, registry = 0, nmodels = 0, nbake = 0;
 	Bake *bake = NULL;
 	Str includes = {0};
 	unsigned time_limit = 60;
@@ -163,6 +164,17 @@ static int eomgen(int argc, char **argv)
 			usage(0);
 		else if (!strcmp(a, "--check"))
 			check = 1;
+		else if (!strcmp(a, "--print")) {
+			const char *v = i + 1 < argc ? argv[++i] : "";
+			if (!strcmp(v, "text"))
+				print = 1 + PRINT_TEXT;
+			else if (!strcmp(v, "latex"))
+				print = 1 + PRINT_LATEX;
+			else {
+				fprintf(stderr, "eomgen: --print takes text or latex, not '%s'\n", v);
+				usage(2);
+			}
+		}
 		else if (!strcmp(a, "-d"))
 			dump = 1;
 		else if (!strcmp(a, "-dd"))
@@ -215,7 +227,7 @@ static int eomgen(int argc, char **argv)
 			models[nmodels++] = a;
 		}
 	}
-	if (!check && !prepare_outdir(outdir))
+	if (!check && !print && !prepare_outdir(outdir))
 		return 1;
 	util_time_limit(time_limit);
 	EmitOpts eo = {outdir, tmpldir, rt, dump, includes.buf ? includes.buf : ""};
@@ -228,13 +240,19 @@ static int eomgen(int argc, char **argv)
 		usage(2);
 	}
 	PipeOpts po = {.path = models[0], .bake = bake, .nbake = nbake, .dump = dump,
-	               .check_only = check, .emit = check ? NULL : &eo};
+	               .check_only = check || print, .emit = check || print ? NULL : &eo};
 	Pipe p;
 	int status = pipeline_run(&po, &p);
 	if (status)
 		return status;
 	if (check)
 		check_print(stdout, p.m, &p.lag, &p.tmt, &p.clag, &p.check);
+	if (print) {
+		if (p.check.differ)
+			fprintf(stderr, "eomgen: warning: the two derivations differ in %d cells; the "
+			        "Lagrange form is printed (eomgen --check for the table)\n", p.check.differ);
+		print_eom(stdout, p.m, &p.clag, (PrintStyle)(print - 1));
+	}
 	status = check && p.check.differ ? 1 : 0;
 	engine_free();
 	return status;

@@ -105,21 +105,20 @@ cli_case() { # file
 hdr() { sed -n "s/^# $1: //p" "$2"; } # key file
 # Run each "# KEY:" line of the case by sh with the case's variables, output to $W/KEY.log; add
 # "LABEL COMMAND" to $why for each that fails.
+# The lines go through a file, not a here-document, so that backslashes reach sh as written.
 each() { # key label
+	hdr "$1" "$CASE" >"$W.$1"
 	while IFS= read -r t; do
 		[ -z "$t" ] || in_case "$t" >>"$W/$1.log" 2>&1 </dev/null || why="$why; $2 $t"
-	done <<-EOF
-	$(hdr "$1" "$CASE")
-	EOF
+	done <"$W.$1"
 }
 # Each "# KEY: TEXT" line of the case: TEXT must be (with "not", must not be) in FILE.
 contains() { # key file label [not]
+	hdr "$1" "$CASE" >"$W.$1"
 	while IFS= read -r t; do
 		[ -z "$t" ] && continue
 		if grep -qF -- "$t" "$2"; then [ $# = 3 ]; else [ $# = 4 ]; fi || why="$why; $3 $t"
-	done <<-EOF
-	$(hdr "$1" "$CASE")
-	EOF
+	done <"$W.$1"
 }
 in_case() { # command: run by sh with the case's variables, from the top of the tree
 	EOMGEN=$B/eomgen EOMSIM=$B/eomsim W=$W CASE=$CASE B=$B CC=$CC STRICT=$STRICT sh -c "$1"

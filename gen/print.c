@@ -1,0 +1,394 @@
+/*
+ * print.c: the equations of motion in readable form, as text or as LaTeX.
+ *
+ * Requires: a Model and a canonical Eom (the two derivations agree, so either will do).
+ * Produces: M and F cell by cell, each cell its canonical form expanded into terms
+ * c * monomial * trig, the terms of one trig factor grouped, with the model's names:
+ * `l^2*m*cos(alpha + beta)/2` as text, `\frac{l^{2} m \cos\left(\alpha + \beta\right)}{2}` in a
+ * LaTeX bmatrix.  Velocities print as alpha_dot and \dot{\alpha}; Greek names set as Greek.
+ * Breaks nothing.
+ */
+#include "eomgen.h"
+
+#include <ctype.h>
+#include <string.h>
+
+typedef struct {
+	const Model *m;
+	PrintStyle style;
+	Str *out;
+} Printer;
+
+static int latex(const Printer *p)
+{
+	return p->style == PRINT_LATEX;
+}
+
+/* ---- names ---- */
+
+static const char *const greek[] = {
+	"alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "iota", "kappa",
+	"lambda", "mu", "nu", "xi", "pi", "rho", "sigma", "tau", "upsilon", "phi", "chi", "psi",
+	"omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Upsilon", "Phi", "Psi",
+	"Omega",
+};
+
+/* One part of a name: a Greek letter, one letter or digit run as it is, else upright. */
+static void latex_word(Str *s, const char *w, size_t n)
+{
+	for (size_t i = 0; i < sizeof greek / sizeof *greek; i++)
+		if (strlen(greek[i]) == n && !memcmp(greek[i], w, n)) {
+			str_printf(s, "\\%s", greek[i]);
+			return;
+		}
+	size_t digits = 0;
+	while (digits < n && isdigit((unsigned char)w[digits]))
+		digits++;
+	if (n == 1 || digits == n)
+		str_printf(s, "%.*s", (int)n, w);
+	else
+		str_printf(s, "\\mathrm{%.*s}", (int)n, w);
+}
+
+/* theta_1 and theta1 as \theta_{1}, l as l, Qa as \mathrm{Qa}. */
+static void latex_name(Str *s, const char *name)
+{
+	size_t n = strlen(name);
+	const char *us = strchr(name, '_');
+	size_t base = us ? (size_t)(us - name) : n;
+	while (!us && base > 1 && isdigit((unsigned char)name[base - 1]))
+		base--;
+	if (base == 0 || base == n) {
+		latex_word(s, name, n);
+		return;
+	}
+	latex_word(s, name, base);
+	const char *sub = name + base + (us ? 1 : 0);
+	str_puts(s, "_{");
+	latex_word(s, sub, strlen(sub));
+	str_putc(s, '}');
+}
+
+static void symbol(const Printer *p, const Node *e)
+{
+	const Symbol *s = ex_sym_info(e->op);
+	if (!latex(p)) {
+		str_puts(p->out, s->name);
+		return;
+	}
+	if (s->cls == SYM_QD) {
+		str_puts(p->out, "\\dot{");
+		latex_name(p->out, ex_sym_info(p->m->q[s->index].sym)->name);
+		str_putc(p->out, '}');
+	} else {
+		latex_name(p->out, s->name);
+	}
+}
+
+/* ---- expressions: atoms and the arguments of sin and cos ---- */
+
+enum { PREC_ADD = 1, PREC_MUL, PREC_POW, PREC_ATOM };
+
+static void expr(const Printer *p, const Node *e, int prec);
+
+static void open_paren(const Printer *p)
+{
+	str_puts(p->out, latex(p) ? "\\left(" : "(");
+}
+
+static void close_paren(const Printer *p)
+{
+	str_puts(p->out, latex(p) ? "\\right)" : ")");
+}
+
+static void rational(const Printer *p, Rat r, int prec)
+{
+	if (r.den == 1) {
+		if (r.num < 0 && prec > PREC_ADD)
+			str_printf(p->out, latex(p) ? "\\left(%lld\\right)" : "(%lld)", (long long)r.num);
+		else
+			str_printf(p->out, "%lld", (long long)r.num);
+	} else if (latex(p)) {
+		str_printf(p->out, "%s\\frac{%lld}{%lld}", r.num < 0 ? "-" : "",
+		           (long long)(r.num < 0 ? -r.num : r.num), (long long)r.den);
+	} else {
+		str_printf(p->out, prec > PREC_ADD ? "(%lld/%lld)" : "%lld/%lld", (long long)r.num,
+		           (long long)r.den);
+	}
+}
+
+/* A term of a sum with a negative leading coefficient prints after " - ". */
+static int negative(const Node *e)
+{
+	if (e->kind == EX_NUM)
+		return e->num.num < 0;
+	return e->kind == EX_MUL && e->args[0]->kind == EX_NUM && e->args[0]->num.num < 0;
+}
+
+static void product(const Printer *p, const Node *e, int negate)
+{
+	int first = 0;
+	if (e->args[0]->kind == EX_NUM) {
+		Rat c = negate ? rat_neg(e->args[0]->num) : e->args[0]->num;
+		first = 1;
+		if (rat_is(c, -1))
+			str_putc(p->out, '-');
+		else if (!rat_is(c, 1)) {
+			rational(p, c, PREC_MUL);
+			str_puts(p->out, latex(p) ? " " : "*");
+		}
+	}
+	for (int i = first; i < e->nargs; i++) {
+		if (i > first)
+			str_puts(p->out, latex(p) ? " " : "*");
+		expr(p, e->args[i], PREC_MUL + 1);
+	}
+}
+
+static void function(const Printer *p, const Node *e)
+{
+	const char *name = fn_info[e->op].name;
+	if (latex(p) && !strcmp(name, "sqrt")) {
+		str_puts(p->out, "\\sqrt{");
+		expr(p, e->args[0], PREC_ADD);
+		str_putc(p->out, '}');
+		return;
+	}
+	if (latex(p) && !strcmp(name, "exp")) {
+		str_puts(p->out, "e^{");
+		expr(p, e->args[0], PREC_ADD);
+		str_putc(p->out, '}');
+		return;
+	}
+	if (latex(p)) {
+		static const char *const known[] = {"sin", "cos", "tan", "log"};
+		int k = 0;
+		for (size_t i = 0; i < sizeof known / sizeof *known; i++)
+			k |= !strcmp(known[i], name);
+		str_printf(p->out, k ? "\\%s" : "\\operatorname{%s}", name);
+	} else {
+		str_puts(p->out, name);
+	}
+	open_paren(p);
+	for (int i = 0; i < e->nargs; i++) {
+		if (i)
+			str_puts(p->out, ", ");
+		expr(p, e->args[i], PREC_ADD);
+	}
+	close_paren(p);
+}
+
+static void expr(const Printer *p, const Node *e, int prec)
+{
+	int mine = e->kind == EX_ADD ? PREC_ADD : e->kind == EX_MUL ? PREC_MUL
+	         : e->kind == EX_POW ? PREC_POW : PREC_ATOM;
+	int paren = mine < prec;
+	if (paren)
+		open_paren(p);
+	switch (e->kind) {
+	case EX_NUM:
+		rational(p, e->num, paren ? PREC_ADD : prec);
+		break;
+	case EX_SYM:
+		symbol(p, e);
+		break;
+	case EX_ADD:
+		for (int i = 0; i < e->nargs; i++) {
+			const Node *t = e->args[i];
+			int neg = negative(t);
+			if (i)
+				str_puts(p->out, neg ? " - " : " + ");
+			else if (neg)
+				str_putc(p->out, '-');
+			if (!neg)
+				expr(p, t, PREC_ADD);
+			else if (t->kind == EX_NUM)
+				rational(p, rat_neg(t->num), PREC_ADD);
+			else
+				product(p, t, 1);
+		}
+		break;
+	case EX_MUL:
+		product(p, e, 0);
+		break;
+	case EX_POW:
+		expr(p, e->args[0], PREC_POW + 1);
+		str_puts(p->out, latex(p) ? "^{" : "^");
+		expr(p, e->args[1], latex(p) ? PREC_ADD : PREC_ATOM);
+		if (latex(p))
+			str_putc(p->out, '}');
+		break;
+	case EX_FN:
+		function(p, e);
+		break;
+	}
+	if (paren)
+		close_paren(p);
+}
+
+/* ---- canonical forms: terms grouped by their trig factor ---- */
+
+static void power_of(const Printer *p, Node *v, int64_t e)
+{
+	expr(p, v, PREC_POW + 1);
+	if (e != 1)
+		str_printf(p->out, latex(p) ? "^{%lld}" : "^%lld", (long long)e);
+}
+
+/* The factors of t with exponents of one sign, joined; returns how many. */
+static int factors(const Printer *p, const CanonTerm *t, int sign, int count_only)
+{
+	int n = 0;
+	for (int k = 0; k < t->nf; k++) {
+		if ((t->e[k] > 0) != (sign > 0))
+			continue;
+		if (!count_only) {
+			if (n)
+				str_puts(p->out, latex(p) ? " " : "*");
+			power_of(p, t->v[k], t->e[k] > 0 ? t->e[k] : -t->e[k]);
+		}
+		n++;
+	}
+	return n;
+}
+
+/* |c| * monomial [* trig], as a numerator over a denominator where there is one. */
+static void term(const Printer *p, const CanonTerm *t, int with_trig)
+{
+	int64_t num = t->c.num < 0 ? -t->c.num : t->c.num, den = t->c.den;
+	int nnum = factors(p, t, 1, 1) + (with_trig && t->trig), nden = factors(p, t, -1, 1);
+	const char *times = latex(p) ? " " : "*";
+	int has_den = den != 1 || nden;
+	if (latex(p) && has_den)
+		str_puts(p->out, "\\frac{");
+	if (num != 1 || !nnum) {
+		str_printf(p->out, "%lld", (long long)num);
+		if (nnum)
+			str_puts(p->out, times);
+	}
+	factors(p, t, 1, 0);
+	if (with_trig && t->trig) {
+		if (factors(p, t, 1, 1))
+			str_puts(p->out, times);
+		expr(p, t->trig, PREC_ATOM);
+	}
+	if (!has_den)
+		return;
+	if (latex(p)) {
+		str_puts(p->out, "}{");
+		if (den != 1 || !nden)
+			str_printf(p->out, "%lld%s", (long long)den, nden ? " " : "");
+		factors(p, t, -1, 0);
+		str_putc(p->out, '}');
+		return;
+	}
+	int paren = (den != 1) + nden > 1;
+	str_puts(p->out, paren ? "/(" : "/");
+	if (den != 1)
+		str_printf(p->out, "%lld%s", (long long)den, nden ? "*" : "");
+	factors(p, t, -1, 0);
+	if (paren)
+		str_putc(p->out, ')');
+}
+
+static void canonical(const Printer *p, Node *cell)
+{
+	CanonTerm *t;
+	int n = canon_expand(cell, &t);
+	if (!n) {
+		str_putc(p->out, '0');
+		return;
+	}
+	for (int i = 0; i < n;) {
+		int j = i;
+		while (j < n && t[j].trig == t[i].trig)
+			j++;
+		int group = t[i].trig && j - i > 1;
+		int neg = t[i].c.num < 0;
+		for (int k = i; group && k < j; k++)    /* a group of negative terms: -(...)*trig */
+			neg &= t[k].c.num < 0;
+		if (group && neg)
+			str_puts(p->out, i ? " - " : "-");
+		else if (i)
+			str_puts(p->out, !group && neg ? " - " : " + ");
+		else if (!group && neg)
+			str_putc(p->out, '-');
+		if (!group) {
+			for (int k = i; k < j; k++) {
+				if (k > i)
+					str_puts(p->out, t[k].c.num < 0 ? " - " : " + ");
+				term(p, &t[k], 1);
+			}
+		} else {
+			open_paren(p);
+			for (int k = i; k < j; k++) {
+				int minus = (t[k].c.num < 0) != neg;
+				if (k > i)
+					str_puts(p->out, minus ? " - " : " + ");
+				else if (minus)
+					str_putc(p->out, '-');
+				term(p, &t[k], 0);
+			}
+			close_paren(p);
+			str_puts(p->out, latex(p) ? " " : "*");
+			expr(p, t[i].trig, PREC_ATOM);
+		}
+		i = j;
+	}
+}
+
+/* ---- the whole system ---- */
+
+static void header(const Printer *p)
+{
+	const Model *m = p->m;
+	Str *o = p->out;
+	if (latex(p)) {
+		str_printf(o, "%% model %s: \\mathbf{M}(q)\\,\\ddot{q} = \\mathbf{F}(q, \\dot{q}, u), "
+		           "from the canonical form both derivations share (eomgen)\n", m->name);
+		str_puts(o, "% q = (");
+	} else {
+		str_printf(o, "# model %s: M(q) qdd = F(q, qd, u), from the canonical form both "
+		           "derivations share\n# q = (", m->name);
+	}
+	for (int i = 0; i < m->nq; i++)
+		str_printf(o, "%s%s", i ? ", " : "", ex_sym_info(m->q[i].sym)->name);
+	str_puts(o, ")\n");
+}
+
+void print_eom(FILE *f, const Model *m, const Eom *e, PrintStyle style)
+{
+	Str out = {0};
+	Printer p = {m, style, &out};
+	int n = e->n;
+	header(&p);
+	if (style == PRINT_LATEX) {
+		str_puts(&out, "\\[\n\\mathbf{M} = \\begin{bmatrix}\n");
+		for (int i = 0; i < n; i++) {
+			for (int j = 0; j < n; j++) {
+				if (j)
+					str_puts(&out, " & ");
+				canonical(&p, e->M[i * n + j]);
+			}
+			str_puts(&out, i + 1 < n ? " \\\\\n" : "\n");
+		}
+		str_puts(&out, "\\end{bmatrix}\n\\]\n\\[\n\\mathbf{F} = \\begin{bmatrix}\n");
+		for (int i = 0; i < n; i++) {
+			canonical(&p, e->F[i]);
+			str_puts(&out, i + 1 < n ? " \\\\\n" : "\n");
+		}
+		str_puts(&out, "\\end{bmatrix}\n\\]\n");
+	} else {
+		for (int c = 0; c < n * n + n; c++) {
+			int i = c < n * n ? c / n : c - n * n;
+			if (c < n * n)
+				str_printf(&out, "M[%s,%s] = ", ex_sym_info(m->q[i].sym)->name,
+				           ex_sym_info(m->q[c % n].sym)->name);
+			else
+				str_printf(&out, "F[%s] = ", ex_sym_info(m->q[i].sym)->name);
+			canonical(&p, c < n * n ? e->M[c] : e->F[i]);
+			str_putc(&out, '\n');
+		}
+	}
+	fputs(out.buf, f);
+}
