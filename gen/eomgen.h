@@ -107,7 +107,6 @@ Rat rat_neg(Rat a);
 Rat rat_pow(Rat a, int64_t n);
 int rat_cmp(Rat a, Rat b);
 int rat_is(Rat a, int64_t n);
-int rat_from_decimal(const char *s, size_t len, Rat *out);
 double rat_to_double(Rat a);
 
 /* Sums and products come in two kinds of node.  Those the constructors (ex_add, ex_mulv, ...)

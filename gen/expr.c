@@ -170,54 +170,6 @@ double rat_to_double(Rat a)
 	return (double)a.num / (double)a.den;
 }
 
-/* Decimal literal (digits, optional fraction, optional exponent) to an exact rational.
- * Returns 0 when it does not fit in 64 bits. */
-int rat_from_decimal(const char *s, size_t len, Rat *out)
-{
-	int64_t num = 0, den = 1;
-	long exp = 0;
-	size_t i = 0;
-	int frac = 0;
-	for (; i < len && (s[i] == '.' || (s[i] >= '0' && s[i] <= '9')); i++) {
-		if (s[i] == '.') {
-			frac = 1;
-			continue;
-		}
-		if (__builtin_mul_overflow(num, 10, &num) || __builtin_add_overflow(num, s[i] - '0', &num))
-			return 0;
-		if (frac)
-			exp--;
-	}
-	if (i < len && (s[i] == 'e' || s[i] == 'E')) {
-		int neg = 0;
-		long e = 0;
-		i++;
-		if (i < len && (s[i] == '+' || s[i] == '-'))
-			neg = s[i++] == '-';
-		for (; i < len; i++) {
-			e = e * 10 + (s[i] - '0');
-			if (e > 40)
-				return 0;
-		}
-		exp += neg ? -e : e;
-	}
-	/* Strip trailing zeros of the mantissa so that 1.000e-20 does not overflow needlessly. */
-	while (exp < 0 && num % 10 == 0 && num != 0) {
-		num /= 10;
-		exp++;
-	}
-	if (num == 0)
-		exp = 0;
-	for (; exp > 0; exp--)
-		if (__builtin_mul_overflow(num, 10, &num))
-			return 0;
-	for (; exp < 0; exp++)
-		if (__builtin_mul_overflow(den, 10, &den))
-			return 0;
-	*out = rat(num, den);
-	return 1;
-}
-
 /* ---- symbols ---- */
 
 /* ORDER FnKind */

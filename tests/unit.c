@@ -65,13 +65,21 @@ static int close_to(double x, double y, double tol)
 static void test_rationals(void)
 {
 	Rat r;
-	EXPECT(rat_from_decimal("0.05", 4, &r) && r.num == 1 && r.den == 20, "0.05 is 1/20");
-	EXPECT(rat_from_decimal("1e-3", 4, &r) && r.num == 1 && r.den == 1000, "1e-3");
-	EXPECT(rat_from_decimal("2.50", 4, &r) && r.num == 5 && r.den == 2, "2.50 is 5/2");
-	EXPECT(rat_from_decimal("9.81", 4, &r) && r.num == 981 && r.den == 100, "9.81");
-	EXPECT(rat_from_decimal("1.5E+2", 6, &r) && r.num == 150 && r.den == 1, "1.5E+2");
-	EXPECT(!rat_from_decimal("123456789012345678901234", 24, &r), "24 digits do not fit");
-	EXPECT(!rat_from_decimal("1e-30", 5, &r), "1e-30 does not fit");
+	/* model numbers, exact (gen/number.c; tests/number_test.c has the grammar's cases) */
+	static const struct { const char *text; int64_t num, den; } decimals[] = {
+		{"0.05", 1, 20}, {"1e-3", 1, 1000}, {"2.50", 5, 2}, {"9.81", 981, 100}, {"1.5E+2", 150, 1},
+	};
+	for (size_t i = 0; i < sizeof decimals / sizeof *decimals; i++) {
+		Number n;
+		const char *t = decimals[i].text;
+		EXPECT(number_parse(t, strlen(t), 0, &n, NULL) == NUMBER_OK && n.exact &&
+		       n.num == decimals[i].num && n.den == decimals[i].den, "%s", t);
+	}
+	Number big;
+	EXPECT(number_parse("123456789012345678901234", 24, 0, &big, NULL) == NUMBER_OK && !big.exact,
+	       "24 digits do not fit a rational");
+	EXPECT(number_parse("1e-30", 5, 0, &big, NULL) == NUMBER_OK && !big.exact,
+	       "1e-30 does not fit a rational");
 	Rat a = rat(1, 3), b = rat(1, 6);
 	EXPECT(rat_is(rat_mul(rat_add(a, b), rat(2, 1)), 1), "(1/3 + 1/6)*2 == 1");
 	EXPECT(rat_cmp(rat_sub(b, a), rat(-1, 6)) == 0, "1/6 - 1/3 == -1/6");
