@@ -352,3 +352,47 @@ void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealTyp
 	free(c.uses);
 	free(c.temp);
 }
+
+/* ---- several output arrays, and nodes scheduled first ---- */
+
+/* Like cse_emit, for roots that go to several arrays (the first counts[0] roots to names[0], the
+ * next counts[1] to names[1], ...), after the nodes pre[0..npre), which take the first
+ * temporaries in their order (sin and cos of one argument next to each other).  Built on
+ * cse_emit: the pre nodes are roots too, and its output lines "\t@[i] = ...;" are renamed here,
+ * those of the pre nodes dropped. */
+void cse_emit_parts(Str *code, Node **pre, int npre, Node **roots, const int *counts,
+                    const char *const *names, int nparts, const RealType *rt, OpCount *ops)
+{
+	int n = 0;
+	for (int k = 0; k < nparts; k++)
+		n += counts[k];
+	Node **all = malloc(sizeof *all * (size_t)(npre + n + 1));
+	if (!all)
+		fatal("out of memory");
+	memcpy(all, pre, sizeof *all * (size_t)npre);
+	memcpy(all + npre, roots, sizeof *all * (size_t)n);
+	Str tmp = {0};
+	cse_emit(&tmp, all, npre + n, "@", rt, ops);
+	free(all);
+	for (char *line = tmp.buf; line && *line;) {
+		char *end = strchr(line, '\n');
+		end = end ? end + 1 : line + strlen(line);
+		if (strncmp(line, "\t@[", 3)) {
+			for (char *c = line; c < end; c++)
+				str_putc(code, *c);
+			line = end;
+			continue;
+		}
+		char *rest;
+		long i = strtol(line + 3, &rest, 10) - npre;
+		int k = 0;
+		while (i >= 0 && k < nparts && i >= counts[k])
+			i -= counts[k++];
+		if (i >= 0) {
+			str_printf(code, "\t%s[%ld", names[k], i);
+			for (char *c = rest; c < end; c++)
+				str_putc(code, *c);
+		}
+		line = end;
+	}
+}

@@ -169,6 +169,48 @@ static char *function_body(Node **roots, int n, const char *out, const char *con
 	return s.buf;
 }
 
+/* ---- the bodies of mass, forces, dynamics (sin and cos lowered) and accel ---- */
+
+static char *lowered_body(Node **roots, const int *counts, const char *const *outs, int nouts,
+                          const char *const *ins, const RealType *rt, OpCount *ops)
+{
+	int n = 0;
+	for (int k = 0; k < nouts; k++)
+		n += counts[k];
+	Lowered lw;
+	lower_trig(roots, n, &lw);
+	Str code = {0};
+	cse_emit_parts(&code, lw.pre, lw.npre, lw.roots, counts, outs, nouts, rt, ops);
+	Str s = {0};
+	for (const char *const *a = ins; *a; a++)
+		if (!uses(&code, *a))
+			str_printf(&s, "\t(void)%s;\n", *a);
+	str_puts(&s, code.buf ? code.buf : "");
+	return s.buf;
+}
+
+/* DYNAMICS_BODY, DYNAMICS_OPS, ACCEL_BODY, ACCEL_OPS, ACCEL_WORK of one method's files. */
+static void dynamics_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char *prefix)
+{
+	static const char *const in[] = {"q", "qd", "p", "u", NULL};
+	static const char *const outs[] = {"M", "F"};
+	int n = e->n, counts[2] = {n * n, n};
+	Node **roots = arena_alloc(sizeof *roots * (size_t)(n * n + n + 1));
+	memcpy(roots, e->M, sizeof *roots * (size_t)(n * n));
+	memcpy(roots + n * n, e->F, sizeof *roots * (size_t)n);
+	OpCount dyn = {0}, solve = {0};
+	set(vs, "DYNAMICS_BODY", lowered_body(roots, counts, outs, 2, in, o->rt, &dyn));
+	set(vs, "DYNAMICS_OPS", ops_text("mass matrix and forces", &dyn));
+	Str code = {0};
+	lower_ldlt(&code, n, o->rt, &solve);
+	set(vs, "ACCEL_BODY", code.buf ? code.buf : "");
+	set(vs, "ACCEL_OPS", ops_text("the L D L' solve after dynamics", &solve));
+	set(vs, "ACCEL_WORK", fmt_int(n * n));
+	if (o->verbose)
+		fprintf(stderr, "%s: %s; %s\n", prefix, ops_text("dynamics", &dyn),
+		        ops_text("solve", &solve));
+}
+
 static void common_vars(Vars *vs, const char *model, const RealType *rt)
 {
 	set(vs, "EXTRA_INCLUDES", "");
@@ -231,8 +273,11 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 		OpCount mo = {0}, fo = {0};
 		static const char *const mass_in[] = {"q", "p", NULL};
 		static const char *const force_in[] = {"q", "qd", "p", "u", NULL};
-		set(&vs, "MASS_BODY", function_body(e->M, e->n * e->n, "M", mass_in, o->rt, &mo));
-		set(&vs, "FORCES_BODY", function_body(e->F, e->n, "F", force_in, o->rt, &fo));
+		int nm = e->n * e->n;
+		static const char *const mass_out[] = {"M"}, *const force_out[] = {"F"};
+		set(&vs, "MASS_BODY", lowered_body(e->M, &nm, mass_out, 1, mass_in, o->rt, &mo));
+		set(&vs, "FORCES_BODY", lowered_body(e->F, &e->n, force_out, 1, force_in, o->rt, &fo));
+		dynamics_vars(&vs, e, o, prefix.buf);
 		set(&vs, "MASS_OPS", ops_text("mass matrix", &mo));
 		set(&vs, "FORCES_OPS", ops_text("forces", &fo));
 		if (o->verbose)

@@ -268,6 +268,22 @@ typedef struct {
 /* Flat C statements computing out[i] = roots[i]; the body of a generated function. */
 void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealType *rt,
               OpCount *ops);
+/* The same for roots going to several arrays, after nodes scheduled first (see cse.c). */
+void cse_emit_parts(Str *code, Node **pre, int npre, Node **roots, const int *counts,
+                    const char *const *names, int nparts, const RealType *rt, OpCount *ops);
+
+/* ---- lower.c: rewrites for emission only (after the cross-check) ---- */
+
+typedef struct {
+	Node **roots;       /* the function's roots, sin and cos lowered; not canonical */
+	Node **pre;         /* sin and cos to schedule first, in pairs of one argument */
+	int npre;
+	int calls;          /* sin and cos calls left */
+} Lowered;
+
+void lower_trig(Node **roots, int n, Lowered *out);
+/* The unrolled L D L' solve of M qdd = F in place: M (work) holds M, qdd holds F on entry. */
+void lower_ldlt(Str *code, int n, const RealType *rt, OpCount *ops);
 
 /* ---- emit.c: files through templates ---- */
 

@@ -27,3 +27,45 @@ void biped_lagrange_forces(const double *q, const double *qd, const double *p,
 	F[0] = u[0] + p[0]*p[3]*(p[2] + 1.5*p[1])*t0 + 0.5*qd[1]*qd[1]*t1*p[1]*t2;
 	F[1] = u[1] - 0.5*p[0]*p[1]*p[3]*t3 + 0.5*qd[0]*qd[0]*t1*p[1]*t2;
 }
+
+/* mass matrix and forces: 9 additions, 25 multiplications, 0 divisions, 4 function calls */
+void biped_lagrange_dynamics(const double *q, const double *qd, const double *p,
+        const double *u, double *M, double *F)
+{
+	const double t0 = q[0] + q[1];
+	const double t1 = sin(t0);
+	const double t2 = cos(t0);
+	const double t3 = p[0]*p[0];
+	const double t4 = t3*p[1];
+	const double t5 = 0.5*t4*t2;
+	const double t6 = sin(q[0] + p[4]);
+	const double t7 = sin(q[1] - p[4]);
+	M[0] = t3*(1.3333333333333333*p[1] + p[2]);
+	M[1] = t5;
+	M[2] = t5;
+	M[3] = 0.3333333333333333*t4;
+	F[0] = u[0] + p[0]*p[3]*(p[2] + 1.5*p[1])*t6 + 0.5*qd[1]*qd[1]*t3*p[1]*t1;
+	F[1] = u[1] - 0.5*p[0]*p[1]*p[3]*t7 + 0.5*qd[0]*qd[0]*t3*p[1]*t1;
+}
+
+/* the L D L' solve after dynamics: 3 additions, 6 multiplications, 2 divisions, 0 function calls */
+int biped_lagrange_accel(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	double *M = work;
+	biped_lagrange_dynamics(q, qd, p, u, M, qdd);
+	const double d0 = M[0];
+	if (!(d0 > 0))
+		return 1;
+	M[0] = 1.0/d0;
+	M[1] = M[2];
+	M[2] = M[1]*M[0];
+	const double d1 = M[3] - M[1]*M[2];
+	if (!(d1 > 0))
+		return 2;
+	M[3] = 1.0/d1;
+	qdd[1] -= M[2]*qdd[0];
+	qdd[1] = qdd[1]*M[3];
+	qdd[0] = qdd[0]*M[0] - M[2]*qdd[1];
+	return 0;
+}

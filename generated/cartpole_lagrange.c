@@ -22,3 +22,40 @@ void cartpole_lagrange_forces(const double *q, const double *qd, const double *p
 	F[0] = u[0] - qd[0]*p[4] + 0.5*qd[1]*qd[1]*p[1]*p[2]*t0;
 	F[1] = -qd[1]*p[5] - 0.5*p[1]*p[2]*p[3]*t0;
 }
+
+/* mass matrix and forces: 4 additions, 17 multiplications, 0 divisions, 2 function calls */
+void cartpole_lagrange_dynamics(const double *q, const double *qd, const double *p,
+        const double *u, double *M, double *F)
+{
+	const double t0 = sin(q[1]);
+	const double t1 = cos(q[1]);
+	const double t2 = 0.5*p[1]*p[2]*t1;
+	M[0] = p[0] + p[1];
+	M[1] = t2;
+	M[2] = t2;
+	M[3] = 0.3333333333333333*p[1]*p[2]*p[2];
+	F[0] = u[0] - qd[0]*p[4] + 0.5*qd[1]*qd[1]*p[1]*p[2]*t0;
+	F[1] = -qd[1]*p[5] - 0.5*p[1]*p[2]*p[3]*t0;
+}
+
+/* the L D L' solve after dynamics: 3 additions, 6 multiplications, 2 divisions, 0 function calls */
+int cartpole_lagrange_accel(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	double *M = work;
+	cartpole_lagrange_dynamics(q, qd, p, u, M, qdd);
+	const double d0 = M[0];
+	if (!(d0 > 0))
+		return 1;
+	M[0] = 1.0/d0;
+	M[1] = M[2];
+	M[2] = M[1]*M[0];
+	const double d1 = M[3] - M[1]*M[2];
+	if (!(d1 > 0))
+		return 2;
+	M[3] = 1.0/d1;
+	qdd[1] -= M[2]*qdd[0];
+	qdd[1] = qdd[1]*M[3];
+	qdd[0] = qdd[0]*M[0] - M[2]*qdd[1];
+	return 0;
+}

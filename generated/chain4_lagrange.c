@@ -37,29 +37,131 @@ void chain4_lagrange_mass(const double *q, const double *p, double *M)
 	M[15] = 0.3333333333333333*t0;
 }
 
-/* forces: 18 additions, 47 multiplications, 0 divisions, 10 function calls */
+/* forces: 18 additions, 59 multiplications, 0 divisions, 8 function calls */
 void chain4_lagrange_forces(const double *q, const double *qd, const double *p,
         const double *u, double *F)
 {
 	(void)u;
-	const double t0 = p[0]*p[1]*p[2];
-	const double t1 = sin(q[0]);
-	const double t2 = p[0]*p[0];
-	const double t3 = qd[1]*qd[1]*t2*p[1];
-	const double t4 = sin(q[0] - q[1]);
-	const double t5 = qd[2]*qd[2]*t2*p[1];
-	const double t6 = sin(q[0] - q[2]);
-	const double t7 = qd[3]*qd[3]*t2*p[1];
-	const double t8 = sin(q[0] - q[3]);
-	const double t9 = sin(q[1]);
-	const double t10 = qd[0]*qd[0]*t2*p[1];
-	const double t11 = sin(q[1] - q[2]);
-	const double t12 = sin(q[1] - q[3]);
-	const double t13 = sin(q[2]);
-	const double t14 = sin(q[2] - q[3]);
-	const double t15 = sin(q[3]);
-	F[0] = -3.5*t0*t1 - 2.5*t3*t4 - 1.5*t5*t6 - 0.5*t7*t8;
-	F[1] = -2.5*t0*t9 + 2.5*t10*t4 - 1.5*t5*t11 - 0.5*t7*t12;
-	F[2] = -1.5*t0*t13 + 1.5*t10*t6 + 1.5*t3*t11 - 0.5*t7*t14;
-	F[3] = -0.5*t0*t15 + 0.5*t10*t8 + 0.5*t3*t12 + 0.5*t5*t14;
+	const double t0 = sin(q[0]);
+	const double t1 = cos(q[0]);
+	const double t2 = sin(q[1]);
+	const double t3 = cos(q[1]);
+	const double t4 = sin(q[2]);
+	const double t5 = cos(q[2]);
+	const double t6 = sin(q[3]);
+	const double t7 = cos(q[3]);
+	const double t8 = p[0]*p[1]*p[2];
+	const double t9 = p[0]*p[0];
+	const double t10 = qd[1]*qd[1]*t9*p[1];
+	const double t11 = t0*t3 - t1*t2;
+	const double t12 = qd[2]*qd[2]*t9*p[1];
+	const double t13 = t0*t5 - t1*t4;
+	const double t14 = qd[3]*qd[3]*t9*p[1];
+	const double t15 = t0*t7 - t1*t6;
+	const double t16 = qd[0]*qd[0]*t9*p[1];
+	const double t17 = t2*t5 - t3*t4;
+	const double t18 = t2*t7 - t3*t6;
+	const double t19 = t4*t7 - t5*t6;
+	F[0] = -3.5*t8*t0 - 2.5*t10*t11 - 1.5*t12*t13 - 0.5*t14*t15;
+	F[1] = -2.5*t8*t2 + 2.5*t16*t11 - 1.5*t12*t17 - 0.5*t14*t18;
+	F[2] = -1.5*t8*t4 + 1.5*t16*t13 + 1.5*t10*t17 - 0.5*t14*t19;
+	F[3] = -0.5*t8*t6 + 0.5*t16*t15 + 0.5*t10*t18 + 0.5*t12*t19;
+}
+
+/* mass matrix and forces: 24 additions, 88 multiplications, 0 divisions, 8 function calls */
+void chain4_lagrange_dynamics(const double *q, const double *qd, const double *p,
+        const double *u, double *M, double *F)
+{
+	(void)u;
+	const double t0 = sin(q[0]);
+	const double t1 = cos(q[0]);
+	const double t2 = sin(q[1]);
+	const double t3 = cos(q[1]);
+	const double t4 = sin(q[2]);
+	const double t5 = cos(q[2]);
+	const double t6 = sin(q[3]);
+	const double t7 = cos(q[3]);
+	const double t8 = p[0]*p[0];
+	const double t9 = t8*p[1];
+	const double t10 = 2.5*t9*(t1*t3 + t0*t2);
+	const double t11 = 1.5*t9*(t1*t5 + t0*t4);
+	const double t12 = 0.5*t9*(t1*t7 + t0*t6);
+	const double t13 = 1.5*t9*(t3*t5 + t2*t4);
+	const double t14 = 0.5*t9*(t3*t7 + t2*t6);
+	const double t15 = 0.5*t9*(t5*t7 + t4*t6);
+	const double t16 = p[0]*p[1]*p[2];
+	const double t17 = qd[1]*qd[1]*t8*p[1];
+	const double t18 = t0*t3 - t1*t2;
+	const double t19 = qd[2]*qd[2]*t8*p[1];
+	const double t20 = t0*t5 - t1*t4;
+	const double t21 = qd[3]*qd[3]*t8*p[1];
+	const double t22 = t0*t7 - t1*t6;
+	const double t23 = qd[0]*qd[0]*t8*p[1];
+	const double t24 = t2*t5 - t3*t4;
+	const double t25 = t2*t7 - t3*t6;
+	const double t26 = t4*t7 - t5*t6;
+	M[0] = 3.3333333333333335*t9;
+	M[1] = t10;
+	M[2] = t11;
+	M[3] = t12;
+	M[4] = t10;
+	M[5] = 2.3333333333333335*t9;
+	M[6] = t13;
+	M[7] = t14;
+	M[8] = t11;
+	M[9] = t13;
+	M[10] = 1.3333333333333333*t9;
+	M[11] = t15;
+	M[12] = t12;
+	M[13] = t14;
+	M[14] = t15;
+	M[15] = 0.3333333333333333*t9;
+	F[0] = -3.5*t16*t0 - 2.5*t17*t18 - 1.5*t19*t20 - 0.5*t21*t22;
+	F[1] = -2.5*t16*t2 + 2.5*t23*t18 - 1.5*t19*t24 - 0.5*t21*t25;
+	F[2] = -1.5*t16*t4 + 1.5*t23*t20 + 1.5*t17*t24 - 0.5*t21*t26;
+	F[3] = -0.5*t16*t6 + 0.5*t23*t22 + 0.5*t17*t25 + 0.5*t19*t26;
+}
+
+/* the L D L' solve after dynamics: 22 additions, 32 multiplications, 4 divisions, 0 function calls */
+int chain4_lagrange_accel(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	double *M = work;
+	chain4_lagrange_dynamics(q, qd, p, u, M, qdd);
+	const double d0 = M[0];
+	if (!(d0 > 0))
+		return 1;
+	M[0] = 1.0/d0;
+	M[1] = M[4];
+	M[4] = M[1]*M[0];
+	const double d1 = M[5] - M[1]*M[4];
+	if (!(d1 > 0))
+		return 2;
+	M[5] = 1.0/d1;
+	M[2] = M[8];
+	M[6] = M[9] - M[2]*M[4];
+	M[8] = M[2]*M[0];
+	M[9] = M[6]*M[5];
+	const double d2 = M[10] - (M[2]*M[8] + M[6]*M[9]);
+	if (!(d2 > 0))
+		return 3;
+	M[10] = 1.0/d2;
+	M[3] = M[12];
+	M[7] = M[13] - M[3]*M[4];
+	M[11] = M[14] - (M[3]*M[8] + M[7]*M[9]);
+	M[12] = M[3]*M[0];
+	M[13] = M[7]*M[5];
+	M[14] = M[11]*M[10];
+	const double d3 = M[15] - (M[3]*M[12] + M[7]*M[13] + M[11]*M[14]);
+	if (!(d3 > 0))
+		return 4;
+	M[15] = 1.0/d3;
+	qdd[1] -= M[4]*qdd[0];
+	qdd[2] -= M[8]*qdd[0] + M[9]*qdd[1];
+	qdd[3] -= M[12]*qdd[0] + M[13]*qdd[1] + M[14]*qdd[2];
+	qdd[3] = qdd[3]*M[15];
+	qdd[2] = qdd[2]*M[10] - M[14]*qdd[3];
+	qdd[1] = qdd[1]*M[5] - (M[9]*qdd[2] + M[13]*qdd[3]);
+	qdd[0] = qdd[0]*M[0] - (M[4]*qdd[1] + M[8]*qdd[2] + M[12]*qdd[3]);
+	return 0;
 }

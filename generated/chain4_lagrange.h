@@ -23,6 +23,7 @@
 #define CHAIN4_P_DEFAULTS { 0.5, 0.4, 9.81 }
 #define CHAIN4_U_DEFAULTS { 0 }
 #define CHAIN4_BAKED ""
+#define CHAIN4_ACCEL_WORK 16
 
 /* M: NQ*NQ, row-major. */
 void chain4_lagrange_mass(const double *q, const double *p, double *M);
@@ -30,5 +31,16 @@ void chain4_lagrange_mass(const double *q, const double *p, double *M);
 /* F: NQ; u may be NULL if NU == 0. */
 void chain4_lagrange_forces(const double *q, const double *qd, const double *p,
         const double *u, double *F);
+
+/* M and F as mass and forces compute them, in one pass that shares every temporary. */
+void chain4_lagrange_dynamics(const double *q, const double *qd, const double *p,
+        const double *u, double *M, double *F);
+
+/* qdd = M^-1 F (NQ values) by an unrolled L D L' factorisation: no square root, no allocation,
+ * no static state.  work: ACCEL_WORK reals owned by the caller, overwritten (on return it holds
+ * L below the diagonal, 1/D on it).  Returns 0, or k >= 1 when the k-th pivot D_k is not positive
+ * (M is not positive definite, or not finite): qdd is then not the solution. */
+int chain4_lagrange_accel(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work);
 
 #endif

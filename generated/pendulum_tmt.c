@@ -19,3 +19,28 @@ void pendulum_tmt_forces(const double *q, const double *qd, const double *p,
 	const double t0 = sin(q[0]);
 	F[0] = -p[0]*p[1]*p[2]*t0;
 }
+
+/* mass matrix and forces: 0 additions, 5 multiplications, 0 divisions, 1 function calls */
+void pendulum_tmt_dynamics(const double *q, const double *qd, const double *p,
+        const double *u, double *M, double *F)
+{
+	(void)qd;
+	(void)u;
+	const double t0 = sin(q[0]);
+	M[0] = p[0]*p[1]*p[1];
+	F[0] = -p[0]*p[1]*p[2]*t0;
+}
+
+/* the L D L' solve after dynamics: 0 additions, 1 multiplications, 1 divisions, 0 function calls */
+int pendulum_tmt_accel(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	double *M = work;
+	pendulum_tmt_dynamics(q, qd, p, u, M, qdd);
+	const double d0 = M[0];
+	if (!(d0 > 0))
+		return 1;
+	M[0] = 1.0/d0;
+	qdd[0] = qdd[0]*M[0];
+	return 0;
+}

@@ -23,6 +23,7 @@
 #define PENDULUM_P_DEFAULTS { 1.0, 1.0, 9.81 }
 #define PENDULUM_U_DEFAULTS { 0 }
 #define PENDULUM_BAKED ""
+#define PENDULUM_ACCEL_WORK 1
 
 /* M: NQ*NQ, row-major. */
 void pendulum_tmt_mass(const double *q, const double *p, double *M);
@@ -30,5 +31,16 @@ void pendulum_tmt_mass(const double *q, const double *p, double *M);
 /* F: NQ; u may be NULL if NU == 0. */
 void pendulum_tmt_forces(const double *q, const double *qd, const double *p,
         const double *u, double *F);
+
+/* M and F as mass and forces compute them, in one pass that shares every temporary. */
+void pendulum_tmt_dynamics(const double *q, const double *qd, const double *p,
+        const double *u, double *M, double *F);
+
+/* qdd = M^-1 F (NQ values) by an unrolled L D L' factorisation: no square root, no allocation,
+ * no static state.  work: ACCEL_WORK reals owned by the caller, overwritten (on return it holds
+ * L below the diagonal, 1/D on it).  Returns 0, or k >= 1 when the k-th pivot D_k is not positive
+ * (M is not positive definite, or not finite): qdd is then not the solution. */
+int pendulum_tmt_accel(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work);
 
 #endif

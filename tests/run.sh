@@ -157,7 +157,7 @@ done
 for m in models/*.model; do
 	n=$(basename "$m" .model)
 	R=""
-	for f in lagrange_mass lagrange_forces tmt_mass tmt_forces; do R="$R -D${n}_$f=f_${n}_$f"; done
+	for f in lagrange_mass lagrange_forces lagrange_dynamics lagrange_accel tmt_mass tmt_forces tmt_dynamics tmt_accel; do R="$R -D${n}_$f=f_${n}_$f"; done
 	if $CC $CFLAGS $R -c "$T/float/${n}_lagrange.c" -o "$T/f_${n}_l.o" &&
 		$CC $CFLAGS $R -c "$T/float/${n}_tmt.c" -o "$T/f_${n}_t.o" &&
 		$CC $CFLAGS -DMODEL="$n" -DMODEL_UPPER="$(upper "$n")" -DMODEL_STR="\"$n\"" \
@@ -203,7 +203,7 @@ if command -v $ARMCC >/dev/null 2>&1; then
 		$ARMCC $STRICT $M4 -O2 -I"$dir" -c runtime/firmware/fw_step.c -o "$T/m4/fw_step.o" \
 			2>>"$T/m4/fw.log" || st=1
 		bad=$(arm-none-eabi-nm -u "$T/m4/fw_step.o" | awk '{print $2}' |
-			grep -Ev "$allowed|^biped_lagrange_(mass|forces)$")
+			grep -Ev "$allowed|^biped_lagrange_(mass|forces|dynamics|accel)$")
 		[ -z "$bad" ] || { st=1; echo "  fw_step.o references: $bad" >&2; }
 	done
 	result $st cortex-m4-firmware-loop "$(head -n 5 "$T/m4/fw.log" 2>/dev/null)"
@@ -426,7 +426,7 @@ mkdir -p "$T/baked"
 st=$?
 if [ $st = 0 ]; then
 	R=""
-	for f in lagrange_mass lagrange_forces tmt_mass tmt_forces; do R="$R -Dbiped_$f=baked_biped_$f"; done
+	for f in lagrange_mass lagrange_forces lagrange_dynamics lagrange_accel tmt_mass tmt_forces tmt_dynamics tmt_accel; do R="$R -Dbiped_$f=baked_biped_$f"; done
 	$CC $CFLAGS $R -c "$T/baked/biped_lagrange.c" -o "$T/baked/l.o" &&
 		$CC $CFLAGS -Iruntime -I"$T/gen" tests/baked_check.c "$T/gen/biped_lagrange.c" \
 			"$T/baked/l.o" -lm -o "$T/bin/baked_check" 2>>"$T/baked.log" &&

@@ -1,0 +1,534 @@
+/*
+ * lower.c: rewrites for emission only: sin and cos from the coordinates' own, and the unrolled
+ * L D L' solve of the generated accel.
+ *
+ * Requires: the roots of one generated function in canonical form (after the cross-check; the
+ * canonical DAG itself is left as it is).  Produces: new roots in which sin(L) and cos(L) of a
+ * linear combination L of symbols with integer coefficients are built by angle addition from
+ * sin and cos of each symbol, on the prefixes of L (so that s(a+b) is shared by s(a+b+c)), and
+ * integer multiples by the double-angle recurrences; the symbols' sin and cos come first, in
+ * pairs, so that compilers fuse each pair into one sincos.  A cost model (a call costs as much as
+ * LOWER_CALL operations, a fused pair LOWER_PAIR) picks which symbols get their sin and cos
+ * computed; an argument with a symbol outside that set, a constant or a fractional coefficient
+ * keeps its direct call.  The new nodes are built with ex_raw, which never reorders or expands,
+ * so the schedule keeps every shared partial sum a temporary of its own.
+ * Breaks: nothing; the rewritten roots are equal in value, not in canonical form, and must not be
+ * given to canon or the cross-check.
+ */
+#include "eomgen.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#define LOWER_CALL 20   /* one sin or cos, in operations */
+#define LOWER_PAIR 28   /* sin and cos of the same argument, fused */
+#define LOWER_MAX_MULTIPLE 64
+
+enum { NEED_SIN = 1, NEED_COS = 2 };
+enum { IT_BASE, IT_MULT, IT_SUM };
+
+typedef struct {
+	int kind;
+	int part;           /* IT_BASE: index in the part list */
+	int a, b;           /* IT_MULT: items of (k-1)x (or x when k = 2) and x;
+	                       IT_SUM: the prefix and the last term (a multiple of a symbol) */
+	int sign;           /* IT_SUM: the sign of the last term */
+	int64_t k;          /* IT_MULT: the multiple */
+	unsigned need;      /* NEED_* bits under the plan being costed */
+	Node *s, *c;        /* built for the chosen plan */
+} Item;
+
+typedef struct {
+	Node *node;         /* the argument of sin or cos */
+	int item;           /* the item of the whole argument; -1: always a direct call */
+	unsigned need;      /* which of sin and cos the roots use */
+	int *parts, nparts; /* the symbols it needs */
+	Node *fs, *fc;      /* the original sin and cos nodes */
+} Arg;
+
+typedef struct {
+	Item *it;
+	int nit, capit;
+	Arg *arg;
+	int narg, caparg;
+	Node **part;        /* symbol nodes, in order of first appearance */
+	int npart, cappart;
+	Map items;          /* node id + 1 -> item index + 1 */
+	Map args;           /* node id + 1 -> arg index + 1 */
+	Map done;           /* rewriting: old node id + 1 -> new node */
+} Lower;
+
+static void *grow(void *p, int *cap, int need, size_t size)
+{
+	if (need <= *cap)
+		return p;
+	*cap = *cap ? *cap * 2 : 64;
+	if (*cap < need)
+		*cap = need;
+	p = realloc(p, size * (size_t)*cap);
+	if (!p)
+		fatal("out of memory");
+	return p;
+}
+
+static Node *raw2(ExKind k, Node *a, Node *b)
+{
+	Node *v[2] = {a, b};
+	return ex_raw(k, 0, v, 2);
+}
+
+static Node *raw3(ExKind k, Node *a, Node *b, Node *c)
+{
+	Node *v[3] = {a, b, c};
+	return ex_raw(k, 0, v, 3);
+}
+
+/* A term of a linear argument as (symbol, integer coefficient); 0 when it is anything else. */
+static int term_of(const Node *t, Node **sym, int64_t *k)
+{
+	if (t->kind == EX_SYM) {
+		*sym = (Node *)t;
+		*k = 1;
+	} else if (t->kind == EX_MUL && t->nargs == 2 && t->args[0]->kind == EX_NUM &&
+	           t->args[0]->num.den == 1 && t->args[1]->kind == EX_SYM) {
+		*sym = t->args[1];
+		*k = t->args[0]->num.num;
+	} else {
+		return 0;
+	}
+	return ex_sym_info((*sym)->op)->cls != SYM_PI && *k != 0 && *k <= LOWER_MAX_MULTIPLE &&
+	       *k >= -LOWER_MAX_MULTIPLE;
+}
+
+static int part_of(Lower *lw, Node *sym)
+{
+	for (int i = 0; i < lw->npart; i++)
+		if (lw->part[i] == sym)
+			return i;
+	lw->part = grow(lw->part, &lw->cappart, lw->npart + 1, sizeof *lw->part);
+	lw->part[lw->npart] = sym;
+	return lw->npart++;
+}
+
+static int new_item(Lower *lw, Node *key, Item it)
+{
+	lw->it = grow(lw->it, &lw->capit, lw->nit + 1, sizeof *lw->it);
+	lw->it[lw->nit] = it;
+	map_put(&lw->items, (uint64_t)key->id + 1, (void *)(intptr_t)(lw->nit + 1));
+	return lw->nit++;
+}
+
+static int find_item(Lower *lw, Node *key)
+{
+	return (int)(intptr_t)map_get(&lw->items, (uint64_t)key->id + 1) - 1;
+}
+
+/* The item of k*x, k >= 1. */
+static int multiple_item(Lower *lw, Node *sym, int64_t k)
+{
+	Node *key = k == 1 ? sym : raw2(EX_MUL, ex_int(k), sym);
+	int i = find_item(lw, key);
+	if (i >= 0)
+		return i;
+	if (k == 1)
+		return new_item(lw, key, (Item){.kind = IT_BASE, .part = part_of(lw, sym)});
+	int base = multiple_item(lw, sym, 1);
+	int prev = k == 2 ? base : multiple_item(lw, sym, k - 1);
+	return new_item(lw, key, (Item){.kind = IT_MULT, .a = prev, .b = base, .k = k});
+}
+
+/* The item of the linear combination of terms t[0..n), all lowerable, t[0] positive. */
+static int sum_item(Lower *lw, Node **t, int n)
+{
+	Node *sym;
+	int64_t k;
+	if (n == 1) {
+		term_of(t[0], &sym, &k);
+		return multiple_item(lw, sym, k);
+	}
+	Node *key = ex_raw(EX_ADD, 0, t, n);
+	int i = find_item(lw, key);
+	if (i >= 0)
+		return i;
+	int a = sum_item(lw, t, n - 1);
+	term_of(t[n - 1], &sym, &k);
+	int b = multiple_item(lw, sym, k < 0 ? -k : k);
+	return new_item(lw, key, (Item){.kind = IT_SUM, .a = a, .b = b, .sign = k < 0 ? -1 : 1});
+}
+
+static void add_arg(Lower *lw, Node *fn)
+{
+	Node *a = fn->args[0];
+	int i = (int)(intptr_t)map_get(&lw->args, (uint64_t)a->id + 1) - 1;
+	if (i < 0) {
+		lw->arg = grow(lw->arg, &lw->caparg, lw->narg + 1, sizeof *lw->arg);
+		i = lw->narg++;
+		map_put(&lw->args, (uint64_t)a->id + 1, (void *)(intptr_t)(i + 1));
+		Arg *g = &lw->arg[i];
+		*g = (Arg){.node = a, .item = -1};
+		Node **t = a->kind == EX_ADD ? a->args : &a;
+		int n = a->kind == EX_ADD ? a->nargs : 1;
+		int ok = 1;
+		Node *sym;
+		int64_t k;
+		for (int j = 0; j < n && ok; j++)
+			ok = term_of(t[j], &sym, &k) && (j || k > 0);
+		if (ok) {
+			g->parts = arena_alloc(sizeof *g->parts * (size_t)n);
+			for (int j = 0; j < n; j++) {
+				term_of(t[j], &sym, &k);
+				int p = part_of(lw, sym);
+				int seen = 0;
+				for (int m = 0; m < g->nparts; m++)
+					seen |= g->parts[m] == p;
+				if (!seen)
+					g->parts[g->nparts++] = p;
+			}
+			g->item = sum_item(lw, t, n);
+		}
+	}
+	Arg *g = &lw->arg[i];
+	if (fn->op == FN_SIN) {
+		g->need |= NEED_SIN;
+		g->fs = fn;
+	} else {
+		g->need |= NEED_COS;
+		g->fc = fn;
+	}
+}
+
+/* Every sin and cos under the roots, once. */
+static void collect(Lower *lw, Node **roots, int n)
+{
+	unsigned char *seen = calloc(ex_count(), 1);
+	int cap = 256, sp = 0;
+	Node **stack = malloc(sizeof *stack * (size_t)cap);
+	if (!seen || !stack)
+		fatal("out of memory");
+	for (int r = 0; r < n; r++) {
+		stack[sp++] = roots[r];
+		while (sp) {
+			Node *e = stack[--sp];
+			if (seen[e->id])
+				continue;
+			seen[e->id] = 1;
+			if (e->kind == EX_FN && (e->op == FN_SIN || e->op == FN_COS))
+				add_arg(lw, e);
+			stack = grow(stack, &cap, sp + e->nargs, sizeof *stack);
+			for (int i = 0; i < e->nargs; i++)
+				stack[sp++] = e->args[i];
+		}
+	}
+	free(seen);
+	free(stack);
+}
+
+static void need(Lower *lw, int i, unsigned bits)
+{
+	Item *it = &lw->it[i];
+	unsigned fresh = bits & ~it->need;
+	if (!fresh)
+		return;
+	it->need |= fresh;
+	if (it->kind == IT_MULT && it->k == 2)
+		need(lw, it->a, fresh & NEED_SIN ? NEED_SIN | NEED_COS : NEED_SIN);
+	else if (it->kind != IT_BASE) {
+		need(lw, it->a, NEED_SIN | NEED_COS);
+		need(lw, it->b, NEED_SIN | NEED_COS);
+	}
+}
+
+static long call_cost(unsigned need)
+{
+	return need == (NEED_SIN | NEED_COS) ? LOWER_PAIR : need ? LOWER_CALL : 0;
+}
+
+static int lowered(const Arg *g, const unsigned char *base)
+{
+	if (g->item < 0)
+		return 0;
+	for (int j = 0; j < g->nparts; j++)
+		if (!base[g->parts[j]])
+			return 0;
+	return 1;
+}
+
+/* The cost of the plan in which exactly the parts marked in base get their own sin and cos. */
+static long plan(Lower *lw, const unsigned char *base)
+{
+	for (int i = 0; i < lw->nit; i++)
+		lw->it[i].need = 0;
+	long cost = 0;
+	for (int i = 0; i < lw->narg; i++) {
+		Arg *g = &lw->arg[i];
+		if (lowered(g, base))
+			need(lw, g->item, g->need);
+		else
+			cost += call_cost(g->need);
+	}
+	for (int i = 0; i < lw->nit; i++) {
+		Item *it = &lw->it[i];
+		if (it->kind == IT_BASE)
+			cost += call_cost(it->need);
+		else
+			cost += 3 * ((it->need & NEED_SIN ? 1 : 0) + (it->need & NEED_COS ? 1 : 0));
+	}
+	return cost;
+}
+
+/* Greedy: from all parts, drop the one that saves most while one does; from none, add likewise;
+ * keep the cheaper end. */
+static void choose(Lower *lw, unsigned char *base)
+{
+	int n = lw->npart;
+	unsigned char *try = malloc((size_t)n + 1);
+	unsigned char *best = malloc((size_t)n + 1);
+	if (!try || !best)
+		fatal("out of memory");
+	long best_cost = -1;
+	for (int from = 1; from >= 0; from--) {
+		memset(try, from, (size_t)n);
+		long cost = plan(lw, try);
+		for (;;) {
+			int pick = -1;
+			long pick_cost = cost;
+			for (int p = 0; p < n; p++) {
+				if (try[p] != from)
+					continue;
+				try[p] = (unsigned char)!from;
+				long c = plan(lw, try);
+				try[p] = (unsigned char)from;
+				if (c < pick_cost) {
+					pick_cost = c;
+					pick = p;
+				}
+			}
+			if (pick < 0)
+				break;
+			try[pick] = (unsigned char)!from;
+			cost = pick_cost;
+		}
+		if (best_cost < 0 || cost < best_cost) {
+			best_cost = cost;
+			memcpy(best, try, (size_t)n);
+		}
+	}
+	memcpy(base, best, (size_t)n);
+	free(try);
+	free(best);
+}
+
+static void build(Lower *lw, int i)
+{
+	Item *it = &lw->it[i];
+	if (it->s || it->c || !it->need)
+		return;
+	unsigned need_bits = it->need;
+	if (it->kind == IT_BASE) {
+		Node *x = lw->part[it->part];
+		it->s = need_bits & NEED_SIN ? ex_raw(EX_FN, FN_SIN, &x, 1) : NULL;
+		it->c = need_bits & NEED_COS ? ex_raw(EX_FN, FN_COS, &x, 1) : NULL;
+		return;
+	}
+	build(lw, it->a);
+	build(lw, it->b);
+	it = &lw->it[i];
+	Item *a = &lw->it[it->a], *b = &lw->it[it->b];
+	Node *m1 = ex_int(-1);
+	if (it->kind == IT_MULT && it->k == 2) {
+		/* sin 2x = 2 sin x cos x, cos 2x = 1 - 2 sin^2 x */
+		if (need_bits & NEED_SIN)
+			it->s = raw3(EX_MUL, ex_int(2), a->s, a->c);
+		if (need_bits & NEED_COS)
+			it->c = raw2(EX_ADD, ex_int(1), raw3(EX_MUL, ex_int(-2), a->s, a->s));
+		return;
+	}
+	/* sin(a + b) = sa cb + ca sb, cos(a + b) = ca cb - sa sb; b negated flips the sb terms */
+	int sign = it->kind == IT_SUM ? it->sign : 1;
+	if (need_bits & NEED_SIN)
+		it->s = raw2(EX_ADD, raw2(EX_MUL, a->s, b->c),
+		             sign > 0 ? raw2(EX_MUL, a->c, b->s) : raw3(EX_MUL, m1, a->c, b->s));
+	if (need_bits & NEED_COS)
+		it->c = raw2(EX_ADD, raw2(EX_MUL, a->c, b->c),
+		             sign > 0 ? raw3(EX_MUL, m1, a->s, b->s) : raw2(EX_MUL, a->s, b->s));
+}
+
+static Node *rewrite(Lower *lw, Node *e)
+{
+	if (e->kind == EX_NUM || e->kind == EX_SYM)
+		return e;
+	Node *r = map_get(&lw->done, (uint64_t)e->id + 1);
+	if (r)
+		return r;
+	r = NULL;
+	if (e->kind == EX_FN && (e->op == FN_SIN || e->op == FN_COS)) {
+		int i = (int)(intptr_t)map_get(&lw->args, (uint64_t)e->args[0]->id + 1) - 1;
+		Arg *g = &lw->arg[i];
+		if (g->item >= 0 && lw->it[g->item].need)
+			r = e->op == FN_SIN ? lw->it[g->item].s : lw->it[g->item].c;
+	}
+	if (!r) {
+		Node *buf[16];
+		Node **na = e->nargs > 16 ? arena_alloc(sizeof *na * (size_t)e->nargs) : buf;
+		int changed = 0;
+		for (int i = 0; i < e->nargs; i++) {
+			na[i] = rewrite(lw, e->args[i]);
+			changed |= na[i] != e->args[i];
+		}
+		r = changed ? ex_raw(e->kind, e->op, na, e->nargs) : e;
+	}
+	map_put(&lw->done, (uint64_t)e->id + 1, r);
+	return r;
+}
+
+static int by_id(const void *a, const void *b)
+{
+	const Node *x = *(Node *const *)a, *y = *(Node *const *)b;
+	return x->id < y->id ? -1 : x->id > y->id;
+}
+
+void lower_trig(Node **roots, int n, Lowered *out)
+{
+	Lower lw = {0};
+	collect(&lw, roots, n);
+	unsigned char *base = calloc((size_t)lw.npart + 1, 1);
+	if (!base)
+		fatal("out of memory");
+	choose(&lw, base);
+	plan(&lw, base);
+	for (int i = 0; i < lw.nit; i++)
+		build(&lw, i);
+	out->roots = arena_alloc(sizeof *out->roots * (size_t)(n ? n : 1));
+	for (int i = 0; i < n; i++)
+		out->roots[i] = rewrite(&lw, roots[i]);
+	/* first the parts' sin and cos, then the direct pairs, each pair adjacent */
+	out->pre = arena_alloc(sizeof *out->pre * (size_t)(2 * (lw.nit + lw.narg) + 1));
+	out->npre = 0;
+	out->calls = 0;
+	Node **sorted = arena_alloc(sizeof *sorted * (size_t)(lw.npart + 1));
+	if (lw.npart)
+		memcpy(sorted, lw.part, sizeof *sorted * (size_t)lw.npart);
+	qsort(sorted, (size_t)lw.npart, sizeof *sorted, by_id);
+	for (int p = 0; p < lw.npart; p++)      /* in symbol order */
+		for (int i = 0; i < lw.nit; i++) {
+			Item *it = &lw.it[i];
+			if (it->kind != IT_BASE || !it->need || lw.part[it->part] != sorted[p])
+				continue;
+			if (it->s)
+				out->pre[out->npre++] = it->s;
+			if (it->c)
+				out->pre[out->npre++] = it->c;
+			out->calls += (it->s != NULL) + (it->c != NULL);
+		}
+	for (int i = 0; i < lw.narg; i++) {
+		Arg *g = &lw.arg[i];
+		if (g->item >= 0 && lw.it[g->item].need)
+			continue;
+		out->calls += (g->fs != NULL) + (g->fc != NULL);
+		if (g->fs && g->fc) {
+			out->pre[out->npre++] = g->fs;
+			out->pre[out->npre++] = g->fc;
+		}
+	}
+	free(base);
+	free(lw.it);
+	free(lw.arg);
+	free(lw.part);
+	map_clear(&lw.items);
+	map_clear(&lw.args);
+	map_clear(&lw.done);
+}
+
+/* Entry j*n + i of the row-major n*n work array. */
+static void cell(Str *s, int n, int i, int j)
+{
+	str_printf(s, "M[%d]", i * n + j);
+}
+
+/* " - sum_{k < m} E_ik L_rk" with E_ik in M[k][i] and L_rk in M[r][k]; nothing when m = 0. */
+static void minus_dot(Str *s, int m, int n, int i, int r, OpCount *ops)
+{
+	if (!m)
+		return;
+	str_puts(s, m > 1 ? " - (" : " - ");
+	ops->adds++;
+	for (int k = 0; k < m; k++) {
+		if (k) {
+			str_puts(s, " + ");
+			ops->adds++;
+		}
+		cell(s, n, k, i);
+		str_putc(s, '*');
+		cell(s, n, r, k);
+		ops->muls++;
+	}
+	if (m > 1)
+		str_putc(s, ')');
+}
+
+/*
+ * M qdd = F by L D L', unrolled, in place: on entry M holds the mass matrix (its lower triangle is
+ * read) and qdd holds F.  Row by row, E = L D goes to the strict upper triangle, L to the strict
+ * lower one and 1/D to the diagonal; a pivot that is not positive (or NaN) returns its 1-based
+ * index.  Then L y = F, x = D^-1 y - L' x.
+ */
+void lower_ldlt(Str *s, int n, const RealType *rt, OpCount *ops)
+{
+	for (int i = 0; i < n; i++) {
+		for (int j = 0; j < i; j++) {
+			/* E_ij = A_ij - sum_{k<j} E_ik L_jk */
+			str_puts(s, "\t");
+			cell(s, n, j, i);
+			str_puts(s, " = ");
+			cell(s, n, i, j);
+			minus_dot(s, j, n, i, j, ops);
+			str_puts(s, ";\n");
+		}
+		for (int j = 0; j < i; j++) {
+			str_puts(s, "\t");
+			cell(s, n, i, j);
+			str_puts(s, " = ");
+			cell(s, n, j, i);
+			str_putc(s, '*');
+			cell(s, n, j, j);
+			str_puts(s, ";\n");
+			ops->muls++;
+		}
+		str_printf(s, "\tconst %s d%d = ", rt->real, i);
+		cell(s, n, i, i);
+		minus_dot(s, i, n, i, i, ops);
+		str_printf(s, ";\n\tif (!(d%d > 0))\n\t\treturn %d;\n\t", i, i + 1);
+		cell(s, n, i, i);
+		str_puts(s, " = ");
+		str_real(s, 1.0, rt->suffix[0] == 'f');
+		str_printf(s, "/d%d;\n", i);
+		ops->divs++;
+	}
+	for (int i = 1; i < n; i++) {
+		str_printf(s, "\tqdd[%d] -= ", i);
+		for (int k = 0; k < i; k++) {
+			if (k) {
+				str_puts(s, " + ");
+				ops->adds++;
+			}
+			cell(s, n, i, k);
+			str_printf(s, "*qdd[%d]", k);
+			ops->muls++;
+		}
+		str_puts(s, ";\n");
+		ops->adds++;
+	}
+	for (int i = n - 1; i >= 0; i--) {
+		str_printf(s, "\tqdd[%d] = qdd[%d]*", i, i);
+		cell(s, n, i, i);
+		ops->muls++;
+		for (int k = i + 1; k < n; k++) {
+			str_puts(s, k > i + 1 ? " + " : n - i > 2 ? " - (" : " - ");
+			ops->adds++;
+			cell(s, n, k, i);
+			str_printf(s, "*qdd[%d]", k);
+			ops->muls++;
+		}
+		str_puts(s, n - i > 2 ? ");\n" : ";\n");
+	}
+}
