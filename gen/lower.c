@@ -439,14 +439,8 @@ void lower_trig(Node **roots, int n, Lowered *out)
 	map_clear(&lw.done);
 }
 
-/* Entry j*n + i of the row-major n*n work array. */
-static void cell(Str *s, int n, int i, int j)
-{
-	str_printf(s, "M[%d]", i * n + j);
-}
-
-/* " - sum_{k < m} E_ik L_rk" with E_ik in M[k][i] and L_rk in M[r][k]; nothing when m = 0. */
-static void minus_dot(Str *s, int m, int n, int i, int r, OpCount *ops)
+/* " - sum_{k < m} x_k y_k" for x_k = e{i}_{k} (of row i) and y_k = l{r}_{k}, or nothing. */
+static void minus_dot(Str *s, int m, int i, int r, OpCount *ops)
 {
 	if (!m)
 		return;
@@ -457,9 +451,7 @@ static void minus_dot(Str *s, int m, int n, int i, int r, OpCount *ops)
 			str_puts(s, " + ");
 			ops->adds++;
 		}
-		cell(s, n, k, i);
-		str_putc(s, '*');
-		cell(s, n, r, k);
+		str_printf(s, "e%d_%d*l%d_%d", i, k, r, k);
 		ops->muls++;
 	}
 	if (m > 1)
@@ -467,68 +459,50 @@ static void minus_dot(Str *s, int m, int n, int i, int r, OpCount *ops)
 }
 
 /*
- * M qdd = F by L D L', unrolled, in place: on entry M holds the mass matrix (its lower triangle is
- * read) and qdd holds F.  Row by row, E = L D goes to the strict upper triangle, L to the strict
- * lower one and 1/D to the diagonal; a pivot that is not positive (or NaN) returns its 1-based
- * index.  Then L y = F, x = D^-1 y - L' x.
+ * M qdd = F by L D L', unrolled into named values: on entry M (the caller's work array) holds the
+ * mass matrix, of which the lower triangle is read once, and qdd holds F.  Row i: e_ij = (L D)_ij
+ * = A_ij - sum_{k<j} e_ik l_jk, l_ij = e_ij / D_j, D_i = A_ii - sum_{k<i} e_ik l_ik; a pivot that
+ * is not positive (or NaN) returns its 1-based index.  Then L y = F, x = D^-1 y - L' x.
  */
 void lower_ldlt(Str *s, int n, const RealType *rt, OpCount *ops)
 {
+	const char *r = rt->real;
 	for (int i = 0; i < n; i++) {
 		for (int j = 0; j < i; j++) {
-			/* E_ij = A_ij - sum_{k<j} E_ik L_jk */
-			str_puts(s, "\t");
-			cell(s, n, j, i);
-			str_puts(s, " = ");
-			cell(s, n, i, j);
-			minus_dot(s, j, n, i, j, ops);
+			str_printf(s, "\tconst %s e%d_%d = M[%d]", r, i, j, i * n + j);
+			minus_dot(s, j, i, j, ops);
 			str_puts(s, ";\n");
 		}
 		for (int j = 0; j < i; j++) {
-			str_puts(s, "\t");
-			cell(s, n, i, j);
-			str_puts(s, " = ");
-			cell(s, n, j, i);
-			str_putc(s, '*');
-			cell(s, n, j, j);
-			str_puts(s, ";\n");
+			str_printf(s, "\tconst %s l%d_%d = e%d_%d*r%d;\n", r, i, j, i, j, j);
 			ops->muls++;
 		}
-		str_printf(s, "\tconst %s d%d = ", rt->real, i);
-		cell(s, n, i, i);
-		minus_dot(s, i, n, i, i, ops);
-		str_printf(s, ";\n\tif (!(d%d > 0))\n\t\treturn %d;\n\t", i, i + 1);
-		cell(s, n, i, i);
-		str_puts(s, " = ");
+		str_printf(s, "\tconst %s d%d = M[%d]", r, i, i * n + i);
+		minus_dot(s, i, i, i, ops);
+		str_printf(s, ";\n\tif (!(d%d > 0))\n\t\treturn %d;\n\tconst %s r%d = ", i, i + 1, r, i);
 		str_real(s, 1.0, rt->suffix[0] == 'f');
 		str_printf(s, "/d%d;\n", i);
 		ops->divs++;
 	}
-	for (int i = 1; i < n; i++) {
-		str_printf(s, "\tqdd[%d] -= ", i);
+	for (int i = 0; i < n; i++) {
+		str_printf(s, "\tconst %s y%d = qdd[%d]", r, i, i);
 		for (int k = 0; k < i; k++) {
-			if (k) {
-				str_puts(s, " + ");
-				ops->adds++;
-			}
-			cell(s, n, i, k);
-			str_printf(s, "*qdd[%d]", k);
+			str_printf(s, "%sl%d_%d*y%d", k ? " + " : i > 1 ? " - (" : " - ", i, k, k);
+			ops->adds++;
 			ops->muls++;
 		}
-		str_puts(s, ";\n");
-		ops->adds++;
+		str_puts(s, i > 1 ? ");\n" : ";\n");
 	}
 	for (int i = n - 1; i >= 0; i--) {
-		str_printf(s, "\tqdd[%d] = qdd[%d]*", i, i);
-		cell(s, n, i, i);
+		str_printf(s, "\tconst %s x%d = y%d*r%d", r, i, i, i);
 		ops->muls++;
 		for (int k = i + 1; k < n; k++) {
-			str_puts(s, k > i + 1 ? " + " : n - i > 2 ? " - (" : " - ");
+			str_printf(s, "%sl%d_%d*x%d", k > i + 1 ? " + " : n - i > 2 ? " - (" : " - ", k, i, k);
 			ops->adds++;
-			cell(s, n, k, i);
-			str_printf(s, "*qdd[%d]", k);
 			ops->muls++;
 		}
 		str_puts(s, n - i > 2 ? ");\n" : ";\n");
 	}
+	for (int i = 0; i < n; i++)
+		str_printf(s, "\tqdd[%d] = x%d;\n", i, i);
 }

@@ -47,15 +47,18 @@ int cartpole_tmt_accel(const double *q, const double *qd, const double *p,
 	const double d0 = M[0];
 	if (!(d0 > 0))
 		return 1;
-	M[0] = 1.0/d0;
-	M[1] = M[2];
-	M[2] = M[1]*M[0];
-	const double d1 = M[3] - M[1]*M[2];
+	const double r0 = 1.0/d0;
+	const double e1_0 = M[2];
+	const double l1_0 = e1_0*r0;
+	const double d1 = M[3] - e1_0*l1_0;
 	if (!(d1 > 0))
 		return 2;
-	M[3] = 1.0/d1;
-	qdd[1] -= M[2]*qdd[0];
-	qdd[1] = qdd[1]*M[3];
-	qdd[0] = qdd[0]*M[0] - M[2]*qdd[1];
+	const double r1 = 1.0/d1;
+	const double y0 = qdd[0];
+	const double y1 = qdd[1] - l1_0*y0;
+	const double x1 = y1*r1;
+	const double x0 = y0*r0 - l1_0*x1;
+	qdd[0] = x0;
+	qdd[1] = x1;
 	return 0;
 }

@@ -131,37 +131,42 @@ int chain4_tmt_accel(const double *q, const double *qd, const double *p,
 	const double d0 = M[0];
 	if (!(d0 > 0))
 		return 1;
-	M[0] = 1.0/d0;
-	M[1] = M[4];
-	M[4] = M[1]*M[0];
-	const double d1 = M[5] - M[1]*M[4];
+	const double r0 = 1.0/d0;
+	const double e1_0 = M[4];
+	const double l1_0 = e1_0*r0;
+	const double d1 = M[5] - e1_0*l1_0;
 	if (!(d1 > 0))
 		return 2;
-	M[5] = 1.0/d1;
-	M[2] = M[8];
-	M[6] = M[9] - M[2]*M[4];
-	M[8] = M[2]*M[0];
-	M[9] = M[6]*M[5];
-	const double d2 = M[10] - (M[2]*M[8] + M[6]*M[9]);
+	const double r1 = 1.0/d1;
+	const double e2_0 = M[8];
+	const double e2_1 = M[9] - e2_0*l1_0;
+	const double l2_0 = e2_0*r0;
+	const double l2_1 = e2_1*r1;
+	const double d2 = M[10] - (e2_0*l2_0 + e2_1*l2_1);
 	if (!(d2 > 0))
 		return 3;
-	M[10] = 1.0/d2;
-	M[3] = M[12];
-	M[7] = M[13] - M[3]*M[4];
-	M[11] = M[14] - (M[3]*M[8] + M[7]*M[9]);
-	M[12] = M[3]*M[0];
-	M[13] = M[7]*M[5];
-	M[14] = M[11]*M[10];
-	const double d3 = M[15] - (M[3]*M[12] + M[7]*M[13] + M[11]*M[14]);
+	const double r2 = 1.0/d2;
+	const double e3_0 = M[12];
+	const double e3_1 = M[13] - e3_0*l1_0;
+	const double e3_2 = M[14] - (e3_0*l2_0 + e3_1*l2_1);
+	const double l3_0 = e3_0*r0;
+	const double l3_1 = e3_1*r1;
+	const double l3_2 = e3_2*r2;
+	const double d3 = M[15] - (e3_0*l3_0 + e3_1*l3_1 + e3_2*l3_2);
 	if (!(d3 > 0))
 		return 4;
-	M[15] = 1.0/d3;
-	qdd[1] -= M[4]*qdd[0];
-	qdd[2] -= M[8]*qdd[0] + M[9]*qdd[1];
-	qdd[3] -= M[12]*qdd[0] + M[13]*qdd[1] + M[14]*qdd[2];
-	qdd[3] = qdd[3]*M[15];
-	qdd[2] = qdd[2]*M[10] - M[14]*qdd[3];
-	qdd[1] = qdd[1]*M[5] - (M[9]*qdd[2] + M[13]*qdd[3]);
-	qdd[0] = qdd[0]*M[0] - (M[4]*qdd[1] + M[8]*qdd[2] + M[12]*qdd[3]);
+	const double r3 = 1.0/d3;
+	const double y0 = qdd[0];
+	const double y1 = qdd[1] - l1_0*y0;
+	const double y2 = qdd[2] - (l2_0*y0 + l2_1*y1);
+	const double y3 = qdd[3] - (l3_0*y0 + l3_1*y1 + l3_2*y2);
+	const double x3 = y3*r3;
+	const double x2 = y2*r2 - l3_2*x3;
+	const double x1 = y1*r1 - (l2_1*x2 + l3_1*x3);
+	const double x0 = y0*r0 - (l1_0*x1 + l2_0*x2 + l3_0*x3);
+	qdd[0] = x0;
+	qdd[1] = x1;
+	qdd[2] = x2;
+	qdd[3] = x3;
 	return 0;
 }

@@ -40,7 +40,9 @@ int pendulum_tmt_accel(const double *q, const double *qd, const double *p,
 	const double d0 = M[0];
 	if (!(d0 > 0))
 		return 1;
-	M[0] = 1.0/d0;
-	qdd[0] = qdd[0]*M[0];
+	const double r0 = 1.0/d0;
+	const double y0 = qdd[0];
+	const double x0 = y0*r0;
+	qdd[0] = x0;
 	return 0;
 }
