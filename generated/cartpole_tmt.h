@@ -36,10 +36,10 @@ void cartpole_tmt_forces(const double *q, const double *qd, const double *p,
 void cartpole_tmt_dynamics(const double *q, const double *qd, const double *p,
         const double *u, double *M, double *F);
 
-/* qdd = M^-1 F (NQ values) by an unrolled L D L' factorisation: no square root, no allocation,
- * no static state.  work: ACCEL_WORK reals owned by the caller, overwritten (on return it holds
- * L below the diagonal, 1/D on it).  Returns 0, or k >= 1 when the k-th pivot D_k is not positive
- * (M is not positive definite, or not finite): qdd is then not the solution. */
+/* qdd = M^-1 F (NQ values): M and F by dynamics, then an unrolled L D L' factorisation and solve:
+ * no square root, no allocation, no static state.  work: ACCEL_WORK reals owned by the caller;
+ * M is written there (and left there).  Returns 0, or k >= 1 when the k-th pivot D_k is not
+ * positive (M is not positive definite, or not finite): qdd then holds F, not the solution. */
 int cartpole_tmt_accel(const double *q, const double *qd, const double *p,
         const double *u, double *qdd, double *work);
 

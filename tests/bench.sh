@@ -1,6 +1,12 @@
 #!/bin/sh
 # bench.sh: generation time (both derivations, canonical form, cross-check, emission) against the
-# targets, and the operation counts of the emitted code, per model.
+# targets, the operation counts of the emitted code per model; the emitted code at run time (ns
+# per call of dynamics, mass + forces and accel for the biped and 10-, 20- and 50-link chains)
+# against SymPy's KanesMethod + cse for the same chains (tests/bench/sympy_peer.py, when python3
+# with SymPy is installed; its files are kept in build/bench/peer and reused), sin/cos calls,
+# operators and cc -O2 compile time per file; and the firmware loop's size on a Cortex-M4.
+# Times are thread CPU time, so that other work on the machine counts little; nothing else
+# depends on them.  BENCH_SYMPY_MAX: seconds SymPy may take for one chain (default 600).
 set -u
 B=${B:-build}
 D=$B/bench
@@ -42,6 +48,80 @@ echo "operations of the emitted code"
 for m in models/*.model "$D/chain20.model" "$D/chain50.model"; do ops "$m"; done
 
 echo
+echo "emitted code at run time (gcc -O2; ns per call; SymPy: KanesMethod + cse + ccode, accel = its"
+echo "mass + forcing then a plain loop L D L' solve; calls: sin and cos in the text; ops: + - * / in"
+echo "the text; compile: cc -O2 CPU seconds of the whole file)"
+S=$D/speed
+mkdir -p "$S" "$D/peer"
+if python3 -c 'import sympy' 2>/dev/null; then peer=1; else
+	peer=0; echo "  SymPy column skipped: python3 with sympy not installed"; fi
+cpu() { # command...: its user + system CPU seconds
+	/usr/bin/time -f '%U %S' -o "$S/time" "$@" >/dev/null 2>&1 || { echo fail; return; }
+	awk '{ printf "%.2f", $1 + $2 }' "$S/time"
+}
+fn_text() { # file function: the function's text
+	awk -v f="_$2(" 'index($0, f) && /^(void|int)/ { on = 1 } on && /^}/ { on = 0 } on' "$1"
+}
+calls() { grep -oE '(^|[^a-z_])(sin|cos)\(' | wc -l | tr -d ' '; }
+opers() { grep -E '^	' | sed 's/^[^=]*=//' | tr -cd '+*/-' | wc -c | tr -d ' '; }
+printf '  %-8s %9s %9s %9s %9s %9s   %-17s %-13s %-11s %s\n' model dynamics "mass+frc" accel \
+	"sym m+f" "sym acc" "calls dyn/m+f/sym" "ops dyn/sym" "compile/sym" verdict
+for m in models/biped.model 10 20 50; do
+	case $m in
+	*.model) n=$(basename "$m" .model); f=$m ;;
+	*) n=chain$m; f=$S/$n.model; sh tests/chain_model.sh "$m" >"$f" ;;
+	esac
+	N=$(echo "$n" | tr 'a-z' 'A-Z')
+	"$B/eomgen" "$f" -o "$S" || continue
+	c=$S/${n}_lagrange.c
+	ct=$(cpu cc -O2 -c "$c" -o "$S/$n.o")
+	pc=$D/peer/$n.c
+	have=0
+	if [ $peer = 1 ] && [ "$n" != biped ]; then
+		if [ ! -s "$pc" ] || [ "$pc" -ot tests/bench/sympy_peer.py ]; then
+			timeout "${BENCH_SYMPY_MAX:-600}" python3 tests/bench/sympy_peer.py "${n#chain}" "$pc.tmp" >"$S/sympy.log" 2>&1 &&
+				mv "$pc.tmp" "$pc" || { rm -f "$pc" "$pc.tmp"; echo "  $n: SymPy did not finish in ${BENCH_SYMPY_MAX:-600} s"; }
+		fi
+		[ -s "$pc" ] && have=1
+	fi
+	if [ $have = 1 ]; then
+		pt=$(cpu cc -O2 -c "$pc" -o "$S/$n.peer.o")
+		cc -O2 -DMODEL="$n" -DMODEL_UPPER="$N" -DPEER -include "$S/${n}_lagrange.h" \
+			tests/bench/harness.c "$S/$n.o" "$S/$n.peer.o" -lm -o "$S/h_$n" || continue
+		pcalls=$(calls <"$pc")
+		pops=$(opers <"$pc")
+	else
+		pt=-; pcalls=-; pops=-
+		cc -O2 -DMODEL="$n" -DMODEL_UPPER="$N" -include "$S/${n}_lagrange.h" \
+			tests/bench/harness.c "$S/$n.o" -lm -o "$S/h_$n" || continue
+	fi
+	set -- $("$S/h_$n")
+	dc=$(fn_text "$c" dynamics | calls)
+	mc=$(( $(fn_text "$c" mass | calls) + $(fn_text "$c" forces | calls) ))
+	dops=$(fn_text "$c" dynamics | opers)
+	verdict=$(awk -v d="$1" -v mf="$2" -v a="$3" -v pm="$4" -v pa="$5" -v ct="$ct" -v pt="$pt" \
+		-v n="$n" -v calls="$dc" 'BEGIN {
+		v = ""
+		if (n == "chain20" && calls > 40) v = v " calls>40"
+		if (n == "biped" && calls > 4) v = v " calls>4"
+		if (pm != "-") {
+			if (pm / d < 1.5) v = v " dyn<1.5x"
+			if (mf > pm) v = v " m+f>sympy"
+			if (pa / a < 1.5) v = v " accel<1.5x"
+			if (ct >= pt) v = v " compile"
+			printf "%.1fx/%.1fx/%.1fx%s", pm / d, pm / mf, pa / a, v == "" ? " ok" : v
+		} else {
+			if (n ~ /chain50/ && ct >= 5) v = v " compile>=5s"
+			printf "%s", v == "" ? "ok" : v
+		}
+	}')
+	printf '  %-8s %9s %9s %9s %9s %9s   %-17s %-13s %-11s %s\n' "$n" "$1" "$2" "$3" "$4" "$5" \
+		"$dc/$mc/$pcalls" "$dops/$pops" "$ct/$pt" "$verdict"
+	[ "$6" = - ] || awk -v d="$6" 'BEGIN { if (d > 1e-9) print "  (the peer differs from eomgen by " d ")" }'
+done
+echo "  verdict: SymPy's mass+forcing over dynamics, over mass+forces, SymPy's accel over accel"
+
+echo
 echo "firmware loop (runtime/firmware/fw_step.c with the biped) for a Cortex-M4, -O2"
 if command -v arm-none-eabi-gcc >/dev/null 2>&1; then
 	M4="-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16"
@@ -51,11 +131,10 @@ if command -v arm-none-eabi-gcc >/dev/null 2>&1; then
 		"$B/eomgen" --real $real models/biped.model -o "$d" >/dev/null
 		(cd "$d" && arm-none-eabi-gcc -std=c99 -O2 $M4 -fstack-usage -I. -c "$OLDPWD/runtime/firmware/fw_step.c" biped_lagrange.c) || continue
 		set -- $(arm-none-eabi-size "$d/fw_step.o" "$d/biped_lagrange.o" | awk 'NR > 1 { t += $1; dd += $2; b += $3 } END { print t, dd, b }')
-		# the deepest call chain: fw_step -> accel -> the larger of mass and forces
+		# the deepest call chain: fw_step -> deriv -> accel -> dynamics
 		stack=$(awk -F'\t' '{ split($1, a, ":"); s[a[4]] = $2 }
-			END { m = s["biped_lagrange_mass"]; f = s["biped_lagrange_forces"];
-			      print s["fw_step"] + s["accel"] + (m > f ? m : f) }' "$d"/*.su)
-		printf '  %-6s .text %5d  .data %d  .bss %d   worst stack %d bytes (fw_step + accel + forces)\n' \
+			END { print s["fw_step"] + s["deriv"] + s["biped_lagrange_accel"] + s["biped_lagrange_dynamics"] }' "$d"/*.su)
+		printf '  %-6s .text %5d  .data %d  .bss %d   worst stack %d bytes (fw_step + deriv + accel + dynamics)\n' \
 			"$real" "$1" "$2" "$3" "$stack"
 	done
 else

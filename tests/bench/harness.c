@@ -4,9 +4,10 @@
  *
  * Built with -DMODEL=name -DMODEL_UPPER=NAME, the model's Lagrange header forced in, and linked
  * with its file (and peer.c): each function lives in its own file, so nothing is hoisted out of
- * the timing loops.  Prints one line:  dynamics mass+forces accel peer-mass+forces peer-accel
- * (ns of thread CPU time per call, the best of 7 runs over 8 states, so that other work on the machine counts little; "-" without a peer) and the largest relative
- * difference between the peer's M, F and ours, which must be rounding.
+ * the timing loops.  Prints one line: dynamics, mass+forces, accel, the peer's mass+forces and
+ * the peer's accel (its mass and forcing, then a plain loop L D L' solve) in ns of thread CPU time
+ * per call over 8 states, the best of 7 rounds in which the functions take turns ("-" without a
+ * peer), and the largest relative difference between the peer's M, F and ours (rounding).
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -87,26 +88,37 @@ static void run(int what, int s)
 	sink += M[NQ * NQ - 1] + F[NQ - 1];
 }
 
-static double ns_per_call(int what)
+/* Calls of one function per run: about 20 ms of it. */
+static long calibrate(int what)
 {
 	long n = 64;
-	for (;;) {      /* calibrate: about 20 ms a run */
+	for (;;) {
 		double t0 = now();
 		for (long i = 0; i < n; i++)
 			run(what, (int)(i % STATES));
 		if (now() - t0 > 0.02)
-			break;
+			return n;
 		n *= 2;
 	}
-	double best = 1e30;
-	for (int r = 0; r < 7; r++) {
-		double t0 = now();
-		for (long i = 0; i < n; i++)
-			run(what, (int)(i % STATES));
-		double t = (now() - t0) / (double)n;
-		best = t < best ? t : best;
+}
+
+/* The best of 7 rounds, the functions taking turns in each, so that a slow moment of the
+ * machine spoils one round of each rather than every run of one. */
+static void measure(int nwhat, double *ns)
+{
+	long calls[5];
+	for (int w = 0; w < nwhat; w++) {
+		calls[w] = calibrate(w);
+		ns[w] = 1e30;
 	}
-	return best * 1e9;
+	for (int r = 0; r < 7; r++)
+		for (int w = 0; w < nwhat; w++) {
+			double t0 = now();
+			for (long i = 0; i < calls[w]; i++)
+				run(w, (int)(i % STATES));
+			double t = (now() - t0) / (double)calls[w] * 1e9;
+			ns[w] = t < ns[w] ? t : ns[w];
+		}
 }
 
 int main(void)
@@ -136,11 +148,14 @@ int main(void)
 			diff = fmax(diff, fabs(F[i] - F2[i]) / scale);
 	}
 #endif
-	printf("%.0f %.0f %.0f", ns_per_call(0), ns_per_call(1), ns_per_call(2));
+	double ns[5];
 #ifdef PEER
-	printf(" %.0f %.0f %.2g\n", ns_per_call(3), ns_per_call(4), diff);
+	measure(5, ns);
+	printf("%.0f %.0f %.0f %.0f %.0f %.2g\n", ns[0], ns[1], ns[2], ns[3], ns[4], diff);
 #else
-	printf(" - - -\n");
+	measure(3, ns);
+	printf("%.0f %.0f %.0f - - -\n", ns[0], ns[1], ns[2]);
+	(void)diff;
 #endif
 	return 0;
 }
