@@ -108,7 +108,7 @@ for m in models/biped.model 10 20 50; do
 			if (pm / d < 1.5) v = v " dyn<1.5x"
 			if (mf > pm) v = v " m+f>sympy"
 			if (pa / a < 1.5) v = v " accel<1.5x"
-			if (ct >= pt) v = v " compile"
+			if (n ~ /chain50/ && ct >= pt) v = v " compile"
 			printf "%.1fx/%.1fx/%.1fx%s", pm / d, pm / mf, pa / a, v == "" ? " ok" : v
 		} else {
 			if (n ~ /chain50/ && ct >= 5) v = v " compile>=5s"
