@@ -76,11 +76,14 @@ typedef struct {
 	size_t len, cap;
 } Str;
 
-/* 64-bit keys to non-NULL pointers; malloc'ed, emptied by map_clear. */
+/* 64-bit keys to non-NULL pointers.  Storage is malloc'ed and emptied by map_clear (a module's
+ * memo, reset by the pipeline), or, with in_scratch set, taken from the scratch arena (a
+ * phase's temporary table, gone with its scratch mark). */
 typedef struct {
 	uint64_t *key;
 	void **val;
 	uint32_t cap, count;
+	int in_scratch;
 } Map;
 
 void *map_get(const Map *m, uint64_t key);
@@ -375,6 +378,23 @@ void cse_function(Str *code, Node **roots, int n, const char *outname, const cha
                   const RealType *rt, OpCount *ops);
 void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealType *rt,
               OpCount *ops);
+/* The same for roots going to several arrays, after nodes scheduled first (see cse.c). */
+void cse_emit_parts(Str *code, Node **pre, int npre, Node **roots, const int *counts,
+                    const char *const *names, int nparts, const char *fname,
+                    const RealType *rt, OpCount *ops);
+
+/* ---- lower.c: rewrites for emission only (after the cross-check) ---- */
+
+typedef struct {
+	Node **roots;       /* the function's roots, sin and cos lowered; not canonical */
+	Node **pre;         /* sin and cos to schedule first, in pairs of one argument */
+	int npre;
+	int calls;          /* sin and cos calls left */
+} Lowered;
+
+void lower_trig(Node **roots, int n, Lowered *out);
+/* The unrolled L D L' solve of M qdd = F in place: M (work) holds M, qdd holds F on entry. */
+void lower_ldlt(Str *code, int n, const RealType *rt, OpCount *ops);
 
 /* ---- emit.c: files through templates ---- */
 

@@ -373,16 +373,20 @@ static uint32_t hash64(uint64_t k)
 
 void map_clear(Map *m)
 {
-	free(m->key);
-	free(m->val);
+	int in_scratch = m->in_scratch;
+	if (!in_scratch) {
+		free(m->key);
+		free(m->val);
+	}
 	memset(m, 0, sizeof *m);
+	m->in_scratch = in_scratch;
 }
 
 static void map_grow(Map *m)
 {
 	uint32_t ncap = m->cap ? m->cap * 2 : 1u << 12;
-	uint64_t *nk = calloc(ncap, sizeof *nk);
-	void **nv = calloc(ncap, sizeof *nv);
+	uint64_t *nk = m->in_scratch ? scratch_alloc(ncap * sizeof *nk) : calloc(ncap, sizeof *nk);
+	void **nv = m->in_scratch ? scratch_alloc(ncap * sizeof *nv) : calloc(ncap, sizeof *nv);
 	if (!nk || !nv)
 		fatal("out of memory");
 	for (uint32_t i = 0; i < m->cap; i++) {
@@ -394,8 +398,10 @@ static void map_grow(Map *m)
 		nk[j] = m->key[i];
 		nv[j] = m->val[i];
 	}
-	free(m->key);
-	free(m->val);
+	if (!m->in_scratch) {
+		free(m->key);
+		free(m->val);
+	}
 	m->key = nk;
 	m->val = nv;
 	m->cap = ncap;

@@ -37,29 +37,136 @@ void chain4_tmt_mass(const double *q, const double *p, double *M)
 	M[15] = 0.3333333333333333*t0;
 }
 
-/* forces: 18 additions, 47 multiplications, 0 divisions, 10 function calls */
+/* forces: 18 additions, 59 multiplications, 0 divisions, 8 function calls */
 void chain4_tmt_forces(const double *q, const double *qd, const double *p,
         const double *u, double *F)
 {
 	(void)u;
-	const double t0 = p[0]*p[1]*p[2];
-	const double t1 = sin(q[0]);
-	const double t2 = p[0]*p[0];
-	const double t3 = qd[1]*qd[1]*t2*p[1];
-	const double t4 = sin(q[0] - q[1]);
-	const double t5 = qd[2]*qd[2]*t2*p[1];
-	const double t6 = sin(q[0] - q[2]);
-	const double t7 = qd[3]*qd[3]*t2*p[1];
-	const double t8 = sin(q[0] - q[3]);
-	const double t9 = sin(q[1]);
-	const double t10 = qd[0]*qd[0]*t2*p[1];
-	const double t11 = sin(q[1] - q[2]);
-	const double t12 = sin(q[1] - q[3]);
-	const double t13 = sin(q[2]);
-	const double t14 = sin(q[2] - q[3]);
-	const double t15 = sin(q[3]);
-	F[0] = -3.5*t0*t1 - 2.5*t3*t4 - 1.5*t5*t6 - 0.5*t7*t8;
-	F[1] = -2.5*t0*t9 + 2.5*t10*t4 - 1.5*t5*t11 - 0.5*t7*t12;
-	F[2] = -1.5*t0*t13 + 1.5*t10*t6 + 1.5*t3*t11 - 0.5*t7*t14;
-	F[3] = -0.5*t0*t15 + 0.5*t10*t8 + 0.5*t3*t12 + 0.5*t5*t14;
+	const double t0 = sin(q[0]);
+	const double t1 = cos(q[0]);
+	const double t2 = sin(q[1]);
+	const double t3 = cos(q[1]);
+	const double t4 = sin(q[2]);
+	const double t5 = cos(q[2]);
+	const double t6 = sin(q[3]);
+	const double t7 = cos(q[3]);
+	const double t8 = p[0]*p[1]*p[2];
+	const double t9 = p[0]*p[0];
+	const double t10 = qd[1]*qd[1]*t9*p[1];
+	const double t11 = t0*t3 - t1*t2;
+	const double t12 = qd[2]*qd[2]*t9*p[1];
+	const double t13 = t0*t5 - t1*t4;
+	const double t14 = qd[3]*qd[3]*t9*p[1];
+	const double t15 = t0*t7 - t1*t6;
+	const double t16 = qd[0]*qd[0]*t9*p[1];
+	const double t17 = t2*t5 - t3*t4;
+	const double t18 = t2*t7 - t3*t6;
+	const double t19 = t4*t7 - t5*t6;
+	F[0] = -3.5*t8*t0 - 2.5*t10*t11 - 1.5*t12*t13 - 0.5*t14*t15;
+	F[1] = -2.5*t8*t2 + 2.5*t16*t11 - 1.5*t12*t17 - 0.5*t14*t18;
+	F[2] = -1.5*t8*t4 + 1.5*t16*t13 + 1.5*t10*t17 - 0.5*t14*t19;
+	F[3] = -0.5*t8*t6 + 0.5*t16*t15 + 0.5*t10*t18 + 0.5*t12*t19;
+}
+
+/* mass matrix and forces: 24 additions, 88 multiplications, 0 divisions, 8 function calls */
+void chain4_tmt_dynamics(const double *q, const double *qd, const double *p,
+        const double *u, double *M, double *F)
+{
+	(void)u;
+	const double t0 = sin(q[0]);
+	const double t1 = cos(q[0]);
+	const double t2 = sin(q[1]);
+	const double t3 = cos(q[1]);
+	const double t4 = sin(q[2]);
+	const double t5 = cos(q[2]);
+	const double t6 = sin(q[3]);
+	const double t7 = cos(q[3]);
+	const double t8 = p[0]*p[0];
+	const double t9 = t8*p[1];
+	const double t10 = 2.5*t9*(t1*t3 + t0*t2);
+	const double t11 = 1.5*t9*(t1*t5 + t0*t4);
+	const double t12 = 0.5*t9*(t1*t7 + t0*t6);
+	const double t13 = 1.5*t9*(t3*t5 + t2*t4);
+	const double t14 = 0.5*t9*(t3*t7 + t2*t6);
+	const double t15 = 0.5*t9*(t5*t7 + t4*t6);
+	const double t16 = p[0]*p[1]*p[2];
+	const double t17 = qd[1]*qd[1]*t8*p[1];
+	const double t18 = t0*t3 - t1*t2;
+	const double t19 = qd[2]*qd[2]*t8*p[1];
+	const double t20 = t0*t5 - t1*t4;
+	const double t21 = qd[3]*qd[3]*t8*p[1];
+	const double t22 = t0*t7 - t1*t6;
+	const double t23 = qd[0]*qd[0]*t8*p[1];
+	const double t24 = t2*t5 - t3*t4;
+	const double t25 = t2*t7 - t3*t6;
+	const double t26 = t4*t7 - t5*t6;
+	M[0] = 3.3333333333333335*t9;
+	M[1] = t10;
+	M[2] = t11;
+	M[3] = t12;
+	M[4] = t10;
+	M[5] = 2.3333333333333335*t9;
+	M[6] = t13;
+	M[7] = t14;
+	M[8] = t11;
+	M[9] = t13;
+	M[10] = 1.3333333333333333*t9;
+	M[11] = t15;
+	M[12] = t12;
+	M[13] = t14;
+	M[14] = t15;
+	M[15] = 0.3333333333333333*t9;
+	F[0] = -3.5*t16*t0 - 2.5*t17*t18 - 1.5*t19*t20 - 0.5*t21*t22;
+	F[1] = -2.5*t16*t2 + 2.5*t23*t18 - 1.5*t19*t24 - 0.5*t21*t25;
+	F[2] = -1.5*t16*t4 + 1.5*t23*t20 + 1.5*t17*t24 - 0.5*t21*t26;
+	F[3] = -0.5*t16*t6 + 0.5*t23*t22 + 0.5*t17*t25 + 0.5*t19*t26;
+}
+
+/* the L D L' solve after dynamics: 22 additions, 32 multiplications, 4 divisions, 0 function calls */
+int chain4_tmt_accel(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	double *M = work;
+	chain4_tmt_dynamics(q, qd, p, u, M, qdd);
+	const double d0 = M[0];
+	if (!(d0 > 0))
+		return 1;
+	const double r0 = 1.0/d0;
+	const double e1_0 = M[4];
+	const double l1_0 = e1_0*r0;
+	const double d1 = M[5] - e1_0*l1_0;
+	if (!(d1 > 0))
+		return 2;
+	const double r1 = 1.0/d1;
+	const double e2_0 = M[8];
+	const double e2_1 = M[9] - e2_0*l1_0;
+	const double l2_0 = e2_0*r0;
+	const double l2_1 = e2_1*r1;
+	const double d2 = M[10] - (e2_0*l2_0 + e2_1*l2_1);
+	if (!(d2 > 0))
+		return 3;
+	const double r2 = 1.0/d2;
+	const double e3_0 = M[12];
+	const double e3_1 = M[13] - e3_0*l1_0;
+	const double e3_2 = M[14] - (e3_0*l2_0 + e3_1*l2_1);
+	const double l3_0 = e3_0*r0;
+	const double l3_1 = e3_1*r1;
+	const double l3_2 = e3_2*r2;
+	const double d3 = M[15] - (e3_0*l3_0 + e3_1*l3_1 + e3_2*l3_2);
+	if (!(d3 > 0))
+		return 4;
+	const double r3 = 1.0/d3;
+	const double y0 = qdd[0];
+	const double y1 = qdd[1] - l1_0*y0;
+	const double y2 = qdd[2] - (l2_0*y0 + l2_1*y1);
+	const double y3 = qdd[3] - (l3_0*y0 + l3_1*y1 + l3_2*y2);
+	const double x3 = y3*r3;
+	const double x2 = y2*r2 - l3_2*x3;
+	const double x1 = y1*r1 - (l2_1*x2 + l3_1*x3);
+	const double x0 = y0*r0 - (l1_0*x1 + l2_0*x2 + l3_0*x3);
+	qdd[0] = x0;
+	qdd[1] = x1;
+	qdd[2] = x2;
+	qdd[3] = x3;
+	return 0;
 }
