@@ -5,8 +5,16 @@
 #   make test       run the test suite (last line: N passed, N failed)
 #   make gen        regenerate all of generated/ from models/*.model
 #   make bench      generation times and operation counts
+#   make install    install under $(DESTDIR)$(PREFIX); make uninstall removes it again
+#   make help       the targets and options
 #
-# Options: SANITIZE=1 (AddressSanitizer and UBSan), SUNDIALS=0 (eomsim with RK4 only).
+# Options: SANITIZE=1 (AddressSanitizer and UBSan), SUNDIALS=0 (eomsim with RK4 only),
+#   PREFIX=/usr/local and DESTDIR= (install, uninstall).
+
+# The one version of eomgen, eomsim and the runtime (gen/home.c, eomrt.pc).
+VERSION   = 0.1.0
+PREFIX   ?= /usr/local
+DESTDIR  ?=
 
 CC       ?= cc
 OPT      ?= -O2
@@ -33,6 +41,7 @@ GEN_C     = $(foreach n,$(NAMES),generated/$(n)_lagrange.c generated/$(n)_tmt.c 
 GEN_OUT   = $(GEN_C) generated/eom_models.c
 
 RT_SRC    = runtime/rhs.c runtime/rk4.c runtime/cvode.c runtime/sim.c
+RT_HDR    = runtime/eom.h
 RT_OBJ    = $(RT_SRC:runtime/%.c=$(B)/rt/%.o) $(GEN_OUT:generated/%.c=$(B)/rt/gen/%.o)
 ifeq ($(SUNDIALS),1)
 RT_LIBS   = -lsundials_cvode
@@ -46,14 +55,18 @@ endif
 RT_CFLAGS = -std=c99 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(SAN) \
             -Iruntime -Igenerated -Igen $(RT_DEFS)
 
-.PHONY: all gen run test bench fuzz clean
+.PHONY: all gen run test bench fuzz clean install uninstall help
 # The generated files are sources of their own (committed), never intermediates to delete.
 .SECONDARY: $(GEN_OUT) $(GEN_OUT:.c=.h)
 all: $(B)/eomgen $(B)/eomsim
 
 $(B)/gen/%.o: gen/%.c gen/eomgen.h
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) -DEOMGEN_TEMPLATES='"$(CURDIR)/templates"' -c $< -o $@
+	$(CC) $(ALL_CFLAGS) -DEOMGEN_TEMPLATES='"$(CURDIR)/templates"' \
+		-DEOMGEN_VERSION='"$(VERSION)"' -c $< -o $@
+
+$(B)/gen/home.o $(B)/gen/main.o: gen/home.h
+$(B)/gen/home.o: Makefile
 
 $(B)/eomgen: $(GEN_OBJ)
 	$(CC) $(ALL_CFLAGS) $^ -o $@ $(LDLIBS)
@@ -100,7 +113,7 @@ $(B)/sundials.ok:
 
 $(B)/rt/%.o: runtime/%.c runtime/eom.h $(RT_NEED)
 	@mkdir -p $(dir $@)
-	$(CC) $(RT_CFLAGS) -c $< -o $@
+	$(CC) $(RT_CFLAGS) -DEOMRT_INCLUDE='"$(CURDIR)/runtime"' -c $< -o $@
 
 $(B)/rt/gen/%.o: generated/%.c runtime/eom.h
 	@mkdir -p $(dir $@)
@@ -115,10 +128,12 @@ $(B)/rt/outset.o: gen/outset.c gen/outset.h
 	@mkdir -p $(dir $@)
 	$(CC) $(RT_CFLAGS) -c $< -o $@
 
-$(B)/rt/eomsim.o: gen/outset.h
+$(B)/rt/eomsim.o: gen/outset.h gen/home.h runtime/load.h
+$(B)/rt/load.o: gen/eomgen.h gen/home.h runtime/load.h
 
-$(B)/eomsim: $(B)/rt/eomsim.o $(B)/rt/outset.o $(B)/libeomrt.a
-	$(CC) $(RT_CFLAGS) $^ -o $@ $(RT_LIBS) $(LDLIBS)
+# A model file is generated in-process (libeomgen), compiled by cc -shared and dlopened.
+$(B)/eomsim: $(B)/rt/eomsim.o $(B)/rt/load.o $(B)/rt/outset.o $(B)/libeomrt.a $(B)/libeomgen.a
+	$(CC) $(RT_CFLAGS) $^ -o $@ $(RT_LIBS) $(LDLIBS) -ldl
 
 run: $(B)/eomsim
 	@mkdir -p $(B)/run
@@ -127,5 +142,48 @@ run: $(B)/eomsim
 
 clean:
 	rm -rf $(B)
+
+# ---- install ----
+BINDIR  = $(DESTDIR)$(PREFIX)/bin
+LIBDIR  = $(DESTDIR)$(PREFIX)/lib
+INCDIR  = $(DESTDIR)$(PREFIX)/include
+DATADIR = $(DESTDIR)$(PREFIX)/share/eomgen
+MANDIR  = $(DESTDIR)$(PREFIX)/share/man/man1
+PCDIR   = $(LIBDIR)/pkgconfig
+MANS    = gen/eomgen.1 runtime/eomsim.1
+
+# Relative to its own folder (${pcfiledir}), so that a moved install still answers.
+$(B)/eomrt.pc: runtime/eomrt.pc.in Makefile
+	@mkdir -p $(B)
+	sed -e 's|@VERSION@|$(VERSION)|' -e 's|@LIBS@|$(RT_LIBS) -lm|' runtime/eomrt.pc.in >$@
+
+install: $(B)/eomgen $(B)/eomsim $(B)/libeomrt.a $(B)/eomrt.pc
+	install -d $(BINDIR) $(LIBDIR) $(PCDIR) $(INCDIR) $(DATADIR)/templates $(MANDIR)
+	install -m 755 $(B)/eomgen $(B)/eomsim $(BINDIR)/
+	install -m 644 $(B)/libeomrt.a $(LIBDIR)/
+	install -m 644 $(B)/eomrt.pc $(PCDIR)/
+	install -m 644 $(RT_HDR) $(INCDIR)/
+	install -m 644 $(TEMPLATES) $(DATADIR)/templates/
+	install -m 644 $(MANS) $(MANDIR)/
+
+# Every file install puts there, and the folders of eomgen's own that are left empty.
+uninstall:
+	rm -f $(BINDIR)/eomgen $(BINDIR)/eomsim $(LIBDIR)/libeomrt.a $(PCDIR)/eomrt.pc \
+		$(RT_HDR:runtime/%=$(INCDIR)/%) $(TEMPLATES:templates/%=$(DATADIR)/templates/%) \
+		$(addprefix $(MANDIR)/,$(notdir $(MANS)))
+	-rmdir $(DATADIR)/templates $(DATADIR) 2>/dev/null
+
+help:
+	@echo 'make              build build/eomgen and build/eomsim (regenerating what models/ changed)'
+	@echo 'make run          simulate the biped: summary, CSV and plot in build/run'
+	@echo 'make test         the test suite (last line: N passed, N failed)'
+	@echo 'make gen          regenerate all of generated/ from models/*.model'
+	@echo 'make bench        generation times and operation counts'
+	@echo 'make fuzz         libFuzzer on the generator (FUZZ_TIME=seconds)'
+	@echo 'make install      bin/, lib/ (libeomrt.a, pkgconfig/eomrt.pc), include/, share/eomgen/,'
+	@echo '                  share/man/man1/ under $$(DESTDIR)$$(PREFIX) (PREFIX=$(PREFIX))'
+	@echo 'make uninstall    remove every file make install put there'
+	@echo 'make clean        remove $(B)'
+	@echo 'options: SANITIZE=1 SUNDIALS=0 PREFIX=DIR DESTDIR=DIR CC=... CFLAGS=...'
 
 include tests/tests.mk

@@ -6,6 +6,7 @@
  * the exit status (0, 1 for the model's errors or differing cells under --check, 2 for usage).
  */
 #include "eomgen.h"
+#include "home.h"
 #include "outset.h"
 
 #include <errno.h>
@@ -14,22 +15,19 @@
 #include <string.h>
 #include <sys/stat.h>
 
-#ifndef EOMGEN_TEMPLATES
-#define EOMGEN_TEMPLATES "templates"
-#endif
-
 static const RealType real_double = {"double", ""};
 static const RealType real_float = {"float", "f"};
 
 static NORETURN void usage(int status)
 {
 	FILE *f = status ? stderr : stdout;
-	fputs("usage: eomgen [options] MODEL\n"
+	fputs("usage: eomgen [options] MODEL   (MODEL '-': the model on standard input)\n"
 	      "  -o DIR             write the generated files into DIR (default: generated)\n"
 	      "  --check            compare the two derivations cell by cell, write nothing;\n"
 	      "                     exit 0 when all cells agree, 1 when any differ\n"
 	      "  --real double|float  the real type of the generated code (default: double)\n"
-	      "  --templates DIR    read the file templates from DIR\n"
+	      "  --templates DIR    read the file templates from DIR (default: the install's\n"
+	      "                     share/eomgen/templates beside bin/, else the source tree's)\n"
 	      "  --bake NAME=VALUE[,NAME=VALUE...]  fold these parameters into constants\n"
 	      "  --include FILE     add #include \"FILE\" to the generated headers (repeatable)\n"
 	      "  --registry MODEL...  write DIR/eom_models.c, the runtime's table of these models\n"
@@ -37,6 +35,7 @@ static NORETURN void usage(int status)
 	      "  --max-memory MIB   stop with an error past MIB MiB of expressions (default 3072)\n"
 	      "  -d                 print the size of the DAG after each phase\n"
 	      "  -dd                and every cell of M and F in canonical form\n"
+	      "  --version          the version\n"
 	      "  -h, --help         this text\n", f);
 	exit(status);
 }
@@ -148,9 +147,34 @@ int main(int argc, char **argv)
 	return a.status;
 }
 
+/* Standard input, whole, in the arena: the model '-'. */
+static char *read_stdin(size_t *len)
+{
+	size_t cap = 65536, n = 0, got;
+	char *text = arena_alloc(cap + 1);
+	while ((got = fread(text + n, 1, cap - n, stdin)) > 0) {
+		n += got;
+		if (n == cap) {
+			char *t = arena_alloc(2 * cap + 1);
+			memcpy(t, text, n);
+			text = t;
+			cap *= 2;
+		}
+	}
+	if (ferror(stdin)) {
+		fprintf(stderr, "eomgen: error: cannot read the model from standard input: %s\n",
+		        strerror(errno));
+		exit(1);
+	}
+	text[n] = 0;
+	*len = n;
+	return text;
+}
+
 static int eomgen(int argc, char **argv)
 {
-	const char *outdir = "generated", *tmpldir = EOMGEN_TEMPLATES;
+	char tmplbuf[4096];
+	const char *outdir = "generated", *tmpldir = home_templates(tmplbuf, sizeof tmplbuf);
 	const RealType *rt = &real_double;
 	int check = 0, dump = 0, registry = 0, nmodels = 0, nbake = 0;
 	Bake *bake = NULL;
@@ -161,6 +185,10 @@ static int eomgen(int argc, char **argv)
 		const char *a = argv[i];
 		if (!strcmp(a, "-h") || !strcmp(a, "--help"))
 			usage(0);
+		else if (!strcmp(a, "--version")) {
+			printf("eomgen %s\n", home_version);
+			exit(0);
+		}
 		else if (!strcmp(a, "--check"))
 			check = 1;
 		else if (!strcmp(a, "-d"))
@@ -229,6 +257,10 @@ static int eomgen(int argc, char **argv)
 	}
 	PipeOpts po = {.path = models[0], .bake = bake, .nbake = nbake, .dump = dump,
 	               .check_only = check, .emit = check ? NULL : &eo};
+	if (!strcmp(models[0], "-")) {
+		po.path = "<stdin>";
+		po.text = read_stdin(&po.len);
+	}
 	Pipe p;
 	int status = pipeline_run(&po, &p);
 	if (status)

@@ -1,8 +1,10 @@
 /*
- * eomsim.c: simulate a model of this build with one or both of its derivations.
+ * eomsim.c: simulate a model, of this build or of any model file, with one or both of its
+ * derivations.
  *
- * Requires: eom.h (the runtime), gen/outset.h (output sets), gnuplot for the pictures.
- * Produces: the run's table on stdout; on request the CSV of every method, the plot and the
+ * Requires: eom.h (the runtime), load.h (a model file generated, compiled and loaded through
+ *   the cache), gen/outset.h (output sets), gnuplot for the pictures.
+ * Produces: the run's table on stdout (nothing but errors under --quiet); on request the CSV of every method, the plot and the
  *   strip, all written as one output set: temporaries beside their targets, moved into place
  *   together once everything succeeded (after a failed integration, the CSVs alone, saying they
  *   are incomplete).  Bad options exit with status 2, failures with 1, every error on one line
@@ -15,6 +17,8 @@
  * on every exit after the options are read, die's included.
  */
 #include "eom.h"
+#include "home.h"
+#include "load.h"
 #include "outset.h"
 
 #include <errno.h>
@@ -52,7 +56,9 @@ typedef struct {
 	double rk4_step;        /* RK4: the step it really takes over a full output interval */
 	const char *csv, *plot, *strip;
 	int quiet;
+	RtLoadOpts load;
 	/* made by setup, in this order; cleanup frees them in reverse */
+	RtLoaded loaded;        /* a model file's object */
 	Str msg;                /* scratch for messages */
 	char *scratch;          /* a copy of an option's text while it is split */
 	RtSim sims[RT_NMETHODS];
@@ -73,6 +79,8 @@ typedef struct {
 static void usage(FILE *f)
 {
 	fputs("usage: eomsim MODEL [options]\n"
+	      "  MODEL: a model of this build (--list), or a model file (a path with a '/' or\n"
+	      "  ending in .model; '-': standard input), generated, compiled and cached\n"
 	      "  --method lagrange|tmt|both   derivation to integrate (default both)\n"
 	      "  --t-end T                    final time (default 1)\n"
 	      "  --every H                    output interval (default 0.01)\n"
@@ -85,8 +93,12 @@ static void usage(FILE *f)
 	      "  --csv FILE                   write t,q,qd,T,V rows (with both: FILE and FILE_tmt)\n"
 	      "  --plot FILE.png              draw q, qd and T+V of every method with gnuplot\n"
 	      "  --strip FILE.png             a strip of stick figures through the bodies' centres\n"
-	      "  --quiet                      only the summary\n"
-	      "  --list                       the models of this build\n", f);
+	      "  --quiet                      print nothing but errors\n"
+	      "  --cc CMD --cflags FLAGS      compile a model file with these (default cc, -O2)\n"
+	      "  --no-cache                   build a model file afresh, keep nothing\n"
+	      "                               (cache: $XDG_CACHE_HOME/eomgen or ~/.cache/eomgen)\n"
+	      "  --list                       the models of this build\n"
+	      "  --version                    the version\n", f);
 }
 
 static Run *current;    /* for die */
@@ -109,6 +121,7 @@ static void cleanup(Run *r)
 	free(r->q0);
 	r->scratch = r->msg.s = NULL;
 	r->q0 = r->qd0 = r->p = r->u = NULL;
+	rt_unload(&r->loaded);
 }
 
 #if defined(__GNUC__)
@@ -275,11 +288,18 @@ static void parse(Run *r, int argc, char **argv)
 				printf("%s\n", rt_models[k]->name);
 			exit(0);
 		}
-		if (!strcmp(a, "--quiet")) {
-			r->quiet = 1;
+		if (!strcmp(a, "--version")) {
+			printf("eomsim %s\n", home_version);
+			exit(0);
+		}
+		if (!strcmp(a, "--quiet") || !strcmp(a, "--no-cache")) {
+			if (!strcmp(a, "--quiet"))
+				r->quiet = r->load.quiet = 1;
+			else
+				r->load.no_cache = 1;
 			continue;
 		}
-		if (a[0] != '-') {
+		if (a[0] != '-' || !a[1]) {
 			if (model)
 				die("one model at a time ('%s' and '%s')", model, a);
 			model = a;
@@ -287,7 +307,8 @@ static void parse(Run *r, int argc, char **argv)
 		}
 		static const char *const valued[] = {"--method", "--t-end", "--every", "--q0", "--qd0",
 		                                     "--set", "--integrator", "--rtol", "--atol",
-		                                     "--step", "--csv", "--plot", "--strip", "--lmm", NULL};
+		                                     "--step", "--csv", "--plot", "--strip", "--lmm",
+		                                     "--cc", "--cflags", NULL};
 		int known = 0;
 		for (int k = 0; valued[k]; k++)
 			known |= !strcmp(a, valued[k]);
@@ -316,6 +337,10 @@ static void parse(Run *r, int argc, char **argv)
 			r->opt.atol = number(a, v);
 		else if (!strcmp(a, "--step"))
 			step = v;
+		else if (!strcmp(a, "--cc"))
+			r->load.cc = v;
+		else if (!strcmp(a, "--cflags"))
+			r->load.cflags = v;
 		else if (!strcmp(a, "--csv"))
 			check_path(a, r->csv = v, 1);
 		else if (!strcmp(a, "--plot"))
@@ -341,7 +366,17 @@ static void parse(Run *r, int argc, char **argv)
 		usage(stderr);
 		exit(2);
 	}
-	r->model = rt_find_model(model);
+	if (rt_model_is_file(model)) {
+		char err[1024];
+		if (rt_load(model, &r->load, &r->loaded, err, sizeof err)) {
+			if (err[0])
+				fail_with(1, "%s", err);
+			cleanup(r);
+			exit(1);
+		}
+		r->model = r->loaded.model;
+	} else
+		r->model = rt_find_model(model);
 	if (!r->model) {
 		r->msg.len = 0;
 		for (int k = 0; rt_models[k]; k++) {
@@ -593,6 +628,8 @@ static void print_summary(const Run *r)
 {
 	const RtModel *m = r->model;
 	int nm = r->nmethods;
+	if (r->quiet)
+		return;
 	for (int j = 0; j < nm; j++)
 		print_state(m, m->methods[r->methods[j]].name, r->sims[j].x);
 	printf("energy drift (largest |T+V - E0| / max(|E0|, max T)):");
@@ -795,12 +832,12 @@ static int report(Run *r, int failed)
 		if (failed)
 			fprintf(stderr, "eomsim: %s is incomplete: it holds the trajectory up to t = %.17g\n",
 			        outset_escape(esc, sizeof esc, target), r->t_done);
-		else
+		else if (!r->quiet)
 			printf("wrote %s (%s)\n", target, m->methods[r->methods[j]].name);
 	}
-	if (r->plot_ix >= 0)
+	if (r->plot_ix >= 0 && !r->quiet)
 		printf("wrote %s\n", r->plot);
-	if (r->strip_ix >= 0)
+	if (r->strip_ix >= 0 && !r->quiet)
 		printf("wrote %s\n", r->strip);
 	return status;
 }

@@ -1,0 +1,39 @@
+/*
+ * load.h: a model file turned into a loaded RtModel (load.c).
+ *
+ * Requires: eom.h.  Produces: rt_load, which generates a model file with the generator linked
+ *   in (libeomgen), compiles it with the system C compiler into a shared object, keeps that in
+ *   a cache keyed by the model text, the generator and the flags, and dlopens it.
+ */
+#ifndef LOAD_H
+#define LOAD_H
+
+#include "eom.h"
+
+#include <stddef.h>
+
+typedef struct {
+	const char *cc;         /* the C compiler, a shell command (NULL: "cc") */
+	const char *cflags;     /* its flags, shell words (NULL: "-O2") */
+	int no_cache;           /* build in a temporary folder, removed once loaded */
+	int quiet;              /* no line on stdout about the generation */
+} RtLoadOpts;
+
+typedef struct {
+	const RtModel *model;
+	void *handle;           /* dlopen's */
+	int generated;          /* 1: generated and compiled by this run; 0: from the cache */
+} RtLoaded;
+
+/* Whether a model argument names a file rather than a built-in model: "-" (standard input),
+ * a path with a '/', or a name ending in ".model". */
+int rt_model_is_file(const char *arg);
+
+/* Load the model file path ("-": standard input).  0, or -1: the generator's own messages are
+ * on stderr already and err is empty, or err holds the reason (without "eomsim: error: "). */
+int rt_load(const char *path, const RtLoadOpts *o, RtLoaded *out, char *err, size_t errsize);
+
+/* dlclose what rt_load opened (a zeroed RtLoaded is fine). */
+void rt_unload(RtLoaded *l);
+
+#endif
