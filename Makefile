@@ -164,7 +164,9 @@ install: $(B)/eomgen $(B)/eomsim $(B)/libeomrt.a $(B)/eomrt.pc
 	install -m 644 $(B)/eomrt.pc $(PCDIR)/
 	install -m 644 $(RT_HDR) $(INCDIR)/
 	install -m 644 $(TEMPLATES) $(DATADIR)/templates/
-	install -m 644 $(MANS) $(MANDIR)/
+	for m in $(MANS); do \
+		sed -e 's|@VERSION@|$(VERSION)|' $$m >$(MANDIR)/$${m##*/} && chmod 644 $(MANDIR)/$${m##*/} || exit 1; \
+	done
 
 # Every file install puts there, and the folders of eomgen's own that are left empty.
 uninstall:

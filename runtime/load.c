@@ -409,13 +409,18 @@ static int build(const char *dir, const char *shown, const Buf *text, const Buf 
 		return -1;
 	}
 	snprintf(name, namesize, "%s", j.name);
+	static const char *const parts[] = {"model.so", "eom_models.c", "_lagrange.c", "_tmt.c",
+	                                    "_model.c"};
 	Buf cmd = {0};
-	buf_add(&cmd, "cd ", 3);
-	buf_quoted(&cmd, dir);
-	buf_printf(&cmd, " && %s %s -fPIC -shared -I", cc, cflags);
+	buf_printf(&cmd, "%s %s -fPIC -shared -I", cc, cflags);
 	buf_quoted(&cmd, inc);
-	buf_printf(&cmd, " -o model.so eom_models.c %s_lagrange.c %s_tmt.c %s_model.c -lm", j.name,
-	           j.name, j.name);
+	for (int k = 0; k < 5; k++) {
+		char p[LOAD_FILE];
+		snprintf(p, sizeof p, "%s/%s%s", dir, k > 1 ? j.name : "", parts[k]);
+		buf_add(&cmd, k ? " " : " -o ", k ? 1 : 4);
+		buf_quoted(&cmd, p);
+	}
+	buf_add(&cmd, " -lm", 4);
 	if (cmd.oom) {
 		free(cmd.s);
 		snprintf(err, errsize, "out of memory");

@@ -3,7 +3,7 @@
 # a crash past 64 coordinates).  eomsim is built here with a registry of two synthetic models
 # (M = diag(1 + p^2), F = -q) written by the script below, with $CFLAGS (the sanitizers under
 # SANITIZE=1, LeakSanitizer on every exit).
-# run: sed -n '/^#!/,$p' $CASE >$W/many.sh && sh $W/many.sh $W >$W/many.c && $CC $CFLAGS -O0 -DRT_NO_CVODE -Iruntime -Igen runtime/eomsim.c runtime/rhs.c runtime/rk4.c runtime/cvode.c runtime/sim.c gen/outset.c $W/many.c -lm -o $W/eomsim && sh $W/many.sh $W check
+# run: sed -n '/^#!/,$p' $CASE >$W/many.sh && sh $W/many.sh $W >$W/many.c && $CC $CFLAGS -O0 -DRT_NO_CVODE -Iruntime -Igen runtime/eomsim.c runtime/rhs.c runtime/rk4.c runtime/cvode.c runtime/sim.c runtime/load.c gen/outset.c $W/many.c $B/libeomgen.a -lm -ldl -pthread -o $W/eomsim && sh $W/many.sh $W check
 #!/bin/sh
 # many.sh DIR: the registry on stdout; many.sh DIR check: the cases, each a line on stderr
 # when it fails, exit 1 if any did.
@@ -35,7 +35,7 @@ if [ "${2:-}" = check ]; then
 		expect "eomsim: error: --set: 'y' is not a finite number" many$n --set mass_of_body_$n=y
 		expect "eomsim: error: --q0: 'x' is not a finite number" many$n --q0 "$(names $((n - 1)) "" "" ,),x"
 	done
-	"$W/eomsim" many200 --integrator rk4 --t-end 0.1 --every 0.05 --q0 "$(names 200 "" "" ,)" --quiet >"$W/out" 2>&1 &&
+	"$W/eomsim" many200 --integrator rk4 --t-end 0.1 --every 0.05 --q0 "$(names 200 "" "" ,)" >"$W/out" 2>&1 &&
 		grep -q "final state (tmt): .*coordinate_number_200_dot = " "$W/out" || { echo "many200 did not run: $(tail -n 2 "$W/out")" >&2; bad=1; }
 	exit $bad
 fi
