@@ -383,7 +383,9 @@ static void parse(Run *r, int argc, char **argv)
 			str_add(&r->msg, " ");
 			str_add(&r->msg, rt_models[k]->name);
 		}
-		die("no model '%s' in this build; the models are:%s", model, r->msg.s ? r->msg.s : "");
+		die("no model '%s' in this build; the models are:%s%s%s", model, r->msg.s ? r->msg.s : "",
+		    access(model, F_OK) == 0 ? "; for the file of that name, give its path: ./" : "",
+		    access(model, F_OK) == 0 ? model : "");
 	}
 	if (!strcmp(method, "lagrange") || !strcmp(method, "both"))
 		r->methods[r->nmethods++] = RT_LAGRANGE;

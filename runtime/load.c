@@ -400,10 +400,38 @@ static int use_entry(const char *dir, const Buf *key, RtLoaded *out)
  * spoken). */
 static int build(const char *dir, const char *shown, const Buf *text, const Buf *key,
                  const char *tmpl, const char *inc, const char *cc, const char *cflags,
-                 char *name, size_t namesize, char *err, size_t errsize)
+                 int quiet, char *name, size_t namesize, char *err, size_t errsize)
 {
 	GenJob j = {shown, text, dir, tmpl, "", 0};
+	/* quiet: the generator's warnings are held back, and shown only with its errors */
+	char logp[LOAD_FILE];
+	int saved = -1, log = -1;
+	snprintf(logp, sizeof logp, "%s/generator.log", dir);
+	if (quiet && (log = open(logp, O_RDWR | O_CREAT | O_EXCL, 0600)) >= 0) {
+		fflush(stderr);
+		saved = dup(2);
+		if (saved < 0 || dup2(log, 2) < 0) {
+			if (saved >= 0)
+				close(saved);
+			saved = -1;
+		}
+	}
 	generate_on_thread(&j);
+	if (saved >= 0) {
+		fflush(stderr);
+		dup2(saved, 2);
+		close(saved);
+	}
+	if (log >= 0) {
+		char chunk[4096];
+		ssize_t n;
+		if (j.status && lseek(log, 0, SEEK_SET) == 0)
+			while ((n = read(log, chunk, sizeof chunk)) > 0)
+				if (write(2, chunk, (size_t)n) != n)
+					break;
+		close(log);
+		unlink(logp);
+	}
 	if (j.status) {
 		err[0] = 0;
 		return -1;
@@ -488,7 +516,7 @@ int rt_load(const char *path, const RtLoadOpts *o, RtLoaded *out, char *err, siz
 		         strerror(errno));
 		goto done;
 	}
-	if (build(tmp, shown, &text, &key, tmpl, inc, cc, cflags, name, sizeof name, err,
+	if (build(tmp, shown, &text, &key, tmpl, inc, cc, cflags, o->quiet, name, sizeof name, err,
 	          errsize)) {
 		if (!err[0])
 			remove_flat(tmp);  /* the generator failed: nothing worth keeping */

@@ -16,7 +16,8 @@ typedef struct {
 	const char *cc;         /* the C compiler, a shell command (NULL: "cc") */
 	const char *cflags;     /* its flags, shell words (NULL: "-O2") */
 	int no_cache;           /* build in a temporary folder, removed once loaded */
-	int quiet;              /* no line on stdout about the generation */
+	int quiet;              /* nothing on stdout, the generator's warnings held back (not its
+	                         * errors) */
 } RtLoadOpts;
 
 typedef struct {
