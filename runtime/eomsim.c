@@ -19,6 +19,7 @@
 #include "eom.h"
 #include "home.h"
 #include "load.h"
+#include "number.h"
 #include "outset.h"
 
 #include <errno.h>
@@ -200,14 +201,17 @@ static char *copy_of(Run *r, const char *s)
 	return r->scratch;
 }
 
+/* One parser of numbers for the model and every option (gen/number.c): a sign, digits, a
+ * fraction, an exponent, nothing else ("inf", "0x10", "1e" are refused with the reason). */
 static double number(const char *opt, const char *s)
 {
-	char *end;
-	errno = 0;
-	double v = strtod(s, &end);
-	if (end == s || *end || errno == ERANGE || !isfinite(v))
-		die("%s: '%s' is not a finite number", opt, s);
-	return v;
+	Number n;
+	const char *why = NULL;
+	if (number_parse(s, strlen(s), NUMBER_SIGN, &n, &why) != NUMBER_OK)
+		die("%s: '%s' is not a finite number (%s)", opt, s, why);
+	if (!isfinite(n.value))
+		die("%s: '%s' is not a finite number (out of the range of a double)", opt, s);
+	return n.value;
 }
 
 /* Comma-separated values of exactly n numbers, one for each name (with suffix). */

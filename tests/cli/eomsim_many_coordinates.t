@@ -32,8 +32,8 @@ if [ "${2:-}" = check ]; then
 		expect "eomsim: error: --set: no parameter or input 'x'; the model has: $p" many$n --set x=1
 		expect "eomsim: error: --set: no parameter or input 'x'; the model has: $p" many$n --set mass_of_body_1=2,x=1
 		expect "eomsim: error: --set: expected name=value, not 'mass_of_body_$n'" many$n --set mass_of_body_$n
-		expect "eomsim: error: --set: 'y' is not a finite number" many$n --set mass_of_body_$n=y
-		expect "eomsim: error: --q0: 'x' is not a finite number" many$n --q0 "$(names $((n - 1)) "" "" ,),x"
+		expect "eomsim: error: --set: 'y' is not a finite number (no digits)" many$n --set mass_of_body_$n=y
+		expect "eomsim: error: --q0: 'x' is not a finite number (no digits)" many$n --q0 "$(names $((n - 1)) "" "" ,),x"
 	done
 	"$W/eomsim" many200 --integrator rk4 --t-end 0.1 --every 0.05 --q0 "$(names 200 "" "" ,)" >"$W/out" 2>&1 &&
 		grep -q "final state (tmt): .*coordinate_number_200_dot = " "$W/out" || { echo "many200 did not run: $(tail -n 2 "$W/out")" >&2; bad=1; }
