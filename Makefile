@@ -115,9 +115,9 @@ $(B)/rt/outset.o: gen/outset.c gen/outset.h
 	@mkdir -p $(dir $@)
 	$(CC) $(RT_CFLAGS) -c $< -o $@
 
-$(B)/rt/eomsim.o: gen/outset.h
+$(B)/rt/eomsim.o $(B)/rt/plot.o: gen/outset.h runtime/plot.h
 
-$(B)/eomsim: $(B)/rt/eomsim.o $(B)/rt/outset.o $(B)/libeomrt.a
+$(B)/eomsim: $(B)/rt/eomsim.o $(B)/rt/plot.o $(B)/rt/outset.o $(B)/libeomrt.a
 	$(CC) $(RT_CFLAGS) $^ -o $@ $(RT_LIBS) $(LDLIBS)
 
 run: $(B)/eomsim

@@ -16,6 +16,7 @@
  */
 #include "eom.h"
 #include "outset.h"
+#include "plot.h"
 
 #include <errno.h>
 #include <math.h>
@@ -25,8 +26,6 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-
-#define STRIP_FRAMES 8
 
 /* A growing string, for every list of names (sizes from the model, never a fixed buffer). */
 typedef struct {
@@ -63,7 +62,7 @@ typedef struct {
 	int plot_ix, strip_ix;  /* entries of out, or -1 */
 	double *frames;
 	/* results */
-	double frame_t[STRIP_FRAMES];
+	double frame_t[PLOT_STRIP_FRAMES];
 	int nframes;
 	double e0[RT_NMETHODS], drift[RT_NMETHODS], tmax[RT_NMETHODS];
 	double maxdiff, maxdiff_t, t_done;
@@ -445,15 +444,6 @@ static int add_output(Run *r, Outset *set, const char *path)
 	return ix;
 }
 
-static int have_gnuplot(const char *what)
-{
-	if (system("command -v gnuplot >/dev/null 2>&1") == 0)
-		return 1;
-	fprintf(stderr, "eomsim: no %s: gnuplot is not installed (apt-get install gnuplot-nox)\n",
-	        what);
-	return 0;
-}
-
 /* Options, buffers, the simulations and the output files. */
 static void setup(Run *r, int argc, char **argv)
 {
@@ -489,12 +479,12 @@ static void setup(Run *r, int argc, char **argv)
 			csv_header(c->f, m);
 		}
 	}
-	if (r->plot && have_gnuplot("plot"))
+	if (r->plot && plot_have_gnuplot("plot"))
 		r->plot_ix = add_output(r, r->out, r->plot);
-	if (r->strip && have_gnuplot("strip"))
+	if (r->strip && plot_have_gnuplot("strip"))
 		r->strip_ix = add_output(r, r->out, r->strip);
 	if (r->strip) {
-		r->frames = calloc((size_t)(STRIP_FRAMES * 2 * m->nbodies) + 1, sizeof *r->frames);
+		r->frames = calloc((size_t)(PLOT_STRIP_FRAMES * 2 * m->nbodies) + 1, sizeof *r->frames);
 		if (!r->frames)
 			fail_with(1, "out of memory");
 	}
@@ -553,8 +543,8 @@ static int run(Run *r)
 				csv_row(r->csvs[j].f, t, s->x, n, tv[j]);
 		}
 		r->t_done = t;
-		if (r->frames && r->nframes < STRIP_FRAMES &&
-		    k == (long)((double)r->nframes * (double)nout / (STRIP_FRAMES - 1) + 0.5)) {
+		if (r->frames && r->nframes < PLOT_STRIP_FRAMES &&
+		    k == (long)((double)r->nframes * (double)nout / (PLOT_STRIP_FRAMES - 1) + 0.5)) {
 			m->positions(r->sims[0].x, r->p, r->frames + 2 * m->nbodies * r->nframes);
 			r->frame_t[r->nframes++] = t;
 		}
@@ -621,133 +611,6 @@ static void print_summary(const Run *r)
 	}
 }
 
-/* A pipe to gnuplot (whose presence setup checked), or NULL when it cannot be run (said). */
-static FILE *open_gnuplot(void)
-{
-	FILE *g = popen("gnuplot", "w");
-	if (!g)
-		fprintf(stderr, "eomsim: error: cannot run gnuplot: %s\n", strerror(errno));
-	return g;
-}
-
-/* A picture's temporary, for gnuplot, quoted for a gnuplot string ('' for a quote; paths with
- * control characters were refused with the options). */
-static void gp_path(FILE *g, const char *path)
-{
-	fputc('\'', g);
-	for (const char *c = path; *c; c++) {
-		if (*c == '\'')
-			fputc('\'', g);
-		fputc(*c, g);
-	}
-	fputc('\'', g);
-}
-
-static int plot(const Run *r, const char *out, const char *const *csvs)
-{
-	const RtModel *m = r->model;
-	FILE *g = open_gnuplot();
-	if (!g)
-		return -1;
-	fputs("set terminal png size 1000,1000\nset output ", g);
-	gp_path(g, out);
-	fputc('\n', g);
-	fprintf(g, "set datafile separator ','\nset key outside right\nset grid\nset termoption noenhanced\n");
-	fprintf(g, "set multiplot layout 3,1 title '%s: %s'\n", m->name,
-	        r->nmethods == 2 ? "Lagrange (lines) and TMT (points)" : m->methods[r->methods[0]].name);
-	for (int panel = 0; panel < 3; panel++) {
-		fprintf(g, "set xlabel 't'\nset ylabel '%s'\nplot ",
-		        panel == 0 ? "q" : panel == 1 ? "qdot" : "T + V");
-		int first = 1;
-		for (int k = 0; k < r->nmethods; k++) {
-			const char *style = k == 0 ? "with lines lw 2" : "with points pt 7 ps 0.4";
-			const char *mn = m->methods[r->methods[k]].name;
-			if (panel == 2) {
-				fputs(first ? "" : ", ", g);
-				gp_path(g, csvs[k]);
-				fprintf(g, " using 1:($%d+$%d) %s title 'T+V %s'", 2 * m->nq + 2, 2 * m->nq + 3,
-				        style, mn);
-				first = 0;
-				continue;
-			}
-			for (int i = 0; i < m->nq; i++) {
-				fputs(first ? "" : ", ", g);
-				gp_path(g, csvs[k]);
-				fprintf(g, " using 1:%d %s title '%s%s %s'", 2 + i + panel * m->nq, style,
-				        m->q_names[i], panel ? "_dot" : "", mn);
-				first = 0;
-			}
-		}
-		fputc('\n', g);
-	}
-	fputs("unset multiplot\n", g);
-	if (pclose(g) != 0) {
-		char esc[1024];
-		fprintf(stderr, "eomsim: error: gnuplot failed on %s\n",
-		        outset_escape(esc, sizeof esc, r->plot));
-		return -1;
-	}
-	return 0;
-}
-
-/* Stick figures: a polyline from the origin through the bodies' centres of mass, one frame per
- * snapshot, side by side; xy holds STRIP_FRAMES frames of 2 * nbodies values. */
-static int strip(const Run *r, const char *out, const double *xy, const double *times,
-                 int nframes)
-{
-	const RtModel *m = r->model;
-	int nb = m->nbodies;
-	double lo = 0, hi = 0, ylo = 0, yhi = 0;
-	for (int k = 0; k < nframes * nb; k++) {
-		lo = fmin(lo, xy[2 * k]);
-		hi = fmax(hi, xy[2 * k]);
-		ylo = fmin(ylo, xy[2 * k + 1]);
-		yhi = fmax(yhi, xy[2 * k + 1]);
-	}
-	double gap = (hi - lo) * 1.3 + 0.1 * (yhi - ylo) + 1e-9;
-	FILE *g = open_gnuplot();
-	if (!g)
-		return -1;
-	fputs("set terminal png size 1200,360\nset output ", g);
-	gp_path(g, out);
-	fputs("\nset termoption noenhanced\n", g);
-	fprintf(g, "set size ratio -1\nunset key\nunset ytics\nunset xtics\n");
-	fprintf(g, "set title '%s (%s): origin and centres of mass, %d snapshots'\n", m->name,
-	        m->methods[r->methods[0]].name, nframes);
-	for (int f = 0; f < nframes; f++)
-		fprintf(g, "set label %d 't = %.3g' at %.17g,%.17g center\n", f + 1, times[f],
-		        f * gap, ylo - 0.14 * (yhi - ylo + 1e-9));
-	fprintf(g, "set yrange [%.17g:%.17g]\n", ylo - 0.25 * (yhi - ylo + 1e-9),
-	        yhi + 0.1 * (yhi - ylo + 1e-9));
-	fprintf(g, "plot '-' with linespoints lw 2 pt 7 ps 1.2\n");
-	for (int f = 0; f < nframes; f++) {
-		fprintf(g, "%.17g 0\n", f * gap);
-		for (int b = 0; b < nb; b++)
-			fprintf(g, "%.17g %.17g\n", f * gap + xy[2 * (f * nb + b)], xy[2 * (f * nb + b) + 1]);
-		fputs("\n", g);
-	}
-	fputs("e\n", g);
-	if (pclose(g) != 0) {
-		char esc[1024];
-		fprintf(stderr, "eomsim: error: gnuplot failed on %s\n",
-		        outset_escape(esc, sizeof esc, r->strip));
-		return -1;
-	}
-	return 0;
-}
-
-/* Whether gnuplot wrote something into entry ix of out; says why not. */
-static int wrote(const Run *r, const char *tmp, int ix)
-{
-	struct stat st;
-	char esc[1024];
-	if (stat(tmp, &st) == 0 && st.st_size > 0)
-		return 1;
-	fprintf(stderr, "eomsim: error: gnuplot wrote nothing for '%s'\n",
-	        outset_escape(esc, sizeof esc, outset_target(r->out, ix)));
-	return 0;
-}
-
 /* The summary, the pictures and the commit of every file, or of the CSVs alone after a failed
  * integration.  The exit status. */
 static int report(Run *r, int failed)
@@ -774,13 +637,14 @@ static int report(Run *r, int failed)
 		print_summary(r);
 		const char *tmp;
 		if (r->plot_ix >= 0) {
-			if (!(tmp = outset_temp(r->out, r->plot_ix)) || plot(r, tmp, data) ||
-			    !wrote(r, tmp, r->plot_ix))
+			if (!(tmp = outset_temp(r->out, r->plot_ix)) || plot_draw(m, r->methods, r->nmethods, tmp, data, r->plot) ||
+			    !plot_wrote(tmp, outset_target(r->out, r->plot_ix)))
 				status = 1;
 		}
 		if (r->strip_ix >= 0 && !status) {
 			if (!(tmp = outset_temp(r->out, r->strip_ix)) ||
-			    strip(r, tmp, r->frames, r->frame_t, r->nframes) || !wrote(r, tmp, r->strip_ix))
+			    plot_strip(m, r->methods[0], tmp, r->frames, r->frame_t, r->nframes, r->strip) ||
+			    !plot_wrote(tmp, outset_target(r->out, r->strip_ix)))
 				status = 1;
 		}
 		if (status)
