@@ -106,6 +106,9 @@ $(B)/rt/gen/%.o: generated/%.c runtime/eom.h
 	@mkdir -p $(dir $@)
 	$(CC) $(RT_CFLAGS) -c $< -o $@
 
+# RtModel.power is left NULL by the registry until its template fills it.
+$(B)/rt/gen/eom_models.o: RT_CFLAGS += -Wno-missing-field-initializers
+
 $(B)/libeomrt.a: $(RT_OBJ)
 	rm -f $@
 	ar rcs $@ $^

@@ -22,6 +22,7 @@ typedef void (*RtForcesFn)(const double *q, const double *qd, const double *p, c
                            double *F);
 typedef void (*RtEnergyFn)(const double *q, const double *qd, const double *p, double *TV);
 typedef void (*RtPositionsFn)(const double *q, const double *p, double *xy);
+typedef void (*RtPowerFn)(const double *q, const double *qd, const double *p, const double *u, double *P);
 
 enum { RT_LAGRANGE, RT_TMT, RT_NMETHODS };
 
@@ -41,6 +42,7 @@ typedef struct {
 	int nbodies;
 	const char *const *body_names;
 	RtPositionsFn positions;    /* the bodies' centres of mass, x and y of each */
+	RtPowerFn power; /* qd . Q of the force lines and loads, NULL when unknown */
 } RtModel;
 
 /* NULL-terminated, in the order of models/. */

@@ -49,7 +49,8 @@ typedef struct {
 	double *q0, *qd0, *p, *u;
 	RtOptions opt;
 	double rk4_step;        /* RK4: the step it really takes over a full output interval */
-	const char *csv, *plot, *strip;
+	const char *csv, *plot, *strip, *animate, *plot_script;
+	int snapshots;          /* the strip's */
 	int quiet;
 	/* made by setup, in this order; cleanup frees them in reverse */
 	Str msg;                /* scratch for messages */
@@ -57,13 +58,14 @@ typedef struct {
 	RtSim sims[RT_NMETHODS];
 	int nsims;
 	char outerr[1024];
-	Outset *out, *data;     /* the files asked for; the plot's data when no CSV is */
+	Outset *out, *data;     /* the files asked for; the plot's data */
 	Csv csvs[RT_NMETHODS];
-	int plot_ix, strip_ix;  /* entries of out, or -1 */
-	double *frames;
+	int plot_ix, strip_ix, animate_ix, script_ix;  /* entries of out, or -1 */
+	PlotRun pictures;
+	PlotData plot_data;
+	int plot_data_ix;       /* the entry of data */
+	PlotFrames frames;
 	/* results */
-	double frame_t[PLOT_STRIP_FRAMES];
-	int nframes;
 	double e0[RT_NMETHODS], drift[RT_NMETHODS], tmax[RT_NMETHODS];
 	double maxdiff, maxdiff_t, t_done;
 	long nout;
@@ -82,8 +84,11 @@ static void usage(FILE *f)
 	      "  --lmm adams|bdf              CVODE multistep method (default adams)\n"
 	      "  --step H                     RK4 step (default min(every, 1e-3))\n"
 	      "  --csv FILE                   write t,q,qd,T,V rows (with both: FILE and FILE_tmt)\n"
-	      "  --plot FILE.png              draw q, qd and T+V of every method with gnuplot\n"
-	      "  --strip FILE.png             a strip of stick figures through the bodies' centres\n"
+	      "  --plot FILE.png              draw q, qd and the energy balance of every method\n"
+	      "  --strip FILE.png             snapshots of the mechanism evenly over the run\n"
+	      "  --snapshots N                the strip's number of snapshots (default 8)\n"
+	      "  --animate FILE.gif           an animation in real time (gnuplot's animated GIF)\n"
+	      "  --plot-script FILE           also write the gnuplot scripts of the pictures\n"
 	      "  --quiet                      only the summary\n"
 	      "  --list                       the models of this build\n", f);
 }
@@ -92,8 +97,7 @@ static Run *current;    /* for die */
 
 static void cleanup(Run *r)
 {
-	free(r->frames);
-	r->frames = NULL;
+	plot_frames_free(&r->frames);
 	outset_free(r->data);
 	outset_free(r->out);
 	r->data = r->out = NULL;
@@ -260,6 +264,7 @@ static void parse(Run *r, int argc, char **argv)
 	const char *method = "both";
 	r->t_end = 1;
 	r->every = 0.01;
+	r->snapshots = PLOT_SNAPSHOTS;
 	r->opt.integrator = rt_have_cvode() ? RT_CVODE : RT_RK4;
 	r->opt.rtol = 1e-10;
 	r->opt.atol = 1e-12;
@@ -286,7 +291,8 @@ static void parse(Run *r, int argc, char **argv)
 		}
 		static const char *const valued[] = {"--method", "--t-end", "--every", "--q0", "--qd0",
 		                                     "--set", "--integrator", "--rtol", "--atol",
-		                                     "--step", "--csv", "--plot", "--strip", "--lmm", NULL};
+		                                     "--step", "--csv", "--plot", "--strip", "--lmm",
+		                                     "--animate", "--snapshots", "--plot-script", NULL};
 		int known = 0;
 		for (int k = 0; valued[k]; k++)
 			known |= !strcmp(a, valued[k]);
@@ -321,6 +327,17 @@ static void parse(Run *r, int argc, char **argv)
 			check_path(a, r->plot = v, 1);
 		else if (!strcmp(a, "--strip"))
 			check_path(a, r->strip = v, 1);
+		else if (!strcmp(a, "--animate"))
+			check_path(a, r->animate = v, 1);
+		else if (!strcmp(a, "--plot-script"))
+			check_path(a, r->plot_script = v, 0);
+		else if (!strcmp(a, "--snapshots")) {
+			double n = number(a, v);
+			if (!(n >= 2 && n <= PLOT_MAX_SNAPSHOTS && n == floor(n)))
+				die("--snapshots takes a whole number from 2 to %d, not '%s'",
+				    PLOT_MAX_SNAPSHOTS, v);
+			r->snapshots = (int)n;
+		}
 		else if (!strcmp(a, "--lmm")) {
 			if (strcmp(v, "adams") && strcmp(v, "bdf"))
 				die("--lmm takes adams or bdf, not '%s'", v);
@@ -454,39 +471,41 @@ static void setup(Run *r, int argc, char **argv)
 		if (rt_sim_init(&r->sims[k], m, r->methods[k], r->p, r->u, r->q0, r->qd0, &r->opt))
 			fail_with(1, "%s", r->sims[k].error);
 	}
-	r->plot_ix = r->strip_ix = -1;
+	r->plot_ix = r->strip_ix = r->animate_ix = r->script_ix = -1;
 	if (!(r->out = outset_new(r->outerr, sizeof r->outerr)))
 		fail_with(1, "%s", r->outerr);
-	if (r->csv || r->plot) {
-		/* without --csv the plot's data are temporaries beside it, never committed */
-		Outset *set = r->out;
-		if (!r->csv && !(set = r->data = outset_new(r->outerr, sizeof r->outerr)))
+	for (int k = 0; k < r->nmethods && r->csv; k++) {
+		Csv *c = &r->csvs[k];
+		c->set = r->out;
+		c->ix = add_output(r, r->out, csv_name(&r->msg, r->csv, k, m->methods[r->methods[k]].name));
+		if (!(c->f = outset_file(r->out, c->ix)))
 			fail_with(1, "%s", r->outerr);
-		for (int k = 0; k < r->nmethods; k++) {
-			const char *mn = m->methods[r->methods[k]].name;
-			Csv *c = &r->csvs[k];
-			c->set = set;
-			if (r->csv)
-				c->ix = add_output(r, set, csv_name(&r->msg, r->csv, k, mn));
-			else {
-				r->msg.len = 0;
-				str_add(&r->msg, r->plot);
-				str_add(&r->msg, k ? "_tmt.data" : ".data");
-				c->ix = add_output(r, set, r->msg.s);
-			}
-			if (!(c->f = outset_file(set, c->ix)))
-				fail_with(1, "%s", r->outerr);
-			csv_header(c->f, m);
-		}
+		csv_header(c->f, m);
 	}
-	if (r->plot && plot_have_gnuplot("plot"))
+	r->pictures = (PlotRun){m, r->methods, r->nmethods, r->p, r->u, r->q0, r->qd0, r->opt,
+	                        r->t_end, r->snapshots, NULL};
+	if (r->plot && plot_have_gnuplot("plot")) {
+		/* the plot's data are temporaries beside it, never committed */
+		FILE *f;
+		if (!(r->data = outset_new(r->outerr, sizeof r->outerr)))
+			fail_with(1, "%s", r->outerr);
+		r->msg.len = 0;
+		str_add(&r->msg, r->plot);
+		str_add(&r->msg, ".data");
+		r->plot_data_ix = add_output(r, r->data, r->msg.s);
+		if (!(f = outset_file(r->data, r->plot_data_ix)))
+			fail_with(1, "%s", r->outerr);
+		plot_data_start(&r->plot_data, f);
 		r->plot_ix = add_output(r, r->out, r->plot);
+	}
 	if (r->strip && plot_have_gnuplot("strip"))
 		r->strip_ix = add_output(r, r->out, r->strip);
-	if (r->strip) {
-		r->frames = calloc((size_t)(PLOT_STRIP_FRAMES * 2 * m->nbodies) + 1, sizeof *r->frames);
-		if (!r->frames)
-			fail_with(1, "out of memory");
+	if (r->animate && plot_have_gnuplot("animation"))
+		r->animate_ix = add_output(r, r->out, r->animate);
+	if (r->plot_script) {
+		r->script_ix = add_output(r, r->out, r->plot_script);
+		if (!(r->pictures.script = outset_file(r->out, r->script_ix)))
+			fail_with(1, "%s", r->outerr);
 	}
 }
 
@@ -543,11 +562,7 @@ static int run(Run *r)
 				csv_row(r->csvs[j].f, t, s->x, n, tv[j]);
 		}
 		r->t_done = t;
-		if (r->frames && r->nframes < PLOT_STRIP_FRAMES &&
-		    k == (long)((double)r->nframes * (double)nout / (PLOT_STRIP_FRAMES - 1) + 0.5)) {
-			m->positions(r->sims[0].x, r->p, r->frames + 2 * m->nbodies * r->nframes);
-			r->frame_t[r->nframes++] = t;
-		}
+		plot_data_row(&r->plot_data, &r->pictures, t, r->sims);
 		double d = 0;
 		if (nm == 2)
 			for (int i = 0; i < n; i++)
@@ -618,33 +633,43 @@ static int report(Run *r, int failed)
 	const RtModel *m = r->model;
 	char esc[1024];
 	int status = failed;
-	const char *data[RT_NMETHODS] = {0};
 	for (int j = 0; j < r->nmethods && r->csvs[j].f; j++) {
 		Csv *c = &r->csvs[j];
 		c->f = NULL;
-		if (!(data[j] = outset_temp(c->set, c->ix))) {
+		if (!outset_temp(c->set, c->ix)) {
 			fprintf(stderr, "eomsim: error: %s\n", r->outerr);
 			return 1;
 		}
 	}
+	int *pics[] = {&r->plot_ix, &r->strip_ix, &r->animate_ix, &r->script_ix};
 	if (failed) {
-		if (r->plot_ix >= 0)
-			outset_drop(r->out, r->plot_ix);
-		if (r->strip_ix >= 0)
-			outset_drop(r->out, r->strip_ix);
-		r->plot_ix = r->strip_ix = -1;
+		for (int k = 0; k < 4; k++)
+			if (*pics[k] >= 0)
+				outset_drop(r->out, *pics[k]);
+		for (int k = 0; k < 4; k++)
+			*pics[k] = -1;
 	} else {
 		print_summary(r);
-		const char *tmp;
+		const char *tmp, *data;
 		if (r->plot_ix >= 0) {
-			if (!(tmp = outset_temp(r->out, r->plot_ix)) || plot_draw(m, r->methods, r->nmethods, tmp, data, r->plot) ||
-			    !plot_wrote(tmp, outset_target(r->out, r->plot_ix)))
+			if (!(data = outset_temp(r->data, r->plot_data_ix)) ||
+			    !(tmp = outset_temp(r->out, r->plot_ix)) ||
+			    plot_draw(&r->pictures, &r->plot_data, data, tmp, r->plot) ||
+			    !plot_wrote(tmp, r->plot))
 				status = 1;
 		}
+		if ((r->strip_ix >= 0 || r->animate_ix >= 0) && !status &&
+		    plot_sample(&r->pictures, &r->frames, r->strip_ix >= 0, r->animate_ix >= 0))
+			status = 1;
 		if (r->strip_ix >= 0 && !status) {
 			if (!(tmp = outset_temp(r->out, r->strip_ix)) ||
-			    plot_strip(m, r->methods[0], tmp, r->frames, r->frame_t, r->nframes, r->strip) ||
-			    !plot_wrote(tmp, outset_target(r->out, r->strip_ix)))
+			    plot_strip(&r->pictures, &r->frames, tmp, r->strip) || !plot_wrote(tmp, r->strip))
+				status = 1;
+		}
+		if (r->animate_ix >= 0 && !status) {
+			if (!(tmp = outset_temp(r->out, r->animate_ix)) ||
+			    plot_animate(&r->pictures, &r->frames, tmp, r->animate) ||
+			    !plot_wrote(tmp, r->animate))
 				status = 1;
 		}
 		if (status)
@@ -664,8 +689,17 @@ static int report(Run *r, int failed)
 	}
 	if (r->plot_ix >= 0)
 		printf("wrote %s\n", r->plot);
-	if (r->strip_ix >= 0)
-		printf("wrote %s\n", r->strip);
+	if (r->strip_ix >= 0) {
+		printf("wrote %s (%d snapshots at t =", r->strip, r->frames.nsnap);
+		for (int k = 0; k < r->frames.nsnap; k++)
+			printf(" %.6g", r->frames.snap_t[k]);
+		printf(")\n");
+	}
+	if (r->animate_ix >= 0)
+		printf("wrote %s (%d frames every %g s)\n", r->animate, r->frames.nframes,
+		       r->frames.frame_dt);
+	if (r->script_ix >= 0)
+		printf("wrote %s\n", r->plot_script);
 	return status;
 }
 

@@ -2,29 +2,81 @@
  * plot.h: eomsim's pictures, drawn by gnuplot (plot.c).
  *
  * Requires: eom.h.
- * Produces: the plot of a run, the strip of stick figures, and the check that gnuplot is there
- *   and wrote something.  Paths reach gnuplot quoted as gnuplot strings; a path with a control
- *   character must have been refused before (gnuplot strings cannot hold one).
+ * Produces: the plot of a run (coordinates, velocities, energy drift and, where the model gives
+ *   the power of its non-conservative forces, their work), the strip of snapshots, the animated
+ *   GIF, and the check that gnuplot is there and wrote something.  Paths reach gnuplot quoted as
+ *   gnuplot strings; a path with a control character must have been refused before.
  */
 #ifndef PLOT_H
 #define PLOT_H
 
 #include "eom.h"
 
-#define PLOT_STRIP_FRAMES 8
+#include <stdio.h>
+
+#define PLOT_SNAPSHOTS 8            /* the strip's default */
+#define PLOT_MAX_SNAPSHOTS 64
+#define PLOT_FRAME_DT 0.04          /* the animation's frame interval, s: 25 frames a second */
+#define PLOT_MAX_FRAMES 1500        /* longer runs take a longer interval, still in real time */
+
+/* What the pictures are of: the run as eomsim set it up. */
+typedef struct {
+	const RtModel *model;
+	const int *methods;             /* the methods integrated; the strip draws methods[0] */
+	int nmethods;
+	const double *p, *u, *q0, *qd0;
+	RtOptions opt;
+	double t_end;
+	int snapshots;                  /* the strip's */
+	FILE *script;                   /* every gnuplot script is copied here, or NULL */
+} PlotRun;
+
+/* The plot's data: one row per output time, written by plot_data_row into f (a temporary of
+ * the caller's): t, then for each method q, qd, (T+V-E0)/scale, W/scale, (T+V-E0-W)/scale. */
+typedef struct {
+	FILE *f;
+	double e0[RT_NMETHODS], scale;  /* scale: |E0|, or 1 when E0 is 0 (absolute drift) */
+	double w[RT_NMETHODS], power[RT_NMETHODS], t_prev;
+	long rows;
+} PlotData;
+
+/* The sampled states the strip and the animation draw: 2 * nbodies positions per time. */
+typedef struct {
+	int nsnap, nframes;
+	double *snap_t, *snap_xy, *frame_xy;
+	double frame_dt;
+} PlotFrames;
 
 /* Whether gnuplot can be run; says on stderr which picture (what) is not drawn when not. */
 int plot_have_gnuplot(const char *what);
 
-/* q, qd and T+V of every method from the CSV files csvs[k] (columns t, q, qd, T, V) into the
- * PNG out; target names the picture in errors.  0, or -1 (said). */
-int plot_draw(const RtModel *m, const int *methods, int nmethods, const char *out,
-              const char *const *csvs, const char *target);
+/* Whether coordinate i is an angle: positions are 2 pi periodic in it at several
+ * configurations (otherwise a length). */
+int plot_is_angle(const RtModel *m, const double *p, const double *q0, int i);
 
-/* Stick figures of method's run into the PNG out: xy holds nframes frames of 2 * nbodies
- * values, taken at times.  0, or -1 (said). */
-int plot_strip(const RtModel *m, int method, const char *out, const double *xy,
-               const double *times, int nframes, const char *target);
+/* Start the data in f; one row at t from sims[k] (the state of methods[k]). */
+void plot_data_start(PlotData *d, FILE *f);
+void plot_data_row(PlotData *d, const PlotRun *pr, double t, const RtSim *sims);
+
+/* The plot from the data file (a temporary) into the PNG out; target names it in errors.
+ * 0, or -1 (said). */
+int plot_draw(const PlotRun *pr, const PlotData *d, const char *data, const char *out,
+              const char *target);
+
+/* The strip's snapshot k of n over [0, t_end]: evenly spaced, the first at 0, the last at
+ * t_end.  The animation's frames: their interval and count for t_end. */
+double plot_snapshot_time(int k, int n, double t_end);
+double plot_frame_dt(double t_end, int *nframes);
+
+/* Sample the run again, with methods[0] and the same options, at the snapshot times (when
+ * snapshots) and at the animation's frames (when frames).  0, or -1 with the reason on stderr;
+ * plot_frames_free in both cases. */
+int plot_sample(const PlotRun *pr, PlotFrames *fr, int snapshots, int frames);
+void plot_frames_free(PlotFrames *fr);
+
+/* The strip into the PNG out, the animation into the GIF out.  0, or -1 (said). */
+int plot_strip(const PlotRun *pr, const PlotFrames *fr, const char *out, const char *target);
+int plot_animate(const PlotRun *pr, const PlotFrames *fr, const char *out, const char *target);
 
 /* Whether gnuplot wrote something into tmp, the temporary of target; says why not. */
 int plot_wrote(const char *tmp, const char *target);
