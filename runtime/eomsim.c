@@ -2,11 +2,11 @@
  * eomsim.c: simulate a model of this build with one or both of its derivations.
  *
  * Requires: eom.h (the runtime), gen/outset.h (output sets), gnuplot for the pictures.
- * Produces: the run's table on stdout; on request the CSV of every method, the plot and the
- *   strip, all written as one output set: temporaries beside their targets, moved into place
- *   together once everything succeeded (after a failed integration, the CSVs alone, saying they
- *   are incomplete).  Bad options exit with status 2, failures with 1, every error on one line
- *   "eomsim: error: ...".
+ * Produces: the run's table on stdout; on request the CSV of every method, the plot, the
+ *   strip, the animation and their scripts (plot.c), all written as one output set: temporaries
+ *   beside their targets, moved into place together once everything succeeded (after a failed
+ *   integration, the CSVs alone, saying they are incomplete).  Bad options exit with status 2,
+ *   failures with 1, every error on one line "eomsim: error: ...".
  * Breaks: while its files are written, SIGINT, SIGTERM and SIGHUP remove the temporaries
  *   before they end the process (outset.c).
  *

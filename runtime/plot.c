@@ -285,7 +285,7 @@ int plot_draw(const PlotRun *pr, const PlotData *d, const char *data, const char
 		snprintf(e0, sizeof e0, "E0 = %.6g J", d->e0[0]);
 	fputs("set grid\nset key outside right top Left reverse samplen 3\n", g);
 	fprintf(g, "set xrange [0:%.17g]\n", pr->t_end);
-	fprintf(g, "set lmargin at screen %.4f\nset rmargin at screen %.4f\n", 90.0 / W, 790.0 / W);
+	fprintf(g, "set lmargin at screen %.4f\nset rmargin at screen %.4f\n", 110.0 / W, 800.0 / W);
 	fprintf(g, "set multiplot title \"%s: %s; %s\\n%s\"\n", m->name,
 	        pr->nmethods == 2 ? "Lagrange thick and solid, TMT thin and dashed on top" :
 	        pr->methods[0] == RT_LAGRANGE ? "Lagrange" : "TMT", e0,

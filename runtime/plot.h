@@ -17,7 +17,7 @@
 #define PLOT_SNAPSHOTS 8            /* the strip's default */
 #define PLOT_MAX_SNAPSHOTS 64
 #define PLOT_FRAME_DT 0.04          /* the animation's frame interval, s: 25 frames a second */
-#define PLOT_MAX_FRAMES 1500        /* longer runs take a longer interval, still in real time */
+#define PLOT_MAX_FRAMES 750         /* longer runs take a longer interval, still in real time */
 
 /* What the pictures are of: the run as eomsim set it up. */
 typedef struct {

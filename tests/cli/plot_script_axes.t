@@ -4,5 +4,5 @@
 # then: for l in "angles (rad)" "lengths (m)" "angular velocities (rad/s)" "velocities (m/s)" "(T+V-E0)/|E0|" "t (s)"; do grep -qF "set ylabel '$l'" $W/c.gp || grep -qF "set xlabel '$l'" $W/c.gp || exit 1; done
 # then: grep -qF "lw 4 lc rgb '#7fa7d8' title 's lagrange'" $W/c.gp && grep -qF "dt (6,4) lc rgb '#1f4e8c' title 's tmt'" $W/c.gp && grep -qF "title 'theta_dot tmt'" $W/c.gp && grep -qF "title 'T+V-E0 lagrange'" $W/c.gp
 # then: grep -qF "Lagrange thick and solid, TMT thin and dashed on top" $W/c.gp && grep -qF "RtModel.power is NULL" $W/c.gp
-# then: [ "$(grep -c '^set lmargin at screen 0.0818$' $W/c.gp)" = 1 ] && [ "$(grep -c '^set tmargin' $W/c.gp)" = 5 ]
+# then: [ "$(grep -c '^set lmargin at screen 0.1000$' $W/c.gp)" = 1 ] && [ "$(grep -c '^set tmargin' $W/c.gp)" = 5 ]
 # then: ! grep -qF "lengths (m)" $W/p.gp && ! grep -q "lagrange'" $W/p.gp && grep -qF "title 'theta tmt'" $W/p.gp
