@@ -119,6 +119,9 @@ $(B)/rt/gen/%.o: generated/%.c runtime/eom.h
 	@mkdir -p $(dir $@)
 	$(CC) $(RT_CFLAGS) -c $< -o $@
 
+# RtModel.power is left NULL by the registry until its template fills it.
+$(B)/rt/gen/eom_models.o: RT_CFLAGS += -Wno-missing-field-initializers
+
 $(B)/libeomrt.a: $(RT_OBJ)
 	rm -f $@
 	ar rcs $@ $^
@@ -128,11 +131,13 @@ $(B)/rt/outset.o: gen/outset.c gen/outset.h
 	@mkdir -p $(dir $@)
 	$(CC) $(RT_CFLAGS) -c $< -o $@
 
-$(B)/rt/eomsim.o: gen/outset.h gen/home.h runtime/load.h
+$(B)/rt/eomsim.o: gen/outset.h gen/home.h runtime/load.h runtime/plot.h
+$(B)/rt/plot.o: gen/outset.h runtime/plot.h
 $(B)/rt/load.o: gen/eomgen.h gen/home.h runtime/load.h
 
 # A model file is generated in-process (libeomgen), compiled by cc -shared and dlopened.
-$(B)/eomsim: $(B)/rt/eomsim.o $(B)/rt/load.o $(B)/rt/outset.o $(B)/libeomrt.a $(B)/libeomgen.a
+$(B)/eomsim: $(B)/rt/eomsim.o $(B)/rt/plot.o $(B)/rt/load.o $(B)/rt/outset.o $(B)/libeomrt.a \
+             $(B)/libeomgen.a
 	$(CC) $(RT_CFLAGS) $^ -o $@ $(RT_LIBS) $(LDLIBS) -ldl
 
 run: $(B)/eomsim

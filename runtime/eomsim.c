@@ -3,11 +3,12 @@
  * derivations.
  *
  * Requires: eom.h (the runtime), load.h (a model file generated, compiled and loaded through
- *   the cache), gen/outset.h (output sets), gnuplot for the pictures.
- * Produces: the run's table on stdout (nothing but errors under --quiet); on request the CSV of every method, the plot and the
- *   strip, all written as one output set: temporaries beside their targets, moved into place
- *   together once everything succeeded (after a failed integration, the CSVs alone, saying they
- *   are incomplete).  Bad options exit with status 2, failures with 1, every error on one line
+ *   the cache), gen/outset.h (output sets), plot.h and gnuplot for the pictures.
+ * Produces: the run's table on stdout (nothing but errors under --quiet); on request the CSV of
+ *   every method, the plot, the strip, the animation and their scripts (plot.c), all written as
+ *   one output set: temporaries beside their targets, moved into place together once
+ *   everything succeeded (after a failed integration, the CSVs alone, saying they are
+ *   incomplete).  Bad options exit with status 2, failures with 1, every error on one line
  *   "eomsim: error: ...".
  * Breaks: while its files are written, SIGINT, SIGTERM and SIGHUP remove the temporaries
  *   before they end the process (outset.c).
@@ -21,6 +22,7 @@
 #include "load.h"
 #include "number.h"
 #include "outset.h"
+#include "plot.h"
 
 #include <errno.h>
 #include <math.h>
@@ -30,8 +32,6 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
-
-#define STRIP_FRAMES 8
 
 /* A growing string, for every list of names (sizes from the model, never a fixed buffer). */
 typedef struct {
@@ -55,7 +55,8 @@ typedef struct {
 	double *q0, *qd0, *p, *u;
 	RtOptions opt;
 	double rk4_step;        /* RK4: the step it really takes over a full output interval */
-	const char *csv, *plot, *strip;
+	const char *csv, *plot, *strip, *animate, *plot_script;
+	int snapshots;          /* the strip's */
 	int quiet;
 	RtLoadOpts load;
 	/* made by setup, in this order; cleanup frees them in reverse */
@@ -65,13 +66,14 @@ typedef struct {
 	RtSim sims[RT_NMETHODS];
 	int nsims;
 	char outerr[1024];
-	Outset *out, *data;     /* the files asked for; the plot's data when no CSV is */
+	Outset *out, *data;     /* the files asked for; the plot's data */
 	Csv csvs[RT_NMETHODS];
-	int plot_ix, strip_ix;  /* entries of out, or -1 */
-	double *frames;
+	int plot_ix, strip_ix, animate_ix, script_ix;  /* entries of out, or -1 */
+	PlotRun pictures;
+	PlotData plot_data;
+	int plot_data_ix;       /* the entry of data */
+	PlotFrames frames;
 	/* results */
-	double frame_t[STRIP_FRAMES];
-	int nframes;
 	double e0[RT_NMETHODS], drift[RT_NMETHODS], tmax[RT_NMETHODS];
 	double maxdiff, maxdiff_t, t_done;
 	long nout;
@@ -92,8 +94,11 @@ static void usage(FILE *f)
 	      "  --lmm adams|bdf              CVODE multistep method (default adams)\n"
 	      "  --step H                     RK4 step (default min(every, 1e-3))\n"
 	      "  --csv FILE                   write t,q,qd,T,V rows (with both: FILE and FILE_tmt)\n"
-	      "  --plot FILE.png              draw q, qd and T+V of every method with gnuplot\n"
-	      "  --strip FILE.png             a strip of stick figures through the bodies' centres\n"
+	      "  --plot FILE.png              draw q, qd and the energy balance of every method\n"
+	      "  --strip FILE.png             snapshots of the mechanism evenly over the run\n"
+	      "  --snapshots N                the strip's number of snapshots (default 8)\n"
+	      "  --animate FILE.gif           an animation in real time (gnuplot's animated GIF)\n"
+	      "  --plot-script FILE           also write the gnuplot scripts of the pictures\n"
 	      "  --quiet                      print nothing but errors\n"
 	      "  --cc CMD --cflags FLAGS      compile a model file with these (default cc, -O2)\n"
 	      "  --no-cache                   build a model file afresh, keep nothing\n"
@@ -106,8 +111,7 @@ static Run *current;    /* for die */
 
 static void cleanup(Run *r)
 {
-	free(r->frames);
-	r->frames = NULL;
+	plot_frames_free(&r->frames);
 	outset_free(r->data);
 	outset_free(r->out);
 	r->data = r->out = NULL;
@@ -278,6 +282,7 @@ static void parse(Run *r, int argc, char **argv)
 	const char *method = "both";
 	r->t_end = 1;
 	r->every = 0.01;
+	r->snapshots = PLOT_SNAPSHOTS;
 	r->opt.integrator = rt_have_cvode() ? RT_CVODE : RT_RK4;
 	r->opt.rtol = 1e-10;
 	r->opt.atol = 1e-12;
@@ -312,7 +317,8 @@ static void parse(Run *r, int argc, char **argv)
 		static const char *const valued[] = {"--method", "--t-end", "--every", "--q0", "--qd0",
 		                                     "--set", "--integrator", "--rtol", "--atol",
 		                                     "--step", "--csv", "--plot", "--strip", "--lmm",
-		                                     "--cc", "--cflags", NULL};
+		                                     "--cc", "--cflags", "--animate", "--snapshots",
+		                                     "--plot-script", NULL};
 		int known = 0;
 		for (int k = 0; valued[k]; k++)
 			known |= !strcmp(a, valued[k]);
@@ -351,6 +357,17 @@ static void parse(Run *r, int argc, char **argv)
 			check_path(a, r->plot = v, 1);
 		else if (!strcmp(a, "--strip"))
 			check_path(a, r->strip = v, 1);
+		else if (!strcmp(a, "--animate"))
+			check_path(a, r->animate = v, 1);
+		else if (!strcmp(a, "--plot-script"))
+			check_path(a, r->plot_script = v, 0);
+		else if (!strcmp(a, "--snapshots")) {
+			double n = number(a, v);
+			if (!(n >= 2 && n <= PLOT_MAX_SNAPSHOTS && n == floor(n)))
+				die("--snapshots takes a whole number from 2 to %d, not '%s'",
+				    PLOT_MAX_SNAPSHOTS, v);
+			r->snapshots = (int)n;
+		}
 		else if (!strcmp(a, "--lmm")) {
 			if (strcmp(v, "adams") && strcmp(v, "bdf"))
 				die("--lmm takes adams or bdf, not '%s'", v);
@@ -486,15 +503,6 @@ static int add_output(Run *r, Outset *set, const char *path)
 	return ix;
 }
 
-static int have_gnuplot(const char *what)
-{
-	if (system("command -v gnuplot >/dev/null 2>&1") == 0)
-		return 1;
-	fprintf(stderr, "eomsim: no %s: gnuplot is not installed (apt-get install gnuplot-nox)\n",
-	        what);
-	return 0;
-}
-
 /* Options, buffers, the simulations and the output files. */
 static void setup(Run *r, int argc, char **argv)
 {
@@ -505,39 +513,41 @@ static void setup(Run *r, int argc, char **argv)
 		if (rt_sim_init(&r->sims[k], m, r->methods[k], r->p, r->u, r->q0, r->qd0, &r->opt))
 			fail_with(1, "%s", r->sims[k].error);
 	}
-	r->plot_ix = r->strip_ix = -1;
+	r->plot_ix = r->strip_ix = r->animate_ix = r->script_ix = -1;
 	if (!(r->out = outset_new(r->outerr, sizeof r->outerr)))
 		fail_with(1, "%s", r->outerr);
-	if (r->csv || r->plot) {
-		/* without --csv the plot's data are temporaries beside it, never committed */
-		Outset *set = r->out;
-		if (!r->csv && !(set = r->data = outset_new(r->outerr, sizeof r->outerr)))
+	for (int k = 0; k < r->nmethods && r->csv; k++) {
+		Csv *c = &r->csvs[k];
+		c->set = r->out;
+		c->ix = add_output(r, r->out, csv_name(&r->msg, r->csv, k, m->methods[r->methods[k]].name));
+		if (!(c->f = outset_file(r->out, c->ix)))
 			fail_with(1, "%s", r->outerr);
-		for (int k = 0; k < r->nmethods; k++) {
-			const char *mn = m->methods[r->methods[k]].name;
-			Csv *c = &r->csvs[k];
-			c->set = set;
-			if (r->csv)
-				c->ix = add_output(r, set, csv_name(&r->msg, r->csv, k, mn));
-			else {
-				r->msg.len = 0;
-				str_add(&r->msg, r->plot);
-				str_add(&r->msg, k ? "_tmt.data" : ".data");
-				c->ix = add_output(r, set, r->msg.s);
-			}
-			if (!(c->f = outset_file(set, c->ix)))
-				fail_with(1, "%s", r->outerr);
-			csv_header(c->f, m);
-		}
+		csv_header(c->f, m);
 	}
-	if (r->plot && have_gnuplot("plot"))
+	r->pictures = (PlotRun){m, r->methods, r->nmethods, r->p, r->u, r->q0, r->qd0, r->opt,
+	                        r->t_end, r->snapshots, NULL};
+	if (r->plot && plot_have_gnuplot("plot")) {
+		/* the plot's data are temporaries beside it, never committed */
+		FILE *f;
+		if (!(r->data = outset_new(r->outerr, sizeof r->outerr)))
+			fail_with(1, "%s", r->outerr);
+		r->msg.len = 0;
+		str_add(&r->msg, r->plot);
+		str_add(&r->msg, ".data");
+		r->plot_data_ix = add_output(r, r->data, r->msg.s);
+		if (!(f = outset_file(r->data, r->plot_data_ix)))
+			fail_with(1, "%s", r->outerr);
+		plot_data_start(&r->plot_data, f);
 		r->plot_ix = add_output(r, r->out, r->plot);
-	if (r->strip && have_gnuplot("strip"))
+	}
+	if (r->strip && plot_have_gnuplot("strip"))
 		r->strip_ix = add_output(r, r->out, r->strip);
-	if (r->strip) {
-		r->frames = calloc((size_t)(STRIP_FRAMES * 2 * m->nbodies) + 1, sizeof *r->frames);
-		if (!r->frames)
-			fail_with(1, "out of memory");
+	if (r->animate && plot_have_gnuplot("animation"))
+		r->animate_ix = add_output(r, r->out, r->animate);
+	if (r->plot_script) {
+		r->script_ix = add_output(r, r->out, r->plot_script);
+		if (!(r->pictures.script = outset_file(r->out, r->script_ix)))
+			fail_with(1, "%s", r->outerr);
 	}
 }
 
@@ -594,11 +604,7 @@ static int run(Run *r)
 				csv_row(r->csvs[j].f, t, s->x, n, tv[j]);
 		}
 		r->t_done = t;
-		if (r->frames && r->nframes < STRIP_FRAMES &&
-		    k == (long)((double)r->nframes * (double)nout / (STRIP_FRAMES - 1) + 0.5)) {
-			m->positions(r->sims[0].x, r->p, r->frames + 2 * m->nbodies * r->nframes);
-			r->frame_t[r->nframes++] = t;
-		}
+		plot_data_row(&r->plot_data, &r->pictures, t, r->sims);
 		double d = 0;
 		if (nm == 2)
 			for (int i = 0; i < n; i++)
@@ -664,133 +670,6 @@ static void print_summary(const Run *r)
 	}
 }
 
-/* A pipe to gnuplot (whose presence setup checked), or NULL when it cannot be run (said). */
-static FILE *open_gnuplot(void)
-{
-	FILE *g = popen("gnuplot", "w");
-	if (!g)
-		fprintf(stderr, "eomsim: error: cannot run gnuplot: %s\n", strerror(errno));
-	return g;
-}
-
-/* A picture's temporary, for gnuplot, quoted for a gnuplot string ('' for a quote; paths with
- * control characters were refused with the options). */
-static void gp_path(FILE *g, const char *path)
-{
-	fputc('\'', g);
-	for (const char *c = path; *c; c++) {
-		if (*c == '\'')
-			fputc('\'', g);
-		fputc(*c, g);
-	}
-	fputc('\'', g);
-}
-
-static int plot(const Run *r, const char *out, const char *const *csvs)
-{
-	const RtModel *m = r->model;
-	FILE *g = open_gnuplot();
-	if (!g)
-		return -1;
-	fputs("set terminal png size 1000,1000\nset output ", g);
-	gp_path(g, out);
-	fputc('\n', g);
-	fprintf(g, "set datafile separator ','\nset key outside right\nset grid\nset termoption noenhanced\n");
-	fprintf(g, "set multiplot layout 3,1 title '%s: %s'\n", m->name,
-	        r->nmethods == 2 ? "Lagrange (lines) and TMT (points)" : m->methods[r->methods[0]].name);
-	for (int panel = 0; panel < 3; panel++) {
-		fprintf(g, "set xlabel 't'\nset ylabel '%s'\nplot ",
-		        panel == 0 ? "q" : panel == 1 ? "qdot" : "T + V");
-		int first = 1;
-		for (int k = 0; k < r->nmethods; k++) {
-			const char *style = k == 0 ? "with lines lw 2" : "with points pt 7 ps 0.4";
-			const char *mn = m->methods[r->methods[k]].name;
-			if (panel == 2) {
-				fputs(first ? "" : ", ", g);
-				gp_path(g, csvs[k]);
-				fprintf(g, " using 1:($%d+$%d) %s title 'T+V %s'", 2 * m->nq + 2, 2 * m->nq + 3,
-				        style, mn);
-				first = 0;
-				continue;
-			}
-			for (int i = 0; i < m->nq; i++) {
-				fputs(first ? "" : ", ", g);
-				gp_path(g, csvs[k]);
-				fprintf(g, " using 1:%d %s title '%s%s %s'", 2 + i + panel * m->nq, style,
-				        m->q_names[i], panel ? "_dot" : "", mn);
-				first = 0;
-			}
-		}
-		fputc('\n', g);
-	}
-	fputs("unset multiplot\n", g);
-	if (pclose(g) != 0) {
-		char esc[1024];
-		fprintf(stderr, "eomsim: error: gnuplot failed on %s\n",
-		        outset_escape(esc, sizeof esc, r->plot));
-		return -1;
-	}
-	return 0;
-}
-
-/* Stick figures: a polyline from the origin through the bodies' centres of mass, one frame per
- * snapshot, side by side; xy holds STRIP_FRAMES frames of 2 * nbodies values. */
-static int strip(const Run *r, const char *out, const double *xy, const double *times,
-                 int nframes)
-{
-	const RtModel *m = r->model;
-	int nb = m->nbodies;
-	double lo = 0, hi = 0, ylo = 0, yhi = 0;
-	for (int k = 0; k < nframes * nb; k++) {
-		lo = fmin(lo, xy[2 * k]);
-		hi = fmax(hi, xy[2 * k]);
-		ylo = fmin(ylo, xy[2 * k + 1]);
-		yhi = fmax(yhi, xy[2 * k + 1]);
-	}
-	double gap = (hi - lo) * 1.3 + 0.1 * (yhi - ylo) + 1e-9;
-	FILE *g = open_gnuplot();
-	if (!g)
-		return -1;
-	fputs("set terminal png size 1200,360\nset output ", g);
-	gp_path(g, out);
-	fputs("\nset termoption noenhanced\n", g);
-	fprintf(g, "set size ratio -1\nunset key\nunset ytics\nunset xtics\n");
-	fprintf(g, "set title '%s (%s): origin and centres of mass, %d snapshots'\n", m->name,
-	        m->methods[r->methods[0]].name, nframes);
-	for (int f = 0; f < nframes; f++)
-		fprintf(g, "set label %d 't = %.3g' at %.17g,%.17g center\n", f + 1, times[f],
-		        f * gap, ylo - 0.14 * (yhi - ylo + 1e-9));
-	fprintf(g, "set yrange [%.17g:%.17g]\n", ylo - 0.25 * (yhi - ylo + 1e-9),
-	        yhi + 0.1 * (yhi - ylo + 1e-9));
-	fprintf(g, "plot '-' with linespoints lw 2 pt 7 ps 1.2\n");
-	for (int f = 0; f < nframes; f++) {
-		fprintf(g, "%.17g 0\n", f * gap);
-		for (int b = 0; b < nb; b++)
-			fprintf(g, "%.17g %.17g\n", f * gap + xy[2 * (f * nb + b)], xy[2 * (f * nb + b) + 1]);
-		fputs("\n", g);
-	}
-	fputs("e\n", g);
-	if (pclose(g) != 0) {
-		char esc[1024];
-		fprintf(stderr, "eomsim: error: gnuplot failed on %s\n",
-		        outset_escape(esc, sizeof esc, r->strip));
-		return -1;
-	}
-	return 0;
-}
-
-/* Whether gnuplot wrote something into entry ix of out; says why not. */
-static int wrote(const Run *r, const char *tmp, int ix)
-{
-	struct stat st;
-	char esc[1024];
-	if (stat(tmp, &st) == 0 && st.st_size > 0)
-		return 1;
-	fprintf(stderr, "eomsim: error: gnuplot wrote nothing for '%s'\n",
-	        outset_escape(esc, sizeof esc, outset_target(r->out, ix)));
-	return 0;
-}
-
 /* The summary, the pictures and the commit of every file, or of the CSVs alone after a failed
  * integration.  The exit status. */
 static int report(Run *r, int failed)
@@ -798,32 +677,43 @@ static int report(Run *r, int failed)
 	const RtModel *m = r->model;
 	char esc[1024];
 	int status = failed;
-	const char *data[RT_NMETHODS] = {0};
 	for (int j = 0; j < r->nmethods && r->csvs[j].f; j++) {
 		Csv *c = &r->csvs[j];
 		c->f = NULL;
-		if (!(data[j] = outset_temp(c->set, c->ix))) {
+		if (!outset_temp(c->set, c->ix)) {
 			fprintf(stderr, "eomsim: error: %s\n", r->outerr);
 			return 1;
 		}
 	}
+	int *pics[] = {&r->plot_ix, &r->strip_ix, &r->animate_ix, &r->script_ix};
 	if (failed) {
-		if (r->plot_ix >= 0)
-			outset_drop(r->out, r->plot_ix);
-		if (r->strip_ix >= 0)
-			outset_drop(r->out, r->strip_ix);
-		r->plot_ix = r->strip_ix = -1;
+		for (int k = 0; k < 4; k++)
+			if (*pics[k] >= 0)
+				outset_drop(r->out, *pics[k]);
+		for (int k = 0; k < 4; k++)
+			*pics[k] = -1;
 	} else {
 		print_summary(r);
-		const char *tmp;
+		const char *tmp, *data;
 		if (r->plot_ix >= 0) {
-			if (!(tmp = outset_temp(r->out, r->plot_ix)) || plot(r, tmp, data) ||
-			    !wrote(r, tmp, r->plot_ix))
+			if (!(data = outset_temp(r->data, r->plot_data_ix)) ||
+			    !(tmp = outset_temp(r->out, r->plot_ix)) ||
+			    plot_draw(&r->pictures, &r->plot_data, data, tmp, r->plot) ||
+			    !plot_wrote(tmp, r->plot))
 				status = 1;
 		}
+		if ((r->strip_ix >= 0 || r->animate_ix >= 0) && !status &&
+		    plot_sample(&r->pictures, &r->frames, r->strip_ix >= 0, r->animate_ix >= 0))
+			status = 1;
 		if (r->strip_ix >= 0 && !status) {
 			if (!(tmp = outset_temp(r->out, r->strip_ix)) ||
-			    strip(r, tmp, r->frames, r->frame_t, r->nframes) || !wrote(r, tmp, r->strip_ix))
+			    plot_strip(&r->pictures, &r->frames, tmp, r->strip) || !plot_wrote(tmp, r->strip))
+				status = 1;
+		}
+		if (r->animate_ix >= 0 && !status) {
+			if (!(tmp = outset_temp(r->out, r->animate_ix)) ||
+			    plot_animate(&r->pictures, &r->frames, tmp, r->animate) ||
+			    !plot_wrote(tmp, r->animate))
 				status = 1;
 		}
 		if (status)
@@ -843,8 +733,17 @@ static int report(Run *r, int failed)
 	}
 	if (r->plot_ix >= 0 && !r->quiet)
 		printf("wrote %s\n", r->plot);
-	if (r->strip_ix >= 0 && !r->quiet)
-		printf("wrote %s\n", r->strip);
+	if (r->strip_ix >= 0 && !r->quiet) {
+		printf("wrote %s (%d snapshots at t =", r->strip, r->frames.nsnap);
+		for (int k = 0; k < r->frames.nsnap; k++)
+			printf(" %.6g", r->frames.snap_t[k]);
+		printf(")\n");
+	}
+	if (r->animate_ix >= 0 && !r->quiet)
+		printf("wrote %s (%d frames every %g s)\n", r->animate, r->frames.nframes,
+		       r->frames.frame_dt);
+	if (r->script_ix >= 0 && !r->quiet)
+		printf("wrote %s\n", r->plot_script);
 	return status;
 }
 
