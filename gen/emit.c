@@ -241,7 +241,7 @@ static void dynamics_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char 
 	set(vs, "ACCEL_OPS", ops_text("the L D L' solve after dynamics", &solve));
 	set(vs, "ACCEL_WORK", fmt_int(n * n));
 	if (o->verbose)
-		fprintf(stderr, "%s: %s; %s\n", prefix, ops_text("dynamics", &dyn),
+		fprintf(util_deferred(), "%s: %s; %s\n", prefix, ops_text("dynamics", &dyn),
 		        ops_text("solve", &solve));
 }
 
@@ -338,7 +338,7 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 		set(vs, "MASS_OPS", ops_text("mass matrix", &mo));
 		set(vs, "FORCES_OPS", ops_text("forces", &fo));
 		if (o->verbose)
-			fprintf(stderr, "%s: %s; %s\n", prefix.buf, ops_text("mass", &mo),
+			fprintf(util_deferred(), "%s: %s; %s\n", prefix.buf, ops_text("mass", &mo),
 			        ops_text("forces", &fo));
 		pair_names(&fp[k], prefix.buf);
 	}
