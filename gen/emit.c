@@ -245,6 +245,88 @@ static void dynamics_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char 
 		        ops_text("solve", &solve));
 }
 
+/* ---- points and constraints: positions, their Jacobians by diff, their biases ---- */
+
+/* Jacobian rows d roots[i] / dq (n rows of nq, row-major) and biases diff_time(diff_time(root)),
+ * which is (d/dt J) qd for a velocity-free root; all canonical. */
+static void kinematics(const Model *m, Node **roots, int n, Node **J, Node **bias, Rat sign)
+{
+	for (int i = 0; i < n; i++) {
+		for (int j = 0; j < m->nq; j++)
+			J[i * m->nq + j] = canon(diff(roots[i], m->q[j].sym));
+		bias[i] = canon(ex_mul(ex_num(sign), diff_time(diff_time(roots[i]))));
+		roots[i] = canon(roots[i]);
+	}
+}
+
+/* POINT_* and CONSTRAINT_* of the model file.  Points: the named points in the order of the
+ * file, then every body's centre of mass under the body's name. */
+static void point_vars(Vars *vs, const Model *m, const EmitOpts *o)
+{
+	int np = m->npoints + m->nbodies, nc = m->ncons, nq = m->nq;
+	Node **xy = arena_alloc(sizeof *xy * (size_t)(2 * np + 1));
+	Node **J = arena_alloc(sizeof *J * (size_t)(2 * np * nq + 1));
+	Node **b = arena_alloc(sizeof *b * (size_t)(2 * np + 1));
+	Str names = {0}, list = {0};
+	str_puts(&names, "{ ");
+	for (int i = 0; i < np; i++) {
+		int body = i >= m->npoints;
+		const char *name = body ? m->bodies[i - m->npoints].name : m->points[i].name;
+		xy[2 * i] = body ? m->bodies[i - m->npoints].x : m->points[i].x;
+		xy[2 * i + 1] = body ? m->bodies[i - m->npoints].y : m->points[i].y;
+		str_printf(&names, "%s\"%s\"", i ? ", " : "", name);
+		str_printf(&list, "%s%d %s%s", i ? ", " : "", i, name, body ? " (centre of mass)" : "");
+	}
+	str_puts(&names, " }");
+	kinematics(m, xy, 2 * np, J, b, rat(1, 1));
+	static const char *const pos_in[] = {"q", "p", "xy", NULL};
+	static const char *const jac_in[] = {"q", "p", "J", NULL};
+	static const char *const bias_in[] = {"q", "qd", "p", "b", NULL};
+	OpCount po = {0}, jo = {0}, bo = {0};
+	set(vs, "POINTS_BODY", function_body(xy, 2 * np, "xy", pos_in, fn_name(m->name, "points"),
+	                                     o->rt, &po));
+	set(vs, "POINT_JACOBIANS_BODY", function_body(J, 2 * np * nq, "J", jac_in,
+	                                              fn_name(m->name, "point_jacobians"), o->rt, &jo));
+	set(vs, "POINT_BIAS_BODY", function_body(b, 2 * np, "b", bias_in,
+	                                         fn_name(m->name, "point_bias"), o->rt, &bo));
+	set(vs, "POINTS_OPS", ops_text("points", &po));
+	set(vs, "POINT_JACOBIANS_OPS", ops_text("point Jacobians", &jo));
+	set(vs, "POINT_BIAS_OPS", ops_text("point biases", &bo));
+	set(vs, "NPOINTS", fmt_int(np));
+	set(vs, "POINT_NAMES", names.buf);
+	set(vs, "POINT_LIST", list.buf ? list.buf : "none");
+
+	Node **phi = arena_alloc(sizeof *phi * (size_t)(nc + 1));
+	Node **Phq = arena_alloc(sizeof *Phq * (size_t)(nc * nq + 1));
+	Node **gam = arena_alloc(sizeof *gam * (size_t)(nc + 1));
+	Str cnames = {0}, clist = {0};
+	str_puts(&cnames, "{ ");
+	for (int i = 0; i < nc; i++) {
+		phi[i] = m->cons[i].phi;
+		str_printf(&cnames, "%s\"%s\"", i ? ", " : "", m->cons[i].name);
+		str_printf(&clist, "%s%d %s", i ? ", " : "", i, m->cons[i].name);
+	}
+	str_puts(&cnames, nc ? " }" : "0 }");
+	kinematics(m, phi, nc, Phq, gam, rat(-1, 1));
+	static const char *const phi_in[] = {"q", "p", "phi", NULL};
+	static const char *const phq_in[] = {"q", "p", "Phi_q", NULL};
+	static const char *const gam_in[] = {"q", "qd", "p", "gamma", NULL};
+	OpCount co = {0}, cjo = {0}, cbo = {0};
+	set(vs, "CONSTRAINTS_BODY", function_body(phi, nc, "phi", phi_in,
+	                                          fn_name(m->name, "constraints"), o->rt, &co));
+	set(vs, "CONSTRAINT_JACOBIAN_BODY", function_body(Phq, nc * nq, "Phi_q", phq_in,
+	                                                  fn_name(m->name, "constraint_jacobian"),
+	                                                  o->rt, &cjo));
+	set(vs, "CONSTRAINT_BIAS_BODY", function_body(gam, nc, "gamma", gam_in,
+	                                              fn_name(m->name, "constraint_bias"), o->rt, &cbo));
+	set(vs, "CONSTRAINTS_OPS", ops_text("constraints", &co));
+	set(vs, "CONSTRAINT_JACOBIAN_OPS", ops_text("constraint Jacobian", &cjo));
+	set(vs, "CONSTRAINT_BIAS_OPS", ops_text("constraint bias", &cbo));
+	set(vs, "NCONSTRAINTS", fmt_int(nc));
+	set(vs, "CONSTRAINT_NAMES", cnames.buf);
+	set(vs, "CONSTRAINT_LIST", clist.buf ? clist.buf : "none");
+}
+
 static void common_vars(Vars *vs, const char *model, const RealType *rt)
 {
 	set(vs, "EXTRA_INCLUDES", "");
@@ -376,6 +458,7 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 	set(vs, "NBODIES", fmt_int(m->nbodies));
 	set(vs, "BODY_NAMES", bnames.buf);
 	set(vs, "BODY_LIST", blist.buf);
+	point_vars(vs, m, o);
 	pair_names(&fp[2], prefix.buf);
 
 	for (int k = 0; k < 3; k++) {

@@ -262,6 +262,20 @@ typedef struct {
 	Loc load_loc;                   /* the first expression of its last load line */
 } Body;
 
+/* A named point without mass (point NAME, then x and y lines). */
+typedef struct {
+	const char *name;
+	Loc loc;
+	Node *x, *y;
+} Point;
+
+/* A holonomic constraint phi(q, p) = 0; its name names its multiplier lambda_NAME. */
+typedef struct {
+	const char *name;
+	Loc loc;                        /* its expression */
+	Node *phi;
+} Constraint;
+
 /* A parameter folded into a constant (--bake name=value). */
 typedef struct {
 	const char *name;
@@ -286,6 +300,10 @@ typedef struct {
 	Loc *force_loc;                 /* the expression of each one's last force line */
 	Bake *bake;                     /* the parameters baked in, nbake of them */
 	int nbake;
+	int npoints;
+	Point *points;                  /* named points, in the order of the file */
+	int ncons;
+	Constraint *cons;               /* holonomic constraints, in the order of the file */
 } Model;
 
 Model *read_model(const char *path, Bake *bake, int nbake);

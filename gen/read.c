@@ -45,7 +45,7 @@ typedef struct {
 	Loc loc;
 } Tok;
 
-typedef enum { N_COORD, N_PARAM, N_INPUT, N_LET, N_BODY } NameKind;
+typedef enum { N_COORD, N_PARAM, N_INPUT, N_LET, N_BODY, N_POINT } NameKind;
 
 typedef struct {
 	const char *name;
@@ -65,8 +65,9 @@ typedef struct {
 	int dot_ok;         /* dot() allowed in the expression being read */
 	int depth;
 	int cur_body;       /* index of the body whose field lines may follow, or -1 */
+	int cur_point;      /* index of the point whose field lines may follow, or -1 */
 	const char *defining;   /* the name a let line is defining */
-	int capq, capp, capu, capb, capf;
+	int capq, capp, capu, capb, capf, capk, capc;
 	uint32_t *seen, capseen, stamp;     /* symbol_of_class: a stamp per node */
 	Node **stack;
 	size_t capstack;
@@ -443,6 +444,22 @@ static Node *body_field(Parser *ps, Name *n, const Tok *field)
 	return v;
 }
 
+/* point_ref = IDENT "." ("x" | "y")                IDENT a point declared earlier */
+static Node *point_field(Parser *ps, Name *n, const Tok *field)
+{
+	Point *k = &ps->m->points[n->index];
+	Node *v = NULL;
+	if (is_word(field, "x"))
+		v = k->x;
+	else if (is_word(field, "y"))
+		v = k->y;
+	else
+		fatal_at(field->loc, "a point has fields x and y, not %s", describe(field));
+	if (!v)
+		fatal_at(field->loc, "point '%s' has no %.*s yet", k->name, field->len, field->s);
+	return v;
+}
+
 /* NUMBER, exactly: a model's numbers are rationals (the text was checked by tokenize). */
 static Node *number(const Tok *t)
 {
@@ -539,6 +556,12 @@ static Node *primary(Parser *ps)
 		next(ps);
 		Tok *f = next(ps);
 		return body_field(ps, n, f);
+	}
+	if (n->kind == N_POINT) {
+		if (!is_punct(peek(ps), '.'))
+			fatal_at(t->loc, "'%s' is a point; use %s.x or %s.y", n->name, n->name, n->name);
+		next(ps);
+		return point_field(ps, n, next(ps));
 	}
 	if (is_punct(peek(ps), '.'))
 		fatal_at(peek(ps)->loc, "'%s' is not a body", n->name);
@@ -764,6 +787,12 @@ static Body *cur_body(Parser *ps)
 /* A body's field lines end at the first other statement. */
 static void finish_body(Parser *ps)
 {
+	if (ps->cur_point >= 0) {
+		Point *k = &ps->m->points[ps->cur_point];
+		ps->cur_point = -1;
+		if (!k->x || !k->y)
+			fatal_at(k->loc, "point '%s' has no %s coordinate", k->name, !k->x ? "x" : "y");
+	}
 	Body *b = cur_body(ps);
 	ps->cur_body = -1;
 	if (!b)
@@ -942,9 +971,60 @@ static void body_line(Parser *ps, Tok *kw)
 	ps->cur_body = n->index;
 }
 
+/* point = "point" IDENT NEWLINE { field }        a named point without mass: x and y only */
+static void point_line(Parser *ps, Tok *kw)
+{
+	(void)kw;
+	Model *m = ps->m;
+	Tok *t = next(ps);
+	if (t->kind != TK_IDENT)
+		fatal_at(t->loc, "expected a point name but found %s", describe(t));
+	Name *n = declare(ps, t, N_POINT, "point");
+	if (m->npoints == ps->capk) {
+		ps->capk = ps->capk ? ps->capk * 2 : 8;
+		Point *nk = arena_alloc(sizeof *nk * (size_t)ps->capk);
+		if (m->npoints)
+			memcpy(nk, m->points, sizeof *nk * (size_t)m->npoints);
+		m->points = nk;
+	}
+	Point *k = &m->points[m->npoints];
+	memset(k, 0, sizeof *k);
+	k->name = n->name;
+	k->loc = t->loc;
+	n->index = m->npoints++;
+	expect_eol(ps);
+	ps->cur_point = n->index;
+}
+
+/* A point's field line: x or y, as a body's. */
+static void point_field_line(Parser *ps, Tok *k)
+{
+	Point *pt = &ps->m->points[ps->cur_point];
+	if (is_word(k, "phi"))
+		fatal_at(k->loc, "point '%s' has no phi: a point has x and y only", pt->name);
+	Node **slot = is_word(k, "x") ? &pt->x : &pt->y;
+	if (*slot)
+		fatal_at(k->loc, "point '%s' has %.*s twice", pt->name, k->len, k->s);
+	if (!is_punct(peek(ps), '='))
+		fatal_at(peek(ps)->loc, "expected '=' after '%.*s' but found %s", k->len, k->s,
+		         describe(peek(ps)));
+	next(ps);
+	Loc at;
+	*slot = expr_at(ps, &at, 0);
+	Str what = {0};
+	str_printf(&what, "%.*s of point '%s'", k->len, k->s, pt->name);
+	restrict_to(ps, *slot, at, 1u << SYM_U, what.buf,
+	            "point coordinates are functions of coordinates and parameters");
+	expect_eol(ps);
+}
+
 /* field = ("x" | "y" | "phi") "=" expr NEWLINE   only after a body line, each at most once */
 static void field_line(Parser *ps, Tok *k)
 {
+	if (ps->cur_point >= 0) {
+		point_field_line(ps, k);
+		return;
+	}
 	Body *b = cur_body(ps);
 	if (!b)
 		fatal_at(k->loc, "'%.*s =' outside a body", k->len, k->s);
@@ -1070,6 +1150,38 @@ static void load_line(Parser *ps, Tok *t)
 	expect_eol(ps);
 }
 
+/* constraint = "constraint" IDENT expr NEWLINE   Phi(q, p) = 0; IDENT names its multiplier */
+static void constraint_line(Parser *ps, Tok *t)
+{
+	(void)t;
+	Model *m = ps->m;
+	Tok *ct = next(ps);
+	if (ct->kind != TK_IDENT)
+		fatal_at(ct->loc, "expected a constraint name but found %s", describe(ct));
+	for (int i = 0; i < m->ncons; i++)
+		if (strlen(m->cons[i].name) == (size_t)ct->len &&
+		    !memcmp(m->cons[i].name, ct->s, (size_t)ct->len))
+			fatal_at(ct->loc, "constraint '%s' is already declared at line %d", m->cons[i].name,
+			         m->cons[i].loc.line);
+	check_identifier(ct, "constraint");
+	if (m->ncons == ps->capc) {
+		ps->capc = ps->capc ? ps->capc * 2 : 8;
+		Constraint *nc = arena_alloc(sizeof *nc * (size_t)ps->capc);
+		if (m->ncons)
+			memcpy(nc, m->cons, sizeof *nc * (size_t)m->ncons);
+		m->cons = nc;
+	}
+	Constraint *c = &m->cons[m->ncons];
+	c->name = arena_strndup(ct->s, (size_t)ct->len);
+	c->phi = expr_at(ps, &c->loc, 1);
+	Str what = {0};
+	str_printf(&what, "constraint '%s'", c->name);
+	restrict_to(ps, c->phi, c->loc, 1u << SYM_QD | 1u << SYM_U, what.buf,
+	            "a holonomic constraint is a function of coordinates and parameters");
+	m->ncons++;
+	expect_eol(ps);
+}
+
 /* The words of the language, its one list.  A statement word starts a line and names the
  * function that reads it (and is what a misspelt first word is compared with, in this order); a
  * field word starts a line inside a body and may still be a name; the other words are reserved
@@ -1093,6 +1205,8 @@ static const Word words[] = {
 	{"force", W_STATEMENT, force_line},
 	{"potential", W_STATEMENT, potential_line},
 	{"load", W_STATEMENT, load_line},
+	{"point", W_STATEMENT, point_line},
+	{"constraint", W_STATEMENT, constraint_line},
 	{"x", W_FIELD, field_line},
 	{"y", W_FIELD, field_line},
 	{"phi", W_FIELD, field_line},
@@ -1135,7 +1249,8 @@ static NORETURN void unknown_keyword(const Tok *t)
 	fatal_at(t->loc, "unknown keyword '%.*s'", clip(t->len, SHOW_TOKEN), t->s);
 }
 
-/* statement = model | declarations | let | body | field | gravity | force | potential | load
+/* statement = model | declarations | let | body | point | field | gravity | force | potential
+ *           | load | constraint
  * Everything a line builds is in the error context of its line. */
 static void statement(Parser *ps)
 {
@@ -1144,7 +1259,8 @@ static void statement(Parser *ps)
 		fatal_at(t->loc, "expected a keyword but found %s", describe(t));
 	const Word *w = find_word(t->s, t->len);
 	Loc prev = ctx_enter(t->loc);
-	if (w && w->kind == W_FIELD && (is_punct(peek(ps), '=') || cur_body(ps))) {
+	if (w && w->kind == W_FIELD && (is_punct(peek(ps), '=') || cur_body(ps) ||
+	                                ps->cur_point >= 0)) {
 		w->read(ps, t);
 	} else {
 		finish_body(ps);
@@ -1179,7 +1295,8 @@ static void warn_unused(const Model *m)
 {
 	int ns = ex_nsyms();
 	unsigned char *moved = arena_alloc((size_t)ns), *used = arena_alloc((size_t)ns);
-	Node **r = arena_alloc(sizeof *r * (size_t)(8 * m->nbodies + m->nq + 3));
+	Node **r = arena_alloc(sizeof *r * (size_t)(8 * m->nbodies + m->nq + 3 + 2 * m->npoints +
+	                                            m->ncons));
 	int n = 0;
 	for (int b = 0; b < m->nbodies; b++) {
 		const Body *bd = &m->bodies[b];
@@ -1200,6 +1317,12 @@ static void warn_unused(const Model *m)
 	r[n++] = m->potential;
 	for (int i = 0; i < m->nq; i++)
 		r[n++] = m->force[i];
+	for (int i = 0; i < m->npoints; i++) {
+		r[n++] = m->points[i].x;
+		r[n++] = m->points[i].y;
+	}
+	for (int i = 0; i < m->ncons; i++)
+		r[n++] = m->cons[i].phi;
 	ex_mark_symbols(r, n, used);
 	for (int i = 0; i < m->nq; i++)
 		if (!moved[m->q[i].sym])
@@ -1227,6 +1350,7 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 	read_reset();
 	ps.m = m;
 	ps.cur_body = -1;
+	ps.cur_point = -1;
 	tokenize(&ps);
 	int any = 0;
 	for (int i = 0; i < ps.ntok && !any; i++)

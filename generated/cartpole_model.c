@@ -21,3 +21,67 @@ void cartpole_positions(const double *q, const double *p, double *xy)
 	xy[2] = q[0] + 0.5*p[2]*t0;
 	xy[3] = -0.5*p[2]*t1;
 }
+
+/* points: 1 additions, 4 multiplications, 0 divisions, 2 function calls */
+void cartpole_points(const double *q, const double *p, double *xy)
+{
+	const double t0 = sin(q[1]);
+	const double t1 = cos(q[1]);
+	xy[0] = q[0];
+	xy[1] = 0.0;
+	xy[2] = q[0] + 0.5*p[2]*t0;
+	xy[3] = -0.5*p[2]*t1;
+}
+
+/* point Jacobians: 0 additions, 4 multiplications, 0 divisions, 2 function calls */
+void cartpole_point_jacobians(const double *q, const double *p, double *J)
+{
+	const double t0 = cos(q[1]);
+	const double t1 = sin(q[1]);
+	J[0] = 1.0;
+	J[1] = 0.0;
+	J[2] = 0.0;
+	J[3] = 0.0;
+	J[4] = 1.0;
+	J[5] = 0.5*p[2]*t0;
+	J[6] = 0.0;
+	J[7] = 0.5*p[2]*t1;
+}
+
+/* point biases: 0 additions, 6 multiplications, 0 divisions, 2 function calls */
+void cartpole_point_bias(const double *q, const double *qd, const double *p, double *b)
+{
+	const double t0 = qd[1]*qd[1]*p[2];
+	const double t1 = sin(q[1]);
+	const double t2 = cos(q[1]);
+	b[0] = 0.0;
+	b[1] = 0.0;
+	b[2] = -0.5*t0*t1;
+	b[3] = 0.5*t0*t2;
+}
+
+/* constraints: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void cartpole_constraints(const double *q, const double *p, double *phi)
+{
+	(void)q;
+	(void)p;
+	(void)phi;
+}
+
+/* constraint Jacobian: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void cartpole_constraint_jacobian(const double *q, const double *p, double *Phi_q)
+{
+	(void)q;
+	(void)p;
+	(void)Phi_q;
+}
+
+/* constraint bias: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void cartpole_constraint_bias(const double *q, const double *qd, const double *p,
+        double *gamma)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)gamma;
+}

@@ -54,3 +54,174 @@ void chain4_positions(const double *q, const double *p, double *xy)
 	xy[12] = t2 + t6 + t10 + 0.5*p[0]*t12;
 	xy[13] = t3 + t7 + t11 - 0.5*p[0]*t13;
 }
+
+/* points: 18 additions, 22 multiplications, 0 divisions, 8 function calls */
+void chain4_points(const double *q, const double *p, double *xy)
+{
+	const double t0 = sin(q[0]);
+	const double t1 = cos(q[0]);
+	const double t2 = p[0]*t0;
+	const double t3 = -p[0]*t1;
+	const double t4 = sin(q[1]);
+	const double t5 = cos(q[1]);
+	const double t6 = p[0]*t4;
+	const double t7 = -p[0]*t5;
+	const double t8 = sin(q[2]);
+	const double t9 = cos(q[2]);
+	const double t10 = p[0]*t8;
+	const double t11 = -p[0]*t9;
+	const double t12 = sin(q[3]);
+	const double t13 = cos(q[3]);
+	xy[0] = 0.5*p[0]*t0;
+	xy[1] = -0.5*p[0]*t1;
+	xy[2] = t2;
+	xy[3] = t3;
+	xy[4] = t2 + 0.5*p[0]*t4;
+	xy[5] = t3 - 0.5*p[0]*t5;
+	xy[6] = t2 + t6;
+	xy[7] = t3 + t7;
+	xy[8] = t2 + t6 + 0.5*p[0]*t8;
+	xy[9] = t3 + t7 - 0.5*p[0]*t9;
+	xy[10] = t2 + t6 + t10;
+	xy[11] = t3 + t7 + t11;
+	xy[12] = t2 + t6 + t10 + 0.5*p[0]*t12;
+	xy[13] = t3 + t7 + t11 - 0.5*p[0]*t13;
+}
+
+/* point Jacobians: 0 additions, 22 multiplications, 0 divisions, 8 function calls */
+void chain4_point_jacobians(const double *q, const double *p, double *J)
+{
+	const double t0 = cos(q[0]);
+	const double t1 = sin(q[0]);
+	const double t2 = p[0]*t0;
+	const double t3 = p[0]*t1;
+	const double t4 = cos(q[1]);
+	const double t5 = sin(q[1]);
+	const double t6 = p[0]*t4;
+	const double t7 = p[0]*t5;
+	const double t8 = cos(q[2]);
+	const double t9 = sin(q[2]);
+	const double t10 = p[0]*t8;
+	const double t11 = p[0]*t9;
+	const double t12 = cos(q[3]);
+	const double t13 = sin(q[3]);
+	J[0] = 0.5*p[0]*t0;
+	J[1] = 0.0;
+	J[2] = 0.0;
+	J[3] = 0.0;
+	J[4] = 0.5*p[0]*t1;
+	J[5] = 0.0;
+	J[6] = 0.0;
+	J[7] = 0.0;
+	J[8] = t2;
+	J[9] = 0.0;
+	J[10] = 0.0;
+	J[11] = 0.0;
+	J[12] = t3;
+	J[13] = 0.0;
+	J[14] = 0.0;
+	J[15] = 0.0;
+	J[16] = t2;
+	J[17] = 0.5*p[0]*t4;
+	J[18] = 0.0;
+	J[19] = 0.0;
+	J[20] = t3;
+	J[21] = 0.5*p[0]*t5;
+	J[22] = 0.0;
+	J[23] = 0.0;
+	J[24] = t2;
+	J[25] = t6;
+	J[26] = 0.0;
+	J[27] = 0.0;
+	J[28] = t3;
+	J[29] = t7;
+	J[30] = 0.0;
+	J[31] = 0.0;
+	J[32] = t2;
+	J[33] = t6;
+	J[34] = 0.5*p[0]*t8;
+	J[35] = 0.0;
+	J[36] = t3;
+	J[37] = t7;
+	J[38] = 0.5*p[0]*t9;
+	J[39] = 0.0;
+	J[40] = t2;
+	J[41] = t6;
+	J[42] = t10;
+	J[43] = 0.0;
+	J[44] = t3;
+	J[45] = t7;
+	J[46] = t11;
+	J[47] = 0.0;
+	J[48] = t2;
+	J[49] = t6;
+	J[50] = t10;
+	J[51] = 0.5*p[0]*t12;
+	J[52] = t3;
+	J[53] = t7;
+	J[54] = t11;
+	J[55] = 0.5*p[0]*t13;
+}
+
+/* point biases: 18 additions, 30 multiplications, 0 divisions, 8 function calls */
+void chain4_point_bias(const double *q, const double *qd, const double *p, double *b)
+{
+	const double t0 = qd[0]*qd[0]*p[0];
+	const double t1 = sin(q[0]);
+	const double t2 = cos(q[0]);
+	const double t3 = -t0*t1;
+	const double t4 = t0*t2;
+	const double t5 = qd[1]*qd[1]*p[0];
+	const double t6 = sin(q[1]);
+	const double t7 = cos(q[1]);
+	const double t8 = -t5*t6;
+	const double t9 = t5*t7;
+	const double t10 = qd[2]*qd[2]*p[0];
+	const double t11 = sin(q[2]);
+	const double t12 = cos(q[2]);
+	const double t13 = -t10*t11;
+	const double t14 = t10*t12;
+	const double t15 = qd[3]*qd[3]*p[0];
+	const double t16 = sin(q[3]);
+	const double t17 = cos(q[3]);
+	b[0] = -0.5*t0*t1;
+	b[1] = 0.5*t0*t2;
+	b[2] = t3;
+	b[3] = t4;
+	b[4] = t3 - 0.5*t5*t6;
+	b[5] = t4 + 0.5*t5*t7;
+	b[6] = t3 + t8;
+	b[7] = t4 + t9;
+	b[8] = t3 + t8 - 0.5*t10*t11;
+	b[9] = t4 + t9 + 0.5*t10*t12;
+	b[10] = t3 + t8 + t13;
+	b[11] = t4 + t9 + t14;
+	b[12] = t3 + t8 + t13 - 0.5*t15*t16;
+	b[13] = t4 + t9 + t14 + 0.5*t15*t17;
+}
+
+/* constraints: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void chain4_constraints(const double *q, const double *p, double *phi)
+{
+	(void)q;
+	(void)p;
+	(void)phi;
+}
+
+/* constraint Jacobian: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void chain4_constraint_jacobian(const double *q, const double *p, double *Phi_q)
+{
+	(void)q;
+	(void)p;
+	(void)Phi_q;
+}
+
+/* constraint bias: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void chain4_constraint_bias(const double *q, const double *qd, const double *p,
+        double *gamma)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)gamma;
+}

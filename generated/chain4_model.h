@@ -3,13 +3,20 @@
 #define CHAIN4_MODEL_H
 
 /*
- * What a simulation of model chain4 needs besides its equations of motion: the energy and
- * the positions of the bodies.  Real type: double.
+ * What a simulation of model chain4 needs besides its equations of motion: the energy, the
+ * positions of the bodies, the points with their Jacobians and biases, and the holonomic
+ * constraints with theirs.  Real type: double.
  *
  * Bodies: 0 r1, 1 j1, 2 r2, 3 j2, 4 r3, 5 j3, 6 r4
+ * Points: 0 r1 (centre of mass), 1 j1 (centre of mass), 2 r2 (centre of mass), 3 j2 (centre of mass), 4 r3 (centre of mass), 5 j3 (centre of mass), 6 r4 (centre of mass)
+ * Constraints: none
  */
 #define CHAIN4_NBODIES 7
 #define CHAIN4_BODY_NAMES { "r1", "j1", "r2", "j2", "r3", "j3", "r4" }
+#define CHAIN4_NPOINTS 7
+#define CHAIN4_POINT_NAMES { "r1", "j1", "r2", "j2", "r3", "j3", "r4" }
+#define CHAIN4_NCONSTRAINTS 0
+#define CHAIN4_CONSTRAINT_NAMES { 0 }
 
 /* TV[0] = T, the kinetic energy; TV[1] = V, the potential energy of gravity and of the model's
  * potential lines. */
@@ -17,5 +24,26 @@ void chain4_energy(const double *q, const double *qd, const double *p, double *T
 
 /* xy[2*i], xy[2*i + 1]: the centre of mass of body i, in the world frame. */
 void chain4_positions(const double *q, const double *p, double *xy);
+
+/* The points: the named points, then every body's centre of mass.  xy[2*i], xy[2*i + 1]: the
+ * position of point i in the world frame (2*NPOINTS values). */
+void chain4_points(const double *q, const double *p, double *xy);
+
+/* J: 2*NPOINTS rows of NQ, row-major; row 2*i + c is d(x, y)_c of point i / dq. */
+void chain4_point_jacobians(const double *q, const double *p, double *J);
+
+/* b = (dJ/dt) qd (2*NPOINTS values): a point's acceleration is J qdd + b. */
+void chain4_point_bias(const double *q, const double *qd, const double *p, double *b);
+
+/* The holonomic constraints phi(q, p) = 0 (NCONSTRAINTS values).  With them the equations of
+ * motion are M qdd = F + Phi_q' lambda and Phi_q qdd = gamma. */
+void chain4_constraints(const double *q, const double *p, double *phi);
+
+/* Phi_q: NCONSTRAINTS rows of NQ, row-major; row i is d phi_i / dq. */
+void chain4_constraint_jacobian(const double *q, const double *p, double *Phi_q);
+
+/* gamma = -(d Phi_q / dt) qd (NCONSTRAINTS values), the right-hand side of Phi_q qdd = gamma. */
+void chain4_constraint_bias(const double *q, const double *qd, const double *p,
+        double *gamma);
 
 #endif

@@ -14,6 +14,8 @@ static const double biped_q_init[] = BIPED_Q_INIT;
 static const double biped_p_defaults[] = BIPED_P_DEFAULTS;
 static const double biped_u_defaults[] = BIPED_U_DEFAULTS;
 static const char *const biped_body_names[] = BIPED_BODY_NAMES;
+static const char *const biped_point_names[] = BIPED_POINT_NAMES;
+static const char *const biped_constraint_names[] = BIPED_CONSTRAINT_NAMES;
 
 static const RtModel biped_model = {
 	"biped",
@@ -28,6 +30,55 @@ static const RtModel biped_model = {
 	BIPED_NBODIES,
 	biped_body_names,
 	biped_positions,
+	BIPED_NPOINTS,
+	biped_point_names,
+	biped_points,
+	biped_point_jacobians,
+	biped_point_bias,
+	BIPED_NCONSTRAINTS,
+	biped_constraint_names,
+	biped_constraints,
+	biped_constraint_jacobian,
+	biped_constraint_bias,
+};
+
+#include "biped_foot_lagrange.h"
+#include "biped_foot_tmt.h"
+#include "biped_foot_model.h"
+
+static const char *const biped_foot_q_names[] = BIPED_FOOT_Q_NAMES;
+static const char *const biped_foot_p_names[] = BIPED_FOOT_P_NAMES;
+static const char *const biped_foot_u_names[] = BIPED_FOOT_U_NAMES;
+static const double biped_foot_q_init[] = BIPED_FOOT_Q_INIT;
+static const double biped_foot_p_defaults[] = BIPED_FOOT_P_DEFAULTS;
+static const double biped_foot_u_defaults[] = BIPED_FOOT_U_DEFAULTS;
+static const char *const biped_foot_body_names[] = BIPED_FOOT_BODY_NAMES;
+static const char *const biped_foot_point_names[] = BIPED_FOOT_POINT_NAMES;
+static const char *const biped_foot_constraint_names[] = BIPED_FOOT_CONSTRAINT_NAMES;
+
+static const RtModel biped_foot_model = {
+	"biped_foot",
+	BIPED_FOOT_NQ, BIPED_FOOT_NP, BIPED_FOOT_NU,
+	biped_foot_q_names, biped_foot_p_names, biped_foot_u_names,
+	biped_foot_q_init, biped_foot_p_defaults, biped_foot_u_defaults,
+	{
+		{"lagrange", biped_foot_lagrange_mass, biped_foot_lagrange_forces},
+		{"tmt", biped_foot_tmt_mass, biped_foot_tmt_forces},
+	},
+	biped_foot_energy,
+	BIPED_FOOT_NBODIES,
+	biped_foot_body_names,
+	biped_foot_positions,
+	BIPED_FOOT_NPOINTS,
+	biped_foot_point_names,
+	biped_foot_points,
+	biped_foot_point_jacobians,
+	biped_foot_point_bias,
+	BIPED_FOOT_NCONSTRAINTS,
+	biped_foot_constraint_names,
+	biped_foot_constraints,
+	biped_foot_constraint_jacobian,
+	biped_foot_constraint_bias,
 };
 
 #include "cartpole_lagrange.h"
@@ -41,6 +92,8 @@ static const double cartpole_q_init[] = CARTPOLE_Q_INIT;
 static const double cartpole_p_defaults[] = CARTPOLE_P_DEFAULTS;
 static const double cartpole_u_defaults[] = CARTPOLE_U_DEFAULTS;
 static const char *const cartpole_body_names[] = CARTPOLE_BODY_NAMES;
+static const char *const cartpole_point_names[] = CARTPOLE_POINT_NAMES;
+static const char *const cartpole_constraint_names[] = CARTPOLE_CONSTRAINT_NAMES;
 
 static const RtModel cartpole_model = {
 	"cartpole",
@@ -55,6 +108,16 @@ static const RtModel cartpole_model = {
 	CARTPOLE_NBODIES,
 	cartpole_body_names,
 	cartpole_positions,
+	CARTPOLE_NPOINTS,
+	cartpole_point_names,
+	cartpole_points,
+	cartpole_point_jacobians,
+	cartpole_point_bias,
+	CARTPOLE_NCONSTRAINTS,
+	cartpole_constraint_names,
+	cartpole_constraints,
+	cartpole_constraint_jacobian,
+	cartpole_constraint_bias,
 };
 
 #include "chain4_lagrange.h"
@@ -68,6 +131,8 @@ static const double chain4_q_init[] = CHAIN4_Q_INIT;
 static const double chain4_p_defaults[] = CHAIN4_P_DEFAULTS;
 static const double chain4_u_defaults[] = CHAIN4_U_DEFAULTS;
 static const char *const chain4_body_names[] = CHAIN4_BODY_NAMES;
+static const char *const chain4_point_names[] = CHAIN4_POINT_NAMES;
+static const char *const chain4_constraint_names[] = CHAIN4_CONSTRAINT_NAMES;
 
 static const RtModel chain4_model = {
 	"chain4",
@@ -82,6 +147,55 @@ static const RtModel chain4_model = {
 	CHAIN4_NBODIES,
 	chain4_body_names,
 	chain4_positions,
+	CHAIN4_NPOINTS,
+	chain4_point_names,
+	chain4_points,
+	chain4_point_jacobians,
+	chain4_point_bias,
+	CHAIN4_NCONSTRAINTS,
+	chain4_constraint_names,
+	chain4_constraints,
+	chain4_constraint_jacobian,
+	chain4_constraint_bias,
+};
+
+#include "fourbar_lagrange.h"
+#include "fourbar_tmt.h"
+#include "fourbar_model.h"
+
+static const char *const fourbar_q_names[] = FOURBAR_Q_NAMES;
+static const char *const fourbar_p_names[] = FOURBAR_P_NAMES;
+static const char *const fourbar_u_names[] = FOURBAR_U_NAMES;
+static const double fourbar_q_init[] = FOURBAR_Q_INIT;
+static const double fourbar_p_defaults[] = FOURBAR_P_DEFAULTS;
+static const double fourbar_u_defaults[] = FOURBAR_U_DEFAULTS;
+static const char *const fourbar_body_names[] = FOURBAR_BODY_NAMES;
+static const char *const fourbar_point_names[] = FOURBAR_POINT_NAMES;
+static const char *const fourbar_constraint_names[] = FOURBAR_CONSTRAINT_NAMES;
+
+static const RtModel fourbar_model = {
+	"fourbar",
+	FOURBAR_NQ, FOURBAR_NP, FOURBAR_NU,
+	fourbar_q_names, fourbar_p_names, fourbar_u_names,
+	fourbar_q_init, fourbar_p_defaults, fourbar_u_defaults,
+	{
+		{"lagrange", fourbar_lagrange_mass, fourbar_lagrange_forces},
+		{"tmt", fourbar_tmt_mass, fourbar_tmt_forces},
+	},
+	fourbar_energy,
+	FOURBAR_NBODIES,
+	fourbar_body_names,
+	fourbar_positions,
+	FOURBAR_NPOINTS,
+	fourbar_point_names,
+	fourbar_points,
+	fourbar_point_jacobians,
+	fourbar_point_bias,
+	FOURBAR_NCONSTRAINTS,
+	fourbar_constraint_names,
+	fourbar_constraints,
+	fourbar_constraint_jacobian,
+	fourbar_constraint_bias,
 };
 
 #include "pendulum_lagrange.h"
@@ -95,6 +209,8 @@ static const double pendulum_q_init[] = PENDULUM_Q_INIT;
 static const double pendulum_p_defaults[] = PENDULUM_P_DEFAULTS;
 static const double pendulum_u_defaults[] = PENDULUM_U_DEFAULTS;
 static const char *const pendulum_body_names[] = PENDULUM_BODY_NAMES;
+static const char *const pendulum_point_names[] = PENDULUM_POINT_NAMES;
+static const char *const pendulum_constraint_names[] = PENDULUM_CONSTRAINT_NAMES;
 
 static const RtModel pendulum_model = {
 	"pendulum",
@@ -109,12 +225,64 @@ static const RtModel pendulum_model = {
 	PENDULUM_NBODIES,
 	pendulum_body_names,
 	pendulum_positions,
+	PENDULUM_NPOINTS,
+	pendulum_point_names,
+	pendulum_points,
+	pendulum_point_jacobians,
+	pendulum_point_bias,
+	PENDULUM_NCONSTRAINTS,
+	pendulum_constraint_names,
+	pendulum_constraints,
+	pendulum_constraint_jacobian,
+	pendulum_constraint_bias,
+};
+
+#include "slider_crank_lagrange.h"
+#include "slider_crank_tmt.h"
+#include "slider_crank_model.h"
+
+static const char *const slider_crank_q_names[] = SLIDER_CRANK_Q_NAMES;
+static const char *const slider_crank_p_names[] = SLIDER_CRANK_P_NAMES;
+static const char *const slider_crank_u_names[] = SLIDER_CRANK_U_NAMES;
+static const double slider_crank_q_init[] = SLIDER_CRANK_Q_INIT;
+static const double slider_crank_p_defaults[] = SLIDER_CRANK_P_DEFAULTS;
+static const double slider_crank_u_defaults[] = SLIDER_CRANK_U_DEFAULTS;
+static const char *const slider_crank_body_names[] = SLIDER_CRANK_BODY_NAMES;
+static const char *const slider_crank_point_names[] = SLIDER_CRANK_POINT_NAMES;
+static const char *const slider_crank_constraint_names[] = SLIDER_CRANK_CONSTRAINT_NAMES;
+
+static const RtModel slider_crank_model = {
+	"slider_crank",
+	SLIDER_CRANK_NQ, SLIDER_CRANK_NP, SLIDER_CRANK_NU,
+	slider_crank_q_names, slider_crank_p_names, slider_crank_u_names,
+	slider_crank_q_init, slider_crank_p_defaults, slider_crank_u_defaults,
+	{
+		{"lagrange", slider_crank_lagrange_mass, slider_crank_lagrange_forces},
+		{"tmt", slider_crank_tmt_mass, slider_crank_tmt_forces},
+	},
+	slider_crank_energy,
+	SLIDER_CRANK_NBODIES,
+	slider_crank_body_names,
+	slider_crank_positions,
+	SLIDER_CRANK_NPOINTS,
+	slider_crank_point_names,
+	slider_crank_points,
+	slider_crank_point_jacobians,
+	slider_crank_point_bias,
+	SLIDER_CRANK_NCONSTRAINTS,
+	slider_crank_constraint_names,
+	slider_crank_constraints,
+	slider_crank_constraint_jacobian,
+	slider_crank_constraint_bias,
 };
 
 const RtModel *const rt_models[] = {
 	&biped_model,
+	&biped_foot_model,
 	&cartpole_model,
 	&chain4_model,
+	&fourbar_model,
 	&pendulum_model,
+	&slider_crank_model,
 	NULL,
 };

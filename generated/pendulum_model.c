@@ -19,3 +19,57 @@ void pendulum_positions(const double *q, const double *p, double *xy)
 	xy[0] = p[1]*t0;
 	xy[1] = -p[1]*t1;
 }
+
+/* points: 0 additions, 2 multiplications, 0 divisions, 2 function calls */
+void pendulum_points(const double *q, const double *p, double *xy)
+{
+	const double t0 = sin(q[0]);
+	const double t1 = cos(q[0]);
+	xy[0] = p[1]*t0;
+	xy[1] = -p[1]*t1;
+}
+
+/* point Jacobians: 0 additions, 2 multiplications, 0 divisions, 2 function calls */
+void pendulum_point_jacobians(const double *q, const double *p, double *J)
+{
+	const double t0 = cos(q[0]);
+	const double t1 = sin(q[0]);
+	J[0] = p[1]*t0;
+	J[1] = p[1]*t1;
+}
+
+/* point biases: 0 additions, 4 multiplications, 0 divisions, 2 function calls */
+void pendulum_point_bias(const double *q, const double *qd, const double *p, double *b)
+{
+	const double t0 = qd[0]*qd[0]*p[1];
+	const double t1 = sin(q[0]);
+	const double t2 = cos(q[0]);
+	b[0] = -t0*t1;
+	b[1] = t0*t2;
+}
+
+/* constraints: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void pendulum_constraints(const double *q, const double *p, double *phi)
+{
+	(void)q;
+	(void)p;
+	(void)phi;
+}
+
+/* constraint Jacobian: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void pendulum_constraint_jacobian(const double *q, const double *p, double *Phi_q)
+{
+	(void)q;
+	(void)p;
+	(void)Phi_q;
+}
+
+/* constraint bias: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void pendulum_constraint_bias(const double *q, const double *qd, const double *p,
+        double *gamma)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)gamma;
+}

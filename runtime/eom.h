@@ -22,6 +22,10 @@ typedef void (*RtForcesFn)(const double *q, const double *qd, const double *p, c
                            double *F);
 typedef void (*RtEnergyFn)(const double *q, const double *qd, const double *p, double *TV);
 typedef void (*RtPositionsFn)(const double *q, const double *p, double *xy);
+/* A function of q and p (points, their Jacobians, the constraints and theirs). */
+typedef void (*RtKinematicsFn)(const double *q, const double *p, double *out);
+/* A bias of q, qd and p: a point's (dJ/dt) qd, or the constraints' -(d Phi_q/dt) qd. */
+typedef void (*RtBiasFn)(const double *q, const double *qd, const double *p, double *out);
 
 enum { RT_LAGRANGE, RT_TMT, RT_NMETHODS };
 
@@ -41,6 +45,19 @@ typedef struct {
 	int nbodies;
 	const char *const *body_names;
 	RtPositionsFn positions;    /* the bodies' centres of mass, x and y of each */
+	/* The points: the named points, then every body's centre of mass (by the body's name). */
+	int npoints;
+	const char *const *point_names;
+	RtKinematicsFn points;          /* x, y of each: 2*npoints */
+	RtKinematicsFn point_jacobians; /* 2*npoints rows of nq */
+	RtBiasFn point_bias;            /* (dJ/dt) qd: 2*npoints */
+	/* Holonomic constraints phi(q, p) = 0: M qdd = F + Phi_q' lambda, Phi_q qdd = gamma.
+	 * nconstraints 0 (and the functions NULL, in a descriptor written by hand): none. */
+	int nconstraints;
+	const char *const *constraint_names;
+	RtKinematicsFn constraints;         /* phi: nconstraints */
+	RtKinematicsFn constraint_jacobian; /* Phi_q: nconstraints rows of nq */
+	RtBiasFn constraint_bias;           /* gamma = -(d Phi_q/dt) qd: nconstraints */
 } RtModel;
 
 /* NULL-terminated, in the order of models/. */
@@ -110,6 +127,11 @@ struct RtSim {
 	const RtIntegratorOps *ops;
 	void *integ;            /* the integrator's own state */
 	char error[512];        /* what went wrong, with the time and the state */
+	/* Constrained models (nconstraints > 0): lambda at sim->t after init and every advance,
+	 * the buffers of constrained.c, and what init changed in the given state ("" if nothing). */
+	double *lambda;
+	void *cons;
+	char warning[256];
 };
 
 /* 0 on success; otherwise the message is in sim->error (rt_sim_free is still needed). */
@@ -131,6 +153,24 @@ void rt_describe_state(RtSim *sim, double t, const double *x, const char *msg);
 /* ---- the integrators: rk4.c, cvode.c (a stand-in without SUNDIALS) ---- */
 
 extern const RtIntegratorOps rt_rk4_ops, rt_cvode_ops;
+
+/* ---- constrained.c: M qdd = F + Phi_q' lambda, Phi_q qdd = gamma ---- */
+
+/* CVODE (BDF) on the index-1 form, projected onto phi = 0 and Phi_q qd = 0 after every step;
+ * sim.c uses it for constrained models when CVODE is asked for. */
+extern const RtIntegratorOps rt_cvode_proj_ops;
+
+/* Buffers, and sim->x projected onto the constraints (sim->warning says how far).  0, or -1
+ * with sim->error (a singular set of constraints, no consistent state nearby). */
+int rt_constrained_init(RtSim *sim);
+void rt_constrained_free(RtSim *sim);
+/* x = (q, qd) in place: Gauss-Newton to phi(q) = 0 (minimum-norm steps), then qd onto the null
+ * space of Phi_q; the Euclidean lengths of both changes in *dq, *dv (either may be NULL). */
+int rt_constrained_project(RtSim *sim, double *x, double *dq, double *dv);
+/* As rt_rhs, for a constrained model; sim->lambda gets the multipliers at x. */
+int rt_constrained_rhs(RtSim *sim, double t, const double *x, double *xdot);
+/* sim->lambda at (sim->t, sim->x).  0, or -1 with sim->error. */
+int rt_constrained_lambda(RtSim *sim);
 
 /* Whether this build has CVODE. */
 int rt_have_cvode(void);

@@ -60,6 +60,8 @@ void rt_describe_state(RtSim *sim, double t, const double *x, const char *msg)
 
 int rt_rhs(RtSim *sim, double t, const double *x, double *xdot)
 {
+	if (sim->model->nconstraints)
+		return rt_constrained_rhs(sim, t, x, xdot);
 	int nq = sim->model->nq;
 	double *M = sim->work, *F = M + nq * nq;
 	for (int i = 0; i < 2 * nq; i++)

@@ -58,12 +58,18 @@ int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const
 			rt_describe_state(sim, 0, sim->x, "the initial state is not finite");
 			r = -1;
 		}
+	if (!r && m->nconstraints)
+		r = rt_constrained_init(sim);
 	if (!r && (r = rt_rhs(sim, 0, sim->x, xdot)) > 0)
 		rt_describe_state(sim, 0, sim->x, "the accelerations are not finite");
 	free(xdot);
 	if (r)
 		return -1;
 	sim->ops = rt_integrators[opt->integrator];
+	if (m->nconstraints && opt->integrator == RT_CVODE)
+		sim->ops = &rt_cvode_proj_ops;
+	if (m->nconstraints && rt_constrained_lambda(sim))
+		return -1;
 	return sim->ops->init(sim);
 }
 
@@ -71,6 +77,11 @@ int rt_sim_advance(RtSim *sim, double tout)
 {
 	int r = sim->ops->advance(sim, tout);
 	sim->ops->stats(sim);
+	/* RK4 on a constrained model: back onto the constraints at every output */
+	if (!r && sim->model->nconstraints && sim->ops != &rt_cvode_proj_ops)
+		r = rt_constrained_project(sim, sim->x, NULL, NULL);
+	if (!r && sim->model->nconstraints)
+		r = rt_constrained_lambda(sim);
 	for (int i = 0; i < sim->n && !r; i++)
 		if (!isfinite(sim->x[i])) {
 			rt_describe_state(sim, sim->t, sim->x, "the state is not finite");
@@ -83,6 +94,7 @@ void rt_sim_free(RtSim *sim)
 {
 	if (sim->ops)
 		sim->ops->free(sim);
+	rt_constrained_free(sim);
 	free(sim->x);
 	free(sim->work);
 	sim->x = sim->work = NULL;

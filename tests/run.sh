@@ -349,6 +349,17 @@ else
 	result 1 runtime-build
 fi
 
+# ---- points and constraints: tests/constrained.c, over models/ and tests/models/rod_*.model ----
+mkdir -p "$T/cons"
+if (for m in models/*.model tests/models/rod_*.model; do "$B/eomgen" "$m" -o "$T/cons" >/dev/null || exit 1; done) &&
+	"$B/eomgen" --registry -o "$T/cons" models/*.model tests/models/rod_*.model &&
+	$CC $CFLAGS -Iruntime -I"$T/cons" tests/constrained.c "$T/cons"/*.c "$B/libeomrt.a" ${RT_LIBS:-} \
+		-lm -o "$T/bin/constrained" 2>"$T/cons.log"; then
+	cases constrained "$T/bin/constrained"
+else
+	result 1 constrained-build "$(head -n 5 "$T/cons.log")"
+fi
+
 # ---- RK4 alone, in a build without SUNDIALS: no CVODE symbol, the same trajectory as CVODE's ----
 if make -s B="$T/nosun" SUNDIALS=0 "$T/nosun/eomsim" >"$T/nosun.log" 2>&1; then
 	! nm "$T/nosun/eomsim" | grep -q CVode &&

@@ -1,0 +1,500 @@
+/*
+ * constrained.c: models with holonomic constraints phi(q) = 0, M qdd = F + Phi_q' lambda.
+ *
+ * The index-1 form: at every evaluation M qdd - Phi_q' lambda = F and Phi_q qdd = gamma
+ * (gamma = -(d Phi_q/dt) qd, generated) are solved through the Schur complement
+ * S = Phi_q M^-1 Phi_q', so that the state stays x = (q, qd) as for every other model.  It drifts
+ * off phi = 0 and Phi_q qd = 0 like any integration of an index-1 form; CVODE's projection
+ * interface (CVodeSetProjFn, BDF only) puts every accepted step back on both, with the same
+ * minimum-norm projection that makes the initial state consistent: Gauss-Newton steps
+ * dq = -Phi_q' (Phi_q Phi_q')^-1 phi, then qd -= Phi_q' (Phi_q Phi_q')^-1 Phi_q qd.  RK4 is
+ * projected the same way after every advance (sim.c).
+ *
+ * Requires: eom.h, rhs.c (rt_cholesky, rt_describe_state); a model with nconstraints > 0 and
+ *   its generated constraint functions; libsundials_cvode unless RT_NO_CVODE.
+ * Produces: rt_constrained_init (buffers, the initial projection and its warning),
+ *   rt_constrained_rhs, rt_constrained_project, rt_constrained_lambda, rt_constrained_free and
+ *   the integrator rt_cvode_proj_ops.
+ * Breaks: a set of constraints whose Phi_q has no full row rank at a state is an error naming
+ *   the constraints and the state (in sim->error), never a NaN.
+ */
+#include "eom.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* A constraint whose pivot in S falls below this fraction of its diagonal depends on those
+ * before it (at double precision, 1e-10 leaves five digits for the conditioning of the rest). */
+#define RT_RANK_TOL 1e-10
+/* Gauss-Newton on phi(q) = 0: at most this many steps, down to this residual. */
+#define RT_PROJ_ITERS 50
+#define RT_PROJ_TOL 1e-14
+
+typedef struct {
+	int nq, nc;
+	double *M, *F, *G, *A, *S, *d, *g, *y, *phi, *q;
+} Cons;
+
+static Cons *cons_of(RtSim *sim)
+{
+	return sim->cons;
+}
+
+int rt_constrained_init(RtSim *sim)
+{
+	const RtModel *m = sim->model;
+	int nq = m->nq, nc = m->nconstraints;
+	Cons *c = calloc(1, sizeof *c);
+	sim->cons = c;
+	sim->lambda = calloc((size_t)nc, sizeof *sim->lambda);
+	size_t need = (size_t)nq * (size_t)nq + 2 * (size_t)nc * (size_t)nq + (size_t)nc * (size_t)nc +
+	              5 * (size_t)nc + 2 * (size_t)nq;
+	double *w = c ? calloc(need, sizeof *w) : NULL;
+	if (!w || !sim->lambda) {
+		snprintf(sim->error, sizeof sim->error, "out of memory");
+		return -1;
+	}
+	c->nq = nq;
+	c->nc = nc;
+	c->M = w, w += nq * nq;
+	c->F = w, w += nq;
+	c->q = w, w += nq;
+	c->G = w, w += nc * nq;
+	c->A = w, w += nc * nq;
+	c->S = w, w += nc * nc;
+	c->d = w, w += nc;
+	c->g = w, w += nc;
+	c->y = w, w += nc;
+	c->phi = w, w += nc;
+	memcpy(c->q, sim->x, sizeof(double) * (size_t)nq);
+	double dq = 0, dv = 0;
+	if (rt_constrained_project(sim, sim->x, &dq, &dv))
+		return -1;
+	if (dq > 1e-12 || dv > 1e-12)
+		snprintf(sim->warning, sizeof sim->warning,
+		         "the initial state was projected onto the constraints: q moved by %.3g, qd by "
+		         "%.3g (Euclidean norms)", dq, dv);
+	return 0;
+}
+
+void rt_constrained_free(RtSim *sim)
+{
+	Cons *c = cons_of(sim);
+	if (c)
+		free(c->M);
+	free(c);
+	free(sim->lambda);
+	sim->cons = NULL;
+	sim->lambda = NULL;
+}
+
+/* "constraints 'a', 'b' are redundant or singular ..." and the state, into sim->error. */
+static int singular(RtSim *sim, double t, const double *x, int k)
+{
+	const RtModel *m = sim->model;
+	char msg[256];
+	size_t len = (size_t)snprintf(msg, sizeof msg, "the constraints");
+	for (int i = 0; i < m->nconstraints && len < sizeof msg; i++)
+		len += (size_t)snprintf(msg + len, sizeof msg - len, "%s '%s'", i ? "," : "",
+		                        m->constraint_names[i]);
+	if (len < sizeof msg)
+		snprintf(msg + len, sizeof msg - len, " are redundant or singular: Phi_q has no full row "
+		         "rank ('%s' depends on those before it)", m->constraint_names[k]);
+	rt_describe_state(sim, t, x, msg);
+	return -1;
+}
+
+/* Factor S (nc x nc) in place; k >= 0 the constraint that depends on those before it, or -1. */
+static int factor(Cons *c)
+{
+	int nc = c->nc;
+	for (int i = 0; i < nc; i++)
+		c->d[i] = c->S[i * nc + i];
+	int bad = rt_cholesky(nc, c->S);
+	if (bad)
+		return bad - 1;
+	for (int i = 0; i < nc; i++)
+		if (!(c->S[i * nc + i] * c->S[i * nc + i] > RT_RANK_TOL * c->d[i]))
+			return i;
+	return -1;
+}
+
+/* S = G G' and its factor; 0, or -1 (singular) with sim->error. */
+static int gram(RtSim *sim, double t, const double *x)
+{
+	Cons *c = cons_of(sim);
+	int nq = c->nq, nc = c->nc;
+	for (int a = 0; a < nc; a++)
+		for (int b = 0; b < nc; b++) {
+			double s = 0;
+			for (int i = 0; i < nq; i++)
+				s += c->G[a * nq + i] * c->G[b * nq + i];
+			c->S[a * nc + b] = s;
+		}
+	int k = factor(c);
+	return k >= 0 ? singular(sim, t, x, k) : 0;
+}
+
+/* v -= G' (G G')^-1 G v, with G and the factor of G G' in place. */
+static void null_space(Cons *c, double *v)
+{
+	int nq = c->nq, nc = c->nc;
+	for (int a = 0; a < nc; a++) {
+		double s = 0;
+		for (int i = 0; i < nq; i++)
+			s += c->G[a * nq + i] * v[i];
+		c->y[a] = s;
+	}
+	rt_cholesky_solve(nc, c->S, c->y);
+	for (int a = 0; a < nc; a++)
+		for (int i = 0; i < nq; i++)
+			v[i] -= c->G[a * nq + i] * c->y[a];
+}
+
+static double norm_inf(const double *v, int n)
+{
+	double s = 0;
+	for (int i = 0; i < n; i++)
+		s = fmax(s, fabs(v[i]));
+	return s;
+}
+
+int rt_constrained_project(RtSim *sim, double *x, double *dq, double *dv)
+{
+	const RtModel *m = sim->model;
+	Cons *c = cons_of(sim);
+	int nq = c->nq, nc = c->nc;
+	memcpy(c->q, x, sizeof(double) * (size_t)nq);
+	int it = 0;
+	for (;; it++) {
+		m->constraints(x, sim->p, c->phi);
+		if (!(norm_inf(c->phi, nc) <= RT_PROJ_TOL * (1 + norm_inf(x, nq))) && it < RT_PROJ_ITERS) {
+			m->constraint_jacobian(x, sim->p, c->G);
+			if (gram(sim, sim->t, x))
+				return -1;
+			memcpy(c->y, c->phi, sizeof(double) * (size_t)nc);
+			rt_cholesky_solve(nc, c->S, c->y);
+			double step = 0;
+			for (int a = 0; a < nc; a++)
+				for (int i = 0; i < nq; i++)
+					x[i] -= c->G[a * nq + i] * c->y[a];
+			for (int i = 0; i < nq; i++)
+				step = fmax(step, fabs(x[i]));
+			if (!isfinite(step)) {
+				rt_describe_state(sim, sim->t, c->q, "the projection onto the constraints "
+				                  "diverged");
+				return -1;
+			}
+			continue;
+		}
+		break;
+	}
+	if (!(norm_inf(c->phi, nc) <= 1e-9 * (1 + norm_inf(x, nq)))) {
+		char msg[160];
+		snprintf(msg, sizeof msg, "no state near this one satisfies the constraints (|phi| = "
+		         "%.3g after %d Gauss-Newton steps)", norm_inf(c->phi, nc), it);
+		rt_describe_state(sim, sim->t, c->q, msg);
+		return -1;
+	}
+	m->constraint_jacobian(x, sim->p, c->G);
+	if (gram(sim, sim->t, x))
+		return -1;
+	double v0 = 0, s = 0;
+	for (int i = 0; i < nq; i++)
+		c->F[i] = x[nq + i];
+	null_space(c, x + nq);
+	for (int i = 0; i < nq; i++) {
+		s += (x[i] - c->q[i]) * (x[i] - c->q[i]);
+		v0 += (x[nq + i] - c->F[i]) * (x[nq + i] - c->F[i]);
+	}
+	if (dq)
+		*dq = sqrt(s);
+	if (dv)
+		*dv = sqrt(v0);
+	return 0;
+}
+
+/* qdd (nq) and lambda (nc) at x: 0, 1 for a non-finite value, -1 with sim->error. */
+static int solve(RtSim *sim, double t, const double *x, double *qdd, double *lambda)
+{
+	const RtModel *m = sim->model;
+	Cons *c = cons_of(sim);
+	int nq = c->nq, nc = c->nc;
+	for (int i = 0; i < 2 * nq; i++)
+		if (!isfinite(x[i]))
+			return 1;
+	sim->method->mass(x, sim->p, c->M);
+	sim->method->forces(x, x + nq, sim->p, sim->u, c->F);
+	int bad = rt_cholesky(nq, c->M);
+	if (bad) {
+		char msg[128];
+		snprintf(msg, sizeof msg, "the mass matrix is not positive definite (pivot %d, %s)", bad,
+		         m->q_names[bad - 1]);
+		rt_describe_state(sim, t, x, msg);
+		return -1;
+	}
+	rt_cholesky_solve(nq, c->M, c->F);
+	m->constraint_jacobian(x, sim->p, c->G);
+	m->constraint_bias(x, x + nq, sim->p, c->g);
+	for (int a = 0; a < nc; a++) {
+		memcpy(c->A + a * nq, c->G + a * nq, sizeof(double) * (size_t)nq);
+		rt_cholesky_solve(nq, c->M, c->A + a * nq);
+	}
+	for (int a = 0; a < nc; a++) {
+		double r = c->g[a];
+		for (int i = 0; i < nq; i++)
+			r -= c->G[a * nq + i] * c->F[i];
+		lambda[a] = r;
+		for (int b = 0; b < nc; b++) {
+			double s = 0;
+			for (int i = 0; i < nq; i++)
+				s += c->G[a * nq + i] * c->A[b * nq + i];
+			c->S[a * nc + b] = s;
+		}
+	}
+	int k = factor(c);
+	if (k >= 0)
+		return singular(sim, t, x, k);
+	rt_cholesky_solve(nc, c->S, lambda);
+	for (int i = 0; i < nq; i++) {
+		double s = c->F[i];
+		for (int a = 0; a < nc; a++)
+			s += c->A[a * nq + i] * lambda[a];
+		qdd[i] = s;
+		if (!isfinite(s))
+			return 1;
+	}
+	return 0;
+}
+
+int rt_constrained_rhs(RtSim *sim, double t, const double *x, double *xdot)
+{
+	int nq = sim->model->nq;
+	int r = solve(sim, t, x, xdot + nq, sim->lambda);
+	if (!r)
+		memcpy(xdot, x + nq, sizeof(double) * (size_t)nq);
+	return r;
+}
+
+int rt_constrained_lambda(RtSim *sim)
+{
+	int nq = sim->model->nq;
+	double *qdd = calloc((size_t)nq, sizeof *qdd);
+	if (!qdd) {
+		snprintf(sim->error, sizeof sim->error, "out of memory");
+		return -1;
+	}
+	int r = solve(sim, sim->t, sim->x, qdd, sim->lambda);
+	free(qdd);
+	if (r > 0)
+		rt_describe_state(sim, sim->t, sim->x, "the constraint forces are not finite");
+	return r ? -1 : 0;
+}
+
+/* ---- CVODE (BDF) with the projection onto phi = 0, Phi_q qd = 0 after every step ---- */
+
+#ifdef RT_NO_CVODE
+
+static int none_init(RtSim *sim)
+{
+	snprintf(sim->error, sizeof sim->error,
+	         "this build has no CVODE (SUNDIALS); use --integrator rk4");
+	return -1;
+}
+
+static int none_advance(RtSim *sim, double tout)
+{
+	(void)tout;
+	return none_init(sim);
+}
+
+static void none_stats(RtSim *sim)
+{
+	(void)sim;
+}
+
+static void none_free(RtSim *sim)
+{
+	sim->integ = NULL;
+}
+
+const RtIntegratorOps rt_cvode_proj_ops = {"CVODE", none_init, none_advance, none_stats,
+                                           none_free};
+
+#else
+
+#include <cvode/cvode.h>
+#include <cvode/cvode_proj.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+typedef struct {
+	SUNContext ctx;
+	N_Vector y;
+	SUNMatrix A;
+	SUNLinearSolver ls;
+	void *mem;
+	double *xp;     /* the projected state */
+} Proj;
+
+static int proj_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
+{
+	return rt_constrained_rhs(user, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+/* corr = P(ycur) - ycur; err, when given, onto the tangent space at the projected state. */
+static int proj_fn(sunrealtype t, N_Vector ycur, N_Vector corr, sunrealtype eps, N_Vector err,
+                   void *user)
+{
+	(void)eps;
+	RtSim *sim = user;
+	Proj *p = sim->integ;
+	Cons *c = cons_of(sim);
+	int n = sim->n, nq = n / 2;
+	const double *y = N_VGetArrayPointer(ycur);
+	double *cr = N_VGetArrayPointer(corr);
+	memcpy(p->xp, y, sizeof(double) * (size_t)n);
+	double save = sim->t;
+	sim->t = t;
+	int r = rt_constrained_project(sim, p->xp, NULL, NULL);
+	sim->t = save;
+	if (r)
+		return 1;   /* recoverable: CVODE retries a smaller step */
+	for (int i = 0; i < n; i++)
+		cr[i] = p->xp[i] - y[i];
+	if (err) {
+		double *e = N_VGetArrayPointer(err);
+		null_space(c, e);
+		null_space(c, e + nq);
+	}
+	return 0;
+}
+
+static int proj_failed(RtSim *sim, const char *call, int flag)
+{
+	char *name = CVodeGetReturnFlagName(flag);
+	size_t len = strlen(sim->error);
+	if (len)
+		snprintf(sim->error + len, sizeof sim->error - len, " [%s: %s]", call, name);
+	else {
+		char msg[128];
+		snprintf(msg, sizeof msg, "%s failed with %s", call, name);
+		rt_describe_state(sim, sim->t, sim->x, msg);
+	}
+	free(name);
+	return -1;
+}
+
+static int proj_null(RtSim *sim, const char *call)
+{
+	snprintf(sim->error, sizeof sim->error, "%s failed (out of memory)", call);
+	return -1;
+}
+
+static int proj_init(RtSim *sim)
+{
+	Proj *p = calloc(1, sizeof *p);
+	if (!p)
+		return proj_null(sim, "calloc");
+	sim->integ = p;
+	int flag;
+	if (!(p->xp = calloc((size_t)sim->n, sizeof *p->xp)))
+		return proj_null(sim, "calloc");
+	if ((flag = SUNContext_Create(NULL, &p->ctx)) != 0)
+		return proj_failed(sim, "SUNContext_Create", flag);
+	if (!(p->y = N_VNew_Serial(sim->n, p->ctx)))
+		return proj_null(sim, "N_VNew_Serial");
+	memcpy(N_VGetArrayPointer(p->y), sim->x, sizeof(double) * (size_t)sim->n);
+	if (!(p->mem = CVodeCreate(CV_BDF, p->ctx)))    /* projection is BDF's only */
+		return proj_null(sim, "CVodeCreate");
+	if ((flag = CVodeInit(p->mem, proj_rhs, sim->t, p->y)) != CV_SUCCESS)
+		return proj_failed(sim, "CVodeInit", flag);
+	if ((flag = CVodeSetUserData(p->mem, sim)) != CV_SUCCESS)
+		return proj_failed(sim, "CVodeSetUserData", flag);
+	if ((flag = CVodeSStolerances(p->mem, sim->opt.rtol, sim->opt.atol)) != CV_SUCCESS)
+		return proj_failed(sim, "CVodeSStolerances", flag);
+	if ((flag = CVodeSetMaxNumSteps(p->mem, 1000000)) != CV_SUCCESS)
+		return proj_failed(sim, "CVodeSetMaxNumSteps", flag);
+	if (!(p->A = SUNDenseMatrix(sim->n, sim->n, p->ctx)))
+		return proj_null(sim, "SUNDenseMatrix");
+	if (!(p->ls = SUNLinSol_Dense(p->y, p->A, p->ctx)))
+		return proj_null(sim, "SUNLinSol_Dense");
+	if ((flag = CVodeSetLinearSolver(p->mem, p->ls, p->A)) != CVLS_SUCCESS)
+		return proj_failed(sim, "CVodeSetLinearSolver", flag);
+	if ((flag = CVodeSetProjFn(p->mem, proj_fn)) != CV_SUCCESS)
+		return proj_failed(sim, "CVodeSetProjFn", flag);
+	return 0;
+}
+
+static void proj_stats(RtSim *sim)
+{
+	Proj *p = sim->integ;
+	if (!p || !p->mem)
+		return;
+	RtStats *s = &sim->stats;
+	long v;
+	int q;
+	if (CVodeGetNumSteps(p->mem, &v) == CV_SUCCESS)
+		s->steps = v;
+	if (CVodeGetNumRhsEvals(p->mem, &v) == CV_SUCCESS)
+		s->rhs_evals = v;
+	if (CVodeGetNumJacEvals(p->mem, &v) == CVLS_SUCCESS)
+		s->jac_evals = v;
+	if (CVodeGetNumLinRhsEvals(p->mem, &v) == CVLS_SUCCESS)
+		s->lin_rhs_evals = v;
+	if (CVodeGetNumErrTestFails(p->mem, &v) == CV_SUCCESS)
+		s->err_test_fails = v;
+	if (CVodeGetNumNonlinSolvIters(p->mem, &v) == CV_SUCCESS)
+		s->nonlin_iters = v;
+	if (CVodeGetNumNonlinSolvConvFails(p->mem, &v) == CV_SUCCESS)
+		s->nonlin_fails = v;
+	if (CVodeGetLastOrder(p->mem, &q) == CV_SUCCESS)
+		s->order = q;
+	sunrealtype h;
+	if (CVodeGetLastStep(p->mem, &h) == CV_SUCCESS)
+		s->last_step = h;
+}
+
+static int proj_advance(RtSim *sim, double tout)
+{
+	Proj *p = sim->integ;
+	if (tout <= sim->t)
+		return 0;
+	sunrealtype t;
+	sim->error[0] = 0;
+	int flag = CVode(p->mem, tout, p->y, &t, CV_NORMAL);
+	memcpy(sim->x, N_VGetArrayPointer(p->y), sizeof(double) * (size_t)sim->n);
+	sim->t = t;
+	if (flag < 0)
+		return proj_failed(sim, "CVode", flag);
+	return 0;
+}
+
+static void proj_free(RtSim *sim)
+{
+	Proj *p = sim->integ;
+	if (!p)
+		return;
+	if (p->mem)
+		CVodeFree(&p->mem);
+	if (p->ls)
+		SUNLinSolFree(p->ls);
+	if (p->A)
+		SUNMatDestroy(p->A);
+	if (p->y)
+		N_VDestroy(p->y);
+	if (p->ctx)
+		SUNContext_Free(&p->ctx);
+	free(p->xp);
+	free(p);
+	sim->integ = NULL;
+}
+
+const RtIntegratorOps rt_cvode_proj_ops = {"CVODE", proj_init, proj_advance, proj_stats,
+                                           proj_free};
+
+#endif
