@@ -2,7 +2,9 @@
  * check.c: the cross-check of the two derivations, cell by cell.
  *
  * Requires: the raw and the canonical Eoms of both methods.  Produces: a verdict per cell and
- * the number of cells that differ (check_eoms), and the table a user reads (check_print).
+ * the number of cells that differ (check_eoms), and the table a user reads (check_print), with
+ * a line per holonomic constraint (its generated bias against its Hessian, phi at the initial
+ * coordinates).
  * Canonical forms decide equality exactly for trig polynomials; where a form holds atoms (sqrt,
  * exp, ...), unequal forms may still be equal expressions, and the raw cells are then compared
  * at random points.  Breaks nothing.
@@ -100,6 +102,48 @@ Check check_eoms(const Eom *a, const Eom *b, const Eom *ca, const Eom *cb)
 	return r;
 }
 
+/* Each constraint's bias -(d Phi_q/dt) qd as generated (the time derivative taken twice)
+ * against the same from its Hessian, -sum_jk d2 phi/dq_j dq_k qd_j qd_k; and phi at the
+ * model's initial coordinates and default parameters, which the runtime projects onto phi = 0.
+ * The number of biases that differ. */
+static int check_constraints(FILE *out, const Model *m)
+{
+	int bad = 0, ns = ex_nsyms();
+	if (!m->ncons)
+		return 0;
+	fputc('\n', out);
+	size_t top = scratch_mark();
+	double *vals = scratch_alloc(sizeof *vals * (size_t)ns);
+	for (int i = 0; i < m->nq; i++)
+		vals[m->q[i].sym] = m->q[i].has_init ? m->q[i].init : 0;
+	for (int i = 0; i < m->np; i++)
+		vals[m->p[i].sym] = m->p[i].has_init ? m->p[i].init : 0;
+	vals[0] = EX_PI;
+	for (int c = 0; c < m->ncons; c++) {
+		Node *phi = m->cons[c].phi, *h = ex_int(0);
+		for (int j = 0; j < m->nq; j++)
+			for (int k = 0; k < m->nq; k++)
+				h = ex_add(h, ex_mul(diff(diff(phi, m->q[j].sym), m->q[k].sym),
+				                     ex_mul(ex_sym(m->qd[j]), ex_sym(m->qd[k]))));
+		Node *g1 = ex_neg(diff_time(diff_time(phi))), *g2 = ex_neg(h);
+		Node *c1 = canon(g1), *c2 = canon(g2);
+		const char *verdict = "equal (canonical form)";
+		if (c1 != c2 && (canon_has_atoms(c1) || canon_has_atoms(c2)))
+			verdict = numeric_agree(g1, g2) >= 0 ? "equal numerically" : "DIFFER numerically";
+		else if (c1 != c2)
+			verdict = "DIFFER";
+		bad += verdict[0] == 'D';
+		Eval ev;
+		eval_begin(&ev, vals);
+		double v = eval(&ev, phi);
+		eval_end(&ev);
+		fprintf(out, "constraint %s: bias %s; phi at the initial coordinates %.3g\n",
+		        m->cons[c].name, verdict, v);
+	}
+	scratch_release(top);
+	return bad;
+}
+
 void check_print(FILE *out, const Model *m, const Eom *a, const Eom *b, const Eom *ca,
                  const Check *r)
 {
@@ -138,6 +182,9 @@ void check_print(FILE *out, const Model *m, const Eom *a, const Eom *b, const Eo
 		fprintf(out, "%-*s  %9zu  %9zu  %6zu  %s\n", width, name.buf, ex_size(&ra, 1),
 		        ex_size(&rb, 1), canon_terms(xa), verdict);
 	}
+	int cbad = check_constraints(out, m);
+	if (cbad)
+		fprintf(out, "\n%d constraint biases differ\n", cbad);
 	if (r->differ)
 		fprintf(out, "\n%d of %d cells differ\n", r->differ, r->ncells);
 	else if (r->numeric)

@@ -101,7 +101,8 @@ static int singular(RtSim *sim, double t, const double *x, int k)
 		                        m->constraint_names[i]);
 	if (len < sizeof msg)
 		snprintf(msg + len, sizeof msg - len, " are redundant or singular: Phi_q has no full row "
-		         "rank ('%s' depends on those before it)", m->constraint_names[k]);
+		         "rank ('%s' %s)", m->constraint_names[k],
+		         k ? "depends on those before it" : "does not change with q here");
 	rt_describe_state(sim, t, x, msg);
 	return -1;
 }

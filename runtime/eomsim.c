@@ -462,15 +462,23 @@ static void csv_header(FILE *f, const RtModel *m)
 		fprintf(f, ",%s", m->q_names[i]);
 	for (int i = 0; i < m->nq; i++)
 		fprintf(f, ",%s_dot", m->q_names[i]);
-	fputs(",T,V\n", f);
+	fputs(",T,V", f);
+	for (int i = 0; i < m->nconstraints; i++)
+		fprintf(f, ",lambda_%s", m->constraint_names[i]);
+	fputs("\n", f);
 }
 
-static void csv_row(FILE *f, double t, const double *x, int n, const double *tv)
+/* lambda: the constraint forces, nc of them (none for an unconstrained model). */
+static void csv_row(FILE *f, double t, const double *x, int n, const double *tv,
+                    const double *lambda, int nc)
 {
 	fprintf(f, "%.17g", t);
 	for (int i = 0; i < n; i++)
 		fprintf(f, ",%.17g", x[i]);
-	fprintf(f, ",%.17g,%.17g\n", tv[0], tv[1]);
+	fprintf(f, ",%.17g,%.17g", tv[0], tv[1]);
+	for (int i = 0; i < nc; i++)
+		fprintf(f, ",%.17g", lambda[i]);
+	fputs("\n", f);
 }
 
 /* An entry of set for path, or exit 1 with the set's reason. */
@@ -500,6 +508,8 @@ static void setup(Run *r, int argc, char **argv)
 		r->nsims = k + 1;
 		if (rt_sim_init(&r->sims[k], m, r->methods[k], r->p, r->u, r->q0, r->qd0, &r->opt))
 			fail_with(1, "%s", r->sims[k].error);
+		if (k == 0 && r->sims[0].warning[0] && !r->quiet)
+			fprintf(stderr, "eomsim: warning: %s\n", r->sims[0].warning);
 	}
 	r->plot_ix = r->strip_ix = -1;
 	if (!(r->out = outset_new(r->outerr, sizeof r->outerr)))
@@ -542,7 +552,10 @@ static void print_banner(const Run *r)
 	const RtModel *m = r->model;
 	int nm = r->nmethods, n = 2 * m->nq;
 	printf("eomsim %s: method %s, ", m->name, nm == 2 ? "both" : m->methods[r->methods[0]].name);
-	if (r->opt.integrator == RT_CVODE)
+	if (r->opt.integrator == RT_CVODE && m->nconstraints)
+		printf("integrator CVODE (BDF projected onto the constraints, rtol %g, atol %g)",
+		       r->opt.rtol, r->opt.atol);
+	else if (r->opt.integrator == RT_CVODE)
 		printf("integrator CVODE (%s, rtol %g, atol %g)", r->opt.lmm_bdf ? "BDF" : "Adams",
 		       r->opt.rtol, r->opt.atol);
 	else if (fabs(r->rk4_step - r->opt.step) <= 1e-12 * r->opt.step)
@@ -587,7 +600,7 @@ static int run(Run *r)
 			r->tmax[j] = fmax(r->tmax[j], fabs(tv[j][0]));
 			r->drift[j] = fmax(r->drift[j], fabs(e - r->e0[j]));
 			if (r->csvs[j].f)
-				csv_row(r->csvs[j].f, t, s->x, n, tv[j]);
+				csv_row(r->csvs[j].f, t, s->x, n, tv[j], s->lambda, m->nconstraints);
 		}
 		r->t_done = t;
 		if (r->frames && r->nframes < STRIP_FRAMES &&

@@ -102,8 +102,251 @@ static void test_kinematics(void)
 	}
 }
 
+static RtOptions tight(void)
+{
+	RtOptions o = {RT_CVODE, 1e-12, 1e-14, 0, 0};
+	return o;
+}
+
+static void start(RtSim *s, const RtModel *m, int method, const RtOptions *o, const double *q0,
+                  const double *qd0)
+{
+	static const double zero[16];
+	int r = rt_sim_init(s, m, method, m->p_defaults, m->nu ? m->u_defaults : zero, q0, qd0, o);
+	EXPECT(r == 0, "%s: init: %s", m->name, s->error);
+	if (r) {
+		fprintf(stderr, "  cannot go on\n");
+		exit(1);
+	}
+}
+
+static void advance(RtSim *s, double t)
+{
+	int r = rt_sim_advance(s, t);
+	EXPECT(r == 0, "%s: advance to %g: %s", s->model->name, t, s->error);
+	if (r)
+		exit(1);
+}
+
+/* The free rod (x, y, theta) pinned at its top against the hinged rod; lambda against the pin
+ * force by hand: the centre moves on a circle of radius l/2, theta'' = -3 g sin(theta) / (2 l)
+ * (the rod's moment of inertia about the pin, m l^2 / 3), and the pin pushes with
+ * m a_centre - m g: lambda_x = m l/2 (cos th th'' - sin th th'^2),
+ * lambda_y = m l/2 (sin th th'' + cos th th'^2) + m g. */
+static void test_rod(void)
+{
+	const RtModel *h = model("rod_hinged"), *pm = model("rod_pinned");
+	double m = pm->p_defaults[0], l = pm->p_defaults[1], g = pm->p_defaults[2];
+	EXPECT(pm->nconstraints == 2 && !strcmp(pm->constraint_names[0], "px"), "rod_pinned's set");
+	for (int method = 0; method < RT_NMETHODS; method++) {
+		RtOptions o = tight();
+		double th0 = 1.0, q0[3] = {l / 2 * sin(th0), -l / 2 * cos(th0), th0}, z[3] = {0};
+		RtSim a, b;
+		start(&a, h, method, &o, &th0, z);
+		start(&b, pm, method, &o, q0, z);
+		EXPECT(!b.warning[0], "a consistent state is not moved: %s", b.warning);
+		double dth = 0, dl = 0;
+		for (int k = 1; k <= 1000; k++) {
+			double t = k * 0.01;
+			advance(&a, t);
+			advance(&b, t);
+			dth = fmax(dth, fabs(a.x[0] - b.x[2]));
+			double th = b.x[2], w = b.x[5], acc = -3 * g * sin(th) / (2 * l);
+			double lx = m * l / 2 * (cos(th) * acc - sin(th) * w * w);
+			double ly = m * l / 2 * (sin(th) * acc + cos(th) * w * w) + m * g;
+			dl = fmax(dl, fmax(fabs(b.lambda[0] - lx), fabs(b.lambda[1] - ly)));
+		}
+		EXPECT(dth < 1e-8, "%s: theta differs by %.3g", h->methods[method].name, dth);
+		EXPECT(dl < 1e-8, "%s: lambda differs from the pin force by %.3g",
+		       h->methods[method].name, dl);
+		fprintf(stderr, "  rod (%s), 10 s: |theta - hinged| %.2g, |lambda - pin force| %.2g\n",
+		        h->methods[method].name, dth, dl);
+		rt_sim_free(&a);
+		rt_sim_free(&b);
+	}
+}
+
+/* The rocker angle from the crank angle by Freudenstein's relation
+ * (cos th1 - K1) cos th3 + sin th1 sin th3 = K3 - K2 cos th1, on the branch nearest near. */
+static double freudenstein(const double *p, double th1, double near)
+{
+	double a = p[0], b = p[1], c = p[2], d = p[3];
+	double K1 = d / a, K2 = d / c, K3 = (a * a - b * b + c * c + d * d) / (2 * a * c);
+	double P = cos(th1) - K1, Q = sin(th1), C = K3 - K2 * cos(th1);
+	double psi = atan2(Q, P), w = acos(C / hypot(P, Q)), best = 0, bd = INFINITY;
+	for (int s = -1; s <= 1; s += 2)
+		for (int k = -3; k <= 3; k++) {
+			double v = psi + s * w + 2 * 3.14159265358979323846 * k;
+			if (fabs(v - near) < bd)
+				bd = fabs(v - near), best = v;
+		}
+	return best;
+}
+
+static double residuals(const RtModel *m, const double *x, double *vel)
+{
+	double phi[8], G[64], v = 0, r = 0;
+	m->constraints(x, m->p_defaults, phi);
+	m->constraint_jacobian(x, m->p_defaults, G);
+	for (int a = 0; a < m->nconstraints; a++) {
+		double s = 0;
+		for (int i = 0; i < m->nq; i++)
+			s += G[a * m->nq + i] * x[m->nq + i];
+		r = fmax(r, fabs(phi[a]));
+		v = fmax(v, fabs(s));
+	}
+	*vel = v;
+	return r;
+}
+
+/* The free four-bar over 10 s: on both constraints, energy kept, the rocker where Freudenstein
+ * puts it. */
+static void test_fourbar(void)
+{
+	const RtModel *m = model("fourbar");
+	for (int method = 0; method < RT_NMETHODS; method++) {
+		RtOptions o = tight();
+		double qd0[3] = {2.0, 0, 0};
+		RtSim s;
+		start(&s, m, method, &o, m->q_init, qd0);
+		EXPECT(s.warning[0] != 0, "the velocities off the constraints are projected");
+		double v, r = residuals(m, s.x, &v), tv[2], e0, drift = 0, dfr = 0;
+		EXPECT(r < 1e-12 && v < 1e-12, "initial state on the constraints: %.3g %.3g", r, v);
+		m->energy(s.x, s.x + 3, m->p_defaults, tv);
+		e0 = tv[0] + tv[1];
+		double rmax = r, vmax = v;
+		for (int k = 1; k <= 1000; k++) {
+			advance(&s, k * 0.01);
+			rmax = fmax(rmax, residuals(m, s.x, &v));
+			vmax = fmax(vmax, v);
+			m->energy(s.x, s.x + 3, m->p_defaults, tv);
+			drift = fmax(drift, fabs(tv[0] + tv[1] - e0));
+			dfr = fmax(dfr, fabs(freudenstein(m->p_defaults, s.x[0], s.x[2]) - s.x[2]));
+		}
+		EXPECT(rmax < 1e-9 && vmax < 1e-9, "|phi| %.3g, |Phi_q qd| %.3g", rmax, vmax);
+		EXPECT(drift < 1e-8, "energy drift %.3g", drift);
+		EXPECT(dfr < 1e-8, "rocker against Freudenstein %.3g", dfr);
+		fprintf(stderr, "  four-bar (%s), 10 s, crank turning: |phi| %.2g, |Phi_q qd| %.2g, "
+		        "energy drift %.2g (E0 %.4g), rocker vs Freudenstein %.2g; %ld steps\n",
+		        m->methods[method].name, rmax, vmax, drift, e0, dfr, s.stats.steps);
+		rt_sim_free(&s);
+	}
+}
+
+/* The biped with a free, pinned foot against the two-coordinate biped; the ground's force
+ * against the total mass times the centre of mass's acceleration minus gravity, that
+ * acceleration from the two-coordinate biped's own accelerations and its point functions
+ * (a = J qdd + (dJ/dt) qd per centre of mass). */
+static void test_biped(void)
+{
+	const RtModel *b2 = model("biped"), *bf = model("biped_foot");
+	const double *p = b2->p_defaults;
+	double m = p[1], M = p[2], g = p[3], mass[3] = {m, M, m}, total = 2 * m + M;
+	for (int method = 0; method < RT_NMETHODS; method++) {
+		RtOptions o = tight();
+		double q2[2] = {0.05, -0.1}, v2[2] = {0.2, -0.3};
+		double q4[4] = {0, 0, 0.05, -0.1}, v4[4] = {0, 0, 0.2, -0.3};
+		RtSim a, b;
+		start(&a, b2, method, &o, q2, v2);
+		start(&b, bf, method, &o, q4, v4);
+		double dq = 0, dl = 0, lmax = 0;
+		for (int k = 0; k <= 100; k++) {
+			if (k) {
+				advance(&a, k * 0.01);
+				advance(&b, k * 0.01);
+			}
+			for (int i = 0; i < 4; i++)
+				dq = fmax(dq, fabs(a.x[i] - b.x[i < 2 ? 2 + i : 4 + i]));
+			double xdot[4], J[12], bias[6], acc[2] = {0, 0};
+			EXPECT(rt_rhs(&a, a.t, a.x, xdot) == 0, "biped rhs");
+			b2->point_jacobians(a.x, p, J);
+			b2->point_bias(a.x, a.x + 2, p, bias);
+			for (int i = 0; i < 3; i++)
+				for (int c = 0; c < 2; c++)
+					acc[c] += mass[i] * (J[(2 * i + c) * 2] * xdot[2] +
+					                     J[(2 * i + c) * 2 + 1] * xdot[3] + bias[2 * i + c]);
+			double want[2] = {acc[0], acc[1] + total * g};
+			for (int c = 0; c < 2; c++) {
+				dl = fmax(dl, fabs(b.lambda[c] - want[c]));
+				lmax = fmax(lmax, fabs(want[c]));
+			}
+		}
+		EXPECT(dq < 1e-8, "%s: the pinned biped differs by %.3g", b2->methods[method].name, dq);
+		EXPECT(dl < 1e-7, "%s: ground force differs by %.3g", b2->methods[method].name, dl);
+		fprintf(stderr, "  biped with a pinned foot (%s), 1 s: |q - biped| %.2g, |lambda - "
+		        "(m a - m g)| %.2g (|force| up to %.4g)\n", b2->methods[method].name, dq, dl,
+		        lmax);
+		rt_sim_free(&a);
+		rt_sim_free(&b);
+	}
+}
+
+/* Lagrange and TMT: the same constrained trajectories and forces. */
+static void test_methods(void)
+{
+	static const char *const names[] = {"fourbar", "slider_crank", "biped_foot", "rod_pinned"};
+	for (int k = 0; k < 4; k++) {
+		const RtModel *m = model(names[k]);
+		RtOptions o = tight();
+		RtSim a, b;
+		start(&a, m, RT_LAGRANGE, &o, m->q_init, m->q_init);
+		start(&b, m, RT_TMT, &o, m->q_init, m->q_init);
+		double d = 0, r = 0, v;
+		for (int i = 1; i <= 100; i++) {
+			advance(&a, i * 0.02);
+			advance(&b, i * 0.02);
+			for (int j = 0; j < 2 * m->nq; j++)
+				d = fmax(d, fabs(a.x[j] - b.x[j]));
+			for (int j = 0; j < m->nconstraints; j++)
+				d = fmax(d, fabs(a.lambda[j] - b.lambda[j]) / (1 + fabs(a.lambda[j])));
+			r = fmax(r, residuals(m, a.x, &v));
+			r = fmax(r, v);
+		}
+		EXPECT(d < 1e-9 && r < 1e-9, "%s: methods differ by %.3g, residual %.3g", m->name, d, r);
+		fprintf(stderr, "  %s, 2 s: |lagrange - tmt| %.2g, largest residual %.2g\n", m->name,
+		        d, r);
+		rt_sim_free(&a);
+		rt_sim_free(&b);
+	}
+}
+
+/* A state where Phi_q loses rank is refused by name; an inconsistent one is projected and
+ * said; RK4 is projected at its outputs. */
+static void test_errors(void)
+{
+	const RtModel *m = model("fourbar");
+	RtOptions o = tight();
+	RtSim s;
+	double zero[3] = {0, 0, 0};
+	int r = rt_sim_init(&s, m, RT_LAGRANGE, m->p_defaults, m->u_defaults, zero, zero, &o);
+	EXPECT(r != 0 && strstr(s.error, "'loop_x', 'loop_y' are redundant or singular") &&
+	       strstr(s.error, "th1 = 0"), "singular set: %s", s.error);
+	rt_sim_free(&s);
+	double q0[3] = {1.0, 0.6, 1.5};
+	start(&s, m, RT_LAGRANGE, &o, q0, zero);
+	double v, res = residuals(m, s.x, &v);
+	EXPECT(strstr(s.warning, "projected") && res < 1e-12 && fabs(s.x[0] - 1.0) < 0.05,
+	       "projected start: %s, residual %.3g", s.warning, res);
+	rt_sim_free(&s);
+	RtOptions rk = {RT_RK4, 0, 0, 1e-3, 0};
+	double qd0[3] = {2, 0, 0};
+	start(&s, m, RT_LAGRANGE, &rk, m->q_init, qd0);
+	double worst = 0;
+	for (int k = 1; k <= 100; k++) {
+		advance(&s, k * 0.01);
+		worst = fmax(worst, fmax(residuals(m, s.x, &v), v));
+	}
+	EXPECT(worst < 1e-12, "RK4 off the constraints by %.3g", worst);
+	rt_sim_free(&s);
+}
+
 int main(void)
 {
 	run("point-and-constraint-kinematics", test_kinematics);
+	run("rod-pinned-as-hinged-and-pin-force", test_rod);
+	run("fourbar-on-constraints-energy-freudenstein", test_fourbar);
+	run("biped-free-foot-as-biped-and-ground-force", test_biped);
+	run("constrained-methods-agree", test_methods);
+	run("constrained-errors-projection-rk4", test_errors);
 	return failures != 0;
 }
