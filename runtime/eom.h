@@ -10,6 +10,8 @@
  * The layers, each calling only those below it:
  *   sim.c              models by name; init/advance/free of a simulation through an RtIntegratorOps
  *   rk4.c, cvode.c     the integrators, peers: each a const RtIntegratorOps
+ *   constrained.c      models with constraints: the index-1 solve, the projection, and CVODE
+ *                      projected onto phi = 0, Phi_q qd = 0 (a third peer)
  *   rhs.c              xdot = (qd, M^-1 F) by Cholesky; the state described for errors
  * A simulation integrates x = (q, qd) of one method, solving M(q) qdd = F(q, qd, u) at every
  * evaluation.
