@@ -8,8 +8,7 @@
  * variables with nonzero integer exponents: symbols and atoms) and t either nothing or one sin or
  * cos of a normalised linear combination of coordinates, parameters, pi and 1.  Products of trig
  * factors are turned into sums, so every trig polynomial has exactly one such form.  Functions
- * outside that class (tan, exp, log, sqrt, non-integer powers, negative powers of sums, sin or cos
- * of nonlinear arguments) become atoms: variables whose arguments are themselves canonical.  A
+XX * of nonlinear arguments) become atoms: variables whose arguments are themselves canonical.  A
  * form with atoms is still a valid rewriting, but two equal expressions may then have different
  * forms; canon_has_atoms says when that can happen.
  *
@@ -773,7 +772,11 @@ static Poly *to_poly_uncached(Node *e)
 		Poly *a = to_poly(e->args[0]);
 		if (e->op == FN_SIN || e->op == FN_COS)   /* ORDER FnKind: the trig class */
 			return trig_poly((FnKind)e->op, a);
-		Node *f = ex_fn((FnKind)e->op, poly_node(a));
+		Node *f;
+		if (e->nargs == 2)
+			f = ex_fn2((FnKind)e->op, poly_node(a), poly_node(to_poly(e->args[1])));
+		else
+			f = ex_fn((FnKind)e->op, poly_node(a));
 		return f->kind == EX_NUM ? poly_const(f->num) : poly_var(f);
 	}
 	}

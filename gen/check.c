@@ -34,6 +34,7 @@ static void random_point(double *vals, int n)
 		case SYM_P: vals[s] = uniform(0.5, 2); break;
 		case SYM_U: vals[s] = uniform(-1, 1); break;
 		case SYM_PI: vals[s] = EX_PI; break;
+		case SYM_T: vals[s] = uniform(0, 10); break;
 		}
 	}
 }

@@ -72,7 +72,8 @@ static const char *array_of(SymClass cls)
 	case SYM_QD: return "qd";
 	case SYM_P: return "p";
 	case SYM_U: return "u";
-	case SYM_PI: break;
+	case SYM_PI:
+	case SYM_T: break;
 	}
 	return NULL;
 }
@@ -86,6 +87,10 @@ static void leaf(Cse *c, Node *e)
 	Symbol *s = ex_sym_info(e->op);
 	if (s->cls == SYM_PI) {
 		print_real(c->out, c->rt, EX_PI);
+		return;
+	}
+	if (s->cls == SYM_T) {
+		str_puts(c->out, "t");
 		return;
 	}
 	str_printf(c->out, "%s[%d]", array_of(s->cls), s->index);
@@ -279,9 +284,23 @@ static void body(Cse *c, Node *e, int prec)
 		return;
 	}
 	case EX_FN:
-		str_printf(c->out, "%s%s(", fn_info[e->op].name, c->rt->suffix);
+		if (!fn_info[e->op].cname) {
+			/* sign(x), branch-free: its argument is a leaf or a temporary (count) */
+			str_printf(c->out, "(%s)((", c->rt->real);
+			expr(c, e->args[0], 3);
+			str_puts(c->out, " > 0) - (");
+			expr(c, e->args[0], 3);
+			str_puts(c->out, " < 0))");
+			c->ops->adds++;
+			return;
+		}
+		str_printf(c->out, "%s%s(", fn_info[e->op].cname, c->rt->suffix);
 		c->ops->calls++;
-		expr(c, e->args[0], 0);
+		for (int i = 0; i < e->nargs; i++) {
+			if (i)
+				str_puts(c->out, ", ");
+			expr(c, e->args[i], 0);
+		}
 		str_putc(c->out, ')');
 		return;
 	}
@@ -307,6 +326,9 @@ static void count(Cse *c, Node **roots, int n, Node ***order, int *norder)
 			}
 			if (state[e->id] == 0) {
 				state[e->id] = 1;
+				/* sign prints its argument twice: a use more makes it a temporary */
+				if (e->kind == EX_FN && !fn_info[e->op].cname)
+					c->uses[e->args[0]->id]++;
 				for (int i = e->nargs - 1; i >= 0; i--) {
 					Node *a = e->args[i];
 					c->uses[a->id]++;

@@ -22,10 +22,16 @@ static uint64_t memo_key(const Node *e, int var)
 
 static Node *d(Node *e, int var);
 
-/* Derivative of fn(a) with respect to a, times da. */
-static Node *chain(Node *e, Node *da)
+/* The derivative of fn(a) or fn(a, b), given da and db (db NULL for one argument).
+ *   d|a| = sign(a) da, d sign(a) = 0: a step's derivative is zero wherever it exists, and the
+ *   impulse at 0 is not a function (the reader refuses sign where that impulse would be a force:
+ *   in body coordinates, the potential and dot()).
+ *   d min(a, b) = (da + db)/2 - sign(a - b) (da - db)/2, d max likewise with +: min = (a + b)/2 -
+ *   |a - b|/2; at a = b they take the mean of the one-sided derivatives.
+ *   d atan2(y, x) = (x dy - y dx)/(x^2 + y^2). */
+static Node *chain(Node *e, Node *da, Node *db)
 {
-	Node *a = e->args[0];
+	Node *a = e->args[0], *b = e->nargs == 2 ? e->args[1] : NULL;
 	Node *outer = NULL;
 	switch ((FnKind)e->op) {  /* ORDER FnKind */
 	case FN_SIN: outer = ex_fn(FN_COS, a); break;
@@ -34,6 +40,19 @@ static Node *chain(Node *e, Node *da)
 	case FN_EXP: outer = e; break;
 	case FN_LOG: outer = ex_powi(a, -1); break;
 	case FN_SQRT: outer = ex_div(ex_num(rat(1, 2)), e); break;
+	case FN_ABS: outer = ex_fn(FN_SIGN, a); break;
+	case FN_SIGN: return ex_int(0);
+	case FN_MIN:
+	case FN_MAX: {
+		Node *half = ex_num(rat(e->op == FN_MIN ? -1 : 1, 2));
+		Node *mean = ex_mul(ex_num(rat(1, 2)), ex_add(da, db));
+		Node *s = ex_fn(FN_SIGN, ex_sub(a, b));
+		return ex_add(mean, ex_mul(ex_mul(half, s), ex_sub(da, db)));
+	}
+	case FN_ATAN2: {
+		Node *num = ex_sub(ex_mul(b, da), ex_mul(a, db));
+		return ex_div(num, ex_add(ex_powi(a, 2), ex_powi(b, 2)));
+	}
 	case FN_COUNT: assert(0);
 	}
 	return ex_mul(outer, da);
@@ -89,7 +108,11 @@ static Node *d_uncached(Node *e, int var)
 	}
 	case EX_FN: {
 		Node *da = d(e->args[0], var);
-		return ex_is_zero(da) ? da : chain(e, da);
+		if (e->nargs == 2) {
+			Node *db = d(e->args[1], var);
+			return ex_is_zero(da) && ex_is_zero(db) ? da : chain(e, da, db);
+		}
+		return ex_is_zero(da) ? da : chain(e, da, NULL);
 	}
 	}
 	assert(0);

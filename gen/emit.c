@@ -169,8 +169,21 @@ static char *ops_text(const char *what, const OpCount *o)
 	return s.buf;
 }
 
+/* Does code use the scalar name (the time t), as a whole identifier? */
+static int uses_scalar(const Str *code, const char *name)
+{
+	size_t n = strlen(name);
+	for (const char *p = code->buf; p && (p = strstr(p, name)); p++)
+		if ((p == code->buf || !(isalnum((unsigned char)p[-1]) || p[-1] == '_')) &&
+		    !(isalnum((unsigned char)p[n]) || p[n] == '_'))
+			return 1;
+	return 0;
+}
+
 static int uses(const Str *code, const char *arr)
 {
+	if (!strcmp(arr, "t"))
+		return uses_scalar(code, arr);
 	Str pat = {0};
 	str_printf(&pat, "%s[", arr);
 	for (const char *p = code->buf; p && (p = strstr(p, pat.buf)); p++)
@@ -199,6 +212,36 @@ static void common_vars(Vars *vs, const char *model, const RealType *rt)
 	set(vs, "MODEL", model);
 	set(vs, "MODEL_UPPER", upper(model));
 	set(vs, "REAL", rt->real);
+}
+
+/* The forces and the power take the time first when the model uses it; the signatures of the
+ * other models stay as they were. */
+static void time_vars(Vars *vs, const Model *m, const RealType *rt)
+{
+	Str arg = {0};
+	if (m->tsym >= 0)
+		str_printf(&arg, "%s t, ", rt->real);
+	set(vs, "T_ARG", arg.buf ? arg.buf : "");
+	set(vs, "FORCES_TAKE_T", m->tsym >= 0 ? "1" : "0");
+}
+
+/* P = sum_j qd_j Q_j: the force lines, and the loads through the body Jacobians, whose virtual
+ * power is fx dot(x) + fy dot(y) + tau dot(phi). */
+static Node *power_of(const Model *m)
+{
+	Node *P = ex_int(0);
+	for (int j = 0; j < m->nq; j++)
+		P = ex_add(P, ex_mul(ex_sym(m->qd[j]), m->force[j]));
+	for (int b = 0; b < m->nbodies; b++) {
+		const Body *bd = &m->bodies[b];
+		if (bd->fx)
+			P = ex_add(P, ex_mul(bd->fx, diff_time(bd->x)));
+		if (bd->fy)
+			P = ex_add(P, ex_mul(bd->fy, diff_time(bd->y)));
+		if (bd->tau)
+			P = ex_add(P, ex_mul(bd->tau, diff_time(bd->phi)));
+	}
+	return canon(P);
 }
 
 static void stage(const EmitOpts *o, const char *tmpl, const char *tpath,
@@ -232,6 +275,9 @@ static void pair_names(FilePair *fp, const char *prefix)
 	fp->cname = cn.buf;
 }
 
+static const char *const force_in[] = {"q", "qd", "p", "u", NULL};
+static const char *const force_in_t[] = {"t", "q", "qd", "p", "u", NULL};
+
 void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V,
                 const EmitOpts *o)
 {
@@ -260,6 +306,7 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 		           "model and regenerate. */", m->name, titles[k]);
 		str_printf(&guard, "%s_H", upper(prefix.buf));
 		common_vars(vs, m->name, o->rt);
+		time_vars(vs, m, o->rt);
 		set(vs, "BANNER", banner.buf);
 		set(vs, "GUARD", guard.buf);
 		set(vs, "PREFIX", prefix.buf);
@@ -282,10 +329,10 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 		set(vs, "BAKED", baked);
 		OpCount mo = {0}, fo = {0};
 		static const char *const mass_in[] = {"q", "p", NULL};
-		static const char *const force_in[] = {"q", "qd", "p", "u", NULL};
+		const char *const *fin = m->tsym >= 0 ? force_in_t : force_in;
 		set(vs, "MASS_BODY", function_body(e->M, e->n * e->n, "M", mass_in,
 		                                   fn_name(prefix.buf, "mass"), o->rt, &mo));
-		set(vs, "FORCES_BODY", function_body(e->F, e->n, "F", force_in,
+		set(vs, "FORCES_BODY", function_body(e->F, e->n, "F", fin,
 		                                     fn_name(prefix.buf, "forces"), o->rt, &fo));
 		set(vs, "MASS_OPS", ops_text("mass matrix", &mo));
 		set(vs, "FORCES_OPS", ops_text("forces", &fo));
@@ -302,10 +349,11 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 	           "regenerate. */", m->name);
 	str_printf(&guard, "%s_H", upper(prefix.buf));
 	common_vars(vs, m->name, o->rt);
+	time_vars(vs, m, o->rt);
 	set(vs, "BANNER", banner.buf);
 	set(vs, "GUARD", guard.buf);
 	set(vs, "PREFIX", prefix.buf);
-	OpCount eo = {0}, po = {0};
+	OpCount eo = {0}, po = {0}, wo = {0};
 	static const char *const energy_in[] = {"q", "qd", "p", NULL};
 	static const char *const positions_in[] = {"q", "p", NULL};
 	Node *tv[2] = {T, V};
@@ -325,6 +373,10 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 	set(vs, "POSITIONS_BODY", function_body(xy, 2 * m->nbodies, "xy", positions_in,
 	                                        fn_name(m->name, "positions"), o->rt, &po));
 	set(vs, "POSITIONS_OPS", ops_text("positions", &po));
+	Node *power = power_of(m);
+	set(vs, "POWER_BODY", function_body(&power, 1, "P", m->tsym >= 0 ? force_in_t : force_in,
+	                                    fn_name(m->name, "power"), o->rt, &wo));
+	set(vs, "POWER_OPS", ops_text("power", &wo));
 	set(vs, "NBODIES", fmt_int(m->nbodies));
 	set(vs, "BODY_NAMES", bnames.buf);
 	set(vs, "BODY_LIST", blist.buf);

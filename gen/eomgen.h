@@ -117,22 +117,33 @@ typedef enum {
 	EX_ADD,   /* n-ary sum */
 	EX_MUL,   /* n-ary product */
 	EX_POW,   /* args[0] ^ args[1] */
-	EX_FN,    /* fn(args[0]) */
+	EX_FN,    /* fn(args[0]), or fn(args[0], args[1]) for the functions of two arguments */
 } ExKind;
 
 /* ORDER FnKind: fn_info (expr.c), chain (diff.c), to_poly_uncached (canon.c), ex_fn's constant
- * folding (expr.c) and the reader's function names (read.c) follow this order or switch on it. */
-typedef enum { FN_SIN, FN_COS, FN_TAN, FN_EXP, FN_LOG, FN_SQRT, FN_COUNT } FnKind;
+ * folding (expr.c), the reader's function names (read.c) and the printer (cse.c) follow this
+ * order or switch on it.  The functions of two arguments (nargs 2 in fn_info) are EX_FN nodes
+ * with two arguments, made by ex_fn2; sign has no C function (cname NULL): cse.c prints it as a
+ * branch-free comparison. */
+typedef enum {
+	FN_SIN, FN_COS, FN_TAN, FN_EXP, FN_LOG, FN_SQRT,
+	FN_ABS, FN_SIGN, FN_MIN, FN_MAX, FN_ATAN2,
+	FN_COUNT
+} FnKind;
 
 typedef struct {
-	const char *name;           /* in the model language and in <math.h> (plus "f" for float) */
-	double (*eval)(double);
+	const char *name;           /* in the model language */
+	const char *cname;          /* in <math.h> (plus "f" for float); NULL: printed by cse.c */
+	int nargs;                  /* 1 or 2 */
+	double (*eval)(double);     /* nargs 1 */
+	double (*eval2)(double, double);    /* nargs 2 */
 } FnInfo;
 extern const FnInfo fn_info[FN_COUNT];
 
-/* ORDER SymClass: sym_classes (expr.c), random_point (check.c). */
-typedef enum { SYM_Q, SYM_QD, SYM_P, SYM_U, SYM_PI } SymClass;
-enum { SYM_NCLASSES = SYM_PI + 1 };
+/* ORDER SymClass: sym_classes (expr.c), random_point (check.c), array_of (cse.c).  SYM_T, the
+ * time, exists only in models that use it (the reader makes it at its first use). */
+typedef enum { SYM_Q, SYM_QD, SYM_P, SYM_U, SYM_PI, SYM_T } SymClass;
+enum { SYM_NCLASSES = SYM_T + 1 };
 
 typedef struct {
 	const char *what;           /* "coordinate", for messages */
@@ -178,6 +189,8 @@ Node *ex_neg(Node *a);
 Node *ex_pow(Node *a, Node *b);
 Node *ex_powi(Node *a, int64_t n);
 Node *ex_fn(FnKind fn, Node *a);
+Node *ex_fn2(FnKind fn, Node *a, Node *b);     /* min, max, atan2(y, x) */
+double ex_sign(double x);                     /* -1, 0 or 1 (0 for NaN) */
 Node *ex_addv(Node **args, int n);
 Node *ex_raw(ExKind kind, int op, Node **args, int n);
 Node *ex_mulv(Node **args, int n);
@@ -267,6 +280,7 @@ typedef struct {
 	Loc *force_loc;                 /* the expression of each one's last force line */
 	Bake *bake;                     /* the parameters baked in, nbake of them */
 	int nbake;
+	int tsym;                       /* the symbol of the time t, or -1: the model does not use it */
 } Model;
 
 Model *read_model(const char *path, Bake *bake, int nbake);
@@ -276,6 +290,13 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 /* The first --bake entry naming no parameter of m, or NULL.  A usage error, not a model error:
  * the caller prints "eomgen: --bake: model 'M' has no parameter 'N'" and exits with status 2. */
 const Bake *read_unused_bake(const Model *m);
+
+/* One expression of the model language outside any model (eomsim's --input): names[i] stands
+ * for the symbol syms[i] (made by the caller with ex_symbol); "t" is the time when tsym is not
+ * NULL: *tsym is its symbol, made here at its first use when *tsym < 0.  Errors are the model's,
+ * with what as the file name.  Needs ex_init. */
+Node *read_expression(const char *what, const char *text, const char *const *names,
+                      const int *syms, int n, int *tsym);
 
 /* ---- lagrange.c, tmt.c: the two derivations ---- */
 

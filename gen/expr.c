@@ -216,14 +216,24 @@ int rat_from_decimal(const char *s, size_t len, Rat *out)
 
 /* ---- symbols ---- */
 
+double ex_sign(double x)
+{
+	return (double)((x > 0) - (x < 0));
+}
+
 /* ORDER FnKind */
 const FnInfo fn_info[FN_COUNT] = {
-	{"sin", sin}, {"cos", cos}, {"tan", tan}, {"exp", exp}, {"log", log}, {"sqrt", sqrt},
+	{"sin", "sin", 1, sin, NULL}, {"cos", "cos", 1, cos, NULL}, {"tan", "tan", 1, tan, NULL},
+	{"exp", "exp", 1, exp, NULL}, {"log", "log", 1, log, NULL}, {"sqrt", "sqrt", 1, sqrt, NULL},
+	{"abs", "fabs", 1, fabs, NULL}, {"sign", NULL, 1, ex_sign, NULL},
+	{"min", "fmin", 2, NULL, fmin}, {"max", "fmax", 2, NULL, fmax},
+	{"atan2", "atan2", 2, NULL, atan2},
 };
 
 /* ORDER SymClass */
 const SymClassInfo sym_classes[SYM_NCLASSES] = {
 	{"coordinate", "q"}, {"velocity", "qd"}, {"parameter", "p"}, {"input", "u"}, {"pi", NULL},
+	{"time", NULL},
 };
 
 static Symbol *syms;
@@ -673,12 +683,44 @@ Node *ex_fn(FnKind fn, Node *a)
 			if (isqrt64(v.num, &rn) && isqrt64(v.den, &rd))
 				return ex_num(rat(rn, rd));
 			break;
+		case FN_ABS:    /* exact: |v| of a rational is a rational */
+			return v.num < 0 ? ex_num(rat_neg(v)) : a;
+		case FN_SIGN:
+			return ex_int((v.num > 0) - (v.num < 0));
+		case FN_MIN:
+		case FN_MAX:
+		case FN_ATAN2:
 		case FN_COUNT:
 			assert(0);
 		}
 	}
+	/* |(|x|)| = |x|, sign(|x|) is not folded (it is 0 at 0), sign(sign(x)) = sign(x). */
+	if (a->kind == EX_FN && a->op == (int)fn && (fn == FN_ABS || fn == FN_SIGN))
+		return a;
 	Node *args[1] = {a};
 	return intern(EX_FN, (int)fn, rat(0, 1), args, 1);
+}
+
+/* min and max are commutative: their arguments are ordered by id, like those of sums.  Constant
+ * arguments fold exactly for min and max; atan2 of constants is not a rational and stays. */
+Node *ex_fn2(FnKind fn, Node *a, Node *b)
+{
+	assert(fn_info[fn].nargs == 2);
+	if (fn == FN_MIN || fn == FN_MAX) {
+		if (a == b)
+			return a;
+		if (a->kind == EX_NUM && b->kind == EX_NUM) {
+			int c = rat_cmp(a->num, b->num);
+			return (fn == FN_MIN) == (c < 0) ? a : b;
+		}
+		if (order(&a, &b) > 0) {
+			Node *x = a;
+			a = b;
+			b = x;
+		}
+	}
+	Node *args[2] = {a, b};
+	return intern(EX_FN, (int)fn, rat(0, 1), args, 2);
 }
 
 /* ---- queries ---- */
@@ -770,7 +812,11 @@ void ex_print(FILE *f, const Node *e)
 		return;
 	case EX_FN:
 		fprintf(f, "%s(", fn_info[e->op].name);
-		ex_print(f, e->args[0]);
+		for (int i = 0; i < e->nargs; i++) {
+			if (i)
+				fputs(", ", f);
+			ex_print(f, e->args[i]);
+		}
 		fputc(')', f);
 		return;
 	}
@@ -840,7 +886,12 @@ double eval(Eval *ev, Node *e)
 		break;
 	}
 	case EX_FN:
-		v = fn_info[e->op].eval(eval(ev, e->args[0]));
+		if (e->nargs == 2) {
+			double a = eval(ev, e->args[0]);
+			v = fn_info[e->op].eval2(a, eval(ev, e->args[1]));
+		} else {
+			v = fn_info[e->op].eval(eval(ev, e->args[0]));
+		}
 		break;
 	}
 	ev->stamp[e->id] = ev->cur;

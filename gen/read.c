@@ -63,6 +63,7 @@ typedef struct {
 	Name *names;
 	int nnames, capnames;
 	int dot_ok;         /* dot() allowed in the expression being read */
+	int *tsym;          /* the time's symbol (-1 until its first use); NULL: no time here */
 	int depth;
 	int cur_body;       /* index of the body whose field lines may follow, or -1 */
 	const char *defining;   /* the name a let line is defining */
@@ -380,6 +381,8 @@ static NORETURN void unknown(Parser *ps, const Tok *t, const char *what, int kin
 static Name *declare(Parser *ps, const Tok *t, NameKind kind, const char *what)
 {
 	check_identifier(t, what);
+	if (is_word(t, "t"))
+		fatal_at(t->loc, "'t' is the time and cannot be a %s name", what);
 	Name *old = lookup(ps, t->s, t->len);
 	if (old)
 		fatal_at(t->loc, "'%s' is already declared at line %d", old->name, old->loc.line);
@@ -454,8 +457,10 @@ static Node *number(const Tok *t)
 }
 
 static int symbol_of_class(Parser *ps, Node *e, unsigned mask);
+static int has_fn(Parser *ps, Node *e, FnKind fn);
 
-/* call = (FUNCTION | "dot") "(" expr ")"         dot() only in force and load lines */
+/* call = (FUNCTION | "dot") "(" expr [ "," expr ] ")"
+ * dot() only in force and load lines; two arguments for min, max and atan2(y, x) */
 static Node *call(Parser *ps, Tok *t)
 {
 	Tok *open = next(ps);
@@ -464,15 +469,26 @@ static Node *call(Parser *ps, Tok *t)
 	if (fn < 0 && !isdot) {
 		if (lookup(ps, t->s, t->len))
 			fatal_at(t->loc, "'%.*s' is not a function", t->len, t->s);
-		fatal_at(t->loc, "unknown function '%.*s' (known: sin cos tan exp log sqrt, and dot "
-		         "in force and load lines)", clip(t->len, SHOW_TOKEN), t->s);
+		fatal_at(t->loc, "unknown function '%.*s' (known: sin cos tan exp log sqrt abs sign min "
+		         "max atan2, and dot in force and load lines)", clip(t->len, SHOW_TOKEN), t->s);
 	}
 	if (isdot && !ps->dot_ok)
 		fatal_at(t->loc, "dot() is allowed only in force and load lines");
+	int nargs = isdot ? 1 : fn_info[fn].nargs;
 	enter(ps, open);
-	Node *a = expr(ps);
+	Node *a = expr(ps), *b = NULL;
 	Tok *c = peek(ps);
-	if (is_punct(c, ','))
+	if (nargs == 2) {
+		if (!is_punct(c, ','))
+			fatal_at(c->loc, "%.*s() takes two arguments but found %s", t->len, t->s,
+			         describe(c));
+		next(ps);
+		b = expr(ps);
+		c = peek(ps);
+		if (is_punct(c, ','))
+			fatal_at(c->loc, "%.*s() takes two arguments, not more", t->len, t->s);
+	}
+	if (is_punct(c, ',') && nargs == 1)
 		fatal_at(c->loc, "%.*s() takes one argument", t->len, t->s);
 	if (!is_punct(c, ')'))
 		fatal_at(c->loc, "expected ')' to close the '(' at column %d but found %s",
@@ -487,6 +503,12 @@ static Node *call(Parser *ps, Tok *t)
 		if (u >= 0)
 			fatal_at(t->loc, "dot() of an expression that holds the input '%s', whose time "
 			         "derivative is unknown", ex_sym_info(u)->name);
+		if (symbol_of_class(ps, a, 1u << SYM_T) >= 0)
+			fatal_at(t->loc, "dot() of an expression that holds the time 't': dot() is the "
+			         "derivative along the coordinates only");
+		if (has_fn(ps, a, FN_SIGN))
+			fatal_at(t->loc, "dot() of an expression that holds sign(), whose derivative is an "
+			         "impulse, not a function");
 		Loc prev = ctx_enter(t->loc);
 		Node *d = diff_time(a);
 		ctx_leave(prev);
@@ -496,6 +518,8 @@ static Node *call(Parser *ps, Tok *t)
 	                          (fn == FN_LOG && a->num.num <= 0)))
 		fatal_at(t->loc, "%s of the constant %g is not a real number", fn_info[fn].name,
 		         rat_to_double(a->num));
+	if (b)
+		return ex_fn2((FnKind)fn, a, b);
 	return ex_fn((FnKind)fn, a);
 }
 
@@ -520,6 +544,11 @@ static Node *primary(Parser *ps)
 		fatal_at(t->loc, "expected an expression but found %s", describe(t));
 	if (is_word(t, "pi"))
 		return ex_sym(0);
+	if (is_word(t, "t") && ps->tsym && !is_punct(peek(ps), '(')) {
+		if (*ps->tsym < 0)
+			*ps->tsym = ex_symbol("t", SYM_T, 0);
+		return ex_sym(*ps->tsym);
+	}
 	if (is_punct(peek(ps), '('))
 		return call(ps, t);
 	Name *n = lookup(ps, t->s, t->len);
@@ -686,7 +715,23 @@ static Node *expr_at(Parser *ps, Loc *loc, int dot_ok)
 /* The lowest-numbered symbol of e whose class is in mask (1 << SymClass), or -1.  It walks e
  * alone, with a stamp per node kept across calls: n checks of small expressions cost their
  * size, not n times the model's (100 000 defaults would otherwise take a mark array each). */
+static int scan(Parser *ps, Node *e, unsigned mask, int fn, int *found);
+
 static int symbol_of_class(Parser *ps, Node *e, unsigned mask)
+{
+	return scan(ps, e, mask, -1, NULL);
+}
+
+/* Does e hold a call of fn? */
+static int has_fn(Parser *ps, Node *e, FnKind fn)
+{
+	int found = 0;
+	scan(ps, e, 0, (int)fn, &found);
+	return found;
+}
+
+/* symbol_of_class, and *found = 1 when a node of e is a call of fn (fn >= 0). */
+static int scan(Parser *ps, Node *e, unsigned mask, int fn, int *found)
 {
 	uint32_t count = ex_count();
 	if (count > ps->capseen) {
@@ -709,6 +754,8 @@ static int symbol_of_class(Parser *ps, Node *e, unsigned mask)
 		ps->seen[n->id] = stamp;
 		if (n->kind == EX_SYM && (mask >> ex_sym_info(n->op)->cls & 1) && (best < 0 || n->op < best))
 			best = n->op;
+		if (fn >= 0 && n->kind == EX_FN && n->op == fn)
+			*found = 1;
 		if (sp + (size_t)n->nargs > ps->capstack) {
 			Node **ns = arena_alloc(sizeof *ns * ps->capstack * 2);
 			memcpy(ns, ps->stack, sizeof *ns * sp);
@@ -723,10 +770,17 @@ static int symbol_of_class(Parser *ps, Node *e, unsigned mask)
 
 /* ORDER SymClass */
 
-/* An expression that may not use some classes of symbols: what it is and what it may use. */
+/* An expression that may not use some classes of symbols: what it is and what it may use.  The
+ * time is refused everywhere but in force and load lines (and lets): the derivations assume
+ * scleronomic coordinates, positions, masses and the potential independent of t (a moving
+ * support would need the partial derivatives in t that they leave out). */
 static void restrict_to(Parser *ps, Node *e, Loc loc, unsigned forbidden, const char *what,
                         const char *may)
 {
+	if (symbol_of_class(ps, e, 1u << SYM_T) >= 0)
+		fatal_at(loc, "%s depends on the time 't': only force and load lines may (the "
+		         "derivations assume positions, masses and the potential independent of time)",
+		         what);
 	int s = symbol_of_class(ps, e, forbidden);
 	if (s >= 0)
 		fatal_at(loc, "%s depends on the %s '%s': %s", what, sym_classes[ex_sym_info(s)->cls].what,
@@ -741,7 +795,7 @@ static void restrict_to(Parser *ps, Node *e, Loc loc, unsigned forbidden, const 
  * for the whole read, since a node's value does not change; read_reset frees it. */
 static double constant_value(Parser *ps, Node *e, Loc loc)
 {
-	int s = symbol_of_class(ps, e, CONSTANT_IN_MOTION | 1u << SYM_P);
+	int s = symbol_of_class(ps, e, CONSTANT_IN_MOTION | 1u << SYM_P | 1u << SYM_T);
 	if (s >= 0)
 		fatal_at(loc, "a default value must be a constant, not use '%s'", ex_sym_info(s)->name);
 	if (!constants_on) {
@@ -749,6 +803,15 @@ static double constant_value(Parser *ps, Node *e, Loc loc)
 		constants_on = 1;
 	}
 	return eval(&constants, e);
+}
+
+/* The derivations differentiate body coordinates and the potential: the derivative of sign()
+ * there would be an impulse, which no expression holds (diff takes it as 0). */
+static void no_sign(Parser *ps, Node *e, Loc loc, const char *what)
+{
+	if (has_fn(ps, e, FN_SIGN))
+		fatal_at(loc, "%s uses sign(), whose derivative is an impulse, not a function: sign() "
+		         "may appear only in force and load lines", what);
 }
 
 /* ---- statements: one function each, dispatched from the table `words` ---- */
@@ -958,6 +1021,7 @@ static void field_line(Parser *ps, Tok *k)
 	str_printf(&what, "%.*s of body '%s'", k->len, k->s, b->name);
 	restrict_to(ps, *slot, at, 1u << SYM_U, what.buf,
 	            "body coordinates are functions of coordinates and parameters");
+	no_sign(ps, *slot, at, what.buf);
 	expect_eol(ps);
 }
 
@@ -1020,6 +1084,7 @@ static void potential_line(Parser *ps, Tok *t)
 	Node *v = expr_at(ps, &at, 0);
 	restrict_to(ps, v, at, 1u << SYM_U, "the potential", "it is a function V(q, p) of "
 	            "coordinates and parameters");
+	no_sign(ps, v, at, "the potential");
 	m->potential = sum(m->potential, v);
 	m->potential_loc = at;
 	expect_eol(ps);
@@ -1224,6 +1289,8 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 	read_reset();
 	ps.m = m;
 	ps.cur_body = -1;
+	m->tsym = -1;
+	ps.tsym = &m->tsym;
 	tokenize(&ps);
 	int any = 0;
 	for (int i = 0; i < ps.ntok && !any; i++)
@@ -1335,4 +1402,35 @@ Model *read_model(const char *path, Bake *bake, int nbake)
 	size_t len;
 	char *text = read_text(path, &len);
 	return read_model_text(path, text, len, bake, nbake);
+}
+
+Node *read_expression(const char *what, const char *text, const char *const *names,
+                      const int *syms, int n, int *tsym)
+{
+	Model *m = arena_alloc(sizeof *m);
+	m->src = (Source){escape_path(what), text, strlen(text)};
+	m->tsym = -1;
+	Loc whole = {&m->src, 1, 1};
+	Loc prev = ctx_enter(whole);
+	Parser ps = {0};
+	read_reset();
+	ps.m = m;
+	ps.cur_body = -1;
+	ps.tsym = tsym;
+	tokenize(&ps);
+	for (int i = 0; i < n; i++) {
+		Tok t = {TK_IDENT, names[i], (int)strlen(names[i]), whole};
+		Name *nm = declare(&ps, &t, N_PARAM, "symbol");
+		nm->index = syms[i];
+	}
+	Node *e = expr_at(&ps, NULL, 0);
+	Tok *end = peek(&ps);
+	if (end->kind != TK_NL && end->kind != TK_EOF)
+		fatal_at(end->loc, "expected the end of the expression but found %s", describe(end));
+	next(&ps);
+	if (peek(&ps)->kind != TK_EOF)
+		fatal_at(peek(&ps)->loc, "an expression is one line");
+	read_reset();
+	ctx_leave(prev);
+	return e;
 }

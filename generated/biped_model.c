@@ -32,3 +32,12 @@ void biped_positions(const double *q, const double *p, double *xy)
 	xy[4] = t3 + 0.5*p[0]*t6;
 	xy[5] = t4 - 0.5*p[0]*t7;
 }
+
+/* power: 1 additions, 2 multiplications, 0 divisions, 0 function calls */
+void biped_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	(void)q;
+	(void)p;
+	P[0] = qd[0]*u[0] + qd[1]*u[1];
+}

@@ -21,3 +21,11 @@ void cartpole_positions(const double *q, const double *p, double *xy)
 	xy[2] = q[0] + 0.5*p[2]*t0;
 	xy[3] = -0.5*p[2]*t1;
 }
+
+/* power: 2 additions, 4 multiplications, 0 divisions, 0 function calls */
+void cartpole_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	(void)q;
+	P[0] = qd[0]*(u[0] - qd[0]*p[4]) - qd[1]*qd[1]*p[5];
+}

@@ -18,4 +18,10 @@ void cartpole_energy(const double *q, const double *qd, const double *p, double 
 /* xy[2*i], xy[2*i + 1]: the centre of mass of body i, in the world frame. */
 void cartpole_positions(const double *q, const double *p, double *xy);
 
+/* P[0] = sum_j qd[j] Q[j], the power of the force and load lines (Q: the generalized forces
+ * they make, as both derivations use them), so that d(T + V)/dt = P along a motion.  Takes the
+ * time t first when CARTPOLE_FORCES_TAKE_T is 1. */
+void cartpole_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P);
+
 #endif

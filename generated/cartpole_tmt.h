@@ -23,6 +23,8 @@
 #define CARTPOLE_P_DEFAULTS { 1.0, 0.2, 0.6, 9.81, 0.1, 0.01 }
 #define CARTPOLE_U_DEFAULTS { 0.0 }
 #define CARTPOLE_BAKED ""
+/* 1: the forces take the time t, first: the model's force or load lines use it. */
+#define CARTPOLE_FORCES_TAKE_T 0
 
 /* M: NQ*NQ, row-major. */
 void cartpole_tmt_mass(const double *q, const double *p, double *M);

@@ -54,3 +54,14 @@ void chain4_positions(const double *q, const double *p, double *xy)
 	xy[12] = t2 + t6 + t10 + 0.5*p[0]*t12;
 	xy[13] = t3 + t7 + t11 - 0.5*p[0]*t13;
 }
+
+/* power: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void chain4_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)u;
+	P[0] = 0.0;
+}

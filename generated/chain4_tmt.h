@@ -23,6 +23,8 @@
 #define CHAIN4_P_DEFAULTS { 0.5, 0.4, 9.81 }
 #define CHAIN4_U_DEFAULTS { 0 }
 #define CHAIN4_BAKED ""
+/* 1: the forces take the time t, first: the model's force or load lines use it. */
+#define CHAIN4_FORCES_TAKE_T 0
 
 /* M: NQ*NQ, row-major. */
 void chain4_tmt_mass(const double *q, const double *p, double *M);

@@ -15,19 +15,45 @@ static const double biped_p_defaults[] = BIPED_P_DEFAULTS;
 static const double biped_u_defaults[] = BIPED_U_DEFAULTS;
 static const char *const biped_body_names[] = BIPED_BODY_NAMES;
 
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if BIPED_FORCES_TAKE_T
+static void biped_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	biped_lagrange_forces(u[BIPED_NU], q, qd, p, u, F);
+}
+
+static void biped_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	biped_tmt_forces(u[BIPED_NU], q, qd, p, u, F);
+}
+
+static void biped_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	biped_power(u[BIPED_NU], q, qd, p, u, P);
+}
+#else
+#define biped_lagrange_rt biped_lagrange_forces
+#define biped_tmt_rt biped_tmt_forces
+#define biped_power_rt biped_power
+#endif
+
 static const RtModel biped_model = {
 	"biped",
 	BIPED_NQ, BIPED_NP, BIPED_NU,
 	biped_q_names, biped_p_names, biped_u_names,
 	biped_q_init, biped_p_defaults, biped_u_defaults,
 	{
-		{"lagrange", biped_lagrange_mass, biped_lagrange_forces},
-		{"tmt", biped_tmt_mass, biped_tmt_forces},
+		{"lagrange", biped_lagrange_mass, biped_lagrange_rt},
+		{"tmt", biped_tmt_mass, biped_tmt_rt},
 	},
 	biped_energy,
 	BIPED_NBODIES,
 	biped_body_names,
 	biped_positions,
+	biped_power_rt,
 };
 
 #include "cartpole_lagrange.h"
@@ -42,19 +68,45 @@ static const double cartpole_p_defaults[] = CARTPOLE_P_DEFAULTS;
 static const double cartpole_u_defaults[] = CARTPOLE_U_DEFAULTS;
 static const char *const cartpole_body_names[] = CARTPOLE_BODY_NAMES;
 
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if CARTPOLE_FORCES_TAKE_T
+static void cartpole_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	cartpole_lagrange_forces(u[CARTPOLE_NU], q, qd, p, u, F);
+}
+
+static void cartpole_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	cartpole_tmt_forces(u[CARTPOLE_NU], q, qd, p, u, F);
+}
+
+static void cartpole_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	cartpole_power(u[CARTPOLE_NU], q, qd, p, u, P);
+}
+#else
+#define cartpole_lagrange_rt cartpole_lagrange_forces
+#define cartpole_tmt_rt cartpole_tmt_forces
+#define cartpole_power_rt cartpole_power
+#endif
+
 static const RtModel cartpole_model = {
 	"cartpole",
 	CARTPOLE_NQ, CARTPOLE_NP, CARTPOLE_NU,
 	cartpole_q_names, cartpole_p_names, cartpole_u_names,
 	cartpole_q_init, cartpole_p_defaults, cartpole_u_defaults,
 	{
-		{"lagrange", cartpole_lagrange_mass, cartpole_lagrange_forces},
-		{"tmt", cartpole_tmt_mass, cartpole_tmt_forces},
+		{"lagrange", cartpole_lagrange_mass, cartpole_lagrange_rt},
+		{"tmt", cartpole_tmt_mass, cartpole_tmt_rt},
 	},
 	cartpole_energy,
 	CARTPOLE_NBODIES,
 	cartpole_body_names,
 	cartpole_positions,
+	cartpole_power_rt,
 };
 
 #include "chain4_lagrange.h"
@@ -69,19 +121,45 @@ static const double chain4_p_defaults[] = CHAIN4_P_DEFAULTS;
 static const double chain4_u_defaults[] = CHAIN4_U_DEFAULTS;
 static const char *const chain4_body_names[] = CHAIN4_BODY_NAMES;
 
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if CHAIN4_FORCES_TAKE_T
+static void chain4_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	chain4_lagrange_forces(u[CHAIN4_NU], q, qd, p, u, F);
+}
+
+static void chain4_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	chain4_tmt_forces(u[CHAIN4_NU], q, qd, p, u, F);
+}
+
+static void chain4_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	chain4_power(u[CHAIN4_NU], q, qd, p, u, P);
+}
+#else
+#define chain4_lagrange_rt chain4_lagrange_forces
+#define chain4_tmt_rt chain4_tmt_forces
+#define chain4_power_rt chain4_power
+#endif
+
 static const RtModel chain4_model = {
 	"chain4",
 	CHAIN4_NQ, CHAIN4_NP, CHAIN4_NU,
 	chain4_q_names, chain4_p_names, chain4_u_names,
 	chain4_q_init, chain4_p_defaults, chain4_u_defaults,
 	{
-		{"lagrange", chain4_lagrange_mass, chain4_lagrange_forces},
-		{"tmt", chain4_tmt_mass, chain4_tmt_forces},
+		{"lagrange", chain4_lagrange_mass, chain4_lagrange_rt},
+		{"tmt", chain4_tmt_mass, chain4_tmt_rt},
 	},
 	chain4_energy,
 	CHAIN4_NBODIES,
 	chain4_body_names,
 	chain4_positions,
+	chain4_power_rt,
 };
 
 #include "pendulum_lagrange.h"
@@ -96,19 +174,45 @@ static const double pendulum_p_defaults[] = PENDULUM_P_DEFAULTS;
 static const double pendulum_u_defaults[] = PENDULUM_U_DEFAULTS;
 static const char *const pendulum_body_names[] = PENDULUM_BODY_NAMES;
 
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if PENDULUM_FORCES_TAKE_T
+static void pendulum_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	pendulum_lagrange_forces(u[PENDULUM_NU], q, qd, p, u, F);
+}
+
+static void pendulum_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	pendulum_tmt_forces(u[PENDULUM_NU], q, qd, p, u, F);
+}
+
+static void pendulum_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	pendulum_power(u[PENDULUM_NU], q, qd, p, u, P);
+}
+#else
+#define pendulum_lagrange_rt pendulum_lagrange_forces
+#define pendulum_tmt_rt pendulum_tmt_forces
+#define pendulum_power_rt pendulum_power
+#endif
+
 static const RtModel pendulum_model = {
 	"pendulum",
 	PENDULUM_NQ, PENDULUM_NP, PENDULUM_NU,
 	pendulum_q_names, pendulum_p_names, pendulum_u_names,
 	pendulum_q_init, pendulum_p_defaults, pendulum_u_defaults,
 	{
-		{"lagrange", pendulum_lagrange_mass, pendulum_lagrange_forces},
-		{"tmt", pendulum_tmt_mass, pendulum_tmt_forces},
+		{"lagrange", pendulum_lagrange_mass, pendulum_lagrange_rt},
+		{"tmt", pendulum_tmt_mass, pendulum_tmt_rt},
 	},
 	pendulum_energy,
 	PENDULUM_NBODIES,
 	pendulum_body_names,
 	pendulum_positions,
+	pendulum_power_rt,
 };
 
 const RtModel *const rt_models[] = {

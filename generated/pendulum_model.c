@@ -19,3 +19,14 @@ void pendulum_positions(const double *q, const double *p, double *xy)
 	xy[0] = p[1]*t0;
 	xy[1] = -p[1]*t1;
 }
+
+/* power: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void pendulum_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)u;
+	P[0] = 0.0;
+}

@@ -23,6 +23,8 @@
 #define PENDULUM_P_DEFAULTS { 1.0, 1.0, 9.81 }
 #define PENDULUM_U_DEFAULTS { 0 }
 #define PENDULUM_BAKED ""
+/* 1: the forces take the time t, first: the model's force or load lines use it. */
+#define PENDULUM_FORCES_TAKE_T 0
 
 /* M: NQ*NQ, row-major. */
 void pendulum_tmt_mass(const double *q, const double *p, double *M);

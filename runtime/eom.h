@@ -22,7 +22,11 @@ typedef void (*RtForcesFn)(const double *q, const double *qd, const double *p, c
                            double *F);
 typedef void (*RtEnergyFn)(const double *q, const double *qd, const double *p, double *TV);
 typedef void (*RtPositionsFn)(const double *q, const double *p, double *xy);
+typedef void (*RtPowerFn)(const double *q, const double *qd, const double *p, const double *u, double *P);
 
+/* The forces and the power take u with one element more than the inputs: u[nu] is the time t
+ * (the registry's entries pass it on to the models whose forces take t), so every model is
+ * called alike. */
 enum { RT_LAGRANGE, RT_TMT, RT_NMETHODS };
 
 typedef struct {
@@ -41,6 +45,7 @@ typedef struct {
 	int nbodies;
 	const char *const *body_names;
 	RtPositionsFn positions;    /* the bodies' centres of mass, x and y of each */
+	RtPowerFn power;
 } RtModel;
 
 /* NULL-terminated, in the order of models/. */

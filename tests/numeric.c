@@ -25,6 +25,12 @@
 #define LAG_FORCES XCAT3(MODEL, _lagrange, _forces)
 #define TMT_MASS XCAT3(MODEL, _tmt, _mass)
 #define TMT_FORCES XCAT3(MODEL, _tmt, _forces)
+/* The time, first, for models whose forces take it. */
+#if XCAT3(MODEL_UPPER, _FORCES_, TAKE_T)
+#define TIME_ARG(t) (t),
+#else
+#define TIME_ARG(t)
+#endif
 
 /* a + b e1 + c e2 + d e1 e2, with e1^2 = e2^2 = 0 */
 typedef struct {
@@ -106,6 +112,22 @@ static HD heval(Node *e)
 	}
 	case EX_FN: {
 		HD x = heval(e->args[0]);
+		if (e->nargs == 2) {
+			HD y = heval(e->args[1]);
+			switch ((FnKind)e->op) {
+			case FN_MIN: r = x.a <= y.a ? x : y; break;
+			case FN_MAX: r = x.a >= y.a ? x : y; break;
+			case FN_ATAN2: {
+				/* atan2(x, y) = atan(x/y) + a constant where y != 0 */
+				HD z = hmul(x, hpow(y, -1));
+				double w = 1 / (1 + z.a * z.a);
+				r = happly(z, atan2(x.a, y.a), w, -2 * z.a * w * w);
+				break;
+			}
+			default: abort();
+			}
+			break;
+		}
 		double s = sin(x.a), c = cos(x.a), t = tan(x.a);
 		switch ((FnKind)e->op) {
 		case FN_SIN: r = happly(x, s, c, -s); break;
@@ -114,6 +136,11 @@ static HD heval(Node *e)
 		case FN_EXP: r = hexp(x); break;
 		case FN_LOG: r = hlog(x); break;
 		case FN_SQRT: r = hpow(x, 0.5); break;
+		case FN_ABS: r = happly(x, fabs(x.a), x.a > 0 ? 1 : -1, 0); break;
+		case FN_SIGN: r = happly(x, x.a > 0 ? 1 : x.a < 0 ? -1 : 0, 0, 0); break;
+		case FN_MIN:
+		case FN_MAX:
+		case FN_ATAN2:
 		case FN_COUNT: abort();
 		}
 		break;
@@ -177,10 +204,12 @@ static void independent_derivation(void)
 			p[i] = uniform(0.5, 2);
 		for (int i = 0; i < m->nu; i++)
 			u[i] = uniform(-1, 1);
+		double t = uniform(0, 10);
 		for (int s = 0; s < ns; s++) {
 			Symbol *sy = ex_sym_info(s);
 			double v = sy->cls == SYM_Q ? q[sy->index] : sy->cls == SYM_QD ? qd[sy->index]
-			         : sy->cls == SYM_P ? p[sy->index] : sy->cls == SYM_U ? u[sy->index] : EX_PI;
+			         : sy->cls == SYM_P ? p[sy->index] : sy->cls == SYM_U ? u[sy->index]
+			         : sy->cls == SYM_T ? t : EX_PI;
 			symval[s] = hd(v);
 		}
 		/* Jacobian columns: seed e1 along q_j. */
@@ -217,9 +246,9 @@ static void independent_derivation(void)
 			}
 		}
 		LAG_MASS(q, p, Ml);
-		LAG_FORCES(q, qd, p, u, Fl);
+		LAG_FORCES(TIME_ARG(t) q, qd, p, u, Fl);
 		TMT_MASS(q, p, Mt);
-		TMT_FORCES(q, qd, p, u, Ft);
+		TMT_FORCES(TIME_ARG(t) q, qd, p, u, Ft);
 		double scale = 1e-300, err = 0;
 		for (int i = 0; i < n * n; i++)
 			scale = fmax(scale, fabs(Mr[i]));

@@ -163,15 +163,18 @@ for m in models/*.model tests/models/*.model; do
 	done
 	result $st "strict-builds-$n" "$(head -n 5 "$T/$n.strict.log" 2>/dev/null)"
 
-	# The two files differ only where the method is named.
+	# The two files differ only where the method is named (when every cell has one canonical
+	# form: cells decided numerically may legitimately print differently).
 	for f in c h; do
 		sed -e 's/_lagrange/_METHOD/g; s/LAGRANGE_H/METHOD_H/g; s/by Lagrange.s equations/by METHOD/g' \
 			"$T/gen/${n}_lagrange.$f" >"$T/$n.lag.$f"
 		sed -e 's/_tmt/_METHOD/g; s/TMT_H/METHOD_H/g; s/by the TMT method (virtual power)/by METHOD/g' \
 			"$T/gen/${n}_tmt.$f" >"$T/$n.tmt.$f"
 	done
-	cmp -s "$T/$n.lag.c" "$T/$n.tmt.c" && cmp -s "$T/$n.lag.h" "$T/$n.tmt.h"
-	result $? "methods-differ-only-in-name-$n" "diff $T/gen/${n}_lagrange.c $T/gen/${n}_tmt.c"
+	if grep -q "agree symbolically" "$T/$n.check"; then
+		cmp -s "$T/$n.lag.c" "$T/$n.tmt.c" && cmp -s "$T/$n.lag.h" "$T/$n.tmt.h"
+		result $? "methods-differ-only-in-name-$n" "diff $T/gen/${n}_lagrange.c $T/gen/${n}_tmt.c"
+	fi
 
 	if $CC $CFLAGS -DMODEL="$n" -DMODEL_UPPER="$(upper "$n")" -include "$T/gen/${n}_lagrange.h" \
 		-include "$T/gen/${n}_tmt.h" tests/numeric.c "$T/gen/${n}_lagrange.c" "$T/gen/${n}_tmt.c" \
@@ -204,8 +207,8 @@ if command -v $ARMCC >/dev/null 2>&1; then
 	mkdir -p "$T/m4"
 	# Objects may reference math functions and, for double on a single-precision FPU, the
 	# compiler's own arithmetic helpers (__aeabi_d*); no writable data at all.
-	allowed='^(sinf?|cosf?|tanf?|expf?|logf?|sqrtf?|powf?|__aeabi_[a-z0-9]+)$'
-	for m in models/*.model; do
+	allowed='^(sinf?|cosf?|tanf?|expf?|logf?|sqrtf?|powf?|fabsf?|fminf?|fmaxf?|atan2f?|__aeabi_[a-z0-9]+)$'
+	for m in models/*.model tests/models/functions.model tests/models/driven.model; do
 		n=$(basename "$m" .model)
 		st=0
 		for dir in "$T/gen" "$T/float"; do

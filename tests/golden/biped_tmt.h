@@ -23,6 +23,8 @@
 #define BIPED_P_DEFAULTS { 1.0, 5.0, 10.0, 9.81, 0.05 }
 #define BIPED_U_DEFAULTS { 0.0, 0.0 }
 #define BIPED_BAKED ""
+/* 1: the forces take the time t, first: the model's force or load lines use it. */
+#define BIPED_FORCES_TAKE_T 0
 
 /* M: NQ*NQ, row-major. */
 void biped_tmt_mass(const double *q, const double *p, double *M);
