@@ -115,9 +115,11 @@ $(B)/rt/outset.o: gen/outset.c gen/outset.h
 	@mkdir -p $(dir $@)
 	$(CC) $(RT_CFLAGS) -c $< -o $@
 
-$(B)/rt/eomsim.o: gen/outset.h
+$(B)/rt/eomsim.o: gen/outset.h runtime/input.h
+$(B)/rt/input.o: runtime/input.h gen/eomgen.h
 
-$(B)/eomsim: $(B)/rt/eomsim.o $(B)/rt/outset.o $(B)/libeomrt.a
+# --input's expressions are read and evaluated by the generator's engine (libeomgen.a).
+$(B)/eomsim: $(B)/rt/eomsim.o $(B)/rt/input.o $(B)/rt/outset.o $(B)/libeomrt.a $(B)/libeomgen.a
 	$(CC) $(RT_CFLAGS) $^ -o $@ $(RT_LIBS) $(LDLIBS)
 
 run: $(B)/eomsim

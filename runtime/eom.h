@@ -75,6 +75,10 @@ typedef struct {
 	double rtol, atol;      /* CVODE */
 	double step;            /* RK4: the largest step; an output interval is cut into equal ones */
 	int lmm_bdf;            /* CVODE: BDF instead of Adams-Moulton */
+	/* Inputs computed at every evaluation, before the forces (eomsim --input): u[0..nu) from t
+	 * and x = (q, qd); 0, or -1 when they cannot be.  NULL: u as given. */
+	int (*input)(void *ctx, double t, const double *x, double *u);
+	void *input_ctx;
 } RtOptions;
 
 typedef struct {
@@ -110,6 +114,7 @@ struct RtSim {
 	double t;
 	double *x;              /* current state, n */
 	double *work;           /* the right-hand side's M (nq*nq) and F (nq) */
+	double *ut;             /* the u the generated functions get: nu inputs, then t */
 	RtOptions opt;
 	RtStats stats;
 	const RtIntegratorOps *ops;

@@ -15,6 +15,7 @@
  * on every exit after the options are read, die's included.
  */
 #include "eom.h"
+#include "input.h"
 #include "outset.h"
 
 #include <errno.h>
@@ -52,6 +53,9 @@ typedef struct {
 	double rk4_step;        /* RK4: the step it really takes over a full output interval */
 	const char *csv, *plot, *strip;
 	int quiet;
+	const char **input_specs;   /* --input NAME=..., in order */
+	int ninputs;
+	RtInputs *inputs;
 	/* made by setup, in this order; cleanup frees them in reverse */
 	Str msg;                /* scratch for messages */
 	char *scratch;          /* a copy of an option's text while it is split */
@@ -78,6 +82,7 @@ static void usage(FILE *f)
 	      "  --every H                    output interval (default 0.01)\n"
 	      "  --q0 v,v,...  --qd0 v,v,...  initial state (default: the model's, else 0)\n"
 	      "  --set name=value[,...]       parameters and inputs by name\n"
+	      "  --input NAME=EXPR|FILE.csv   an input computed from t, q, qd, p, or a t,value table\n"
 	      "  --integrator cvode|rk4       (default cvode when built with SUNDIALS)\n"
 	      "  --rtol R --atol A            CVODE tolerances (default 1e-10, 1e-12)\n"
 	      "  --lmm adams|bdf              CVODE multistep method (default adams)\n"
@@ -101,6 +106,10 @@ static void cleanup(Run *r)
 	for (int k = r->nsims - 1; k >= 0; k--)
 		rt_sim_free(&r->sims[k]);
 	r->nsims = 0;
+	rt_inputs_free(r->inputs);
+	free(r->input_specs);
+	r->inputs = NULL;
+	r->input_specs = NULL;
 	free(r->scratch);
 	free(r->msg.s);
 	free(r->u);
@@ -255,6 +264,30 @@ static void check_path(const char *opt, const char *path, int for_gnuplot)
 		}
 }
 
+static void add_input_spec(Run *r, const char *spec, int argc)
+{
+	if (!r->input_specs && !(r->input_specs = calloc((size_t)argc, sizeof *r->input_specs)))
+		fail_with(1, "out of memory");
+	r->input_specs[r->ninputs++] = spec;
+}
+
+/* The inputs of --input, read once; an error in an expression was printed by the reader. */
+static void make_inputs(Run *r)
+{
+	if (!(r->inputs = rt_inputs_new(r->model, r->p)))
+		fail_with(1, "out of memory");
+	char err[1024];
+	for (int i = 0; i < r->ninputs; i++)
+		if (rt_inputs_add(r->inputs, r->input_specs[i], r->t_end, err, sizeof err)) {
+			if (err[0])
+				die("%s", err);
+			cleanup(r);
+			exit(2);
+		}
+	r->opt.input = rt_inputs_eval;
+	r->opt.input_ctx = r->inputs;
+}
+
 static void parse(Run *r, int argc, char **argv)
 {
 	const char *model = NULL, *q0 = NULL, *qd0 = NULL, *set = NULL, *step = NULL;
@@ -287,7 +320,8 @@ static void parse(Run *r, int argc, char **argv)
 		}
 		static const char *const valued[] = {"--method", "--t-end", "--every", "--q0", "--qd0",
 		                                     "--set", "--integrator", "--rtol", "--atol",
-		                                     "--step", "--csv", "--plot", "--strip", "--lmm", NULL};
+		                                     "--step", "--csv", "--plot", "--strip", "--lmm",
+		                                     "--input", NULL};
 		int known = 0;
 		for (int k = 0; valued[k]; k++)
 			known |= !strcmp(a, valued[k]);
@@ -310,6 +344,8 @@ static void parse(Run *r, int argc, char **argv)
 			qd0 = v;
 		else if (!strcmp(a, "--set"))
 			set = v;
+		else if (!strcmp(a, "--input"))
+			add_input_spec(r, v, argc);
 		else if (!strcmp(a, "--rtol"))
 			r->opt.rtol = number(a, v);
 		else if (!strcmp(a, "--atol"))
@@ -392,6 +428,8 @@ static void parse(Run *r, int argc, char **argv)
 		numbers(r, "--qd0", qd0, r->qd0, m->nq, m->q_names, "_dot");
 	if (set)
 		set_values(r, set);
+	if (r->ninputs)
+		make_inputs(r);
 }
 
 /* The CSV of method k: FILE for the first, FILE with _tmt before its extension for the second

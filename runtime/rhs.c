@@ -1,7 +1,8 @@
 /*
  * rhs.c: the right-hand side xdot = (qd, M^-1 F) and its linear algebra.
  *
- * Requires: eom.h; a simulation's model, method, parameters, inputs and work array (M, F).
+ * Requires: eom.h; a simulation's model, method, parameters, inputs and work array (M, F); the
+ *   input hook of its options, evaluated before the forces when set.
  * Produces: rt_cholesky, rt_cholesky_solve, rt_rhs, and rt_describe_state (the time and the
  *   state by name, for every error of the runtime).
  * The lowest layer of the runtime: it calls only the generated functions and <math.h>.
@@ -65,8 +66,17 @@ int rt_rhs(RtSim *sim, double t, const double *x, double *xdot)
 	for (int i = 0; i < 2 * nq; i++)
 		if (!isfinite(x[i]))
 			return 1;
+	/* the inputs as given or computed, then the time (eom.h) */
+	int nu = sim->model->nu;
+	for (int i = 0; i < nu; i++)
+		sim->ut[i] = sim->u ? sim->u[i] : 0;
+	sim->ut[nu] = t;
+	if (sim->opt.input && sim->opt.input(sim->opt.input_ctx, t, x, sim->ut)) {
+		rt_describe_state(sim, t, x, "the inputs cannot be evaluated");
+		return -1;
+	}
 	sim->method->mass(x, sim->p, M);
-	sim->method->forces(x, x + nq, sim->p, sim->u, F);
+	sim->method->forces(x, x + nq, sim->p, sim->ut, F);
 	int bad = rt_cholesky(nq, M);
 	if (bad) {
 		char msg[128];

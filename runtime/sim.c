@@ -44,8 +44,9 @@ int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const
 	}
 	sim->x = calloc((size_t)sim->n, sizeof *sim->x);
 	sim->work = calloc((size_t)m->nq * (size_t)m->nq + (size_t)m->nq, sizeof *sim->work);
+	sim->ut = calloc((size_t)m->nu + 1, sizeof *sim->ut);
 	double *xdot = calloc((size_t)sim->n, sizeof *xdot);
-	if (!sim->x || !sim->work || !xdot) {
+	if (!sim->x || !sim->work || !sim->ut || !xdot) {
 		free(xdot);
 		snprintf(sim->error, sizeof sim->error, "out of memory");
 		return -1;
@@ -85,6 +86,7 @@ void rt_sim_free(RtSim *sim)
 		sim->ops->free(sim);
 	free(sim->x);
 	free(sim->work);
-	sim->x = sim->work = NULL;
+	free(sim->ut);
+	sim->x = sim->work = sim->ut = NULL;
 	sim->ops = NULL;
 }

@@ -3,7 +3,8 @@
  *
  * Energy conservation, CVODE against RK4, Lagrange against TMT, the small-angle pendulum against
  * its closed form, the biped against an independently derived model (the seed's hand equations)
- * integrated independently, and the error paths.  Prints "ok NAME" / "not ok NAME".
+ * integrated independently, the work of the non-conservative forces against the energy, and the
+ * error paths.  Prints "ok NAME" / "not ok NAME".
  */
 #include "eom.h"
 
@@ -294,6 +295,41 @@ static void test_rk4_steps(void)
 	rt_sim_free(&s);
 }
 
+/* The work of the non-conservative forces balances the energy: T + V - E0 = integral of P dt
+ * (NAME_power), for the cart-pole pushed by a constant force against its joints' friction.
+ * RK4 at 1e-4 and Simpson's rule over outputs every 1e-3, both far below the bound. */
+static void test_power_balance(void)
+{
+	const RtModel *m = model("cartpole");
+	double u[2] = {0.3, 0}, qd0[2] = {0.5, -1}, tv[2], P[3];
+	RtSim s;
+	RtOptions r = rk4_opts(1e-4);
+	EXPECT(rt_sim_init(&s, m, RT_TMT, m->p_defaults, u, m->q_init, qd0, &r) == 0, "%s",
+	       s.error);
+	m->energy(s.x, s.x + m->nq, m->p_defaults, tv);
+	double e0 = tv[0] + tv[1], work = 0, worst = 0, tmax = tv[0], wmax = 0;
+	m->power(s.x, s.x + m->nq, m->p_defaults, u, &P[0]);
+	const double h = 1e-3;
+	for (int k = 1; k <= 2000; k++) {
+		EXPECT(rt_sim_advance(&s, k * h) == 0, "%s", s.error);
+		m->power(s.x, s.x + m->nq, m->p_defaults, u, &P[k % 2 ? 1 : 2]);
+		if (k % 2)
+			continue;
+		work += h / 3 * (P[0] + 4 * P[1] + P[2]);
+		P[0] = P[2];
+		m->energy(s.x, s.x + m->nq, m->p_defaults, tv);
+		tmax = fmax(tmax, tv[0]);
+		wmax = fmax(wmax, fabs(work));
+		worst = fmax(worst, fabs(tv[0] + tv[1] - e0 - work));
+	}
+	double rel = worst / fmax(fabs(e0), tmax);
+	fprintf(stderr, "  cartpole: |T+V - E0 - W| / max(|E0|, max T) = %.2g over 2 s (work %.3g)\n",
+	        rel, wmax);
+	EXPECT(wmax > 0.1, "the forces do work (%g)", wmax);
+	EXPECT(rel < 1e-8, "the energy balance holds to %.3g", rel);
+	rt_sim_free(&s);
+}
+
 int main(void)
 {
 	if (rt_have_cvode()) {
@@ -308,5 +344,6 @@ int main(void)
 	run("body-positions", test_positions);
 	run("runtime-errors", test_errors);
 	run("rk4-step-count", test_rk4_steps);
+	run("power-balances-energy", test_power_balance);
 	return failures != 0;
 }
