@@ -8,9 +8,11 @@
  * variables with nonzero integer exponents: symbols and atoms) and t either nothing or one sin or
  * cos of a normalised linear combination of coordinates, parameters, pi and 1.  Products of trig
  * factors are turned into sums, so every trig polynomial has exactly one such form.  Functions
-XX * of nonlinear arguments) become atoms: variables whose arguments are themselves canonical.  A
- * form with atoms is still a valid rewriting, but two equal expressions may then have different
- * forms; canon_has_atoms says when that can happen.
+ * outside that class (tan, exp, log, sqrt, abs, sign, min, max, atan2, non-integer powers,
+ * negative powers of sums, sin or cos of nonlinear arguments, sin or cos of the time) become
+ * atoms: variables whose arguments are themselves canonical.  A form with atoms is still a
+ * valid rewriting, but two equal expressions may then have different forms; canon_has_atoms
+ * says when that can happen.
  *
  * A linear argument L is normalised as follows: its first term (in symbol order, constant last)
  * has a positive coefficient, sin(-L) = -sin(L), cos(-L) = cos(L); and its multiple of pi lies in

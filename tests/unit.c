@@ -133,6 +133,56 @@ static void test_diff_vs_finite_differences(void)
 		}
 }
 
+/* abs, sign, min, max, atan2: exact constant folding where the value is rational, and
+ * derivatives and canonical forms against finite differences and values. */
+static void test_functions_of_two_kinds(void)
+{
+	parse1("a + b + c + k + w");
+	Node *qa = ex_sym(model->q[0].sym), *qb = ex_sym(model->q[1].sym);
+	Node *c = ex_sym(model->q[2].sym), *k = ex_sym(model->p[0].sym);
+	EXPECT(ex_fn(FN_ABS, ex_num(rat(-3, 2))) == ex_num(rat(3, 2)), "|-3/2| = 3/2 exactly");
+	EXPECT(ex_fn(FN_SIGN, ex_num(rat(-2, 3))) == ex_int(-1) && ex_fn(FN_SIGN, ex_int(0)) ==
+	       ex_int(0), "sign of constants");
+	EXPECT(ex_fn2(FN_MIN, ex_num(rat(1, 3)), ex_num(rat(1, 2))) == ex_num(rat(1, 3)) &&
+	       ex_fn2(FN_MAX, ex_num(rat(1, 3)), ex_num(rat(1, 2))) == ex_num(rat(1, 2)),
+	       "min and max of rationals, exactly");
+	EXPECT(ex_fn2(FN_ATAN2, ex_int(1), ex_int(2))->kind == EX_FN, "atan2(1, 2) is not folded");
+	EXPECT(ex_fn2(FN_MIN, qa, qb) == ex_fn2(FN_MIN, qb, qa) && ex_fn2(FN_MAX, qa, qa) == qa,
+	       "min and max are commutative, min(x, x) = x");
+	EXPECT(ex_fn2(FN_ATAN2, qa, qb) != ex_fn2(FN_ATAN2, qb, qa), "atan2 is not commutative");
+	Node *e[5] = {
+		ex_mul(k, ex_fn(FN_ABS, ex_sub(qa, ex_mul(ex_int(2), qb)))),
+		ex_fn2(FN_MIN, ex_mul(qa, qb), ex_fn(FN_SIN, c)),
+		ex_fn2(FN_MAX, ex_fn(FN_COS, qa), ex_mul(k, qb)),
+		ex_fn2(FN_ATAN2, ex_sub(qa, ex_num(rat(1, 1))), ex_sub(qb, ex_num(rat(1, 2)))),
+		ex_mul(ex_fn(FN_SIGN, ex_sub(qa, qb)), ex_powi(qa, 2)),
+	};
+	int vars[3] = {model->q[0].sym, model->q[1].sym, model->q[2].sym};
+	double v[64];
+	for (int i = 0; i < 5; i++)
+		for (int j = 0; j < 3; j++) {
+			Node *d = diff(e[i], vars[j]), *cd = canon(d), *ce = canon(e[i]);
+			for (int t = 0; t < 20; t++) {
+				point(v);
+				double h = 1e-6, x0 = v[vars[j]];
+				v[vars[j]] = x0 + h;
+				double fp = value(e[i], v);
+				v[vars[j]] = x0 - h;
+				double fm = value(e[i], v);
+				v[vars[j]] = x0;
+				double fd = (fp - fm) / (2 * h);
+				/* a kink within h of the point is no test of the derivative */
+				if (fabs(fp - value(e[i], v) - (value(e[i], v) - fm)) > 1e-6)
+					continue;
+				EXPECT(close_to(value(d, v), fd, 1e-6) && close_to(value(cd, v), fd, 1e-6),
+				       "function %d, d/d%s: %.12g, canonical %.12g, differences %.12g", i,
+				       ex_sym_info(vars[j])->name, value(d, v), value(cd, v), fd);
+				EXPECT(close_to(value(ce, v), value(e[i], v), 1e-12),
+				       "function %d: the canonical form keeps its value", i);
+			}
+		}
+}
+
 static void test_diff_time(void)
 {
 	Node *e = parse1("a^2*sin(b) + k*c");
@@ -337,6 +387,7 @@ int main(void)
 	run("hash-consing", test_hash_consing);
 	run("derivatives-vs-finite-differences", test_diff_vs_finite_differences);
 	run("diff-time", test_diff_time);
+	run("functions-of-two-kinds", test_functions_of_two_kinds);
 	run("canonical-form-keeps-value", test_canon_preserves_value);
 	run("canonical-form-identities", test_canon_identities);
 	run("canonical-form-unique-random", test_canon_unique_random);
