@@ -128,13 +128,15 @@ $(B)/rt/outset.o: gen/outset.c gen/outset.h
 	@mkdir -p $(dir $@)
 	$(CC) $(RT_CFLAGS) -c $< -o $@
 
-$(B)/rt/eomsim.o: gen/outset.h gen/home.h runtime/load.h runtime/plot.h
+$(B)/rt/eomsim.o: gen/outset.h gen/home.h runtime/load.h runtime/plot.h runtime/input.h
 $(B)/rt/plot.o: gen/outset.h runtime/plot.h
 $(B)/rt/load.o: gen/eomgen.h gen/home.h runtime/load.h
+$(B)/rt/input.o: runtime/input.h gen/eomgen.h
 
-# A model file is generated in-process (libeomgen), compiled by cc -shared and dlopened.
-$(B)/eomsim: $(B)/rt/eomsim.o $(B)/rt/plot.o $(B)/rt/load.o $(B)/rt/outset.o $(B)/libeomrt.a \
-             $(B)/libeomgen.a
+# A model file is generated in-process and --input's expressions are read and evaluated by the
+# generator's engine (libeomgen); a model file is compiled by cc -shared and dlopened.
+$(B)/eomsim: $(B)/rt/eomsim.o $(B)/rt/plot.o $(B)/rt/load.o $(B)/rt/input.o $(B)/rt/outset.o \
+             $(B)/libeomrt.a $(B)/libeomgen.a
 	$(CC) $(RT_CFLAGS) $^ -o $@ $(RT_LIBS) $(LDLIBS) -ldl
 
 run: $(B)/eomsim

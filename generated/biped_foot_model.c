@@ -162,3 +162,12 @@ void biped_foot_constraint_bias(const double *q, const double *qd, const double 
 	gamma[0] = 0.0;
 	gamma[1] = 0.0;
 }
+
+/* power: 1 additions, 2 multiplications, 0 divisions, 0 function calls */
+void biped_foot_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	(void)q;
+	(void)p;
+	P[0] = qd[2]*u[0] + qd[3]*u[1];
+}

@@ -24,6 +24,8 @@
 #define BIPED_FOOT_U_DEFAULTS { 0.0, 0.0 }
 #define BIPED_FOOT_BAKED ""
 #define BIPED_FOOT_ACCEL_WORK 16
+/* 1: the forces take the time t, first: the model's force or load lines use it. */
+#define BIPED_FOOT_FORCES_TAKE_T 0
 
 /* M: NQ*NQ, row-major. */
 void biped_foot_tmt_mass(const double *q, const double *p, double *M);

@@ -123,3 +123,12 @@ void biped_constraint_bias(const double *q, const double *qd, const double *p,
 	(void)p;
 	(void)gamma;
 }
+
+/* power: 1 additions, 2 multiplications, 0 divisions, 0 function calls */
+void biped_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	(void)q;
+	(void)p;
+	P[0] = qd[0]*u[0] + qd[1]*u[1];
+}

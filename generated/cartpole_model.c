@@ -85,3 +85,11 @@ void cartpole_constraint_bias(const double *q, const double *qd, const double *p
 	(void)p;
 	(void)gamma;
 }
+
+/* power: 2 additions, 4 multiplications, 0 divisions, 0 function calls */
+void cartpole_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	(void)q;
+	P[0] = qd[0]*(u[0] - qd[0]*p[4]) - qd[1]*qd[1]*p[5];
+}

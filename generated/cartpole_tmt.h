@@ -24,6 +24,8 @@
 #define CARTPOLE_U_DEFAULTS { 0.0 }
 #define CARTPOLE_BAKED ""
 #define CARTPOLE_ACCEL_WORK 4
+/* 1: the forces take the time t, first: the model's force or load lines use it. */
+#define CARTPOLE_FORCES_TAKE_T 0
 
 /* M: NQ*NQ, row-major. */
 void cartpole_tmt_mass(const double *q, const double *p, double *M);

@@ -225,3 +225,14 @@ void chain4_constraint_bias(const double *q, const double *qd, const double *p,
 	(void)p;
 	(void)gamma;
 }
+
+/* power: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void chain4_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)u;
+	P[0] = 0.0;
+}

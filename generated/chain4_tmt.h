@@ -24,6 +24,8 @@
 #define CHAIN4_U_DEFAULTS { 0 }
 #define CHAIN4_BAKED ""
 #define CHAIN4_ACCEL_WORK 16
+/* 1: the forces take the time t, first: the model's force or load lines use it. */
+#define CHAIN4_FORCES_TAKE_T 0
 
 /* M: NQ*NQ, row-major. */
 void chain4_tmt_mass(const double *q, const double *p, double *M);

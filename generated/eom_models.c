@@ -17,20 +17,45 @@ static const char *const biped_body_names[] = BIPED_BODY_NAMES;
 static const char *const biped_point_names[] = BIPED_POINT_NAMES;
 static const char *const biped_constraint_names[] = BIPED_CONSTRAINT_NAMES;
 
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if BIPED_FORCES_TAKE_T
+static void biped_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	biped_lagrange_forces(u[BIPED_NU], q, qd, p, u, F);
+}
+
+static void biped_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	biped_tmt_forces(u[BIPED_NU], q, qd, p, u, F);
+}
+
+static void biped_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	biped_power(u[BIPED_NU], q, qd, p, u, P);
+}
+#else
+#define biped_lagrange_rt biped_lagrange_forces
+#define biped_tmt_rt biped_tmt_forces
+#define biped_power_rt biped_power
+#endif
+
 static const RtModel biped_model = {
 	"biped",
 	BIPED_NQ, BIPED_NP, BIPED_NU,
 	biped_q_names, biped_p_names, biped_u_names,
 	biped_q_init, biped_p_defaults, biped_u_defaults,
 	{
-		{"lagrange", biped_lagrange_mass, biped_lagrange_forces},
-		{"tmt", biped_tmt_mass, biped_tmt_forces},
+		{"lagrange", biped_lagrange_mass, biped_lagrange_rt},
+		{"tmt", biped_tmt_mass, biped_tmt_rt},
 	},
 	biped_energy,
 	BIPED_NBODIES,
 	biped_body_names,
 	biped_positions,
-	NULL,
+	biped_power_rt,
 	BIPED_NPOINTS,
 	biped_point_names,
 	biped_points,
@@ -57,20 +82,45 @@ static const char *const biped_foot_body_names[] = BIPED_FOOT_BODY_NAMES;
 static const char *const biped_foot_point_names[] = BIPED_FOOT_POINT_NAMES;
 static const char *const biped_foot_constraint_names[] = BIPED_FOOT_CONSTRAINT_NAMES;
 
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if BIPED_FOOT_FORCES_TAKE_T
+static void biped_foot_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	biped_foot_lagrange_forces(u[BIPED_FOOT_NU], q, qd, p, u, F);
+}
+
+static void biped_foot_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	biped_foot_tmt_forces(u[BIPED_FOOT_NU], q, qd, p, u, F);
+}
+
+static void biped_foot_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	biped_foot_power(u[BIPED_FOOT_NU], q, qd, p, u, P);
+}
+#else
+#define biped_foot_lagrange_rt biped_foot_lagrange_forces
+#define biped_foot_tmt_rt biped_foot_tmt_forces
+#define biped_foot_power_rt biped_foot_power
+#endif
+
 static const RtModel biped_foot_model = {
 	"biped_foot",
 	BIPED_FOOT_NQ, BIPED_FOOT_NP, BIPED_FOOT_NU,
 	biped_foot_q_names, biped_foot_p_names, biped_foot_u_names,
 	biped_foot_q_init, biped_foot_p_defaults, biped_foot_u_defaults,
 	{
-		{"lagrange", biped_foot_lagrange_mass, biped_foot_lagrange_forces},
-		{"tmt", biped_foot_tmt_mass, biped_foot_tmt_forces},
+		{"lagrange", biped_foot_lagrange_mass, biped_foot_lagrange_rt},
+		{"tmt", biped_foot_tmt_mass, biped_foot_tmt_rt},
 	},
 	biped_foot_energy,
 	BIPED_FOOT_NBODIES,
 	biped_foot_body_names,
 	biped_foot_positions,
-	NULL,
+	biped_foot_power_rt,
 	BIPED_FOOT_NPOINTS,
 	biped_foot_point_names,
 	biped_foot_points,
@@ -97,20 +147,45 @@ static const char *const cartpole_body_names[] = CARTPOLE_BODY_NAMES;
 static const char *const cartpole_point_names[] = CARTPOLE_POINT_NAMES;
 static const char *const cartpole_constraint_names[] = CARTPOLE_CONSTRAINT_NAMES;
 
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if CARTPOLE_FORCES_TAKE_T
+static void cartpole_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	cartpole_lagrange_forces(u[CARTPOLE_NU], q, qd, p, u, F);
+}
+
+static void cartpole_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	cartpole_tmt_forces(u[CARTPOLE_NU], q, qd, p, u, F);
+}
+
+static void cartpole_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	cartpole_power(u[CARTPOLE_NU], q, qd, p, u, P);
+}
+#else
+#define cartpole_lagrange_rt cartpole_lagrange_forces
+#define cartpole_tmt_rt cartpole_tmt_forces
+#define cartpole_power_rt cartpole_power
+#endif
+
 static const RtModel cartpole_model = {
 	"cartpole",
 	CARTPOLE_NQ, CARTPOLE_NP, CARTPOLE_NU,
 	cartpole_q_names, cartpole_p_names, cartpole_u_names,
 	cartpole_q_init, cartpole_p_defaults, cartpole_u_defaults,
 	{
-		{"lagrange", cartpole_lagrange_mass, cartpole_lagrange_forces},
-		{"tmt", cartpole_tmt_mass, cartpole_tmt_forces},
+		{"lagrange", cartpole_lagrange_mass, cartpole_lagrange_rt},
+		{"tmt", cartpole_tmt_mass, cartpole_tmt_rt},
 	},
 	cartpole_energy,
 	CARTPOLE_NBODIES,
 	cartpole_body_names,
 	cartpole_positions,
-	NULL,
+	cartpole_power_rt,
 	CARTPOLE_NPOINTS,
 	cartpole_point_names,
 	cartpole_points,
@@ -137,20 +212,45 @@ static const char *const chain4_body_names[] = CHAIN4_BODY_NAMES;
 static const char *const chain4_point_names[] = CHAIN4_POINT_NAMES;
 static const char *const chain4_constraint_names[] = CHAIN4_CONSTRAINT_NAMES;
 
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if CHAIN4_FORCES_TAKE_T
+static void chain4_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	chain4_lagrange_forces(u[CHAIN4_NU], q, qd, p, u, F);
+}
+
+static void chain4_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	chain4_tmt_forces(u[CHAIN4_NU], q, qd, p, u, F);
+}
+
+static void chain4_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	chain4_power(u[CHAIN4_NU], q, qd, p, u, P);
+}
+#else
+#define chain4_lagrange_rt chain4_lagrange_forces
+#define chain4_tmt_rt chain4_tmt_forces
+#define chain4_power_rt chain4_power
+#endif
+
 static const RtModel chain4_model = {
 	"chain4",
 	CHAIN4_NQ, CHAIN4_NP, CHAIN4_NU,
 	chain4_q_names, chain4_p_names, chain4_u_names,
 	chain4_q_init, chain4_p_defaults, chain4_u_defaults,
 	{
-		{"lagrange", chain4_lagrange_mass, chain4_lagrange_forces},
-		{"tmt", chain4_tmt_mass, chain4_tmt_forces},
+		{"lagrange", chain4_lagrange_mass, chain4_lagrange_rt},
+		{"tmt", chain4_tmt_mass, chain4_tmt_rt},
 	},
 	chain4_energy,
 	CHAIN4_NBODIES,
 	chain4_body_names,
 	chain4_positions,
-	NULL,
+	chain4_power_rt,
 	CHAIN4_NPOINTS,
 	chain4_point_names,
 	chain4_points,
@@ -177,20 +277,45 @@ static const char *const fourbar_body_names[] = FOURBAR_BODY_NAMES;
 static const char *const fourbar_point_names[] = FOURBAR_POINT_NAMES;
 static const char *const fourbar_constraint_names[] = FOURBAR_CONSTRAINT_NAMES;
 
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if FOURBAR_FORCES_TAKE_T
+static void fourbar_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	fourbar_lagrange_forces(u[FOURBAR_NU], q, qd, p, u, F);
+}
+
+static void fourbar_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	fourbar_tmt_forces(u[FOURBAR_NU], q, qd, p, u, F);
+}
+
+static void fourbar_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	fourbar_power(u[FOURBAR_NU], q, qd, p, u, P);
+}
+#else
+#define fourbar_lagrange_rt fourbar_lagrange_forces
+#define fourbar_tmt_rt fourbar_tmt_forces
+#define fourbar_power_rt fourbar_power
+#endif
+
 static const RtModel fourbar_model = {
 	"fourbar",
 	FOURBAR_NQ, FOURBAR_NP, FOURBAR_NU,
 	fourbar_q_names, fourbar_p_names, fourbar_u_names,
 	fourbar_q_init, fourbar_p_defaults, fourbar_u_defaults,
 	{
-		{"lagrange", fourbar_lagrange_mass, fourbar_lagrange_forces},
-		{"tmt", fourbar_tmt_mass, fourbar_tmt_forces},
+		{"lagrange", fourbar_lagrange_mass, fourbar_lagrange_rt},
+		{"tmt", fourbar_tmt_mass, fourbar_tmt_rt},
 	},
 	fourbar_energy,
 	FOURBAR_NBODIES,
 	fourbar_body_names,
 	fourbar_positions,
-	NULL,
+	fourbar_power_rt,
 	FOURBAR_NPOINTS,
 	fourbar_point_names,
 	fourbar_points,
@@ -217,20 +342,45 @@ static const char *const pendulum_body_names[] = PENDULUM_BODY_NAMES;
 static const char *const pendulum_point_names[] = PENDULUM_POINT_NAMES;
 static const char *const pendulum_constraint_names[] = PENDULUM_CONSTRAINT_NAMES;
 
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if PENDULUM_FORCES_TAKE_T
+static void pendulum_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	pendulum_lagrange_forces(u[PENDULUM_NU], q, qd, p, u, F);
+}
+
+static void pendulum_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	pendulum_tmt_forces(u[PENDULUM_NU], q, qd, p, u, F);
+}
+
+static void pendulum_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	pendulum_power(u[PENDULUM_NU], q, qd, p, u, P);
+}
+#else
+#define pendulum_lagrange_rt pendulum_lagrange_forces
+#define pendulum_tmt_rt pendulum_tmt_forces
+#define pendulum_power_rt pendulum_power
+#endif
+
 static const RtModel pendulum_model = {
 	"pendulum",
 	PENDULUM_NQ, PENDULUM_NP, PENDULUM_NU,
 	pendulum_q_names, pendulum_p_names, pendulum_u_names,
 	pendulum_q_init, pendulum_p_defaults, pendulum_u_defaults,
 	{
-		{"lagrange", pendulum_lagrange_mass, pendulum_lagrange_forces},
-		{"tmt", pendulum_tmt_mass, pendulum_tmt_forces},
+		{"lagrange", pendulum_lagrange_mass, pendulum_lagrange_rt},
+		{"tmt", pendulum_tmt_mass, pendulum_tmt_rt},
 	},
 	pendulum_energy,
 	PENDULUM_NBODIES,
 	pendulum_body_names,
 	pendulum_positions,
-	NULL,
+	pendulum_power_rt,
 	PENDULUM_NPOINTS,
 	pendulum_point_names,
 	pendulum_points,
@@ -257,20 +407,45 @@ static const char *const slider_crank_body_names[] = SLIDER_CRANK_BODY_NAMES;
 static const char *const slider_crank_point_names[] = SLIDER_CRANK_POINT_NAMES;
 static const char *const slider_crank_constraint_names[] = SLIDER_CRANK_CONSTRAINT_NAMES;
 
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if SLIDER_CRANK_FORCES_TAKE_T
+static void slider_crank_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	slider_crank_lagrange_forces(u[SLIDER_CRANK_NU], q, qd, p, u, F);
+}
+
+static void slider_crank_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	slider_crank_tmt_forces(u[SLIDER_CRANK_NU], q, qd, p, u, F);
+}
+
+static void slider_crank_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	slider_crank_power(u[SLIDER_CRANK_NU], q, qd, p, u, P);
+}
+#else
+#define slider_crank_lagrange_rt slider_crank_lagrange_forces
+#define slider_crank_tmt_rt slider_crank_tmt_forces
+#define slider_crank_power_rt slider_crank_power
+#endif
+
 static const RtModel slider_crank_model = {
 	"slider_crank",
 	SLIDER_CRANK_NQ, SLIDER_CRANK_NP, SLIDER_CRANK_NU,
 	slider_crank_q_names, slider_crank_p_names, slider_crank_u_names,
 	slider_crank_q_init, slider_crank_p_defaults, slider_crank_u_defaults,
 	{
-		{"lagrange", slider_crank_lagrange_mass, slider_crank_lagrange_forces},
-		{"tmt", slider_crank_tmt_mass, slider_crank_tmt_forces},
+		{"lagrange", slider_crank_lagrange_mass, slider_crank_lagrange_rt},
+		{"tmt", slider_crank_tmt_mass, slider_crank_tmt_rt},
 	},
 	slider_crank_energy,
 	SLIDER_CRANK_NBODIES,
 	slider_crank_body_names,
 	slider_crank_positions,
-	NULL,
+	slider_crank_power_rt,
 	SLIDER_CRANK_NPOINTS,
 	slider_crank_point_names,
 	slider_crank_points,

@@ -24,6 +24,8 @@
 #define FOURBAR_U_DEFAULTS { 0.0 }
 #define FOURBAR_BAKED ""
 #define FOURBAR_ACCEL_WORK 9
+/* 1: the forces take the time t, first: the model's force or load lines use it. */
+#define FOURBAR_FORCES_TAKE_T 0
 
 /* M: NQ*NQ, row-major. */
 void fourbar_lagrange_mass(const double *q, const double *p, double *M);

@@ -169,3 +169,12 @@ void fourbar_constraint_bias(const double *q, const double *qd, const double *p,
 	gamma[0] = t0*t1 + t2*t3 - t4*t5;
 	gamma[1] = t0*t6 + t2*t7 - t4*t8;
 }
+
+/* power: 0 additions, 1 multiplications, 0 divisions, 0 function calls */
+void fourbar_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	(void)q;
+	(void)p;
+	P[0] = qd[0]*u[0];
+}

@@ -73,3 +73,14 @@ void pendulum_constraint_bias(const double *q, const double *qd, const double *p
 	(void)p;
 	(void)gamma;
 }
+
+/* power: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+void pendulum_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)u;
+	P[0] = 0.0;
+}

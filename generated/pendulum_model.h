@@ -46,4 +46,10 @@ void pendulum_constraint_jacobian(const double *q, const double *p, double *Phi_
 void pendulum_constraint_bias(const double *q, const double *qd, const double *p,
         double *gamma);
 
+/* P[0] = sum_j qd[j] Q[j], the power of the force and load lines (Q: the generalized forces
+ * they make, as both derivations use them), so that d(T + V)/dt = P along a motion.  Takes the
+ * time t first when PENDULUM_FORCES_TAKE_T is 1. */
+void pendulum_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P);
+
 #endif

@@ -24,6 +24,8 @@
 #define SLIDER_CRANK_U_DEFAULTS { 0.0 }
 #define SLIDER_CRANK_BAKED ""
 #define SLIDER_CRANK_ACCEL_WORK 9
+/* 1: the forces take the time t, first: the model's force or load lines use it. */
+#define SLIDER_CRANK_FORCES_TAKE_T 0
 
 /* M: NQ*NQ, row-major. */
 void slider_crank_lagrange_mass(const double *q, const double *p, double *M);

@@ -142,3 +142,11 @@ void slider_crank_constraint_bias(const double *q, const double *qd, const doubl
 	gamma[0] = t0*t1 + t2*t3;
 	gamma[1] = t0*t4 + t2*t5;
 }
+
+/* power: 1 additions, 3 multiplications, 0 divisions, 0 function calls */
+void slider_crank_power(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	(void)q;
+	P[0] = qd[0]*u[0] - qd[2]*qd[2]*p[6];
+}

@@ -30,6 +30,9 @@ typedef void (*RtKinematicsFn)(const double *q, const double *p, double *out);
 /* A bias of q, qd and p: a point's (dJ/dt) qd, or the constraints' -(d Phi_q/dt) qd. */
 typedef void (*RtBiasFn)(const double *q, const double *qd, const double *p, double *out);
 
+/* The forces and the power take u with one element more than the inputs: u[nu] is the time t
+ * (the registry's entries pass it on to the models whose forces take t), so every model is
+ * called alike. */
 enum { RT_LAGRANGE, RT_TMT, RT_NMETHODS };
 
 typedef struct {
@@ -91,6 +94,10 @@ typedef struct {
 	double rtol, atol;      /* CVODE */
 	double step;            /* RK4: the largest step; an output interval is cut into equal ones */
 	int lmm_bdf;            /* CVODE: BDF instead of Adams-Moulton */
+	/* Inputs computed at every evaluation, before the forces (eomsim --input): u[0..nu) from t
+	 * and x = (q, qd); 0, or -1 when they cannot be.  NULL: u as given. */
+	int (*input)(void *ctx, double t, const double *x, double *u);
+	void *input_ctx;
 } RtOptions;
 
 typedef struct {
@@ -126,6 +133,7 @@ struct RtSim {
 	double t;
 	double *x;              /* current state, n */
 	double *work;           /* the right-hand side's M (nq*nq) and F (nq) */
+	double *ut;             /* the u the generated functions get: nu inputs, then t */
 	RtOptions opt;
 	RtStats stats;
 	const RtIntegratorOps *ops;

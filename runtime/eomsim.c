@@ -21,6 +21,7 @@
 #include "home.h"
 #include "load.h"
 #include "number.h"
+#include "input.h"
 #include "outset.h"
 #include "plot.h"
 
@@ -59,6 +60,9 @@ typedef struct {
 	int snapshots;          /* the strip's */
 	int quiet;
 	RtLoadOpts load;
+	const char **input_specs;   /* --input NAME=..., in order */
+	int ninputs;
+	RtInputs *inputs;
 	/* made by setup, in this order; cleanup frees them in reverse */
 	RtLoaded loaded;        /* a model file's object */
 	Str msg;                /* scratch for messages */
@@ -89,6 +93,7 @@ static void usage(FILE *f)
 	      "  --every H                    output interval (default 0.01)\n"
 	      "  --q0 v,v,...  --qd0 v,v,...  initial state (default: the model's, else 0)\n"
 	      "  --set name=value[,...]       parameters and inputs by name\n"
+	      "  --input NAME=EXPR|FILE.csv   an input computed from t, q, qd, p, or a t,value table\n"
 	      "  --integrator cvode|rk4       (default cvode when built with SUNDIALS)\n"
 	      "  --rtol R --atol A            CVODE tolerances (default 1e-10, 1e-12)\n"
 	      "  --lmm adams|bdf              CVODE multistep method (default adams)\n"
@@ -118,6 +123,10 @@ static void cleanup(Run *r)
 	for (int k = r->nsims - 1; k >= 0; k--)
 		rt_sim_free(&r->sims[k]);
 	r->nsims = 0;
+	rt_inputs_free(r->inputs);
+	free(r->input_specs);
+	r->inputs = NULL;
+	r->input_specs = NULL;
 	free(r->scratch);
 	free(r->msg.s);
 	free(r->u);
@@ -276,6 +285,30 @@ static void check_path(const char *opt, const char *path, int for_gnuplot)
 		}
 }
 
+static void add_input_spec(Run *r, const char *spec, int argc)
+{
+	if (!r->input_specs && !(r->input_specs = calloc((size_t)argc, sizeof *r->input_specs)))
+		fail_with(1, "out of memory");
+	r->input_specs[r->ninputs++] = spec;
+}
+
+/* The inputs of --input, read once; an error in an expression was printed by the reader. */
+static void make_inputs(Run *r)
+{
+	if (!(r->inputs = rt_inputs_new(r->model, r->p)))
+		fail_with(1, "out of memory");
+	char err[1024];
+	for (int i = 0; i < r->ninputs; i++)
+		if (rt_inputs_add(r->inputs, r->input_specs[i], r->t_end, err, sizeof err)) {
+			if (err[0])
+				die("%s", err);
+			cleanup(r);
+			exit(2);
+		}
+	r->opt.input = rt_inputs_eval;
+	r->opt.input_ctx = r->inputs;
+}
+
 static void parse(Run *r, int argc, char **argv)
 {
 	const char *model = NULL, *q0 = NULL, *qd0 = NULL, *set = NULL, *step = NULL;
@@ -318,7 +351,7 @@ static void parse(Run *r, int argc, char **argv)
 		                                     "--set", "--integrator", "--rtol", "--atol",
 		                                     "--step", "--csv", "--plot", "--strip", "--lmm",
 		                                     "--cc", "--cflags", "--animate", "--snapshots",
-		                                     "--plot-script", NULL};
+		                                     "--plot-script", "--input", NULL};
 		int known = 0;
 		for (int k = 0; valued[k]; k++)
 			known |= !strcmp(a, valued[k]);
@@ -341,6 +374,8 @@ static void parse(Run *r, int argc, char **argv)
 			qd0 = v;
 		else if (!strcmp(a, "--set"))
 			set = v;
+		else if (!strcmp(a, "--input"))
+			add_input_spec(r, v, argc);
 		else if (!strcmp(a, "--rtol"))
 			r->opt.rtol = number(a, v);
 		else if (!strcmp(a, "--atol"))
@@ -450,6 +485,8 @@ static void parse(Run *r, int argc, char **argv)
 		numbers(r, "--qd0", qd0, r->qd0, m->nq, m->q_names, "_dot");
 	if (set)
 		set_values(r, set);
+	if (r->ninputs)
+		make_inputs(r);
 }
 
 /* The CSV of method k: FILE for the first, FILE with _tmt before its extension for the second

@@ -24,6 +24,8 @@
 #define BIPED_SEED_U_DEFAULTS { 0.0, 0.0 }
 #define BIPED_SEED_BAKED ""
 #define BIPED_SEED_ACCEL_WORK 4
+/* 1: the forces take the time t, first: the model's force or load lines use it. */
+#define BIPED_SEED_FORCES_TAKE_T 0
 
 /* M: NQ*NQ, row-major. */
 void biped_seed_lagrange_mass(const double *q, const double *p, double *M);
