@@ -79,6 +79,7 @@ typedef struct {
 	PlotFrames frames;
 	/* results */
 	double e0[RT_NMETHODS], drift[RT_NMETHODS], tmax[RT_NMETHODS];
+	int worked;                 /* the force and load lines did work at some output time */
 	double maxdiff, maxdiff_t, t_done;
 	long nout;
 } Run;
@@ -650,6 +651,12 @@ static int run(Run *r)
 				r->e0[j] = e;
 			r->tmax[j] = fmax(r->tmax[j], fabs(tv[j][0]));
 			r->drift[j] = fmax(r->drift[j], fabs(e - r->e0[j]));
+			if (m->power && !r->worked) {
+				double P = 0;
+				s->ut[m->nu] = t;
+				m->power(s->x, s->x + m->nq, r->p, s->ut, &P);
+				r->worked = P != 0;
+			}
 			if (r->csvs[j].f)
 				csv_row(r->csvs[j].f, t, s->x, n, tv[j], s->lambda, m->nconstraints);
 		}
@@ -698,6 +705,9 @@ static void print_summary(const Run *r)
 	for (int j = 0; j < nm; j++)
 		printf(" %s %.3g", m->methods[r->methods[j]].name,
 		       r->drift[j] / fmax(fmax(fabs(r->e0[j]), r->tmax[j]), 1e-300));
+	if (r->worked)
+		printf(" (expected: the model's damping, forces or inputs do work; --plot draws the "
+		       "balance T+V-E0-W)");
 	putchar('\n');
 	if (nm == 2 && r->maxdiff > 0)
 		printf("Lagrange-TMT difference: largest %.3g over %ld output times (at t = %g)\n",
