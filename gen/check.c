@@ -33,13 +33,14 @@ static void random_point(double *vals, int n)
 		case SYM_QD: vals[s] = uniform(-2, 2); break;
 		case SYM_P: vals[s] = uniform(0.5, 2); break;
 		case SYM_U: vals[s] = uniform(-1, 1); break;
+		case SYM_QDD: vals[s] = uniform(-2, 2); break;
 		case SYM_PI: vals[s] = EX_PI; break;
 		}
 	}
 }
 
 /* Number of points where both are finite and agree, or -1 at the first disagreement. */
-static int numeric_agree(Node *a, Node *b)
+int check_numeric_agree(Node *a, Node *b)
 {
 	int n = ex_nsyms(), ok = 0;
 	size_t top = scratch_mark();
@@ -90,7 +91,7 @@ Check check_eoms(const Eom *a, const Eom *b, const Eom *ca, const Eom *cb)
 		} else if (!canon_has_atoms(xa) && !canon_has_atoms(xb)) {
 			k->verdict = CELL_DIFFER;
 		} else {
-			k->points = numeric_agree(cell(a, c), cell(b, c));
+			k->points = check_numeric_agree(cell(a, c), cell(b, c));
 			k->verdict = k->points > 0 ? CELL_NUMERIC : k->points < 0 ? CELL_NUMERIC_DIFFER
 			                                                          : CELL_UNDECIDED;
 			r.numeric++;

@@ -72,6 +72,7 @@ static const char *array_of(SymClass cls)
 	case SYM_QD: return "qd";
 	case SYM_P: return "p";
 	case SYM_U: return "u";
+	case SYM_QDD: return "qdd";
 	case SYM_PI: break;
 	}
 	return NULL;

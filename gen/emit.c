@@ -245,6 +245,30 @@ static void dynamics_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char 
 		        ops_text("solve", &solve));
 }
 
+/* JAC_Q_BODY, JAC_QD_BODY, JAC_U_BODY and JAC_OPS: dR/dq, dR/dqd, dR/du (jacobian.c), one
+ * function each so that a NULL output costs nothing and each stays under CSE_MAX_BYTES. */
+static void jacobian_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char *prefix)
+{
+	static const char *const in_q[] = {"q", "qd", "qdd", "p", "u", NULL};
+	static const char *const in[] = {"q", "qd", "p", "u", NULL};
+	static const char *const in_u[] = {"q", "qd", "p", "u", "Ru", NULL};   /* NU may be 0 */
+	static const char *const oq[] = {"Rq"}, *const oqd[] = {"Rqd"}, *const ou[] = {"Ru"};
+	int nn = e->n * e->n, nu = e->n * e->nu;
+	OpCount a = {0}, b = {0}, c = {0};
+	set(vs, "JAC_Q_BODY", lowered_body(e->Rq, &nn, oq, 1, in_q, fn_name(prefix, "jacobians (dR/dq)"),
+	                                   o->rt, &a));
+	set(vs, "JAC_QD_BODY", lowered_body(e->Rqd, &nn, oqd, 1, in, fn_name(prefix,
+	                                    "jacobians (dR/dqd)"), o->rt, &b));
+	set(vs, "JAC_U_BODY", lowered_body(e->Ru, &nu, ou, 1, in_u, fn_name(prefix,
+	                                   "jacobians (dR/du)"), o->rt, &c));
+	Str s = {0};
+	str_printf(&s, "%s; %s; %s", ops_text("dR/dq", &a), ops_text("dR/dqd", &b),
+	           ops_text("dR/du", &c));
+	set(vs, "JAC_OPS", s.buf);
+	if (o->verbose)
+		fprintf(stderr, "%s: %s\n", prefix, s.buf);
+}
+
 static void common_vars(Vars *vs, const char *model, const RealType *rt)
 {
 	set(vs, "EXTRA_INCLUDES", "");
@@ -342,6 +366,18 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 			        ops_text("forces", &fo));
 		pair_names(&fp[k], prefix.buf);
 	}
+	/* The Jacobians after M and F, whose errors come first; on copies, the Eoms are the caller's. */
+	Eom jac[2] = {*lag, *tmt};
+	for (int k = 0; k < 2; k++) {
+		jac_derive(m, &jac[k]);
+		Str prefix = {0};
+		str_printf(&prefix, "%s_%s", m->name, jac[k].method);
+		jacobian_vars(&fp[k].vs, &jac[k], o, prefix.buf);
+	}
+	JacCheck jc = jac_check(&jac[0], &jac[1]);
+	if (jc.differ)
+		warn_at((Loc){&m->src, 0, 0}, "the two derivations' Jacobians differ in %d cells; run "
+		        "eomgen --check", jc.differ);
 
 	Vars *vs = &fp[2].vs;
 	Str prefix = {0}, banner = {0}, guard = {0};

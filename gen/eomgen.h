@@ -137,8 +137,9 @@ typedef struct {
 } FnInfo;
 extern const FnInfo fn_info[FN_COUNT];
 
-/* ORDER SymClass: sym_classes (expr.c), random_point (check.c). */
-typedef enum { SYM_Q, SYM_QD, SYM_P, SYM_U, SYM_PI } SymClass;
+/* ORDER SymClass: sym_classes (expr.c), random_point (check.c), array_of (cse.c).  SYM_QDD: the
+ * accelerations, symbols of the Jacobians only (jacobian.c makes them after the derivations). */
+typedef enum { SYM_Q, SYM_QD, SYM_P, SYM_U, SYM_QDD, SYM_PI } SymClass;
 enum { SYM_NCLASSES = SYM_PI + 1 };
 
 typedef struct {
@@ -304,6 +305,10 @@ typedef struct {
 	Node **M;               /* n*n, row-major, raw (not canonical) */
 	Node **F;               /* n */
 	size_t raw_size;        /* DAG nodes of the raw M and F */
+	/* jacobian.c, canonical, NULL until jac_derive: R = M qdd - F differentiated, row-major */
+	Node **Rq, **Rqd;       /* n*n: dR_i/dq_k, dR_i/dqd_k */
+	Node **Ru;              /* n*nu: dR_i/du_k */
+	int nu;
 } Eom;
 
 void lagrange_derive(const Model *m, Eom *out);
@@ -340,9 +345,28 @@ typedef struct {
 	CellCheck *cells;
 } Check;
 
+/* Points (of a fixed set) where both are finite and agree within 1e-9, or -1 at the first where
+ * they do not. */
+int check_numeric_agree(Node *a, Node *b);
 Check check_eoms(const Eom *a, const Eom *b, const Eom *ca, const Eom *cb);
 void check_print(FILE *out, const Model *m, const Eom *a, const Eom *b, const Eom *ca,
                  const Check *r);
+
+/* ---- jacobian.c: dR/dq, dR/dqd, dR/du of R = M(q) qdd - F(q, qd, u) ---- */
+
+/* The Jacobians of a canonical Eom, each cell in canonical form; the accelerations are symbols of
+ * class SYM_QDD, made on the first call. */
+void jac_derive(const Model *m, Eom *e);
+
+typedef struct {
+	int ncells;             /* 2 n*n + n*nu */
+	int differ;             /* cells whose canonical forms differ and do not agree numerically */
+	int numeric;            /* cells with atoms, compared at random points */
+} JacCheck;
+
+JacCheck jac_check(const Eom *a, const Eom *b);
+/* One summary line: "jacobians: all N cells agree ..." or "jacobians: K of N cells differ". */
+void jac_check_print(FILE *out, const Eom *a, const Eom *b, const JacCheck *r);
 
 /* ---- print.c: the equations in readable form ---- */
 
@@ -433,6 +457,7 @@ typedef struct {
 	Eom lag, tmt;               /* raw */
 	Eom clag, ctmt;             /* canonical */
 	Check check;
+	JacCheck jcheck;            /* the Jacobians of clag and ctmt, with check_only */
 	Node *T, *V;                /* canonical energy; NULL with check_only */
 } Pipe;
 

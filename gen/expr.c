@@ -179,7 +179,8 @@ const FnInfo fn_info[FN_COUNT] = {
 
 /* ORDER SymClass */
 const SymClassInfo sym_classes[SYM_NCLASSES] = {
-	{"coordinate", "q"}, {"velocity", "qd"}, {"parameter", "p"}, {"input", "u"}, {"pi", NULL},
+	{"coordinate", "q"}, {"velocity", "qd"}, {"parameter", "p"}, {"input", "u"},
+	{"acceleration", "qdd"}, {"pi", NULL},
 };
 
 static Symbol *syms;

@@ -277,15 +277,17 @@ static int eomgen(int argc, char **argv)
 	int status = pipeline_run(&po, &p);
 	if (status)
 		return status;
-	if (check)
+	if (check) {
 		check_print(stdout, p.m, &p.lag, &p.tmt, &p.clag, &p.check);
+		jac_check_print(stdout, &p.clag, &p.ctmt, &p.jcheck);
+	}
 	if (print) {
 		if (p.check.differ)
 			fprintf(stderr, "eomgen: warning: the two derivations differ in %d cells; the "
 			        "Lagrange form is printed (eomgen --check for the table)\n", p.check.differ);
 		print_eom(stdout, p.m, &p.clag, (PrintStyle)(print - 1));
 	}
-	status = check && p.check.differ ? 1 : 0;
+	status = check && (p.check.differ || p.jcheck.differ) ? 1 : 0;
 	engine_free();
 	return status;
 }

@@ -91,8 +91,13 @@ static void run(const PipeOpts *o, Pipe *p)
 		eom_dump(util_deferred(), m, &p->clag);
 
 	p->check = check_eoms(&p->lag, &p->tmt, &p->clag, &p->ctmt);
-	if (o->check_only)
+	if (o->check_only) {    /* emission derives the Jacobians after M and F are emitted */
+		jac_derive(m, &p->clag);
+		jac_derive(m, &p->ctmt);
+		p->jcheck = jac_check(&p->clag, &p->ctmt);
+		phase(o->dump, "jacobians");
 		return;
+	}
 	if (p->check.differ)
 		warn_at((Loc){&m->src, 0, 0}, "the two derivations differ in %d cells; "
 		        "run eomgen --check for the table", p->check.differ);

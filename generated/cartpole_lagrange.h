@@ -43,4 +43,10 @@ void cartpole_lagrange_dynamics(const double *q, const double *qd, const double 
 int cartpole_lagrange_accel(const double *q, const double *qd, const double *p,
         const double *u, double *qdd, double *work);
 
+/* The Jacobians of the residual R = M(q) qdd - F(q, qd, u): Rq = dR/dq (NQ x NQ, qdd entering
+ * through d(M qdd)/dq), Rqd = dR/dqd (NQ x NQ), Ru = dR/du (NQ x NU), all row-major
+ * (Rq[i*NQ + k] = dR_i/dq_k).  Any output may be NULL and is then not computed. */
+void cartpole_lagrange_jacobians(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru);
+
 #endif

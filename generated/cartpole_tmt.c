@@ -62,3 +62,49 @@ int cartpole_tmt_accel(const double *q, const double *qd, const double *p,
 	qdd[1] = x1;
 	return 0;
 }
+
+/* dR/dq: 2 additions, 17 multiplications, 0 divisions, 2 function calls; dR/dqd: 0 additions, 3 multiplications, 0 divisions, 1 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+static void cartpole_tmt_jac_q(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq)
+{
+	(void)u;
+	const double t0 = sin(q[1]);
+	const double t1 = cos(q[1]);
+	Rq[0] = 0.0;
+	Rq[1] = -0.5*p[1]*p[2]*qdd[1]*t0 - 0.5*qd[1]*qd[1]*p[1]*p[2]*t1;
+	Rq[2] = 0.0;
+	Rq[3] = -0.5*p[1]*p[2]*qdd[0]*t0 + 0.5*p[1]*p[2]*p[3]*t1;
+}
+
+static void cartpole_tmt_jac_qd(const double *q, const double *qd, const double *p,
+        const double *u, double *Rqd)
+{
+	(void)u;
+	const double t0 = sin(q[1]);
+	Rqd[0] = p[4];
+	Rqd[1] = -qd[1]*p[1]*p[2]*t0;
+	Rqd[2] = 0.0;
+	Rqd[3] = p[5];
+}
+
+static void cartpole_tmt_jac_u(const double *q, const double *qd, const double *p,
+        const double *u, double *Ru)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)u;
+	Ru[0] = -1.0;
+	Ru[1] = 0.0;
+}
+
+void cartpole_tmt_jacobians(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	if (Rq)
+		cartpole_tmt_jac_q(q, qd, qdd, p, u, Rq);
+	if (Rqd)
+		cartpole_tmt_jac_qd(q, qd, p, u, Rqd);
+	if (Ru)
+		cartpole_tmt_jac_u(q, qd, p, u, Ru);
+}

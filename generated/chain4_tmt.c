@@ -170,3 +170,110 @@ int chain4_tmt_accel(const double *q, const double *qd, const double *p,
 	qdd[3] = x3;
 	return 0;
 }
+
+/* dR/dq: 48 additions, 151 multiplications, 0 divisions, 8 function calls; dR/dqd: 6 additions, 27 multiplications, 0 divisions, 6 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+static void chain4_tmt_jac_q(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq)
+{
+	(void)u;
+	const double t0 = sin(q[0]);
+	const double t1 = cos(q[0]);
+	const double t2 = sin(q[1]);
+	const double t3 = cos(q[1]);
+	const double t4 = sin(q[2]);
+	const double t5 = cos(q[2]);
+	const double t6 = sin(q[3]);
+	const double t7 = cos(q[3]);
+	const double t8 = p[0]*p[1]*p[2];
+	const double t9 = p[0]*p[0];
+	const double t10 = t9*p[1]*qdd[1];
+	const double t11 = t0*t3 - t1*t2;
+	const double t12 = qd[1]*qd[1]*t9*p[1];
+	const double t13 = t1*t3 + t0*t2;
+	const double t14 = t9*p[1]*qdd[2];
+	const double t15 = t0*t5 - t1*t4;
+	const double t16 = qd[2]*qd[2]*t9*p[1];
+	const double t17 = t1*t5 + t0*t4;
+	const double t18 = t9*p[1]*qdd[3];
+	const double t19 = t0*t7 - t1*t6;
+	const double t20 = qd[3]*qd[3]*t9*p[1];
+	const double t21 = t1*t7 + t0*t6;
+	const double t22 = t9*p[1]*qdd[0];
+	const double t23 = qd[0]*qd[0]*t9*p[1];
+	const double t24 = t2*t5 - t3*t4;
+	const double t25 = t3*t5 + t2*t4;
+	const double t26 = t2*t7 - t3*t6;
+	const double t27 = t3*t7 + t2*t6;
+	const double t28 = t4*t7 - t5*t6;
+	const double t29 = t5*t7 + t4*t6;
+	Rq[0] = 3.5*t8*t1 - 2.5*t10*t11 + 2.5*t12*t13 - 1.5*t14*t15 + 1.5*t16*t17 - 0.5*t18*t19 + 0.5*t20*t21;
+	Rq[1] = 2.5*t10*t11 - 2.5*t12*t13;
+	Rq[2] = 1.5*t14*t15 - 1.5*t16*t17;
+	Rq[3] = 0.5*t18*t19 - 0.5*t20*t21;
+	Rq[4] = -2.5*t22*t11 - 2.5*t23*t13;
+	Rq[5] = 2.5*t8*t3 + 2.5*t22*t11 + 2.5*t23*t13 - 1.5*t14*t24 + 1.5*t16*t25 - 0.5*t18*t26 + 0.5*t20*t27;
+	Rq[6] = 1.5*t14*t24 - 1.5*t16*t25;
+	Rq[7] = 0.5*t18*t26 - 0.5*t20*t27;
+	Rq[8] = -1.5*t22*t15 - 1.5*t23*t17;
+	Rq[9] = -1.5*t10*t24 - 1.5*t12*t25;
+	Rq[10] = 1.5*t8*t5 + 1.5*t22*t15 + 1.5*t23*t17 + 1.5*t10*t24 + 1.5*t12*t25 - 0.5*t18*t28 + 0.5*t20*t29;
+	Rq[11] = 0.5*t18*t28 - 0.5*t20*t29;
+	Rq[12] = -0.5*t22*t19 - 0.5*t23*t21;
+	Rq[13] = -0.5*t10*t26 - 0.5*t12*t27;
+	Rq[14] = -0.5*t14*t28 - 0.5*t16*t29;
+	Rq[15] = 0.5*t8*t7 + 0.5*t22*t19 + 0.5*t23*t21 + 0.5*t10*t26 + 0.5*t12*t27 + 0.5*t14*t28 + 0.5*t16*t29;
+}
+
+static void chain4_tmt_jac_qd(const double *q, const double *qd, const double *p,
+        const double *u, double *Rqd)
+{
+	(void)u;
+	const double t0 = p[0]*p[0];
+	const double t1 = qd[1]*t0*p[1];
+	const double t2 = sin(q[0] - q[1]);
+	const double t3 = qd[2]*t0*p[1];
+	const double t4 = sin(q[0] - q[2]);
+	const double t5 = qd[3]*t0*p[1];
+	const double t6 = sin(q[0] - q[3]);
+	const double t7 = qd[0]*t0*p[1];
+	const double t8 = sin(q[1] - q[2]);
+	const double t9 = sin(q[1] - q[3]);
+	const double t10 = sin(q[2] - q[3]);
+	Rqd[0] = 0.0;
+	Rqd[1] = 5.0*t1*t2;
+	Rqd[2] = 3.0*t3*t4;
+	Rqd[3] = t5*t6;
+	Rqd[4] = -5.0*t7*t2;
+	Rqd[5] = 0.0;
+	Rqd[6] = 3.0*t3*t8;
+	Rqd[7] = t5*t9;
+	Rqd[8] = -3.0*t7*t4;
+	Rqd[9] = -3.0*t1*t8;
+	Rqd[10] = 0.0;
+	Rqd[11] = t5*t10;
+	Rqd[12] = -t7*t6;
+	Rqd[13] = -t1*t9;
+	Rqd[14] = -t3*t10;
+	Rqd[15] = 0.0;
+}
+
+static void chain4_tmt_jac_u(const double *q, const double *qd, const double *p,
+        const double *u, double *Ru)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)u;
+	(void)Ru;
+}
+
+void chain4_tmt_jacobians(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	if (Rq)
+		chain4_tmt_jac_q(q, qd, qdd, p, u, Rq);
+	if (Rqd)
+		chain4_tmt_jac_qd(q, qd, p, u, Rqd);
+	if (Ru)
+		chain4_tmt_jac_u(q, qd, p, u, Ru);
+}

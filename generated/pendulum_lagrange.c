@@ -46,3 +46,45 @@ int pendulum_lagrange_accel(const double *q, const double *qd, const double *p,
 	qdd[0] = x0;
 	return 0;
 }
+
+/* dR/dq: 0 additions, 3 multiplications, 0 divisions, 1 function calls; dR/dqd: 0 additions, 0 multiplications, 0 divisions, 0 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+static void pendulum_lagrange_jac_q(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq)
+{
+	(void)qd;
+	(void)qdd;
+	(void)u;
+	const double t0 = cos(q[0]);
+	Rq[0] = p[0]*p[1]*p[2]*t0;
+}
+
+static void pendulum_lagrange_jac_qd(const double *q, const double *qd, const double *p,
+        const double *u, double *Rqd)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)u;
+	Rqd[0] = 0.0;
+}
+
+static void pendulum_lagrange_jac_u(const double *q, const double *qd, const double *p,
+        const double *u, double *Ru)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)u;
+	(void)Ru;
+}
+
+void pendulum_lagrange_jacobians(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	if (Rq)
+		pendulum_lagrange_jac_q(q, qd, qdd, p, u, Rq);
+	if (Rqd)
+		pendulum_lagrange_jac_qd(q, qd, p, u, Rqd);
+	if (Ru)
+		pendulum_lagrange_jac_u(q, qd, p, u, Ru);
+}

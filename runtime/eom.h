@@ -20,6 +20,10 @@
 typedef void (*RtMassFn)(const double *q, const double *p, double *M);
 typedef void (*RtForcesFn)(const double *q, const double *qd, const double *p, const double *u,
                            double *F);
+/* R = M(q) qdd - F: Rq, Rqd (nq*nq) and Ru (nq*nu), row-major; any output may be NULL. */
+typedef void (*RtJacobiansFn)(const double *q, const double *qd, const double *qdd,
+                              const double *p, const double *u, double *Rq, double *Rqd,
+                              double *Ru);
 typedef void (*RtEnergyFn)(const double *q, const double *qd, const double *p, double *TV);
 typedef void (*RtPositionsFn)(const double *q, const double *p, double *xy);
 
@@ -29,6 +33,7 @@ typedef struct {
 	const char *name;
 	RtMassFn mass;
 	RtForcesFn forces;
+	RtJacobiansFn jacobians;    /* NULL: none (CVODE then takes difference quotients) */
 } RtMethod;
 
 typedef struct {

@@ -185,7 +185,7 @@ done
 for m in models/*.model; do
 	n=$(basename "$m" .model)
 	R=""
-	for f in lagrange_mass lagrange_forces lagrange_dynamics lagrange_accel tmt_mass tmt_forces tmt_dynamics tmt_accel; do R="$R -D${n}_$f=f_${n}_$f"; done
+	for f in lagrange_mass lagrange_forces lagrange_dynamics lagrange_accel lagrange_jacobians tmt_mass tmt_forces tmt_dynamics tmt_accel tmt_jacobians; do R="$R -D${n}_$f=f_${n}_$f"; done
 	if $CC $CFLAGS $R -c "$T/float/${n}_lagrange.c" -o "$T/f_${n}_l.o" &&
 		$CC $CFLAGS $R -c "$T/float/${n}_tmt.c" -o "$T/f_${n}_t.o" &&
 		$CC $CFLAGS -DMODEL="$n" -DMODEL_UPPER="$(upper "$n")" -DMODEL_STR="\"$n\"" \
@@ -364,7 +364,7 @@ fi
 # ---- baked parameters: the same values as the full model (the headers: tests/cli/gen_bake_headers.t) ----
 mkdir -p "$T/baked"
 R=""
-for f in lagrange_mass lagrange_forces lagrange_dynamics lagrange_accel tmt_mass tmt_forces tmt_dynamics tmt_accel; do R="$R -Dbiped_$f=baked_biped_$f"; done
+for f in lagrange_mass lagrange_forces lagrange_dynamics lagrange_accel lagrange_jacobians tmt_mass tmt_forces tmt_dynamics tmt_accel tmt_jacobians; do R="$R -Dbiped_$f=baked_biped_$f"; done
 if "$B/eomgen" models/biped.model --bake l=1,m=5 -o "$T/baked" >"$T/baked.log" 2>&1 &&
 	$CC $CFLAGS $R -c "$T/baked/biped_lagrange.c" -o "$T/baked/l.o" 2>>"$T/baked.log" &&
 	$CC $CFLAGS $R -c "$T/baked/biped_tmt.c" -o "$T/baked/t.o" 2>>"$T/baked.log" &&

@@ -72,3 +72,60 @@ int biped_lagrange_accel(const double *q, const double *qd, const double *p,
 	qdd[1] = x1;
 	return 0;
 }
+
+/* dR/dq: 10 additions, 27 multiplications, 0 divisions, 4 function calls; dR/dqd: 1 additions, 7 multiplications, 0 divisions, 1 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+static void biped_lagrange_jac_q(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq)
+{
+	(void)u;
+	const double t0 = q[0] + q[1];
+	const double t1 = sin(t0);
+	const double t2 = cos(t0);
+	const double t3 = cos(q[0] + p[4]);
+	const double t4 = p[0]*p[0];
+	const double t5 = -0.5*t4*p[1]*qdd[1]*t1;
+	const double t6 = -0.5*qd[1]*qd[1]*t4*p[1]*t2;
+	const double t7 = -0.5*t4*p[1]*qdd[0]*t1;
+	const double t8 = -0.5*qd[0]*qd[0]*t4*p[1]*t2;
+	const double t9 = cos(q[1] - p[4]);
+	Rq[0] = p[0]*p[3]*(-p[2] - 1.5*p[1])*t3 + t5 + t6;
+	Rq[1] = t5 + t6;
+	Rq[2] = t7 + t8;
+	Rq[3] = 0.5*p[0]*p[1]*p[3]*t9 + t7 + t8;
+}
+
+static void biped_lagrange_jac_qd(const double *q, const double *qd, const double *p,
+        const double *u, double *Rqd)
+{
+	(void)u;
+	const double t0 = p[0]*p[0];
+	const double t1 = sin(q[0] + q[1]);
+	Rqd[0] = 0.0;
+	Rqd[1] = -qd[1]*t0*p[1]*t1;
+	Rqd[2] = -qd[0]*t0*p[1]*t1;
+	Rqd[3] = 0.0;
+}
+
+static void biped_lagrange_jac_u(const double *q, const double *qd, const double *p,
+        const double *u, double *Ru)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)u;
+	Ru[0] = -1.0;
+	Ru[1] = 0.0;
+	Ru[2] = 0.0;
+	Ru[3] = -1.0;
+}
+
+void biped_lagrange_jacobians(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	if (Rq)
+		biped_lagrange_jac_q(q, qd, qdd, p, u, Rq);
+	if (Rqd)
+		biped_lagrange_jac_qd(q, qd, p, u, Rqd);
+	if (Ru)
+		biped_lagrange_jac_u(q, qd, p, u, Ru);
+}

@@ -1,0 +1,92 @@
+/*
+ * jacobian.c: the Jacobians of the residual R = M(q) qdd - F(q, qd, u) of one derivation.
+ *
+ * Requires: a canonical Eom (M, F) and its Model; diff.c and canon.c.  Produces: e->Rq
+ *   (dR_i/dq_k, with the accelerations as symbols of class SYM_QDD: qdd enters through
+ *   d(M qdd)/dq), e->Rqd (-dF_i/dqd_k) and e->Ru (-dF_i/du_k), row-major, each cell in canonical
+ *   form, so that both derivations' Jacobians compare by pointer like M and F; and their
+ *   cross-check (jac_check), cells outside the trig-polynomial class compared at random points
+ *   as check.c does.  Breaks: nothing; the accelerations' symbols are made once per engine.
+ */
+#include "eomgen.h"
+
+#include <string.h>
+
+/* The symbol of qdd[k], made on the first call after the model's own. */
+static int qdd_symbol(const Model *m, int k)
+{
+	for (int s = 0; s < ex_nsyms(); s++) {
+		Symbol *y = ex_sym_info(s);
+		if (y->cls == SYM_QDD && y->index == k)
+			return s;
+	}
+	Str name = {0};
+	str_printf(&name, "%s_ddot", ex_sym_info(m->q[k].sym)->name);
+	return ex_symbol(name.buf, SYM_QDD, k);
+}
+
+void jac_derive(const Model *m, Eom *e)
+{
+	int n = e->n, nu = m->nu;
+	Node **qdd = arena_alloc(sizeof *qdd * (size_t)(n ? n : 1));
+	for (int k = 0; k < n; k++)
+		qdd[k] = ex_sym(qdd_symbol(m, k));
+	e->nu = nu;
+	e->Rq = arena_alloc(sizeof *e->Rq * (size_t)(n * n + 1));
+	e->Rqd = arena_alloc(sizeof *e->Rqd * (size_t)(n * n + 1));
+	e->Ru = arena_alloc(sizeof *e->Ru * (size_t)(n * nu + 1));
+	Node **terms = arena_alloc(sizeof *terms * (size_t)(n + 1));
+	for (int i = 0; i < n; i++) {
+		for (int k = 0; k < n; k++) {
+			int q = m->q[k].sym, qd = m->qd[k];
+			int nt = 0;
+			for (int j = 0; j < n; j++) {
+				Node *dm = diff(e->M[i * n + j], q);
+				if (!ex_is_zero(dm))
+					terms[nt++] = ex_mul(dm, qdd[j]);
+			}
+			terms[nt++] = ex_neg(diff(e->F[i], q));
+			e->Rq[i * n + k] = canon(ex_addv(terms, nt));
+			e->Rqd[i * n + k] = canon(ex_neg(diff(e->F[i], qd)));
+			util_poll();
+		}
+		for (int k = 0; k < nu; k++)
+			e->Ru[i * nu + k] = canon(ex_neg(diff(e->F[i], m->u[k].sym)));
+	}
+}
+
+static Node *jac_cell(const Eom *e, int c)
+{
+	int nn = e->n * e->n;
+	return c < nn ? e->Rq[c] : c < 2 * nn ? e->Rqd[c - nn] : e->Ru[c - 2 * nn];
+}
+
+JacCheck jac_check(const Eom *a, const Eom *b)
+{
+	JacCheck r = {2 * a->n * a->n + a->n * a->nu, 0, 0};
+	for (int c = 0; c < r.ncells; c++) {
+		Node *x = jac_cell(a, c), *y = jac_cell(b, c);
+		if (x == y)
+			continue;
+		if (canon_has_atoms(x) || canon_has_atoms(y)) {
+			r.numeric++;
+			if (check_numeric_agree(x, y) > 0)
+				continue;
+		}
+		r.differ++;
+	}
+	return r;
+}
+
+void jac_check_print(FILE *out, const Eom *a, const Eom *b, const JacCheck *r)
+{
+	if (r->differ)
+		fprintf(out, "jacobians: %d of %d cells of dR/dq, dR/dqd, dR/du differ between %s and "
+		        "%s\n", r->differ, r->ncells, a->method, b->method);
+	else if (r->numeric)
+		fprintf(out, "jacobians: all %d cells of dR/dq, dR/dqd, dR/du agree (%d decided "
+		        "numerically)\n", r->ncells, r->numeric);
+	else
+		fprintf(out, "jacobians: all %d cells of dR/dq, dR/dqd, dR/du agree symbolically\n",
+		        r->ncells);
+}
