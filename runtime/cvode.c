@@ -5,11 +5,15 @@
  * so that CVODE retries a smaller step.
  *
  * Requires: eom.h, rhs.c (rt_rhs, rt_describe_state); libsundials_cvode, unless RT_NO_CVODE.
- * Produces: rt_cvode_ops, rt_have_cvode.  Built with RT_NO_CVODE, a stand-in whose init says
+ * Produces: rt_cvode_ops, rt_have_cvode.  The Jacobian of the first-order system,
+ *   J = [[0, I], [-M^-1 R_q, -M^-1 R_qd]] from the model's generated Jacobians of
+ *   R = M qdd - F (qdd taken from CVODE's f(t, y)), through CVodeSetJacFn, unless the method has
+ *   none or opt.jac_fd asks for CVODE's difference quotients.  Built with RT_NO_CVODE, a stand-in whose init says
  *   CVODE is not in this build.
  */
 #include "eom.h"
 
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -60,6 +64,7 @@ typedef struct {
 	SUNMatrix A;
 	SUNLinearSolver ls;
 	void *mem;
+	double *jwork;          /* the analytic Jacobian's M, Rq, Rqd (nq*nq each) */
 } Cvode;
 
 int rt_have_cvode(void)
@@ -70,6 +75,43 @@ int rt_have_cvode(void)
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 {
 	return rt_rhs(user, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+}
+
+/* J = d(qd, qdd)/d(q, qd) with M qdd = F: dqdd/dq = -M^-1 R_q, dqdd/dqd = -M^-1 R_qd, R_q at the
+ * qdd of fy.  Dense SUNMatrix: column-major. */
+static int jac(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *user, N_Vector t1,
+               N_Vector t2, N_Vector t3)
+{
+	(void)t;
+	(void)t1;
+	(void)t2;
+	(void)t3;
+	RtSim *sim = user;
+	Cvode *c = sim->integ;
+	int nq = sim->model->nq;
+	const double *x = N_VGetArrayPointer(y), *xdot = N_VGetArrayPointer(fy);
+	double *M = c->jwork, *Rq = M + nq * nq, *Rqd = Rq + nq * nq;
+	sim->method->mass(x, sim->p, M);
+	if (rt_cholesky(nq, M))
+		return 1;   /* recoverable: rhs reports the pivot when it meets it */
+	sim->method->jacobians(x, x + nq, xdot + nq, sim->p, sim->u, Rq, Rqd, NULL);
+	SUNMatZero(J);
+	for (int i = 0; i < nq; i++)
+		SM_ELEMENT_D(J, i, nq + i) = 1.0;
+	double *col = Rqd + nq * nq;    /* the nq reals after Rqd */
+	for (int k = 0; k < 2 * nq; k++) {
+		const double *R = k < nq ? Rq : Rqd;
+		int kk = k % nq;
+		for (int i = 0; i < nq; i++)
+			col[i] = R[i * nq + kk];
+		rt_cholesky_solve(nq, M, col);
+		for (int i = 0; i < nq; i++) {
+			if (!isfinite(col[i]))
+				return 1;
+			SM_ELEMENT_D(J, nq + i, k) = -col[i];
+		}
+	}
+	return 0;
 }
 
 static int failed(RtSim *sim, const char *call, int flag)
@@ -125,6 +167,15 @@ static int cvode_init(RtSim *sim)
 		return null_failed(sim, "SUNLinSol_Dense");
 	if ((flag = CVodeSetLinearSolver(c->mem, c->ls, c->A)) != CVLS_SUCCESS)
 		return failed(sim, "CVodeSetLinearSolver", flag);
+	if (sim->method->jacobians && !sim->opt.jac_fd) {
+		int nq = sim->model->nq;
+		c->jwork = malloc(sizeof(double) * (size_t)(3 * nq * nq + nq));
+		if (!c->jwork)
+			return null_failed(sim, "malloc");
+		if ((flag = CVodeSetJacFn(c->mem, jac)) != CVLS_SUCCESS)
+			return failed(sim, "CVodeSetJacFn", flag);
+		sim->stats.analytic_jac = 1;
+	}
 	return 0;
 }
 
@@ -187,6 +238,7 @@ static void cvode_free(RtSim *sim)
 		N_VDestroy(c->y);
 	if (c->ctx)
 		SUNContext_Free(&c->ctx);
+	free(c->jwork);
 	free(c);
 	sim->integ = NULL;
 }

@@ -17,6 +17,8 @@
 #ifndef EOM_H
 #define EOM_H
 
+#include <stdio.h>
+
 typedef void (*RtMassFn)(const double *q, const double *p, double *M);
 typedef void (*RtForcesFn)(const double *q, const double *qd, const double *p, const double *u,
                            double *F);
@@ -75,6 +77,7 @@ typedef struct {
 	double rtol, atol;      /* CVODE */
 	double step;            /* RK4: the largest step; an output interval is cut into equal ones */
 	int lmm_bdf;            /* CVODE: BDF instead of Adams-Moulton */
+	int jac_fd;             /* CVODE: difference quotients even when the model has Jacobians */
 } RtOptions;
 
 typedef struct {
@@ -82,6 +85,7 @@ typedef struct {
 		nonlin_fails;
 	double last_step;
 	int order;
+	int analytic_jac;       /* CVODE: the Jacobian was the model's (no rhs for difference quotients) */
 } RtStats;
 
 typedef struct RtSim RtSim;
@@ -132,6 +136,39 @@ int rt_rhs(RtSim *sim, double t, const double *x, double *xdot);
 
 /* sim->error = msg, the method, the time and every coordinate and velocity by name. */
 void rt_describe_state(RtSim *sim, double t, const double *x, const char *msg);
+
+/* ---- linear.c: linearization, controllability, LQR (LAPACK) ---- */
+
+/* The state is an equilibrium when every |xdot_i| (qd and qdd) is at most this. */
+#define RT_EQUILIBRIUM_TOL 1e-9
+
+typedef struct {
+	int n, nu;              /* n = 2 nq: x = (q, qd) */
+	double *A, *B;          /* n*n and n*nu, row-major: xdot ~ A dx + B du */
+	double *wr, *wi;        /* the eigenvalues of A (dgeev) */
+	double *xdot;           /* f(x, u) at the point */
+	double xdot_max;
+	int equilibrium;
+	int ctrb_rank;          /* of [B, AB, ..., A^(n-1) B]: singular values above ctrb_tol */
+	double ctrb_tol;        /* max(n, n nu) * largest singular value * DBL_EPSILON */
+	int have_lqr, cl_stable;
+	double *K;              /* nu*n, row-major: u = -K x (rt_lqr) */
+	double *cl_wr, *cl_wi;  /* eigenvalues of A - B K */
+	void *mem;
+	char error[256];
+} RtLinear;
+
+/* A, B, eigenvalues, equilibrium and controllability at (q, qd, u).  0, or -1 with L->error;
+ * rt_linear_free either way. */
+int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, const double *u,
+                 const double *q, const double *qd);
+/* K from the continuous algebraic Riccati equation with Q = diag(Qd) (n), R = diag(Rd) (nu). */
+int rt_lqr(RtLinear *L, const double *Qd, const double *Rd);
+void rt_linear_free(RtLinear *L);
+void rt_linear_print(FILE *f, const RtModel *m, int method, const RtLinear *L);
+/* {"model", "method", "q", "qd", "u", "A", "B", "eigenvalues", "equilibrium"}: one object. */
+void rt_linear_json(FILE *f, const RtModel *m, int method, const RtLinear *L, const double *q,
+                    const double *qd, const double *u);
 
 /* ---- the integrators: rk4.c, cvode.c (a stand-in without SUNDIALS) ---- */
 

@@ -56,6 +56,9 @@ typedef struct {
 	double rk4_step;        /* RK4: the step it really takes over a full output interval */
 	const char *csv, *plot, *strip;
 	int quiet;
+	int linearize;          /* --linearize: A, B, eigenvalues (linear.c) instead of a run */
+	const char *json;       /* its --json FILE */
+	double *lqr_q, *lqr_r;  /* --lqr-q, --lqr-r: the diagonals of the weights */
 	RtLoadOpts load;
 	/* made by setup, in this order; cleanup frees them in reverse */
 	RtLoaded loaded;        /* a model file's object */
@@ -93,6 +96,20 @@ static void usage(FILE *f)
 	      "  --csv FILE                   write t,q,qd,T,V rows (with both: FILE and FILE_tmt)\n"
 	      "  --plot FILE.png              draw q, qd and T+V of every method with gnuplot\n"
 	      "  --strip FILE.png             a strip of stick figures through the bodies' centres\n"
+	      "  --jacobian analytic|fd       CVODE's Jacobian: the model's (default) or difference\n"
+	      "                               quotients\n"
+	      "  --linearize                  A, B, eigenvalues, equilibrium and controllability at\n"
+	      "                               the initial state, instead of a simulation\n"
+	      "  --json FILE                  with --linearize: also as JSON\n"
+	      "  --lqr-q v,...  --lqr-r v,... with --linearize: the LQR gain for these diagonal\n"
+	      "                               weights of the state (q then qd) and the inputs\n"
+	      "  --jacobian analytic|fd       CVODE's Jacobian: the model's (default) or difference\n"
+	      "                               quotients\n"
+	      "  --linearize                  A, B, eigenvalues, equilibrium and controllability at\n"
+	      "                               the initial state, instead of a simulation\n"
+	      "  --json FILE                  with --linearize: also as JSON\n"
+	      "  --lqr-q v,...  --lqr-r v,... with --linearize: the LQR gain for these diagonal\n"
+	      "                               weights of the state (q then qd) and the inputs\n"
 	      "  --quiet                      print nothing but errors\n"
 	      "  --cc CMD --cflags FLAGS      compile a model file with these (default cc, -O2)\n"
 	      "  --no-cache                   build a model file afresh, keep nothing\n"
@@ -113,6 +130,9 @@ static void cleanup(Run *r)
 	for (int k = r->nsims - 1; k >= 0; k--)
 		rt_sim_free(&r->sims[k]);
 	r->nsims = 0;
+	free(r->lqr_r);
+	free(r->lqr_q);
+	r->lqr_q = r->lqr_r = NULL;
 	free(r->scratch);
 	free(r->msg.s);
 	free(r->u);
@@ -223,6 +243,25 @@ static void numbers(Run *r, const char *opt, const char *s, double *out, int n,
 		    names_list(&r->msg, "", names, n, suffix, ","));
 }
 
+/* Exactly n positive weights, comma-separated, in an array of their own. */
+static double *weights(Run *r, const char *opt, const char *s, int n, const char *what)
+{
+	double *w = calloc((size_t)n + 1, sizeof *w);
+	if (!w)
+		fail_with(1, "out of memory");
+	if (!r->lqr_q)
+		r->lqr_q = w;   /* owned by r from here, for cleanup */
+	else
+		r->lqr_r = w;
+	int k = 0;
+	for (char *tok = strtok(copy_of(r, s), ","); tok; tok = strtok(NULL, ","), k++)
+		if (k < n && !((w[k] = number(opt, tok)) > 0))
+			die("%s: weights must be positive, not '%s'", opt, tok);
+	if (k != n)
+		die("%s: expected %d values, one for each of %s", opt, n, what);
+	return w;
+}
+
 static void set_values(Run *r, const char *s)
 {
 	const RtModel *m = r->model;
@@ -271,7 +310,7 @@ static void check_path(const char *opt, const char *path, int for_gnuplot)
 static void parse(Run *r, int argc, char **argv)
 {
 	const char *model = NULL, *q0 = NULL, *qd0 = NULL, *set = NULL, *step = NULL;
-	const char *method = "both";
+	const char *method = "both", *lqr_q = NULL, *lqr_r = NULL;
 	r->t_end = 1;
 	r->every = 0.01;
 	r->opt.integrator = rt_have_cvode() ? RT_CVODE : RT_RK4;
@@ -292,6 +331,10 @@ static void parse(Run *r, int argc, char **argv)
 			printf("eomsim %s\n", home_version);
 			exit(0);
 		}
+		if (!strcmp(a, "--linearize")) {
+			r->linearize = 1;
+			continue;
+		}
 		if (!strcmp(a, "--quiet") || !strcmp(a, "--no-cache")) {
 			if (!strcmp(a, "--quiet"))
 				r->quiet = r->load.quiet = 1;
@@ -308,7 +351,8 @@ static void parse(Run *r, int argc, char **argv)
 		static const char *const valued[] = {"--method", "--t-end", "--every", "--q0", "--qd0",
 		                                     "--set", "--integrator", "--rtol", "--atol",
 		                                     "--step", "--csv", "--plot", "--strip", "--lmm",
-		                                     "--cc", "--cflags", NULL};
+		                                     "--cc", "--cflags", "--jacobian", "--json",
+		                                     "--lqr-q", "--lqr-r", NULL};
 		int known = 0;
 		for (int k = 0; valued[k]; k++)
 			known |= !strcmp(a, valued[k]);
@@ -347,7 +391,17 @@ static void parse(Run *r, int argc, char **argv)
 			check_path(a, r->plot = v, 1);
 		else if (!strcmp(a, "--strip"))
 			check_path(a, r->strip = v, 1);
-		else if (!strcmp(a, "--lmm")) {
+		else if (!strcmp(a, "--json"))
+			check_path(a, r->json = v, 0);
+		else if (!strcmp(a, "--lqr-q"))
+			lqr_q = v;
+		else if (!strcmp(a, "--lqr-r"))
+			lqr_r = v;
+		else if (!strcmp(a, "--jacobian")) {
+			if (strcmp(v, "analytic") && strcmp(v, "fd"))
+				die("--jacobian takes analytic or fd, not '%s'", v);
+			r->opt.jac_fd = !strcmp(v, "fd");
+		} else if (!strcmp(a, "--lmm")) {
 			if (strcmp(v, "adams") && strcmp(v, "bdf"))
 				die("--lmm takes adams or bdf, not '%s'", v);
 			r->opt.lmm_bdf = !strcmp(v, "bdf");
@@ -429,6 +483,52 @@ static void parse(Run *r, int argc, char **argv)
 		numbers(r, "--qd0", qd0, r->qd0, m->nq, m->q_names, "_dot");
 	if (set)
 		set_values(r, set);
+	if ((r->json || lqr_q || lqr_r) && !r->linearize)
+		die("--json, --lqr-q and --lqr-r go with --linearize");
+	if (r->linearize && (r->csv || r->plot || r->strip))
+		die("--linearize writes no --csv, --plot or --strip");
+	if (!lqr_q != !lqr_r)
+		die("--lqr-q and --lqr-r go together");
+	if (lqr_q) {
+		r->lqr_q = weights(r, "--lqr-q", lqr_q, 2 * m->nq, "the state (q then qd)");
+		r->lqr_r = weights(r, "--lqr-r", lqr_r, m->nu, "the inputs");
+	}
+}
+
+static int add_output(Run *r, Outset *set, const char *path);
+
+/* --linearize: the text on stdout, the JSON through the output set. */
+static int linearize(Run *r)
+{
+	const RtModel *m = r->model;
+	int meth = r->methods[0];
+	RtLinear L;
+	int status = 0;
+	if (rt_linearize(&L, m, meth, r->p, r->u, r->q0, r->qd0) ||
+	    (r->lqr_q && rt_lqr(&L, r->lqr_q, r->lqr_r))) {
+		fprintf(stderr, "eomsim: error: %s\n", L.error);
+		rt_linear_free(&L);
+		return 1;
+	}
+	if (!r->quiet)
+		rt_linear_print(stdout, m, meth, &L);
+	if (L.have_lqr && !L.cl_stable) {
+		fprintf(stderr, "eomsim: error: the closed loop A - B K is not stable\n");
+		status = 1;
+	}
+	if (r->json && !status) {
+		int ix = add_output(r, r->out, r->json);
+		FILE *f = outset_file(r->out, ix);
+		if (!f)
+			fail_with(1, "%s", r->outerr);
+		rt_linear_json(f, m, meth, &L, r->q0, r->qd0, r->u);
+		if (outset_commit(r->out)) {
+			fprintf(stderr, "eomsim: error: %s\n", r->outerr);
+			status = 1;
+		}
+	}
+	rt_linear_free(&L);
+	return status;
 }
 
 /* The CSV of method k: FILE for the first, FILE with _tmt before its extension for the second
@@ -648,13 +748,19 @@ static void print_summary(const Run *r)
 	for (int j = 0; j < nm; j++) {
 		const RtStats *s = &r->sims[j].stats;
 		if (r->opt.integrator == RT_CVODE)
+		{
+			char jac[64];
+			if (s->analytic_jac)
+				snprintf(jac, sizeof jac, "analytic Jacobian");
+			else
+				snprintf(jac, sizeof jac, "%ld rhs for them", s->lin_rhs_evals);
 			printf("CVODE statistics (%s): %ld steps, %ld rhs evaluations, %ld Jacobian "
-			       "evaluations (%ld rhs for them), %ld error test failures, %ld nonlinear "
+			       "evaluations (%s), %ld error test failures, %ld nonlinear "
 			       "iterations, %ld convergence failures, last order %d, last step %.3g\n",
 			       m->methods[r->methods[j]].name, s->steps, s->rhs_evals, s->jac_evals,
-			       s->lin_rhs_evals, s->err_test_fails, s->nonlin_iters, s->nonlin_fails,
+			       jac, s->err_test_fails, s->nonlin_iters, s->nonlin_fails,
 			       s->order, s->last_step);
-		else
+		} else
 			printf("RK4 statistics (%s): %ld steps, %ld rhs evaluations\n",
 			       m->methods[r->methods[j]].name, s->steps, s->rhs_evals);
 	}
@@ -849,7 +955,7 @@ int main(int argc, char **argv)
 	static Run r;
 	current = &r;
 	setup(&r, argc, argv);
-	int status = report(&r, run(&r));
+	int status = r.linearize ? linearize(&r) : report(&r, run(&r));
 	cleanup(&r);
 	return status;
 }
