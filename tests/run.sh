@@ -361,6 +361,22 @@ else
 	result 1 rk4-without-sundials "$(tail -n 5 "$T/nosun.log")"
 fi
 
+# ---- the Jacobians of every model against difference quotients: tests/jacobian_check.c ----
+for m in models/*.model tests/models/*.model; do
+	n=$(basename "$m" .model)
+	fl=""
+	[ -f "$T/f_${n}_l.o" ] && [ -f "$T/f_${n}_t.o" ] && fl="-DWITH_FLOAT $T/f_${n}_l.o $T/f_${n}_t.o"
+	# shellcheck disable=SC2086
+	if $CC $CFLAGS -DMODEL="$n" -DMODEL_UPPER="$(upper "$n")" -DMODEL_STR="\"$n\"" \
+		-include "$T/gen/${n}_lagrange.h" -include "$T/gen/${n}_tmt.h" tests/jacobian_check.c \
+		"$T/gen/${n}_lagrange.c" "$T/gen/${n}_tmt.c" $fl -lm -o "$T/bin/jacobian_$n" \
+		2>"$T/$n.jacobian.log"; then
+		cases "jacobians-$n" "$T/bin/jacobian_$n" 50
+	else
+		result 1 "jacobians-$n" "$(head -n 5 "$T/$n.jacobian.log")"
+	fi
+done
+
 # ---- baked parameters: the same values as the full model (the headers: tests/cli/gen_bake_headers.t) ----
 mkdir -p "$T/baked"
 R=""
