@@ -349,6 +349,18 @@ else
 	result 1 runtime-build
 fi
 
+# ---- linearization, LQR and CVODE's Jacobian: eomsim --linearize --json, tests/linear_check.c ----
+if "$B/eomsim" cartpole --linearize --q0 0,3.141592653589793 --method lagrange \
+		--json "$T/cartpole_lin.json" >"$T/linear.log" 2>&1 &&
+	"$B/eomsim" pendulum --linearize --q0 0 --method tmt --json "$T/pendulum_lin.json" \
+		>>"$T/linear.log" 2>&1 &&
+	$CC $CFLAGS -Iruntime tests/linear_check.c "$B/libeomrt.a" ${RT_LIBS:-} -lm \
+		-o "$T/bin/linear_check" 2>>"$T/linear.log"; then
+	cases linear "$T/bin/linear_check" "$T/cartpole_lin.json" "$T/pendulum_lin.json"
+else
+	result 1 linear-build "$(tail -n 5 "$T/linear.log")"
+fi
+
 # ---- RK4 alone, in a build without SUNDIALS: no CVODE symbol, the same trajectory as CVODE's ----
 if make -s B="$T/nosun" SUNDIALS=0 "$T/nosun/eomsim" >"$T/nosun.log" 2>&1; then
 	! nm "$T/nosun/eomsim" | grep -q CVode &&
