@@ -6,4 +6,4 @@
 # stdout: closed-loop eigenvalues of A - B K (all stable):
 # stdout: static const double cartpole_K[1][4] = {
 # no-stderr: error
-# then: [ "$(grep -o '"[a-z]*":' $W/lin.json | paste -sd, -)" = '"model":,"method":,"q":,"qd":,"u":,"A":,"B":,"eigenvalues":,"equilibrium":' ]
+# then: [ "$(grep -o '"[A-Za-z]*":' $W/lin.json | paste -sd, -)" = '"model":,"method":,"q":,"qd":,"u":,"A":,"B":,"eigenvalues":,"equilibrium":' ]
