@@ -35,6 +35,7 @@ static void random_point(double *vals, int n)
 		case SYM_QD: vals[s] = uniform(-2, 2); break;
 		case SYM_P: vals[s] = uniform(0.5, 2); break;
 		case SYM_U: vals[s] = uniform(-1, 1); break;
+		case SYM_QDD: vals[s] = uniform(-2, 2); break;
 		case SYM_PI: vals[s] = EX_PI; break;
 		case SYM_T: vals[s] = uniform(0, 10); break;
 		}
@@ -42,7 +43,7 @@ static void random_point(double *vals, int n)
 }
 
 /* Number of points where both are finite and agree, or -1 at the first disagreement. */
-static int numeric_agree(Node *a, Node *b)
+int check_numeric_agree(Node *a, Node *b)
 {
 	int n = ex_nsyms(), ok = 0;
 	size_t top = scratch_mark();
@@ -93,7 +94,7 @@ Check check_eoms(const Eom *a, const Eom *b, const Eom *ca, const Eom *cb)
 		} else if (!canon_has_atoms(xa) && !canon_has_atoms(xb)) {
 			k->verdict = CELL_DIFFER;
 		} else {
-			k->points = numeric_agree(cell(a, c), cell(b, c));
+			k->points = check_numeric_agree(cell(a, c), cell(b, c));
 			k->verdict = k->points > 0 ? CELL_NUMERIC : k->points < 0 ? CELL_NUMERIC_DIFFER
 			                                                          : CELL_UNDECIDED;
 			r.numeric++;
@@ -130,7 +131,7 @@ static int check_constraints(FILE *out, const Model *m)
 		Node *c1 = canon(g1), *c2 = canon(g2);
 		const char *verdict = "equal (canonical form)";
 		if (c1 != c2 && (canon_has_atoms(c1) || canon_has_atoms(c2)))
-			verdict = numeric_agree(g1, g2) >= 0 ? "equal numerically" : "DIFFER numerically";
+			verdict = check_numeric_agree(g1, g2) >= 0 ? "equal numerically" : "DIFFER numerically";
 		else if (c1 != c2)
 			verdict = "DIFFER";
 		bad += verdict[0] == 'D';

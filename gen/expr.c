@@ -188,8 +188,8 @@ const FnInfo fn_info[FN_COUNT] = {
 
 /* ORDER SymClass */
 const SymClassInfo sym_classes[SYM_NCLASSES] = {
-	{"coordinate", "q"}, {"velocity", "qd"}, {"parameter", "p"}, {"input", "u"}, {"pi", NULL},
-	{"time", NULL},
+	{"coordinate", "q"}, {"velocity", "qd"}, {"parameter", "p"}, {"input", "u"},
+	{"acceleration", "qdd"}, {"pi", NULL}, {"time", NULL},
 };
 
 static Symbol *syms;

@@ -161,3 +161,106 @@ int biped_foot_tmt_accel(const double *q, const double *qd, const double *p,
 	qdd[3] = x3;
 	return 0;
 }
+
+/* dR/dq: 21 additions, 61 multiplications, 0 divisions, 6 function calls; dR/dqd: 4 additions, 17 multiplications, 0 divisions, 5 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+static void biped_foot_tmt_jac_q(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq)
+{
+	(void)u;
+	const double t0 = q[2] + p[4];
+	const double t1 = sin(t0);
+	const double t2 = cos(t0);
+	const double t3 = q[3] - p[4];
+	const double t4 = sin(t3);
+	const double t5 = cos(t3);
+	const double t6 = q[2] + q[3];
+	const double t7 = sin(t6);
+	const double t8 = cos(t6);
+	const double t9 = -p[2] - 1.5*p[1];
+	const double t10 = p[0]*qdd[2]*t9;
+	const double t11 = qd[2]*qd[2];
+	const double t12 = p[0]*p[1]*qdd[3];
+	const double t13 = qd[3]*qd[3];
+	const double t14 = t13*p[0]*p[1];
+	const double t15 = p[0]*p[0];
+	const double t16 = -0.5*t15*p[1]*qdd[3]*t7;
+	const double t17 = -0.5*t13*t15*p[1]*t8;
+	const double t18 = -0.5*t15*p[1]*qdd[2]*t7;
+	const double t19 = -0.5*t11*t15*p[1]*t8;
+	Rq[0] = 0.0;
+	Rq[1] = 0.0;
+	Rq[2] = t10*t1 + t11*p[0]*t9*t2;
+	Rq[3] = -0.5*t12*t4 - 0.5*t14*t5;
+	Rq[4] = 0.0;
+	Rq[5] = 0.0;
+	Rq[6] = t11*p[0]*(p[2] + 1.5*p[1])*t1 + t10*t2;
+	Rq[7] = -0.5*t14*t4 + 0.5*t12*t5;
+	Rq[8] = 0.0;
+	Rq[9] = 0.0;
+	Rq[10] = p[0]*qdd[0]*t9*t1 + p[0]*(p[1]*(-1.5*p[3] - 1.5*qdd[1]) + p[2]*(-p[3] - qdd[1]))*t2 + t16 + t17;
+	Rq[11] = t16 + t17;
+	Rq[12] = 0.0;
+	Rq[13] = 0.0;
+	Rq[14] = t18 + t19;
+	Rq[15] = -0.5*p[0]*p[1]*qdd[0]*t4 + p[0]*p[1]*(0.5*p[3] + 0.5*qdd[1])*t5 + t18 + t19;
+}
+
+static void biped_foot_tmt_jac_qd(const double *q, const double *qd, const double *p,
+        const double *u, double *Rqd)
+{
+	(void)u;
+	const double t0 = q[2] + p[4];
+	const double t1 = sin(t0);
+	const double t2 = cos(t0);
+	const double t3 = q[3] - p[4];
+	const double t4 = sin(t3);
+	const double t5 = cos(t3);
+	const double t6 = qd[2]*p[0]*(-3.0*p[1] - 2.0*p[2]);
+	const double t7 = qd[3]*p[0]*p[1];
+	const double t8 = p[0]*p[0];
+	const double t9 = sin(q[2] + q[3]);
+	Rqd[0] = 0.0;
+	Rqd[1] = 0.0;
+	Rqd[2] = t6*t1;
+	Rqd[3] = -t7*t4;
+	Rqd[4] = 0.0;
+	Rqd[5] = 0.0;
+	Rqd[6] = t6*t2;
+	Rqd[7] = t7*t5;
+	Rqd[8] = 0.0;
+	Rqd[9] = 0.0;
+	Rqd[10] = 0.0;
+	Rqd[11] = -qd[3]*t8*p[1]*t9;
+	Rqd[12] = 0.0;
+	Rqd[13] = 0.0;
+	Rqd[14] = -qd[2]*t8*p[1]*t9;
+	Rqd[15] = 0.0;
+}
+
+static void biped_foot_tmt_jac_u(const double *q, const double *qd, const double *p,
+        const double *u, double *Ru)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)u;
+	Ru[0] = 0.0;
+	Ru[1] = 0.0;
+	Ru[2] = 0.0;
+	Ru[3] = 0.0;
+	Ru[4] = -1.0;
+	Ru[5] = 0.0;
+	Ru[6] = 0.0;
+	Ru[7] = -1.0;
+}
+
+void biped_foot_tmt_jacobians(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	if (Rq)
+		biped_foot_tmt_jac_q(q, qd, qdd, p, u, Rq);
+	if (Rqd)
+		biped_foot_tmt_jac_qd(q, qd, p, u, Rqd);
+	if (Ru)
+		biped_foot_tmt_jac_u(q, qd, p, u, Ru);
+}

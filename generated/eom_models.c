@@ -31,6 +31,18 @@ static void biped_tmt_rt(const double *q, const double *qd, const double *p,
 	biped_tmt_forces(u[BIPED_NU], q, qd, p, u, F);
 }
 
+static void biped_lagrange_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	biped_lagrange_jacobians(u[BIPED_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static void biped_tmt_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	biped_tmt_jacobians(u[BIPED_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
 static void biped_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -40,6 +52,8 @@ static void biped_power_rt(const double *q, const double *qd, const double *p,
 #define biped_lagrange_rt biped_lagrange_forces
 #define biped_tmt_rt biped_tmt_forces
 #define biped_power_rt biped_power
+#define biped_lagrange_jrt biped_lagrange_jacobians
+#define biped_tmt_jrt biped_tmt_jacobians
 #endif
 
 static const RtModel biped_model = {
@@ -48,8 +62,8 @@ static const RtModel biped_model = {
 	biped_q_names, biped_p_names, biped_u_names,
 	biped_q_init, biped_p_defaults, biped_u_defaults,
 	{
-		{"lagrange", biped_lagrange_mass, biped_lagrange_rt},
-		{"tmt", biped_tmt_mass, biped_tmt_rt},
+		{"lagrange", biped_lagrange_mass, biped_lagrange_rt, biped_lagrange_jrt},
+		{"tmt", biped_tmt_mass, biped_tmt_rt, biped_tmt_jrt},
 	},
 	biped_energy,
 	BIPED_NBODIES,
@@ -96,6 +110,18 @@ static void biped_foot_tmt_rt(const double *q, const double *qd, const double *p
 	biped_foot_tmt_forces(u[BIPED_FOOT_NU], q, qd, p, u, F);
 }
 
+static void biped_foot_lagrange_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	biped_foot_lagrange_jacobians(u[BIPED_FOOT_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static void biped_foot_tmt_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	biped_foot_tmt_jacobians(u[BIPED_FOOT_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
 static void biped_foot_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -105,6 +131,8 @@ static void biped_foot_power_rt(const double *q, const double *qd, const double 
 #define biped_foot_lagrange_rt biped_foot_lagrange_forces
 #define biped_foot_tmt_rt biped_foot_tmt_forces
 #define biped_foot_power_rt biped_foot_power
+#define biped_foot_lagrange_jrt biped_foot_lagrange_jacobians
+#define biped_foot_tmt_jrt biped_foot_tmt_jacobians
 #endif
 
 static const RtModel biped_foot_model = {
@@ -113,8 +141,8 @@ static const RtModel biped_foot_model = {
 	biped_foot_q_names, biped_foot_p_names, biped_foot_u_names,
 	biped_foot_q_init, biped_foot_p_defaults, biped_foot_u_defaults,
 	{
-		{"lagrange", biped_foot_lagrange_mass, biped_foot_lagrange_rt},
-		{"tmt", biped_foot_tmt_mass, biped_foot_tmt_rt},
+		{"lagrange", biped_foot_lagrange_mass, biped_foot_lagrange_rt, biped_foot_lagrange_jrt},
+		{"tmt", biped_foot_tmt_mass, biped_foot_tmt_rt, biped_foot_tmt_jrt},
 	},
 	biped_foot_energy,
 	BIPED_FOOT_NBODIES,
@@ -161,6 +189,18 @@ static void cartpole_tmt_rt(const double *q, const double *qd, const double *p,
 	cartpole_tmt_forces(u[CARTPOLE_NU], q, qd, p, u, F);
 }
 
+static void cartpole_lagrange_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	cartpole_lagrange_jacobians(u[CARTPOLE_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static void cartpole_tmt_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	cartpole_tmt_jacobians(u[CARTPOLE_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
 static void cartpole_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -170,6 +210,8 @@ static void cartpole_power_rt(const double *q, const double *qd, const double *p
 #define cartpole_lagrange_rt cartpole_lagrange_forces
 #define cartpole_tmt_rt cartpole_tmt_forces
 #define cartpole_power_rt cartpole_power
+#define cartpole_lagrange_jrt cartpole_lagrange_jacobians
+#define cartpole_tmt_jrt cartpole_tmt_jacobians
 #endif
 
 static const RtModel cartpole_model = {
@@ -178,8 +220,8 @@ static const RtModel cartpole_model = {
 	cartpole_q_names, cartpole_p_names, cartpole_u_names,
 	cartpole_q_init, cartpole_p_defaults, cartpole_u_defaults,
 	{
-		{"lagrange", cartpole_lagrange_mass, cartpole_lagrange_rt},
-		{"tmt", cartpole_tmt_mass, cartpole_tmt_rt},
+		{"lagrange", cartpole_lagrange_mass, cartpole_lagrange_rt, cartpole_lagrange_jrt},
+		{"tmt", cartpole_tmt_mass, cartpole_tmt_rt, cartpole_tmt_jrt},
 	},
 	cartpole_energy,
 	CARTPOLE_NBODIES,
@@ -226,6 +268,18 @@ static void chain4_tmt_rt(const double *q, const double *qd, const double *p,
 	chain4_tmt_forces(u[CHAIN4_NU], q, qd, p, u, F);
 }
 
+static void chain4_lagrange_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	chain4_lagrange_jacobians(u[CHAIN4_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static void chain4_tmt_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	chain4_tmt_jacobians(u[CHAIN4_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
 static void chain4_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -235,6 +289,8 @@ static void chain4_power_rt(const double *q, const double *qd, const double *p,
 #define chain4_lagrange_rt chain4_lagrange_forces
 #define chain4_tmt_rt chain4_tmt_forces
 #define chain4_power_rt chain4_power
+#define chain4_lagrange_jrt chain4_lagrange_jacobians
+#define chain4_tmt_jrt chain4_tmt_jacobians
 #endif
 
 static const RtModel chain4_model = {
@@ -243,8 +299,8 @@ static const RtModel chain4_model = {
 	chain4_q_names, chain4_p_names, chain4_u_names,
 	chain4_q_init, chain4_p_defaults, chain4_u_defaults,
 	{
-		{"lagrange", chain4_lagrange_mass, chain4_lagrange_rt},
-		{"tmt", chain4_tmt_mass, chain4_tmt_rt},
+		{"lagrange", chain4_lagrange_mass, chain4_lagrange_rt, chain4_lagrange_jrt},
+		{"tmt", chain4_tmt_mass, chain4_tmt_rt, chain4_tmt_jrt},
 	},
 	chain4_energy,
 	CHAIN4_NBODIES,
@@ -291,6 +347,18 @@ static void fourbar_tmt_rt(const double *q, const double *qd, const double *p,
 	fourbar_tmt_forces(u[FOURBAR_NU], q, qd, p, u, F);
 }
 
+static void fourbar_lagrange_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	fourbar_lagrange_jacobians(u[FOURBAR_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static void fourbar_tmt_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	fourbar_tmt_jacobians(u[FOURBAR_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
 static void fourbar_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -300,6 +368,8 @@ static void fourbar_power_rt(const double *q, const double *qd, const double *p,
 #define fourbar_lagrange_rt fourbar_lagrange_forces
 #define fourbar_tmt_rt fourbar_tmt_forces
 #define fourbar_power_rt fourbar_power
+#define fourbar_lagrange_jrt fourbar_lagrange_jacobians
+#define fourbar_tmt_jrt fourbar_tmt_jacobians
 #endif
 
 static const RtModel fourbar_model = {
@@ -308,8 +378,8 @@ static const RtModel fourbar_model = {
 	fourbar_q_names, fourbar_p_names, fourbar_u_names,
 	fourbar_q_init, fourbar_p_defaults, fourbar_u_defaults,
 	{
-		{"lagrange", fourbar_lagrange_mass, fourbar_lagrange_rt},
-		{"tmt", fourbar_tmt_mass, fourbar_tmt_rt},
+		{"lagrange", fourbar_lagrange_mass, fourbar_lagrange_rt, fourbar_lagrange_jrt},
+		{"tmt", fourbar_tmt_mass, fourbar_tmt_rt, fourbar_tmt_jrt},
 	},
 	fourbar_energy,
 	FOURBAR_NBODIES,
@@ -356,6 +426,18 @@ static void pendulum_tmt_rt(const double *q, const double *qd, const double *p,
 	pendulum_tmt_forces(u[PENDULUM_NU], q, qd, p, u, F);
 }
 
+static void pendulum_lagrange_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	pendulum_lagrange_jacobians(u[PENDULUM_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static void pendulum_tmt_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	pendulum_tmt_jacobians(u[PENDULUM_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
 static void pendulum_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -365,6 +447,8 @@ static void pendulum_power_rt(const double *q, const double *qd, const double *p
 #define pendulum_lagrange_rt pendulum_lagrange_forces
 #define pendulum_tmt_rt pendulum_tmt_forces
 #define pendulum_power_rt pendulum_power
+#define pendulum_lagrange_jrt pendulum_lagrange_jacobians
+#define pendulum_tmt_jrt pendulum_tmt_jacobians
 #endif
 
 static const RtModel pendulum_model = {
@@ -373,8 +457,8 @@ static const RtModel pendulum_model = {
 	pendulum_q_names, pendulum_p_names, pendulum_u_names,
 	pendulum_q_init, pendulum_p_defaults, pendulum_u_defaults,
 	{
-		{"lagrange", pendulum_lagrange_mass, pendulum_lagrange_rt},
-		{"tmt", pendulum_tmt_mass, pendulum_tmt_rt},
+		{"lagrange", pendulum_lagrange_mass, pendulum_lagrange_rt, pendulum_lagrange_jrt},
+		{"tmt", pendulum_tmt_mass, pendulum_tmt_rt, pendulum_tmt_jrt},
 	},
 	pendulum_energy,
 	PENDULUM_NBODIES,
@@ -421,6 +505,18 @@ static void slider_crank_tmt_rt(const double *q, const double *qd, const double 
 	slider_crank_tmt_forces(u[SLIDER_CRANK_NU], q, qd, p, u, F);
 }
 
+static void slider_crank_lagrange_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	slider_crank_lagrange_jacobians(u[SLIDER_CRANK_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static void slider_crank_tmt_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	slider_crank_tmt_jacobians(u[SLIDER_CRANK_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
 static void slider_crank_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -430,6 +526,8 @@ static void slider_crank_power_rt(const double *q, const double *qd, const doubl
 #define slider_crank_lagrange_rt slider_crank_lagrange_forces
 #define slider_crank_tmt_rt slider_crank_tmt_forces
 #define slider_crank_power_rt slider_crank_power
+#define slider_crank_lagrange_jrt slider_crank_lagrange_jacobians
+#define slider_crank_tmt_jrt slider_crank_tmt_jacobians
 #endif
 
 static const RtModel slider_crank_model = {
@@ -438,8 +536,8 @@ static const RtModel slider_crank_model = {
 	slider_crank_q_names, slider_crank_p_names, slider_crank_u_names,
 	slider_crank_q_init, slider_crank_p_defaults, slider_crank_u_defaults,
 	{
-		{"lagrange", slider_crank_lagrange_mass, slider_crank_lagrange_rt},
-		{"tmt", slider_crank_tmt_mass, slider_crank_tmt_rt},
+		{"lagrange", slider_crank_lagrange_mass, slider_crank_lagrange_rt, slider_crank_lagrange_jrt},
+		{"tmt", slider_crank_tmt_mass, slider_crank_tmt_rt, slider_crank_tmt_jrt},
 	},
 	slider_crank_energy,
 	SLIDER_CRANK_NBODIES,

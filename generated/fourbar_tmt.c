@@ -94,3 +94,69 @@ int fourbar_tmt_accel(const double *q, const double *qd, const double *p,
 	qdd[2] = x2;
 	return 0;
 }
+
+/* dR/dq: 9 additions, 46 multiplications, 0 divisions, 5 function calls; dR/dqd: 1 additions, 8 multiplications, 0 divisions, 1 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+static void fourbar_tmt_jac_q(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq)
+{
+	(void)u;
+	const double t0 = sin(q[0]);
+	const double t1 = cos(q[0]);
+	const double t2 = sin(q[1]);
+	const double t3 = cos(q[1]);
+	const double t4 = sin(q[2]);
+	const double t5 = p[0]*p[1]*p[5]*qdd[1];
+	const double t6 = t0*t3 - t1*t2;
+	const double t7 = qd[1]*qd[1]*p[0]*p[1]*p[5];
+	const double t8 = t1*t3 + t0*t2;
+	const double t9 = p[0]*p[1]*p[5]*qdd[0];
+	const double t10 = qd[0]*qd[0]*p[0]*p[1]*p[5];
+	Rq[0] = p[0]*p[7]*(-0.5*p[4] - p[5])*t0 - 0.5*t5*t6 + 0.5*t7*t8;
+	Rq[1] = 0.5*t5*t6 - 0.5*t7*t8;
+	Rq[2] = 0.0;
+	Rq[3] = -0.5*t9*t6 - 0.5*t10*t8;
+	Rq[4] = -0.5*p[1]*p[5]*p[7]*t2 + 0.5*t9*t6 + 0.5*t10*t8;
+	Rq[5] = 0.0;
+	Rq[6] = 0.0;
+	Rq[7] = 0.0;
+	Rq[8] = -0.5*p[2]*p[6]*p[7]*t4;
+}
+
+static void fourbar_tmt_jac_qd(const double *q, const double *qd, const double *p,
+        const double *u, double *Rqd)
+{
+	(void)u;
+	const double t0 = sin(q[0] - q[1]);
+	Rqd[0] = 0.0;
+	Rqd[1] = qd[1]*p[0]*p[1]*p[5]*t0;
+	Rqd[2] = 0.0;
+	Rqd[3] = -qd[0]*p[0]*p[1]*p[5]*t0;
+	Rqd[4] = 0.0;
+	Rqd[5] = 0.0;
+	Rqd[6] = 0.0;
+	Rqd[7] = 0.0;
+	Rqd[8] = 0.0;
+}
+
+static void fourbar_tmt_jac_u(const double *q, const double *qd, const double *p,
+        const double *u, double *Ru)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)u;
+	Ru[0] = -1.0;
+	Ru[1] = 0.0;
+	Ru[2] = 0.0;
+}
+
+void fourbar_tmt_jacobians(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	if (Rq)
+		fourbar_tmt_jac_q(q, qd, qdd, p, u, Rq);
+	if (Rqd)
+		fourbar_tmt_jac_qd(q, qd, p, u, Rqd);
+	if (Ru)
+		fourbar_tmt_jac_u(q, qd, p, u, Ru);
+}

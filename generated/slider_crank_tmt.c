@@ -92,3 +92,68 @@ int slider_crank_tmt_accel(const double *q, const double *qd, const double *p,
 	qdd[2] = x2;
 	return 0;
 }
+
+/* dR/dq: 9 additions, 42 multiplications, 0 divisions, 4 function calls; dR/dqd: 1 additions, 8 multiplications, 0 divisions, 1 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+static void slider_crank_tmt_jac_q(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq)
+{
+	(void)u;
+	const double t0 = sin(q[0]);
+	const double t1 = cos(q[0]);
+	const double t2 = sin(q[1]);
+	const double t3 = cos(q[1]);
+	const double t4 = p[0]*p[1]*p[3]*qdd[1];
+	const double t5 = t0*t3 - t1*t2;
+	const double t6 = qd[1]*qd[1]*p[0]*p[1]*p[3];
+	const double t7 = t1*t3 + t0*t2;
+	const double t8 = p[0]*p[1]*p[3]*qdd[0];
+	const double t9 = qd[0]*qd[0]*p[0]*p[1]*p[3];
+	Rq[0] = p[0]*p[5]*(-0.5*p[2] - p[3])*t0 - 0.5*t4*t5 + 0.5*t6*t7;
+	Rq[1] = 0.5*t4*t5 - 0.5*t6*t7;
+	Rq[2] = 0.0;
+	Rq[3] = -0.5*t8*t5 - 0.5*t9*t7;
+	Rq[4] = -0.5*p[1]*p[3]*p[5]*t2 + 0.5*t8*t5 + 0.5*t9*t7;
+	Rq[5] = 0.0;
+	Rq[6] = 0.0;
+	Rq[7] = 0.0;
+	Rq[8] = 0.0;
+}
+
+static void slider_crank_tmt_jac_qd(const double *q, const double *qd, const double *p,
+        const double *u, double *Rqd)
+{
+	(void)u;
+	const double t0 = sin(q[0] - q[1]);
+	Rqd[0] = 0.0;
+	Rqd[1] = qd[1]*p[0]*p[1]*p[3]*t0;
+	Rqd[2] = 0.0;
+	Rqd[3] = -qd[0]*p[0]*p[1]*p[3]*t0;
+	Rqd[4] = 0.0;
+	Rqd[5] = 0.0;
+	Rqd[6] = 0.0;
+	Rqd[7] = 0.0;
+	Rqd[8] = p[6];
+}
+
+static void slider_crank_tmt_jac_u(const double *q, const double *qd, const double *p,
+        const double *u, double *Ru)
+{
+	(void)q;
+	(void)qd;
+	(void)p;
+	(void)u;
+	Ru[0] = -1.0;
+	Ru[1] = 0.0;
+	Ru[2] = 0.0;
+}
+
+void slider_crank_tmt_jacobians(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	if (Rq)
+		slider_crank_tmt_jac_q(q, qd, qdd, p, u, Rq);
+	if (Rqd)
+		slider_crank_tmt_jac_qd(q, qd, p, u, Rqd);
+	if (Ru)
+		slider_crank_tmt_jac_u(q, qd, p, u, Ru);
+}

@@ -19,9 +19,15 @@
 #ifndef EOM_H
 #define EOM_H
 
+#include <stdio.h>
+
 typedef void (*RtMassFn)(const double *q, const double *p, double *M);
 typedef void (*RtForcesFn)(const double *q, const double *qd, const double *p, const double *u,
                            double *F);
+/* R = M(q) qdd - F: Rq, Rqd (nq*nq) and Ru (nq*nu), row-major; any output may be NULL. */
+typedef void (*RtJacobiansFn)(const double *q, const double *qd, const double *qdd,
+                              const double *p, const double *u, double *Rq, double *Rqd,
+                              double *Ru);
 typedef void (*RtEnergyFn)(const double *q, const double *qd, const double *p, double *TV);
 typedef void (*RtPositionsFn)(const double *q, const double *p, double *xy);
 typedef void (*RtPowerFn)(const double *q, const double *qd, const double *p, const double *u, double *P);
@@ -39,6 +45,7 @@ typedef struct {
 	const char *name;
 	RtMassFn mass;
 	RtForcesFn forces;
+	RtJacobiansFn jacobians;    /* NULL: none (CVODE then takes difference quotients) */
 } RtMethod;
 
 typedef struct {
@@ -98,6 +105,7 @@ typedef struct {
 	 * and x = (q, qd); 0, or -1 when they cannot be.  NULL: u as given. */
 	int (*input)(void *ctx, double t, const double *x, double *u);
 	void *input_ctx;
+	int jac_fd;             /* CVODE: difference quotients even when the model has Jacobians */
 } RtOptions;
 
 typedef struct {
@@ -105,6 +113,7 @@ typedef struct {
 		nonlin_fails;
 	double last_step;
 	int order;
+	int analytic_jac;       /* CVODE: the Jacobian was the model's (no rhs for difference quotients) */
 } RtStats;
 
 typedef struct RtSim RtSim;
@@ -161,6 +170,39 @@ int rt_rhs(RtSim *sim, double t, const double *x, double *xdot);
 
 /* sim->error = msg, the method, the time and every coordinate and velocity by name. */
 void rt_describe_state(RtSim *sim, double t, const double *x, const char *msg);
+
+/* ---- linear.c: linearization, controllability, LQR (LAPACK) ---- */
+
+/* The state is an equilibrium when every |xdot_i| (qd and qdd) is at most this. */
+#define RT_EQUILIBRIUM_TOL 1e-9
+
+typedef struct {
+	int n, nu;              /* n = 2 nq: x = (q, qd) */
+	double *A, *B;          /* n*n and n*nu, row-major: xdot ~ A dx + B du */
+	double *wr, *wi;        /* the eigenvalues of A (dgeev) */
+	double *xdot;           /* f(x, u) at the point */
+	double xdot_max;
+	int equilibrium;
+	int ctrb_rank;          /* of [B, AB, ..., A^(n-1) B]: singular values above ctrb_tol */
+	double ctrb_tol;        /* max(n, n nu) * largest singular value * DBL_EPSILON */
+	int have_lqr, cl_stable;
+	double *K;              /* nu*n, row-major: u = -K x (rt_lqr) */
+	double *cl_wr, *cl_wi;  /* eigenvalues of A - B K */
+	void *mem;
+	char error[256];
+} RtLinear;
+
+/* A, B, eigenvalues, equilibrium and controllability at (q, qd, u).  0, or -1 with L->error;
+ * rt_linear_free either way. */
+int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, const double *u,
+                 const double *q, const double *qd);
+/* K from the continuous algebraic Riccati equation with Q = diag(Qd) (n), R = diag(Rd) (nu). */
+int rt_lqr(RtLinear *L, const double *Qd, const double *Rd);
+void rt_linear_free(RtLinear *L);
+void rt_linear_print(FILE *f, const RtModel *m, int method, const RtLinear *L);
+/* {"model", "method", "q", "qd", "u", "A", "B", "eigenvalues", "equilibrium"}: one object. */
+void rt_linear_json(FILE *f, const RtModel *m, int method, const RtLinear *L, const double *q,
+                    const double *qd, const double *u);
 
 /* ---- the integrators: rk4.c, cvode.c (a stand-in without SUNDIALS) ---- */
 

@@ -188,7 +188,7 @@ done
 for m in models/*.model; do
 	n=$(basename "$m" .model)
 	R=""
-	for f in lagrange_mass lagrange_forces lagrange_dynamics lagrange_accel tmt_mass tmt_forces tmt_dynamics tmt_accel; do R="$R -D${n}_$f=f_${n}_$f"; done
+	for f in lagrange_mass lagrange_forces lagrange_dynamics lagrange_accel lagrange_jacobians tmt_mass tmt_forces tmt_dynamics tmt_accel tmt_jacobians; do R="$R -D${n}_$f=f_${n}_$f"; done
 	if $CC $CFLAGS $R -c "$T/float/${n}_lagrange.c" -o "$T/f_${n}_l.o" &&
 		$CC $CFLAGS $R -c "$T/float/${n}_tmt.c" -o "$T/f_${n}_t.o" &&
 		$CC $CFLAGS -DMODEL="$n" -DMODEL_UPPER="$(upper "$n")" -DMODEL_STR="\"$n\"" \
@@ -363,6 +363,18 @@ else
 	result 1 constrained-build "$(head -n 5 "$T/cons.log")"
 fi
 
+# ---- linearization, LQR and CVODE's Jacobian: eomsim --linearize --json, tests/linear_check.c ----
+if "$B/eomsim" cartpole --linearize --q0 0,3.141592653589793 --method lagrange \
+		--json "$T/cartpole_lin.json" >"$T/linear.log" 2>&1 &&
+	"$B/eomsim" pendulum --linearize --q0 0 --method tmt --json "$T/pendulum_lin.json" \
+		>>"$T/linear.log" 2>&1 &&
+	$CC $CFLAGS -Iruntime tests/linear_check.c "$B/libeomrt.a" ${RT_LIBS:-} -lm \
+		-o "$T/bin/linear_check" 2>>"$T/linear.log"; then
+	cases linear "$T/bin/linear_check" "$T/cartpole_lin.json" "$T/pendulum_lin.json"
+else
+	result 1 linear-build "$(tail -n 5 "$T/linear.log")"
+fi
+
 # ---- RK4 alone, in a build without SUNDIALS: no CVODE symbol, the same trajectory as CVODE's ----
 if make -s B="$T/nosun" SUNDIALS=0 "$T/nosun/eomsim" >"$T/nosun.log" 2>&1; then
 	! nm "$T/nosun/eomsim" | grep -q CVode &&
@@ -375,10 +387,26 @@ else
 	result 1 rk4-without-sundials "$(tail -n 5 "$T/nosun.log")"
 fi
 
+# ---- the Jacobians of every model against difference quotients: tests/jacobian_check.c ----
+for m in models/*.model tests/models/*.model; do
+	n=$(basename "$m" .model)
+	fl=""
+	[ -f "$T/f_${n}_l.o" ] && [ -f "$T/f_${n}_t.o" ] && fl="-DWITH_FLOAT $T/f_${n}_l.o $T/f_${n}_t.o"
+	# shellcheck disable=SC2086
+	if $CC $CFLAGS -DMODEL="$n" -DMODEL_UPPER="$(upper "$n")" -DMODEL_STR="\"$n\"" \
+		-include "$T/gen/${n}_lagrange.h" -include "$T/gen/${n}_tmt.h" tests/jacobian_check.c \
+		"$T/gen/${n}_lagrange.c" "$T/gen/${n}_tmt.c" $fl -lm -o "$T/bin/jacobian_$n" \
+		2>"$T/$n.jacobian.log"; then
+		cases "jacobians-$n" "$T/bin/jacobian_$n" 50
+	else
+		result 1 "jacobians-$n" "$(head -n 5 "$T/$n.jacobian.log")"
+	fi
+done
+
 # ---- baked parameters: the same values as the full model (the headers: tests/cli/gen_bake_headers.t) ----
 mkdir -p "$T/baked"
 R=""
-for f in lagrange_mass lagrange_forces lagrange_dynamics lagrange_accel tmt_mass tmt_forces tmt_dynamics tmt_accel; do R="$R -Dbiped_$f=baked_biped_$f"; done
+for f in lagrange_mass lagrange_forces lagrange_dynamics lagrange_accel lagrange_jacobians tmt_mass tmt_forces tmt_dynamics tmt_accel tmt_jacobians; do R="$R -Dbiped_$f=baked_biped_$f"; done
 if "$B/eomgen" models/biped.model --bake l=1,m=5 -o "$T/baked" >"$T/baked.log" 2>&1 &&
 	$CC $CFLAGS $R -c "$T/baked/biped_lagrange.c" -o "$T/baked/l.o" 2>>"$T/baked.log" &&
 	$CC $CFLAGS $R -c "$T/baked/biped_tmt.c" -o "$T/baked/t.o" 2>>"$T/baked.log" &&
