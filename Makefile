@@ -113,7 +113,25 @@ $(B)/sundials.ok:
 	fi
 	@touch $@
 
-$(B)/rt/%.o: runtime/%.c runtime/eom.h $(RT_NEED)
+# LAPACK (the linearization's eigenvalues and the LQR gain), installed the same way.
+$(B)/lapack.ok:
+	@mkdir -p $(B)
+	@if ! printf 'int main(void) { return 0; }\n' | $(CC) -x c - -llapack -o $(B)/lapack.probe 2>/dev/null; then \
+		echo "LAPACK not found: installing liblapack-dev"; \
+		if [ "$$(id -u)" = 0 ]; then \
+			DEBIAN_FRONTEND=noninteractive apt-get update -qq && \
+			DEBIAN_FRONTEND=noninteractive apt-get install -y -qq liblapack-dev; \
+		elif command -v sudo >/dev/null 2>&1 && sudo -n true 2>/dev/null; then \
+			sudo DEBIAN_FRONTEND=noninteractive apt-get install -y -qq liblapack-dev; \
+		else \
+			echo "Run: sudo apt-get install liblapack-dev"; \
+			exit 1; \
+		fi; \
+	fi
+	@rm -f $(B)/lapack.probe
+	@touch $@
+
+$(B)/rt/%.o: runtime/%.c runtime/eom.h $(RT_NEED) $(B)/lapack.ok
 	@mkdir -p $(dir $@)
 	$(CC) $(RT_CFLAGS) -DEOMRT_INCLUDE='"$(CURDIR)/runtime"' -c $< -o $@
 
