@@ -122,6 +122,36 @@ done
 echo "  verdict: SymPy's mass+forcing over dynamics, over mass+forces, SymPy's accel over accel"
 
 echo
+echo "CVODE with and without the analytic Jacobian (eomsim --jacobian analytic|fd, lagrange;"
+echo "chains 10 s from 0.5 rad at rtol 1e-10, atol 1e-12; the stiff spring pendulum (k = 1e6) 100 s at"
+echo "rtol 1e-6, atol 1e-8;"
+echo "rhs: CVODE's own plus those of its difference quotients; time: user CPU of the whole run)"
+printf '  %-14s %-5s %-9s %8s %6s %9s %8s\n' model lmm jacobian steps jacs rhs "time s"
+sh tests/chain_model.sh 30 >"$D/chain30.model"   # the largest chain within CSE_MAX_BYTES here
+for f in "$D/chain20.model" "$D/chain30.model" "$D/chain50.model" tests/models/stiff_spring.model; do
+	n=$(basename "$f" .model)
+	nq=$(sed -n 's/^coordinates //p' "$f" | wc -w)
+	# the chains from every link at 0.5 rad; the stiff model from its own state, for 100 s
+	tol="--rtol 1e-10 --atol 1e-12 --t-end 10 --q0 $(awk -v n="$nq" 'BEGIN { for (i = 1; i <= n; i++) printf "%s0.5", (i > 1 ? "," : "") }')"
+	[ "$n" = stiff_spring ] && tol="--rtol 1e-6 --atol 1e-8 --t-end 100"
+	if ! "$B/eomsim" "$f" --t-end 0.01 --quiet >"$D/jac.log" 2>&1; then   # compiled into the cache
+		printf '  %-14s skipped: %s\n' "$n" "$(head -n 1 "$D/jac.log")"
+		continue
+	fi
+	for lmm in adams bdf; do
+		for jac in analytic fd; do
+			# shellcheck disable=SC2086
+			/usr/bin/time -f '%U' -o "$D/jac.time" "$B/eomsim" "$f" --method lagrange \
+				--lmm $lmm --jacobian $jac $tol >"$D/jac.out" 2>&1 || { echo "  $n $lmm $jac failed"; continue; }
+			awk -v n="$n" -v l="$lmm" -v j="$jac" -v t="$(cat "$D/jac.time")" '/^CVODE statistics/ {
+				steps = $4; rhs = $6; jacs = $9; lin = 0
+				if (match($0, /\(([0-9]+) rhs for them\)/)) { s = substr($0, RSTART + 1); split(s, a, " "); lin = a[1] }
+				printf "  %-14s %-5s %-9s %8d %6d %9d %8.2f\n", n, l, j, steps, jacs, rhs + lin, t }' "$D/jac.out"
+		done
+	done
+done
+
+echo
 echo "firmware loop (runtime/firmware/fw_step.c with the biped) for a Cortex-M4, -O2"
 if command -v arm-none-eabi-gcc >/dev/null 2>&1; then
 	M4="-mcpu=cortex-m4 -mthumb -mfloat-abi=hard -mfpu=fpv4-sp-d16"
