@@ -1,7 +1,8 @@
 /*
  * emit.c: the generated files, through the templates.
  *
- * Requires: a Model, its two canonical Eoms and its canonical energy.  Produces:
+ * Requires: a Model, its two canonical Eoms and its canonical energy; jacobian.c for the
+ * Jacobians, derived here after M and F are emitted, on copies of the Eoms.  Produces:
  * NAME_lagrange.{h,c}, NAME_tmt.{h,c} and NAME_model.{h,c} in the output folder, written to
  * temporary files and renamed into place only once all of them are complete; and the registry of
  * models for the runtime.  Every {{KEY}} of a template is filled here, in one table; no

@@ -2,7 +2,8 @@
  * pipeline.c: the one owner of the engine's lifetime and of the sequence of phases.
  *
  * Requires: options (PipeOpts).  Produces: read -> derive (Lagrange, TMT) -> canonical form ->
- * cross-check -> energy -> emission or scheduling, in that order, as one call; the eomgen
+ * cross-check (with check_only: and the Jacobians' cross-check) -> energy -> emission (the
+ * Jacobians derived after M and F are emitted) or scheduling, in that order, as one call; the eomgen
  * command, the fuzz harness and the tests all run a model through it.  Every phase below it is
  * reset from here (no phase resets another): after an error, pipeline_run frees the engine and
  * the scratch arena and returns the error's status; after success the engine stays alive for

@@ -5,7 +5,8 @@
  * Produces: the model descriptor (sizes, names, defaults, the generated functions of both
  *   methods and of the energy; generated/eom_models.c lists every model of models/), the
  *   right-hand side and its linear algebra (rhs.c), the integrator interface RtIntegratorOps
- *   with its two peers (rk4.c, cvode.c), and the simulation driver (sim.c).
+ *   with its two peers (rk4.c, cvode.c), the simulation driver (sim.c), and the linearization
+ *   with LAPACK (linear.c: A, B, eigenvalues, controllability, LQR; beside sim.c, on rhs.c).
  *
  * The layers, each calling only those below it:
  *   sim.c              models by name; init/advance/free of a simulation through an RtIntegratorOps

@@ -7,7 +7,9 @@
  * Produces: the run's table on stdout (nothing but errors under --quiet); on request the CSV of every method, the plot and the
  *   strip, all written as one output set: temporaries beside their targets, moved into place
  *   together once everything succeeded (after a failed integration, the CSVs alone, saying they
- *   are incomplete).  Bad options exit with status 2, failures with 1, every error on one line
+ *   are incomplete).  With --linearize, no simulation: linear.c's A, B, eigenvalues,
+ *   controllability and LQR gain on stdout, --json FILE through the output set.  Bad options
+ *   exit with status 2, failures with 1, every error on one line
  *   "eomsim: error: ...".
  * Breaks: while its files are written, SIGINT, SIGTERM and SIGHUP remove the temporaries
  *   before they end the process (outset.c).

@@ -259,7 +259,7 @@ static void row(FILE *f, const double *v, int n, const char *open, const char *s
 {
 	fputs(open, f);
 	for (int j = 0; j < n; j++)
-		fprintf(f, "%s%.17g", j ? sep : "", v[j]);
+		fprintf(f, "%s%.17g", j ? sep : "", v[j] + 0.0);   /* + 0.0: no "-0" */
 	fputs(close, f);
 }
 
@@ -267,9 +267,9 @@ static void eig_text(FILE *f, const double *wr, const double *wi, int n)
 {
 	for (int i = 0; i < n; i++) {
 		if (wi[i] == 0)
-			fprintf(f, "  %.17g\n", wr[i]);
+			fprintf(f, "  %.17g\n", wr[i] + 0.0);
 		else
-			fprintf(f, "  %.17g %c %.17gi\n", wr[i], wi[i] < 0 ? '-' : '+', fabs(wi[i]));
+			fprintf(f, "  %.17g %c %.17gi\n", wr[i] + 0.0, wi[i] < 0 ? '-' : '+', fabs(wi[i]));
 	}
 }
 
@@ -328,6 +328,6 @@ void rt_linear_json(FILE *f, const RtModel *m, int method, const RtLinear *L, co
 		row(f, L->B + i * nu, nu, i ? ", [" : "[", ", ", "]");
 	fputs("],\n \"eigenvalues\": [", f);
 	for (int i = 0; i < n; i++)
-		fprintf(f, "%s[%.17g, %.17g]", i ? ", " : "", L->wr[i], L->wi[i]);
+		fprintf(f, "%s[%.17g, %.17g]", i ? ", " : "", L->wr[i] + 0.0, L->wi[i] + 0.0);
 	fprintf(f, "],\n \"equilibrium\": %s}\n", L->equilibrium ? "true" : "false");
 }
