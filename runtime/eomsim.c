@@ -8,7 +8,9 @@
  *   every method, the plot, the strip, the animation and their scripts (plot.c), all written as
  *   one output set: temporaries beside their targets, moved into place together once
  *   everything succeeded (after a failed integration, the CSVs alone, saying they are
- *   incomplete).  Bad options exit with status 2, failures with 1, every error on one line
+ *   incomplete).  With --linearize, no simulation: linear.c's A, B, eigenvalues,
+ *   controllability and LQR gain on stdout, --json FILE through the output set.  Bad options
+ *   exit with status 2, failures with 1, every error on one line
  *   "eomsim: error: ...".
  * Breaks: while its files are written, SIGINT, SIGTERM and SIGHUP remove the temporaries
  *   before they end the process (outset.c).
