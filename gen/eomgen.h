@@ -431,9 +431,11 @@ typedef struct {
  * the output of deep expressions (a Horner chain of 130 powers: a temporary every 8 levels).
  * CSE_MAX_BYTES: C per function.  Compile time grows faster than the size: at 250 KB, gcc -O2
  * takes 10 s and clang -O2 19 s for one long sum of power products, 1 MB takes them 47 s and
- * 132 s, and 105 KB of ordinary statements (a 30-link chain) takes gcc 8 s. */
+ * 132 s, and 105 KB of ordinary statements (a 30-link chain) takes gcc 8 s.  1 MiB keeps a
+ * 50-link chain (its largest function, dR/dq, is 465 KB) and refuses what no compiler finishes
+ * in minutes (the 20 MB of a product of 10 sums of powers). */
 #define CSE_MAX_NESTING 32
-#define CSE_MAX_BYTES 262144
+#define CSE_MAX_BYTES 1048576
 
 /* Flat C statements computing out[i] = roots[i]; the body of the generated function fname
  * (named in the size limit's error).  cse_emit names it by its output array. */

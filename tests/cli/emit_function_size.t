@@ -2,7 +2,7 @@
 # limit on a generated function, before anything is written
 # run: mkdir -p $W/out && $EOMGEN $CASE -o $W/out
 # status: 1
-# stderr-first: eomgen: error: the generated function big_lagrange_mass exceeds the limit of 262144 bytes of C per function (CSE_MAX_BYTES)
+# stderr-first: eomgen: error: the generated function big_lagrange_mass exceeds the limit of 1048576 bytes of C per function (CSE_MAX_BYTES)
 # then: [ -z "$(ls -A $W/out)" ]
 model big
 coordinates q
