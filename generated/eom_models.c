@@ -43,6 +43,18 @@ static void biped_tmt_jrt(const double *q, const double *qd, const double *qdd,
 	biped_tmt_jacobians(u[BIPED_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
 }
 
+static int biped_lagrange_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return biped_lagrange_accel(u[BIPED_NU], q, qd, p, u, qdd, work);
+}
+
+static int biped_tmt_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return biped_tmt_accel(u[BIPED_NU], q, qd, p, u, qdd, work);
+}
+
 static void biped_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -53,6 +65,8 @@ static void biped_power_rt(const double *q, const double *qd, const double *p,
 #define biped_tmt_rt biped_tmt_forces
 #define biped_power_rt biped_power
 #define biped_lagrange_jrt biped_lagrange_jacobians
+#define biped_lagrange_art biped_lagrange_accel
+#define biped_tmt_art biped_tmt_accel
 #define biped_tmt_jrt biped_tmt_jacobians
 #endif
 
@@ -62,8 +76,9 @@ static const RtModel biped_model = {
 	biped_q_names, biped_p_names, biped_u_names,
 	biped_q_init, biped_p_defaults, biped_u_defaults,
 	{
-		{"lagrange", biped_lagrange_mass, biped_lagrange_rt, biped_lagrange_jrt},
-		{"tmt", biped_tmt_mass, biped_tmt_rt, biped_tmt_jrt},
+		{"lagrange", biped_lagrange_mass, biped_lagrange_rt, biped_lagrange_jrt,
+		 biped_lagrange_art},
+		{"tmt", biped_tmt_mass, biped_tmt_rt, biped_tmt_jrt, biped_tmt_art},
 	},
 	biped_energy,
 	BIPED_NBODIES,
@@ -122,6 +137,18 @@ static void biped_foot_tmt_jrt(const double *q, const double *qd, const double *
 	biped_foot_tmt_jacobians(u[BIPED_FOOT_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
 }
 
+static int biped_foot_lagrange_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return biped_foot_lagrange_accel(u[BIPED_FOOT_NU], q, qd, p, u, qdd, work);
+}
+
+static int biped_foot_tmt_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return biped_foot_tmt_accel(u[BIPED_FOOT_NU], q, qd, p, u, qdd, work);
+}
+
 static void biped_foot_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -132,6 +159,8 @@ static void biped_foot_power_rt(const double *q, const double *qd, const double 
 #define biped_foot_tmt_rt biped_foot_tmt_forces
 #define biped_foot_power_rt biped_foot_power
 #define biped_foot_lagrange_jrt biped_foot_lagrange_jacobians
+#define biped_foot_lagrange_art biped_foot_lagrange_accel
+#define biped_foot_tmt_art biped_foot_tmt_accel
 #define biped_foot_tmt_jrt biped_foot_tmt_jacobians
 #endif
 
@@ -141,8 +170,9 @@ static const RtModel biped_foot_model = {
 	biped_foot_q_names, biped_foot_p_names, biped_foot_u_names,
 	biped_foot_q_init, biped_foot_p_defaults, biped_foot_u_defaults,
 	{
-		{"lagrange", biped_foot_lagrange_mass, biped_foot_lagrange_rt, biped_foot_lagrange_jrt},
-		{"tmt", biped_foot_tmt_mass, biped_foot_tmt_rt, biped_foot_tmt_jrt},
+		{"lagrange", biped_foot_lagrange_mass, biped_foot_lagrange_rt, biped_foot_lagrange_jrt,
+		 biped_foot_lagrange_art},
+		{"tmt", biped_foot_tmt_mass, biped_foot_tmt_rt, biped_foot_tmt_jrt, biped_foot_tmt_art},
 	},
 	biped_foot_energy,
 	BIPED_FOOT_NBODIES,
@@ -201,6 +231,18 @@ static void cartpole_tmt_jrt(const double *q, const double *qd, const double *qd
 	cartpole_tmt_jacobians(u[CARTPOLE_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
 }
 
+static int cartpole_lagrange_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return cartpole_lagrange_accel(u[CARTPOLE_NU], q, qd, p, u, qdd, work);
+}
+
+static int cartpole_tmt_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return cartpole_tmt_accel(u[CARTPOLE_NU], q, qd, p, u, qdd, work);
+}
+
 static void cartpole_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -211,6 +253,8 @@ static void cartpole_power_rt(const double *q, const double *qd, const double *p
 #define cartpole_tmt_rt cartpole_tmt_forces
 #define cartpole_power_rt cartpole_power
 #define cartpole_lagrange_jrt cartpole_lagrange_jacobians
+#define cartpole_lagrange_art cartpole_lagrange_accel
+#define cartpole_tmt_art cartpole_tmt_accel
 #define cartpole_tmt_jrt cartpole_tmt_jacobians
 #endif
 
@@ -220,8 +264,9 @@ static const RtModel cartpole_model = {
 	cartpole_q_names, cartpole_p_names, cartpole_u_names,
 	cartpole_q_init, cartpole_p_defaults, cartpole_u_defaults,
 	{
-		{"lagrange", cartpole_lagrange_mass, cartpole_lagrange_rt, cartpole_lagrange_jrt},
-		{"tmt", cartpole_tmt_mass, cartpole_tmt_rt, cartpole_tmt_jrt},
+		{"lagrange", cartpole_lagrange_mass, cartpole_lagrange_rt, cartpole_lagrange_jrt,
+		 cartpole_lagrange_art},
+		{"tmt", cartpole_tmt_mass, cartpole_tmt_rt, cartpole_tmt_jrt, cartpole_tmt_art},
 	},
 	cartpole_energy,
 	CARTPOLE_NBODIES,
@@ -280,6 +325,18 @@ static void chain4_tmt_jrt(const double *q, const double *qd, const double *qdd,
 	chain4_tmt_jacobians(u[CHAIN4_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
 }
 
+static int chain4_lagrange_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return chain4_lagrange_accel(u[CHAIN4_NU], q, qd, p, u, qdd, work);
+}
+
+static int chain4_tmt_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return chain4_tmt_accel(u[CHAIN4_NU], q, qd, p, u, qdd, work);
+}
+
 static void chain4_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -290,6 +347,8 @@ static void chain4_power_rt(const double *q, const double *qd, const double *p,
 #define chain4_tmt_rt chain4_tmt_forces
 #define chain4_power_rt chain4_power
 #define chain4_lagrange_jrt chain4_lagrange_jacobians
+#define chain4_lagrange_art chain4_lagrange_accel
+#define chain4_tmt_art chain4_tmt_accel
 #define chain4_tmt_jrt chain4_tmt_jacobians
 #endif
 
@@ -299,8 +358,9 @@ static const RtModel chain4_model = {
 	chain4_q_names, chain4_p_names, chain4_u_names,
 	chain4_q_init, chain4_p_defaults, chain4_u_defaults,
 	{
-		{"lagrange", chain4_lagrange_mass, chain4_lagrange_rt, chain4_lagrange_jrt},
-		{"tmt", chain4_tmt_mass, chain4_tmt_rt, chain4_tmt_jrt},
+		{"lagrange", chain4_lagrange_mass, chain4_lagrange_rt, chain4_lagrange_jrt,
+		 chain4_lagrange_art},
+		{"tmt", chain4_tmt_mass, chain4_tmt_rt, chain4_tmt_jrt, chain4_tmt_art},
 	},
 	chain4_energy,
 	CHAIN4_NBODIES,
@@ -359,6 +419,18 @@ static void fourbar_tmt_jrt(const double *q, const double *qd, const double *qdd
 	fourbar_tmt_jacobians(u[FOURBAR_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
 }
 
+static int fourbar_lagrange_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return fourbar_lagrange_accel(u[FOURBAR_NU], q, qd, p, u, qdd, work);
+}
+
+static int fourbar_tmt_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return fourbar_tmt_accel(u[FOURBAR_NU], q, qd, p, u, qdd, work);
+}
+
 static void fourbar_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -369,6 +441,8 @@ static void fourbar_power_rt(const double *q, const double *qd, const double *p,
 #define fourbar_tmt_rt fourbar_tmt_forces
 #define fourbar_power_rt fourbar_power
 #define fourbar_lagrange_jrt fourbar_lagrange_jacobians
+#define fourbar_lagrange_art fourbar_lagrange_accel
+#define fourbar_tmt_art fourbar_tmt_accel
 #define fourbar_tmt_jrt fourbar_tmt_jacobians
 #endif
 
@@ -378,8 +452,9 @@ static const RtModel fourbar_model = {
 	fourbar_q_names, fourbar_p_names, fourbar_u_names,
 	fourbar_q_init, fourbar_p_defaults, fourbar_u_defaults,
 	{
-		{"lagrange", fourbar_lagrange_mass, fourbar_lagrange_rt, fourbar_lagrange_jrt},
-		{"tmt", fourbar_tmt_mass, fourbar_tmt_rt, fourbar_tmt_jrt},
+		{"lagrange", fourbar_lagrange_mass, fourbar_lagrange_rt, fourbar_lagrange_jrt,
+		 fourbar_lagrange_art},
+		{"tmt", fourbar_tmt_mass, fourbar_tmt_rt, fourbar_tmt_jrt, fourbar_tmt_art},
 	},
 	fourbar_energy,
 	FOURBAR_NBODIES,
@@ -438,6 +513,18 @@ static void pendulum_tmt_jrt(const double *q, const double *qd, const double *qd
 	pendulum_tmt_jacobians(u[PENDULUM_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
 }
 
+static int pendulum_lagrange_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return pendulum_lagrange_accel(u[PENDULUM_NU], q, qd, p, u, qdd, work);
+}
+
+static int pendulum_tmt_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return pendulum_tmt_accel(u[PENDULUM_NU], q, qd, p, u, qdd, work);
+}
+
 static void pendulum_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -448,6 +535,8 @@ static void pendulum_power_rt(const double *q, const double *qd, const double *p
 #define pendulum_tmt_rt pendulum_tmt_forces
 #define pendulum_power_rt pendulum_power
 #define pendulum_lagrange_jrt pendulum_lagrange_jacobians
+#define pendulum_lagrange_art pendulum_lagrange_accel
+#define pendulum_tmt_art pendulum_tmt_accel
 #define pendulum_tmt_jrt pendulum_tmt_jacobians
 #endif
 
@@ -457,8 +546,9 @@ static const RtModel pendulum_model = {
 	pendulum_q_names, pendulum_p_names, pendulum_u_names,
 	pendulum_q_init, pendulum_p_defaults, pendulum_u_defaults,
 	{
-		{"lagrange", pendulum_lagrange_mass, pendulum_lagrange_rt, pendulum_lagrange_jrt},
-		{"tmt", pendulum_tmt_mass, pendulum_tmt_rt, pendulum_tmt_jrt},
+		{"lagrange", pendulum_lagrange_mass, pendulum_lagrange_rt, pendulum_lagrange_jrt,
+		 pendulum_lagrange_art},
+		{"tmt", pendulum_tmt_mass, pendulum_tmt_rt, pendulum_tmt_jrt, pendulum_tmt_art},
 	},
 	pendulum_energy,
 	PENDULUM_NBODIES,
@@ -517,6 +607,18 @@ static void slider_crank_tmt_jrt(const double *q, const double *qd, const double
 	slider_crank_tmt_jacobians(u[SLIDER_CRANK_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
 }
 
+static int slider_crank_lagrange_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return slider_crank_lagrange_accel(u[SLIDER_CRANK_NU], q, qd, p, u, qdd, work);
+}
+
+static int slider_crank_tmt_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return slider_crank_tmt_accel(u[SLIDER_CRANK_NU], q, qd, p, u, qdd, work);
+}
+
 static void slider_crank_power_rt(const double *q, const double *qd, const double *p,
         const double *u, double *P)
 {
@@ -527,6 +629,8 @@ static void slider_crank_power_rt(const double *q, const double *qd, const doubl
 #define slider_crank_tmt_rt slider_crank_tmt_forces
 #define slider_crank_power_rt slider_crank_power
 #define slider_crank_lagrange_jrt slider_crank_lagrange_jacobians
+#define slider_crank_lagrange_art slider_crank_lagrange_accel
+#define slider_crank_tmt_art slider_crank_tmt_accel
 #define slider_crank_tmt_jrt slider_crank_tmt_jacobians
 #endif
 
@@ -536,8 +640,9 @@ static const RtModel slider_crank_model = {
 	slider_crank_q_names, slider_crank_p_names, slider_crank_u_names,
 	slider_crank_q_init, slider_crank_p_defaults, slider_crank_u_defaults,
 	{
-		{"lagrange", slider_crank_lagrange_mass, slider_crank_lagrange_rt, slider_crank_lagrange_jrt},
-		{"tmt", slider_crank_tmt_mass, slider_crank_tmt_rt, slider_crank_tmt_jrt},
+		{"lagrange", slider_crank_lagrange_mass, slider_crank_lagrange_rt, slider_crank_lagrange_jrt,
+		 slider_crank_lagrange_art},
+		{"tmt", slider_crank_tmt_mass, slider_crank_tmt_rt, slider_crank_tmt_jrt, slider_crank_tmt_art},
 	},
 	slider_crank_energy,
 	SLIDER_CRANK_NBODIES,

@@ -47,6 +47,11 @@ typedef struct {
 	RtMassFn mass;
 	RtForcesFn forces;
 	RtJacobiansFn jacobians;    /* NULL: none (CVODE then takes difference quotients) */
+	/* qdd = M^-1 F in one call (M and F in one pass, an unrolled L D L' solve); work: nq*nq
+	 * reals.  0, or the 1-based index of the first pivot that is not positive.  NULL: mass,
+	 * forces and Cholesky. */
+	int (*accel)(const double *q, const double *qd, const double *p, const double *u,
+	             double *qdd, double *work);
 } RtMethod;
 
 typedef struct {

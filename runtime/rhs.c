@@ -77,9 +77,16 @@ int rt_rhs(RtSim *sim, double t, const double *x, double *xdot)
 		rt_describe_state(sim, t, x, "the inputs cannot be evaluated");
 		return -1;
 	}
-	sim->method->mass(x, sim->p, M);
-	sim->method->forces(x, x + nq, sim->p, sim->ut, F);
-	int bad = rt_cholesky(nq, M);
+	int bad;
+	if (sim->method->accel) {
+		bad = sim->method->accel(x, x + nq, sim->p, sim->ut, F, M);
+	} else {
+		sim->method->mass(x, sim->p, M);
+		sim->method->forces(x, x + nq, sim->p, sim->ut, F);
+		bad = rt_cholesky(nq, M);
+		if (!bad)
+			rt_cholesky_solve(nq, M, F);
+	}
 	if (bad) {
 		char msg[128];
 		snprintf(msg, sizeof msg, "the mass matrix is not positive definite (pivot %d, %s)", bad,
@@ -87,7 +94,6 @@ int rt_rhs(RtSim *sim, double t, const double *x, double *xdot)
 		rt_describe_state(sim, t, x, msg);
 		return -1;
 	}
-	rt_cholesky_solve(nq, M, F);
 	for (int i = 0; i < nq; i++) {
 		xdot[i] = x[nq + i];
 		xdot[nq + i] = F[i];
