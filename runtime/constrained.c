@@ -10,7 +10,7 @@
  * dq = -Phi_q' (Phi_q Phi_q')^-1 phi, then qd -= Phi_q' (Phi_q Phi_q')^-1 Phi_q qd.  RK4 is
  * projected the same way after every advance (sim.c).
  *
- * Requires: eom.h, rhs.c (rt_cholesky, rt_describe_state); a model with nconstraints > 0 and
+ * Requires: eom.h, dense.c (rt_cholesky, rt_describe_state); a model with nconstraints > 0 and
  *   its generated constraint functions; libsundials_cvode unless RT_NO_CVODE.
  * Produces: rt_constrained_init (buffers, the initial projection and its warning),
  *   rt_constrained_rhs, rt_constrained_project, rt_constrained_lambda, rt_constrained_free and
