@@ -5,22 +5,26 @@
  * (gamma = -(d Phi_q/dt) qd, generated) are solved through the Schur complement
  * S = Phi_q M^-1 Phi_q', so that the state stays x = (q, qd) as for every other model.  It drifts
  * off phi = 0 and Phi_q qd = 0 like any integration of an index-1 form; CVODE's projection
- * interface (CVodeSetProjFn, BDF only) puts every accepted step back on both, with the same
- * minimum-norm projection that makes the initial state consistent: Gauss-Newton steps
- * dq = -Phi_q' (Phi_q Phi_q')^-1 phi, then qd -= Phi_q' (Phi_q Phi_q')^-1 Phi_q qd.  RK4 is
- * projected the same way after every advance (sim.c).
+ * interface (CVodeSetProjFn, BDF only) puts every accepted step back on both, and the output
+ * between steps too, with the projection that makes the initial state consistent:
+ * minimum-norm Gauss-Newton steps dq = -Phi_q' (Phi_q Phi_q')^-1 phi until the correction is
+ * rounding, then qd -= M^-1 Phi_q' (Phi_q M^-1 Phi_q')^-1 Phi_q qd, so that both hold to
+ * rounding whatever the integrator's tolerance.  RK4 is projected the same way after every
+ * advance (sim.c).
  *
  * Requires: eom.h, dense.c (rt_cholesky, rt_describe_state); a model with nconstraints > 0 and
  *   its generated constraint functions; libsundials_cvode unless RT_NO_CVODE, with the setup,
  *   counters and messages of cvode_core.c.
  * Produces: rt_constrained_init (buffers, the initial projection and its warning),
- *   rt_constrained_rhs, rt_constrained_project, rt_constrained_lambda, rt_constrained_free and
- *   the integrator rt_cvode_proj_ops.
+ *   rt_constrained_rhs, rt_constrained_project, rt_constrained_lambda, rt_constrained_residuals
+ *   (phi and Phi_q qd at the state), rt_constrained_free and the integrator rt_cvode_proj_ops,
+ *   whose outputs are projected as its steps are.
  * Breaks: a set of constraints whose Phi_q has no full row rank at a state is an error naming
  *   the constraints and the state (in sim->error), never a NaN.
  */
 #include "eom.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -29,13 +33,17 @@
 /* A constraint whose pivot in S falls below this fraction of its diagonal depends on those
  * before it (at double precision, 1e-10 leaves five digits for the conditioning of the rest). */
 #define RT_RANK_TOL 1e-10
-/* Gauss-Newton on phi(q) = 0: at most this many steps, down to this residual. */
+/* Gauss-Newton on phi(q) = 0: at most this many steps; below this residual (relative to
+ * 1 + |q|) they end where the correction is rounding or stops shrinking quadratically. */
 #define RT_PROJ_ITERS 50
 #define RT_PROJ_TOL 1e-14
+/* A Newton correction this small, relative to 1 + |q|, is rounding. */
+#define RT_ROUNDING (8 * DBL_EPSILON)
 
 typedef struct {
 	int nq, nc;
-	double *M, *F, *G, *A, *S, *d, *g, *y, *phi, *q;
+	double *M, *F, *G, *A, *S, *d, *g, *y, *phi;
+	double *x0;     /* the state a projection started from (2 nq), for its lengths and messages */
 } Cons;
 
 static Cons *cons_of(RtSim *sim)
@@ -51,7 +59,7 @@ int rt_constrained_init(RtSim *sim)
 	sim->cons = c;
 	sim->lambda = calloc((size_t)nc, sizeof *sim->lambda);
 	size_t need = (size_t)nq * (size_t)nq + 2 * (size_t)nc * (size_t)nq + (size_t)nc * (size_t)nc +
-	              5 * (size_t)nc + 2 * (size_t)nq;
+	              5 * (size_t)nc + 3 * (size_t)nq;
 	double *w = c ? calloc(need, sizeof *w) : NULL;
 	if (!w || !sim->lambda) {
 		snprintf(sim->error, sizeof sim->error, "out of memory");
@@ -61,7 +69,7 @@ int rt_constrained_init(RtSim *sim)
 	c->nc = nc;
 	c->M = w, w += nq * nq;
 	c->F = w, w += nq;
-	c->q = w, w += nq;
+	c->x0 = w, w += 2 * nq;
 	c->G = w, w += nc * nq;
 	c->A = w, w += nc * nq;
 	c->S = w, w += nc * nc;
@@ -69,7 +77,6 @@ int rt_constrained_init(RtSim *sim)
 	c->g = w, w += nc;
 	c->y = w, w += nc;
 	c->phi = w, w += nc;
-	memcpy(c->q, sim->x, sizeof(double) * (size_t)nq);
 	double dq = 0, dv = 0;
 	if (rt_constrained_project(sim, sim->x, &dq, &dv))
 		return -1;
@@ -91,18 +98,20 @@ void rt_constrained_free(RtSim *sim)
 	sim->lambda = NULL;
 }
 
-/* "constraints 'a', 'b' are redundant or singular ..." and the state, into sim->error. */
+/* "the constraints 'a', 'b' are redundant or singular ..." (or "the constraint 'a' is ...")
+ * and the state, into sim->error. */
 static int singular(RtSim *sim, double t, const double *x, int k)
 {
 	const RtModel *m = sim->model;
+	int nc = m->nconstraints;
 	char msg[256];
-	size_t len = (size_t)snprintf(msg, sizeof msg, "the constraints");
-	for (int i = 0; i < m->nconstraints && len < sizeof msg; i++)
+	size_t len = (size_t)snprintf(msg, sizeof msg, "the constraint%s", nc > 1 ? "s" : "");
+	for (int i = 0; i < nc && len < sizeof msg; i++)
 		len += (size_t)snprintf(msg + len, sizeof msg - len, "%s '%s'", i ? "," : "",
 		                        m->constraint_names[i]);
 	if (len < sizeof msg)
-		snprintf(msg + len, sizeof msg - len, " are redundant or singular: Phi_q has no full row "
-		         "rank ('%s' %s)", m->constraint_names[k],
+		snprintf(msg + len, sizeof msg - len, " %s redundant or singular: Phi_q has no full "
+		         "row rank ('%s' %s)", nc > 1 ? "are" : "is", m->constraint_names[k],
 		         k ? "depends on those before it" : "does not change with q here");
 	rt_describe_state(sim, t, x, msg);
 	return -1;
@@ -139,20 +148,50 @@ static int gram(RtSim *sim, double t, const double *x)
 	return k >= 0 ? singular(sim, t, x, k) : 0;
 }
 
-/* v -= G' (G G')^-1 G v, with G and the factor of G G' in place. */
-static void null_space(Cons *c, double *v)
+/* qd -= M^-1 G' (G M^-1 G')^-1 G qd at q, twice (the second pass takes what rounding left of
+ * G qd after the first): the velocity the constraints' impulse leaves, the closest in the
+ * kinetic energy's metric, so that T changes only to second order in G qd.  G in place; 0, or
+ * -1 with sim->error. */
+static int velocity_onto(RtSim *sim, const double *x, double *qd)
 {
+	Cons *c = cons_of(sim);
 	int nq = c->nq, nc = c->nc;
-	for (int a = 0; a < nc; a++) {
-		double s = 0;
-		for (int i = 0; i < nq; i++)
-			s += c->G[a * nq + i] * v[i];
-		c->y[a] = s;
+	sim->method->mass(x, sim->p, c->M);
+	int bad = rt_cholesky(nq, c->M);
+	if (bad) {
+		char msg[128];
+		snprintf(msg, sizeof msg, "the mass matrix is not positive definite (pivot %d, %s)", bad,
+		         sim->model->q_names[bad - 1]);
+		rt_describe_state(sim, sim->t, x, msg);
+		return -1;
 	}
-	rt_cholesky_solve(nc, c->S, c->y);
+	for (int a = 0; a < nc; a++) {
+		memcpy(c->A + a * nq, c->G + a * nq, sizeof(double) * (size_t)nq);
+		rt_cholesky_solve(nq, c->M, c->A + a * nq);
+	}
 	for (int a = 0; a < nc; a++)
-		for (int i = 0; i < nq; i++)
-			v[i] -= c->G[a * nq + i] * c->y[a];
+		for (int b = 0; b < nc; b++) {
+			double s = 0;
+			for (int i = 0; i < nq; i++)
+				s += c->G[a * nq + i] * c->A[b * nq + i];
+			c->S[a * nc + b] = s;
+		}
+	int k = factor(c);
+	if (k >= 0)
+		return singular(sim, sim->t, x, k);
+	for (int pass = 0; pass < 2; pass++) {
+		for (int a = 0; a < nc; a++) {
+			double s = 0;
+			for (int i = 0; i < nq; i++)
+				s += c->G[a * nq + i] * qd[i];
+			c->y[a] = s;
+		}
+		rt_cholesky_solve(nc, c->S, c->y);
+		for (int a = 0; a < nc; a++)
+			for (int i = 0; i < nq; i++)
+				qd[i] -= c->A[a * nq + i] * c->y[a];
+	}
+	return 0;
 }
 
 static double norm_inf(const double *v, int n)
@@ -168,54 +207,73 @@ int rt_constrained_project(RtSim *sim, double *x, double *dq, double *dv)
 	const RtModel *m = sim->model;
 	Cons *c = cons_of(sim);
 	int nq = c->nq, nc = c->nc;
-	memcpy(c->q, x, sizeof(double) * (size_t)nq);
+	memcpy(c->x0, x, sizeof(double) * (size_t)(2 * nq));
+	/* Newton until its correction stops shrinking (at rounding, where it can shrink no more):
+	 * a state on phi = 0 to the last bits, whatever tolerance the integrator had */
+	double last = INFINITY, before = INFINITY, r;
 	int it = 0;
 	for (;; it++) {
 		m->constraints(x, sim->p, c->phi);
-		if (!(norm_inf(c->phi, nc) <= RT_PROJ_TOL * (1 + norm_inf(x, nq))) && it < RT_PROJ_ITERS) {
-			m->constraint_jacobian(x, sim->p, c->G);
-			if (gram(sim, sim->t, x))
-				return -1;
-			memcpy(c->y, c->phi, sizeof(double) * (size_t)nc);
-			rt_cholesky_solve(nc, c->S, c->y);
+		r = norm_inf(c->phi, nc);
+		double scale = 1 + norm_inf(x, nq);
+		if (!(r > 0) || it == RT_PROJ_ITERS ||
+		    (r <= RT_PROJ_TOL * scale && (last <= RT_ROUNDING * scale || last > before / 2)))
+			break;
+		m->constraint_jacobian(x, sim->p, c->G);
+		if (gram(sim, sim->t, x))
+			return -1;
+		memcpy(c->y, c->phi, sizeof(double) * (size_t)nc);
+		rt_cholesky_solve(nc, c->S, c->y);
+		before = last;
+		last = 0;
+		for (int i = 0; i < nq; i++) {
 			double step = 0;
 			for (int a = 0; a < nc; a++)
-				for (int i = 0; i < nq; i++)
-					x[i] -= c->G[a * nq + i] * c->y[a];
-			for (int i = 0; i < nq; i++)
-				step = fmax(step, fabs(x[i]));
-			if (!isfinite(step)) {
-				rt_describe_state(sim, sim->t, c->q, "the projection onto the constraints "
-				                  "diverged");
-				return -1;
-			}
-			continue;
+				step += c->G[a * nq + i] * c->y[a];
+			x[i] -= step;
+			last = fmax(last, fabs(step));
 		}
-		break;
+		if (!isfinite(last) || !isfinite(norm_inf(x, nq))) {
+			rt_describe_state(sim, sim->t, c->x0, "the projection onto the constraints "
+			                  "diverged");
+			return -1;
+		}
 	}
-	if (!(norm_inf(c->phi, nc) <= 1e-9 * (1 + norm_inf(x, nq)))) {
+	if (!(r <= 1e-9 * (1 + norm_inf(x, nq)))) {
 		char msg[160];
 		snprintf(msg, sizeof msg, "no state near this one satisfies the constraints (|phi| = "
-		         "%.3g after %d Gauss-Newton steps)", norm_inf(c->phi, nc), it);
-		rt_describe_state(sim, sim->t, c->q, msg);
+		         "%.3g after %d Gauss-Newton steps)", r, it);
+		rt_describe_state(sim, sim->t, c->x0, msg);
 		return -1;
 	}
 	m->constraint_jacobian(x, sim->p, c->G);
-	if (gram(sim, sim->t, x))
+	if (velocity_onto(sim, x, x + nq))
 		return -1;
-	double v0 = 0, s = 0;
-	for (int i = 0; i < nq; i++)
-		c->F[i] = x[nq + i];
-	null_space(c, x + nq);
+	double s = 0, v = 0;
 	for (int i = 0; i < nq; i++) {
-		s += (x[i] - c->q[i]) * (x[i] - c->q[i]);
-		v0 += (x[nq + i] - c->F[i]) * (x[nq + i] - c->F[i]);
+		s += (x[i] - c->x0[i]) * (x[i] - c->x0[i]);
+		v += (x[nq + i] - c->x0[nq + i]) * (x[nq + i] - c->x0[nq + i]);
 	}
 	if (dq)
 		*dq = sqrt(s);
 	if (dv)
-		*dv = sqrt(v0);
+		*dv = sqrt(v);
 	return 0;
+}
+
+void rt_constrained_residuals(RtSim *sim, double *phi, double *phi_dot)
+{
+	const RtModel *m = sim->model;
+	Cons *c = cons_of(sim);
+	int nq = c->nq, nc = c->nc;
+	m->constraints(sim->x, sim->p, phi);
+	m->constraint_jacobian(sim->x, sim->p, c->G);
+	for (int a = 0; a < nc; a++) {
+		double s = 0;
+		for (int i = 0; i < nq; i++)
+			s += c->G[a * nq + i] * sim->x[nq + i];
+		phi_dot[a] = s;
+	}
 }
 
 /* qdd (nq) and lambda (nc) at x: 0, 1 for a non-finite value, -1 with sim->error. */
@@ -341,15 +399,18 @@ static int proj_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 	return rt_constrained_rhs(user, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
 }
 
-/* corr = P(ycur) - ycur; err, when given, onto the tangent space at the projected state. */
+/* corr = P(ycur) - ycur.  The error estimate is left as CVODE has it (CVodeSetProjErrEst off,
+ * in proj_init): projected onto the tangent space it would hide the part of the step's error
+ * that the projection takes out, and let the steps grow until that part, though on the
+ * constraints, shows in the energy (the four-bar's drifted 7 times as far). */
 static int proj_fn(sunrealtype t, N_Vector ycur, N_Vector corr, sunrealtype eps, N_Vector err,
                    void *user)
 {
 	(void)eps;
+	(void)err;
 	RtSim *sim = user;
 	Proj *p = sim->integ;
-	Cons *c = cons_of(sim);
-	int n = sim->n, nq = n / 2;
+	int n = sim->n;
 	const double *y = N_VGetArrayPointer(ycur);
 	double *cr = N_VGetArrayPointer(corr);
 	memcpy(p->xp, y, sizeof(double) * (size_t)n);
@@ -361,11 +422,6 @@ static int proj_fn(sunrealtype t, N_Vector ycur, N_Vector corr, sunrealtype eps,
 		return 1;   /* recoverable: CVODE retries a smaller step */
 	for (int i = 0; i < n; i++)
 		cr[i] = p->xp[i] - y[i];
-	if (err) {
-		double *e = N_VGetArrayPointer(err);
-		null_space(c, e);
-		null_space(c, e + nq);
-	}
 	return 0;
 }
 
@@ -382,6 +438,8 @@ static int proj_init(RtSim *sim)
 		return -1;
 	if ((flag = CVodeSetProjFn(p->core.mem, proj_fn)) != CV_SUCCESS)
 		return rt_cvode_failed(sim, "CVodeSetProjFn", flag);
+	if ((flag = CVodeSetProjErrEst(p->core.mem, SUNFALSE)) != CV_SUCCESS)
+		return rt_cvode_failed(sim, "CVodeSetProjErrEst", flag);
 	return 0;
 }
 
@@ -398,7 +456,11 @@ static int proj_advance(RtSim *sim, double tout)
 	if (tout <= sim->t)
 		return 0;
 	sim->error[0] = 0;
-	return rt_cvode_core_advance(sim, &p->core, tout) < 0 ? -1 : 0;
+	if (rt_cvode_core_advance(sim, &p->core, tout) < 0)
+		return -1;
+	/* CVODE's output at tout is its interpolant between two projected steps, off the
+	 * constraints by its tolerance: projected too (its own history is left as it is) */
+	return rt_constrained_project(sim, sim->x, NULL, NULL);
 }
 
 static void proj_free(RtSim *sim)

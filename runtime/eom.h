@@ -271,13 +271,18 @@ extern const RtIntegratorOps rt_cvode_proj_ops;
  * with sim->error (a singular set of constraints, no consistent state nearby). */
 int rt_constrained_init(RtSim *sim);
 void rt_constrained_free(RtSim *sim);
-/* x = (q, qd) in place: Gauss-Newton to phi(q) = 0 (minimum-norm steps), then qd onto the null
- * space of Phi_q; the Euclidean lengths of both changes in *dq, *dv (either may be NULL). */
+/* x = (q, qd) in place: Gauss-Newton to phi(q) = 0 (minimum-norm steps) until the correction
+ * is rounding, then qd onto the null space of Phi_q in the metric of M (the velocity the
+ * constraints' impulse leaves); the Euclidean lengths of both changes in *dq, *dv (either may
+ * be NULL). */
 int rt_constrained_project(RtSim *sim, double *x, double *dq, double *dv);
 /* As rt_rhs, for a constrained model; sim->lambda gets the multipliers at x. */
 int rt_constrained_rhs(RtSim *sim, double t, const double *x, double *xdot);
 /* sim->lambda at (sim->t, sim->x).  0, or -1 with sim->error. */
 int rt_constrained_lambda(RtSim *sim);
+/* phi and Phi_q qd at sim->x, nconstraints each: how far the state is off the
+ * constraints. */
+void rt_constrained_residuals(RtSim *sim, double *phi, double *phi_dot);
 
 /* ---- walk.c: events, impacts, steps ---- */
 

@@ -1023,6 +1023,26 @@ static void print_state(const RtModel *m, const char *label, const double *x)
 	putchar('\n');
 }
 
+/* A line per constraint: how far each method's final state is off it, |phi| and |Phi_q qd|. */
+static void print_constraints(const Run *r)
+{
+	const RtModel *m = r->model;
+	int nc = m->nconstraints;
+	double *phi = calloc(2 * (size_t)nc + 1, sizeof *phi);
+	if (!phi)
+		return;
+	for (int a = 0; a < nc; a++) {
+		printf("constraint %s at the end:", m->constraint_names[a]);
+		for (int j = 0; j < r->nmethods; j++) {
+			rt_constrained_residuals((RtSim *)&r->sims[j], phi, phi + nc);
+			printf("%s %s |phi| = %.2g, |phi_dot| = %.2g", j ? ";" : "",
+			       m->methods[r->methods[j]].name, fabs(phi[a]), fabs(phi[nc + a]));
+		}
+		putchar('\n');
+	}
+	free(phi);
+}
+
 static void print_summary(const Run *r)
 {
 	const RtModel *m = r->model;
@@ -1040,6 +1060,7 @@ static void print_summary(const Run *r)
 		printf(" (expected: the model's damping, forces or inputs do work; --plot draws the "
 		       "balance T+V-E0-W)");
 	putchar('\n');
+	print_constraints(r);
 	if (nm == 2 && r->maxdiff > 0)
 		printf("Lagrange-TMT difference: largest %.3g over %ld output times (at t = %g)\n",
 		       r->maxdiff, r->nout + 1, r->maxdiff_t);
@@ -1067,9 +1088,13 @@ static void print_summary(const Run *r)
 			         "evaluations", s->events, s->roots_passed, s->root_evals);
 		if (r->opt.integrator == RT_CVODE)
 		{
-			char jac[64];
+			char jac[160];
 			if (s->analytic_jac)
 				snprintf(jac, sizeof jac, "analytic Jacobian");
+			else if (m->nconstraints)
+				snprintf(jac, sizeof jac, "%ld rhs for them: difference quotients, the "
+				         "generated code has no second derivatives of the constraints",
+				         s->lin_rhs_evals);
 			else
 				snprintf(jac, sizeof jac, "%ld rhs for them", s->lin_rhs_evals);
 			printf("CVODE statistics (%s): %ld steps, %ld rhs evaluations, %ld Jacobian "

@@ -344,6 +344,60 @@ static void test_errors(void)
 	rt_sim_free(&s);
 }
 
+/* The four-bar's projection from a start off both constraints: the loop closed to rounding
+ * (recomputed by the linkage's geometry, not the generated phi), and the velocity the closest
+ * to the given one in the kinetic energy's metric: its change is M-orthogonal to the null
+ * space w of Phi_q (w = the cross product of Phi_q's rows, by hand), so that T drops by exactly
+ * the change's own kinetic energy (Pythagoras in that metric). */
+static void test_projection(void)
+{
+	const RtModel *m = model("fourbar");
+	RtOptions o = tight();
+	const double *p = m->p_defaults;
+	double a = p[0], b = p[1], c = p[2], d = p[3];
+	double q0[3] = {1.001, 0.5794429379200263 - 0.002, 1.5722232082426175 + 0.003};
+	double qd0[3] = {1.0, 0.5, -0.3};
+	RtSim s;
+	start(&s, m, RT_LAGRANGE, &o, q0, qd0);
+	const double *q = s.x, *qd = s.x + 3;
+	double px = a * cos(q[0]) + b * cos(q[1]) - d - c * cos(q[2]);
+	double py = a * sin(q[0]) + b * sin(q[1]) - c * sin(q[2]);
+	double gx[3] = {-a * sin(q[0]), -b * sin(q[1]), c * sin(q[2])};
+	double gy[3] = {a * cos(q[0]), b * cos(q[1]), -c * cos(q[2])};
+	double w[3] = {gx[1] * gy[2] - gx[2] * gy[1], gx[2] * gy[0] - gx[0] * gy[2],
+	               gx[0] * gy[1] - gx[1] * gy[0]};
+	double vx = 0, vy = 0, M[9], dv[3], Mdv[3] = {0, 0, 0}, wMdv = 0, dT = 0;
+	for (int i = 0; i < 3; i++) {
+		vx += gx[i] * qd[i];
+		vy += gy[i] * qd[i];
+		dv[i] = qd0[i] - qd[i];
+	}
+	m->methods[RT_LAGRANGE].mass(q, p, M);
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			Mdv[i] += M[i * 3 + j] * dv[j];
+	double tv0[2], tv[2], qd0_at_q[3];
+	for (int i = 0; i < 3; i++) {
+		wMdv += w[i] * Mdv[i];
+		dT += 0.5 * dv[i] * Mdv[i];
+		qd0_at_q[i] = qd0[i];
+	}
+	m->energy(q, qd0_at_q, p, tv0);
+	m->energy(q, qd, p, tv);
+	double nw = sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+	double nm = sqrt(Mdv[0] * Mdv[0] + Mdv[1] * Mdv[1] + Mdv[2] * Mdv[2]);
+	EXPECT(fabs(px) < 4e-16 && fabs(py) < 4e-16 && fabs(vx) < 1e-15 && fabs(vy) < 1e-15,
+	       "off the loop: phi %.3g %.3g, Phi_q qd %.3g %.3g", px, py, vx, vy);
+	EXPECT(dT > 1e-4 && fabs(wMdv) < 1e-14 * nw * nm &&
+	       fabs(tv0[0] - tv[0] - dT) < 1e-14 * tv0[0],
+	       "velocity change not M-orthogonal: w'M dv %.3g (|w| %.3g, |M dv| %.3g), T %.17g -> "
+	       "%.17g, its own %.3g", wMdv, nw, nm, tv0[0], tv[0], dT);
+	fprintf(stderr, "  four-bar projected: |phi| %.2g %.2g, |Phi_q qd| %.2g %.2g, w'M dv %.2g, "
+	        "T drop - dv's T %.2g\n", fabs(px), fabs(py), fabs(vx), fabs(vy), wMdv,
+	        tv0[0] - tv[0] - dT);
+	rt_sim_free(&s);
+}
+
 int main(void)
 {
 	run("point-and-constraint-kinematics", test_kinematics);
@@ -352,5 +406,6 @@ int main(void)
 	run("biped-free-foot-as-biped-and-ground-force", test_biped);
 	run("constrained-methods-agree", test_methods);
 	run("constrained-errors-projection-rk4", test_errors);
+	run("constrained-projection-rounding-kinetic-metric", test_projection);
 	return failures != 0;
 }
