@@ -261,10 +261,10 @@ int rt_constrained_project(RtSim *sim, double *x, double *dq, double *dv)
 	return 0;
 }
 
-void rt_constrained_residuals(RtSim *sim, double *phi, double *phi_dot)
+void rt_constrained_residuals(const RtSim *sim, double *phi, double *phi_dot)
 {
 	const RtModel *m = sim->model;
-	Cons *c = cons_of(sim);
+	Cons *c = sim->cons;    /* its buffer for Phi_q: the simulation itself is not changed */
 	int nq = c->nq, nc = c->nc;
 	m->constraints(sim->x, sim->p, phi);
 	m->constraint_jacobian(sim->x, sim->p, c->G);

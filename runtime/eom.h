@@ -282,7 +282,7 @@ int rt_constrained_rhs(RtSim *sim, double t, const double *x, double *xdot);
 int rt_constrained_lambda(RtSim *sim);
 /* phi and Phi_q qd at sim->x, nconstraints each: how far the state is off the
  * constraints. */
-void rt_constrained_residuals(RtSim *sim, double *phi, double *phi_dot);
+void rt_constrained_residuals(const RtSim *sim, double *phi, double *phi_dot);
 
 /* ---- walk.c: events, impacts, steps ---- */
 

@@ -1034,7 +1034,7 @@ static void print_constraints(const Run *r)
 	for (int a = 0; a < nc; a++) {
 		printf("constraint %s at the end:", m->constraint_names[a]);
 		for (int j = 0; j < r->nmethods; j++) {
-			rt_constrained_residuals((RtSim *)&r->sims[j], phi, phi + nc);
+			rt_constrained_residuals(&r->sims[j], phi, phi + nc);
 			printf("%s %s |phi| = %.2g, |phi_dot| = %.2g", j ? ";" : "",
 			       m->methods[r->methods[j]].name, fabs(phi[a]), fabs(phi[nc + a]));
 		}
