@@ -361,6 +361,8 @@ static int proj_fn(sunrealtype t, N_Vector ycur, N_Vector corr, sunrealtype eps,
 		return 1;   /* recoverable: CVODE retries a smaller step */
 	for (int i = 0; i < n; i++)
 		cr[i] = p->xp[i] - y[i];
+	for (sunindextype i = n; i < N_VGetLength(corr); i++)
+		cr[i] = 0;      /* W (cvode_core.h): not projected */
 	if (err) {
 		double *e = N_VGetArrayPointer(err);
 		null_space(c, e);

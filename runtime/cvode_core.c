@@ -3,7 +3,8 @@
  * one): the setup after the SUNDIALS examples, the counters, an advance and a restart, and the
  * messages of a failed call.
  *
- * Requires: cvode_core.h, eom.h, dense.c (rt_describe_state); libsundials_cvode, unless
+ * Requires: cvode_core.h, eom.h, dense.c (rt_describe_state), rhs.c (rt_power: W's rate);
+ *   libsundials_cvode, unless
  *   RT_NO_CVODE.
  * Produces: rt_have_cvode; with CVODE, the functions of cvode_core.h.  CVODE's errors and
  *   warnings go to its error handler here, which keeps the latest for the message of the call
@@ -81,19 +82,51 @@ int rt_cvode_oom(RtSim *sim, const char *call)
 	return -1;
 }
 
+/* The integrator's f, then W' = the power of the non-conservative forces (rt_power). */
+static int rhs_with_work(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
+{
+	RtSim *sim = user;
+	const RtCvodeCore *c = sim->integ;
+	int r = c->f(t, y, ydot, user);
+	if (r || !c->nw)
+		return r;
+	r = rt_power(sim, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot) + sim->n);
+	return r > 0 ? 1 : r;
+}
+
+/* The state into c->y: sim->x, then W. */
+static void state_in(const RtSim *sim, RtCvodeCore *c)
+{
+	double *y = N_VGetArrayPointer(c->y);
+	memcpy(y, sim->x, sizeof(double) * (size_t)sim->n);
+	if (c->nw)
+		y[sim->n] = sim->nc_work;
+}
+
+static void state_out(RtSim *sim, const RtCvodeCore *c)
+{
+	const double *y = N_VGetArrayPointer(c->y);
+	memcpy(sim->x, y, sizeof(double) * (size_t)sim->n);
+	if (c->nw)
+		sim->nc_work = y[sim->n];
+}
+
 int rt_cvode_core_init(RtSim *sim, RtCvodeCore *c, int lmm, CVRhsFn f)
 {
 	int flag;
+	c->f = f;
+	c->nw = sim->opt.work && sim->model->power;
+	sunindextype n = sim->n + c->nw;
 	if ((flag = SUNContext_Create(NULL, &c->ctx)) != 0)
 		return rt_cvode_failed(sim, "SUNContext_Create", flag);
-	if (!(c->y = N_VNew_Serial(sim->n, c->ctx)))
+	if (!(c->y = N_VNew_Serial(n, c->ctx)))
 		return rt_cvode_oom(sim, "N_VNew_Serial");
-	memcpy(N_VGetArrayPointer(c->y), sim->x, sizeof(double) * (size_t)sim->n);
+	state_in(sim, c);
 	if (!(c->mem = CVodeCreate(lmm, c->ctx)))
 		return rt_cvode_oom(sim, "CVodeCreate");
 	if ((flag = CVodeSetErrHandlerFn(c->mem, said, c)) != CV_SUCCESS)
 		return rt_cvode_failed(sim, "CVodeSetErrHandlerFn", flag);
-	if ((flag = CVodeInit(c->mem, f, sim->t, c->y)) != CV_SUCCESS)
+	if ((flag = CVodeInit(c->mem, rhs_with_work, sim->t, c->y)) != CV_SUCCESS)
 		return rt_cvode_failed(sim, "CVodeInit", flag);
 	if ((flag = CVodeSetUserData(c->mem, sim)) != CV_SUCCESS)
 		return rt_cvode_failed(sim, "CVodeSetUserData", flag);
@@ -101,7 +134,7 @@ int rt_cvode_core_init(RtSim *sim, RtCvodeCore *c, int lmm, CVRhsFn f)
 		return rt_cvode_failed(sim, "CVodeSStolerances", flag);
 	if ((flag = CVodeSetMaxNumSteps(c->mem, 1000000)) != CV_SUCCESS)
 		return rt_cvode_failed(sim, "CVodeSetMaxNumSteps", flag);
-	if (!(c->A = SUNDenseMatrix(sim->n, sim->n, c->ctx)))
+	if (!(c->A = SUNDenseMatrix(n, n, c->ctx)))
 		return rt_cvode_oom(sim, "SUNDenseMatrix");
 	if (!(c->ls = SUNLinSol_Dense(c->y, c->A, c->ctx)))
 		return rt_cvode_oom(sim, "SUNLinSol_Dense");
@@ -148,12 +181,12 @@ int rt_cvode_core_advance(RtSim *sim, RtCvodeCore *c, double tout)
 		sunrealtype tcur;
 		if (CVodeGetCurrentTime(c->mem, &tcur) == CV_SUCCESS && tcur > sim->t &&
 		    CVodeGetDky(c->mem, tcur, 0, c->y) == CV_SUCCESS) {
-			memcpy(sim->x, N_VGetArrayPointer(c->y), sizeof(double) * (size_t)sim->n);
+			state_out(sim, c);
 			sim->t = tcur;
 		}
 		return rt_cvode_failed(sim, "CVode", flag);
 	}
-	memcpy(sim->x, N_VGetArrayPointer(c->y), sizeof(double) * (size_t)sim->n);
+	state_out(sim, c);
 	sim->t = t;
 	if (rt_cvode_core_check(sim, c, t))
 		return -1;
@@ -163,7 +196,7 @@ int rt_cvode_core_advance(RtSim *sim, RtCvodeCore *c, double tout)
 int rt_cvode_core_reinit(RtSim *sim, RtCvodeCore *c)
 {
 	c->said[0] = 0;
-	memcpy(N_VGetArrayPointer(c->y), sim->x, sizeof(double) * (size_t)sim->n);
+	state_in(sim, c);
 	int flag = CVodeReInit(c->mem, sim->t, c->y);
 	return flag == CV_SUCCESS ? 0 : rt_cvode_failed(sim, "CVodeReInit", flag);
 }

@@ -5,7 +5,9 @@
  * Requires: eom.h, the SUNDIALS headers below; cvode_core.c defines the functions.
  * Produces: RtCvodeCore (context, state vector, CVODE memory, dense matrix and solver) and its
  *   life: rt_cvode_core_init (the state from sim->x, sim as user data, the tolerances of
- *   sim->opt, the step limit, the dense linear solver), rt_cvode_core_stats (CVODE's counters
+ *   sim->opt, the step limit, the dense linear solver; with sim->opt.work the state has one
+ *   element more, W with W' = rt_power under the state's tolerances, copied to sim->nc_work at
+ *   every return: its row of the Newton matrix is 0, W driving nothing), rt_cvode_core_stats (CVODE's counters
  *   into RtStats), rt_cvode_core_advance (CVode into sim->x, a return that did not advance
  *   an error: rt_cvode_core_check), rt_cvode_core_reinit,
  *   rt_cvode_core_free (in reverse order of creation); rt_cvode_failed and rt_cvode_oom, the
@@ -28,14 +30,17 @@
  * message CVODE gave with its flag. */
 typedef struct {
 	SUNContext ctx;
-	N_Vector y;
+	N_Vector y;         /* x, then with sim->opt.work W (sim->nc_work): nw is 1, else 0 */
+	int nw;
+	CVRhsFn f;          /* the integrator's right-hand side of x */
 	SUNMatrix A;
 	SUNLinearSolver ls;
 	void *mem;
 	char said[200];     /* CVODE's latest message, kept from stderr by its error handler */
 } RtCvodeCore;
 
-/* lmm: CV_BDF or CV_ADAMS.  0, or -1 with sim->error set; c is freed by rt_cvode_core_free
+/* lmm: CV_BDF or CV_ADAMS; f gets and returns the first sim->n elements of the state (a
+ * projection leaves the rest as it is).  0, or -1 with sim->error set; c is freed by rt_cvode_core_free
  * either way. */
 int rt_cvode_core_init(RtSim *sim, RtCvodeCore *c, int lmm, CVRhsFn f);
 void rt_cvode_core_stats(const RtCvodeCore *c, RtStats *s);

@@ -143,6 +143,9 @@ typedef struct {
 	/* Models with events: the longest time from the start or the last event to the next one;
 	 * a step that takes longer is a fall (rt_sim_advance_events).  0: RT_STEP_TIME. */
 	double step_time;
+	/* Integrate RtSim.nc_work alongside the state: CVODE's quadrature under the state's
+	 * tolerances, RK4's own stages.  0: not integrated (it stays 0). */
+	int work;
 } RtOptions;
 
 typedef struct {
@@ -206,6 +209,10 @@ struct RtSim {
 	 * frame, continuous across events.  impact_work sums T(q+, qd+) - T(q-, qd-): the kinetic
 	 * energy the impacts gave (negative: taken). */
 	double v_offset, impact_work;
+	/* With opt.work: W, the work of the non-conservative forces from rt_sim_init to sim->t,
+	 * the integral of RtModel.power at the inputs and the time as the right-hand side applies
+	 * them (the input hook included); the impacts' work is impact_work's, not W's. */
+	double nc_work;
 };
 
 /* 0 on success; otherwise the message is in sim->error (rt_sim_free is still needed). */
@@ -220,6 +227,11 @@ void rt_sim_free(RtSim *sim);
  * non-finite value (recoverable: the step can be retried smaller), or -1 when M is not
  * positive definite (message in sim->error). */
 int rt_rhs(RtSim *sim, double t, const double *x, double *xdot);
+
+/* *P = RtModel.power at (t, x), with the inputs evaluated as rt_rhs evaluates them (0 for a
+ * model without power).  0, 1 for a non-finite value, or -1 when the inputs cannot be
+ * evaluated (message in sim->error). */
+int rt_power(RtSim *sim, double t, const double *x, double *P);
 
 /* sim->error = msg, the method, the time and every coordinate and velocity by name. */
 void rt_describe_state(RtSim *sim, double t, const double *x, const char *msg);

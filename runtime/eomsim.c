@@ -667,6 +667,8 @@ static void parse(Run *r, int argc, char **argv)
 			die("--step %g to --t-end %g takes %.3g RK4 steps, more than the limit of %ld "
 			    "(RT_RK4_MAX_STEPS)", r->rk4_step, r->t_end, total, RT_RK4_MAX_STEPS);
 	}
+	/* the plot's energy panel: W integrated with the state */
+	r->opt.work = r->plot != NULL;
 	const RtModel *m = r->model;
 	r->q0 = calloc((size_t)m->nq + 1, sizeof(double));
 	r->qd0 = calloc((size_t)m->nq + 1, sizeof(double));
@@ -900,8 +902,7 @@ static double output_row(Run *r, int j, double t, const double *x, const double 
 	r->drift[j] = fmax(r->drift[j], fabs(e - r->e0[j]));
 	if (m->power && !r->worked) {
 		double P = 0;
-		s->ut[m->nu] = t;
-		m->power(x, x + m->nq, r->p, s->ut, &P);
+		rt_power(s, t, x, &P);
 		r->worked = P != 0;
 	}
 	if (r->csvs[j].f)

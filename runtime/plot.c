@@ -9,8 +9,9 @@
  *     their velocities (rad/s, m/s) apart, the constraint forces lambda_NAME of a constrained
  *     model, Lagrange thick and solid, TMT thin and dashed on top;
  *     the energy drift (T+V-E0)/|E0| (T+V-E0 in J when E0 is 0); where the model gives the power
- *     of its non-conservative forces (RtModel.power), their work W by the trapezoidal rule over
- *     the output times and the balance (T+V-E0-W); where it does not, the plot says so.  A run
+ *     of its non-conservative forces (RtModel.power), their work W (RtSim.nc_work, integrated
+ *     with the state when the run's RtOptions.work is set: forces of the time and inputs as
+ *     applied) and the balance (T+V-E0-W); where it does not, the plot says so.  A run
  *     through events (a walker) has V from the world's frame, V + RtSim.v_offset (continuous
  *     across the events), the impacts' work I = RtSim.impact_work (the sum of T+ - T- over the
  *     events) beside W, and the balance T+V-E0-W-I.
@@ -488,15 +489,11 @@ void plot_data_row(PlotData *d, const PlotRun *pr, double t, const RtSim *sims)
 	fprintf(d->f, "%.17g", t);
 	for (int k = 0; k < pr->nmethods; k++) {
 		const double *x = sims[k].x;
-		double tv[2], pw = 0;
+		double tv[2];
 		m->energy(x, x + nq, pr->p, tv);
-		if (m->power)
-			m->power(x, x + nq, pr->p, pr->u, &pw);
 		if (d->rows == 0)
 			d->e0[k] = tv[0] + tv[1];
-		else
-			d->w[k] += (t - d->t_prev) * (pw + d->power[k]) / 2;
-		d->power[k] = pw;
+		d->w[k] = sims[k].nc_work;
 		for (int i = 0; i < 2 * nq; i++)
 			fprintf(d->f, " %.17g", x[i]);
 		/* a walker's V from the world's frame, and the balance net of the impacts' work */
@@ -515,7 +512,6 @@ void plot_data_row(PlotData *d, const PlotRun *pr, double t, const RtSim *sims)
 			fprintf(d->f, " %.17g", sims[k].lambda ? sims[k].lambda[j] : NAN);
 	}
 	fputc('\n', d->f);
-	d->t_prev = t;
 	d->rows++;
 }
 
@@ -619,8 +615,8 @@ int plot_draw(const PlotRun *pr, const PlotData *d, const char *data, const char
 	fprintf(g, "set multiplot title \"%s: %s; %s\\n%s", m->name,
 	        pr->nmethods == 2 ? "Lagrange thick and solid, TMT thin and dashed on top" :
 	        pr->methods[0] == RT_LAGRANGE ? "Lagrange" : "TMT", e0,
-	        m->power ? "W: the work of damping, forces and inputs, by the trapezoidal rule "
-	                   "over the output times" :
+	        m->power ? "W: the work of damping, forces and inputs as applied, integrated with "
+	                   "the state" :
 	        "the work of damping, forces and inputs is not shown: this build does not know "
 	        "their power (RtModel.power is NULL)");
 	if (events)

@@ -43,7 +43,7 @@ typedef struct {
 typedef struct {
 	FILE *f;
 	double e0[RT_NMETHODS], scale;  /* scale: |E0|, or 1 when E0 is 0 (absolute drift) */
-	double w[RT_NMETHODS], power[RT_NMETHODS], t_prev;
+	double w[RT_NMETHODS];          /* W at the latest row (RtSim.nc_work), J */
 	double impacts[RT_NMETHODS];    /* I at the latest row, J */
 	long events[RT_NMETHODS];       /* the events up to the latest row */
 	long rows;

@@ -5,13 +5,39 @@
  *   index-1 solve of a model with constraints); a simulation's model, method, parameters,
  *   inputs and work array (M, F); the input hook of its options, evaluated before the forces.
  * Produces: rt_rhs, through the generated accel where the model has it, else mass, forces and
- *   Cholesky.  Breaks nothing.  The integrators (rk4.c, cvode.c) call it; it calls only the
+ *   Cholesky; rt_power, the model's power at the inputs rt_rhs applies (W's integrand).
+ *   Breaks nothing.  The integrators (rk4.c, cvode.c) call them; they call only the
  *   generated functions, dense.c and constrained.c.
  */
 #include "eom.h"
 
 #include <math.h>
 #include <stdio.h>
+
+/* sim->ut: the inputs as given or computed, then the time (eom.h).  0, or -1 (said). */
+static int inputs_at(RtSim *sim, double t, const double *x)
+{
+	int nu = sim->model->nu;
+	for (int i = 0; i < nu; i++)
+		sim->ut[i] = sim->u ? sim->u[i] : 0;
+	sim->ut[nu] = t;
+	if (sim->opt.input && sim->opt.input(sim->opt.input_ctx, t, x, sim->ut)) {
+		rt_describe_state(sim, t, x, "the inputs cannot be evaluated");
+		return -1;
+	}
+	return 0;
+}
+
+int rt_power(RtSim *sim, double t, const double *x, double *P)
+{
+	*P = 0;
+	if (!sim->model->power)
+		return 0;
+	if (inputs_at(sim, t, x))
+		return -1;
+	sim->model->power(x, x + sim->model->nq, sim->p, sim->ut, P);
+	return isfinite(*P) ? 0 : 1;
+}
 
 int rt_rhs(RtSim *sim, double t, const double *x, double *xdot)
 {
@@ -22,15 +48,8 @@ int rt_rhs(RtSim *sim, double t, const double *x, double *xdot)
 	for (int i = 0; i < 2 * nq; i++)
 		if (!isfinite(x[i]))
 			return 1;
-	/* the inputs as given or computed, then the time (eom.h) */
-	int nu = sim->model->nu;
-	for (int i = 0; i < nu; i++)
-		sim->ut[i] = sim->u ? sim->u[i] : 0;
-	sim->ut[nu] = t;
-	if (sim->opt.input && sim->opt.input(sim->opt.input_ctx, t, x, sim->ut)) {
-		rt_describe_state(sim, t, x, "the inputs cannot be evaluated");
+	if (inputs_at(sim, t, x))
 		return -1;
-	}
 	int bad;
 	if (sim->method->accel) {
 		bad = sim->method->accel(x, x + nq, sim->p, sim->ut, F, M);

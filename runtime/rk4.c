@@ -1,13 +1,14 @@
 /*
  * rk4.c: the classical fixed-step Runge-Kutta integrator, behind RtIntegratorOps.
  *
- * Requires: eom.h, rhs.c (rt_rhs, rt_describe_state); opt.step > 0.
+ * Requires: eom.h, rhs.c (rt_rhs, rt_power, rt_describe_state); opt.step > 0.
  * Produces: rt_rk4_ops; rt_rk4_steps.  Each output interval is cut into ceil(span / step)
  *   equal steps, so that every output time is landed on exactly; a run whose steps would pass
  *   RT_RK4_MAX_STEPS is refused before the interval that would pass it, with the limit named.
  *   rt_rk4_root_ops: walk.c's root functions checked at the end of every step, a crossing
  *   located on the RK4 solution itself (a step of theta h from the step's start, theta found
- *   by regula falsi, Illinois) to 1e-13 s; the next interval starts at the root.
+ *   by regula falsi, Illinois) to 1e-13 s; the next interval starts at the root.  With
+ *   opt.work, W (sim->nc_work) by the same stages: RK4 on (x, W) with W' = rt_power.
  * Nothing here depends on SUNDIALS.
  */
 #include "eom.h"
@@ -58,22 +59,32 @@ static int rk4_init(RtSim *sim)
 	return 0;
 }
 
-/* One step of h from (t, x) into out (which may be x).  0, or -1 with sim->error. */
-static int rk4_step(RtSim *sim, double t, const double *x, double h, double *out)
+/* A stage: k = f(t, y) and, when pw is not NULL, *pw = W's rate there.  0, 1 for a non-finite
+ * value, or -1 (sim->error). */
+static int stage(RtSim *sim, double t, const double *y, double *k, double *pw)
+{
+	int bad = rt_rhs(sim, t, y, k);
+	return bad || !pw ? bad : rt_power(sim, t, y, pw);
+}
+
+/* One step of h from (t, x) into out (which may be x); with w (W at t, replaced by W at t + h)
+ * the work too, by the same stages.  0, or -1 with sim->error. */
+static int rk4_step(RtSim *sim, double t, const double *x, double h, double *out, double *w)
 {
 	Rk4 *r = sim->integ;
 	int n = sim->n;
 	double *k1 = r->k1, *k2 = r->k2, *k3 = r->k3, *k4 = r->k4, *y = r->y;
-	int bad = rt_rhs(sim, t, x, k1);
+	double p[4] = {0, 0, 0, 0};
+	int bad = stage(sim, t, x, k1, w ? &p[0] : NULL);
 	for (int i = 0; i < n && !bad; i++)
 		y[i] = x[i] + h / 2 * k1[i];
-	bad = bad ? bad : rt_rhs(sim, t + h / 2, y, k2);
+	bad = bad ? bad : stage(sim, t + h / 2, y, k2, w ? &p[1] : NULL);
 	for (int i = 0; i < n && !bad; i++)
 		y[i] = x[i] + h / 2 * k2[i];
-	bad = bad ? bad : rt_rhs(sim, t + h / 2, y, k3);
+	bad = bad ? bad : stage(sim, t + h / 2, y, k3, w ? &p[2] : NULL);
 	for (int i = 0; i < n && !bad; i++)
 		y[i] = x[i] + h * k3[i];
-	bad = bad ? bad : rt_rhs(sim, t + h, y, k4);
+	bad = bad ? bad : stage(sim, t + h, y, k4, w ? &p[3] : NULL);
 	sim->stats.rhs_evals += 4;
 	if (bad) {
 		if (bad > 0)
@@ -82,7 +93,15 @@ static int rk4_step(RtSim *sim, double t, const double *x, double h, double *out
 	}
 	for (int i = 0; i < n; i++)
 		out[i] = x[i] + h / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+	if (w)
+		*w += h / 6 * (p[0] + 2 * p[1] + 2 * p[2] + p[3]);
 	return 0;
+}
+
+/* sim->nc_work when W is integrated, else NULL. */
+static double *work_of(RtSim *sim)
+{
+	return sim->opt.work && sim->model->power ? &sim->nc_work : NULL;
 }
 
 /* The steps toward tout: ceil(span / step) equal ones, or -1 (with sim->error) past the limit. */
@@ -113,7 +132,7 @@ static int rk4_advance(RtSim *sim, double tout)
 	for (long s = 0; s < steps; s++) {
 		double t = t0 + span * (double)s / (double)steps;
 		double h = t0 + span * (double)(s + 1) / (double)steps - t;
-		if (rk4_step(sim, t, sim->x, h, sim->x))
+		if (rk4_step(sim, t, sim->x, h, sim->x, work_of(sim)))
 			return -1;
 		sim->stats.steps++;
 		sim->stats.last_step = h;
@@ -179,7 +198,7 @@ static double rk4_locate(RtSim *sim, int i, double t, const double *x, double h)
 		double th = lo + (hi - lo) * glo / (glo - ghi);
 		if (!(th > lo && th < hi))    /* rounding at the bracket's ends */
 			th = (lo + hi) / 2;
-		if (rk4_step(sim, t, x, th * h, r->xm) || roots_at(sim, t + th * h, r->xm, r->gm))
+		if (rk4_step(sim, t, x, th * h, r->xm, NULL) || roots_at(sim, t + th * h, r->xm, r->gm))
 			return -1;
 		double gm = r->gm[i];
 		if (crosses(dir, glo, gm)) {
@@ -220,7 +239,9 @@ static int rk4_roots_advance(RtSim *sim, double tout, int *which)
 		double t = t0 + span * (double)s / (double)steps;
 		double h = t0 + span * (double)(s + 1) / (double)steps - t;
 		double tnext = s + 1 == steps ? tout : t + h;
-		if (rk4_step(sim, t, sim->x, h, r->x1) || roots_at(sim, tnext, r->x1, r->g1)) {
+		double *w = work_of(sim), w1 = sim->nc_work, wm;
+		if (rk4_step(sim, t, sim->x, h, r->x1, w ? &w1 : NULL) ||
+		    roots_at(sim, tnext, r->x1, r->g1)) {
 			r->have_g0 = 0;
 			return -1;
 		}
@@ -245,12 +266,14 @@ static int rk4_roots_advance(RtSim *sim, double tout, int *which)
 			}
 		for (int k = 0; k < nc; k++) {
 			double th = r->theta[k], te = th == 1 ? tnext : t + th * h;
-			if (rk4_step(sim, t, sim->x, th * h, r->xm)) {
+			wm = sim->nc_work;
+			if (rk4_step(sim, t, sim->x, th * h, r->xm, w ? &wm : NULL)) {
 				r->have_g0 = 0;
 				return -1;
 			}
 			if (roots->stops(sim, r->cross[k], te, r->xm)) {
 				memcpy(sim->x, r->xm, sizeof(double) * (size_t)n);
+				sim->nc_work = wm;
 				sim->t = te;
 				r->have_g0 = 0;
 				*which = r->cross[k];
@@ -260,6 +283,7 @@ static int rk4_roots_advance(RtSim *sim, double tout, int *which)
 		}
 		memcpy(sim->x, r->x1, sizeof(double) * (size_t)n);
 		memcpy(r->g0, r->g1, sizeof(double) * (size_t)m);
+		sim->nc_work = w1;
 		sim->t = tnext;
 	}
 	return 0;
