@@ -140,8 +140,11 @@ static void biped_tmt(void)
 	compass_gait(biped_tmt_event_heelstrike, "tmt");
 }
 
-/* The guard is the toe's height over l, the condition alpha > 0; in place (q_out = q) gives
- * the same as separate buffers. */
+/* The guard is the toe's height over l; the condition, the toe ahead of the stance foot along
+ * the slope by more than l/50 (sin(alpha) + sin(beta) > 1/50, by hand), holds at a heel strike
+ * (beta = alpha = 0.2: 2 sin(0.2) = 0.397) and not at the scuff (beta = -alpha, the toe at the
+ * stance foot, whatever the sign of alpha), nor for a step of 2 sin(0.005) = 0.01 l; in place
+ * (q_out = q) gives the same as separate buffers. */
 static void biped_guard(void)
 {
 	double q[2] = {0.2, -0.3}, qd[2] = {0.5, 0.7}, p[5];
@@ -149,9 +152,15 @@ static void biped_guard(void)
 		p[i] = bp[i];
 	double g = biped_lagrange_event_heelstrike_guard(q, p);
 	EXPECT(fabs(g - (cos(0.2) - cos(0.3))) < 1e-15, "guard %.17g", g);
-	EXPECT(biped_tmt_event_heelstrike_enabled(q, qd, p) == 1, "enabled at alpha > 0");
-	q[0] = -0.2;
-	EXPECT(biped_tmt_event_heelstrike_enabled(q, qd, p) == 0, "enabled at alpha < 0");
+	static const double cases[][3] = {{0.2, 0.2, 1}, {0.2, -0.2, 0}, {-0.2, 0.2, 0},
+	                                  {0.005, 0.005, 0}, {-0.2, -0.2, 0}, {0.3, 0.1, 1}};
+	for (size_t k = 0; k < sizeof cases / sizeof cases[0]; k++) {
+		q[0] = cases[k][0];
+		q[1] = cases[k][1];
+		EXPECT(biped_tmt_event_heelstrike_enabled(q, qd, p) == (int)cases[k][2] &&
+		       biped_lagrange_event_heelstrike_enabled(q, qd, p) == (int)cases[k][2],
+		       "enabled at alpha = %g, beta = %g", q[0], q[1]);
+	}
 	double a[2] = {0.25, 0.25}, ad[2] = {-1, 0.3}, qn[2], qdn[2], imp[2], i2[2];
 	biped_lagrange_event_heelstrike(a, ad, p, qn, qdn, imp);
 	biped_lagrange_event_heelstrike(a, ad, p, a, ad, i2);

@@ -146,7 +146,9 @@ int biped_tmt_event_heelstrike_enabled(const double *q, const double *qd, const 
 	double c[1];
 	(void)qd;
 	(void)p;
-	c[0] = q[0];
+	const double t0 = sin(q[0]);
+	const double t1 = sin(q[1]);
+	c[0] = -0.02 + t0 + t1;
 	return c[0] > 0;
 }
 
