@@ -833,7 +833,7 @@ static void setup(Run *r, int argc, char **argv)
 		csv_header(c->f, m, r->events);
 	}
 	r->pictures = (PlotRun){m, r->methods, r->nmethods, r->p, r->u, r->q0, r->qd0, r->opt,
-	                        r->t_end, r->snapshots, NULL};
+	                        r->t_end, r->snapshots, NULL, r->quiet};
 	if (r->plot && plot_have_gnuplot("plot")) {
 		/* the plot's data are temporaries beside it, never committed */
 		FILE *f;

@@ -4,7 +4,8 @@
  * Requires: plot.h, gen/outset.h (escaped names in messages), rt_cholesky (dense.c), gnuplot on
  *   PATH, POSIX 2008 (popen, open_memstream).
  * Produces: three pictures, each a script built in memory, copied to PlotRun.script when asked
- *   and piped to gnuplot, which writes into a temporary of the caller's output set:
+ *   and piped to gnuplot, which writes into a temporary of the caller's output set (under
+ *   PlotRun.quiet its stderr into a temporary file of $TMPDIR or /tmp, shown only if it fails):
  *   - the plot (PNG): panels of one width on one time axis, angles (rad) and lengths (m) apart,
  *     their velocities (rad/s, m/s) apart, the constraint forces lambda_NAME of a constrained
  *     model, Lagrange thick and solid, TMT thin and dashed on top;
@@ -53,8 +54,10 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <limits.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #define TWO_PI 6.283185307179586
 #define NCONFIG 5
@@ -111,23 +114,63 @@ static const char gnuplot_gif[] =
 	"/^eomsim-gnuplot-status / { s = $2; next } "
 	"!/^[0-9]+ frames in animation sequence$/ { print > \"/dev/stderr\" } END { exit s }'";
 
-/* Run the script through gnuplot (and copy it to pr->script).  0, or -1 (said). */
+/* With pr->quiet, gnuplot's stderr goes into a temporary file (its name in path, the file open
+ * in *kept) and cmd becomes the command that sends it there.  0, or -1 (said). */
+static int quiet_command(char *cmd, size_t size, const char *gnuplot, char *path, FILE **kept)
+{
+	const char *dir = getenv("TMPDIR");
+	if (!dir || !*dir || strpbrk(dir, "'\\\"$`\n"))
+		dir = "/tmp";
+	snprintf(path, PATH_MAX, "%s/eomsim-gnuplot-XXXXXX", dir);
+	int fd = mkstemp(path);
+	if (fd < 0 || !(*kept = fdopen(fd, "r"))) {
+		fprintf(stderr, "eomsim: error: cannot make a temporary file for gnuplot's messages in "
+		        "%s: %s\n", dir, strerror(errno));
+		if (fd >= 0) {
+			close(fd);
+			unlink(path);
+		}
+		return -1;
+	}
+	if ((size_t)snprintf(cmd, size, "{ %s; } 2>'%s'", gnuplot, path) >= size) {
+		fclose(*kept);
+		unlink(path);
+		fprintf(stderr, "eomsim: error: the temporary folder's name is too long: %s\n", dir);
+		return -1;
+	}
+	return 0;
+}
+
+/* Run the script through gnuplot (and copy it to pr->script).  Under pr->quiet gnuplot's
+ * warnings are kept and shown only when it fails.  0, or -1 (said). */
 static int script_run(const PlotRun *pr, Script *s, const char *what, const char *target)
 {
-	char esc[1024];
+	char esc[1024], kept_path[PATH_MAX], cmd[PATH_MAX + sizeof gnuplot_gif + 16];
+	const char *gnuplot = strcmp(what, "animation") ? "gnuplot" : gnuplot_gif;
+	FILE *kept = NULL;
 	int bad = fclose(s->f) != 0;
-	FILE *g = bad ? NULL : popen(strcmp(what, "animation") ? "gnuplot" : gnuplot_gif, "w");
+	if (!bad && pr->quiet && quiet_command(cmd, sizeof cmd, gnuplot, kept_path, &kept))
+		bad = 1;
+	FILE *g = bad ? NULL : popen(kept ? cmd : gnuplot, "w");
 	if (!bad && !g)
 		fprintf(stderr, "eomsim: error: cannot run gnuplot: %s\n", strerror(errno));
 	if (g) {
 		fwrite(s->text, 1, s->len, g);
 		if (pclose(g) != 0) {
+			/* what gnuplot said, then that it failed */
+			char line[1024];
+			while (kept && fgets(line, sizeof line, kept))
+				fputs(line, stderr);
 			fprintf(stderr, "eomsim: error: gnuplot failed on %s\n",
 			        outset_escape(esc, sizeof esc, target));
 			bad = 1;
 		}
 	} else
 		bad = 1;
+	if (kept) {
+		fclose(kept);
+		unlink(kept_path);
+	}
 	if (pr->script) {
 		fprintf(pr->script, "# ---- the %s: %s\n", what, outset_escape(esc, sizeof esc, target));
 		fwrite(s->text, 1, s->len, pr->script);

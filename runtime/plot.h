@@ -32,6 +32,7 @@ typedef struct {
 	double t_end;
 	int snapshots;                  /* the strip's */
 	FILE *script;                   /* every gnuplot script is copied here, or NULL */
+	int quiet;                      /* gnuplot's stderr kept, and shown only if it fails */
 } PlotRun;
 
 /* The plot's data: one row per output time, written by plot_data_row into f (a temporary of
