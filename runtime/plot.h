@@ -32,6 +32,7 @@ typedef struct {
 	double t_end;
 	int snapshots;                  /* the strip's */
 	FILE *script;                   /* every gnuplot script is copied here, or NULL */
+	int quiet;                      /* gnuplot's stderr kept, and shown only if it fails */
 } PlotRun;
 
 /* The plot's data: one row per output time, written by plot_data_row into f (a temporary of
@@ -43,7 +44,7 @@ typedef struct {
 typedef struct {
 	FILE *f;
 	double e0[RT_NMETHODS], scale;  /* scale: |E0|, or 1 when E0 is 0 (absolute drift) */
-	double w[RT_NMETHODS], power[RT_NMETHODS], t_prev;
+	double w[RT_NMETHODS];          /* W at the latest row (RtSim.nc_work), J */
 	double impacts[RT_NMETHODS];    /* I at the latest row, J */
 	long events[RT_NMETHODS];       /* the events up to the latest row */
 	long rows;
