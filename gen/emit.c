@@ -5,7 +5,9 @@
  * Jacobians, derived here after M and F are emitted, on copies of the Eoms.  Produces:
  * NAME_lagrange.{h,c}, NAME_tmt.{h,c} and NAME_model.{h,c} in the output folder, written to
  * temporary files and renamed into place only once all of them are complete; and the registry of
- * models for the runtime.  Every {{KEY}} of a template is filled here, in one table; no
+ * models for the runtime.  Every template is read by its tag in emit_template_names (the one
+ * table of them, which eomsim's cache key covers whole).  Every {{KEY}} of a template is filled
+ * here, in one table; no
  * pass pastes C together.  The only model text that reaches the files is checked identifiers.
  * Every function body and every value is made (and checked against the limits) before the first
  * file is written.  Breaks: a model whose files would not compile (a constant out of range, a
@@ -79,8 +81,23 @@ static void fill(Str *out, const char *tmpl, const char *tname, const Vars *vs)
 	}
 }
 
-static char *load_template(const char *dir, const char *name, char **path)
+const char *const emit_template_names[EMIT_TEMPLATES] = {
+	[EMIT_METHOD_H] = "method.h.in",
+	[EMIT_METHOD_C] = "method.c.in",
+	[EMIT_MODEL_H] = "model.h.in",
+	[EMIT_MODEL_C] = "model.c.in",
+	[EMIT_EVENT_H] = "method_event.h.in",
+	[EMIT_EVENT_C] = "method_event.c.in",
+	[EMIT_EVENT_TERMS] = "method_event_terms.c.in",
+	[EMIT_EVENT_SET] = "method_event_set.c.in",
+	[EMIT_REGISTRY] = "registry.c.in",
+	[EMIT_REGISTRY_MODEL] = "registry_model.c.in",
+};
+
+/* The template of tag which (emit_template_names), whole; its path in *path. */
+static char *load_template(const char *dir, EmitTemplate which, char **path)
 {
+	const char *name = emit_template_names[which];
 	Str p = {0};
 	str_printf(&p, "%s/%s", dir, name);
 	size_t len;
@@ -660,10 +677,10 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 {
 	ctx_enter((Loc){0});  /* from here on, errors are about files, not the model */
 	char *hpath, *cpath, *ehpath, *ecpath;
-	char *htmpl = load_template(o->tmpldir, "method.h.in", &hpath);
-	char *ctmpl = load_template(o->tmpldir, "method.c.in", &cpath);
-	char *ehtmpl = load_template(o->tmpldir, "model.h.in", &ehpath);
-	char *ectmpl = load_template(o->tmpldir, "model.c.in", &ecpath);
+	char *htmpl = load_template(o->tmpldir, EMIT_METHOD_H, &hpath);
+	char *ctmpl = load_template(o->tmpldir, EMIT_METHOD_C, &cpath);
+	char *ehtmpl = load_template(o->tmpldir, EMIT_MODEL_H, &ehpath);
+	char *ectmpl = load_template(o->tmpldir, EMIT_MODEL_C, &ecpath);
 	const Eom *eoms[2] = {lag, tmt};
 	static const char *const titles[2] = {"Lagrange's equations",
 	                                      "the TMT method (virtual power)"};
@@ -676,10 +693,10 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 	char *baked = baked_macro(m);
 	EventTemplates et = {0};
 	if (m->nevents) {
-		et.h = load_template(o->tmpldir, "method_event.h.in", &et.hpath);
-		et.c = load_template(o->tmpldir, "method_event.c.in", &et.cpath);
-		et.terms = load_template(o->tmpldir, "method_event_terms.c.in", &et.tpath);
-		et.set = load_template(o->tmpldir, "method_event_set.c.in", &et.spath);
+		et.h = load_template(o->tmpldir, EMIT_EVENT_H, &et.hpath);
+		et.c = load_template(o->tmpldir, EMIT_EVENT_C, &et.cpath);
+		et.terms = load_template(o->tmpldir, EMIT_EVENT_TERMS, &et.tpath);
+		et.set = load_template(o->tmpldir, EMIT_EVENT_SET, &et.spath);
 	}
 	for (int k = 0; k < 2; k++) {
 		const Eom *e = eoms[k];
@@ -820,8 +837,8 @@ void emit_registry(const char *const *names, int n, const EmitOpts *o)
 {
 	ctx_enter((Loc){0});
 	char *rpath, *mpath;
-	char *rtmpl = load_template(o->tmpldir, "registry.c.in", &rpath);
-	char *mtmpl = load_template(o->tmpldir, "registry_model.c.in", &mpath);
+	char *rtmpl = load_template(o->tmpldir, EMIT_REGISTRY, &rpath);
+	char *mtmpl = load_template(o->tmpldir, EMIT_REGISTRY_MODEL, &mpath);
 	Str models = {0}, table = {0};
 	for (int i = 0; i < n; i++) {
 		Vars vs = {0};

@@ -515,6 +515,27 @@ void event_solve_code(Str *s, const Event *ev, int nq, const RealType *rt);
 
 /* ---- emit.c: files through templates ---- */
 
+/* Every template the generator reads, one tag each, in this ORDER: the emitter loads each by its
+ * tag and eomsim's cache (runtime/load.c) hashes them all, in this order, into its key, so that
+ * no template is read by the one without being covered by the other.  A new template gets a tag
+ * here, before EMIT_TEMPLATES, and its file name in emit_template_names. */
+typedef enum {
+	EMIT_METHOD_H,          /* a method's header: NAME_lagrange.h, NAME_tmt.h */
+	EMIT_METHOD_C,          /* a method's C */
+	EMIT_MODEL_H,           /* the model's shared part: NAME_model.h */
+	EMIT_MODEL_C,
+	EMIT_EVENT_H,           /* with events: a method's event declarations */
+	EMIT_EVENT_C,           /* an event's guard, enabled test and reset */
+	EMIT_EVENT_TERMS,       /* an event's terms */
+	EMIT_EVENT_SET,         /* an event's relabelling */
+	EMIT_REGISTRY,          /* eom_models.c */
+	EMIT_REGISTRY_MODEL,    /* one model's descriptor in it */
+	EMIT_TEMPLATES
+} EmitTemplate;
+
+/* The file name of each tag, in the templates' folder (every entry set). */
+extern const char *const emit_template_names[EMIT_TEMPLATES];
+
 typedef struct {
 	const char *outdir;
 	const char *tmpldir;
