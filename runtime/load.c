@@ -1,16 +1,36 @@
 /*
  * load.c: from a model file to a loaded RtModel, through a cache of compiled models.
  *
- * Requires: load.h, the generator (gen/eomgen.h, libeomgen: pipeline_run, emit_registry), home.h
- *   (the templates' and eom.h's folders beside the install), a C compiler run by sh, dlopen.
+ * Requires: load.h, the generator (gen/eomgen.h, libeomgen: pipeline_run, emit_registry,
+ *   emit_template_names), home.h (the templates' and eom.h's folders beside the install), a C
+ *   compiler, dlopen, Linux's /proc/self/fd.
  * Produces: rt_load.  The key of a model is its text, the version, a hash of this program's
- *   own file (the generator is linked in), of the templates and of eom.h, and the compiler
- *   command with its flags.  An entry is the folder CACHE/HASH (CACHE: $XDG_CACHE_HOME/eomgen,
- *   else ~/.cache/eomgen) holding the generated C, model.so and the key itself: it is built
- *   whole in a temporary folder CACHE/tmp-XXXXXX and renamed into place, so that a half-built
- *   entry never carries the final name; and an entry is used only when its key file equals the
- *   key byte for byte and its object loads, else it is replaced.  The generator runs
- *   in-process, on a thread with the stack it needs, so that its messages are eomgen's own.
+ *   own file (the generator is linked in), of every template in emit_template_names (the
+ *   emitter's one table, in its order) and of eom.h, and the compiler command with its flags.
+ *   An entry is the folder CACHE/HASH (CACHE: $XDG_CACHE_HOME/eomgen, else ~/.cache/eomgen,
+ *   made 0700) holding the generated C, model.so and the key file: the key, then the SHA-256
+ *   of model.so's bytes.  It is built whole in a temporary folder CACHE/tmp-XXXXXX and renamed
+ *   into place, so that a half-built entry never carries the final name.
+ *   Trust, as ssh and git trust their private files: CACHE, the entry, its key and its model.so
+ *   are each opened without following a link (O_NOFOLLOW; the entry and its files by openat
+ *   from the folder's descriptor) and checked by fstat on that descriptor: this user's own
+ *   (the effective uid), not writable by group or others, a folder or a regular file.  The
+ *   object's hash is computed from the descriptor checked and must equal the key's; only then
+ *   is it dlopened, through /proc/self/fd/N of that same descriptor, so that no rename, link or
+ *   replacement between check and load can change what is loaded (and no one but the user can
+ *   write the file the descriptor holds).  A cache folder, entry, key or object that fails the
+ *   check is never loaded nor touched: a warning names it and the reason, and the run builds
+ *   in a temporary folder, as with --no-cache.  An entry with another key is rebuilt silently;
+ *   one whose object does not match its hash or does not load is rebuilt with a warning.
+ *   Every later path under CACHE goes through /proc/self/fd/N of CACHE's descriptor, never
+ *   through its name again.  A built object is made writable by the user alone before its hash
+ *   is taken.  The compiler runs from an argument vector (fork, execvp; no shell): --cc's and
+ *   --cflags' words split at white space (no quoting), then -fPIC -shared -I EOM.H'S FOLDER
+ *   -o model.so and the generated C, in the build folder (its working directory).  A compiler
+ *   that fails is reported by its exit status or its signal; one that succeeds without a
+ *   loadable model.so (--cflags -E, -Wl,--version) is an error naming --cc and --cflags.
+ *   The generator runs in-process, on a thread with the stack it needs, so that its messages
+ *   are eomgen's own.
  *   The cache is bounded: EOMSIM_CACHE_SIZE (bytes, or with K, M, G, T; 0: no limit; default
  *   256M) is checked after every build, and the entries least recently used go first (a use
  *   touches the entry's key file; the key's time is the entry's), never the entry just built,
@@ -21,6 +41,8 @@
  * Breaks: an interrupted build leaves its tmp- folder, removed by a later build after an hour.
  *   Two runs pruning at once may both remove an entry the other counted: the cache then ends
  *   below its limit, never above it for long, and a file that vanished is never an error.
+ *   A flag cannot hold white space (there is no quoting).  Entries made before the object's
+ *   hash was recorded are rebuilt once.
  */
 #include "load.h"
 #include "eomgen.h"
@@ -39,6 +61,7 @@
 #include <string.h>
 #include <strings.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -54,9 +77,8 @@
 #define LOAD_SIZE_VAR "EOMSIM_CACHE_SIZE"
 #define LOAD_SIZE_DEFAULT ((uint64_t)256 << 20)
 
-static const char *const template_names[] = {"method.c.in", "method.h.in", "model.c.in",
-                                             "model.h.in", "registry.c.in",
-                                             "registry_model.c.in"};
+#define LOAD_SHA_LINE "model.so sha256 "        /* the key file's last line: this, 64 digits */
+#define LOAD_SHA_LEN (sizeof LOAD_SHA_LINE - 1 + 64 + 1)
 
 /* A growing buffer (malloc), ended by a NUL. */
 typedef struct {
@@ -100,18 +122,6 @@ static void buf_printf(Buf *b, const char *fmt, ...)
 		b->oom = 1;
 	else
 		buf_add(b, tmp, (size_t)n);
-}
-
-/* A path as one sh word: in single quotes, each quote as '\''. */
-static void buf_quoted(Buf *b, const char *s)
-{
-	buf_add(b, "'", 1);
-	for (; *s; s++)
-		if (*s == '\'')
-			buf_add(b, "'\\''", 4);
-		else
-			buf_add(b, s, 1);
-	buf_add(b, "'", 1);
 }
 
 /* A whole file or stream, NUL-ended, into b; 0, or -1 with errno. */
@@ -169,6 +179,115 @@ static uint64_t hash_file(const char *path)
 		h = fnv(h, chunk, n);
 	fclose(f);
 	return h;
+}
+
+/* SHA-256 (FIPS 180-4) of the object's bytes, recorded in its entry's key at build time and
+ * checked before it is loaded: unlike the FNV-1a that names an entry, a planted object cannot
+ * be made to match it. */
+typedef struct {
+	uint32_t h[8];
+	unsigned char block[64];
+	size_t used;            /* bytes in block */
+	uint64_t bytes;         /* all bytes added */
+} Sha256;
+
+static const uint32_t sha_k[64] = {
+	0x428a2f98, 0x71374491, 0xb5c0fbcf, 0xe9b5dba5, 0x3956c25b, 0x59f111f1, 0x923f82a4,
+	0xab1c5ed5, 0xd807aa98, 0x12835b01, 0x243185be, 0x550c7dc3, 0x72be5d74, 0x80deb1fe,
+	0x9bdc06a7, 0xc19bf174, 0xe49b69c1, 0xefbe4786, 0x0fc19dc6, 0x240ca1cc, 0x2de92c6f,
+	0x4a7484aa, 0x5cb0a9dc, 0x76f988da, 0x983e5152, 0xa831c66d, 0xb00327c8, 0xbf597fc7,
+	0xc6e00bf3, 0xd5a79147, 0x06ca6351, 0x14292967, 0x27b70a85, 0x2e1b2138, 0x4d2c6dfc,
+	0x53380d13, 0x650a7354, 0x766a0abb, 0x81c2c92e, 0x92722c85, 0xa2bfe8a1, 0xa81a664b,
+	0xc24b8b70, 0xc76c51a3, 0xd192e819, 0xd6990624, 0xf40e3585, 0x106aa070, 0x19a4c116,
+	0x1e376c08, 0x2748774c, 0x34b0bcb5, 0x391c0cb3, 0x4ed8aa4a, 0x5b9cca4f, 0x682e6ff3,
+	0x748f82ee, 0x78a5636f, 0x84c87814, 0x8cc70208, 0x90befffa, 0xa4506ceb, 0xbef9a3f7,
+	0xc67178f2};
+
+static uint32_t ror(uint32_t x, int n)
+{
+	return x >> n | x << (32 - n);
+}
+
+static void sha_block(Sha256 *s, const unsigned char *p)
+{
+	uint32_t w[64], v[8];
+	for (int i = 0; i < 16; i++)
+		w[i] = (uint32_t)p[4 * i] << 24 | (uint32_t)p[4 * i + 1] << 16 |
+		       (uint32_t)p[4 * i + 2] << 8 | (uint32_t)p[4 * i + 3];
+	for (int i = 16; i < 64; i++)
+		w[i] = w[i - 16] + (ror(w[i - 15], 7) ^ ror(w[i - 15], 18) ^ w[i - 15] >> 3) + w[i - 7] +
+		       (ror(w[i - 2], 17) ^ ror(w[i - 2], 19) ^ w[i - 2] >> 10);
+	memcpy(v, s->h, sizeof v);
+	for (int i = 0; i < 64; i++) {
+		uint32_t t1 = v[7] + (ror(v[4], 6) ^ ror(v[4], 11) ^ ror(v[4], 25)) +
+		              ((v[4] & v[5]) ^ (~v[4] & v[6])) + sha_k[i] + w[i];
+		uint32_t t2 = (ror(v[0], 2) ^ ror(v[0], 13) ^ ror(v[0], 22)) +
+		              ((v[0] & v[1]) ^ (v[0] & v[2]) ^ (v[1] & v[2]));
+		memmove(v + 1, v, 7 * sizeof *v);
+		v[4] += t1;
+		v[0] = t1 + t2;
+	}
+	for (int i = 0; i < 8; i++)
+		s->h[i] += v[i];
+}
+
+static void sha_init(Sha256 *s)
+{
+	static const uint32_t h0[8] = {0x6a09e667, 0xbb67ae85, 0x3c6ef372, 0xa54ff53a,
+	                               0x510e527f, 0x9b05688c, 0x1f83d9ab, 0x5be0cd19};
+	memcpy(s->h, h0, sizeof h0);
+	s->used = 0;
+	s->bytes = 0;
+}
+
+static void sha_add(Sha256 *s, const unsigned char *p, size_t n)
+{
+	s->bytes += n;
+	while (n) {
+		size_t k = 64 - s->used < n ? 64 - s->used : n;
+		memcpy(s->block + s->used, p, k);
+		s->used += k;
+		p += k;
+		n -= k;
+		if (s->used == 64) {
+			sha_block(s, s->block);
+			s->used = 0;
+		}
+	}
+}
+
+/* The digest as 64 lowercase hexadecimal digits and a NUL. */
+static void sha_hex(Sha256 *s, char hex[65])
+{
+	uint64_t bits = s->bytes * 8;
+	unsigned char pad[72] = {0x80};
+	size_t n = (s->used < 56 ? 56 : 120) - s->used;
+	for (int i = 0; i < 8; i++)
+		pad[n + (size_t)i] = (unsigned char)(bits >> (56 - 8 * i));
+	sha_add(s, pad, n + 8);
+	for (int i = 0; i < 8; i++)
+		snprintf(hex + 8 * i, 9, "%08lx", (unsigned long)s->h[i]);
+}
+
+/* The SHA-256 of the whole file fd (read from its start, whatever its offset); 0, or -1 with
+ * errno. */
+static int sha_fd(int fd, char hex[65])
+{
+	Sha256 s;
+	unsigned char chunk[65536];
+	off_t at = 0;
+	ssize_t n;
+	sha_init(&s);
+	while ((n = pread(fd, chunk, sizeof chunk, at)) != 0) {
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n < 0)
+			return -1;
+		sha_add(&s, chunk, (size_t)n);
+		at += n;
+	}
+	sha_hex(&s, hex);
+	return 0;
 }
 
 int rt_model_is_file(const char *arg)
@@ -408,9 +527,59 @@ big:
 	return -1;
 }
 
-/* The cache folder, created: $XDG_CACHE_HOME/eomgen (an absolute XDG_CACHE_HOME only, as the
- * XDG base directory specification says), else $HOME/.cache/eomgen. */
-static int cache_dir(char *buf, size_t n, char *err, size_t errsize)
+/* Whether the opened fd may be trusted, as ssh trusts ~/.ssh: of the kind wanted (a folder or a
+ * regular file), this user's own (the effective user's) and writable by no one else.  0, or -1
+ * with why saying what shown (its path in messages) is instead. */
+static int check_fd(int fd, int dir, const char *shown, char *why, size_t n)
+{
+	struct stat st;
+	unsigned long me = (unsigned long)geteuid();
+	if (fstat(fd, &st) != 0)
+		snprintf(why, n, "cannot inspect '%s': %s", shown, strerror(errno));
+	else if (dir ? !S_ISDIR(st.st_mode) : !S_ISREG(st.st_mode))
+		snprintf(why, n, "'%s' is not a %s", shown, dir ? "folder" : "regular file");
+	else if ((unsigned long)st.st_uid != me)
+		snprintf(why, n, "'%s' belongs to uid %lu, not to this user (uid %lu)", shown,
+		         (unsigned long)st.st_uid, me);
+	else if (st.st_mode & (S_IWGRP | S_IWOTH))
+		snprintf(why, n, "'%s' is writable by %s (mode %04lo)", shown,
+		         !(st.st_mode & S_IWOTH) ? "its group"
+		                                 : st.st_mode & S_IWGRP ? "group and others" : "others",
+		         (unsigned long)(st.st_mode & 07777));
+	else
+		return 0;
+	return -1;
+}
+
+/* name in the folder at, opened without following a link (a link is refused) and checked by
+ * check_fd; its descriptor (close-on-exec), or -1 with why and errno (ENOENT: there is none,
+ * EPERM: it failed the check). */
+static int open_checked(int at, const char *name, int dir, const char *shown, char *why,
+                        size_t n)
+{
+	int fd = openat(at, name, O_RDONLY | O_NOFOLLOW | O_CLOEXEC |
+	                          (dir ? O_DIRECTORY : O_NONBLOCK));
+	if (fd < 0) {
+		int e = errno;
+		snprintf(why, n, "cannot open '%s': %s", shown,
+		         e == ELOOP ? "it is a symbolic link" : strerror(e));
+		errno = e;
+		return -1;
+	}
+	if (check_fd(fd, dir, shown, why, n)) {
+		close(fd);
+		errno = EPERM;
+		return -1;
+	}
+	return fd;
+}
+
+/* The cache folder, created (0700) and opened: $XDG_CACHE_HOME/eomgen (an absolute
+ * XDG_CACHE_HOME only, as the XDG base directory specification says), else
+ * $HOME/.cache/eomgen, its path in buf.  0 with *fd; 1 when it fails check_fd (why says how);
+ * -1 with err when there is none. */
+static int cache_open(char *buf, size_t n, int *fd, char *why, size_t whysize, char *err,
+                      size_t errsize)
 {
 	const char *xdg = getenv("XDG_CACHE_HOME"), *home = getenv("HOME");
 	int w;
@@ -432,7 +601,8 @@ static int cache_dir(char *buf, size_t n, char *err, size_t errsize)
 		         buf, strerror(errno));
 		return -1;
 	}
-	return 0;
+	*fd = open_checked(AT_FDCWD, buf, 1, buf, why, whysize);
+	return *fd < 0 ? 1 : 0;
 }
 
 /* Everything the generated object depends on, as the text of the key file. */
@@ -441,8 +611,8 @@ static void make_key(Buf *key, const Buf *text, const char *tmpl, const char *in
 {
 	char p[LOAD_FILE];
 	uint64_t ht = FNV_INIT;
-	for (size_t i = 0; i < sizeof template_names / sizeof *template_names; i++) {
-		snprintf(p, sizeof p, "%s/%s", tmpl, template_names[i]);
+	for (int i = 0; i < EMIT_TEMPLATES; i++) {
+		snprintf(p, sizeof p, "%s/%s", tmpl, emit_template_names[i]);
 		uint64_t h = hash_file(p);
 		ht = fnv(ht, &h, sizeof h);
 	}
@@ -512,12 +682,11 @@ static void generate_on_thread(GenJob *j)
 	pthread_attr_destroy(&attr);
 }
 
-/* A file of dir written whole and flushed to the disk; 0, or -1 with errno. */
-static int write_file(const char *dir, const char *name, const char *s, size_t n)
+/* The file name of the folder at written whole (mode 0600) and flushed to the disk; 0, or -1
+ * with errno. */
+static int write_file(int at, const char *name, const char *s, size_t n)
 {
-	char p[LOAD_FILE];
-	snprintf(p, sizeof p, "%s/%s", dir, name);
-	int fd = open(p, O_WRONLY | O_CREAT | O_EXCL, 0644);
+	int fd = openat(at, name, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0600);
 	if (fd < 0)
 		return -1;
 	size_t done = 0;
@@ -533,35 +702,31 @@ static int write_file(const char *dir, const char *name, const char *s, size_t n
 		}
 		done += (size_t)w;
 	}
-	if (fsync(fd) != 0 || close(fd) != 0)
+	if (fsync(fd) != 0) {
+		int e = errno;
+		close(fd);
+		errno = e;
 		return -1;
-	return 0;
+	}
+	return close(fd);
 }
 
-static int fsync_path(const char *path)
+/* The open object fd (shown: its path in messages) loaded by dlopen through /proc/self/fd/N,
+ * that is the very file checked and hashed, never a name that could be swapped meanwhile; and
+ * its one model found.  0, or -1 with err. */
+static int load_fd(int fd, const char *shown, RtLoaded *out, char *err, size_t errsize)
 {
-	int fd = open(path, O_RDONLY);
-	if (fd < 0)
-		return -1;
-	int st = fsync(fd);
-	close(fd);
-	return st;
-}
-
-/* dir/model.so opened and its one model found; 0, or -1 with err. */
-static int open_object(const char *dir, RtLoaded *out, char *err, size_t errsize)
-{
-	char p[LOAD_FILE];
-	snprintf(p, sizeof p, "%s/model.so", dir);
+	char p[64];
+	snprintf(p, sizeof p, "/proc/self/fd/%d", fd);
 	void *h = dlopen(p, RTLD_NOW | RTLD_LOCAL);
 	if (!h) {
-		snprintf(err, errsize, "cannot load the compiled model: %s", dlerror());
+		snprintf(err, errsize, "cannot load the compiled model '%s': %s", shown, dlerror());
 		return -1;
 	}
 	const RtModel *const *table = (const RtModel *const *)dlsym(h, "rt_models");
 	if (!table || !table[0] || table[1]) {
 		dlclose(h);
-		snprintf(err, errsize, "'%s' does not hold the table of one model (rt_models)", p);
+		snprintf(err, errsize, "'%s' does not hold the table of one model (rt_models)", shown);
 		return -1;
 	}
 	out->handle = h;
@@ -569,32 +734,194 @@ static int open_object(const char *dir, RtLoaded *out, char *err, size_t errsize
 	return 0;
 }
 
-/* Whether the entry dir holds exactly this key and a model that loads. */
-static int use_entry(const char *dir, const Buf *key, RtLoaded *out)
+/* A whole file into b (NUL-ended), at most limit bytes and one more; 0, or -1 with errno. */
+static int read_fd(int fd, Buf *b, size_t limit)
 {
-	char p[LOAD_FILE], why[512];
-	Buf have = {0};
-	snprintf(p, sizeof p, "%s/key", dir);
-	int ok = read_path(p, &have, key->len + 1) == 0 && have.len == key->len &&
-	         !memcmp(have.s, key->s, key->len) && open_object(dir, out, why, sizeof why) == 0;
-	free(have.s);
-	if (ok)
-		utimensat(AT_FDCWD, p, NULL, 0);        /* used now: the last to be pruned */
-	return ok;
+	char chunk[4096];
+	ssize_t n;
+	while (b->len <= limit && (n = read(fd, chunk, sizeof chunk)) != 0) {
+		if (n < 0 && errno == EINTR)
+			continue;
+		if (n < 0)
+			return -1;
+		buf_add(b, chunk, (size_t)n);
+	}
+	buf_add(b, "", 0);
+	if (b->oom) {
+		errno = ENOMEM;
+		return -1;
+	}
+	return 0;
 }
 
-/* Generate and compile into the empty folder dir: 0, or -1 (err empty when the generator has
- * spoken). */
-static int build(const char *dir, const char *shown, const Buf *text, const Buf *key,
+enum { ENTRY_MISS, ENTRY_HIT, ENTRY_UNSAFE };
+
+/* The warning for a cache that fails check_fd (why: what and how); the run goes on uncached. */
+static void warn_unsafe(const char *why, int quiet)
+{
+	if (!quiet)
+		fprintf(stderr, "eomsim: warning: the compile cache is not used: %s; its folders and "
+		        "files must be this user's own and writable by no one else, so this run "
+		        "builds the model afresh, as --no-cache does\n", why);
+}
+
+/* The entry name of the cache folder root (shown: the entry's path in messages).  HIT: the
+ * folder, its key and its model.so pass check_fd, the key is this key and then the SHA-256 of
+ * the object's bytes, the object (read through the descriptor checked) has that hash and is
+ * loaded from that descriptor.  MISS: there is no such entry, or it holds another key (rebuilt
+ * silently) or an object that does not match or load (rebuilt, with a warning).  UNSAFE: the
+ * entry, its key or its object fails check_fd: a warning, the entry is left as it is and the
+ * run goes on uncached.  Nothing that fails a check is ever given to dlopen. */
+static int use_entry(int root, const char *name, const char *shown, const Buf *key, int quiet,
+                     RtLoaded *out)
+{
+	char p[LOAD_FILE], why[LOAD_FILE + 512], hex[65];
+	int dir = -1, kfd = -1, ofd = -1, st = ENTRY_MISS;
+	Buf have = {0};
+	if ((dir = open_checked(root, name, 1, shown, why, sizeof why)) < 0) {
+		st = errno == ENOENT ? ENTRY_MISS : ENTRY_UNSAFE;
+		goto done;
+	}
+	snprintf(p, sizeof p, "%s/key", shown);
+	if ((kfd = open_checked(dir, "key", 0, p, why, sizeof why)) < 0) {
+		st = errno == ENOENT ? ENTRY_MISS : ENTRY_UNSAFE;
+		goto done;
+	}
+	if (read_fd(kfd, &have, key->len + LOAD_SHA_LEN) || have.len != key->len + LOAD_SHA_LEN ||
+	    memcmp(have.s, key->s, key->len) ||
+	    strncmp(have.s + key->len, LOAD_SHA_LINE, sizeof LOAD_SHA_LINE - 1) ||
+	    have.s[have.len - 1] != '\n')
+		goto done;      /* another key: this entry is rebuilt, as stale */
+	have.s[have.len - 1] = 0;
+	snprintf(p, sizeof p, "%s/model.so", shown);
+	if ((ofd = open_checked(dir, "model.so", 0, p, why, sizeof why)) < 0) {
+		st = errno == ENOENT ? ENTRY_MISS : ENTRY_UNSAFE;
+		goto done;
+	}
+	if (sha_fd(ofd, hex) || strcmp(hex, have.s + key->len + sizeof LOAD_SHA_LINE - 1)) {
+		if (!quiet)
+			fprintf(stderr, "eomsim: warning: '%s' does not match the SHA-256 its key "
+			        "records: never loaded, the entry is built again\n", p);
+		goto done;
+	}
+	if (load_fd(ofd, p, out, why, sizeof why)) {
+		if (!quiet)
+			fprintf(stderr, "eomsim: warning: %s; the entry is built again\n", why);
+		goto done;
+	}
+	futimens(kfd, NULL);    /* used now: the last to be pruned */
+	st = ENTRY_HIT;
+done:
+	if (st == ENTRY_UNSAFE)
+		warn_unsafe(why, quiet);
+	free(have.s);
+	if (ofd >= 0)
+		close(ofd);
+	if (kfd >= 0)
+		close(kfd);
+	if (dir >= 0)
+		close(dir);
+	return st;
+}
+
+/* The words of s, split at white space (no quoting: a word never holds a space), added to the
+ * NULL-ended vector a (n words, room for cap) as pointers into s, which is cut at each word's
+ * end; 0, or -1 when out of memory. */
+typedef struct {
+	char **v;
+	size_t n, cap;
+} Words;
+
+static int words_add(Words *a, char *w)
+{
+	if (a->n + 2 > a->cap) {
+		size_t cap = a->cap ? 2 * a->cap : 32;
+		char **v = realloc(a->v, cap * sizeof *v);
+		if (!v)
+			return -1;
+		a->v = v;
+		a->cap = cap;
+	}
+	a->v[a->n++] = w;
+	a->v[a->n] = NULL;
+	return 0;
+}
+
+static int words_split(Words *a, char *s)
+{
+	for (;;) {
+		while (*s && isspace((unsigned char)*s))
+			s++;
+		if (!*s)
+			return 0;
+		if (words_add(a, s))
+			return -1;
+		while (*s && !isspace((unsigned char)*s))
+			s++;
+		if (*s)
+			*s++ = 0;
+	}
+}
+
+/* The program argv[0] (found on PATH) run on argv, no shell between, with the folder at as its
+ * working directory; its wait status, or -1 with err when it could not be started. */
+static int run_argv(char *const *argv, int at, char *err, size_t errsize)
+{
+	int pfd[2], e = 0, status;
+	if (pipe(pfd) != 0) {
+		snprintf(err, errsize, "cannot run the C compiler: %s", strerror(errno));
+		return -1;
+	}
+	fcntl(pfd[1], F_SETFD, FD_CLOEXEC);
+	fflush(NULL);
+	pid_t pid = fork();
+	if (pid < 0) {
+		e = errno;
+		close(pfd[0]);
+		close(pfd[1]);
+		snprintf(err, errsize, "cannot run the C compiler: %s", strerror(e));
+		return -1;
+	}
+	if (pid == 0) {
+		close(pfd[0]);
+		if (fchdir(at) == 0)
+			execvp(argv[0], argv);
+		e = errno;
+		if (write(pfd[1], &e, sizeof e) < 0)
+			_exit(127);
+		_exit(127);
+	}
+	close(pfd[1]);
+	ssize_t n;
+	while ((n = read(pfd[0], &e, sizeof e)) < 0 && errno == EINTR)
+		continue;
+	close(pfd[0]);
+	while (waitpid(pid, &status, 0) < 0)
+		if (errno != EINTR) {
+			snprintf(err, errsize, "cannot wait for the C compiler: %s", strerror(errno));
+			return -1;
+		}
+	if (n == (ssize_t)sizeof e) {
+		snprintf(err, errsize, "cannot run the C compiler '%s': %s", argv[0], strerror(e));
+		return -1;
+	}
+	return status;
+}
+
+/* Generate and compile into the empty folder dir (at: its descriptor; shown: its path in
+ * messages), then check the object, fix its mode to none but the user's writing, and write the
+ * key with the object's SHA-256: 0 with *obj the object's descriptor, or -1 (err empty when the
+ * generator has spoken). */
+static int build(int at, const char *dir, const char *shown, const Buf *text, const Buf *key,
                  const char *tmpl, const char *inc, const char *cc, const char *cflags,
-                 int quiet, char *name, size_t namesize, char *err, size_t errsize)
+                 int quiet, char *name, size_t namesize, int *obj, char *err, size_t errsize)
 {
 	GenJob j = {shown, text, dir, tmpl, "", 0};
 	/* quiet: the generator's warnings are held back, and shown only with its errors */
-	char logp[LOAD_FILE];
 	int saved = -1, log = -1;
-	snprintf(logp, sizeof logp, "%s/generator.log", dir);
-	if (quiet && (log = open(logp, O_RDWR | O_CREAT | O_EXCL, 0600)) >= 0) {
+	*obj = -1;
+	if (quiet &&
+	    (log = openat(at, "generator.log", O_RDWR | O_CREAT | O_EXCL | O_CLOEXEC, 0600)) >= 0) {
 		fflush(stderr);
 		saved = dup(2);
 		if (saved < 0 || dup2(log, 2) < 0) {
@@ -617,42 +944,83 @@ static int build(const char *dir, const char *shown, const Buf *text, const Buf 
 				if (write(2, chunk, (size_t)n) != n)
 					break;
 		close(log);
-		unlink(logp);
+		unlinkat(at, "generator.log", 0);
 	}
 	if (j.status) {
 		err[0] = 0;
 		return -1;
 	}
 	snprintf(name, namesize, "%s", j.name);
-	static const char *const parts[] = {"model.so", "eom_models.c", "_lagrange.c", "_tmt.c",
-	                                    "_model.c"};
-	Buf cmd = {0};
-	buf_printf(&cmd, "%s %s -fPIC -shared -I", cc, cflags);
-	buf_quoted(&cmd, inc);
-	for (int k = 0; k < 5; k++) {
-		char p[LOAD_FILE];
-		snprintf(p, sizeof p, "%s/%s%s", dir, k > 1 ? j.name : "", parts[k]);
-		buf_add(&cmd, k ? " " : " -o ", k ? 1 : 4);
-		buf_quoted(&cmd, p);
-	}
-	buf_add(&cmd, " -lm", 4);
-	if (cmd.oom) {
-		free(cmd.s);
+
+	/* cc and cflags split into words, then the fixed arguments: no shell ever sees them */
+	static const char *const parts[] = {"eom_models.c", "_lagrange.c", "_tmt.c", "_model.c"};
+	char files[4][300];
+	char *ccw = strdup(cc), *flagw = strdup(cflags);
+	Words a = {0};
+	int bad = !ccw || !flagw || words_split(&a, ccw), nocc = !bad && !a.n;
+	bad = bad || words_split(&a, flagw);
+	for (int k = 0; k < 4; k++)
+		snprintf(files[k], sizeof files[k], "%s%s", k ? j.name : "", parts[k]);
+	char *fixed[] = {"-fPIC", "-shared", "-I", (char *)inc, "-o", "model.so",
+	                 files[0], files[1], files[2], files[3], "-lm"};
+	for (size_t k = 0; !bad && k < sizeof fixed / sizeof *fixed; k++)
+		bad = words_add(&a, fixed[k]);
+	int st = -1;
+	if (bad)
 		snprintf(err, errsize, "out of memory");
+	else if (nocc)
+		snprintf(err, errsize, "--cc: no compiler named (it is empty)");
+	else
+		st = run_argv(a.v, at, err, errsize);
+	free(a.v);
+	free(ccw);
+	free(flagw);
+	if (st == -1)
+		return -1;
+	if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+		char how[128];
+		if (WIFSIGNALED(st))
+			snprintf(how, sizeof how, "was killed by signal %d (%s)", WTERMSIG(st),
+			         strsignal(WTERMSIG(st)));
+		else
+			snprintf(how, sizeof how, "exited with status %d", WEXITSTATUS(st));
+		snprintf(err, errsize, "the C compiler (%s %s) %s on model '%s'; its C is in %s", cc,
+		         cflags, how, j.name, shown);
 		return -1;
 	}
-	fflush(NULL);
-	int st = system(cmd.s);
-	free(cmd.s);
-	if (st != 0) {
-		snprintf(err, errsize, "the C compiler (%s %s) failed on model '%s' (status %d); its "
-		         "C is in %s", cc, cflags, j.name, st, dir);
+
+	char p[LOAD_FILE], why[LOAD_FILE + 256], hex[65];
+	struct stat ost;
+	snprintf(p, sizeof p, "%s/model.so", shown);
+	int fd = openat(at, "model.so", O_RDONLY | O_NOFOLLOW | O_CLOEXEC | O_NONBLOCK);
+	if (fd < 0 || fstat(fd, &ost) != 0 || !S_ISREG(ost.st_mode)) {
+		snprintf(err, errsize, "the C compiler (%s %s) succeeded on model '%s' but made no "
+		         "loadable object '%s' (%s): its --cc and --cflags must compile and link a "
+		         "shared object; its C is in %s", cc, cflags, j.name, p,
+		         fd < 0 ? strerror(errno) : "not a regular file", shown);
+		if (fd >= 0)
+			close(fd);
 		return -1;
 	}
-	char p[LOAD_FILE];
-	snprintf(p, sizeof p, "%s/model.so", dir);
-	if (fsync_path(p) || write_file(dir, "key", key->s, key->len)) {
-		snprintf(err, errsize, "cannot write the cache entry in '%s': %s", dir, strerror(errno));
+	Buf full = {0};
+	buf_add(&full, key->s, key->len);
+	if (fchmod(fd, ost.st_mode & 0755) || check_fd(fd, 0, p, why, sizeof why) || fsync(fd) ||
+	    sha_fd(fd, hex)) {
+		snprintf(err, errsize, "cannot use the compiled model '%s': %s", p,
+		         why[0] ? why : strerror(errno));
+	} else {
+		buf_printf(&full, "%s%s\n", LOAD_SHA_LINE, hex);
+		if (full.oom)
+			snprintf(err, errsize, "out of memory");
+		else if (write_file(at, "key", full.s, full.len))
+			snprintf(err, errsize, "cannot write the cache entry's key in '%s': %s", shown,
+			         strerror(errno));
+		else
+			*obj = fd;
+	}
+	free(full.s);
+	if (*obj < 0) {
+		close(fd);
 		return -1;
 	}
 	return 0;
@@ -662,13 +1030,14 @@ int rt_load(const char *path, const RtLoadOpts *o, RtLoaded *out, char *err, siz
 {
 	const char *cc = o->cc ? o->cc : "cc", *cflags = o->cflags ? o->cflags : "-O2";
 	const char *shown = strcmp(path, "-") ? path : "<stdin>";
-	char tmplbuf[LOAD_PATH], incbuf[LOAD_PATH], cache[LOAD_PATH], entry[LOAD_DIR], tmp[LOAD_DIR];
-	char name[256];
+	char tmplbuf[LOAD_PATH], incbuf[LOAD_PATH], shown_cache[LOAD_PATH], cache[64];
+	char entry[LOAD_DIR], shown_entry[LOAD_DIR], tmp[LOAD_DIR], shown_tmp[LOAD_DIR];
+	char name[256], hname[17], why[LOAD_FILE + 512];
 	uint64_t limit = 0;
 	const char *tmpl = home_templates(tmplbuf, sizeof tmplbuf);
 	const char *inc = home_dir(incbuf, sizeof incbuf, "include", "eom.h", EOMRT_INCLUDE);
 	Buf text = {0}, key = {0};
-	int st = -1;
+	int st = -1, cached = !o->no_cache, root = -1, at = -1, obj = -1;
 	struct timespec t0, t1, began;
 	clock_gettime(CLOCK_MONOTONIC, &t0);
 	clock_gettime(CLOCK_REALTIME, &began);
@@ -685,39 +1054,69 @@ int rt_load(const char *path, const RtLoadOpts *o, RtLoaded *out, char *err, siz
 		snprintf(err, errsize, "out of memory");
 		goto done;
 	}
-	uint64_t h = fnv(FNV_INIT, key.s, key.len);
-	if (o->no_cache) {
-		const char *t = getenv("TMPDIR");
-		snprintf(tmp, sizeof tmp, "%s/eomsim-XXXXXX", t && t[0] == '/' ? t : "/tmp");
-	} else {
-		if (cache_limit(&limit, err, errsize) || cache_dir(cache, sizeof cache, err, errsize))
+	snprintf(hname, sizeof hname, "%016llx",
+	         (unsigned long long)fnv(FNV_INIT, key.s, key.len));
+	if (cached) {
+		int c = cache_limit(&limit, err, errsize) ? -1
+		        : cache_open(shown_cache, sizeof shown_cache, &root, why, sizeof why, err,
+		                     errsize);
+		if (c < 0)
 			goto done;
-		snprintf(entry, sizeof entry, "%s/%016llx", cache, (unsigned long long)h);
-		if (use_entry(entry, &key, out)) {
+		if (c > 0) {
+			warn_unsafe(why, o->quiet);
+			cached = 0;
+		}
+	}
+	if (cached) {
+		/* every path below the cache goes through the folder checked, never its name again */
+		snprintf(cache, sizeof cache, "/proc/self/fd/%d", root);
+		snprintf(entry, sizeof entry, "%s/%s", cache, hname);
+		snprintf(shown_entry, sizeof shown_entry, "%s/%s", shown_cache, hname);
+		int u = use_entry(root, hname, shown_entry, &key, o->quiet, out);
+		if (u == ENTRY_HIT) {
 			st = 0;
 			goto done;
 		}
+		cached = u == ENTRY_MISS;
+	}
+	if (cached) {
 		sweep_stale(cache);
 		snprintf(tmp, sizeof tmp, "%s/tmp-XXXXXX", cache);
+	} else {
+		const char *t = getenv("TMPDIR");
+		snprintf(tmp, sizeof tmp, "%s/eomsim-XXXXXX", t && t[0] == '/' ? t : "/tmp");
 	}
 	if (!mkdtemp(tmp)) {
-		snprintf(err, errsize, "cannot make a folder '%s' for the generated model: %s", tmp,
-		         strerror(errno));
+		snprintf(err, errsize, "cannot make a folder '%s' for the generated model: %s",
+		         cached ? shown_cache : tmp, strerror(errno));
 		goto done;
 	}
-	if (build(tmp, shown, &text, &key, tmpl, inc, cc, cflags, o->quiet, name, sizeof name, err,
-	          errsize)) {
+	if (cached)
+		snprintf(shown_tmp, sizeof shown_tmp, "%s%s", shown_cache, tmp + strlen(cache));
+	else
+		snprintf(shown_tmp, sizeof shown_tmp, "%s", tmp);
+	if ((at = open_checked(AT_FDCWD, tmp, 1, shown_tmp, why, sizeof why)) < 0) {
+		snprintf(err, errsize, "cannot build the model in '%s': %s", shown_tmp, why);
+		goto done;
+	}
+	if (build(at, tmp, shown_tmp, &text, &key, tmpl, inc, cc, cflags, o->quiet, name,
+	          sizeof name, &obj, err, errsize)) {
 		if (!err[0])
 			remove_flat(tmp);  /* the generator failed: nothing worth keeping */
 		goto done;
 	}
 	out->generated = 1;
 	/* loaded before it is moved into place, where another run may prune it at once */
-	if (open_object(tmp, out, err, errsize))
+	snprintf(why, sizeof why, "%s/model.so", shown_tmp);
+	if (load_fd(obj, why, out, err, errsize)) {
+		size_t n = strlen(err);
+		snprintf(err + n, errsize - n, ": the compiler's --cc and --cflags must make a shared "
+		         "object; its C is in %s", shown_tmp);
 		goto done;      /* its C is kept, as when the compiler fails */
+	}
 	st = 0;
 	const char *from = tmp;
-	if (!o->no_cache) {
+	if (cached) {
 		/* an entry that failed use_entry (another key, a broken object) is moved aside */
 		char old[LOAD_DIR];
 		snprintf(old, sizeof old, "%s/tmp-XXXXXX", cache);
@@ -729,7 +1128,7 @@ int rt_load(const char *path, const RtLoadOpts *o, RtLoaded *out, char *err, siz
 		}
 		if (rename(tmp, entry) == 0)
 			from = entry;   /* else another run put its own there first: ours is used once */
-		prune(cache, entry + strlen(cache) + 1, limit, &began);
+		prune(cache, hname, limit, &began);
 	}
 	if (from == tmp)
 		remove_flat(tmp);
@@ -737,8 +1136,14 @@ int rt_load(const char *path, const RtLoadOpts *o, RtLoaded *out, char *err, siz
 	if (!o->quiet)
 		printf("eomsim: generated and compiled model %s in %.2f s%s%s\n", name,
 		       (double)(t1.tv_sec - t0.tv_sec) + 1e-9 * (double)(t1.tv_nsec - t0.tv_nsec),
-		       from == entry ? ", cached in " : "", from == entry ? entry : "");
+		       from == entry ? ", cached in " : "", from == entry ? shown_entry : "");
 done:
+	if (obj >= 0)
+		close(obj);
+	if (at >= 0)
+		close(at);
+	if (root >= 0)
+		close(root);
 	free(text.s);
 	free(key.s);
 	return st;

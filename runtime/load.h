@@ -3,7 +3,9 @@
  *
  * Requires: eom.h.  Produces: rt_load, which generates a model file with the generator linked
  *   in (libeomgen), compiles it with the system C compiler into a shared object, keeps that in
- *   a cache keyed by the model text, the generator and the flags, and dlopens it.
+ *   a cache keyed by the model text, the generator, its templates and the flags, and dlopens
+ *   it, never an object or cache folder that is not the user's own, is writable by others or
+ *   does not match the hash its entry records (load.c says how).
  */
 #ifndef LOAD_H
 #define LOAD_H
@@ -13,8 +15,9 @@
 #include <stddef.h>
 
 typedef struct {
-	const char *cc;         /* the C compiler, a shell command (NULL: "cc") */
-	const char *cflags;     /* its flags, shell words (NULL: "-O2") */
+	const char *cc;         /* the C compiler and any words before the flags, split at white
+	                         * space, no shell (NULL: "cc") */
+	const char *cflags;     /* its flags, split at white space, no shell (NULL: "-O2") */
 	int no_cache;           /* build in a temporary folder, removed once loaded */
 	int quiet;              /* nothing on stdout, the generator's warnings held back (not its
 	                         * errors) */
