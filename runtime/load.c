@@ -26,8 +26,9 @@
  *   through its name again.  A built object is made writable by the user alone before its hash
  *   is taken.  The compiler runs from an argument vector (fork, execvp; no shell): --cc's and
  *   --cflags' words split at white space (no quoting), then -fPIC -shared -I EOM.H'S FOLDER
- *   -o model.so and the generated C, in the build folder (its working directory).  A compiler
- *   that fails is reported by its exit status or its signal; one that succeeds without a
+ *   -o model.so and the generated C, by the build folder's own path (the object is then
+ *   opened from the folder's descriptor: a path swapped meanwhile cannot put another there),
+ *   in the caller's working directory.  A compiler that fails is reported by its exit status or its signal; one that succeeds without a
  *   loadable model.so (--cflags -E, -Wl,--version) is an error naming --cc and --cflags.
  *   The generator runs in-process, on a thread with the stack it needs, so that its messages
  *   are eomgen's own.
@@ -863,9 +864,9 @@ static int words_split(Words *a, char *s)
 	}
 }
 
-/* The program argv[0] (found on PATH) run on argv, no shell between, with the folder at as its
- * working directory; its wait status, or -1 with err when it could not be started. */
-static int run_argv(char *const *argv, int at, char *err, size_t errsize)
+/* The program argv[0] (found on PATH) run on argv, no shell between; its wait status, or -1
+ * with err when it could not be started. */
+static int run_argv(char *const *argv, char *err, size_t errsize)
 {
 	int pfd[2], e = 0, status;
 	if (pipe(pfd) != 0) {
@@ -884,8 +885,7 @@ static int run_argv(char *const *argv, int at, char *err, size_t errsize)
 	}
 	if (pid == 0) {
 		close(pfd[0]);
-		if (fchdir(at) == 0)
-			execvp(argv[0], argv);
+		execvp(argv[0], argv);
 		e = errno;
 		if (write(pfd[1], &e, sizeof e) < 0)
 			_exit(127);
@@ -908,15 +908,16 @@ static int run_argv(char *const *argv, int at, char *err, size_t errsize)
 	return status;
 }
 
-/* Generate and compile into the empty folder dir (at: its descriptor; shown: its path in
- * messages), then check the object, fix its mode to none but the user's writing, and write the
+/* Generate the model (its path in messages) and compile it into the empty folder dir (at: its
+ * descriptor; shown: its own path, as the compiler is given it), then check the object, read
+ * from at whatever the path led the compiler to, fix its mode to none but the user's writing, and write the
  * key with the object's SHA-256: 0 with *obj the object's descriptor, or -1 (err empty when the
  * generator has spoken). */
-static int build(int at, const char *dir, const char *shown, const Buf *text, const Buf *key,
-                 const char *tmpl, const char *inc, const char *cc, const char *cflags,
-                 int quiet, char *name, size_t namesize, int *obj, char *err, size_t errsize)
+static int build(int at, const char *dir, const char *shown, const char *model,
+                 const Buf *text, const Buf *key, const char *tmpl, const char *inc,
+                 const char *cc, const char *cflags, int quiet, char *name, size_t namesize, int *obj, char *err, size_t errsize)
 {
-	GenJob j = {shown, text, dir, tmpl, "", 0};
+	GenJob j = {model, text, dir, tmpl, "", 0};
 	/* quiet: the generator's warnings are held back, and shown only with its errors */
 	int saved = -1, log = -1;
 	*obj = -1;
@@ -954,14 +955,15 @@ static int build(int at, const char *dir, const char *shown, const Buf *text, co
 
 	/* cc and cflags split into words, then the fixed arguments: no shell ever sees them */
 	static const char *const parts[] = {"eom_models.c", "_lagrange.c", "_tmt.c", "_model.c"};
-	char files[4][300];
+	char files[5][LOAD_FILE];
 	char *ccw = strdup(cc), *flagw = strdup(cflags);
 	Words a = {0};
 	int bad = !ccw || !flagw || words_split(&a, ccw), nocc = !bad && !a.n;
 	bad = bad || words_split(&a, flagw);
 	for (int k = 0; k < 4; k++)
-		snprintf(files[k], sizeof files[k], "%s%s", k ? j.name : "", parts[k]);
-	char *fixed[] = {"-fPIC", "-shared", "-I", (char *)inc, "-o", "model.so",
+		snprintf(files[k], sizeof files[k], "%s/%s%s", shown, k ? j.name : "", parts[k]);
+	snprintf(files[4], sizeof files[4], "%s/model.so", shown);
+	char *fixed[] = {"-fPIC", "-shared", "-I", (char *)inc, "-o", files[4],
 	                 files[0], files[1], files[2], files[3], "-lm"};
 	for (size_t k = 0; !bad && k < sizeof fixed / sizeof *fixed; k++)
 		bad = words_add(&a, fixed[k]);
@@ -971,7 +973,7 @@ static int build(int at, const char *dir, const char *shown, const Buf *text, co
 	else if (nocc)
 		snprintf(err, errsize, "--cc: no compiler named (it is empty)");
 	else
-		st = run_argv(a.v, at, err, errsize);
+		st = run_argv(a.v, err, errsize);
 	free(a.v);
 	free(ccw);
 	free(flagw);
@@ -1099,7 +1101,7 @@ int rt_load(const char *path, const RtLoadOpts *o, RtLoaded *out, char *err, siz
 		snprintf(err, errsize, "cannot build the model in '%s': %s", shown_tmp, why);
 		goto done;
 	}
-	if (build(at, tmp, shown_tmp, &text, &key, tmpl, inc, cc, cflags, o->quiet, name,
+	if (build(at, tmp, shown_tmp, shown, &text, &key, tmpl, inc, cc, cflags, o->quiet, name,
 	          sizeof name, &obj, err, errsize)) {
 		if (!err[0])
 			remove_flat(tmp);  /* the generator failed: nothing worth keeping */
