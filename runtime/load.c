@@ -28,8 +28,8 @@
  *   --cflags' words split at white space (no quoting), then -fPIC -shared -I EOM.H'S FOLDER
  *   -o model.so and the generated C, by the build folder's own path (the object is then
  *   opened from the folder's descriptor: a path swapped meanwhile cannot put another there),
- *   in the caller's working directory.  A compiler that fails is reported by its exit status or its signal; one that succeeds without a
- *   loadable model.so (--cflags -E, -Wl,--version) is an error naming --cc and --cflags.
+ *   in the caller's working directory.  A compiler that fails is reported by its exit status
+ *   or its signal; one that succeeds without a loadable model.so (--cflags -E, -Wl,--version) is an error naming --cc and --cflags.
  *   The generator runs in-process, on a thread with the stack it needs, so that its messages
  *   are eomgen's own.
  *   The cache is bounded: EOMSIM_CACHE_SIZE (bytes, or with K, M, G, T; 0: no limit; default
@@ -909,13 +909,14 @@ static int run_argv(char *const *argv, char *err, size_t errsize)
 }
 
 /* Generate the model (its path in messages) and compile it into the empty folder dir (at: its
- * descriptor; shown: its own path, as the compiler is given it), then check the object, read
- * from at whatever the path led the compiler to, fix its mode to none but the user's writing, and write the
- * key with the object's SHA-256: 0 with *obj the object's descriptor, or -1 (err empty when the
- * generator has spoken). */
+ * descriptor; shown: its own path, as the compiler is given it), then check the object (read
+ * from at, whatever the path led the compiler to), make it writable by the user alone, and
+ * write the key with the object's SHA-256: 0 with *obj the object's descriptor, or -1 (err
+ * empty when the generator has spoken). */
 static int build(int at, const char *dir, const char *shown, const char *model,
                  const Buf *text, const Buf *key, const char *tmpl, const char *inc,
-                 const char *cc, const char *cflags, int quiet, char *name, size_t namesize, int *obj, char *err, size_t errsize)
+                 const char *cc, const char *cflags, int quiet, char *name, size_t namesize,
+                 int *obj, char *err, size_t errsize)
 {
 	GenJob j = {model, text, dir, tmpl, "", 0};
 	/* quiet: the generator's warnings are held back, and shown only with its errors */
