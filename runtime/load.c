@@ -29,7 +29,8 @@
  *   -o model.so and the generated C, by the build folder's own path (the object is then
  *   opened from the folder's descriptor: a path swapped meanwhile cannot put another there),
  *   in the caller's working directory.  A compiler that fails is reported by its exit status
- *   or its signal; one that succeeds without a loadable model.so (--cflags -E, -Wl,--version) is an error naming --cc and --cflags.
+ *   or its signal; one that succeeds without a loadable model.so (--cflags -E,
+ *   -Wl,--version) is an error naming --cc and --cflags.
  *   The generator runs in-process, on a thread with the stack it needs, so that its messages
  *   are eomgen's own.
  *   The cache is bounded: EOMSIM_CACHE_SIZE (bytes, or with K, M, G, T; 0: no limit; default
