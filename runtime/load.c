@@ -563,8 +563,11 @@ static int open_checked(int at, const char *name, int dir, const char *shown, ch
 	                          (dir ? O_DIRECTORY : O_NONBLOCK));
 	if (fd < 0) {
 		int e = errno;
+		struct stat st;
+		int link = e == ELOOP || (e == ENOTDIR && fstatat(at, name, &st, AT_SYMLINK_NOFOLLOW) == 0 &&
+		                          S_ISLNK(st.st_mode));
 		snprintf(why, n, "cannot open '%s': %s", shown,
-		         e == ELOOP ? "it is a symbolic link" : strerror(e));
+		         link ? "it is a symbolic link" : strerror(e));
 		errno = e;
 		return -1;
 	}
