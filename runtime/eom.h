@@ -228,6 +228,13 @@ void rt_describe_state(RtSim *sim, double t, const double *x, const char *msg);
 
 /* The state is an equilibrium when every |xdot_i| (qd and qdd) is at most this. */
 #define RT_EQUILIBRIUM_TOL 1e-9
+/* Stability and stabilisability, relative: an eigenvalue of a matrix X is stable only when its
+ * real part is below -RT_STABILITY_TOL * |X|_1 (the largest column sum), so that a mode without
+ * damping, whose real part LAPACK returns as a rounding error of either sign (up to about
+ * sqrt(DBL_EPSILON) |X| for a double eigenvalue), is never taken for a stable one; and
+ * [A - lambda I, B] has full rank when its smallest singular value is above RT_STABILITY_TOL
+ * times its largest. */
+#define RT_STABILITY_TOL 1e-7
 
 typedef struct {
 	int n, nu;              /* n = 2 nq: x = (q, qd) */
@@ -238,18 +245,26 @@ typedef struct {
 	int equilibrium;
 	int ctrb_rank;          /* of [B, AB, ..., A^(n-1) B]: singular values above ctrb_tol */
 	double ctrb_tol;        /* max(n, n nu) * largest singular value * DBL_EPSILON */
-	int have_lqr, cl_stable;
+	/* With inputs: every eigenvalue of A that is not stable (RT_STABILITY_TOL) passes the PBH
+	 * test, rank [A - lambda I, B] = n (zgesvd).  When one fails, stab_why names it, its rank
+	 * and the combination of the state (by name) that moves as exp(lambda t) whatever u. */
+	int stabilisable;
+	double stab_scale;      /* |A|_1: stable means a real part below -RT_STABILITY_TOL * this */
+	char stab_why[640];
+	int have_lqr, cl_stable; /* cl_stable: every eigenvalue of A - B K stable (RT_STABILITY_TOL) */
 	double *K;              /* nu*n, row-major: u = -K x (rt_lqr) */
 	double *cl_wr, *cl_wi;  /* eigenvalues of A - B K */
 	void *mem;
-	char error[256];
+	char error[1024];
 } RtLinear;
 
-/* A, B, eigenvalues, equilibrium and controllability at (q, qd, u).  0, or -1 with L->error;
- * rt_linear_free either way. */
+/* A, B, eigenvalues, equilibrium, controllability and stabilisability at (q, qd, u).  0, or -1
+ * with L->error (a model with constraints is refused: its linearization is not that of its
+ * unconnected bodies); rt_linear_free either way. */
 int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, const double *u,
                  const double *q, const double *qd);
-/* K from the continuous algebraic Riccati equation with Q = diag(Qd) (n), R = diag(Rd) (nu). */
+/* K from the continuous algebraic Riccati equation with Q = diag(Qd) (n), R = diag(Rd) (nu).
+ * -1 with L->error for a model without inputs or a pair (A, B) that is not stabilisable. */
 int rt_lqr(RtLinear *L, const double *Qd, const double *Rd);
 void rt_linear_free(RtLinear *L);
 void rt_linear_print(FILE *f, const RtModel *m, int method, const RtLinear *L);

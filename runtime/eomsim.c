@@ -12,7 +12,8 @@
  *   --step-time MAX makes a longer step a fall): its CSV gets the columns event, origin_x,
  *   origin_y and two rows at every event, its summary the steps, their mean period and the last
  *   one's length; other models' output is unchanged.  With --linearize, no simulation: linear.c's A, B, eigenvalues,
- *   controllability and LQR gain on stdout, --json FILE through the output set.  With --gait
+ *   controllability and LQR gain on stdout, --json FILE through the output set (a model with
+ *   constraints, or an LQR that cannot stabilise, is an error naming the option).  With --gait
  *   or --sweep, no simulation either: walkmap.c's command, the gait or the sweep in words, and
  *   through the output set its JSON (--json), the sweep's tables (--csv) and diagram (--plot),
  *   all or none.  Bad options
@@ -698,6 +699,9 @@ static void parse(Run *r, int argc, char **argv)
 		die("--linearize writes no --csv, --plot or --strip");
 	if (!lqr_q != !lqr_r)
 		die("--lqr-q and --lqr-r go together");
+	if (lqr_q && !m->nu)
+		die("--lqr-q and --lqr-r: model '%s' has no inputs (no `inputs` line), so there is no "
+		    "LQR gain to compute", m->name);
 	if (lqr_q) {
 		r->lqr_q = weights(r, "--lqr-q", lqr_q, 2 * m->nq, "the state (q then qd)");
 		r->lqr_r = weights(r, "--lqr-r", lqr_r, m->nu, "the inputs");
@@ -713,9 +717,11 @@ static int linearize(Run *r)
 	int meth = r->methods[0];
 	RtLinear L;
 	int status = 0;
-	if (rt_linearize(&L, m, meth, r->p, r->u, r->q0, r->qd0) ||
-	    (r->lqr_q && rt_lqr(&L, r->lqr_q, r->lqr_r))) {
-		fprintf(stderr, "eomsim: error: %s\n", L.error);
+	const char *opt = "--linearize";
+	if (!rt_linearize(&L, m, meth, r->p, r->u, r->q0, r->qd0))
+		opt = r->lqr_q && rt_lqr(&L, r->lqr_q, r->lqr_r) ? "--lqr-q and --lqr-r" : NULL;
+	if (opt) {
+		fprintf(stderr, "eomsim: error: %s: %s\n", opt, L.error);
 		rt_linear_free(&L);
 		return 1;
 	}

@@ -2,16 +2,22 @@
  * linear.c: the linearization of a model at a state, its eigenvalues, its controllability and
  * an LQR gain, with LAPACK.
  *
- * Requires: eom.h, rhs.c (rt_cholesky, rt_cholesky_solve), a method with generated Jacobians;
- *   LAPACK (dgeev, dgesvd, dgees, dgesv; Debian's liblapack-dev), declared here as the Fortran
- *   routines they are (column-major, every argument by pointer, the hidden lengths of the
+ * Requires: eom.h, rhs.c (rt_cholesky, rt_cholesky_solve), a method with generated Jacobians
+ *   and a model without constraints (one with them is refused: A and B of its unconnected
+ *   bodies would be wrong); LAPACK (dgeev, dgesvd, zgesvd, dgees, dgesv; Debian's
+ *   liblapack-dev), declared here as the Fortran routines they are (column-major, every
+ *   argument by pointer, complex numbers as pairs of doubles, the hidden lengths of the
  *   character arguments last).
  * Produces: rt_linearize (A, B of xdot = f(x, u), x = (q, qd), from M qdd = F: A = [[0, I],
  *   [-M^-1 R_q, -M^-1 R_qd]], B = [[0], [-M^-1 R_u]], R = M qdd - F), its eigenvalues, whether
- *   the state is an equilibrium, the rank of [B, AB, ..., A^(n-1) B]; rt_lqr (K = R^-1 B' P, P
+ *   the state is an equilibrium, the rank of [B, AB, ..., A^(n-1) B], stabilisability (the PBH
+ *   test, rank [A - lambda I, B] = n by zgesvd, at every eigenvalue that is not stable, stable
+ *   meaning a real part below -RT_STABILITY_TOL |A|_1, and the mode that fails named by the
+ *   state); rt_lqr (refused when (A, B) is not stabilisable; K = R^-1 B' P, P
  *   the stabilising solution of A'P + PA - P B R^-1 B' P + Q = 0 by the Schur method: the
  *   Hamiltonian's real Schur form ordered by dgees with its stable eigenvalues first, P =
- *   U21 U11^-1), the closed loop's eigenvalues; the text and the JSON of both.
+ *   U21 U11^-1), the closed loop's eigenvalues (stable by the same tolerance, on |A - B K|_1);
+ *   the text and the JSON of both.
  * Every matrix of the interface is row-major; the conversions to LAPACK's order are here.
  */
 #include "eom.h"
@@ -33,6 +39,10 @@ void dgees_(const char *jobvs, const char *sort, int (*select)(const double *, c
             const int *n, double *a, const int *lda, int *sdim, double *wr, double *wi,
             double *vs, const int *ldvs, double *work, const int *lwork, int *bwork, int *info,
             size_t ljobvs, size_t lsort);
+void zgesvd_(const char *jobu, const char *jobvt, const int *m, const int *n, double *a,
+             const int *lda, double *s, double *u, const int *ldu, double *vt, const int *ldvt,
+             double *work, const int *lwork, double *rwork, int *info, size_t ljobu,
+             size_t ljobvt);
 void dgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv, double *b,
             const int *ldb, int *info);
 
@@ -51,6 +61,150 @@ static int eigenvalues(int n, const double *A, double *wr, double *wi)
 	return info;
 }
 
+/* |X|_1 of the n*n row-major X: its largest column sum, the scale of its eigenvalues. */
+static double norm1(int n, const double *X)
+{
+	double best = 0;
+	for (int j = 0; j < n; j++) {
+		double s = 0;
+		for (int i = 0; i < n; i++)
+			s += fabs(X[i * n + j]);
+		best = fmax(best, s);
+	}
+	return best;
+}
+
+/* Stable: a real part below -RT_STABILITY_TOL * scale, not merely below 0. */
+static int stable_at(double re, double scale)
+{
+	return re < -RT_STABILITY_TOL * scale;
+}
+
+/* One term of a combination of the state with a complex coefficient, its negligible part left
+ * out: "th2" (first, 1), " - 0.319i th2_dot", " + (0.5-0.2i) x". */
+static int term_text(char *b, size_t size, int first, double re, double im, const char *name,
+                     const char *suffix)
+{
+	double big = fmax(fabs(re), fabs(im));
+	const char *sep = first ? "" : " + ";
+	if (fabs(re) <= 1e-9 * big || fabs(im) <= 1e-9 * big) {
+		double v = fabs(im) <= 1e-9 * big ? re : im;
+		const char *i = fabs(im) <= 1e-9 * big ? "" : "i";
+		if (v < 0)
+			sep = first ? "-" : " - ";
+		if (fabs(v) == 1 && !*i)
+			return snprintf(b, size, "%s%s%s", sep, name, suffix);
+		return snprintf(b, size, "%s%.3g%s %s%s", sep, fabs(v), i, name, suffix);
+	}
+	return snprintf(b, size, "%s(%.3g%+.3gi) %s%s", sep, re, im, name, suffix);
+}
+
+/* "the eigenvalue -1.7e-16 +- 3.13209i" (a pair) or "the eigenvalue 0", after prefix. */
+static int eig_name(char *b, size_t size, const char *prefix, double re, double im)
+{
+	if (im)
+		return snprintf(b, size, "%sthe eigenvalue %.6g +- %.6gi", prefix, re + 0.0, im);
+	return snprintf(b, size, "%sthe eigenvalue %.6g", prefix, re + 0.0);
+}
+
+/* The PBH test of one eigenvalue lambda = re + i im of A: the singular values of the complex
+ * n x (n + nu) matrix [A - lambda I, B] (zgesvd).  Returns its rank (singular values above
+ * RT_STABILITY_TOL times the largest), -1 when LAPACK fails; z (2n: re, im) gets the left
+ * singular vector of the smallest, u with u^H [A - lambda I, B] = 0 when the rank is short. */
+static int pbh_rank(const RtLinear *L, double re, double im, double *z)
+{
+	int n = L->n, nu = L->nu, cols = n + nu, lwork = 4 * (2 * n + cols) + 64, info, one = 1;
+	double *a = calloc((size_t)(2 * n * cols + 2 * n * n + n + 2 * lwork + 5 * n), sizeof *a);
+	if (!a)
+		return -1;
+	double *u = a + 2 * n * cols, *s = u + 2 * n * n, *work = s + n, *rwork = work + 2 * lwork;
+	double dummy[2];
+	/* column-major complex: entry (i, j) at 2 (i + j n) */
+	for (int i = 0; i < n; i++) {
+		for (int j = 0; j < n; j++)
+			a[2 * (i + j * n)] = L->A[i * n + j];
+		a[2 * (i + i * n)] -= re;
+		a[2 * (i + i * n) + 1] = -im;
+		for (int c = 0; c < nu; c++)
+			a[2 * (i + (n + c) * n)] = L->B[i * nu + c];
+	}
+	zgesvd_("A", "N", &n, &cols, a, &n, s, u, &n, dummy, &one, work, &lwork, rwork, &info, 1,
+	        1);
+	int rank = -1;
+	if (!info) {
+		rank = 0;
+		for (int i = 0; i < n; i++)
+			rank += s[i] > RT_STABILITY_TOL * s[0];
+		memcpy(z, u + 2 * n * (n - 1), sizeof *z * (size_t)(2 * n));
+	}
+	free(a);
+	return rank;
+}
+
+/* L->stabilisable and L->stab_why: every eigenvalue of A that is not stable through the PBH
+ * test, each pair and each repeated value once.  -1 when LAPACK fails. */
+static int stabilisability(RtLinear *L, const RtModel *m)
+{
+	int n = L->n, nq = n / 2;
+	double *z = malloc(sizeof *z * (size_t)(2 * n));
+	if (!z)
+		return -1;
+	L->stab_scale = norm1(n, L->A);
+	L->stabilisable = 1;
+	L->stab_why[0] = 0;
+	size_t len = 0, size = sizeof L->stab_why;
+	for (int k = 0; k < n; k++) {
+		double re = L->wr[k], im = L->wi[k];
+		if (im < 0 || stable_at(re, L->stab_scale))
+			continue;
+		int seen = 0;
+		for (int j = 0; j < k; j++)
+			seen |= L->wi[j] >= 0 && hypot(L->wr[j] - re, L->wi[j] - im) <=
+			        RT_STABILITY_TOL * fmax(L->stab_scale, 1);
+		if (seen)
+			continue;
+		int rank = pbh_rank(L, re, im, z);
+		if (rank < 0) {
+			free(z);
+			return -1;
+		}
+		if (rank == n)
+			continue;
+		if (L->stabilisable == 0) {
+			/* a second mode: counted, the first one described */
+			if (len + 64 < size)
+				len += (size_t)eig_name(L->stab_why + len, size - len, "; and ", re, im);
+			continue;
+		}
+		L->stabilisable = 0;
+		/* the combination z^H x, scaled so that its largest coefficient is 1 */
+		int big = 0;
+		for (int i = 1; i < n; i++)
+			if (hypot(z[2 * i], z[2 * i + 1]) > hypot(z[2 * big], z[2 * big + 1]))
+				big = i;
+		double br = z[2 * big], bi = -z[2 * big + 1], bb = br * br + bi * bi;
+		len += (size_t)eig_name(L->stab_why, size, "", re, im);
+		len += (size_t)snprintf(L->stab_why + len, size - len, " of A (real part not below "
+		                        "-%g |A|_1 = %.3g) cannot be moved by the inputs: rank [A - "
+		                        "lambda I, B] = %d of %d; the combination ", RT_STABILITY_TOL,
+		                        -RT_STABILITY_TOL * L->stab_scale, rank, n);
+		int terms = 0;
+		for (int i = 0; i < n && len < size; i++) {
+			double cr = z[2 * i], ci = -z[2 * i + 1];   /* conj(z_i) / conj(z_big) */
+			double tr = (cr * br + ci * bi) / bb, ti = (ci * br - cr * bi) / bb;
+			if (hypot(tr, ti) <= 1e-6)
+				continue;
+			len += (size_t)term_text(L->stab_why + len, size - len, !terms++, tr, ti,
+			                         m->q_names[i % nq], i < nq ? "" : "_dot");
+		}
+		if (len < size)
+			len += (size_t)snprintf(L->stab_why + len, size - len, " moves as exp(lambda t) "
+			                        "whatever the inputs");
+	}
+	free(z);
+	return 0;
+}
+
 int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, const double *u,
                  const double *q, const double *qd)
 {
@@ -59,6 +213,17 @@ int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, con
 	int nq = m->nq, n = 2 * nq, nu = m->nu;
 	L->n = n;
 	L->nu = nu;
+	if (m->nconstraints > 0) {
+		size_t len = (size_t)snprintf(L->error, sizeof L->error, "model '%s' has constraints (",
+		                              m->name);
+		for (int i = 0; i < m->nconstraints && len < sizeof L->error; i++)
+			len += (size_t)snprintf(L->error + len, sizeof L->error - len, "%s%s", i ? ", " : "",
+			                        m->constraint_names[i]);
+		if (len < sizeof L->error)
+			snprintf(L->error + len, sizeof L->error - len, "); the linearization of constrained "
+			         "models is not supported yet (that of its unconnected bodies would be wrong)");
+		return -1;
+	}
 	if (!me->jacobians) {
 		snprintf(L->error, sizeof L->error, "model '%s' has no Jacobians (regenerate it)",
 		         m->name);
@@ -156,6 +321,10 @@ int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, con
 		for (int i = 0; i < mn; i++)
 			L->ctrb_rank += s[i] > L->ctrb_tol;
 		free(C);
+		if (stabilisability(L, m)) {
+			snprintf(L->error, sizeof L->error, "LAPACK zgesvd failed on [A - lambda I, B]");
+			return -1;
+		}
 	}
 	return 0;
 }
@@ -171,6 +340,11 @@ int rt_lqr(RtLinear *L, const double *Qd, const double *Rd)
 	int n = L->n, nu = L->nu, h = 2 * n;
 	if (!nu) {
 		snprintf(L->error, sizeof L->error, "the model has no inputs: no LQR gain");
+		return -1;
+	}
+	if (!L->stabilisable) {
+		snprintf(L->error, sizeof L->error, "(A, B) is not stabilisable, no LQR gain: %s",
+		         L->stab_why);
 		return -1;
 	}
 	int lwork = 8 * h + 64;
@@ -235,9 +409,10 @@ int rt_lqr(RtLinear *L, const double *Qd, const double *Rd)
 			if (eigenvalues(n, Acl, L->cl_wr, L->cl_wi))
 				snprintf(L->error, sizeof L->error, "LAPACK dgeev failed on A - B K");
 			else {
+				double scale = norm1(n, Acl);
 				L->cl_stable = 1;
 				for (int i = 0; i < n; i++)
-					L->cl_stable &= L->cl_wr[i] < 0;
+					L->cl_stable &= stable_at(L->cl_wr[i], scale);
 				L->have_lqr = 1;
 				status = 0;
 			}
@@ -298,6 +473,12 @@ void rt_linear_print(FILE *f, const RtModel *m, int method, const RtLinear *L)
 		        "above %.3g)\n", L->ctrb_rank, n, n - 1, L->ctrb_tol);
 	else
 		fputs("controllability: no inputs\n", f);
+	if (nu && L->stabilisable)
+		fprintf(f, "stabilisable: yes (rank [A - lambda I, B] = %d at every eigenvalue with real "
+		        "part not below -%g |A|_1 = %.3g)\n", n, RT_STABILITY_TOL,
+		        -RT_STABILITY_TOL * L->stab_scale);
+	else if (nu)
+		fprintf(f, "stabilisable: no: %s\n", L->stab_why);
 	if (!L->have_lqr)
 		return;
 	fprintf(f, "LQR gain K (%d x %d), u = -K x:\n", nu, n);

@@ -4,6 +4,7 @@
 # stderr: eomsim: error: --lqr-q: expected 4 values, one for each of the state (q then qd)
 # stderr: eomsim: error: --lqr-q and --lqr-r go together
 # stderr: eomsim: error: --jacobian takes analytic or fd, not 'exact'
-# stderr: eomsim: error: --lqr-r: expected 0 values, one for each of the inputs
+# stderr: eomsim: error: --lqr-q and --lqr-r: model 'pendulum' has no inputs (no `inputs` line), so there is no LQR gain to compute
 # stderr: eomsim: error: --lqr-q and --lqr-r go with --linearize
+# no-stderr: expected 0 values
 # stdout: 2 2 2 2 2 2
