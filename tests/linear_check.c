@@ -8,7 +8,10 @@
  * 1e-10 of the largest entry, one eigenvalue in the right half-plane, equilibrium; the hanging
  * pendulum's eigenvalues +-i sqrt(g/L); an LQR gain (rt_lqr) holding the cart-pole upright from
  * a 0.2 rad offset in a nonlinear RK4 simulation of the generated M and F with u = -K (x - x*);
- * CVODE with the analytic Jacobian against difference quotients.
+ * two pendulums with the torque on one (a descriptor by hand): the other's mode +-i sqrt(g/L2)
+ * found not stabilisable by name and no LQR gain, the closed loop not called stable on a
+ * rounding error; the four-bar and the slider-crank refused for their constraints; CVODE with
+ * the analytic Jacobian against difference quotients.
  */
 #include "eom.h"
 
@@ -156,6 +159,7 @@ static void test_lqr(void)
 	EXPECT(!st, "rt_lqr: %s", L.error);
 	EXPECT(st || L.cl_stable, "closed loop not stable");
 	EXPECT(st || L.ctrb_rank == 4, "controllability rank %d", L.ctrb_rank);
+	EXPECT(st || L.stabilisable, "not stabilisable: %s", L.stab_why);
 	if (st) {
 		rt_linear_free(&L);
 		return;
@@ -182,6 +186,109 @@ static void test_lqr(void)
 	EXPECT(worst < 0.5 && fabs(x[1] - PI) < 1e-3 && fabs(x[0]) < 1e-2,
 	       "not held upright: |theta - pi| = %g at 10 s, largest %g", fabs(x[1] - PI), worst);
 	rt_linear_free(&L);
+}
+
+/* Two hanging pendulums, the torque tau on the first only, a descriptor written by hand:
+ * M = diag(m1 L1^2, m2 L2^2), F = (tau - m1 g L1 sin th1, -m2 g L2 sin th2), p = (m1, L1, m2,
+ * L2, g); R = M qdd - F gives R_q = diag(m1 g L1 cos th1, m2 g L2 cos th2), R_u = (-1, 0). */
+static void pend2_mass(const double *q, const double *p, double *M)
+{
+	(void)q;
+	M[0] = p[0] * p[1] * p[1];
+	M[1] = M[2] = 0;
+	M[3] = p[2] * p[3] * p[3];
+}
+
+static void pend2_forces(const double *q, const double *qd, const double *p, const double *u,
+                         double *F)
+{
+	(void)qd;
+	F[0] = u[0] - p[0] * p[4] * p[1] * sin(q[0]);
+	F[1] = -p[2] * p[4] * p[3] * sin(q[1]);
+}
+
+static void pend2_jacobians(const double *q, const double *qd, const double *qdd,
+                            const double *p, const double *u, double *Rq, double *Rqd,
+                            double *Ru)
+{
+	(void)qd, (void)qdd, (void)u;
+	if (Rq) {
+		Rq[0] = p[0] * p[4] * p[1] * cos(q[0]);
+		Rq[1] = Rq[2] = 0;
+		Rq[3] = p[2] * p[4] * p[3] * cos(q[1]);
+	}
+	if (Rqd)
+		memset(Rqd, 0, sizeof(double) * 4);
+	if (Ru)
+		Ru[0] = -1, Ru[1] = 0;
+}
+
+static const char *const pend2_q[] = {"th1", "th2"}, *const pend2_u[] = {"tau"};
+
+static RtModel pend2_model(void)
+{
+	RtModel m = {.name = "pendulums", .nq = 2, .np = 5, .nu = 1, .q_names = pend2_q,
+	             .u_names = pend2_u};
+	for (int k = 0; k < RT_NMETHODS; k++)
+		m.methods[k] = (RtMethod){.name = k ? "tmt" : "lagrange", .mass = pend2_mass,
+		                          .forces = pend2_forces, .jacobians = pend2_jacobians};
+	return m;
+}
+
+/* The second pendulum's mode +-i sqrt(g/L2) cannot be moved: rt_linearize says so by name,
+ * rt_lqr refuses; with the test bypassed, A - B K is not called stable (its real part at that
+ * mode is a rounding error).  Equal lengths (a double eigenvalue) and L2 = 0.3. */
+static void test_not_stabilisable(void)
+{
+	RtModel m = pend2_model();
+	double q[2] = {0, 0}, qd[2] = {0, 0}, u[2] = {0, 0}, Qd[4] = {1, 1, 1, 1}, Rd[1] = {1};
+	for (int c = 0; c < 2; c++) {
+		double p[5] = {1, 1, 1, c ? 0.3 : 1, 9.81}, w = sqrt(p[4] / p[3]);
+		RtLinear L;
+		int st = rt_linearize(&L, &m, RT_LAGRANGE, p, u, q, qd);
+		EXPECT(!st, "rt_linearize: %s", L.error);
+		if (st) {
+			rt_linear_free(&L);
+			continue;
+		}
+		const char *pm = strstr(L.stab_why, " +- "), *comb = strstr(L.stab_why, "combination");
+		double im = pm ? strtod(pm + 4, NULL) : 0;
+		fprintf(stderr, "  two pendulums, L2 = %g: %s\n", p[3], L.stab_why);
+		EXPECT(!L.stabilisable, "called stabilisable");
+		EXPECT(fabs(im - w) <= 1e-5 * w, "eigenvalue +-%.17gi, want +-%.17gi", im, w);
+		EXPECT(comb && strstr(comb, "th2") && strstr(comb, "th2_dot") && !strstr(comb, "th1"),
+		       "the combination does not name th2 and th2_dot alone: %s", L.stab_why);
+		st = rt_lqr(&L, Qd, Rd);
+		EXPECT(st && !L.have_lqr && strstr(L.error, "not stabilisable"), "rt_lqr: %d %s", st,
+		       L.error);
+		L.stabilisable = 1;     /* past the test: the closed loop's own verdict */
+		st = rt_lqr(&L, Qd, Rd);
+		fprintf(stderr, "  the same LQR without the test: %s\n", st ? L.error :
+		        L.cl_stable ? "closed loop called stable" : "closed loop not stable");
+		EXPECT(st || !L.cl_stable, "the closed loop is called stable");
+		rt_linear_free(&L);
+	}
+}
+
+/* A model with constraints is refused by name, not linearized as its unconnected bodies. */
+static void test_constrained(void)
+{
+	const char *names[] = {"fourbar", "slider_crank"};
+	for (int k = 0; k < 2; k++) {
+		const RtModel *m = rt_find_model(names[k]);
+		EXPECT(m && m->nconstraints > 0, "no %s with constraints", names[k]);
+		if (!m)
+			continue;
+		double qd[8] = {0}, u[2] = {0};
+		RtLinear L;
+		int st = rt_linearize(&L, m, RT_LAGRANGE, m->p_defaults, u, m->q_init, qd);
+		char want[64];
+		snprintf(want, sizeof want, "model '%s' has constraints (%s", names[k],
+		         m->constraint_names[0]);
+		EXPECT(st && strstr(L.error, want) && strstr(L.error, "not supported"), "%s: %d %s",
+		       names[k], st, L.error);
+		rt_linear_free(&L);
+	}
 }
 
 /* CVODE with the model's Jacobian and with difference quotients: the same trajectory, and no
@@ -231,6 +338,8 @@ int main(int argc, char **argv)
 	run("linearize-cartpole-upright", test_cartpole);
 	run("linearize-pendulum-at-rest", test_pendulum);
 	run("lqr-cartpole-closed-loop", test_lqr);
+	run("lqr-not-stabilisable", test_not_stabilisable);
+	run("linearize-constrained-refused", test_constrained);
 	run("cvode-analytic-jacobian", test_cvode_jacobian);
 	return failures != 0;
 }
