@@ -99,12 +99,12 @@ static int term_text(char *b, size_t size, int first, double re, double im, cons
 	return snprintf(b, size, "%s(%.3g%+.3gi) %s%s", sep, re, im, name, suffix);
 }
 
-/* "the eigenvalue -1.7e-16 +- 3.13209i" (a pair) or "the eigenvalue 0", after prefix. */
+/* "-1.7e-16 +- 3.13209i" (a pair) or "0", after prefix. */
 static int eig_name(char *b, size_t size, const char *prefix, double re, double im)
 {
 	if (im)
-		return snprintf(b, size, "%sthe eigenvalue %.6g +- %.6gi", prefix, re + 0.0, im);
-	return snprintf(b, size, "%sthe eigenvalue %.6g", prefix, re + 0.0);
+		return snprintf(b, size, "%s%.6g +- %.6gi", prefix, re + 0.0, im);
+	return snprintf(b, size, "%s%.6g", prefix, re + 0.0);
 }
 
 /* The PBH test of one eigenvalue lambda = re + i im of A: the singular values of the complex
@@ -153,6 +153,7 @@ static int stabilisability(RtLinear *L, const RtModel *m)
 	L->stabilisable = 1;
 	L->stab_why[0] = 0;
 	size_t len = 0, size = sizeof L->stab_why;
+	int others = 0, lost = 0;
 	for (int k = 0; k < n; k++) {
 		double re = L->wr[k], im = L->wi[k];
 		if (im < 0 || stable_at(re, L->stab_scale))
@@ -171,9 +172,12 @@ static int stabilisability(RtLinear *L, const RtModel *m)
 		if (rank == n)
 			continue;
 		if (L->stabilisable == 0) {
-			/* a second mode: counted, the first one described */
+			/* the other modes: their eigenvalues, while there is room */
 			if (len + 64 < size)
-				len += (size_t)eig_name(L->stab_why + len, size - len, "; and ", re, im);
+				len += (size_t)eig_name(L->stab_why + len, size - len, others++ ? ", " :
+				                        "; nor can the eigenvalues ", re, im);
+			else
+				lost++;
 			continue;
 		}
 		L->stabilisable = 0;
@@ -183,7 +187,7 @@ static int stabilisability(RtLinear *L, const RtModel *m)
 			if (hypot(z[2 * i], z[2 * i + 1]) > hypot(z[2 * big], z[2 * big + 1]))
 				big = i;
 		double br = z[2 * big], bi = -z[2 * big + 1], bb = br * br + bi * bi;
-		len += (size_t)eig_name(L->stab_why, size, "", re, im);
+		len += (size_t)eig_name(L->stab_why, size, "the eigenvalue ", re, im);
 		len += (size_t)snprintf(L->stab_why + len, size - len, " of A (real part not below "
 		                        "-%g |A|_1 = %.3g) cannot be moved by the inputs: rank [A - "
 		                        "lambda I, B] = %d of %d; the combination ", RT_STABILITY_TOL,
@@ -201,6 +205,8 @@ static int stabilisability(RtLinear *L, const RtModel *m)
 			len += (size_t)snprintf(L->stab_why + len, size - len, " moves as exp(lambda t) "
 			                        "whatever the inputs");
 	}
+	if (lost)
+		snprintf(L->stab_why + len, size - len, " and %d more", lost);
 	free(z);
 	return 0;
 }
