@@ -172,8 +172,9 @@ static int stabilisability(RtLinear *L, const RtModel *m)
 		if (rank == n)
 			continue;
 		if (L->stabilisable == 0) {
-			/* the other modes: their eigenvalues, while there is room */
-			if (len + 64 < size)
+			/* the other modes: their eigenvalues, while there is room (and room to count the
+			 * rest) */
+			if (len + 80 < size)
 				len += (size_t)eig_name(L->stab_why + len, size - len, others++ ? ", " :
 				                        "; nor can the eigenvalues ", re, im);
 			else
@@ -205,7 +206,7 @@ static int stabilisability(RtLinear *L, const RtModel *m)
 			len += (size_t)snprintf(L->stab_why + len, size - len, " moves as exp(lambda t) "
 			                        "whatever the inputs");
 	}
-	if (lost)
+	if (lost && len < size)
 		snprintf(L->stab_why + len, size - len, " and %d more", lost);
 	free(z);
 	return 0;
