@@ -5,10 +5,13 @@
  *
  * Requires: read.h (the parser, its tokens and expressions).  Produces: Model.ground and
  * Model.events (guard, direction, condition, impact point and options, relabelling), with
- * FILE:LINE:COL errors (a restitution that is a number outside [0, 1] among them).  Breaks: nothing.
+ * FILE:LINE:COL errors (a restitution that is a constant outside [0, 1] among them, rational or
+ * not).  Breaks: nothing.
  */
 #include "read.h"
 
+#include <float.h>
+#include <math.h>
 #include <string.h>
 
 /* ground = "ground" expr "," expr NEWLINE       the normal (nx, ny) of the ground line through
@@ -125,22 +128,52 @@ static int impact_point(Parser *ps, Tok *pt)
 	fatal_at(pt->loc, "'%s' is not a point or a body", n->name);
 }
 
-/* A restitution that is a number (after folding and --bake) lies in [0, 1]: above 1 the impact
+int read_constant(Node *e, double *v)
+{
+	size_t top = scratch_mark();
+	unsigned char *mark = scratch_alloc((size_t)ex_nsyms());
+	ex_mark_symbols(&e, 1, mark);
+	int constant = 1;
+	for (int s = 0; s < ex_nsyms() && constant; s++)
+		constant = !mark[s] || ex_sym_info(s)->cls == SYM_PI;
+	scratch_release(top);
+	if (!constant)
+		return 0;
+	Eval ev;
+	eval_begin(&ev, NULL);     /* pi is the only symbol, and eval knows its value */
+	*v = eval(&ev, e);
+	eval_end(&ev);
+	return 1;
+}
+
+/* A restitution that is a constant (after folding and --bake) lies in [0, 1]: above 1 the impact
  * creates energy, below 0 the constrained velocity keeps its sign (the point goes on into the
- * ground).  One of parameters or coordinates has its value only at run time and is not checked. */
+ * ground).  A rational is compared exactly; any other constant (pi, sqrt(2), log(10)) by its
+ * value in double, beyond rounding.  One of parameters or coordinates has its value only at run
+ * time: the generated reset checks it (event.c). */
 static void restitution_in_range(Node *e, Loc at)
 {
+	static const char *const why[2] = {
+		"below 0 the point's constrained velocity would keep its sign (into the ground)",
+		"above 1 the impact would create energy"};
 	Node *c = canon(e);
-	if (c->kind != EX_NUM || (c->num.num >= 0 && c->num.num <= c->num.den))
+	if (c->kind == EX_NUM) {
+		if (c->num.num >= 0 && c->num.num <= c->num.den)
+			return;
+		Str v = {0};
+		if (c->num.den == 1)
+			str_printf(&v, "%lld", (long long)c->num.num);
+		else
+			str_printf(&v, "%lld/%lld", (long long)c->num.num, (long long)c->num.den);
+		fatal_at(at, "the restitution is %s, outside [0, 1]: %s", v.buf, why[c->num.num > 0]);
+	}
+	double v;
+	if (!read_constant(c, &v))
 		return;
-	Str v = {0};
-	if (c->num.den == 1)
-		str_printf(&v, "%lld", (long long)c->num.num);
-	else
-		str_printf(&v, "%lld/%lld", (long long)c->num.num, (long long)c->num.den);
-	fatal_at(at, "the restitution is %s, outside [0, 1]: %s", v.buf, c->num.num < 0
-	         ? "below 0 the point's constrained velocity would keep its sign (into the ground)"
-	         : "above 1 the impact would create energy");
+	if (!isfinite(v))
+		fatal_at(at, "the restitution is not a finite number (%g)", v);
+	if (v < -4 * DBL_EPSILON || v > 1 + 4 * DBL_EPSILON)
+		fatal_at(at, "the restitution is %.15g, outside [0, 1]: %s", v, why[v > 0]);
 }
 
 /* impact = "impact" IDENT { "release" | "normal" expr "," expr | "restitution" expr } NEWLINE
