@@ -468,13 +468,14 @@ static void event_files(const Model *m, const Event *ev, int meth, const char *p
 	           "q and qd themselves (all of the input is read before any output is written); "
 	           "impulse: %s.  Returns 0, k >= 1 when the k-th pivot of the impact's mass matrix "
 	           "is not positive, or -1 when the impact's constraint rows are (numerically) "
-	           "dependent; q_out and qd_out are then not written.",
+	           "dependent; q_out and qd_out are then not written.%s",
 	           ev->point < 0 ? "the relabelling q_out = S(q), qd_out = S_q(q) qd." :
 	           "the impact, M (qd+ - qd-) = G' L with G qd+ = -e G qd- (solved by the Schur "
 	           "complement), then the relabelling q_out = S(q), qd_out = S_q(q) qd+.",
 	           k == 2 ? "2 values, the impulse on the mechanism at the point (world x, y)" :
 	           k == 1 ? "1 value, the impulse on the mechanism along the unit normal (the "
-	           "normal is normalised)" : "not written (no impact); it may be NULL");
+	           "normal is normalised)" : "not written (no impact); it may be NULL",
+	           event_check_doc(ev));
 	Str rw = {0};
 	str_printf(&rw, "/*%s", wrap(rs.buf, " * ") + 2);
 	set(&vs, "EV_RESET", rw.buf);
@@ -497,6 +498,7 @@ static void event_files(const Model *m, const Event *ev, int meth, const char *p
 	}
 	set(&vs, "EV_ENABLED_BODY", en.buf);
 	Str helpers = {0}, reset = {0};
+	event_check_code(&reset, ev, rt);
 	if (ev->point >= 0) {
 		int counts[4] = {ne * ne, k * ne, k, ev->nx ? 2 : 0};
 		Node **roots = arena_alloc(sizeof *roots * (size_t)(ne * ne + k * ne + k + 2));

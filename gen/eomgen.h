@@ -310,6 +310,7 @@ typedef struct {
 	int set_n;                      /* entries of set: the coordinates declared by its line,
 	                                   all of them once the model is read */
 	Loc set_loc;
+	Loc *set_at;                    /* set_n: the expression of each new value */
 	/* event.c */
 	int ne;                         /* coordinates of the impact: nq, or nq + 2 with release */
 	int nimp;                       /* impulse components: 2, 1 (normal) or 0 (no impact) */
@@ -319,6 +320,13 @@ typedef struct {
 	Node **b;                       /* nimp: -(1 + rest) G qd_e before the impact */
 	Node *nrm[2];                   /* the normal as given (NULL without one) */
 	Node **S, **Sd;                 /* nq each: S(q) and S_q(q) qd */
+	int nset;                       /* the coordinates a set line names */
+	int *set_idx;                   /* nset: their indices, in order */
+	Node **Js;                      /* nset*nset, row-major: dS_i/dq_j among them (the rest of
+	                                   S_q is the identity, so S_q is invertible iff Js is) */
+	int set_check;                  /* Js is not constant: the reset checks it (-4) */
+	int rest_check;                 /* the restitution is not constant: the reset checks it,
+	                                   -2 when it has no coordinate, else -3 */
 	int cells, differ, numeric;     /* Me's cells compared, those that differ, decided at points */
 } Event;
 
@@ -516,6 +524,16 @@ void lower_ldlt_factor(Str *code, int n, const RealType *rt, OpCount *ops);
 /* The flat reset after PREFIX_event_E_terms: the L D L' solves of Me w = G', the small Schur
  * system, qd+ and the impulse; returns nonzero for a pivot not positive or a singular system. */
 void event_solve_code(Str *s, const Event *ev, int nq, const RealType *rt);
+/* The reset's first statements: the checks of what only a run can decide (the codes are eom.h's
+ * RT_RESET_RESTITUTION, RT_RESET_RESTITUTION_Q and RT_RESET_SINGULAR_SET).  A restitution that is
+ * not constant outside [0, 1] returns -2 (of parameters only: the runtime calls the reset before
+ * the run to find it) or -3 (it depends on q), its value in impulse[0]; a relabelling whose
+ * Jacobian is not constant and singular (its determinant relative to its rows' lengths below
+ * 1e-12) returns -4, that ratio in impulse[0] when impulse is not NULL.  Nothing for an event
+ * that needs no check. */
+void event_check_code(Str *s, const Event *ev, const RealType *rt);
+/* A sentence for the reset's comment: the codes event_check_code may return, or "". */
+const char *event_check_doc(const Event *ev);
 
 /* ---- emit.c: files through templates ---- */
 

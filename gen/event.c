@@ -6,7 +6,10 @@
  * per event, in canonical form: the guard (a warning at it when it has no coordinate: constant
  * during a run, it never crosses zero) and the condition; the relabelling S(q) (the
  * coordinates a set line does not name keep their value) and Sd = S_q(q) qd, its Jacobian times
- * the velocities (diff_time), which is how the velocities follow it; for an impact, the rows G
+ * the velocities (diff_time), which is how the velocities follow it, with Js, S_q among the
+ * coordinates the set lines name (S_q is invertible iff Js is: a relabelling constant and
+ * singular is refused at its line, one that is not constant is checked by the reset, as is a
+ * restitution that is not constant: event_check_code); for an impact, the rows G
  * of the constrained velocities and b = -(1 + e) G qd_e, and Me, the mass matrix the impact is
  * solved with:
  *   - without release, each method's own M (already cross-checked);
@@ -30,6 +33,7 @@
  */
 #include "eomgen.h"
 
+#include <math.h>
 #include <string.h>
 
 /* The symbol of the translation's coordinate k (0: x0, 1: y0), made on the first call with its
@@ -178,6 +182,92 @@ static void guard_varies(const Event *ev)
 	        "so the event never happens", ev->name, v.buf);
 }
 
+/* |det J| / prod_i |row i| of the n x n matrix J (destroyed): in [0, 1] by Hadamard's inequality,
+ * 1 for orthogonal rows, 0 when singular (or a row is zero); NaN when J is not finite.  Rows
+ * scaled to unit length, then Gaussian elimination with partial pivoting.  The generated reset
+ * does the same (event_check_code). */
+static double relative_det(double *J, int n)
+{
+	double d = 1;
+	for (int i = 0; i < n; i++) {
+		double r = 0;
+		for (int j = 0; j < n; j++)
+			r += J[n * i + j] * J[n * i + j];
+		r = sqrt(r);
+		if (!(r > 0))
+			return r == 0 ? 0 : r;
+		for (int j = 0; j < n; j++)
+			J[n * i + j] /= r;
+	}
+	for (int k = 0; k < n && d != 0; k++) {
+		int piv = k;
+		for (int i = k + 1; i < n; i++)
+			if (fabs(J[n * i + k]) > fabs(J[n * piv + k]))
+				piv = i;
+		if (piv != k) {
+			d = -d;
+			for (int j = 0; j < n; j++) {
+				double x = J[n * k + j];
+				J[n * k + j] = J[n * piv + j];
+				J[n * piv + j] = x;
+			}
+		}
+		d *= J[n * k + k];
+		for (int i = k + 1; i < n && d != 0; i++) {
+			double f = J[n * i + k] / J[n * k + k];
+			for (int j = k; j < n; j++)
+				J[n * i + j] -= f * J[n * k + j];
+		}
+	}
+	return d;
+}
+
+/* Below this |det S_q| / prod |row|, a relabelling is taken as not invertible. */
+#define EVENT_SINGULAR 1e-12
+
+/* The relabelling's Jacobian on the coordinates the set lines name (Js).  The velocities follow
+ * S through S_q: where S_q is singular some velocity is lost (a new value of no coordinate makes
+ * one zero), so the relabelling is refused at its line when Js is constant and singular, and
+ * checked by the reset when the event happens when it is not constant. */
+static void relabelling(const Model *m, Event *ev)
+{
+	int n = m->nq, ns = 0;
+	if (!ev->set)
+		return;
+	ev->set_idx = arena_alloc(sizeof *ev->set_idx * (size_t)n);
+	for (int i = 0; i < n; i++)
+		if (ev->set[i])
+			ev->set_idx[ns++] = i;
+	ev->nset = ns;
+	ev->Js = arena_alloc(sizeof *ev->Js * (size_t)(ns * ns));
+	for (int a = 0; a < ns; a++) {
+		int i = ev->set_idx[a];
+		int moves = 0;
+		for (int j = 0; j < n && !moves; j++)
+			moves = !ex_is_zero(canon(diff(ev->set[i], m->q[j].sym)));
+		if (!moves) {
+			const char *name = ex_sym_info(m->q[i].sym)->name;
+			fatal_at(ev->set_at[i], "the new value of '%s' does not depend on the coordinates: "
+			         "event '%s''s relabelling is not invertible, and would set the velocity "
+			         "'%s_dot' to 0", name, ev->name, name);
+		}
+		for (int b = 0; b < ns; b++)
+			ev->Js[a * ns + b] = canon(diff(ev->set[i], m->q[ev->set_idx[b]].sym));
+	}
+	size_t top = scratch_mark();
+	double *J = scratch_alloc(sizeof *J * (size_t)(ns * ns));
+	int constant = 1;
+	for (int c = 0; c < ns * ns && constant; c++)
+		constant = read_constant(ev->Js[c], &J[c]);
+	double d = constant ? relative_det(J, ns) : 1;
+	scratch_release(top);
+	ev->set_check = !constant;
+	if (!(fabs(d) > EVENT_SINGULAR))
+		fatal_at(ev->set_loc, "event '%s''s relabelling is not invertible: its Jacobian on the "
+		         "coordinates it sets is singular (determinant %g relative to its rows' lengths), "
+		         "so the velocities cannot follow it", ev->name, d);
+}
+
 void event_derive(Model *m, const Eom *lag, const Eom *tmt)
 {
 	int n = m->nq;
@@ -195,8 +285,12 @@ void event_derive(Model *m, const Eom *lag, const Eom *tmt)
 			ev->S[j] = canon(s);
 			ev->Sd[j] = canon(diff_time(s));
 		}
+		relabelling(m, ev);
 		ev->ne = n;
 		if (ev->point >= 0) {
+			double e;
+			if (!read_constant(canon(ev->rest), &e))
+				ev->rest_check = ex_depends_on_class(canon(ev->rest), SYM_Q) ? 3 : 2;
 			ctx_enter(ev->impact_loc);
 			impact(m, ev, lag, tmt);
 		}
@@ -345,4 +439,98 @@ void event_solve_code(Str *s, const Event *ev, int nq, const RealType *rt)
 		str_printf(s, "\timpulse[0] = L0*sqrt%s(nrm[0]*nrm[0] + nrm[1]*nrm[1]);\n", rt->suffix);
 	else
 		str_puts(s, "\timpulse[0] = L0;\n\timpulse[1] = L1;\n");
+}
+
+/* Statements, each line indented once more (inside a block of the reset). */
+static void indented(Str *s, const Str *code)
+{
+	for (const char *c = code->buf; c && *c; c++) {
+		if (c == code->buf || c[-1] == '\n')
+			str_putc(s, '\t');
+		str_putc(s, *c);
+	}
+}
+
+void event_check_code(Str *s, const Event *ev, const RealType *rt)
+{
+	const char *r = rt->real, *f = rt->suffix;
+	int single = f[0] == 'f';
+	double eps = single ? 4 * 1.1920928955078125e-7 : 4 * 2.220446049250313e-16;
+	OpCount ops = {0};
+	if (ev->rest_check) {
+		Str c = {0};
+		Node *rest = canon(ev->rest);
+		cse_emit(&c, &rest, 1, "e", rt, &ops);
+		str_printf(s, "\t{\n\t\t/* the restitution, of %s: in [0, 1] */\n\t\t%s e[1];\n",
+		           ev->rest_check == 2 ? "parameters (checked before a run)" : "coordinates", r);
+		indented(s, &c);
+		str_puts(s, "\t\tif (!(e[0] >= ");
+		str_real(s, -eps, single);
+		str_puts(s, " && e[0] <= ");
+		str_real(s, 1 + eps, single);
+		str_printf(s, ")) {\n\t\t\timpulse[0] = e[0];\n\t\t\treturn %d;\n\t\t}\n\t}\n",
+		           -ev->rest_check);
+	}
+	if (ev->set_check) {
+		int n = ev->nset;
+		Str c = {0};
+		cse_emit(&c, ev->Js, n * n, "Js", rt, &ops);
+		str_printf(s, "\t{\n\t\t/* the relabelling's Jacobian on the coordinates it sets: "
+		           "|det| relative to its rows'\n\t\t * lengths, by elimination with partial "
+		           "pivoting; singular, the velocities cannot follow it */\n\t\t%s Js[%d];\n",
+		           r, n * n);
+		indented(s, &c);
+		str_printf(s,
+		           "\t\t%s d = 1;\n"
+		           "\t\tfor (int i = 0; i < %d; i++) {\n"
+		           "\t\t\t%s len = 0;\n"
+		           "\t\t\tfor (int j = 0; j < %d; j++)\n"
+		           "\t\t\t\tlen += Js[%d*i + j]*Js[%d*i + j];\n"
+		           "\t\t\tlen = sqrt%s(len);\n"
+		           "\t\t\tif (!(len > 0))\n"
+		           "\t\t\t\td = 0;\n"
+		           "\t\t\telse\n"
+		           "\t\t\t\tfor (int j = 0; j < %d; j++)\n"
+		           "\t\t\t\t\tJs[%d*i + j] /= len;\n"
+		           "\t\t}\n", r, n, r, n, n, n, f, n, n);
+		str_printf(s,
+		           "\t\tfor (int k = 0; k < %d && d != 0; k++) {\n"
+		           "\t\t\tint piv = k;\n"
+		           "\t\t\tfor (int i = k + 1; i < %d; i++)\n"
+		           "\t\t\t\tif (fabs%s(Js[%d*i + k]) > fabs%s(Js[%d*piv + k]))\n"
+		           "\t\t\t\t\tpiv = i;\n"
+		           "\t\t\tif (piv != k) {\n"
+		           "\t\t\t\td = -d;\n"
+		           "\t\t\t\tfor (int j = 0; j < %d; j++) {\n"
+		           "\t\t\t\t\tconst %s x = Js[%d*k + j];\n"
+		           "\t\t\t\t\tJs[%d*k + j] = Js[%d*piv + j];\n"
+		           "\t\t\t\t\tJs[%d*piv + j] = x;\n"
+		           "\t\t\t\t}\n"
+		           "\t\t\t}\n"
+		           "\t\t\td *= Js[%d*k + k];\n"
+		           "\t\t\tfor (int i = k + 1; i < %d && d != 0; i++) {\n"
+		           "\t\t\t\tconst %s g = Js[%d*i + k]/Js[%d*k + k];\n"
+		           "\t\t\t\tfor (int j = k; j < %d; j++)\n"
+		           "\t\t\t\t\tJs[%d*i + j] -= g*Js[%d*k + j];\n"
+		           "\t\t\t}\n"
+		           "\t\t}\n", n, n, f, n, f, n, n, r, n, n, n, n, n, n, r, n, n, n, n, n);
+		str_printf(s, "\t\tif (!(fabs%s(d) > ", f);
+		str_real(s, single ? 1e-5 : EVENT_SINGULAR, single);
+		str_puts(s, ")) {\n\t\t\tif (impulse)\n\t\t\t\timpulse[0] = d;\n\t\t\treturn -4;"
+		         "\n\t\t}\n\t}\n");
+	}
+}
+
+const char *event_check_doc(const Event *ev)
+{
+	Str s = {0};
+	if (ev->rest_check)
+		str_printf(&s, "  Returns %d (before anything else) when the restitution, of %s, is "
+		           "outside [0, 1], its value in impulse[0].", -ev->rest_check,
+		           ev->rest_check == 2 ? "parameters only" : "the coordinates");
+	if (ev->set_check)
+		str_puts(&s, "  Returns -4 when the relabelling is not invertible at q (|det S_q| "
+		         "relative to its rows' lengths is below 1e-12, that ratio in impulse[0] when "
+		         "impulse is not NULL).");
+	return s.buf ? s.buf : "";
 }

@@ -234,6 +234,7 @@ void rd_set_line(Parser *ps, Tok *t)
 	Event *ev = &m->events[ps->cur_event];
 	if (!ev->set) {
 		ev->set = arena_alloc(sizeof *ev->set * (size_t)m->nq);
+		ev->set_at = arena_alloc(sizeof *ev->set_at * (size_t)m->nq);
 		ev->set_n = m->nq;
 		ev->set_loc = t->loc;
 	}
@@ -252,6 +253,7 @@ void rd_set_line(Parser *ps, Tok *t)
 		            "velocities follow through the Jacobian)");
 		rd_no_sign(ps, v, at, what.buf);
 		ev->set[i] = v;
+		ev->set_at[i] = at;
 		if (!rd_is_punct(rd_peek(ps), ','))
 			break;
 		rd_next(ps);
@@ -279,6 +281,9 @@ void rd_finish_events(Model *m)
 			Node **set = arena_alloc(sizeof *set * (size_t)m->nq);
 			memcpy(set, ev->set, sizeof *set * (size_t)ev->set_n);
 			ev->set = set;
+			Loc *at = arena_alloc(sizeof *at * (size_t)m->nq);
+			memcpy(at, ev->set_at, sizeof *at * (size_t)ev->set_n);
+			ev->set_at = at;
 			ev->set_n = m->nq;
 		}
 	}

@@ -55,10 +55,16 @@ typedef struct {
 	int (*enabled)(const double *q, const double *qd, const double *p);
 	/* The impact, then the relabelling: q_out, qd_out (nq each) and the impulse applied to the
 	 * mechanism at the point (world x, y; or along the normal).  0, or nonzero when the impact's
-	 * KKT system is singular at q. */
+	 * KKT system is singular at q, or one of the RtResetCheck codes (q_out, qd_out not written). */
 	int (*reset)(const double *q, const double *qd, const double *p, double *q_out,
 	             double *qd_out, double *impulse);
 } RtEvent;
+
+/* A reset's codes for what only a run can check (event.c's event_check_code makes them): a
+ * restitution outside [0, 1] of parameters only, or of the coordinates (its value in
+ * impulse[0]); a relabelling whose Jacobian is singular at q (|det| relative to its rows' lengths
+ * in impulse[0], when impulse is not NULL). */
+enum { RT_RESET_RESTITUTION = -2, RT_RESET_RESTITUTION_Q = -3, RT_RESET_SINGULAR_SET = -4 };
 
 /* The forces and the power take u with one element more than the inputs: u[nu] is the time t
  * (the registry's entries pass it on to the models whose forces take t), so every model is

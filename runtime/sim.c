@@ -5,7 +5,9 @@
  *   RtIntegratorOps in rt_integrators[].
  * Produces: rt_find_model, rt_sim_init, rt_sim_advance, rt_sim_free.  A simulation checks its
  *   initial state (finite, with finite accelerations and energy and a positive definite M)
- *   before the integrator starts, and its state after every advance.  rt_sim_advance
+ *   and its events' restitutions of parameters (in [0, 1]: each impact's reset is called once
+ *   for its code RT_RESET_RESTITUTION) before the integrator starts, and its state after every
+ *   advance.  rt_sim_advance
  *   integrates past a model's events; walk.c, above, stops at them (its state freed here
  *   through sim->walk_free).
  */
@@ -73,6 +75,20 @@ int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const
 			snprintf(msg, sizeof msg, "the energy is not finite (T = %g, V = %g): the state is "
 			         "beyond what double precision can integrate", tv[0], tv[1]);
 			rt_describe_state(sim, 0, sim->x, msg);
+			r = -1;
+		}
+	}
+	/* a restitution of parameters, outside [0, 1] at these: every impact's reset says so at
+	 * any state (its outputs into xdot, unused) */
+	for (int i = 0; i < m->nevents && !r && sim->method->events; i++) {
+		const RtEvent *ev = &sim->method->events[i];
+		double imp[2] = {0, 0};
+		if (ev->reset && ev->point >= 0 &&
+		    ev->reset(sim->x, sim->x + m->nq, p, xdot, xdot + m->nq, imp) == RT_RESET_RESTITUTION) {
+			snprintf(sim->error, sizeof sim->error, "the restitution of event %s is %.15g at "
+			         "these parameters, outside [0, 1]: %s", ev->name, imp[0], imp[0] > 1
+			         ? "above 1 the impact would create energy"
+			         : "below 0 the point's constrained velocity would keep its sign");
 			r = -1;
 		}
 	}

@@ -15,6 +15,9 @@
  *   integrator restarted at the new state; what the reset did to V and T summed in
  *   sim->v_offset and sim->impact_work.  A step (the time from the start or the last event)
  *   longer than opt.step_time is a fall too.
+ *   At an event, a restitution of the coordinates outside [0, 1] or a relabelling that is not
+ *   invertible stops the run, naming the event, with the time and state (one of parameters is
+ *   refused before the run, by sim.c).
  * Breaks: nothing of the model; a constrained model with events is refused (not supported).
  */
 #include "eom.h"
@@ -279,10 +282,20 @@ int rt_sim_advance_events(RtSim *sim, double tout, RtHit *hit)
 	w->impulse[0] = w->impulse[1] = 0;
 	memcpy(w->q_out, sim->x, sizeof(double) * (size_t)nq);    /* no reset: the state stays */
 	memcpy(w->qd_out, sim->x + nq, sizeof(double) * (size_t)nq);
-	if (ev->reset && ev->reset(sim->x, sim->x + nq, sim->p, w->q_out, w->qd_out, w->impulse)) {
+	int rr = ev->reset ? ev->reset(sim->x, sim->x + nq, sim->p, w->q_out, w->qd_out, w->impulse)
+	                   : 0;
+	if (rr) {
 		char msg[256];
-		snprintf(msg, sizeof msg, "the impact of event %s is singular (its KKT system)",
-		         ev->name);
+		if (rr == RT_RESET_RESTITUTION || rr == RT_RESET_RESTITUTION_Q)
+			snprintf(msg, sizeof msg, "the restitution of event %s is %.15g here, outside "
+			         "[0, 1]", ev->name, w->impulse[0]);
+		else if (rr == RT_RESET_SINGULAR_SET)
+			snprintf(msg, sizeof msg, "the relabelling of event %s (its set line) is not "
+			         "invertible here: its Jacobian's determinant is %.3g relative to its rows' "
+			         "lengths, so the velocities cannot follow it", ev->name, w->impulse[0]);
+		else
+			snprintf(msg, sizeof msg, "the impact of event %s is singular (its KKT system)",
+			         ev->name);
 		rt_describe_state(sim, sim->t, sim->x, msg);
 		return -1;
 	}
