@@ -9,12 +9,14 @@
  * pass pastes C together.  The only model text that reaches the files is checked identifiers.
  * Every function body and every value is made (and checked against the limits) before the first
  * file is written.  Breaks: a model whose files would not compile (a constant out of range, a
- * function over CSE_MAX_BYTES, NAME_BAKED over EMIT_MAX_BAKED) or a registry whose names clash
- * is refused.
+ * function over CSE_MAX_BYTES, NAME_BAKED over EMIT_MAX_BAKED) or a registry where two models
+ * (or one model twice) would define one name (emit_symbols: every file-scope name of the
+ * templates) is refused.
  */
 #include "eomgen.h"
 
 #include <ctype.h>
+#include <stdlib.h>
 #include <string.h>
 
 typedef struct {
@@ -661,6 +663,10 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
                 const EmitOpts *o)
 {
 	ctx_enter((Loc){0});  /* from here on, errors are about files, not the model */
+	const char **syms;
+	int nsyms = emit_symbols(m, &syms);
+	const char *const *symv = syms;
+	emit_registry_check(&m->name, &m->src.file, &symv, &nsyms, 1);
 	char *hpath, *cpath, *ehpath, *ecpath;
 	char *htmpl = load_template(o->tmpldir, "method.h.in", &hpath);
 	char *ctmpl = load_template(o->tmpldir, "method.c.in", &cpath);
@@ -802,7 +808,89 @@ static int same_upper(const char *a, const char *b)
 	return toupper((unsigned char)*a) == toupper((unsigned char)*b);
 }
 
-void emit_registry_check(const char *const *names, const char *const *paths, int n)
+/* ORDER: the file-scope names of the templates (every function, table and macro a model's
+ * files and its registry entry define, and the files themselves), by the pattern that makes
+ * them: @ is the model's name, $ its upper-cased name, % each method's prefix (@_lagrange,
+ * @_tmt), ^ that prefix upper-cased, & each event's %_event_E.  The include guards are
+ * ^_H and $_MODEL_H. */
+static const char *const symbol_patterns[] = {
+	/* method.{h,c}.in */
+	"%.h", "%.c", "^_H", "$_REAL", "$_NQ", "$_NP", "$_NU", "$_Q_NAMES", "$_P_NAMES",
+	"$_U_NAMES", "$_Q_INIT", "$_P_DEFAULTS", "$_U_DEFAULTS", "$_BAKED", "$_ACCEL_WORK",
+	"$_FORCES_TAKE_T", "%_mass", "%_forces", "%_dynamics", "%_accel", "%_jacobians", "%_jac_q",
+	"%_jac_qd", "%_jac_u", "^_EVENTS",
+	/* method_event*.in */
+	"&", "&_guard", "&_enabled", "&_set", "&_terms",
+	/* model.{h,c}.in */
+	"@_model.h", "@_model.c", "$_MODEL_H", "$_NBODIES", "$_BODY_NAMES", "$_NPOINTS",
+	"$_POINT_NAMES", "$_NCONSTRAINTS", "$_CONSTRAINT_NAMES", "$_NEVENTS", "$_EVENT_NAMES",
+	"@_energy", "@_positions", "@_points", "@_point_jacobians", "@_point_bias",
+	"@_constraints", "@_constraint_jacobian", "@_constraint_bias", "@_power", "@_ground",
+	/* registry_model.c.in */
+	"@_q_names", "@_p_names", "@_u_names", "@_q_init", "@_p_defaults", "@_u_defaults",
+	"@_body_names", "@_point_names", "@_constraint_names", "%_rt", "%_jrt", "%_art",
+	"@_power_rt", "%_events", "%_ev", "@_model",
+};
+
+static const char *const method_names[2] = {"lagrange", "tmt"};
+
+/* One pattern for one method (k) and one event (e, or NULL for the patterns without &). */
+static char *expand(const char *pat, const Model *m, int k, const char *e)
+{
+	Str prefix = {0}, s = {0};
+	str_printf(&prefix, "%s_%s", m->name, method_names[k]);
+	for (const char *c = pat; *c; c++)
+		switch (*c) {
+		case '@': str_puts(&s, m->name); break;
+		case '$': str_puts(&s, upper(m->name)); break;
+		case '%': str_puts(&s, prefix.buf); break;
+		case '^': str_puts(&s, upper(prefix.buf)); break;
+		case '&': str_printf(&s, "%s_event_%s", prefix.buf, e); break;
+		default: str_putc(&s, *c);
+		}
+	return s.buf;
+}
+
+int emit_symbols(const Model *m, const char ***out)
+{
+	size_t np = sizeof symbol_patterns / sizeof *symbol_patterns;
+	const char **names = arena_alloc(sizeof *names * np * 2 * (size_t)(m->nevents + 1));
+	int n = 0;
+	for (size_t i = 0; i < np; i++) {
+		const char *pat = symbol_patterns[i];
+		int per_method = strpbrk(pat, "%^&") != NULL, events = strchr(pat, '&') != NULL;
+		for (int k = 0; k < (per_method ? 2 : 1); k++) {
+			if (!events) {
+				char *x = expand(pat, m, k, NULL);
+				int seen = 0;   /* $_NQ is one macro, written by both methods' headers */
+				for (int j = 0; j < n && !seen; j++)
+					seen = !strcmp(names[j], x);
+				if (!seen)
+					names[n++] = x;
+				continue;
+			}
+			for (int e = 0; e < m->nevents; e++)
+				names[n++] = expand(pat, m, k, m->events[e].name);
+		}
+	}
+	*out = names;
+	return n;
+}
+
+typedef struct {
+	const char *name;
+	int model;
+} Owned;
+
+static int by_name(const void *a, const void *b)
+{
+	const Owned *x = a, *y = b;
+	int c = strcmp(x->name, y->name);
+	return c ? c : x->model - y->model;
+}
+
+void emit_registry_check(const char *const *names, const char *const *paths,
+                         const char *const *const *syms, const int *nsyms, int n)
 {
 	ctx_enter((Loc){0});  /* about two files, not a line of one */
 	for (int i = 0; i < n; i++)
@@ -814,6 +902,28 @@ void emit_registry_check(const char *const *names, const char *const *paths, int
 				fatal("models '%s' ('%s') and '%s' ('%s') differ only in case: their macros "
 				      "and include guards would clash", names[j], paths[j], names[i], paths[i]);
 		}
+	/* every name of every model, sorted: a name defined twice is two neighbours */
+	size_t total = 0;
+	for (int i = 0; i < n; i++)
+		total += (size_t)nsyms[i];
+	size_t top = scratch_mark();
+	Owned *all = scratch_alloc(sizeof *all * (total + 1));
+	size_t k = 0;
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < nsyms[i]; j++)
+			all[k++] = (Owned){syms[i][j], i};
+	qsort(all, total, sizeof *all, by_name);
+	for (size_t j = 1; j < total; j++)
+		if (!strcmp(all[j].name, all[j - 1].name)) {
+			int a = all[j - 1].model, b = all[j].model;
+			if (a == b)
+				fatal("model '%s' ('%s') would define '%s' twice in its generated files: "
+				      "rename one of its events", names[a], paths[a], all[j].name);
+			fatal("models '%s' ('%s') and '%s' ('%s') would both define '%s' in the "
+			      "registry's files: rename one of them (or the event that makes the name)",
+			      names[a], paths[a], names[b], paths[b], all[j].name);
+		}
+	scratch_release(top);
 }
 
 /* eom_models.c: one descriptor per model, from registry_model.c.in, in the table of

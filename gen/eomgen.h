@@ -548,9 +548,15 @@ typedef struct {
 void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V,
                 const EmitOpts *o);
 void emit_registry(const char *const *names, int n, const EmitOpts *o);
-/* Before emit_registry: names that would clash in C (equal, or equal but for case) end in an
- * error naming both files (paths[i] holds names[i]). */
-void emit_registry_check(const char *const *names, const char *const *paths, int n);
+/* Every name a model's generated files and its registry entry define at file scope (functions,
+ * tables, macros, include guards, the files), each once; in the arena.  Of the model's name and
+ * its events' names only, so a read Model is enough. */
+int emit_symbols(const Model *m, const char ***out);
+/* Before emit_registry: models whose names would clash in C (equal, or equal but for case), or
+ * any name of emit_symbols (syms[i], nsyms[i] of them) that two models, or one model twice,
+ * would define, end in an error naming both files and the name (paths[i] holds names[i]). */
+void emit_registry_check(const char *const *names, const char *const *paths,
+                         const char *const *const *syms, const int *nsyms, int n);
 
 /* ---- pipeline.c: the engine's lifetime and the phases in order ---- */
 

@@ -149,6 +149,8 @@ int pipeline_run(const PipeOpts *o, Pipe *p)
 static void registry(const char *const *paths, int n, const EmitOpts *o)
 {
 	const char **names = arena_alloc(sizeof *names * (size_t)(n ? n : 1));
+	const char ***syms = arena_alloc(sizeof *syms * (size_t)(n ? n : 1));
+	int *nsyms = arena_alloc(sizeof *nsyms * (size_t)(n ? n : 1));
 	for (int i = 0; i < n; i++) {
 		engine_init();
 		Model *m = read_model(paths[i], NULL, 0);
@@ -161,8 +163,9 @@ static void registry(const char *const *paths, int n, const EmitOpts *o)
 			fatal_at(m->name_loc, "model '%s' must be in a file named %s.model", m->name,
 			         m->name);
 		names[i] = arena_strndup(m->name, strlen(m->name));
+		nsyms[i] = emit_symbols(m, &syms[i]);
 	}
-	emit_registry_check(names, paths, n);
+	emit_registry_check(names, paths, (const char *const *const *)syms, nsyms, n);
 	emit_registry(names, n, o);
 }
 
