@@ -310,6 +310,7 @@ typedef struct {
 	int set_n;                      /* entries of set: the coordinates declared by its line,
 	                                   all of them once the model is read */
 	Loc set_loc;
+	Loc *set_at;                    /* set_n: the expression of each new value */
 	/* event.c */
 	int ne;                         /* coordinates of the impact: nq, or nq + 2 with release */
 	int nimp;                       /* impulse components: 2, 1 (normal) or 0 (no impact) */
@@ -319,6 +320,13 @@ typedef struct {
 	Node **b;                       /* nimp: -(1 + rest) G qd_e before the impact */
 	Node *nrm[2];                   /* the normal as given (NULL without one) */
 	Node **S, **Sd;                 /* nq each: S(q) and S_q(q) qd */
+	int nset;                       /* the coordinates a set line names */
+	int *set_idx;                   /* nset: their indices, in order */
+	Node **Js;                      /* nset*nset, row-major: dS_i/dq_j among them (the rest of
+	                                   S_q is the identity, so S_q is invertible iff Js is) */
+	int set_check;                  /* Js is not constant: the reset checks it (-4) */
+	int rest_check;                 /* the restitution is not constant: the reset checks it,
+	                                   -2 when it has no coordinate, else -3 */
 	int cells, differ, numeric;     /* Me's cells compared, those that differ, decided at points */
 } Event;
 
@@ -360,6 +368,10 @@ typedef struct {
 Model *read_model(const char *path, Bake *bake, int nbake);
 void read_reset(void);      /* free what a failed read left */
 Model *read_model_text(const char *path, const char *text, size_t len, Bake *bake, int nbake);
+
+/* read_event.c: 1, and e's value in *v, when e has no symbol but pi (a constant that may not
+ * fold to a rational: sqrt(2), log(10)); 0 when it depends on anything else. */
+int read_constant(Node *e, double *v);
 
 /* The first --bake entry naming no parameter of m, or NULL.  A usage error, not a model error:
  * the caller prints "eomgen: --bake: model 'M' has no parameter 'N'" and exits with status 2. */
@@ -512,6 +524,16 @@ void lower_ldlt_factor(Str *code, int n, const RealType *rt, OpCount *ops);
 /* The flat reset after PREFIX_event_E_terms: the L D L' solves of Me w = G', the small Schur
  * system, qd+ and the impulse; returns nonzero for a pivot not positive or a singular system. */
 void event_solve_code(Str *s, const Event *ev, int nq, const RealType *rt);
+/* The reset's first statements: the checks of what only a run can decide (the codes are eom.h's
+ * RT_RESET_RESTITUTION, RT_RESET_RESTITUTION_Q and RT_RESET_SINGULAR_SET).  A restitution that is
+ * not constant outside [0, 1] returns -2 (of parameters only: the runtime calls the reset before
+ * the run to find it) or -3 (it depends on q), its value in impulse[0]; a relabelling whose
+ * Jacobian is not constant and singular (its determinant relative to its rows' lengths below
+ * 1e-12) returns -4, that ratio in impulse[0] when impulse is not NULL.  Nothing for an event
+ * that needs no check. */
+void event_check_code(Str *s, const Event *ev, const RealType *rt);
+/* A sentence for the reset's comment: the codes event_check_code may return, or "". */
+const char *event_check_doc(const Event *ev);
 
 /* ---- emit.c: files through templates ---- */
 
@@ -547,9 +569,15 @@ typedef struct {
 void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V,
                 const EmitOpts *o);
 void emit_registry(const char *const *names, int n, const EmitOpts *o);
-/* Before emit_registry: names that would clash in C (equal, or equal but for case) end in an
- * error naming both files (paths[i] holds names[i]). */
-void emit_registry_check(const char *const *names, const char *const *paths, int n);
+/* Every name a model's generated files and its registry entry define at file scope (functions,
+ * tables, macros, include guards, the files), each once; in the arena.  Of the model's name and
+ * its events' names only, so a read Model is enough. */
+int emit_symbols(const Model *m, const char ***out);
+/* Before emit_registry: models whose names would clash in C (equal, or equal but for case), or
+ * any name of emit_symbols (syms[i], nsyms[i] of them) that two models, or one model twice,
+ * would define, end in an error naming both files and the name (paths[i] holds names[i]). */
+void emit_registry_check(const char *const *names, const char *const *paths,
+                         const char *const *const *syms, const int *nsyms, int n);
 
 /* ---- pipeline.c: the engine's lifetime and the phases in order ---- */
 
