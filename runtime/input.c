@@ -4,21 +4,29 @@
  * Requires: input.h; the generator's engine (libeomgen.a): its expression reader, its DAG and
  *   its evaluator, so an input is written exactly as a model's force line is (without dot()).
  * Produces: inputs evaluated from t, q, qd and p at every right-hand side (rhs.c calls the hook
- *   before the forces), each replacing one input of the model.  A table is t,value rows (a first
- *   line that is not two numbers is a header), times strictly increasing, interpolated
- *   linearly; it must cover [0, t_end] or it is refused before the run; past its last row (which
- *   only CVODE's internal steps beyond t_end reach) it holds its last value, before its first
- *   row its first.
+ *   before the forces), each replacing one input of the model.  A table is a regular file or a
+ *   pipe of at most RT_INPUT_TABLE_MAX bytes, read whole (lines of any length), of t,value rows:
+ *   a first line with a field that is not a number is a header, blank lines are skipped, every
+ *   other line is two finite decimal numbers (a NUL byte, nan, inf, a third field: an error at
+ *   FILE:LINE); times strictly increasing, interpolated linearly; it must cover [0, t_end] or it
+ *   is refused before the run; past its last row (which only CVODE's internal steps beyond t_end
+ *   reach) it holds its last value, before its first row its first.
  * Breaks: the generator's engine is process-wide: one RtInputs at a time.
  */
 #include "input.h"
 #include "eomgen.h"
 
 #include <errno.h>
+#include <fcntl.h>
+#include <math.h>
 #include <setjmp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#define SHOW_FIELD 40       /* characters of a field quoted in a message */
 
 typedef struct {
 	int u;              /* the input it sets */
@@ -119,57 +127,207 @@ static int is_csv(const char *s)
 	return n > 4 && !strcmp(s + n - 4, ".csv");
 }
 
-/* One number of a row, from s to the comma or the end of the line. */
-static int field(const char **s, double *v)
+/* The table's file: a regular file or a pipe (a FIFO), nothing whose reading might never end
+ * (/dev/zero) or block on opening (a terminal); what is opened is what is checked (fstat).  A
+ * FIFO is first opened without waiting, to be told from a device, then again to wait for its
+ * writer. */
+static int open_table(const char *name, const char *path, char *err, size_t errlen)
 {
-	const char *b = *s;
-	while (*b == ' ' || *b == '\t')
-		b++;
-	const char *e = b;
-	while (*e && *e != ',' && *e != '\n' && *e != '\r')
-		e++;
-	const char *end = e;
-	while (end > b && (end[-1] == ' ' || end[-1] == '\t'))
-		end--;
-	Number num;
-	if (end == b || number_parse(b, (size_t)(end - b), NUMBER_SIGN, &num, NULL) != NUMBER_OK ||
-	    !(num.value - num.value == 0))
+	int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
+	struct stat st;
+	if (fd < 0 || fstat(fd, &st)) {
+		snprintf(err, errlen, "--input %s: cannot read '%s': %s", name, path, strerror(errno));
+		if (fd >= 0)
+			close(fd);
 		return -1;
-	*v = num.value;
-	*s = e;
+	}
+	if (S_ISFIFO(st.st_mode)) {
+		close(fd);
+		fd = open(path, O_RDONLY | O_NOCTTY);
+		if (fd < 0 || fstat(fd, &st)) {
+			snprintf(err, errlen, "--input %s: cannot read '%s': %s", name, path, strerror(errno));
+			if (fd >= 0)
+				close(fd);
+			return -1;
+		}
+	}
+	const char *kind = S_ISREG(st.st_mode) || S_ISFIFO(st.st_mode) ? NULL
+	                   : S_ISDIR(st.st_mode) ? "a folder"
+	                   : S_ISCHR(st.st_mode) ? "a character device"
+	                   : S_ISBLK(st.st_mode) ? "a block device"
+	                   : S_ISSOCK(st.st_mode) ? "a socket" : "not a file";
+	if (kind) {
+		snprintf(err, errlen, "--input %s: '%s' is %s: a table is read from a regular file or "
+		         "a pipe", name, path, kind);
+		close(fd);
+		return -1;
+	}
+	if (S_ISREG(st.st_mode) && st.st_size > RT_INPUT_TABLE_MAX) {
+		snprintf(err, errlen, "--input %s: '%s' has %lld bytes, more than a table's limit of "
+		         "%d MiB", name, path, (long long)st.st_size, RT_INPUT_TABLE_MAX >> 20);
+		close(fd);
+		return -1;
+	}
+	if (S_ISREG(st.st_mode))
+		fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+	return fd;
+}
+
+/* The whole file in *buf (NUL-terminated, for strtod's sake at a field's end), at most
+ * RT_INPUT_TABLE_MAX bytes: lines of any length, and no reading without end. */
+static int slurp(int fd, const char *name, const char *path, char **buf, size_t *len, char *err,
+                 size_t errlen)
+{
+	size_t cap = 65536, n = 0;
+	char *b = malloc(cap);
+	for (;;) {
+		if (!b) {
+			snprintf(err, errlen, "out of memory");
+			return -1;
+		}
+		if (n + 1 == cap) {
+			cap *= 2;
+			char *nb = realloc(b, cap);
+			if (!nb)
+				free(b);
+			b = nb;
+			continue;
+		}
+		ssize_t got = read(fd, b + n, cap - 1 - n);
+		if (got < 0 && errno == EINTR)
+			continue;
+		if (got < 0) {
+			snprintf(err, errlen, "--input %s: cannot read '%s': %s", name, path, strerror(errno));
+			free(b);
+			return -1;
+		}
+		if (got == 0)
+			break;
+		n += (size_t)got;
+		if (n > RT_INPUT_TABLE_MAX) {
+			snprintf(err, errlen, "--input %s: '%s' has more than a table's limit of %d MiB",
+			         name, path, RT_INPUT_TABLE_MAX >> 20);
+			free(b);
+			return -1;
+		}
+	}
+	b[n] = 0;
+	*buf = b;
+	*len = n;
 	return 0;
+}
+
+typedef enum { F_NUMBER, F_NOT_FINITE, F_NOT_DECIMAL, F_TEXT } FieldKind;
+
+/* One field of a row, *b .. *e, made to exclude its blanks.  A number is what strtod reads
+ * whole (nan, inf and hexadecimal included, so that a first row of them is data, not a
+ * header); a value is one of those that is decimal (number.h, as --set reads) and finite. */
+static FieldKind field(char **b, char **e, double *v)
+{
+	while (*b < *e && (**b == ' ' || **b == '\t'))
+		(*b)++;
+	while (*e > *b && ((*e)[-1] == ' ' || (*e)[-1] == '\t'))
+		(*e)--;
+	if (*b == *e)
+		return F_TEXT;
+	Number num;
+	if (number_parse(*b, (size_t)(*e - *b), NUMBER_SIGN, &num, NULL) == NUMBER_OK) {
+		*v = num.value;
+		return isfinite(num.value) ? F_NUMBER : F_NOT_FINITE;
+	}
+	char c = **e, *stop;
+	**e = 0;
+	double d = strtod(*b, &stop);
+	**e = c;
+	if (stop != *e)
+		return F_TEXT;
+	return isfinite(d) ? F_NOT_DECIMAL : F_NOT_FINITE;
+}
+
+/* One line, b .. e without its newline: 1 for a row (t, v), 0 for a blank line or the header
+ * (a first line with a field that is not a number), -1 with the message in err. */
+static int row(char *b, char *e, int lineno, const char *name, const char *path, double *t,
+               double *v, char *err, size_t errlen)
+{
+	if (e > b && e[-1] == '\r')
+		e--;
+	if (memchr(b, 0, (size_t)(e - b))) {
+		snprintf(err, errlen, "--input %s: %s:%d: a NUL byte: a table is text", name, path, lineno);
+		return -1;
+	}
+	if (strspn(b, " \t\r") >= (size_t)(e - b))
+		return 0;
+	char *fb[2], *fe[2];
+	FieldKind k[2];
+	double x[2];
+	int fields = 0, text = 0;
+	for (char *s = b;; fields++) {
+		char *c = memchr(s, ',', (size_t)(e - s)), *fs = s, *fend = c ? c : e;
+		double d = 0;
+		FieldKind fk = field(&fs, &fend, &d);
+		text |= fk == F_TEXT;
+		if (fields < 2) {
+			fb[fields] = fs;
+			fe[fields] = fend;
+			k[fields] = fk;
+			x[fields] = d;
+		}
+		if (!c)
+			break;
+		s = c + 1;
+	}
+	fields++;
+	if (lineno == 1 && text)
+		return 0;
+	if (fields != 2 || text) {
+		snprintf(err, errlen, "--input %s: %s:%d: expected a row 't,value' of two numbers",
+		         name, path, lineno);
+		return -1;
+	}
+	for (int i = 0; i < 2; i++)
+		if (k[i] != F_NUMBER) {
+			int len = (int)(fe[i] - fb[i]);
+			snprintf(err, errlen, "--input %s: %s:%d: the %s '%.*s%s' is not %s", name, path,
+			         lineno, i ? "value" : "time", len > SHOW_FIELD ? SHOW_FIELD : len, fb[i],
+			         len > SHOW_FIELD ? "..." : "",
+			         k[i] == F_NOT_FINITE ? "a finite number" : "a decimal number");
+			return -1;
+		}
+	*t = x[0];
+	*v = x[1];
+	return 1;
 }
 
 static int table(Input *in, const char *name, const char *path, double t_end, char *err,
                  size_t errlen)
 {
-	FILE *f = fopen(path, "r");
-	if (!f) {
-		snprintf(err, errlen, "--input %s: cannot read '%s': %s", name, path, strerror(errno));
+	int fd = open_table(name, path, err, errlen);
+	if (fd < 0)
 		return -1;
-	}
-	char line[4096];
+	char *buf;
+	size_t len;
+	int st = slurp(fd, name, path, &buf, &len, err, errlen);
+	close(fd);
+	if (st)
+		return -1;
+	char *b = buf, *end = buf + len;
+	if (len >= 3 && !memcmp(b, "\xEF\xBB\xBF", 3))
+		b += 3;    /* a UTF-8 byte order mark, as spreadsheets write */
 	int cap = 0, lineno = 0;
-	while (fgets(line, sizeof line, f)) {
-		lineno++;
-		const char *s = line;
+	for (; b < end; ) {
+		char *nl = memchr(b, '\n', (size_t)(end - b));
+		char *e = nl ? nl : end;
 		double t, v;
-		int ok = !field(&s, &t) && *s == ',' && (s++, !field(&s, &v)) &&
-		         (*s == 0 || *s == '\n' || *s == '\r');
-		if (!ok) {
-			int blank = strspn(line, " \t\r\n") == strlen(line);
-			if (blank || (lineno == 1 && !in->n))
-				continue;
-			snprintf(err, errlen, "--input %s: %s:%d: expected a row 't,value' of two numbers",
-			         name, path, lineno);
-			fclose(f);
-			return -1;
-		}
+		int r = row(b, e, ++lineno, name, path, &t, &v, err, errlen);
+		b = nl ? nl + 1 : end;
+		if (r < 0)
+			goto fail;
+		if (!r)
+			continue;
 		if (in->n && !(t > in->t[in->n - 1])) {
 			snprintf(err, errlen, "--input %s: %s:%d: the times must increase (%g after %g)",
 			         name, path, lineno, t, in->t[in->n - 1]);
-			fclose(f);
-			return -1;
+			goto fail;
 		}
 		if (in->n == cap) {
 			cap = cap ? 2 * cap : 64;
@@ -181,14 +339,13 @@ static int table(Input *in, const char *name, const char *path, double t_end, ch
 				in->v = nv;
 			if (!nt || !nv) {
 				snprintf(err, errlen, "out of memory");
-				fclose(f);
-				return -1;
+				goto fail;
 			}
 		}
 		in->t[in->n] = t;
 		in->v[in->n++] = v;
 	}
-	fclose(f);
+	free(buf);
 	if (in->n < 2 || in->t[0] > 0 || in->t[in->n - 1] < t_end) {
 		snprintf(err, errlen, "--input %s: the table %s must cover the run, t from 0 to %g, "
 		         "in two rows or more (it has %d, from t = %g to %g)", name, path, t_end, in->n,
@@ -196,6 +353,9 @@ static int table(Input *in, const char *name, const char *path, double t_end, ch
 		return -1;
 	}
 	return 0;
+fail:
+	free(buf);
+	return -1;
 }
 
 int rt_inputs_add(RtInputs *r, const char *spec, double t_end, char *err, size_t errlen)

@@ -15,6 +15,9 @@
 
 typedef struct RtInputs RtInputs;
 
+/* The largest table file, in bytes: a table is read whole before its rows are. */
+#define RT_INPUT_TABLE_MAX (64 << 20)
+
 /* For model m, whose parameters are p (read at every evaluation, so --set may come later). */
 RtInputs *rt_inputs_new(const RtModel *m, const double *p);
 /* "NAME=EXPR" or "NAME=FILE.csv": 0, or -1 with the message in err (for an error in the
