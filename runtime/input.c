@@ -127,39 +127,38 @@ static int is_csv(const char *s)
 	return n > 4 && !strcmp(s + n - 4, ".csv");
 }
 
-/* The table's file: a regular file or a pipe (a FIFO), nothing whose reading might never end
- * (/dev/zero) or block on opening (a terminal); what is opened is what is checked (fstat).  A
- * FIFO is first opened without waiting, to be told from a device, then again to wait for its
- * writer. */
+/* What a file that is not a table's is, or NULL for a regular file or a pipe (a FIFO). */
+static const char *not_table(const struct stat *st)
+{
+	mode_t m = st->st_mode;
+	return S_ISREG(m) || S_ISFIFO(m) ? NULL
+	       : S_ISDIR(m) ? "a folder"
+	       : S_ISCHR(m) ? "a character device"
+	       : S_ISBLK(m) ? "a block device"
+	       : S_ISSOCK(m) ? "a socket" : "not a file";
+}
+
+/* The table's file: a regular file or a pipe, nothing whose reading might never end (/dev/zero)
+ * or whose opening might wait (a terminal).  The path is looked at before it is opened, so that
+ * no device is opened at all (a FIFO's opening waits for its writer, as it should), and what was
+ * opened is checked again (fstat), so that a file swapped in between is refused too. */
 static int open_table(const char *name, const char *path, char *err, size_t errlen)
 {
-	int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY);
 	struct stat st;
-	if (fd < 0 || fstat(fd, &st)) {
+	int fd = -1;
+	if (stat(path, &st) || (!not_table(&st) && ((fd = open(path, O_RDONLY | O_NOCTTY)) < 0 ||
+	                                            fstat(fd, &st)))) {
 		snprintf(err, errlen, "--input %s: cannot read '%s': %s", name, path, strerror(errno));
 		if (fd >= 0)
 			close(fd);
 		return -1;
 	}
-	if (S_ISFIFO(st.st_mode)) {
-		close(fd);
-		fd = open(path, O_RDONLY | O_NOCTTY);
-		if (fd < 0 || fstat(fd, &st)) {
-			snprintf(err, errlen, "--input %s: cannot read '%s': %s", name, path, strerror(errno));
-			if (fd >= 0)
-				close(fd);
-			return -1;
-		}
-	}
-	const char *kind = S_ISREG(st.st_mode) || S_ISFIFO(st.st_mode) ? NULL
-	                   : S_ISDIR(st.st_mode) ? "a folder"
-	                   : S_ISCHR(st.st_mode) ? "a character device"
-	                   : S_ISBLK(st.st_mode) ? "a block device"
-	                   : S_ISSOCK(st.st_mode) ? "a socket" : "not a file";
+	const char *kind = not_table(&st);
 	if (kind) {
 		snprintf(err, errlen, "--input %s: '%s' is %s: a table is read from a regular file or "
 		         "a pipe", name, path, kind);
-		close(fd);
+		if (fd >= 0)
+			close(fd);
 		return -1;
 	}
 	if (S_ISREG(st.st_mode) && st.st_size > RT_INPUT_TABLE_MAX) {
@@ -168,8 +167,6 @@ static int open_table(const char *name, const char *path, char *err, size_t errl
 		close(fd);
 		return -1;
 	}
-	if (S_ISREG(st.st_mode))
-		fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
 	return fd;
 }
 
