@@ -222,6 +222,43 @@ static const char *article(const char *what)
 	return what[0] && strchr("aeiou", what[0]) ? "an" : "a";
 }
 
+static int same_name(const char *a, const char *b, int lb)
+{
+	return strlen(a) == (size_t)lb && !memcmp(a, b, (size_t)lb);
+}
+
+/* A coordinate C names its velocity C_dot (in --qd0, in --input's expressions, in the CSV's
+ * columns), so no other name of the model, of any kind, may be C_dot: the one of the two that
+ * comes second is the error. */
+static void reserve_velocity(Parser *ps, const Tok *t, const char *name, const char *what)
+{
+	int len = (int)strlen(name);
+	if (len > 4 && !strcmp(name + len - 4, "_dot")) {
+		Name *c = rd_lookup(ps, name, len - 4);
+		if (c && c->kind == N_COORD)
+			fatal_at(t->loc, "'%s' is the velocity of coordinate '%s' (line %d) and cannot be "
+			         "%s %s name", name, c->name, c->loc.line, article(what), what);
+	}
+	if (strcmp(what, "coordinate") || len + 4 > MAX_IDENT)
+		return;
+	char dot[MAX_IDENT + 1];
+	snprintf(dot, sizeof dot, "%s_dot", name);
+	const Model *m = ps->m;
+	int line = 0;
+	Name *o = rd_lookup(ps, dot, len + 4);
+	if (o)
+		line = o->loc.line;
+	for (int i = 0; i < m->nevents && !line; i++)
+		if (same_name(m->events[i].name, dot, len + 4))
+			line = m->events[i].loc.line;
+	for (int i = 0; i < m->ncons && !line; i++)
+		if (same_name(m->cons[i].name, dot, len + 4))
+			line = m->cons[i].loc.line;
+	if (line)
+		fatal_at(t->loc, "coordinate '%s' names its velocity '%s', which is already declared at "
+		         "line %d", name, dot, line);
+}
+
 void rd_check_identifier(Parser *ps, const Tok *t, const char *what)
 {
 	char buf[MAX_IDENT + 1];
@@ -238,6 +275,8 @@ void rd_check_identifier(Parser *ps, const Tok *t, const char *what)
 			fatal_at(t->loc, "'%s' is reserved in C and cannot be %s %s name", buf, article(what), what);
 	if (buf[0] == '_' && (buf[1] == '_' || (buf[1] >= 'A' && buf[1] <= 'Z')))
 		fatal_at(t->loc, "'%s' is a reserved C identifier and cannot be %s %s name", buf, article(what), what);
+	if (strcmp(what, "model"))
+		reserve_velocity(ps, t, buf, what);
 }
 
 /* Name hash to the index + 1 of the latest name with that hash; one parse at a time, emptied by
