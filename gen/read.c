@@ -749,10 +749,13 @@ Node *read_expression(const char *what, const char *text, const char *const *nam
 	Parser ps = {0};
 	read_reset();
 	ps.m = m;
+	ps.text = "the expression";
 	ps.is_keyword = is_keyword;
 	ps.cur_body = -1;
 	ps.tsym = tsym;
 	rd_tokenize(&ps);
+	if (rd_peek(&ps)->kind == TK_NL || rd_peek(&ps)->kind == TK_EOF)
+		fatal_at(whole, "the expression is empty");
 	for (int i = 0; i < n; i++) {
 		Tok t = {TK_IDENT, names[i], (int)strlen(names[i]), whole};
 		Name *nm = rd_declare(&ps, &t, N_PARAM, "symbol");

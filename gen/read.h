@@ -47,6 +47,7 @@ typedef struct {
 
 typedef struct {
 	Model *m;
+	const char *text;   /* what is read, for the tokens' messages; NULL: "the model file" */
 	Tok *toks;
 	int ntok, pos;
 	Name *names;

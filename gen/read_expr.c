@@ -55,6 +55,7 @@ void rd_tokenize(Parser *ps)
 {
 	const Source *src = &ps->m->src;
 	const char *p = src->text, *end = p + src->len;
+	const char *text = ps->text ? ps->text : "the model file";
 	int line = 1, col = 1, cap = 1024;
 	ps->toks = arena_alloc(sizeof(Tok) * (size_t)cap);
 	while (1) {
@@ -101,7 +102,7 @@ void rd_tokenize(Parser *ps)
 		if (c == '#') {
 			while (p < end && *p != '\n' && col - 1 <= MAX_LINE) {
 				if (*p == 0)
-					fatal_at((Loc){src, line, col}, "NUL byte in the model file");
+					fatal_at((Loc){src, line, col}, "NUL byte in %s", text);
 				p++;
 				col++;
 			}
@@ -123,9 +124,9 @@ void rd_tokenize(Parser *ps)
 			p++;
 			t->kind = TK_PUNCT;
 		} else if (c == 0) {
-			fatal_at(t->loc, "NUL byte in the model file");
+			fatal_at(t->loc, "NUL byte in %s", text);
 		} else if (c < 32 || c >= 127) {
-			fatal_at(t->loc, "non-text byte 0x%02x in the model file", c);
+			fatal_at(t->loc, "non-text byte 0x%02x in %s", c, text);
 		} else {
 			fatal_at(t->loc, "unexpected character '%c'", c);
 		}
