@@ -47,7 +47,6 @@ typedef struct {
 
 typedef struct {
 	Model *m;
-	const char *text;   /* what is read, for the tokens' messages; NULL: "the model file" */
 	Tok *toks;
 	int ntok, pos;
 	Name *names;
@@ -66,6 +65,7 @@ typedef struct {
 	/* whether a word is the language's and may not be a name: read.c's table `words`, above
 	 * read_expr.c, which checks names */
 	int (*is_keyword)(const char *s, int len);
+	const char *text;   /* what is read, for the tokens' messages; NULL: "the model file" */
 } Parser;
 
 /* The symbols of a quantity fixed during a motion may not include these. */
