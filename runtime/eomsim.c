@@ -57,6 +57,10 @@ typedef struct {
 	FILE *f;
 } Csv;
 
+/* --steps N without --t-end: the run ends when N steps of the longest time a step may take
+ * (--step-time) could be over, but at most after this many output intervals of --every. */
+#define STEPS_MAX_OUTPUTS 1e6
+
 typedef struct {
 	/* the options */
 	const RtModel *model;
@@ -77,6 +81,8 @@ typedef struct {
 	double *lqr_q, *lqr_r;  /* --lqr-q, --lqr-r: the diagonals of the weights */
 	RtLoadOpts load;
 	long steps;             /* --steps N: stop after N events (0: at --t-end only) */
+	double steps_capped;    /* without --t-end: the time N steps could take, past the end, or 0 */
+	int t_end_given;
 	int events;             /* the model has events: every method walks through them */
 	const char **input_specs;   /* --input NAME=..., in order */
 	int ninputs;
@@ -637,11 +643,15 @@ static void parse(Run *r, int argc, char **argv)
 		if (!(n >= 1 && n <= 1e9 && n == floor(n)))
 			die("--steps takes a whole number from 1 to 1e9, not '%s'", steps);
 		r->steps = (long)n;
-		/* no --t-end: time enough for every step at its longest (at most 1e6 outputs) */
-		if (!t_end_given)
-			r->t_end = fmin(n * (r->opt.step_time > 0 ? r->opt.step_time : RT_STEP_TIME),
-			                1e6 * r->every);
+		/* no --t-end: time enough for every step at its longest, but at most 1e6 outputs (a
+		 * warning says so once the options are known good) */
+		if (!t_end_given) {
+			double longest = n * (r->opt.step_time > 0 ? r->opt.step_time : RT_STEP_TIME);
+			r->t_end = fmin(longest, STEPS_MAX_OUTPUTS * r->every);
+			r->steps_capped = longest > r->t_end ? longest : 0;
+		}
 	}
+	r->t_end_given = t_end_given;
 	if ((steps || step_time) && r->linearize)
 		die("--linearize takes no --steps or --step-time");
 	if ((steps || step_time) && !r->events)
@@ -702,6 +712,12 @@ static void parse(Run *r, int argc, char **argv)
 		r->lqr_q = weights(r, "--lqr-q", lqr_q, 2 * m->nq, "the state (q then qd)");
 		r->lqr_r = weights(r, "--lqr-r", lqr_r, m->nu, "the inputs");
 	}
+	if (r->steps_capped > 0 && !r->quiet)
+		fprintf(stderr, "eomsim: warning: --steps %ld without --t-end: the run ends at t = %g "
+		        "(%.0f output times of --every %g), before the %g s that %ld steps of at most %g s "
+		        "could take; --t-end sets the end\n", r->steps, r->t_end, STEPS_MAX_OUTPUTS,
+		        r->every, r->steps_capped, r->steps,
+		        r->opt.step_time > 0 ? r->opt.step_time : RT_STEP_TIME);
 }
 
 static int add_output(Run *r, Outset *set, const char *path);
@@ -1051,7 +1067,9 @@ static void print_summary(const Run *r)
 		const RtSim *s = &r->sims[j];
 		printf("steps (%s): %ld", name, r->nev[j]);
 		if (r->steps && r->nev[j] < r->steps)
-			printf(" of the %ld asked (--t-end %g reached)", r->steps, r->t_end);
+			printf(r->t_end_given ? " of the %ld asked (--t-end %g reached)"
+			       : " of the %ld asked (t = %g reached: the end without --t-end)", r->steps,
+			       r->t_end);
 		if (r->nev[j] >= 2)
 			printf(", mean step period %.10g s", (r->t_last[j] - r->t_first[j]) /
 			       (double)(r->nev[j] - 1));
