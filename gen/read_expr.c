@@ -3,8 +3,10 @@
  * expressions.
  *
  * Requires: read.h, the engine (ex_*: the symbols and nodes it makes are the engine's).
- * Produces: the tokens of a text (rd_tokenize), the names declared so far and their lookup with
- *   a suggestion for a misspelt one, and expressions read into DAG nodes with lets and body and
+ * Produces: the tokens of a text (rd_tokenize; its messages name the model file or, for
+ *   read_expression, the expression), the names declared so far and their lookup with a
+ *   suggestion for a misspelt one (every name checked, a coordinate's C_dot reserved for its
+ *   velocity), and expressions read into DAG nodes with lets and body and
  *   point fields substituted, dot() applied, each checked for the classes of symbols it may
  *   use.  The grammar of an expression, one rule above each function that reads it.
  * Breaks: nothing; the statements (read.c, read_event.c) build on it.
