@@ -65,6 +65,7 @@ typedef struct {
 	/* whether a word is the language's and may not be a name: read.c's table `words`, above
 	 * read_expr.c, which checks names */
 	int (*is_keyword)(const char *s, int len);
+	const char *text;   /* what is read, for the tokens' messages; NULL: "the model file" */
 } Parser;
 
 /* The symbols of a quantity fixed during a motion may not include these. */

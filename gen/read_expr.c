@@ -3,8 +3,10 @@
  * expressions.
  *
  * Requires: read.h, the engine (ex_*: the symbols and nodes it makes are the engine's).
- * Produces: the tokens of a text (rd_tokenize), the names declared so far and their lookup with
- *   a suggestion for a misspelt one, and expressions read into DAG nodes with lets and body and
+ * Produces: the tokens of a text (rd_tokenize; its messages name the model file or, for
+ *   read_expression, the expression), the names declared so far and their lookup with a
+ *   suggestion for a misspelt one (every name checked, a coordinate's C_dot reserved for its
+ *   velocity), and expressions read into DAG nodes with lets and body and
  *   point fields substituted, dot() applied, each checked for the classes of symbols it may
  *   use.  The grammar of an expression, one rule above each function that reads it.
  * Breaks: nothing; the statements (read.c, read_event.c) build on it.
@@ -55,6 +57,7 @@ void rd_tokenize(Parser *ps)
 {
 	const Source *src = &ps->m->src;
 	const char *p = src->text, *end = p + src->len;
+	const char *text = ps->text ? ps->text : "the model file";
 	int line = 1, col = 1, cap = 1024;
 	ps->toks = arena_alloc(sizeof(Tok) * (size_t)cap);
 	while (1) {
@@ -101,7 +104,7 @@ void rd_tokenize(Parser *ps)
 		if (c == '#') {
 			while (p < end && *p != '\n' && col - 1 <= MAX_LINE) {
 				if (*p == 0)
-					fatal_at((Loc){src, line, col}, "NUL byte in the model file");
+					fatal_at((Loc){src, line, col}, "NUL byte in %s", text);
 				p++;
 				col++;
 			}
@@ -123,9 +126,9 @@ void rd_tokenize(Parser *ps)
 			p++;
 			t->kind = TK_PUNCT;
 		} else if (c == 0) {
-			fatal_at(t->loc, "NUL byte in the model file");
+			fatal_at(t->loc, "NUL byte in %s", text);
 		} else if (c < 32 || c >= 127) {
-			fatal_at(t->loc, "non-text byte 0x%02x in the model file", c);
+			fatal_at(t->loc, "non-text byte 0x%02x in %s", c, text);
 		} else {
 			fatal_at(t->loc, "unexpected character '%c'", c);
 		}
@@ -222,6 +225,43 @@ static const char *article(const char *what)
 	return what[0] && strchr("aeiou", what[0]) ? "an" : "a";
 }
 
+static int same_name(const char *a, const char *b, int lb)
+{
+	return strlen(a) == (size_t)lb && !memcmp(a, b, (size_t)lb);
+}
+
+/* A coordinate C names its velocity C_dot (in --qd0, in --input's expressions, in the CSV's
+ * columns), so no other name of the model, of any kind, may be C_dot: the one of the two that
+ * comes second is the error. */
+static void reserve_velocity(Parser *ps, const Tok *t, const char *name, const char *what)
+{
+	int len = (int)strlen(name);
+	if (len > 4 && !strcmp(name + len - 4, "_dot")) {
+		Name *c = rd_lookup(ps, name, len - 4);
+		if (c && c->kind == N_COORD)
+			fatal_at(t->loc, "'%s' is the velocity of coordinate '%s' (line %d) and cannot be "
+			         "%s %s name", name, c->name, c->loc.line, article(what), what);
+	}
+	if (strcmp(what, "coordinate") || len + 4 > MAX_IDENT)
+		return;
+	char dot[MAX_IDENT + 1];
+	snprintf(dot, sizeof dot, "%s_dot", name);
+	const Model *m = ps->m;
+	int line = 0;
+	Name *o = rd_lookup(ps, dot, len + 4);
+	if (o)
+		line = o->loc.line;
+	for (int i = 0; i < m->nevents && !line; i++)
+		if (same_name(m->events[i].name, dot, len + 4))
+			line = m->events[i].loc.line;
+	for (int i = 0; i < m->ncons && !line; i++)
+		if (same_name(m->cons[i].name, dot, len + 4))
+			line = m->cons[i].loc.line;
+	if (line)
+		fatal_at(t->loc, "coordinate '%s' names its velocity '%s', which is already declared at "
+		         "line %d", name, dot, line);
+}
+
 void rd_check_identifier(Parser *ps, const Tok *t, const char *what)
 {
 	char buf[MAX_IDENT + 1];
@@ -238,6 +278,8 @@ void rd_check_identifier(Parser *ps, const Tok *t, const char *what)
 			fatal_at(t->loc, "'%s' is reserved in C and cannot be %s %s name", buf, article(what), what);
 	if (buf[0] == '_' && (buf[1] == '_' || (buf[1] >= 'A' && buf[1] <= 'Z')))
 		fatal_at(t->loc, "'%s' is a reserved C identifier and cannot be %s %s name", buf, article(what), what);
+	if (strcmp(what, "model"))
+		reserve_velocity(ps, t, buf, what);
 }
 
 /* Name hash to the index + 1 of the latest name with that hash; one parse at a time, emptied by
