@@ -65,7 +65,7 @@ all: $(B)/eomgen $(B)/eomsim
 $(B)/gen/%.o: gen/%.c gen/eomgen.h
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) -DEOMGEN_TEMPLATES='"$(CURDIR)/templates"' \
-		-DEOMGEN_VERSION='"$(VERSION)"' -c $< -o $@
+		-DEOMGEN_VERSION='"$(VERSION)"' -MMD -MP -c $< -o $@
 
 $(B)/gen/home.o $(B)/gen/main.o: gen/home.h
 $(B)/gen/home.o: Makefile
@@ -133,7 +133,7 @@ $(B)/lapack.ok:
 
 $(B)/rt/%.o: runtime/%.c runtime/eom.h $(RT_NEED) $(B)/lapack.ok
 	@mkdir -p $(dir $@)
-	$(CC) $(RT_CFLAGS) -DEOMRT_INCLUDE='"$(CURDIR)/runtime"' -c $< -o $@
+	$(CC) $(RT_CFLAGS) -DEOMRT_INCLUDE='"$(CURDIR)/runtime"' -MMD -MP -c $< -o $@
 
 $(B)/rt/cvode_core.o $(B)/rt/cvode.o $(B)/rt/constrained.o: runtime/cvode_core.h
 
@@ -148,7 +148,7 @@ $(B)/libeomrt.a: $(RT_OBJ)
 # eomsim's output files go through the generator's output-set writer (plain POSIX).
 $(B)/rt/outset.o: gen/outset.c gen/outset.h
 	@mkdir -p $(dir $@)
-	$(CC) $(RT_CFLAGS) -c $< -o $@
+	$(CC) $(RT_CFLAGS) -MMD -MP -c $< -o $@
 
 $(B)/rt/eomsim.o: gen/outset.h gen/home.h runtime/load.h runtime/plot.h runtime/input.h
 $(B)/rt/plot.o: gen/outset.h runtime/plot.h
@@ -221,5 +221,9 @@ help:
 	@echo 'make uninstall    remove every file make install put there'
 	@echo 'make clean        remove $(B)'
 	@echo 'options: SANITIZE=1 SUNDIALS=0 PREFIX=DIR DESTDIR=DIR CC=... CFLAGS=...'
+
+# Every object's headers, as the compiler found them (-MMD): a changed header rebuilds what
+# includes it.
+-include $(wildcard $(B)/gen/*.d $(B)/rt/*.d)
 
 include tests/tests.mk
