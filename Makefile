@@ -178,6 +178,9 @@ clean:
 	rm -rf $(B)
 
 # ---- install ----
+# Every path is quoted in the recipes, so that a DESTDIR or PREFIX with spaces installs there and
+# nowhere else; one with a quote, a backslash, a dollar or a newline, which no quoting in make
+# survives, is refused before anything is written.
 BINDIR  = $(DESTDIR)$(PREFIX)/bin
 LIBDIR  = $(DESTDIR)$(PREFIX)/lib
 INCDIR  = $(DESTDIR)$(PREFIX)/include
@@ -185,6 +188,12 @@ DATADIR = $(DESTDIR)$(PREFIX)/share/eomgen
 MANDIR  = $(DESTDIR)$(PREFIX)/share/man/man1
 PCDIR   = $(LIBDIR)/pkgconfig
 MANS    = gen/eomgen.1 runtime/eomsim.1
+define NL
+
+
+endef
+BADPATH = $(or $(findstring ',$(DESTDIR)$(PREFIX)),$(findstring ",$(DESTDIR)$(PREFIX)),$(findstring \,$(DESTDIR)$(PREFIX)),$(findstring $$,$(value DESTDIR)$(value PREFIX)),$(findstring $(NL),$(DESTDIR)$(PREFIX)))
+CHECK_PATHS = $(if $(BADPATH),@echo "make: DESTDIR and PREFIX may not contain a quote or backslash or dollar or newline" >&2; exit 2)
 
 # Relative to its own folder (${pcfiledir}), so that a moved install still answers.
 $(B)/eomrt.pc: runtime/eomrt.pc.in Makefile
@@ -192,22 +201,25 @@ $(B)/eomrt.pc: runtime/eomrt.pc.in Makefile
 	sed -e 's|@VERSION@|$(VERSION)|' -e 's|@LIBS@|$(RT_LIBS) -lm|' runtime/eomrt.pc.in >$@
 
 install: $(B)/eomgen $(B)/eomsim $(B)/libeomrt.a $(B)/eomrt.pc
-	install -d $(BINDIR) $(LIBDIR) $(PCDIR) $(INCDIR) $(DATADIR)/templates $(MANDIR)
-	install -m 755 $(B)/eomgen $(B)/eomsim $(BINDIR)/
-	install -m 644 $(B)/libeomrt.a $(LIBDIR)/
-	install -m 644 $(B)/eomrt.pc $(PCDIR)/
-	install -m 644 $(RT_HDR) $(INCDIR)/
-	install -m 644 $(TEMPLATES) $(DATADIR)/templates/
+	$(CHECK_PATHS)
+	install -d '$(BINDIR)' '$(LIBDIR)' '$(PCDIR)' '$(INCDIR)' '$(DATADIR)/templates' '$(MANDIR)'
+	install -m 755 $(B)/eomgen $(B)/eomsim '$(BINDIR)/'
+	install -m 644 $(B)/libeomrt.a '$(LIBDIR)/'
+	install -m 644 $(B)/eomrt.pc '$(PCDIR)/'
+	install -m 644 $(RT_HDR) '$(INCDIR)/'
+	install -m 644 $(TEMPLATES) '$(DATADIR)/templates/'
 	for m in $(MANS); do \
-		sed -e 's|@VERSION@|$(VERSION)|' $$m >$(MANDIR)/$${m##*/} && chmod 644 $(MANDIR)/$${m##*/} || exit 1; \
+		sed -e 's|@VERSION@|$(VERSION)|' $$m >'$(MANDIR)'/$${m##*/} && chmod 644 '$(MANDIR)'/$${m##*/} || exit 1; \
 	done
 
 # Every file install puts there, and the folders of eomgen's own that are left empty.
 uninstall:
-	rm -f $(BINDIR)/eomgen $(BINDIR)/eomsim $(LIBDIR)/libeomrt.a $(PCDIR)/eomrt.pc \
-		$(RT_HDR:runtime/%=$(INCDIR)/%) $(TEMPLATES:templates/%=$(DATADIR)/templates/%) \
-		$(addprefix $(MANDIR)/,$(notdir $(MANS)))
-	-rmdir $(DATADIR)/templates $(DATADIR) 2>/dev/null
+	$(CHECK_PATHS)
+	rm -f '$(BINDIR)/eomgen' '$(BINDIR)/eomsim' '$(LIBDIR)/libeomrt.a' '$(PCDIR)/eomrt.pc'
+	for f in $(notdir $(RT_HDR)); do rm -f '$(INCDIR)'/$$f || exit 1; done
+	for f in $(notdir $(TEMPLATES)); do rm -f '$(DATADIR)/templates'/$$f || exit 1; done
+	for f in $(notdir $(MANS)); do rm -f '$(MANDIR)'/$$f || exit 1; done
+	-rmdir '$(DATADIR)/templates' '$(DATADIR)' 2>/dev/null
 
 help:
 	@echo 'make              build build/eomgen and build/eomsim (regenerating what models/ changed)'
