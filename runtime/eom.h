@@ -108,9 +108,24 @@ typedef struct {
 	void (*ground)(const double *p, double *normal);
 } RtModel;
 
-/* NULL-terminated, in the order of models/. */
+/* ---- using the library (README: "Using the runtime library") ----
+ *
+ * A program finds a model, starts a simulation of it and advances it to the times it wants:
+ *   const RtModel *m = rt_find_model("pendulum");
+ *   RtSim sim;
+ *   if (rt_sim_init(&sim, m, RT_LAGRANGE, NULL, NULL, NULL, NULL, NULL) == 0)
+ *       rt_sim_advance(&sim, 1.0);      (then sim.t, sim.x; on -1 the reason in sim.error)
+ *   rt_sim_free(&sim);
+ * and links with `pkg-config --cflags --libs eomrt`.  Every RtModel is the library's, constant
+ * and static: never freed, never written.  The arrays a caller gives are read as they are
+ * (no copies unless said), and none is written.  A function declared here that fails says why
+ * in a buffer of the structure it was given (RtSim.error, RtLinear.error) and prints nothing. */
+
+/* Every built-in model (the models/ of the build), in the order of models/, then NULL. */
 extern const RtModel *const rt_models[];
 
+/* The built-in model of this name (RtModel.name, as `eomsim --list` prints it), or NULL when
+ * there is none. */
 const RtModel *rt_find_model(const char *name);
 
 /* ---- linear algebra ---- */
@@ -130,21 +145,34 @@ typedef enum { RT_CVODE, RT_RK4, RT_NINTEGRATORS } RtIntegrator;
  * long) and a run that needs more is refused before it starts. */
 #define RT_RK4_MAX_STEPS 1000000000L
 
+/* How a simulation integrates.  rt_options_default() gives eomsim's defaults; change the fields
+ * wanted from there.  A zeroed RtOptions is not usable as it stands: it asks for CVODE with
+ * rtol = atol = 0 (which CVODE refuses at the first advance) or, for RK4, a step of 0 (refused
+ * by rt_sim_init). */
 typedef struct {
-	RtIntegrator integrator;
-	double rtol, atol;      /* CVODE */
-	double step;            /* RK4: the largest step; an output interval is cut into equal ones */
-	int lmm_bdf;            /* CVODE: BDF instead of Adams-Moulton */
+	RtIntegrator integrator; /* default: RT_CVODE when rt_have_cvode(), else RT_RK4 */
+	double rtol, atol;      /* CVODE; default 1e-10, 1e-12 */
+	double step;            /* RK4: the largest step; an output interval is cut into equal ones
+	                         * (default 1e-3) */
+	int lmm_bdf;            /* CVODE: BDF instead of Adams-Moulton (default 0: Adams; a
+	                         * constrained model always takes BDF) */
 	/* Inputs computed at every evaluation, before the forces (eomsim --input): u[0..nu) from t
 	 * and x = (q, qd); 0, or -1 when they cannot be.  NULL: u as given. */
 	int (*input)(void *ctx, double t, const double *x, double *u);
 	void *input_ctx;
-	int jac_fd;             /* CVODE: difference quotients even when the model has Jacobians */
+	int jac_fd;             /* CVODE: difference quotients even when the model has Jacobians
+	                         * (default 0) */
 	/* Models with events: the longest time from the start or the last event to the next one;
 	 * a step that takes longer is a fall (rt_sim_advance_events).  0: RT_STEP_TIME. */
 	double step_time;
 } RtOptions;
 
+/* eomsim's defaults: CVODE if this build has it (else RK4), rtol 1e-10, atol 1e-12, Adams, the
+ * model's analytic Jacobian, an RK4 step of 1e-3, no input hook, step_time 0 (RT_STEP_TIME).
+ * What rt_sim_init takes for a NULL opt. */
+RtOptions rt_options_default(void);
+
+/* The integrator's counts since rt_sim_init (sim->stats, brought up to date by every advance). */
 typedef struct {
 	long steps, rhs_evals, jac_evals, lin_rhs_evals, err_test_fails, nonlin_iters,
 		nonlin_fails;
@@ -175,20 +203,24 @@ typedef struct {
 	void (*free)(RtSim *sim);
 } RtIntegratorOps;
 
+/* One simulation: filled by rt_sim_init, released by rt_sim_free; not to be copied.  A caller
+ * reads t, x, error, stats (and warning, lambda, origin, v_offset, impact_work where they apply)
+ * and writes t, x and origin only before rt_sim_restart; every other field is the runtime's. */
 struct RtSim {
 	const RtModel *model;
 	const RtMethod *method;
-	const double *p, *u;
+	const double *p, *u;    /* the arrays given to rt_sim_init (or the model's), kept */
 	int n;                  /* 2 * nq */
-	double t;
-	double *x;              /* current state, n */
+	double t;               /* the time of x: 0 after rt_sim_init, tout after an advance */
+	double *x;              /* the state at t, n reals: q (nq), then qd (nq); the simulation's own
+	                         * until rt_sim_free */
 	double *work;           /* the right-hand side's M (nq*nq) and F (nq) */
 	double *ut;             /* the u the generated functions get: nu inputs, then t */
 	RtOptions opt;
 	RtStats stats;
 	const RtIntegratorOps *ops;
 	void *integ;            /* the integrator's own state */
-	char error[512];        /* what went wrong, with the time and the state */
+	char error[512];        /* what went wrong (after a -1), with the time and the state */
 	/* Constrained models (nconstraints > 0): lambda at sim->t after init and every advance,
 	 * the buffers of constrained.c, and what init changed in the given state ("" if nothing). */
 	double *lambda;
@@ -208,10 +240,32 @@ struct RtSim {
 	double v_offset, impact_work;
 };
 
-/* 0 on success; otherwise the message is in sim->error (rt_sim_free is still needed). */
+/* Start a simulation of model m by method (RT_LAGRANGE or RT_TMT; both give the same motion)
+ * at t = 0 from (q0, qd0).
+ *   sim     filled in (any previous content is overwritten, not freed); must not be NULL.
+ *   m       a model, from rt_find_model or rt_models[]; NULL is an error (sim->error).
+ *   p       the parameters, m->np reals in the order of m->p_names.  NULL: m->p_defaults.
+ *   u       the inputs, m->nu reals in the order of m->u_names, held for the whole run (or
+ *           replaced at every evaluation by opt->input).  NULL: m->u_defaults.
+ *           p and u are not copied: the simulation keeps the pointers (sim->p, sim->u) and
+ *           reads them at every evaluation, so the arrays must outlive it.
+ *   q0      the initial positions, m->nq reals (m->q_names).  NULL: m->q_init.
+ *   qd0     the initial velocities, m->nq reals.  NULL: zero (at rest).
+ *           q0 and qd0 are copied into sim->x; for a model with constraints the state is
+ *           first projected onto them (sim->warning says how far it moved).
+ *   opt     copied into sim->opt.  NULL: rt_options_default().
+ * Returns 0, or -1 with the reason in sim->error (a state that is not finite, a mass matrix that
+ * is not positive definite, constraints that cannot be met, an option refused, no memory).
+ * Either way rt_sim_free(sim) must be called once. */
 int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const double *u,
                 const double *q0, const double *qd0, const RtOptions *opt);
+/* Integrate to exactly tout > sim->t: sim->t = tout, sim->x the state there, sim->stats
+ * updated.  A model's events are integrated past, not fired (rt_sim_advance_events fires them).
+ * Returns 0, or -1 with sim->error (the integrator failed, the state is not finite, a constraint
+ * cannot be met), after which the simulation can only be freed. */
 int rt_sim_advance(RtSim *sim, double tout);
+/* Release what rt_sim_init allocated (sim->x among it); sim itself is the caller's.  Safe after a
+ * failed rt_sim_init. */
 void rt_sim_free(RtSim *sim);
 
 /* ---- rhs.c ---- */
@@ -245,12 +299,20 @@ typedef struct {
 	char error[256];
 } RtLinear;
 
-/* A, B, eigenvalues, equilibrium and controllability at (q, qd, u).  0, or -1 with L->error;
- * rt_linear_free either way. */
+/* A, B, eigenvalues, equilibrium and controllability of model m by method at (q, qd, u), into
+ * L (overwritten; its arrays are L's own until rt_linear_free).  None of the arrays may be NULL
+ * (pass m->p_defaults, m->q_init and zeros for the defaults): p has m->np reals, q and qd m->nq,
+ * and u m->nu + 1: the inputs, then the time t at which forces that depend on time are taken
+ * (the forces' convention above).  0, or -1 with L->error (a model without Jacobians, M not
+ * positive definite, a linearization that is not finite); rt_linear_free either way. */
 int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, const double *u,
                  const double *q, const double *qd);
-/* K from the continuous algebraic Riccati equation with Q = diag(Qd) (n), R = diag(Rd) (nu). */
+/* After a successful rt_linearize: K from the continuous algebraic Riccati equation with
+ * Q = diag(Qd) (n reals, >= 0) and R = diag(Rd) (nu reals, > 0), neither NULL; L->K, the
+ * closed loop's eigenvalues L->cl_wr, L->cl_wi and L->cl_stable filled, L->have_lqr set.  0, or
+ * -1 with L->error (no inputs, (A, B) not stabilisable with these weights, LAPACK failed). */
 int rt_lqr(RtLinear *L, const double *Qd, const double *Rd);
+/* Release L's arrays (L itself is the caller's). */
 void rt_linear_free(RtLinear *L);
 void rt_linear_print(FILE *f, const RtModel *m, int method, const RtLinear *L);
 /* {"model", "method", "q", "qd", "u", "A", "B", "eigenvalues", "equilibrium"}: one object. */

@@ -3,7 +3,9 @@
  *
  * Requires: eom.h; rhs.c for the first evaluation; an integrator only through its
  *   RtIntegratorOps in rt_integrators[].
- * Produces: rt_find_model, rt_sim_init, rt_sim_advance, rt_sim_free.  A simulation checks its
+ * Produces: rt_find_model, rt_options_default, rt_sim_init, rt_sim_advance, rt_sim_free.
+ *   rt_sim_init takes NULL for the parameters, inputs and positions (the model's defaults), the
+ *   velocities (zero) and the options (rt_options_default).  A simulation checks its
  *   initial state (finite, with finite accelerations and energy and a positive definite M)
  *   before the integrator starts, and its state after every advance.  rt_sim_advance
  *   integrates past a model's events; walk.c, above, stops at them (its state freed here
@@ -30,16 +32,47 @@ const RtModel *rt_find_model(const char *name)
 	return NULL;
 }
 
+RtOptions rt_options_default(void)
+{
+	RtOptions o;
+	memset(&o, 0, sizeof o);
+	o.integrator = rt_have_cvode() ? RT_CVODE : RT_RK4;
+	o.rtol = 1e-10;
+	o.atol = 1e-12;
+	o.step = 1e-3;
+	return o;
+}
+
 int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const double *u,
                 const double *q0, const double *qd0, const RtOptions *opt)
 {
 	memset(sim, 0, sizeof *sim);
+	if (!m) {
+		snprintf(sim->error, sizeof sim->error, "no model (NULL: a name rt_find_model does "
+		         "not know?)");
+		return -1;
+	}
+	if ((unsigned)method >= RT_NMETHODS) {
+		snprintf(sim->error, sizeof sim->error, "no method %d (RT_LAGRANGE or RT_TMT)", method);
+		return -1;
+	}
+	/* NULL: the model's own arrays, which outlive the simulation (sim->p, sim->u are kept) */
+	p = p ? p : m->p_defaults;
+	u = u ? u : m->u_defaults;
+	q0 = q0 ? q0 : m->q_init;
+	/* a descriptor written by hand may have no defaults */
+	if ((!p && m->np) || (!q0 && m->nq)) {
+		snprintf(sim->error, sizeof sim->error, "model '%s' has no default %s: give them",
+		         m->name, p || !m->np ? "positions" : "parameters");
+		return -1;
+	}
 	sim->model = m;
 	sim->method = &m->methods[method];
 	sim->p = p;
 	sim->u = u;
 	sim->n = 2 * m->nq;
-	sim->opt = *opt;
+	sim->opt = opt ? *opt : rt_options_default();
+	opt = &sim->opt;
 	if ((unsigned)opt->integrator >= RT_NINTEGRATORS) {
 		snprintf(sim->error, sizeof sim->error, "no integrator %d", (int)opt->integrator);
 		return -1;
@@ -54,7 +87,8 @@ int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const
 		return -1;
 	}
 	memcpy(sim->x, q0, sizeof(double) * (size_t)m->nq);
-	memcpy(sim->x + m->nq, qd0, sizeof(double) * (size_t)m->nq);
+	if (qd0)    /* NULL: at rest (calloc's zeros) */
+		memcpy(sim->x + m->nq, qd0, sizeof(double) * (size_t)m->nq);
 	int r = 0;
 	for (int i = 0; i < sim->n && !r; i++)
 		if (!isfinite(sim->x[i])) {
