@@ -8,7 +8,9 @@
  *   with its two peers (rk4.c, cvode.c), the simulation driver (sim.c), and the linearization
  *   with LAPACK (linear.c: A, B, eigenvalues, controllability, LQR; beside sim.c, on rhs.c),
  *   and the walking of models with events (walk.c: on sim.c and the integrators' root finding,
- *   RtRootOps in rk4.c and cvode.c).
+ *   RtRootOps in rk4.c and cvode.c).  What a program using the library calls (the models,
+ *   RtOptions and rt_options_default, rt_sim_init and friends, the linearization) says above
+ *   its declaration which arguments may be NULL, who owns what, and where errors go.
  *
  * The layers, each calling only those below it:
  *   walk.c             models with events: rt_sim_advance_events, resets, the origin, falls
