@@ -32,12 +32,15 @@
  *     offsets of it, each projected onto the constraints of a constrained model (so that a
  *     closed loop is closed in them).  A line joins two elements (or an element and the origin)
  *     when their distance is the same, and not 0, at every test configuration, unless a third
- *     one lies between them on their segment at every configuration: so a rod is drawn through
- *     its points in their order along it (a four-bar from the origin through crank, B, coupler
- *     and C to the rocker; a leg from the foot through its centre to the hip), a rigid triangle
- *     as a triangle, a cart is not tied to the origin.  An element that coincides with an earlier
- *     one (or with the origin: the origin then is the joint, drawn as a square) takes no lines of
- *     its own.  An element not at a fixed distance from the origin that goes round one fixed
+ *     one lies between them on their segment at every configuration, or a centre of mass off
+ *     their line is at fixed distances from both (the first such centre, and before any centre
+ *     of the two): so a rod is drawn through its points in their order along it (a four-bar from
+ *     the origin through crank, B, coupler and C to the rocker; a leg from the foot through its
+ *     centre to the hip), a body's points off a line as spokes from its centre, not to each
+ *     other (the rimless wheel's hub to its stance foot, the origin, and to its next foot, no
+ *     line from foot to foot), three points without a centre as a triangle, a cart is not tied
+ *     to the origin.  An element that coincides with an earlier one (or with the origin: the
+ *     origin then is the joint, drawn as a square) takes no lines of its own.  An element not at a fixed distance from the origin that goes round one fixed
  *     point of the model's frame (a rocker on a pivot of the ground) gets that pivot, drawn as a
  *     square like the origin, joined by the same rule.  For a chain of bodies without points,
  *     this is the rule the figures had before points: each body to the one before it.
@@ -328,6 +331,26 @@ static int between(const Configs *C, int a, int b, int e)
 	return 1;
 }
 
+/* Whether a centre of mass c (an element from first to n - 1, not a or e) holds a and e as
+ * spokes: at fixed distances from both, off the line through them (on it, between takes it),
+ * and before every centre of a and e (of centres at fixed distances from each other the first
+ * is the hub).  a and e are then two points of one body, each joined to its centre, not to each
+ * other. */
+static int spokes(const Configs *C, const int *active, int first, int n, int a, int e)
+{
+	for (int c = first; c < n; c++) {
+		if (c == a || c == e || !active[c] || (a >= first && a < n && a < c) ||
+		    (e >= first && e < n && e < c) || !rigid(C, a, c) || !rigid(C, c, e))
+			continue;
+		const double *u = at(C, 0, a), *v = at(C, 0, e), *w = at(C, 0, c);
+		double ae = dist(C, 0, a, e);
+		double cross = (v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0]);
+		if (fabs(cross) > TOL * ae * (1 + ae))
+			return 1;
+	}
+	return 0;
+}
+
 /* Whether element e goes round one point (centre) at every configuration: the circle through
  * the first three, the others on it. */
 static int circle(const Configs *C, int e, double *centre)
@@ -359,6 +382,7 @@ typedef struct {
 	int nline;
 	int *line;              /* from (a node: element, origin n, pivot n+1+k), to (an element) */
 	int origin_joint;       /* the origin drawn as a square */
+	int spoked;             /* a line between two points of a body left to its centre's spokes */
 	int walking;            /* events and a ground: drawn on the ground, offset by the origin */
 	double tangent[2];      /* the ground's direction (walking) */
 } Figure;
@@ -460,8 +484,10 @@ static int figure_of(const PlotRun *pr, Figure *fig)
 				int implied = 0;
 				for (int b = 0; b < nodes && !implied; b++)
 					implied = b != a && b != e && active[b] && between(&C, a, b, e);
-				if (implied)
+				if (implied || spokes(&C, active, fig->nnamed, n, a, e)) {
+					fig->spoked |= !implied;
 					continue;
+				}
 				fig->line[2 * fig->nline] = a;
 				fig->line[2 * fig->nline + 1] = e;
 				fig->nline++;
@@ -947,6 +973,8 @@ static void figure_rule(FILE *g, const Figure *fig)
 	fputs(fig->nnamed ? "dots: centres of mass, diamonds: points; lines: between them at fixed "
 	                    "distances" : "dots: centres of mass; lines: between bodies at fixed "
 	                    "distances", g);
+	if (fig->spoked)
+		fputs(", two points of a body each to its centre, not to each other", g);
 	fputs(fig->npivot ? " (squares: the origin and the ground's pivots as joints)" :
 	      " (a square: the origin as a joint)", g);
 	fputs(fig->walking ? "; grey: the ground" : "; grey: y = 0", g);
