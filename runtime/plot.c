@@ -40,9 +40,10 @@
  *     other (the rimless wheel's hub to its stance foot, the origin, and to its next foot, no
  *     line from foot to foot), three points without a centre as a triangle, a cart is not tied
  *     to the origin.  An element that coincides with an earlier one (or with the origin: the
- *     origin then is the joint, drawn as a square) takes no lines of its own.  An element not at a fixed distance from the origin that goes round one fixed
- *     point of the model's frame (a rocker on a pivot of the ground) gets that pivot, drawn as a
- *     square like the origin, joined by the same rule.  For a chain of bodies without points,
+ *     origin then is the joint, drawn as a square) takes no lines of its own.  An element not
+ *     at a fixed distance from the origin that goes round one fixed point of the model's frame
+ *     (a rocker on a pivot of the ground) gets that pivot, drawn as a square like the origin,
+ *     joined by the same rule.  For a chain of bodies without points,
  *     this is the rule the figures had before points: each body to the one before it.
  *   - a model with events (RtModel.nevents) and a ground (RtModel.ground) is drawn on its ground,
  *     the line through the origin with that normal, and each figure offset by the origin's world
