@@ -17,6 +17,7 @@
  */
 #include "eom.h"
 
+#include <float.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -74,6 +75,12 @@ typedef struct {
 	 * integrations before the latest CVodeReInit (which sets CVODE's own to zero) */
 	const RtRoots *roots;
 	int *rootdir, *found;
+	/* passed[i]: root i's passes since the latest event; a root passed again is held: while
+	 * |g_i| <= hold[i] (its rounding) CVODE sees hold_sign[i] * hold[i], the side it came
+	 * from (hold[i] = 0: not held); gx, gwork: a state and two rows of root values for the
+	 * band's estimate */
+	double *hold, *gx, *gwork;
+	int *hold_sign, *passed;
 	int roots_on;           /* CVODE has them now: rt_sim_advance turns them off */
 	RtStats base;
 } Cvode;
@@ -183,7 +190,37 @@ static int root_fn(sunrealtype t, N_Vector y, sunrealtype *gout, void *user)
 	RtSim *sim = user;
 	Cvode *c = sim->integ;
 	/* CVODE cannot be told why: the message stays in sim->error, the flag names the call */
-	return c->roots->g(sim, t, N_VGetArrayPointer(y), gout) ? -1 : 0;
+	if (c->roots->g(sim, t, N_VGetArrayPointer(y), gout))
+		return -1;
+	for (int i = 0; i < c->roots->n; i++)
+		if (c->hold[i] > 0 && fabs(gout[i]) <= c->hold[i])
+			gout[i] = c->hold_sign[i] * c->hold[i];
+	return 0;
+}
+
+/* The rounding band of root i at the state x of a pass: 1e3 unit roundoffs of the root's
+ * scale, 1 plus the sum over the coordinates of |dg/dq_j| (1 + |q_j|) (central differences at
+ * 1e-6 of each coordinate's scale), so that a root of any units is held only where its value
+ * is rounding.  0 when the root functions cannot be evaluated (the root then is not held). */
+static double hold_band(RtSim *sim, int i, double t, const double *x)
+{
+	Cvode *c = sim->integ;
+	int nr = c->roots->n, nq = sim->model->nq;
+	double scale = 1;
+	memcpy(c->gx, x, sizeof *c->gx * (size_t)sim->n);
+	for (int j = 0; j < nq; j++) {
+		double h = 1e-6 * (1 + fabs(x[j]));
+		c->gx[j] = x[j] + h;
+		int bad = c->roots->g(sim, t, c->gx, c->gwork);
+		c->gx[j] = x[j] - h;
+		bad |= c->roots->g(sim, t, c->gx, c->gwork + nr);
+		c->gx[j] = x[j];
+		double d = fabs(c->gwork[i] - c->gwork[nr + i]) / 2e-6;
+		if (bad || !isfinite(d))
+			return 0;
+		scale += d;
+	}
+	return 1e3 * DBL_EPSILON * scale;
 }
 
 static int roots_on(RtSim *sim)
@@ -206,10 +243,16 @@ static int cvode_roots_init(RtSim *sim, const RtRoots *roots)
 {
 	Cvode *c = sim->integ;
 	c->roots = roots;
-	c->rootdir = calloc((size_t)roots->n + 1, sizeof *c->rootdir);
-	c->found = calloc((size_t)roots->n + 1, sizeof *c->found);
-	if (!c->rootdir || !c->found)
+	size_t nr = (size_t)roots->n + 1;
+	c->rootdir = calloc(nr, sizeof *c->rootdir);
+	c->found = calloc(nr, sizeof *c->found);
+	c->hold_sign = calloc(2 * nr, sizeof *c->hold_sign);
+	c->hold = calloc(3 * nr + (size_t)sim->n, sizeof *c->hold);
+	if (!c->rootdir || !c->found || !c->hold_sign || !c->hold)
 		return rt_cvode_oom(sim, "calloc");
+	c->gwork = c->hold + nr;
+	c->gx = c->gwork + 2 * nr;
+	c->passed = c->hold_sign + nr;
 	for (int i = 0; i < roots->n; i++)
 		c->rootdir[i] = roots->direction[i];
 	return roots_on(sim);
@@ -222,7 +265,19 @@ static int cvode_restart(RtSim *sim);
  * there: going on without one, CVODE fails (CV_ILL_INPUT, "root found at and very near") when
  * the guard stays exactly zero a little longer, as cos(alpha) - cos(beta) does for a while
  * where alpha and beta agree to the last bits; at a restart such a guard is set aside until it
- * leaves zero. */
+ * leaves zero.
+ * A guard can also stay within rounding of zero without being zero: the biped's
+ * cos(alpha) - cos(beta) along beta = -alpha, beta' = -alpha' (the legs scissoring through
+ * each other, where a heel strike at the scuff leaves them) is zero to second order, and its
+ * computed value changes sign every few ulps of time.  Each change is a root that does not
+ * stop (the guard does not move), and the restart after it lets CVODE find the next within
+ * its root tolerance, from a first step as small: the integration crept on by about 1e-20 s
+ * a root, for ever.  So a root passed a second time since the latest event is held at the
+ * side it came from while its value is within its rounding band (hold_band): CVODE then steps
+ * on as over a constant, and the root counts again once its value leaves the band, found
+ * there if it leaves on the other side.  A first pass (the biped's scuff at mid-stance) is
+ * not held, so that the next crossing of that guard (its heel strike) is found at its zero,
+ * not at the band's edge. */
 static int cvode_roots_advance(RtSim *sim, double tout, int *which)
 {
 	Cvode *c = sim->integ;
@@ -247,6 +302,11 @@ static int cvode_roots_advance(RtSim *sim, double tout, int *which)
 				*which = i;
 				return 1;
 			}
+		for (int i = 0; i < c->roots->n; i++)
+			if (c->found[i] && ++c->passed[i] > 1) {
+				c->hold[i] = hold_band(sim, i, t, sim->x);
+				c->hold_sign[i] = -c->found[i];
+			}
 		sim->stats.roots_passed++;
 		if (cvode_restart(sim))
 			return -1;
@@ -263,6 +323,17 @@ static int cvode_restart(RtSim *sim)
 	return rt_cvode_core_reinit(sim, &c->core);
 }
 
+/* A restart at a new state (an event's reset, or by hand): no root is held any more. */
+static int cvode_roots_restart(RtSim *sim)
+{
+	Cvode *c = sim->integ;
+	for (int i = 0; c->roots && i < c->roots->n; i++) {
+		c->hold[i] = 0;
+		c->passed[i] = 0;
+	}
+	return cvode_restart(sim);
+}
+
 static void cvode_free(RtSim *sim)
 {
 	Cvode *c = sim->integ;
@@ -272,12 +343,15 @@ static void cvode_free(RtSim *sim)
 	free(c->jwork);
 	free(c->rootdir);
 	free(c->found);
+	free(c->hold);
+	free(c->hold_sign);
 	free(c);
 	sim->integ = NULL;
 }
 
 const RtIntegratorOps rt_cvode_ops = {"CVODE", cvode_init, cvode_advance, cvode_stats,
                                       cvode_free};
-const RtRootOps rt_cvode_root_ops = {cvode_roots_init, cvode_roots_advance, cvode_restart};
+const RtRootOps rt_cvode_root_ops = {cvode_roots_init, cvode_roots_advance,
+                                     cvode_roots_restart};
 
 #endif
