@@ -11,7 +11,9 @@
  *   has none or opt.jac_fd asks for CVODE's difference quotients.  rt_cvode_root_ops: walk.c's
  *   root functions and directions through CVodeRootInit; a root that does not stop is
  *   integrated past; a restart is CVodeReInit, with the counts before it carried over so that
- *   the statistics cover the whole run.  The setup, counters and messages shared with
+ *   the statistics cover the whole run.  opt.cpu_deadline is looked at every 64 right-hand
+ *   sides and at every root passed (a right-hand side past it fails the integration).  The
+ *   setup, counters and messages shared with
  *   constrained.c's projected CVODE: cvode_core.c.  Built with RT_NO_CVODE, a stand-in whose
  *   init says CVODE is not in this build.
  */
@@ -82,11 +84,19 @@ typedef struct {
 	double *hold, *gx, *gwork;
 	int *hold_sign, *passed;
 	int roots_on;           /* CVODE has them now: rt_sim_advance turns them off */
+	long evals;             /* right-hand sides, for the CPU time limit's checks */
 	RtStats base;
 } Cvode;
 
+/* The CPU time limit (opt.cpu_deadline) is looked at every this many evaluations. */
+#define CVODE_CPU_EVERY 64
+
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 {
+	RtSim *sim = user;
+	Cvode *c = sim->integ;
+	if (++c->evals % CVODE_CPU_EVERY == 0 && rt_cpu_spent(sim, t))
+		return -1;  /* unrecoverable: CVode returns CV_RHSFUNC_FAIL with sim->error */
 	return rt_rhs(user, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
 }
 
@@ -308,6 +318,8 @@ static int cvode_roots_advance(RtSim *sim, double tout, int *which)
 				c->hold_sign[i] = -c->found[i];
 			}
 		sim->stats.roots_passed++;
+		if (rt_cpu_spent(sim, t))
+			return -1;
 		if (cvode_restart(sim))
 			return -1;
 		if (t >= tout)  /* passed at the output time itself: CVode would be too close */

@@ -5,7 +5,9 @@
  *
  * Requires: cvode_core.h, eom.h, dense.c (rt_describe_state); libsundials_cvode, unless
  *   RT_NO_CVODE.
- * Produces: rt_have_cvode; with CVODE, the functions of cvode_core.h.  CVODE's errors and
+ * Produces: rt_have_cvode, rt_thread_cpu and rt_cpu_spent (the clock of
+ *   RtOptions.cpu_deadline, which both integrators check); with CVODE, the functions of
+ *   cvode_core.h.  CVODE's errors and
  *   warnings go to its error handler here, which keeps the latest for the message of the call
  *   that fails (cleared before every CVode and CVodeReInit), never to stderr.
  * Breaks: nothing.
@@ -15,6 +17,26 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
+
+double rt_thread_cpu(void)
+{
+#ifdef CLOCK_THREAD_CPUTIME_ID
+	struct timespec ts;
+	if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) == 0)
+		return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+#endif
+	return (double)clock() / CLOCKS_PER_SEC;
+}
+
+int rt_cpu_spent(RtSim *sim, double t)
+{
+	if (!(sim->opt.cpu_deadline > 0) || rt_thread_cpu() < sim->opt.cpu_deadline)
+		return 0;
+	snprintf(sim->error, sizeof sim->error, "the integration's CPU time limit is spent at "
+	         "t = %.17g", t);
+	return 1;
+}
 
 #ifdef RT_NO_CVODE
 

@@ -143,6 +143,10 @@ typedef struct {
 	/* Models with events: the longest time from the start or the last event to the next one;
 	 * a step that takes longer is a fall (rt_sim_advance_events).  0: RT_STEP_TIME. */
 	double step_time;
+	/* The calling thread's CPU time (rt_thread_cpu) past which the integration stops with an
+	 * error (CVODE's right-hand side and root passes, RK4's steps check it); 0: no limit.
+	 * The step maps of --gait and --sweep set it, so that no evaluation runs for ever. */
+	double cpu_deadline;
 } RtOptions;
 
 typedef struct {
@@ -340,6 +344,13 @@ extern const RtRootOps rt_cvode_root_ops, rt_rk4_root_ops;
 
 /* Whether this build has CVODE. */
 int rt_have_cvode(void);
+
+/* The calling thread's CPU time in seconds (CLOCK_THREAD_CPUTIME_ID; the process's, clock(),
+ * where there is no such clock): the clock of RtOptions.cpu_deadline. */
+double rt_thread_cpu(void);
+
+/* 1 when opt.cpu_deadline is set and passed, with sim->error saying so at t; else 0. */
+int rt_cpu_spent(RtSim *sim, double t);
 
 /* The number of RK4 steps for span at a largest step h: ceil(span / h), as a double so that it
  * can be compared with RT_RK4_MAX_STEPS before it is converted. */

@@ -74,6 +74,10 @@ typedef struct {
 	const char *event;      /* --event NAME: the gait's event (NULL: the model's first) */
 	int sweep_param;        /* --sweep NAME=...: the parameter's index, -1: no sweep */
 	double sweep[3];        /* its FROM, TO, STEP */
+	/* --gait-budget S, --gait-evals N: each gait search's CPU seconds and map evaluations
+	 * (0: gait.c's defaults) */
+	double gait_budget;
+	long gait_evals;
 	double *lqr_q, *lqr_r;  /* --lqr-q, --lqr-r: the diagonals of the weights */
 	RtLoadOpts load;
 	long steps;             /* --steps N: stop after N events (0: at --t-end only) */
@@ -125,7 +129,7 @@ static void usage(FILE *f)
 	      "  --steps N                    models with events: stop after N events (default\n"
 	      "                               --t-end N * step time when --t-end is not given)\n"
 	      "  --step-time MAX              models with events: a step longer than MAX seconds\n"
-	      "                               is a fall (default 10)\n"
+	      "                               is a fall (default 10; with --gait or --sweep 30)\n"
 	      "  --csv FILE                   write t,q,qd,T,V rows (with both: FILE and FILE_tmt)\n"
 	      "  --plot FILE.png              draw q, qd and the energy balance of every method\n"
 	      "  --strip FILE.png             snapshots of the mechanism evenly over the run\n"
@@ -144,6 +148,11 @@ static void usage(FILE *f)
 	      "                               bifurcation diagram (--csv FILE: the gaits, FILE_bif: the\n"
 	      "                               diagram's points; --plot FILE.png: the diagram;\n"
 	      "                               --json FILE: all of it)\n"
+	      "  --gait-budget S              with --gait or --sweep: the CPU seconds of each gait\n"
+	      "                               search and each value's brute force (default 60; a\n"
+	      "                               step of the map at most a tenth of it)\n"
+	      "  --gait-evals N               with --gait or --sweep: the map evaluations of each\n"
+	      "                               gait search (default 100000)\n"
 	      "  --lqr-q v,...  --lqr-r v,... with --linearize: the LQR gain for these diagonal\n"
 	      "                               weights of the state (q then qd) and the inputs\n"
 	      "  --quiet                      print nothing but errors\n"
@@ -409,7 +418,7 @@ static void gait_options(Run *r, const char *sweep, int steps)
 	if (r->linearize)
 		die("--linearize and --gait (or --sweep) are two analyses: one at a time");
 	if (steps)
-		die("--gait and --sweep take no --steps or --step-time (a gait is one step)");
+		die("--gait and --sweep take no --steps (a gait is one step)");
 	if (r->strip || r->animate || r->plot_script || r->ninputs)
 		die("--gait and --sweep take no --strip, --animate, --plot-script or --input");
 	if (!r->events)
@@ -506,7 +515,8 @@ static void parse(Run *r, int argc, char **argv)
 		                                     "--cc", "--cflags", "--animate", "--snapshots",
 		                                     "--plot-script", "--input", "--jacobian", "--json",
 		                                     "--lqr-q", "--lqr-r", "--steps", "--step-time",
-		                                     "--event", "--sweep", NULL};
+		                                     "--event", "--sweep", "--gait-budget", "--gait-evals",
+		                                     NULL};
 		int known = 0;
 		for (int k = 0; valued[k]; k++)
 			known |= !strcmp(a, valued[k]);
@@ -566,7 +576,16 @@ static void parse(Run *r, int argc, char **argv)
 			check_path(a, r->json = v, 0);
 		else if (!strcmp(a, "--event"))
 			r->event = v;
-		else if (!strcmp(a, "--sweep")) {
+		else if (!strcmp(a, "--gait-budget")) {
+			r->gait_budget = number(a, v);
+			if (!(r->gait_budget > 0) || !isfinite(r->gait_budget))
+				die("--gait-budget takes a positive number of CPU seconds, not '%s'", v);
+		} else if (!strcmp(a, "--gait-evals")) {
+			double n = number(a, v);
+			if (!(n >= 1 && n <= 1e9 && n == floor(n)))
+				die("--gait-evals takes a whole number from 1 to 1e9, not '%s'", v);
+			r->gait_evals = (long)n;
+		} else if (!strcmp(a, "--sweep")) {
 			sweep = v;
 			r->gait = 1;
 		} else if (!strcmp(a, "--lqr-q"))
@@ -687,9 +706,11 @@ static void parse(Run *r, int argc, char **argv)
 		make_inputs(r);
 	r->sweep_param = -1;
 	if (r->gait)
-		gait_options(r, sweep, steps || step_time);
+		gait_options(r, sweep, steps != NULL);
 	else if (r->event)
 		die("--event goes with --gait or --sweep");
+	else if (r->gait_budget > 0 || r->gait_evals > 0)
+		die("--gait-budget and --gait-evals go with --gait or --sweep");
 	if (r->json && !r->linearize && !r->gait)
 		die("--json goes with --linearize, --gait or --sweep");
 	if ((lqr_q || lqr_r) && !r->linearize)
@@ -1173,6 +1194,10 @@ static int gait(Run *r)
 	rt_sweep_defaults(&so);
 	if (r->quiet)
 		so.progress = 0;
+	if (r->gait_budget > 0)
+		so.newton.cpu_time = r->gait_budget;
+	if (r->gait_evals > 0)
+		so.newton.max_evals = r->gait_evals;
 	so.from = r->sweep[0];
 	so.to = r->sweep[1];
 	so.step = r->sweep[2];

@@ -12,7 +12,9 @@
  *     and tries again, which KINSOL's line search cannot be told.  The Newton direction solves
  *     (DP - I) dx = -r by dgesv; the step is halved until |r|_inf decreases by (1 - 1e-4 lambda)
  *     (Armijo); converged when the full Newton step is at most tol (1e-10) in the max norm,
- *     then taken.
+ *     then taken.  Every search has a budget (RtGaitOptions: map evaluations and the thread's
+ *     CPU time, each evaluation at most a tenth of it through RtGaitMap.cpu_deadline); spent,
+ *     the search stops with the reason.
  *   - DP by the fourth-order central difference (8 (P(x+h) - P(x-h)) - (P(x+2h) - P(x-2h))) /
  *     12h, first at h_j = eps^(1/5) max(1, |x_j|) with eps the map's accuracy (where h^4 and
  *     eps/h balance for derivatives of order one), then at h/4, h/16, ... while successive
@@ -26,7 +28,9 @@
  *   - rt_gait_sweep: the continuation (serial: each solution the next start), then the brute
  *     force on every value, independent of the others, spread over threads taking the values
  *     in turn under one mutex; each thread's map is a clone with memory of its own.  The
- *     results do not depend on the number of threads.
+ *     results do not depend on the number of threads.  Each value's brute force has the CPU
+ *     time of one search; progress on stderr, a counter on a terminal, else a line per value
+ *     and stage.
  *   - the results in words, as CSV and as JSON (a gait's fields written by one function for
  *     --gait and for every point of a sweep; a number that is not finite as null).
  * Breaks: nothing; a map's set_param is left at the sweep's last value.
@@ -52,6 +56,21 @@ void rt_gait_defaults(RtGaitOptions *o)
 	o->tol = 1e-10;
 	o->max_iter = 50;
 	o->max_halvings = 12;
+	o->max_evals = 100000;
+	o->cpu_time = 60;
+}
+
+/* What one search (or one value's brute force) may spend: map evaluations and the thread's
+ * CPU time (0: no limit), and what it has spent. */
+typedef struct {
+	long evals, max_evals;
+	double start, cpu_time;
+} Budget;
+
+static Budget budget_of(long max_evals, double cpu_time)
+{
+	Budget b = {0, max_evals, rt_thread_cpu(), cpu_time};
+	return b;
 }
 
 static double norm_inf(int n, const double *v)
@@ -70,13 +89,44 @@ static int all_finite(int n, const double *v)
 	return 1;
 }
 
-/* P(x), checked finite: 0, or -1 with map->error. */
-static int map_step(RtGaitMap *map, const double *x, double *px, double *out, int *evals)
+/* P(x), checked finite, within budget b: 0, -1 with map->error (the map fails there), or -2
+ * with map->error (the budget is spent: the search stops).  The evaluation may take a tenth
+ * of the CPU time budget at most (map->cpu_deadline), and no more than is left. */
+static int map_step(RtGaitMap *map, const double *x, double *px, double *out, Budget *b)
 {
 	double o[3] = {0, 0, 0};
-	(*evals)++;
 	map->error[0] = 0;
-	if (map->step(map, x, px, o))
+	map->cpu_deadline = 0;
+	if (b->max_evals > 0 && b->evals >= b->max_evals) {
+		snprintf(map->error, sizeof map->error, "the budget of %ld map evaluations is spent "
+		         "(--gait-evals)", b->max_evals);
+		return -2;
+	}
+	if (b->cpu_time > 0) {
+		double now = rt_thread_cpu(), end = b->start + b->cpu_time;
+		if (now >= end) {
+			snprintf(map->error, sizeof map->error, "the CPU time budget of %g s is spent "
+			         "after %ld map evaluations (--gait-budget)", b->cpu_time, b->evals);
+			return -2;
+		}
+		map->cpu_deadline = fmin(end, now + b->cpu_time / 10);
+	}
+	b->evals++;
+	int r = map->step(map, x, px, o);
+	if (r == -2) {
+		char said[400];
+		snprintf(said, sizeof said, "%.399s", map->error);
+		if (b->cpu_time > 0 && rt_thread_cpu() >= b->start + b->cpu_time)
+			snprintf(map->error, sizeof map->error, "the CPU time budget of %g s is spent "
+			         "after %ld map evaluations (--gait-budget); the last: %.380s",
+			         b->cpu_time, b->evals, said);
+		else
+			snprintf(map->error, sizeof map->error, "one map evaluation took more than %g s "
+			         "of CPU time, a tenth of the budget (--gait-budget): %.380s",
+			         b->cpu_time / 10, said);
+		return -2;
+	}
+	if (r)
 		return -1;
 	if (!all_finite(map->n, px) || !all_finite(3, o)) {
 		snprintf(map->error, sizeof map->error, "the map's value is not finite");
@@ -91,9 +141,10 @@ static int map_step(RtGaitMap *map, const double *x, double *px, double *out, in
  * eps^(1/5) / 4^13, about 1e-10 at eps = 1e-11. */
 #define RT_GAIT_JAC_LEVELS 14
 
-/* Column j of the fourth-order quotient at step h into col (n); 0, or -1 with why. */
+/* Column j of the fourth-order quotient at step h into col (n); 0, or map_step's -1 with
+ * why or -2 with map->error. */
 static int quotient(RtGaitMap *map, const double *x, int j, double h, double *col, double *w,
-                    int *evals, char *why, size_t whysize)
+                    Budget *b, char *why, size_t whysize)
 {
 	int n = map->n;
 	double *xt = w, *pt[4] = {w + n, w + 2 * n, w + 3 * n, w + 4 * n};
@@ -101,9 +152,10 @@ static int quotient(RtGaitMap *map, const double *x, int j, double h, double *co
 	for (int k = 0; k < 4; k++) {
 		memcpy(xt, x, sizeof *xt * (size_t)n);
 		xt[j] += d[k];
-		if (map_step(map, xt, pt[k], NULL, evals)) {
+		int r = map_step(map, xt, pt[k], NULL, b);
+		if (r) {
 			snprintf(why, whysize, "%s", map->error);
-			return -1;
+			return r;
 		}
 	}
 	for (int i = 0; i < n; i++)
@@ -111,7 +163,8 @@ static int quotient(RtGaitMap *map, const double *x, int j, double h, double *co
 	return 0;
 }
 
-int rt_gait_jacobian(RtGaitMap *map, const double *x, double *J, double *err, int *evals)
+/* rt_gait_jacobian within budget b: 0, -1 with map->error, or -2 (the budget spent). */
+static int jacobian(RtGaitMap *map, const double *x, double *J, double *err, Budget *b)
 {
 	int n = map->n;
 	double *w = malloc(sizeof *w * (size_t)(7 * n));
@@ -135,7 +188,12 @@ int rt_gait_jacobian(RtGaitMap *map, const double *x, double *J, double *err, in
 		int have_prev = 0, kept = 0;
 		char why[512] = "";
 		for (int k = 0; k < RT_GAIT_JAC_LEVELS; k++, h /= 4) {
-			if (quotient(map, x, j, h, cur, w, evals, why, sizeof why)) {
+			int r = quotient(map, x, j, h, cur, w, b, why, sizeof why);
+			if (r == -2) {
+				free(w);
+				return -2;
+			}
+			if (r) {
 				have_prev = 0;
 				continue;
 			}
@@ -167,6 +225,14 @@ int rt_gait_jacobian(RtGaitMap *map, const double *x, double *J, double *err, in
 	}
 	free(w);
 	return 0;
+}
+
+int rt_gait_jacobian(RtGaitMap *map, const double *x, double *J, double *err, int *evals)
+{
+	Budget b = budget_of(0, 0);
+	int r = jacobian(map, x, J, err, &b);
+	*evals += (int)b.evals;
+	return r ? -1 : 0;
 }
 
 /* Eigenvalues by decreasing modulus (a complex pair: positive imaginary part first). */
@@ -297,15 +363,16 @@ int rt_gait_solve(RtGait *g, RtGaitMap *map, const double *x0, const RtGaitOptio
 	double *px = w, *r = w + n, *dx = w + 2 * n, *xt = w + 3 * n, *pt = w + 4 * n,
 	       *f = w + 5 * n, *a = w + 6 * n;
 	double out[3], out_t[3];
-	int rc = -1;
+	int rc = -1, r0;
+	Budget b = budget_of(o->max_evals, o->cpu_time);
 	memcpy(g->x, x0, sizeof *g->x * (size_t)n);
 	if (!all_finite(n, g->x)) {
 		snprintf(g->error, sizeof g->error, "the starting state is not finite");
 		goto done;
 	}
-	if (map_step(map, g->x, px, out, &g->map_evals)) {
-		snprintf(g->error, sizeof g->error, "no fixed point: the map fails at the start: %.500s",
-		         map->error);
+	if ((r0 = map_step(map, g->x, px, out, &b))) {
+		snprintf(g->error, sizeof g->error, r0 == -2 ? "the search stopped at the start: %.500s"
+		         : "no fixed point: the map fails at the start: %.500s", map->error);
 		goto done;
 	}
 	for (int i = 0; i < n; i++)
@@ -321,10 +388,10 @@ int rt_gait_solve(RtGait *g, RtGaitMap *map, const double *x0, const RtGaitOptio
 			goto done;
 		}
 		g->iterations++;
-		if (rt_gait_jacobian(map, g->x, g->jac, &g->jac_error, &g->map_evals)) {
-			snprintf(g->error, sizeof g->error,
-			         "the map fails during the search (iteration %d): %.500s", g->iterations,
-			         map->error);
+		if ((r0 = jacobian(map, g->x, g->jac, &g->jac_error, &b))) {
+			snprintf(g->error, sizeof g->error, r0 == -2 ? "the search stopped (iteration %d): "
+			         "%.500s" : "the map fails during the search (iteration %d): %.500s",
+			         g->iterations, map->error);
 			goto done;
 		}
 		if (newton_direction(n, g->jac, r, dx, a, ipiv)) {
@@ -339,7 +406,12 @@ int rt_gait_solve(RtGait *g, RtGaitMap *map, const double *x0, const RtGaitOptio
 		for (int h = 0; h <= o->max_halvings && !accepted; h++, lambda /= 2) {
 			for (int i = 0; i < n; i++)
 				xt[i] = g->x[i] + lambda * dx[i];
-			if (map_step(map, xt, pt, out_t, &g->map_evals)) {
+			if ((r0 = map_step(map, xt, pt, out_t, &b)) == -2) {
+				snprintf(g->error, sizeof g->error, "the search stopped (iteration %d): %.500s",
+				         g->iterations, map->error);
+				goto done;
+			}
+			if (r0) {
 				failed++;
 				snprintf(why, sizeof why, "%s", map->error);
 				continue;
@@ -379,9 +451,9 @@ int rt_gait_solve(RtGait *g, RtGaitMap *map, const double *x0, const RtGaitOptio
 	g->disp[0] = out[1];
 	g->disp[1] = out[2];
 	g->step_length = hypot(out[1], out[2]);
-	if (rt_gait_jacobian(map, g->x, g->jac, &g->jac_error, &g->map_evals)) {
-		snprintf(g->error, sizeof g->error, "the map fails near the fixed point: %.500s",
-		         map->error);
+	if ((r0 = jacobian(map, g->x, g->jac, &g->jac_error, &b))) {
+		snprintf(g->error, sizeof g->error, r0 == -2 ? "the search stopped at the fixed point: "
+		         "%.500s" : "the map fails near the fixed point: %.500s", map->error);
 		goto done;
 	}
 	map->error[0] = 0;
@@ -402,6 +474,8 @@ int rt_gait_solve(RtGait *g, RtGaitMap *map, const double *x0, const RtGaitOptio
 			g->stable = 0;
 	rc = 0;
 done:
+	g->map_evals = (int)b.evals;
+	g->cpu = rt_thread_cpu() - b.start;
 	free(ipiv);
 	return rc;
 }
@@ -550,11 +624,13 @@ typedef struct {
 	char error[512];
 } SweepJob;
 
-/* The brute force at value k, on this thread's map. */
+/* The brute force at value k, on this thread's map, within the CPU time of one search (its
+ * evaluations are its steps). */
 static void brute_one(SweepJob *j, RtGaitMap *m, int k, double *x, double *px)
 {
 	RtSweep *s = j->s;
-	int n = s->n, steps = j->o->steps, keep = s->keep, evals = 0;
+	int n = s->n, steps = j->o->steps, keep = s->keep;
+	Budget b = budget_of(0, j->o->newton.cpu_time);
 	double out[3];
 	if (m->set_param)
 		m->set_param(m, s->value[k]);
@@ -563,8 +639,11 @@ static void brute_one(SweepJob *j, RtGaitMap *m, int k, double *x, double *px)
 	s->nbrute[k] = 0;
 	s->fell[k] = 0;
 	for (int st = 1; st <= steps; st++) {
-		if (map_step(m, x, px, out, &evals)) {
+		int r = map_step(m, x, px, out, &b);
+		if (r) {
 			s->fell[k] = st;
+			s->stopped[k] = r == -2;
+			snprintf(s->brute_why[k], sizeof s->brute_why[k], "%.300s", m->error);
 			return;
 		}
 		if (st > steps - keep) {
@@ -574,6 +653,45 @@ static void brute_one(SweepJob *j, RtGaitMap *m, int k, double *x, double *px)
 		}
 		memcpy(x, px, sizeof *x * (size_t)n);
 	}
+}
+
+static const char *param_name(const RtSweepOptions *o)
+{
+	return o->name ? o->name : "the parameter";
+}
+
+/* The progress line of value k's brute force (under the job's lock). */
+static void brute_progress(const SweepJob *j, int k)
+{
+	const RtSweep *s = j->s;
+	const char *name = param_name(j->o);
+	if (j->progress == 2)
+		fprintf(stderr, "\rsweep: brute force %d/%d", j->done, s->count);
+	else if (j->progress == 1 && !s->fell[k])
+		fprintf(stderr, "sweep: brute force at %s = %.10g (%d/%d): %d steps\n", name,
+		        s->value[k], j->done, s->count, s->steps);
+	else if (j->progress == 1)
+		fprintf(stderr, "sweep: brute force at %s = %.10g (%d/%d): %s at step %d: %s\n",
+		        name, s->value[k], j->done, s->count,
+		        s->stopped[k] ? "stopped" : "fell", s->fell[k], s->brute_why[k]);
+	fflush(stderr);
+}
+
+/* The progress line of value k's gait, found as g or not (g->error). */
+static void gait_progress(const RtSweep *s, const RtSweepOptions *o, int progress, int k,
+                          const RtGait *g)
+{
+	if (progress == 2)
+		fprintf(stderr, "\rsweep: gait %d/%d", k + 1, s->count);
+	else if (progress == 1 && s->found[k])
+		fprintf(stderr, "sweep: gait at %s = %.10g (%d/%d): found, %s, %d map evaluations, "
+		        "%.3g s\n", param_name(o), s->value[k], k + 1, s->count,
+		        s->stable[k] ? "stable" : "unstable", g->map_evals, g->cpu);
+	else if (progress == 1)
+		fprintf(stderr, "sweep: gait at %s = %.10g (%d/%d): lost after %d map evaluations, "
+		        "%.3g s: %s\n", param_name(o), s->value[k], k + 1, s->count, g->map_evals, g->cpu,
+		        s->why[k]);
+	fflush(stderr);
 }
 
 static void *sweep_worker(void *arg)
@@ -607,8 +725,7 @@ static void *sweep_worker(void *arg)
 		brute_one(j, &m, k, x, x + n);
 		pthread_mutex_lock(&j->lock);
 		j->done++;
-		if (j->progress)
-			fprintf(stderr, "\rsweep: brute force %d/%d", j->done, j->s->count);
+		brute_progress(j, k);
 		pthread_mutex_unlock(&j->lock);
 	}
 	if (cloned && m.release)
@@ -621,9 +738,9 @@ static int sweep_alloc(RtSweep *s, int count, int n, int keep)
 {
 	size_t cn = (size_t)count * (size_t)n, ck = (size_t)count * (size_t)keep;
 	size_t doubles = (size_t)count + cn + 2 * (size_t)count + 2 * cn + 2 * ck + cn;
-	size_t ints = 4 * (size_t)count;
+	size_t ints = 5 * (size_t)count;
 	size_t bytes = doubles * sizeof(double) + ints * sizeof(int) +
-	               (size_t)count * sizeof *s->why;
+	               2 * (size_t)count * sizeof *s->why;
 	char *p = calloc(1, bytes);
 	if (!p)
 		return -1;
@@ -643,7 +760,9 @@ static int sweep_alloc(RtSweep *s, int count, int n, int keep)
 	s->stable = i, i += count;
 	s->nbrute = i, i += count;
 	s->fell = i, i += count;
+	s->stopped = i, i += count;
 	s->why = (char (*)[320])(void *)i;
+	s->brute_why = s->why + count;
 	return 0;
 }
 
@@ -682,7 +801,7 @@ int rt_gait_sweep(RtSweep *s, RtGaitMap *map, const double *x0, const RtSweepOpt
 		return -1;
 	}
 	double *start = s->brute_x + (size_t)s->count * (size_t)o->keep;
-	int progress = o->progress < 0 ? isatty(STDERR_FILENO) : o->progress;
+	int progress = o->progress >= 0 ? o->progress : isatty(STDERR_FILENO) ? 2 : 1;
 
 	/* the continuation, in order */
 	const double *from = x0;
@@ -690,8 +809,6 @@ int rt_gait_sweep(RtSweep *s, RtGaitMap *map, const double *x0, const RtSweepOpt
 		s->value[k] = o->from + k * o->step;
 		map->set_param(map, s->value[k]);
 		RtGait g;
-		if (progress)
-			fprintf(stderr, "\rsweep: gait %d/%d", k + 1, s->count);
 		if (rt_gait_solve(&g, map, from, &o->newton) == 0) {
 			s->found[k] = 1;
 			memcpy(s->x + k * n, g.x, sizeof *g.x * (size_t)n);
@@ -703,6 +820,7 @@ int rt_gait_sweep(RtSweep *s, RtGaitMap *map, const double *x0, const RtSweepOpt
 			from = s->x + k * n;
 		} else
 			snprintf(s->why[k], sizeof s->why[k], "%.300s", g.error);
+		gait_progress(s, o, progress, k, &g);
 		rt_gait_free(&g);
 		memcpy(start + k * n, from, sizeof *start * (size_t)n);
 	}
@@ -733,7 +851,7 @@ int rt_gait_sweep(RtSweep *s, RtGaitMap *map, const double *x0, const RtSweepOpt
 	for (int t = 0; t < started; t++)
 		pthread_join(th[t], NULL);
 	pthread_mutex_destroy(&j.lock);
-	if (progress)
+	if (progress == 2)
 		fputc('\n', stderr);
 	if (j.failed) {
 		snprintf(s->error, sizeof s->error, "the sweep's brute force: %.480s", j.error);
@@ -810,9 +928,11 @@ void rt_sweep_json(FILE *f, const RtSweep *s, const char *model, const char *eve
 	for (int k = 0; k < s->count; k++) {
 		fputs(k ? ",\n  {\"value\": " : "\n  {\"value\": ", f);
 		json_number(f, s->value[k]);
-		if (s->fell[k])
-			fprintf(f, ", \"fell\": %d", s->fell[k]);
-		else
+		if (s->fell[k]) {
+			fprintf(f, ", \"fell\": %d, \"reason\": ", s->fell[k]);
+			json_string(f, s->brute_why[k]);
+			fprintf(f, ", \"stopped\": %s", s->stopped[k] ? "true" : "false");
+		} else
 			fputs(", \"fell\": null", f);
 		fputs(", \"period\": ", f);
 		json_array(f, s->brute + k * s->keep, s->nbrute[k]);

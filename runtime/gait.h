@@ -10,7 +10,8 @@
  *     line search on |P(x) - x|, the map's Jacobian by fourth-order central differences whose
  *     truncation error is estimated, the eigenvalues of the map restricted to the section
  *     (LAPACK dgeev on V' DP V without its first row and column, V orthonormal with first
- *     column f/|f|), the text and the JSON of the result;
+ *     column f/|f|), the text and the JSON of the result; every search within a budget of map
+ *     evaluations and CPU time (RtGaitOptions), stopped with the reason when it is spent;
  *   - rt_gait_sweep: the gait continued over a parameter, and a brute-force bifurcation
  *     diagram with the parameter's values spread over threads; its CSV tables, its JSON and
  *     its PNG (gnuplot);
@@ -38,7 +39,7 @@ struct RtGaitMap {
 	int n;
 	/* One step from x: px = P(x) (n), out[0] the step's period, out[1], out[2] the origin's
 	 * displacement.  0, or -1 with the reason in m->error (a fall, no event, a failed
-	 * integration). */
+	 * integration), or -2 with m->error when it gave up at cpu_deadline. */
 	int (*step)(RtGaitMap *m, const double *x, double *px, double *out);
 	/* The vector field at x (n).  0, or -1 with m->error. */
 	int (*flow)(RtGaitMap *m, const double *x, double *f);
@@ -51,6 +52,9 @@ struct RtGaitMap {
 	/* The absolute accuracy of P's values (the integrator's tolerances; about 1e-16 |x| for a
 	 * closed form): it sets the difference quotients' step. */
 	double accuracy;
+	/* Set by gait.c before every step: the thread's CPU time (rt_thread_cpu, eom.h) at which
+	 * step gives up (0: no limit; a map that cannot stop early may ignore it). */
+	double cpu_deadline;
 	void *ctx;
 	char error[512];
 };
@@ -59,6 +63,11 @@ typedef struct {
 	double tol;             /* the state's convergence: the last Newton step, max norm (1e-10) */
 	int max_iter;           /* Newton iterations (50) */
 	int max_halvings;       /* line-search halvings per iteration (12) */
+	/* The search's budget: map evaluations (100000) and the thread's CPU time in seconds
+	 * (60), each evaluation at most a tenth of that (0: no limit).  Spent, the search stops
+	 * with the reason. */
+	long max_evals;
+	double cpu_time;
 } RtGaitOptions;
 
 void rt_gait_defaults(RtGaitOptions *o);
@@ -71,6 +80,7 @@ typedef struct {
 	double *wr, *wi;        /* the section's eigenvalues, by decreasing modulus */
 	int stable;             /* every |eigenvalue| < 1 */
 	int iterations, map_evals;
+	double cpu;             /* the search's CPU time, s (the thread's) */
 	double residual;        /* |P(x) - x|, max norm, at the fixed point */
 	double last_step;       /* the last Newton step, max norm */
 	double jac_error;       /* the difference quotients' estimated error, largest entry */
@@ -82,7 +92,8 @@ typedef struct {
 
 /* The fixed point of map from x0, its eigenvalues and stability.  0, or -1 with g->error
  * (the map failing at the start or during the search, no decrease along the Newton direction,
- * a singular DP - I, iterations exhausted).  rt_gait_free either way. */
+ * a singular DP - I, iterations exhausted, the budget of o spent: "the search stopped ...").
+ * o NULL: rt_gait_defaults.  rt_gait_free either way. */
 int rt_gait_solve(RtGait *g, RtGaitMap *map, const double *x0, const RtGaitOptions *o);
 void rt_gait_free(RtGait *g);
 
@@ -109,10 +120,16 @@ void rt_gait_json(FILE *f, const RtGait *g, const char *model, const char *event
 
 typedef struct {
 	double from, to, step;  /* the values from, from + step, ... up to to (inclusive) */
+	const char *name;       /* the parameter's, for the progress lines ("the parameter") */
 	int steps, keep;        /* the brute force: steps from the gait, the last keep recorded */
 	double kick;            /* the brute force starts from the gait moved by kick (1e-3) in x */
 	int threads;            /* 0: every core online */
-	int progress;           /* 1: progress on stderr, 0: none, -1: when stderr is a terminal */
+	/* Progress on stderr: 0 none; 1 a line for every value's gait and every value's brute
+	 * force when each is done; 2 a counter redrawn in place (a terminal); -1: 2 when stderr
+	 * is a terminal, else 1 */
+	int progress;
+	/* each value's search within newton's budget, each value's brute force within its CPU
+	 * time */
 	RtGaitOptions newton;
 } RtSweepOptions;
 
@@ -129,9 +146,10 @@ typedef struct {
 	char (*why)[320];
 	/* the brute force: nbrute[k] recorded step periods brute[k*keep ...], and the first state
 	 * coordinate after each of them brute_x[k*keep ...]; fell[k]: the step that failed (0:
-	 * none) */
-	int *nbrute, *fell;
+	 * none), brute_why[k] why, stopped[k] 1 when the budget stopped it (not a fall) */
+	int *nbrute, *fell, *stopped;
 	double *brute, *brute_x;
+	char (*brute_why)[320];
 	void *mem;
 	char error[512];
 } RtSweep;
@@ -151,7 +169,8 @@ void rt_sweep_table_csv(FILE *f, const RtSweep *s, const char *param, const char
 /* The whole sweep as one JSON object: {"model", "event", "parameter", "points": [{"value",
  * "found": true, "q", "qd", "period", "step_length", "eigenvalues", "stable"} or {"value",
  * "found": false, "reason"}, ...], "diagram": {"steps", "recorded", "values": [{"value",
- * "fell": STEP or null, "period": [...], "x0": [...]}, ...]}}; the gait's fields named as
+ * "fell": STEP or null, ["reason", "stopped",] "period": [...], "x0": [...]}, ...]}} (reason
+ * and stopped where it fell: why, and whether the budget stopped it); the gait's fields named as
  * rt_gait_json's, numbers with %.17g, null for a number that is not finite (never NaN). */
 void rt_sweep_json(FILE *f, const RtSweep *s, const char *model, const char *event,
                    const char *param);

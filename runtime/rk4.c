@@ -7,7 +7,8 @@
  *   RT_RK4_MAX_STEPS is refused before the interval that would pass it, with the limit named.
  *   rt_rk4_root_ops: walk.c's root functions checked at the end of every step, a crossing
  *   located on the RK4 solution itself (a step of theta h from the step's start, theta found
- *   by regula falsi, Illinois) to 1e-13 s; the next interval starts at the root.
+ *   by regula falsi, Illinois) to 1e-13 s; the next interval starts at the root.  A run past
+ *   opt.cpu_deadline (looked at every 256 steps) stops with an error.
  * Nothing here depends on SUNDIALS.
  */
 #include "eom.h"
@@ -16,6 +17,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+/* The CPU time limit (opt.cpu_deadline) is looked at every this many steps. */
+#define RK4_CPU_EVERY 256
 
 typedef struct {
 	double *k1, *k2, *k3, *k4, *y;    /* the stages, n each, in one block */
@@ -118,6 +122,8 @@ static int rk4_advance(RtSim *sim, double tout)
 		sim->stats.steps++;
 		sim->stats.last_step = h;
 		sim->t = s + 1 == steps ? tout : t + h;
+		if (s % RK4_CPU_EVERY == RK4_CPU_EVERY - 1 && rt_cpu_spent(sim, sim->t))
+			return -1;
 	}
 	return 0;
 }
@@ -226,6 +232,10 @@ static int rk4_roots_advance(RtSim *sim, double tout, int *which)
 		}
 		sim->stats.steps++;
 		sim->stats.last_step = h;
+		if (s % RK4_CPU_EVERY == RK4_CPU_EVERY - 1 && rt_cpu_spent(sim, sim->t)) {
+			r->have_g0 = 0;
+			return -1;
+		}
 		int nc = 0;
 		for (int i = 0; i < m; i++)
 			if (crosses(roots->direction[i], r->g0[i], r->g1[i])) {

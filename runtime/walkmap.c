@@ -11,8 +11,10 @@
  *   CVODE memory made and freed in the call), so a clone only copies p and u: the sweep's
  *   threads share nothing.  rt_gait_command: the gait, or the sweep, in words and files (the
  *   JSON of either, the sweep's CSV tables and PNG).
- * Breaks: nothing.  A step longer than RtWalkMap.t_max, or any error of the integration (a
- *   fall), is the map failing with the simulation's message.
+ * Breaks: nothing.  A step longer than RtWalkMap.t_max (30 s, or the options' step_time:
+ *   --step-time), or any error of the integration (a fall), is the map failing with the
+ *   simulation's message; an integration stopped at the map's cpu_deadline (passed to the
+ *   integrator as RtOptions.cpu_deadline) is the map giving up (-2).
  */
 #include "gait.h"
 
@@ -30,7 +32,9 @@ static int walk_step(RtGaitMap *map, const double *x, double *px, double *out)
 	const RtModel *m = w->model;
 	int nq = m->nq, rc = -1, others = 0;
 	RtSim sim;
-	if (rt_sim_init(&sim, m, w->method, w->p, w->u, x, x + nq, &w->opt)) {
+	RtOptions o = w->opt;
+	o.cpu_deadline = map->cpu_deadline;
+	if (rt_sim_init(&sim, m, w->method, w->p, w->u, x, x + nq, &o)) {
 		snprintf(map->error, sizeof map->error, "%.500s", sim.error);
 		rt_sim_free(&sim);
 		return -1;
@@ -42,11 +46,17 @@ static int walk_step(RtGaitMap *map, const double *x, double *px, double *out)
 		int r = rt_sim_advance_events(&sim, w->t_max, &hit);
 		if (r < 0) {
 			snprintf(map->error, sizeof map->error, "%.500s", sim.error);
+			if (o.cpu_deadline > 0 && rt_thread_cpu() >= o.cpu_deadline) {
+				rc = -2;    /* stopped, not fallen */
+				snprintf(map->error, sizeof map->error, "its integration stopped %.6g s into "
+				         "the step", sim.t);
+			}
 			break;
 		}
 		if (r == 0) {
 			snprintf(map->error, sizeof map->error,
-			         "no %.100s event within %g s of the step's start", ev, w->t_max);
+			         "no %.100s event within %g s of the step's start (the step time "
+			         "limit, --step-time)", ev, w->t_max);
 			break;
 		}
 		if (hit.event == w->event) {
@@ -142,7 +152,9 @@ int rt_walkmap_init(RtGaitMap *map, RtWalkMap *proto, const RtModel *m, int meth
 	w->method = method;
 	w->event = event;
 	w->opt = *opt;
-	w->t_max = proto && proto->t_max > 0 ? proto->t_max : WALK_T_MAX;
+	w->t_max = proto && proto->t_max > 0 ? proto->t_max
+	           : opt->step_time > 0        ? opt->step_time
+	                                       : WALK_T_MAX;
 	w->opt.step_time = w->t_max;     /* walk.c's limit per step is the map's */
 	w->sweep_param = proto ? proto->sweep_param : -1;
 	map->n = 2 * m->nq;
@@ -220,7 +232,7 @@ static const char *const method_names[RT_NMETHODS] = {"lagrange", "tmt"};
  * nearest of the other's).  0, or 1 when the other finds none. */
 static int compare_methods(FILE *out, const RtGait *g, const RtModel *m, int method, int other,
                            int ev, const double *p, const double *u, const RtOptions *o,
-                           const double *x0)
+                           const double *x0, const RtGaitOptions *go)
 {
 	RtGaitMap map;
 	RtGait h;
@@ -228,7 +240,7 @@ static int compare_methods(FILE *out, const RtGait *g, const RtModel *m, int met
 	if (rt_walkmap_init(&map, NULL, m, other, ev, p, u, o))
 		return gait_error("--gait (%s): %s", method_names[other], map.error);
 	int rc = 0;
-	if (rt_gait_solve(&h, &map, x0, NULL)) {
+	if (rt_gait_solve(&h, &map, x0, go)) {
 		rc = gait_error("--gait (%s): %s", method_names[other], h.error);
 	} else if (out) {
 		double dx = 0, de = 0;
@@ -286,9 +298,14 @@ int rt_gait_command(FILE *out, const RtModel *m, int method, const double *p, co
 	memcpy(x0, q0, sizeof *x0 * (size_t)nq);
 	memcpy(x0 + nq, qd0, sizeof *x0 * (size_t)nq);
 
+	RtSweepOptions so;
+	rt_sweep_defaults(&so);
+	if (c->so)
+		so = *c->so;
+	so.name = c->sweep_param >= 0 ? m->p_names[c->sweep_param] : NULL;
 	if (c->sweep_param < 0) {
 		RtGait g;
-		if (rt_gait_solve(&g, &map, x0, NULL)) {
+		if (rt_gait_solve(&g, &map, x0, &so.newton)) {
 			rc = gait_error("--gait: %s%s", g.error, "");
 		} else {
 			int rk4 = o.integrator == RT_RK4;
@@ -303,16 +320,14 @@ int rt_gait_command(FILE *out, const RtModel *m, int method, const double *p, co
 			if (c->json)
 				rt_gait_json(c->json, &g, m->name, evs[ev].name);
 			if (c->other >= 0 && c->other != method)
-				rc = compare_methods(out, &g, m, method, c->other, ev, p, u, &o, x0);
+				rc = compare_methods(out, &g, m, method, c->other, ev, p, u, &o, x0,
+				                     &so.newton);
 		}
 		rt_gait_free(&g);
 	} else {
-		RtSweepOptions def;
-		rt_sweep_defaults(&def);
-		const RtSweepOptions *so = c->so ? c->so : &def;
-		const char *pn = m->p_names[c->sweep_param];
+		const char *pn = so.name;
 		RtSweep s;
-		if (rt_gait_sweep(&s, &map, x0, so)) {
+		if (rt_gait_sweep(&s, &map, x0, &so)) {
 			rc = gait_error("--sweep: %s%s", s.error, "");
 		} else {
 			if (out)
@@ -359,6 +374,10 @@ int rt_gait_command(FILE *out, const RtModel *m, int method, const double *p, co
 			free(pk);
 			if (rk4 && out)
 				rk4_report(out, 1, o.step, worst);
+			for (int k = 0; k < s.count && out; k++)
+				if (s.stopped[k])
+					fprintf(out, "brute force at %s = %.8g stopped at step %d: %s\n", pn,
+					        s.value[k], s.fell[k], s.brute_why[k]);
 			if (!found)
 				rc = gait_error("--sweep: the gait was found at none of the values of %s%s",
 				                pn, "");

@@ -1,0 +1,5 @@
+# --step-time bounds the step of --gait's and --sweep's map: the biped's gait at gamma = 0.08 takes 0.944 s a step, so under --step-time 0.5 every step is a fall ("no event within 0.5 s"), --gait fails saying so, and a sweep reports its value lost with that reason; under --step-time 2 the gait is found.
+# run: $EOMSIM biped --gait --step-time 2 --set gamma=0.08 --q0 -0.3408,-0.3408 --qd0 1.1436,-0.4890
+# stdout: period       0.944
+# then: $EOMSIM biped --gait --step-time 0.5 --set gamma=0.08 --q0 -0.3408,-0.3408 --qd0 1.1436,-0.4890 2>$W/e1; test $? = 1 && grep -q '^eomsim: error: --gait: no fixed point: the map fails at the start: no heelstrike event within 0.5 s of the step'"'"'s start (the step time limit, --step-time)' $W/e1
+# then: $EOMSIM biped --sweep gamma=0.08:0.08:0.01 --step-time 0.5 --q0 -0.3408,-0.3408 --qd0 1.1436,-0.4890 >$W/o2 2>$W/e2; test $? = 1 && grep -q '^ *0.08  lost: no fixed point: the map fails at the start: no heelstrike event within 0.5 s of the step'"'"'s start (the step time limit, --step-time)' $W/o2
