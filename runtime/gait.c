@@ -677,13 +677,12 @@ static void brute_progress(const SweepJob *j, int k)
 	fflush(stderr);
 }
 
-/* The progress line of value k's gait, found as g or not (g->error). */
+/* The progress line of value k's gait, found as g or not (g->error); on a terminal the
+ * counter is drawn before the search instead. */
 static void gait_progress(const RtSweep *s, const RtSweepOptions *o, int progress, int k,
                           const RtGait *g)
 {
-	if (progress == 2)
-		fprintf(stderr, "\rsweep: gait %d/%d", k + 1, s->count);
-	else if (progress == 1 && s->found[k])
+	if (progress == 1 && s->found[k])
 		fprintf(stderr, "sweep: gait at %s = %.10g (%d/%d): found, %s, %d map evaluations, "
 		        "%.3g s\n", param_name(o), s->value[k], k + 1, s->count,
 		        s->stable[k] ? "stable" : "unstable", g->map_evals, g->cpu);
@@ -809,6 +808,8 @@ int rt_gait_sweep(RtSweep *s, RtGaitMap *map, const double *x0, const RtSweepOpt
 		s->value[k] = o->from + k * o->step;
 		map->set_param(map, s->value[k]);
 		RtGait g;
+		if (progress == 2)
+			fprintf(stderr, "\rsweep: gait %d/%d", k + 1, s->count);
 		if (rt_gait_solve(&g, map, from, &o->newton) == 0) {
 			s->found[k] = 1;
 			memcpy(s->x + k * n, g.x, sizeof *g.x * (size_t)n);
