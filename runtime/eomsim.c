@@ -15,7 +15,8 @@
  *   controllability and LQR gain on stdout, --json FILE through the output set.  With --gait
  *   or --sweep, no simulation either: walkmap.c's command, the gait or the sweep in words, and
  *   through the output set its JSON (--json), the sweep's tables (--csv) and diagram (--plot),
- *   all or none.  Bad options
+ *   all or none; every search within --gait-budget and --gait-evals, its map's step within
+ *   --step-time.  Bad options
  *   exit with status 2, failures with 1, every error on one line
  *   "eomsim: error: ...".
  * Breaks: while its files are written, SIGINT, SIGTERM and SIGHUP remove the temporaries
