@@ -10,11 +10,12 @@
  *   R = M qdd - F (qdd taken from CVODE's f(t, y)), through CVodeSetJacFn, unless the method
  *   has none or opt.jac_fd asks for CVODE's difference quotients.  rt_cvode_root_ops: walk.c's
  *   root functions and directions through CVodeRootInit; a root that does not stop is
- *   integrated past; a restart is CVodeReInit, with the counts before it carried over so that
- *   the statistics cover the whole run.  opt.cpu_deadline is looked at every 64 right-hand
- *   sides and at every root passed (a right-hand side past it fails the integration).  The
- *   setup, counters and messages shared with
- *   constrained.c's projected CVODE: cvode_core.c.  Built with RT_NO_CVODE, a stand-in whose
+ *   integrated past (passed again within one step, it is held at its side while its value is
+ *   rounding: cvode_roots_advance); a restart is CVodeReInit, with the counts before it
+ *   carried over so that the statistics cover the whole run.  opt.cpu_deadline is looked at
+ *   every 64 right-hand sides and at every root passed (a right-hand side past it fails the
+ *   integration).  The setup, counters and messages shared with constrained.c's projected
+ *   CVODE: cvode_core.c.  Built with RT_NO_CVODE, a stand-in whose
  *   init says CVODE is not in this build.
  */
 #include "eom.h"

@@ -201,7 +201,8 @@ void rt_walkmap_free(RtGaitMap *map);
 
 /* What eomsim --gait [--event NAME] [--sweep NAME=FROM:TO:STEP] [--json FILE] does, with
  * everything parsed by the caller.  The event by name (NULL: the first); the sweep over
- * parameter sweep_param (-1: no sweep) with sweep options so (NULL: defaults).  The gait from
+ * parameter sweep_param (-1: no sweep) with sweep options so (NULL: defaults; their newton
+ * options, the budget among them, are --gait's too).  The gait from
  * (q0, qd0) in words on out; json (NULL: none) gets the JSON of the gait or of the whole
  * sweep; a sweep writes its continued gait's table into table, its diagram's points into
  * brute and its PNG into png (each NULL: none; the caller has checked gnuplot).  A gait (not
