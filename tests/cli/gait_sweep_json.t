@@ -1,4 +1,4 @@
-# eomsim rimless --sweep gamma=0.06:0.1:0.01 --json: one JSON object whose points at 0.07 ... 0.1 hold the rimless wheel's closed-form gait (theta, theta_dot, step length, eigenvalue 1/2, period) and at 0.06, where no gait exists, "found": false, a reason and no numbers; the diagram's 32 recorded periods at each found value are the gait's, and the wheel falls at 0.06
+# eomsim rimless --sweep gamma=0.06:0.1:0.01 --json: one JSON object whose points at 0.07 ... 0.1 hold the rimless wheel's closed-form gait (theta, theta_dot, step length, eigenvalue 1/2, period) and at 0.06, where no gait exists, "found": false, a reason and no numbers; the diagram's 32 recorded periods at each found value are the gait's, and the wheel falls at 0.06, the diagram saying why (its reason, not stopped by the budget)
 # The closed forms, as in gait_rimless.t (a point-mass hub on massless spokes, a = alpha0 =
 # pi/8, l = 1, g = 9.81): just after an impact theta = -a and theta_dot = w* = cot(2a) sqrt(K),
 # K = 4 (g/l) sin(a) sin(gamma); the return map's eigenvalue is cos(2a)^2 = 1/2 and the step
