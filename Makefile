@@ -40,7 +40,7 @@ NAMES     = $(MODELS:models/%.model=%)
 GEN_C     = $(foreach n,$(NAMES),generated/$(n)_lagrange.c generated/$(n)_tmt.c generated/$(n)_model.c)
 GEN_OUT   = $(GEN_C) generated/eom_models.c
 
-RT_SRC    = runtime/dense.c runtime/rhs.c runtime/rk4.c runtime/cvode_core.c runtime/cvode.c runtime/constrained.c runtime/sim.c \
+RT_SRC    = runtime/dense.c runtime/rhs.c runtime/rk4.c runtime/cvode_core.c runtime/cvode.c runtime/constrained.c runtime/cvode_proj.c runtime/sim.c \
             runtime/linear.c runtime/walk.c runtime/gait.c runtime/walkmap.c
 RT_HDR    = runtime/eom.h
 RT_OBJ    = $(RT_SRC:runtime/%.c=$(B)/rt/%.o) $(GEN_OUT:generated/%.c=$(B)/rt/gen/%.o)

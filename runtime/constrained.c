@@ -4,21 +4,20 @@
  * The index-1 form: at every evaluation M qdd - Phi_q' lambda = F and Phi_q qdd = gamma
  * (gamma = -(d Phi_q/dt) qd, generated) are solved through the Schur complement
  * S = Phi_q M^-1 Phi_q', so that the state stays x = (q, qd) as for every other model.  It drifts
- * off phi = 0 and Phi_q qd = 0 like any integration of an index-1 form; CVODE's projection
- * interface (CVodeSetProjFn, BDF only) puts every accepted step back on both, and the output
- * between steps too, with the projection that makes the initial state consistent:
- * minimum-norm Gauss-Newton steps dq = -Phi_q' (Phi_q Phi_q')^-1 phi until the correction is
- * rounding, then qd -= M^-1 Phi_q' (Phi_q M^-1 Phi_q')^-1 Phi_q qd, so that both hold to
- * rounding whatever the integrator's tolerance.  RK4 is projected the same way after every
- * advance (sim.c).
+ * off phi = 0 and Phi_q qd = 0 like any integration of an index-1 form; the projection puts a
+ * state back on both, the same that makes the initial state consistent: minimum-norm
+ * Gauss-Newton steps dq = -Phi_q' (Phi_q Phi_q')^-1 phi until the correction is rounding, then
+ * qd -= M^-1 Phi_q' (Phi_q M^-1 Phi_q')^-1 Phi_q qd, so that both hold to rounding whatever the
+ * integrator's tolerance.  The projected CVODE (cvode_proj.c) applies it after every step; an
+ * integrator that does not project (RK4) is projected after every advance (sim.c).
  *
- * Requires: eom.h, dense.c (rt_cholesky, rt_describe_state); a model with nconstraints > 0 and
- *   its generated constraint functions; libsundials_cvode unless RT_NO_CVODE, with the setup,
- *   counters and messages of cvode_core.c.
+ * Requires: eom.h, rhs.c (rt_inputs_at: the inputs and the time the forces get), dense.c
+ *   (rt_cholesky, rt_describe_state); a model with nconstraints > 0 and its generated
+ *   constraint functions.
  * Produces: rt_constrained_init (buffers, the initial projection and its warning),
- *   rt_constrained_rhs, rt_constrained_project, rt_constrained_lambda, rt_constrained_residuals
- *   (phi and Phi_q qd at the state), rt_constrained_free and the integrator rt_cvode_proj_ops,
- *   whose outputs are projected as its steps are.
+ *   rt_constrained_rhs (sim.c makes it sim->rhs), rt_constrained_project,
+ *   rt_constrained_lambda, rt_constrained_residuals (phi and Phi_q qd at the state),
+ *   rt_constrained_free.
  * Breaks: a set of constraints whose Phi_q has no full row rank at a state is an error naming
  *   the constraints and the state (in sim->error), never a NaN.
  */
@@ -352,131 +351,3 @@ int rt_constrained_lambda(RtSim *sim)
 		rt_describe_state(sim, sim->t, sim->x, "the constraint forces are not finite");
 	return r ? -1 : 0;
 }
-
-/* ---- CVODE (BDF) with the projection onto phi = 0, Phi_q qd = 0 after every step ---- */
-
-#ifdef RT_NO_CVODE
-
-static int none_init(RtSim *sim)
-{
-	snprintf(sim->error, sizeof sim->error,
-	         "this build has no CVODE (SUNDIALS); use --integrator rk4");
-	return -1;
-}
-
-static int none_advance(RtSim *sim, double tout)
-{
-	(void)tout;
-	return none_init(sim);
-}
-
-static void none_stats(RtSim *sim)
-{
-	(void)sim;
-}
-
-static void none_free(RtSim *sim)
-{
-	sim->integ = NULL;
-}
-
-const RtIntegratorOps rt_cvode_proj_ops = {"CVODE", none_init, none_advance, none_stats,
-                                           none_free};
-
-#else
-
-#include "cvode_core.h"
-
-#include <cvode/cvode_proj.h>
-
-typedef struct {
-	RtCvodeCore core;
-	double *xp;     /* the projected state */
-} Proj;
-
-static int proj_rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
-{
-	return rt_constrained_rhs(user, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-}
-
-/* corr = P(ycur) - ycur.  The error estimate is left as CVODE has it (CVodeSetProjErrEst off,
- * in proj_init): projected onto the tangent space it would hide the part of the step's error
- * that the projection takes out, and let the steps grow until that part, though on the
- * constraints, shows in the energy (the four-bar's drifted 7 times as far). */
-static int proj_fn(sunrealtype t, N_Vector ycur, N_Vector corr, sunrealtype eps, N_Vector err,
-                   void *user)
-{
-	(void)eps;
-	(void)err;
-	RtSim *sim = user;
-	Proj *p = sim->integ;
-	int n = sim->n;
-	const double *y = N_VGetArrayPointer(ycur);
-	double *cr = N_VGetArrayPointer(corr);
-	memcpy(p->xp, y, sizeof(double) * (size_t)n);
-	double save = sim->t;
-	sim->t = t;
-	int r = rt_constrained_project(sim, p->xp, NULL, NULL);
-	sim->t = save;
-	if (r)
-		return 1;   /* recoverable: CVODE retries a smaller step */
-	for (int i = 0; i < n; i++)
-		cr[i] = p->xp[i] - y[i];
-	for (sunindextype i = n; i < N_VGetLength(corr); i++)
-		cr[i] = 0;      /* W (cvode_core.h): not projected */
-	return 0;
-}
-
-static int proj_init(RtSim *sim)
-{
-	Proj *p = calloc(1, sizeof *p);
-	if (!p)
-		return rt_cvode_oom(sim, "calloc");
-	sim->integ = p;
-	int flag;
-	if (!(p->xp = calloc((size_t)sim->n, sizeof *p->xp)))
-		return rt_cvode_oom(sim, "calloc");
-	if (rt_cvode_core_init(sim, &p->core, CV_BDF, proj_rhs))    /* projection is BDF's only */
-		return -1;
-	if ((flag = CVodeSetProjFn(p->core.mem, proj_fn)) != CV_SUCCESS)
-		return rt_cvode_failed(sim, "CVodeSetProjFn", flag);
-	if ((flag = CVodeSetProjErrEst(p->core.mem, SUNFALSE)) != CV_SUCCESS)
-		return rt_cvode_failed(sim, "CVodeSetProjErrEst", flag);
-	return 0;
-}
-
-static void proj_stats(RtSim *sim)
-{
-	Proj *p = sim->integ;
-	if (p)
-		rt_cvode_core_stats(&p->core, &sim->stats);
-}
-
-static int proj_advance(RtSim *sim, double tout)
-{
-	Proj *p = sim->integ;
-	if (tout <= sim->t)
-		return 0;
-	sim->error[0] = 0;
-	if (rt_cvode_core_advance(sim, &p->core, tout) < 0)
-		return -1;
-	/* CVODE's output at tout is its interpolant between two projected steps, off the
-	 * constraints by its tolerance: projected too (its own history is left as it is) */
-	return rt_constrained_project(sim, sim->x, NULL, NULL);
-}
-
-static void proj_free(RtSim *sim)
-{
-	Proj *p = sim->integ;
-	if (!p)
-		return;
-	rt_cvode_core_free(&p->core);
-	free(p->xp);
-	free(p);
-	sim->integ = NULL;
-}
-
-const RtIntegratorOps rt_cvode_proj_ops = {"CVODE", proj_init, proj_advance, proj_stats,
-                                           proj_free};
-
-#endif

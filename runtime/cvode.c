@@ -4,7 +4,9 @@
  * freeing in reverse order of creation, a right-hand side that returns 1 on a non-finite value
  * so that CVODE retries a smaller step.
  *
- * Requires: eom.h, rhs.c (rt_rhs), cvode_core.c; libsundials_cvode, unless RT_NO_CVODE.
+ * Requires: eom.h, cvode_core.c; a simulation whose sim->rhs sim.c has chosen (the
+ *   integrator evaluates it); libsundials_cvode.  Built with RT_NO_CVODE it is empty:
+ *   cvode_core.c holds the stand-in.
  * Produces: rt_cvode_ops.  The Jacobian of the first-order system,
  *   J = [[0, I], [-M^-1 R_q, -M^-1 R_qd]] from the model's generated Jacobians of
  *   R = M qdd - F (qdd taken from CVODE's f(t, y)), through CVodeSetJacFn, unless the method
@@ -12,63 +14,20 @@
  *   root functions and directions through CVodeRootInit; a root that does not stop is
  *   integrated past; a restart is CVodeReInit, with the counts before it carried over so that
  *   the statistics cover the whole run.  The setup, counters and messages shared with
- *   constrained.c's projected CVODE: cvode_core.c.  Built with RT_NO_CVODE, a stand-in whose
- *   init says CVODE is not in this build.
+ *   the projected CVODE (cvode_proj.c): cvode_core.c.
  */
+#ifndef RT_NO_CVODE
+
 #include "eom.h"
+#include "cvode_core.h"
 
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#ifdef RT_NO_CVODE
-
-static int none_init(RtSim *sim)
-{
-	snprintf(sim->error, sizeof sim->error,
-	         "this build has no CVODE (SUNDIALS); use --integrator rk4");
-	return -1;
-}
-
-static int none_advance(RtSim *sim, double tout)
-{
-	(void)tout;
-	return none_init(sim);
-}
-
-static void none_stats(RtSim *sim)
-{
-	(void)sim;
-}
-
-static void none_free(RtSim *sim)
-{
-	sim->integ = NULL;
-}
-
-const RtIntegratorOps rt_cvode_ops = {"CVODE", none_init, none_advance, none_stats, none_free};
-
-static int none_roots_init(RtSim *sim, const RtRoots *roots)
-{
-	(void)roots;
-	return none_init(sim);
-}
-
-static int none_roots_advance(RtSim *sim, double tout, int *which)
-{
-	(void)which;
-	return none_advance(sim, tout);
-}
-
-const RtRootOps rt_cvode_root_ops = {none_roots_init, none_roots_advance, none_init};
-
-#else
-
-#include "cvode_core.h"
-
 typedef struct {
-	RtCvodeCore core;       /* first: the projected integrator of constrained.c has one too */
+	RtCvodeCore core;       /* first: the projected integrator of cvode_proj.c has one too */
 	double *jwork;          /* the analytic Jacobian's M, Rq, Rqd (nq*nq each) */
 	/* root finding: walk.c's functions, CVodeGetRootInfo's answer, and the counts of the
 	 * integrations before the latest CVodeReInit (which sets CVODE's own to zero) */
@@ -80,7 +39,8 @@ typedef struct {
 
 static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *user)
 {
-	return rt_rhs(user, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
+	RtSim *sim = user;
+	return sim->rhs(sim, t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
 }
 
 /* J = d(qd, qdd)/d(q, qd) with M qdd = F: dqdd/dq = -M^-1 R_q, dqdd/dqd = -M^-1 R_qd, R_q at the
@@ -276,8 +236,13 @@ static void cvode_free(RtSim *sim)
 	sim->integ = NULL;
 }
 
-const RtIntegratorOps rt_cvode_ops = {"CVODE", cvode_init, cvode_advance, cvode_stats,
-                                      cvode_free};
+const RtIntegratorOps rt_cvode_ops = {
+	.name = "CVODE",
+	.init = cvode_init,
+	.advance = cvode_advance,
+	.stats = cvode_stats,
+	.free = cvode_free,
+};
 const RtRootOps rt_cvode_root_ops = {cvode_roots_init, cvode_roots_advance, cvode_restart};
 
 #endif

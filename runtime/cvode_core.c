@@ -1,14 +1,15 @@
 /*
- * cvode_core.c: what the two CVODE integrators share (cvode.c's, and constrained.c's projected
+ * cvode_core.c: what the two CVODE integrators share (cvode.c's, and cvode_proj.c's projected
  * one): the setup after the SUNDIALS examples, the counters, an advance and a restart, and the
- * messages of a failed call.
+ * messages of a failed call; in a build without CVODE, the one stand-in of both.
  *
  * Requires: cvode_core.h, eom.h, dense.c (rt_describe_state), rhs.c (rt_power: W's rate);
- *   libsundials_cvode, unless
- *   RT_NO_CVODE.
+ *   libsundials_cvode, unless RT_NO_CVODE.
  * Produces: rt_have_cvode; with CVODE, the functions of cvode_core.h.  CVODE's errors and
  *   warnings go to its error handler here, which keeps the latest for the message of the call
- *   that fails (cleared before every CVode and CVodeReInit), never to stderr.
+ *   that fails (cleared before every CVode and CVodeReInit), never to stderr.  With
+ *   RT_NO_CVODE (cvode.c and cvode_proj.c then empty): rt_cvode_ops, rt_cvode_proj_ops and
+ *   rt_cvode_root_ops, whose init and advance fail with "this build has no CVODE".
  * Breaks: nothing.
  */
 #include "eom.h"
@@ -23,6 +24,58 @@ int rt_have_cvode(void)
 {
 	return 0;
 }
+
+static int none_init(RtSim *sim)
+{
+	snprintf(sim->error, sizeof sim->error,
+	         "this build has no CVODE (SUNDIALS); use --integrator rk4");
+	return -1;
+}
+
+static int none_advance(RtSim *sim, double tout)
+{
+	(void)tout;
+	return none_init(sim);
+}
+
+static void none_stats(RtSim *sim)
+{
+	(void)sim;
+}
+
+static void none_free(RtSim *sim)
+{
+	sim->integ = NULL;
+}
+
+static int none_roots_init(RtSim *sim, const RtRoots *roots)
+{
+	(void)roots;
+	return none_init(sim);
+}
+
+static int none_roots_advance(RtSim *sim, double tout, int *which)
+{
+	(void)which;
+	return none_advance(sim, tout);
+}
+
+const RtIntegratorOps rt_cvode_ops = {
+	.name = "CVODE",
+	.init = none_init,
+	.advance = none_advance,
+	.stats = none_stats,
+	.free = none_free,
+};
+const RtIntegratorOps rt_cvode_proj_ops = {
+	.name = "CVODE",
+	.init = none_init,
+	.advance = none_advance,
+	.stats = none_stats,
+	.free = none_free,
+	.projects = 1,
+};
+const RtRootOps rt_cvode_root_ops = {none_roots_init, none_roots_advance, none_init};
 
 #else
 

@@ -1,5 +1,5 @@
 /*
- * cvode_core.h: what the two CVODE integrators share, cvode.c's and constrained.c's projected
+ * cvode_core.h: what the two CVODE integrators share, cvode.c's and cvode_proj.c's projected
  * one (private to them; SUNDIALS 6 types, so never included where CVODE is not built).
  *
  * Requires: eom.h, the SUNDIALS headers below; cvode_core.c defines the functions.

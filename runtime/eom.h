@@ -4,22 +4,31 @@
  * Requires: C99; nothing else (SUNDIALS stays inside cvode.c).
  * Produces: the model descriptor (sizes, names, defaults, the generated functions of both
  *   methods and of the energy; generated/eom_models.c lists every model of models/), the
- *   right-hand side and its linear algebra (rhs.c), the integrator interface RtIntegratorOps
- *   with its two peers (rk4.c, cvode.c), the simulation driver (sim.c), and the linearization
+ *   right-hand sides and their linear algebra (rhs.c, constrained.c, dense.c), the integrator
+ *   interface RtIntegratorOps with its three peers (rk4.c, cvode.c, cvode_proj.c), the
+ *   simulation driver (sim.c), and the linearization
  *   with LAPACK (linear.c: A, B, eigenvalues, controllability, LQR; beside sim.c, on rhs.c),
  *   and the walking of models with events (walk.c: on sim.c and the integrators' root finding,
  *   RtRootOps in rk4.c and cvode.c).  What a program using the library calls (the models,
  *   RtOptions and rt_options_default, rt_sim_init and friends, the linearization) says above
  *   its declaration which arguments may be NULL, who owns what, and where errors go.
  *
- * The layers, each calling only those below it:
+ * The layers, each calling only those below it (a call through a pointer of RtSim, set by the
+ * layer that owns it, is no call upward):
  *   walk.c             models with events: rt_sim_advance_events, resets, the origin, falls
- *                      (its state set up and freed by sim.c's init and free)
- *   sim.c              models by name; init/advance/free of a simulation through an RtIntegratorOps
- *   rk4.c, cvode.c     the integrators, peers: each a const RtIntegratorOps
- *   constrained.c      models with constraints: the index-1 solve, the projection, and CVODE
- *                      projected onto phi = 0, Phi_q qd = 0 (a third peer)
- *   rhs.c              xdot = (qd, M^-1 F) by Cholesky; the state described for errors
+ *                      (its state set up and freed by sim.c's init and free; the integrators'
+ *                      root finding, RtRootOps, of rk4.c and cvode.c)
+ *   sim.c              models by name; init/advance/free of a simulation through an
+ *                      RtIntegratorOps; the right-hand side chosen once (sim->rhs), rt_rhs
+ *   rk4.c, cvode.c,    the integrators, peers: each a const RtIntegratorOps that evaluates
+ *   cvode_proj.c       sim->rhs; cvode_proj.c, CVODE projected onto phi = 0, Phi_q qd = 0,
+ *                      also calls constrained.c's projection (RtIntegratorOps.projects)
+ *   cvode_core.c       what the two CVODE integrators share; the one stand-in of a build
+ *                      without CVODE
+ *   constrained.c      models with constraints: the index-1 right-hand side, the projection
+ *   rhs.c              the inputs with the time (sim->ut), xdot = (qd, M^-1 F) by Cholesky of a
+ *                      model without constraints, the power
+ *   dense.c            Cholesky; the state described for errors
  * A simulation integrates x = (q, qd) of one method, solving M(q) qdd = F(q, qd, u) at every
  * evaluation.
  */
@@ -198,8 +207,8 @@ typedef struct {
 
 typedef struct RtSim RtSim;
 
-/* An integrator: what sim.c knows of it.  A new one (projection, IDA, root finding) is a file
- * with one of these and a line in rt_integrators[]. */
+/* An integrator: what sim.c knows of it.  A new one (IDA, root finding) is a file with one of
+ * these and a line in rt_integrators[] (and in rt_constrained_integrators[], sim.c). */
 typedef struct {
 	const char *name;       /* "CVODE", "RK4" */
 	/* Start at sim->t from sim->x (already checked finite, its right-hand side evaluated);
@@ -212,6 +221,9 @@ typedef struct {
 	void (*stats)(RtSim *sim);
 	/* Release sim->integ (may be half built by a failed init) and set it to NULL. */
 	void (*free)(RtSim *sim);
+	/* 1: every advance leaves a constrained model's state on phi = 0, Phi_q qd = 0 (the
+	 * integrator projects it itself); 0: sim.c projects it after every advance. */
+	int projects;
 } RtIntegratorOps;
 
 /* One simulation: filled by rt_sim_init, released by rt_sim_free; not to be copied.  A caller
@@ -231,6 +243,9 @@ struct RtSim {
 	RtStats stats;
 	const RtIntegratorOps *ops;
 	void *integ;            /* the integrator's own state */
+	/* The right-hand side the integrators evaluate, chosen by rt_sim_init for the model:
+	 * rt_unconstrained_rhs, or rt_constrained_rhs for a model with constraints. */
+	int (*rhs)(RtSim *sim, double t, const double *x, double *xdot);
 	char error[512];        /* what went wrong (after a -1), with the time and the state */
 	/* Constrained models (nconstraints > 0): lambda at sim->t after init and every advance,
 	 * the buffers of constrained.c, and what init changed in the given state ("" if nothing). */
@@ -283,12 +298,23 @@ int rt_sim_advance(RtSim *sim, double tout);
  * failed rt_sim_init. */
 void rt_sim_free(RtSim *sim);
 
+/* The simulation's right-hand side at (t, x): sim->rhs, xdot = (qd, qdd) with qdd from
+ * M qdd = F for a model without constraints, M qdd = F + Phi_q' lambda, Phi_q qdd = gamma
+ * (sim->lambda the multipliers at x) for one with.  0, or 1 for a non-finite value
+ * (recoverable: the step can be retried smaller), or -1 when M is not positive definite, the
+ * constraints are singular or the inputs cannot be evaluated (message in sim->error). */
+int rt_rhs(RtSim *sim, double t, const double *x, double *xdot);
+
 /* ---- rhs.c ---- */
 
-/* The right-hand side: xdot = (qd, M^-1 F), with sim->work for M and F.  0, or 1 for a
- * non-finite value (recoverable: the step can be retried smaller), or -1 when M is not
- * positive definite (message in sim->error). */
-int rt_rhs(RtSim *sim, double t, const double *x, double *xdot);
+/* sim->ut at (t, x): the inputs as given (sim->u) or computed by opt.input, then t at index
+ * nu; what every right-hand side and the power pass to the generated functions.  0, or -1
+ * with sim->error (the input hook failed). */
+int rt_inputs_at(RtSim *sim, double t, const double *x);
+
+/* As rt_rhs, for a model without constraints: xdot = (qd, M^-1 F), with sim->work for M and F
+ * (the generated accel where the method has it). */
+int rt_unconstrained_rhs(RtSim *sim, double t, const double *x, double *xdot);
 
 /* *P = RtModel.power at (t, x), with the inputs evaluated as rt_rhs evaluates them (0 for a
  * model without power).  0, 1 for a non-finite value, or -1 when the inputs cannot be
@@ -354,15 +380,15 @@ void rt_linear_print(FILE *f, const RtModel *m, int method, const RtLinear *L);
 void rt_linear_json(FILE *f, const RtModel *m, int method, const RtLinear *L, const double *q,
                     const double *qd, const double *u);
 
-/* ---- the integrators: rk4.c, cvode.c (a stand-in without SUNDIALS) ---- */
+/* ---- the integrators: rk4.c, cvode.c, cvode_proj.c (without SUNDIALS: cvode_core.c's
+ * stand-in, whose init says CVODE is not in this build) ---- */
 
-extern const RtIntegratorOps rt_rk4_ops, rt_cvode_ops;
+/* rt_cvode_proj_ops: CVODE (BDF) on the index-1 form of a constrained model, projected onto
+ * phi = 0 and Phi_q qd = 0 after every step (projects = 1); sim.c takes it for constrained
+ * models when CVODE is asked for. */
+extern const RtIntegratorOps rt_rk4_ops, rt_cvode_ops, rt_cvode_proj_ops;
 
 /* ---- constrained.c: M qdd = F + Phi_q' lambda, Phi_q qdd = gamma ---- */
-
-/* CVODE (BDF) on the index-1 form, projected onto phi = 0 and Phi_q qd = 0 after every step;
- * sim.c uses it for constrained models when CVODE is asked for. */
-extern const RtIntegratorOps rt_cvode_proj_ops;
 
 /* Buffers, and sim->x projected onto the constraints (sim->warning says how far).  0, or -1
  * with sim->error (a singular set of constraints, no consistent state nearby). */

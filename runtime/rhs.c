@@ -1,21 +1,22 @@
 /*
- * rhs.c: the right-hand side xdot = (qd, M^-1 F) of any model.
+ * rhs.c: the inputs with the time, and the right-hand side xdot = (qd, M^-1 F) of a model
+ * without constraints.
  *
- * Requires: eom.h, dense.c (Cholesky, the state described for errors), constrained.c (the
- *   index-1 solve of a model with constraints); a simulation's model, method, parameters,
- *   inputs and work array (M, F); the input hook of its options, evaluated before the forces.
- * Produces: rt_rhs, through the generated accel where the model has it, else mass, forces and
- *   Cholesky; rt_power, the model's power at the inputs rt_rhs applies (W's integrand).
- *   Breaks nothing.  The integrators (rk4.c, cvode.c) call them; they call only the
- *   generated functions, dense.c and constrained.c.
+ * Requires: eom.h, dense.c (Cholesky, the state described for errors); a simulation's model,
+ *   method, parameters, inputs and work array (M, F); the input hook of its options,
+ *   evaluated before the forces.
+ * Produces: rt_inputs_at (sim->ut: the inputs as given or computed, then t), for every
+ *   right-hand side (this one and constrained.c's) and the power; rt_unconstrained_rhs,
+ *   through the generated accel where the model has it, else mass, forces and Cholesky;
+ *   rt_power, the model's power at the inputs the right-hand sides apply (W's integrand).
+ *   Breaks nothing.  It calls only the generated functions and dense.c.
  */
 #include "eom.h"
 
 #include <math.h>
 #include <stdio.h>
 
-/* sim->ut: the inputs as given or computed, then the time (eom.h).  0, or -1 (said). */
-static int inputs_at(RtSim *sim, double t, const double *x)
+int rt_inputs_at(RtSim *sim, double t, const double *x)
 {
 	int nu = sim->model->nu;
 	for (int i = 0; i < nu; i++)
@@ -33,22 +34,20 @@ int rt_power(RtSim *sim, double t, const double *x, double *P)
 	*P = 0;
 	if (!sim->model->power)
 		return 0;
-	if (inputs_at(sim, t, x))
+	if (rt_inputs_at(sim, t, x))
 		return -1;
 	sim->model->power(x, x + sim->model->nq, sim->p, sim->ut, P);
 	return isfinite(*P) ? 0 : 1;
 }
 
-int rt_rhs(RtSim *sim, double t, const double *x, double *xdot)
+int rt_unconstrained_rhs(RtSim *sim, double t, const double *x, double *xdot)
 {
-	if (sim->model->nconstraints)
-		return rt_constrained_rhs(sim, t, x, xdot);
 	int nq = sim->model->nq;
 	double *M = sim->work, *F = M + nq * nq;
 	for (int i = 0; i < 2 * nq; i++)
 		if (!isfinite(x[i]))
 			return 1;
-	if (inputs_at(sim, t, x))
+	if (rt_inputs_at(sim, t, x))
 		return -1;
 	int bad;
 	if (sim->method->accel) {

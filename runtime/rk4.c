@@ -1,7 +1,8 @@
 /*
  * rk4.c: the classical fixed-step Runge-Kutta integrator, behind RtIntegratorOps.
  *
- * Requires: eom.h, rhs.c (rt_rhs, rt_power, rt_describe_state); opt.step > 0.
+ * Requires: eom.h, rhs.c (rt_power), dense.c (rt_describe_state); a simulation whose sim->rhs
+ *   sim.c has chosen (every stage evaluates it); opt.step > 0.
  * Produces: rt_rk4_ops; rt_rk4_steps.  Each output interval is cut into ceil(span / step)
  *   equal steps, so that every output time is landed on exactly; a run whose steps would pass
  *   RT_RK4_MAX_STEPS is refused before the interval that would pass it, with the limit named.
@@ -63,7 +64,7 @@ static int rk4_init(RtSim *sim)
  * value, or -1 (sim->error). */
 static int stage(RtSim *sim, double t, const double *y, double *k, double *pw)
 {
-	int bad = rt_rhs(sim, t, y, k);
+	int bad = sim->rhs(sim, t, y, k);
 	return bad || !pw ? bad : rt_power(sim, t, y, pw);
 }
 
@@ -313,5 +314,11 @@ static void rk4_free(RtSim *sim)
 	sim->integ = NULL;
 }
 
-const RtIntegratorOps rt_rk4_ops = {"RK4", rk4_init, rk4_advance, rk4_stats, rk4_free};
+const RtIntegratorOps rt_rk4_ops = {
+	.name = "RK4",
+	.init = rk4_init,
+	.advance = rk4_advance,
+	.stats = rk4_stats,
+	.free = rk4_free,
+};
 const RtRootOps rt_rk4_root_ops = {rk4_roots_init, rk4_roots_advance, rk4_restart};

@@ -1,9 +1,13 @@
 /*
  * sim.c: the simulation driver, and models by name.
  *
- * Requires: eom.h; rhs.c for the first evaluation; an integrator only through its
- *   RtIntegratorOps in rt_integrators[].
- * Produces: rt_find_model, rt_options_default, rt_sim_init, rt_sim_advance, rt_sim_free.
+ * Requires: eom.h; rhs.c and constrained.c, the right-hand sides (one chosen for the model at
+ *   init, as sim->rhs, which the integrators evaluate), constrained.c's initial projection,
+ *   multipliers and projection; an integrator only through its RtIntegratorOps in
+ *   rt_integrators[] (a model with constraints: rt_constrained_integrators[]), asked whether
+ *   it projects (RtIntegratorOps.projects).
+ * Produces: rt_find_model, rt_options_default, rt_sim_init, rt_sim_advance, rt_sim_free, rt_rhs
+ *   (sim->rhs).
  *   rt_sim_init takes NULL for the parameters, inputs and positions (the model's defaults), the
  *   velocities (zero) and the options (rt_options_default).  A simulation checks its
  *   initial state (finite, with finite accelerations and energy and a positive definite M)
@@ -23,6 +27,13 @@
 /* ORDER: RtIntegrator */
 static const RtIntegratorOps *const rt_integrators[RT_NINTEGRATORS] = {
 	[RT_CVODE] = &rt_cvode_ops,
+	[RT_RK4] = &rt_rk4_ops,
+};
+
+/* The same for a model with constraints: CVODE projected after every step; RK4 as it is
+ * (rt_sim_advance projects its outputs).  ORDER: RtIntegrator */
+static const RtIntegratorOps *const rt_constrained_integrators[RT_NINTEGRATORS] = {
+	[RT_CVODE] = &rt_cvode_proj_ops,
 	[RT_RK4] = &rt_rk4_ops,
 };
 
@@ -70,6 +81,7 @@ int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const
 	}
 	sim->model = m;
 	sim->method = &m->methods[method];
+	sim->rhs = m->nconstraints ? rt_constrained_rhs : rt_unconstrained_rhs;
 	sim->p = p;
 	sim->u = u;
 	sim->n = 2 * m->nq;
@@ -129,9 +141,7 @@ int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const
 	free(xdot);
 	if (r)
 		return -1;
-	sim->ops = rt_integrators[opt->integrator];
-	if (m->nconstraints && opt->integrator == RT_CVODE)
-		sim->ops = &rt_cvode_proj_ops;
+	sim->ops = (m->nconstraints ? rt_constrained_integrators : rt_integrators)[opt->integrator];
 	if (m->nconstraints && rt_constrained_lambda(sim))
 		return -1;
 	if (sim->ops->init(sim))
@@ -143,8 +153,8 @@ int rt_sim_advance(RtSim *sim, double tout)
 {
 	int r = sim->ops->advance(sim, tout);
 	sim->ops->stats(sim);
-	/* RK4 on a constrained model: back onto the constraints at every output */
-	if (!r && sim->model->nconstraints && sim->ops != &rt_cvode_proj_ops)
+	/* an integrator that does not project (RK4): back onto the constraints at every output */
+	if (!r && sim->model->nconstraints && !sim->ops->projects)
 		r = rt_constrained_project(sim, sim->x, NULL, NULL);
 	if (!r && sim->model->nconstraints)
 		r = rt_constrained_lambda(sim);
@@ -154,6 +164,11 @@ int rt_sim_advance(RtSim *sim, double tout)
 			r = -1;
 		}
 	return r;
+}
+
+int rt_rhs(RtSim *sim, double t, const double *x, double *xdot)
+{
+	return sim->rhs(sim, t, x, xdot);
 }
 
 void rt_sim_free(RtSim *sim)
