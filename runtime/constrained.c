@@ -275,7 +275,8 @@ void rt_constrained_residuals(const RtSim *sim, double *phi, double *phi_dot)
 	}
 }
 
-/* qdd (nq) and lambda (nc) at x: 0, 1 for a non-finite value, -1 with sim->error. */
+/* qdd (nq) and lambda (nc) at (t, x), the forces at the inputs and the time as rt_inputs_at
+ * gives them: 0, 1 for a non-finite value, -1 with sim->error. */
 static int solve(RtSim *sim, double t, const double *x, double *qdd, double *lambda)
 {
 	const RtModel *m = sim->model;
@@ -284,8 +285,10 @@ static int solve(RtSim *sim, double t, const double *x, double *qdd, double *lam
 	for (int i = 0; i < 2 * nq; i++)
 		if (!isfinite(x[i]))
 			return 1;
+	if (rt_inputs_at(sim, t, x))
+		return -1;
 	sim->method->mass(x, sim->p, c->M);
-	sim->method->forces(x, x + nq, sim->p, sim->u, c->F);
+	sim->method->forces(x, x + nq, sim->p, sim->ut, c->F);
 	int bad = rt_cholesky(nq, c->M);
 	if (bad) {
 		char msg[128];
