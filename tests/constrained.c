@@ -398,6 +398,57 @@ static void test_projection(void)
 	rt_sim_free(&s);
 }
 
+/* The input hook of RtOptions reaches a constrained model's forces: the slider-crank driven by
+ * a torque the hook computes follows the one given the same torque as its input, exactly (the
+ * same arithmetic), with either integrator; and the simulation takes the constrained
+ * right-hand side and, for CVODE, the integrator that projects itself. */
+static int torque(void *ctx, double t, const double *x, double *u)
+{
+	(void)t;
+	(void)x;
+	u[0] = *(const double *)ctx;
+	return 0;
+}
+
+static void test_input_hook(void)
+{
+	const RtModel *m = model("slider_crank");
+	EXPECT(rt_cvode_proj_ops.projects && !rt_cvode_ops.projects && !rt_rk4_ops.projects,
+	       "projects: cvode_proj %d, cvode %d, rk4 %d", rt_cvode_proj_ops.projects,
+	       rt_cvode_ops.projects, rt_rk4_ops.projects);
+	double tau = 0.7, given[1] = {0.7}, none[1] = {0};
+	for (int i = 0; i < 2; i++) {
+		RtOptions o = tight();
+		if (i) {
+			o.integrator = RT_RK4;
+			o.step = 1e-3;
+		} else if (!rt_have_cvode())
+			continue;
+		RtSim a, b;
+		int ra = rt_sim_init(&a, m, RT_LAGRANGE, m->p_defaults, given, NULL, NULL, &o);
+		o.input = torque;
+		o.input_ctx = &tau;
+		int rb = rt_sim_init(&b, m, RT_LAGRANGE, m->p_defaults, none, NULL, NULL, &o);
+		EXPECT(!ra && !rb, "init: %s %s", a.error, b.error);
+		EXPECT(b.rhs == rt_constrained_rhs && b.ops == (i ? &rt_rk4_ops : &rt_cvode_proj_ops),
+		       "%s: not the constrained right-hand side and integrator", o.integrator ? "RK4"
+		       : "CVODE");
+		double d = 0, moved = 0;
+		for (int k = 1; k <= 100 && !ra && !rb; k++) {
+			advance(&a, k * 0.01);
+			advance(&b, k * 0.01);
+			for (int j = 0; j < a.n; j++)
+				d = fmax(d, fabs(a.x[j] - b.x[j]));
+			d = fmax(d, fabs(a.lambda[0] - b.lambda[0]));
+			moved = fmax(moved, fabs(a.x[0] - m->q_init[0]));
+		}
+		EXPECT(d == 0 && moved > 0.01, "%s: the hook's torque differs from the given one by "
+		       "%.3g (the crank moved %.3g)", i ? "RK4" : "CVODE", d, moved);
+		rt_sim_free(&a);
+		rt_sim_free(&b);
+	}
+}
+
 int main(void)
 {
 	run("point-and-constraint-kinematics", test_kinematics);
@@ -407,5 +458,6 @@ int main(void)
 	run("constrained-methods-agree", test_methods);
 	run("constrained-errors-projection-rk4", test_errors);
 	run("constrained-projection-rounding-kinetic-metric", test_projection);
+	run("constrained-input-hook", test_input_hook);
 	return failures != 0;
 }
