@@ -1,7 +1,7 @@
 /*
  * eom.h: the runtime's public header.
  *
- * Requires: C99; nothing else (SUNDIALS stays inside cvode.c).
+ * Requires: C99; nothing else (SUNDIALS stays inside cvode.c, cvode_proj.c and cvode_core.c).
  * Produces: the model descriptor (sizes, names, defaults, the generated functions of both
  *   methods and of the energy; generated/eom_models.c lists every model of models/), the
  *   right-hand sides and their linear algebra (rhs.c, constrained.c, dense.c), the integrator
