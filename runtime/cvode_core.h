@@ -1,5 +1,5 @@
 /*
- * cvode_core.h: what the two CVODE integrators share, cvode.c's and constrained.c's projected
+ * cvode_core.h: what the two CVODE integrators share, cvode.c's and cvode_proj.c's projected
  * one (private to them; SUNDIALS 6 types, so never included where CVODE is not built).
  *
  * Requires: eom.h, the SUNDIALS headers below; cvode_core.c defines the functions.
@@ -56,5 +56,8 @@ int rt_cvode_core_advance(RtSim *sim, RtCvodeCore *c, double tout);
 int rt_cvode_core_reinit(RtSim *sim, RtCvodeCore *c);
 int rt_cvode_failed(RtSim *sim, const char *call, int flag);
 int rt_cvode_oom(RtSim *sim, const char *call);
+
+/* The CPU time limit (opt.cpu_deadline) is looked at every this many right-hand sides. */
+#define CVODE_CPU_EVERY 64
 
 #endif
