@@ -324,6 +324,7 @@ const RtIntegratorOps rt_cvode_ops = {
 	.advance = cvode_advance,
 	.stats = cvode_stats,
 	.free = cvode_free,
+	.roots = &rt_cvode_root_ops,
 };
 const RtRootOps rt_cvode_root_ops = {cvode_roots_init, cvode_roots_advance,
                                      cvode_roots_restart};

@@ -88,6 +88,7 @@ const RtIntegratorOps rt_cvode_ops = {
 	.advance = none_advance,
 	.stats = none_stats,
 	.free = none_free,
+	.roots = &rt_cvode_root_ops,
 };
 const RtIntegratorOps rt_cvode_proj_ops = {
 	.name = "CVODE",

@@ -210,6 +210,7 @@ typedef struct {
 } RtStats;
 
 typedef struct RtSim RtSim;
+typedef struct RtRootOps RtRootOps;
 
 /* An integrator: what sim.c knows of it.  A new one (IDA, root finding) is a file with one of
  * these and a line in rt_integrators[] (and in rt_constrained_integrators[], sim.c). */
@@ -228,6 +229,8 @@ typedef struct {
 	/* 1: every advance leaves a constrained model's state on phi = 0, Phi_q qd = 0 (the
 	 * integrator projects it itself); 0: sim.c projects it after every advance. */
 	int projects;
+	/* Its root finding (walk.c's events and restarts); NULL: it finds no roots. */
+	const RtRootOps *roots;
 } RtIntegratorOps;
 
 /* One simulation: filled by rt_sim_init, released by rt_sim_free; not to be copied.  A caller
@@ -456,8 +459,9 @@ typedef struct {
 } RtRoots;
 
 /* An integrator's root finding (cvode.c: CVodeRootInit; rk4.c: the crossing of every step
- * located by re-stepping, on the RK4 solution itself).  For sim.c's rt_cvode_ops and rt_rk4_ops. */
-typedef struct {
+ * located by re-stepping, on the RK4 solution itself): RtIntegratorOps.roots of rt_cvode_ops
+ * and rt_rk4_ops. */
+struct RtRootOps {
 	/* roots stays the caller's and must outlive the simulation.  0, or -1 with sim->error */
 	int (*init)(RtSim *sim, const RtRoots *roots);
 	/* Toward tout > sim->t, stopping at the first root that stops: 0 at tout; 1 at root
@@ -465,7 +469,7 @@ typedef struct {
 	int (*advance)(RtSim *sim, double tout, int *which);
 	/* Start again at sim->t from sim->x (changed by a reset or by hand). */
 	int (*restart)(RtSim *sim);
-} RtRootOps;
+};
 
 extern const RtRootOps rt_cvode_root_ops, rt_rk4_root_ops;
 

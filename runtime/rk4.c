@@ -330,5 +330,6 @@ const RtIntegratorOps rt_rk4_ops = {
 	.advance = rk4_advance,
 	.stats = rk4_stats,
 	.free = rk4_free,
+	.roots = &rt_rk4_root_ops,
 };
 const RtRootOps rt_rk4_root_ops = {rk4_roots_init, rk4_roots_advance, rk4_restart};

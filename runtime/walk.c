@@ -1,7 +1,7 @@
 /*
  * walk.c: events, impacts and steps: the integration of a model with events, stopping at each.
  *
- * Requires: eom.h; the integrators' root finding (rt_cvode_root_ops, rt_rk4_root_ops); the
+ * Requires: eom.h; the integrator's root finding (RtIntegratorOps.roots: cvode.c's, rk4.c's); the
  *   model's events (RtMethod.events, RtModel.nevents), its ground, its bodies' positions and
  *   its points.
  * Produces: rt_sim_advance_events, rt_sim_restart; the walk's state is made by the first of
@@ -172,11 +172,7 @@ static int walk_setup(RtSim *sim)
 	w->roots = (RtRoots){nr, w->direction, walk_g, walk_stops};
 	w->t_last = sim->t;
 	w->last = -1;
-	if (sim->ops == &rt_cvode_ops)
-		w->ops = &rt_cvode_root_ops;
-	else if (sim->ops == &rt_rk4_ops)
-		w->ops = &rt_rk4_root_ops;
-	else {
+	if (!(w->ops = sim->ops->roots)) {
 		snprintf(sim->error, sizeof sim->error, "the integrator %s cannot find events",
 		         sim->ops->name);
 		return -1;
@@ -342,10 +338,7 @@ int rt_sim_advance_events(RtSim *sim, double tout, RtHit *hit)
 int rt_sim_restart(RtSim *sim)
 {
 	Walk *w = sim->walk;
-	const RtRootOps *ops = w ? w->ops
-	                         : sim->ops == &rt_cvode_ops ? &rt_cvode_root_ops
-	                         : sim->ops == &rt_rk4_ops  ? &rt_rk4_root_ops
-	                                                    : NULL;
+	const RtRootOps *ops = w ? w->ops : sim->ops ? sim->ops->roots : NULL;
 	if (!ops) {
 		snprintf(sim->error, sizeof sim->error, "the integrator %s cannot be restarted",
 		         sim->ops ? sim->ops->name : "(none)");
