@@ -133,7 +133,7 @@ $(B)/lapack.ok:
 
 $(B)/rt/%.o: runtime/%.c runtime/eom.h $(RT_NEED) $(B)/lapack.ok
 	@mkdir -p $(dir $@)
-	$(CC) $(RT_CFLAGS) -DEOMRT_INCLUDE='"$(CURDIR)/runtime"' -MMD -MP -c $< -o $@
+	$(CC) $(RT_CFLAGS) -MMD -MP -c $< -o $@
 
 $(B)/rt/cvode_core.o $(B)/rt/cvode.o $(B)/rt/constrained.o: runtime/cvode_core.h
 
@@ -145,21 +145,22 @@ $(B)/libeomrt.a: $(RT_OBJ)
 	rm -f $@
 	ar rcs $@ $^
 
-# eomsim's output files go through the generator's output-set writer (plain POSIX).
-$(B)/rt/outset.o: gen/outset.c gen/outset.h
+# The program eomsim: runtime/eomsim/, on libeomrt.a and libeomgen.a.  Its output files go
+# through the generator's output-set writer (plain POSIX); a model file is generated in-process
+# and --input's expressions are read and evaluated by the generator's engine; a model file is
+# compiled by cc -shared and dlopened.
+SIM_SRC   = $(wildcard runtime/eomsim/*.c)
+SIM_OBJ   = $(SIM_SRC:runtime/eomsim/%.c=$(B)/sim/%.o) $(B)/sim/outset.o
+
+$(B)/sim/%.o: runtime/eomsim/%.c runtime/eom.h $(RT_NEED) $(B)/lapack.ok
+	@mkdir -p $(dir $@)
+	$(CC) $(RT_CFLAGS) -Iruntime/eomsim -DEOMRT_INCLUDE='"$(CURDIR)/runtime"' -MMD -MP -c $< -o $@
+
+$(B)/sim/outset.o: gen/outset.c
 	@mkdir -p $(dir $@)
 	$(CC) $(RT_CFLAGS) -MMD -MP -c $< -o $@
 
-$(B)/rt/eomsim.o: gen/outset.h gen/home.h runtime/load.h runtime/plot.h runtime/input.h
-$(B)/rt/plot.o: gen/outset.h runtime/plot.h
-$(B)/rt/load.o: gen/eomgen.h gen/home.h runtime/load.h
-$(B)/rt/input.o: runtime/input.h gen/eomgen.h
-$(B)/rt/gait.o $(B)/rt/walkmap.o: runtime/gait.h
-
-# A model file is generated in-process and --input's expressions are read and evaluated by the
-# generator's engine (libeomgen); a model file is compiled by cc -shared and dlopened.
-$(B)/eomsim: $(B)/rt/eomsim.o $(B)/rt/plot.o $(B)/rt/load.o $(B)/rt/input.o $(B)/rt/outset.o \
-             $(B)/libeomrt.a $(B)/libeomgen.a
+$(B)/eomsim: $(SIM_OBJ) $(B)/libeomrt.a $(B)/libeomgen.a
 	$(CC) $(RT_CFLAGS) $^ -o $@ $(RT_LIBS) $(LDLIBS) -ldl
 
 # The biped walking down gamma = 0.03, where its period-one gait is stable (at the seed's 0.05 it
@@ -187,7 +188,7 @@ INCDIR  = $(DESTDIR)$(PREFIX)/include
 DATADIR = $(DESTDIR)$(PREFIX)/share/eomgen
 MANDIR  = $(DESTDIR)$(PREFIX)/share/man/man1
 PCDIR   = $(LIBDIR)/pkgconfig
-MANS    = gen/eomgen.1 runtime/eomsim.1
+MANS    = gen/eomgen.1 runtime/eomsim/eomsim.1
 define NL
 
 
@@ -236,6 +237,6 @@ help:
 
 # Every object's headers, as the compiler found them (-MMD): a changed header rebuilds what
 # includes it.
--include $(wildcard $(B)/gen/*.d $(B)/rt/*.d)
+-include $(wildcard $(B)/gen/*.d $(B)/rt/*.d $(B)/sim/*.d)
 
 include tests/tests.mk

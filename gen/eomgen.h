@@ -538,7 +538,7 @@ const char *event_check_doc(const Event *ev);
 /* ---- emit.c: files through templates ---- */
 
 /* Every template the generator reads, one tag each, in this ORDER: the emitter loads each by its
- * tag and eomsim's cache (runtime/load.c) hashes them all, in this order, into its key, so that
+ * tag and eomsim's cache (runtime/eomsim/load.c) hashes them all, in this order, into its key, so that
  * no template is read by the one without being covered by the other.  A new template gets a tag
  * here, before EMIT_TEMPLATES, and its file name in emit_template_names. */
 typedef enum {

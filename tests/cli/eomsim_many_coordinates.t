@@ -3,7 +3,7 @@
 # a crash past 64 coordinates).  eomsim is built here with a registry of two synthetic models
 # (M = diag(1 + p^2), F = -q) written by the script below, with $CFLAGS (the sanitizers under
 # SANITIZE=1, LeakSanitizer on every exit).
-# run: sed -n '/^#!/,$p' $CASE >$W/many.sh && sh $W/many.sh $W >$W/many.c && $CC $CFLAGS -O0 -DRT_NO_CVODE -Iruntime -Igen runtime/eomsim.c runtime/plot.c runtime/dense.c runtime/rhs.c runtime/rk4.c runtime/cvode_core.c runtime/cvode.c runtime/constrained.c runtime/sim.c runtime/linear.c runtime/walk.c runtime/gait.c runtime/walkmap.c runtime/load.c runtime/input.c gen/outset.c $W/many.c $B/libeomgen.a -llapack -lm -ldl -pthread -o $W/eomsim && sh $W/many.sh $W check
+# run: sed -n '/^#!/,$p' $CASE >$W/many.sh && sh $W/many.sh $W >$W/many.c && $CC $CFLAGS -O0 -DRT_NO_CVODE -Iruntime -Iruntime/eomsim -Igen runtime/*.c runtime/eomsim/*.c gen/outset.c $W/many.c $B/libeomgen.a -llapack -lm -ldl -pthread -o $W/eomsim && sh $W/many.sh $W check
 #!/bin/sh
 # many.sh DIR: the registry on stdout; many.sh DIR check: the cases, each a line on stderr
 # when it fails, exit 1 if any did.

@@ -1,5 +1,5 @@
 # eomsim --steps on the biped with tests/walk_biped.h's heel strike (eomsim built here with tests/walk_model.c's registry): two CSV rows at every event (the guard zero before to 1e-9, the relabelling after, the origin moved by 2 l sin(alpha) down the slope), the summary's steps, RK4's event times against CVODE's, the time limit, a fall, and the CSV of a model without events unchanged.
-# setup: $CC $CFLAGS -O1 -Iruntime -Igen -Igenerated runtime/eomsim.c runtime/plot.c runtime/dense.c runtime/rhs.c runtime/rk4.c runtime/cvode_core.c runtime/cvode.c runtime/constrained.c runtime/sim.c runtime/linear.c runtime/walk.c runtime/gait.c runtime/walkmap.c runtime/load.c runtime/input.c gen/outset.c generated/biped_lagrange.c generated/biped_tmt.c generated/biped_model.c tests/walk_model.c $B/libeomgen.a $RT_LIBS -lm -ldl -pthread -o $W/eomsim
+# setup: $CC $CFLAGS -O1 -Iruntime -Iruntime/eomsim -Igen -Igenerated runtime/*.c runtime/eomsim/*.c gen/outset.c generated/biped_lagrange.c generated/biped_tmt.c generated/biped_model.c tests/walk_model.c $B/libeomgen.a $RT_LIBS -lm -ldl -pthread -o $W/eomsim
 # setup: sed -n '/^#!awk/,$p' $CASE >$W/rows.awk
 # run: $W/eomsim walker --qd0 1.06,-0.63 --steps 4 --csv $W/w.csv --method lagrange
 # stdout: steps (lagrange): 4, mean step period
