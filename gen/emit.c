@@ -1,11 +1,11 @@
 /*
  * emit.c: the generated files, through the templates.
  *
- * Requires: a Model, its two canonical Eoms and its canonical energy; jacobian.c for the
- * Jacobians, derived here after M and F are emitted, on copies of the Eoms.  Produces:
- * NAME_lagrange.{h,c}, NAME_tmt.{h,c} and NAME_model.{h,c} in the output folder, written to
- * temporary files and renamed into place only once all of them are complete; and the registry of
- * models for the runtime.  Every template is read by its tag in emit_template_names (the one
+ * Requires: a Model, its two canonical Eoms, and what the pipeline derived for it: the energy
+ * (kin_energy) before emit_methods, the Jacobians (jac_derive) and the Kinematics (kin_derive)
+ * before emit_model; this file prints and derives nothing; stage.c writes the files.  Produces:
+ * NAME_lagrange.{h,c}, NAME_tmt.{h,c} and NAME_model.{h,c} in the output folder, staged and
+ * committed only once all of them are complete; and the registry of models for the runtime.  Every template is read by its tag in emit_template_names (the one
  * table of them, which eomsim's cache key covers whole).  Every {{KEY}} of a template is filled
  * here, in one table; no
  * pass pastes C together.  The only model text that reaches the files is checked identifiers.
@@ -280,49 +280,31 @@ static void dynamics_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char 
 		        ops_text("solve", &solve));
 }
 
-/* ---- points and constraints: positions, their Jacobians by diff, their biases ---- */
-
-/* Jacobian rows d roots[i] / dq (n rows of nq, row-major) and biases diff_time(diff_time(root)),
- * which is (d/dt J) qd for a velocity-free root; all canonical. */
-static void kinematics(const Model *m, Node **roots, int n, Node **J, Node **bias, Rat sign)
-{
-	for (int i = 0; i < n; i++) {
-		for (int j = 0; j < m->nq; j++)
-			J[i * m->nq + j] = canon(diff(roots[i], m->q[j].sym));
-		bias[i] = canon(ex_mul(ex_num(sign), diff_time(diff_time(roots[i]))));
-		roots[i] = canon(roots[i]);
-	}
-}
+/* ---- points and constraints: positions, their Jacobians, their biases (kinematics.c) ---- */
 
 /* POINT_* and CONSTRAINT_* of the model file.  Points: the named points in the order of the
  * file, then every body's centre of mass under the body's name. */
-static void point_vars(Vars *vs, const Model *m, const EmitOpts *o)
+static void point_vars(Vars *vs, const Model *m, const Kinematics *kin, const EmitOpts *o)
 {
-	int np = m->npoints + m->nbodies, nc = m->ncons, nq = m->nq;
-	Node **xy = arena_alloc(sizeof *xy * (size_t)(2 * np + 1));
-	Node **J = arena_alloc(sizeof *J * (size_t)(2 * np * nq + 1));
-	Node **b = arena_alloc(sizeof *b * (size_t)(2 * np + 1));
+	int np = kin->npoints, nc = m->ncons, nq = m->nq;
 	Str names = {0}, list = {0};
 	str_puts(&names, "{ ");
 	for (int i = 0; i < np; i++) {
 		int body = i >= m->npoints;
 		const char *name = body ? m->bodies[i - m->npoints].name : m->points[i].name;
-		xy[2 * i] = body ? m->bodies[i - m->npoints].x : m->points[i].x;
-		xy[2 * i + 1] = body ? m->bodies[i - m->npoints].y : m->points[i].y;
 		str_printf(&names, "%s\"%s\"", i ? ", " : "", name);
 		str_printf(&list, "%s%d %s%s", i ? ", " : "", i, name, body ? " (centre of mass)" : "");
 	}
 	str_puts(&names, " }");
-	kinematics(m, xy, 2 * np, J, b, rat(1, 1));
 	static const char *const pos_in[] = {"q", "p", "xy", NULL};
 	static const char *const jac_in[] = {"q", "p", "J", NULL};
 	static const char *const bias_in[] = {"q", "qd", "p", "b", NULL};
 	OpCount po = {0}, jo = {0}, bo = {0};
-	set(vs, "POINTS_BODY", function_body(xy, 2 * np, "xy", pos_in, fn_name(m->name, "points"),
-	                                     o->rt, &po));
-	set(vs, "POINT_JACOBIANS_BODY", function_body(J, 2 * np * nq, "J", jac_in,
+	set(vs, "POINTS_BODY", function_body(kin->point_xy, 2 * np, "xy", pos_in,
+	                                     fn_name(m->name, "points"), o->rt, &po));
+	set(vs, "POINT_JACOBIANS_BODY", function_body(kin->point_J, 2 * np * nq, "J", jac_in,
 	                                              fn_name(m->name, "point_jacobians"), o->rt, &jo));
-	set(vs, "POINT_BIAS_BODY", function_body(b, 2 * np, "b", bias_in,
+	set(vs, "POINT_BIAS_BODY", function_body(kin->point_bias, 2 * np, "b", bias_in,
 	                                         fn_name(m->name, "point_bias"), o->rt, &bo));
 	set(vs, "POINTS_OPS", ops_text("points", &po));
 	set(vs, "POINT_JACOBIANS_OPS", ops_text("point Jacobians", &jo));
@@ -331,28 +313,23 @@ static void point_vars(Vars *vs, const Model *m, const EmitOpts *o)
 	set(vs, "POINT_NAMES", names.buf);
 	set(vs, "POINT_LIST", list.buf ? list.buf : "none");
 
-	Node **phi = arena_alloc(sizeof *phi * (size_t)(nc + 1));
-	Node **Phq = arena_alloc(sizeof *Phq * (size_t)(nc * nq + 1));
-	Node **gam = arena_alloc(sizeof *gam * (size_t)(nc + 1));
 	Str cnames = {0}, clist = {0};
 	str_puts(&cnames, "{ ");
 	for (int i = 0; i < nc; i++) {
-		phi[i] = m->cons[i].phi;
 		str_printf(&cnames, "%s\"%s\"", i ? ", " : "", m->cons[i].name);
 		str_printf(&clist, "%s%d %s", i ? ", " : "", i, m->cons[i].name);
 	}
 	str_puts(&cnames, nc ? " }" : "0 }");
-	kinematics(m, phi, nc, Phq, gam, rat(-1, 1));
 	static const char *const phi_in[] = {"q", "p", "phi", NULL};
 	static const char *const phq_in[] = {"q", "p", "Phi_q", NULL};
 	static const char *const gam_in[] = {"q", "qd", "p", "gamma", NULL};
 	OpCount co = {0}, cjo = {0}, cbo = {0};
-	set(vs, "CONSTRAINTS_BODY", function_body(phi, nc, "phi", phi_in,
+	set(vs, "CONSTRAINTS_BODY", function_body(kin->phi, nc, "phi", phi_in,
 	                                          fn_name(m->name, "constraints"), o->rt, &co));
-	set(vs, "CONSTRAINT_JACOBIAN_BODY", function_body(Phq, nc * nq, "Phi_q", phq_in,
+	set(vs, "CONSTRAINT_JACOBIAN_BODY", function_body(kin->Phi_q, nc * nq, "Phi_q", phq_in,
 	                                                  fn_name(m->name, "constraint_jacobian"),
 	                                                  o->rt, &cjo));
-	set(vs, "CONSTRAINT_BIAS_BODY", function_body(gam, nc, "gamma", gam_in,
+	set(vs, "CONSTRAINT_BIAS_BODY", function_body(kin->gamma, nc, "gamma", gam_in,
 	                                              fn_name(m->name, "constraint_bias"), o->rt, &cbo));
 	set(vs, "CONSTRAINTS_OPS", ops_text("constraints", &co));
 	set(vs, "CONSTRAINT_JACOBIAN_OPS", ops_text("constraint Jacobian", &cjo));
@@ -589,7 +566,7 @@ static void events_vars(Vars *vs, const Model *m, int meth, const char *prefix,
 }
 
 /* NEVENTS, EVENT_NAMES, EVENT_LIST and the ground of the model file. */
-static void ground_vars(Vars *vs, const Model *m, const EmitOpts *o)
+static void ground_vars(Vars *vs, const Model *m, const Kinematics *kin, const EmitOpts *o)
 {
 	static const char *const in[] = {"p", NULL};
 	Str names = {0}, list = {0};
@@ -602,7 +579,7 @@ static void ground_vars(Vars *vs, const Model *m, const EmitOpts *o)
 	set(vs, "NEVENTS", fmt_int(m->nevents));
 	set(vs, "EVENT_NAMES", names.buf);
 	set(vs, "EVENT_LIST", list.buf ? list.buf : "none");
-	Node *n[2] = {canon(m->ground[0]), canon(m->ground[1])};
+	Node *n[2] = {kin->ground[0], kin->ground[1]};
 	OpCount go = {0};
 	set(vs, "GROUND_BODY", function_body(n, 2, "normal", in, fn_name(m->name, "ground"), o->rt,
 	                                     &go));
@@ -628,25 +605,6 @@ static void time_vars(Vars *vs, const Model *m, const RealType *rt)
 	set(vs, "T_ARG", arg.buf ? arg.buf : "");
 	set(vs, "T_PASS", m->tsym >= 0 ? "t, " : "");
 	set(vs, "FORCES_TAKE_T", m->tsym >= 0 ? "1" : "0");
-}
-
-/* P = sum_j qd_j Q_j: the force lines, and the loads through the body Jacobians, whose virtual
- * power is fx dot(x) + fy dot(y) + tau dot(phi). */
-static Node *power_of(const Model *m)
-{
-	Node *P = ex_int(0);
-	for (int j = 0; j < m->nq; j++)
-		P = ex_add(P, ex_mul(ex_sym(m->qd[j]), m->force[j]));
-	for (int b = 0; b < m->nbodies; b++) {
-		const Body *bd = &m->bodies[b];
-		if (bd->fx)
-			P = ex_add(P, ex_mul(bd->fx, diff_time(bd->x)));
-		if (bd->fy)
-			P = ex_add(P, ex_mul(bd->fy, diff_time(bd->y)));
-		if (bd->tau)
-			P = ex_add(P, ex_mul(bd->tau, diff_time(bd->phi)));
-	}
-	return canon(P);
 }
 
 static void stage(const EmitOpts *o, const char *tmpl, const char *tpath,
@@ -676,8 +634,11 @@ static void pair_names(FilePair *fp, const char *prefix)
 static const char *const force_in[] = {"q", "qd", "p", "u", NULL};
 static const char *const force_in_t[] = {"t", "q", "qd", "p", "u", NULL};
 
-void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V,
-                const EmitOpts *o)
+struct EmitFiles {
+	FilePair fp[3];         /* NAME_lagrange, NAME_tmt, NAME_model */
+};
+
+EmitFiles *emit_methods(const Model *m, const Eom *lag, const Eom *tmt, const EmitOpts *o)
 {
 	ctx_enter((Loc){0});  /* from here on, errors are about files, not the model */
 	const char **syms;
@@ -692,9 +653,11 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 	const Eom *eoms[2] = {lag, tmt};
 	static const char *const titles[2] = {"Lagrange's equations",
 	                                      "the TMT method (virtual power)"};
-	FilePair fp[3] = {{.htmpl = htmpl, .hpath = hpath, .ctmpl = ctmpl, .cpath = cpath},
-	                  {.htmpl = htmpl, .hpath = hpath, .ctmpl = ctmpl, .cpath = cpath},
-	                  {.htmpl = ehtmpl, .hpath = ehpath, .ctmpl = ectmpl, .cpath = ecpath}};
+	EmitFiles *files = arena_alloc(sizeof *files);
+	FilePair *fp = files->fp;
+	fp[0] = (FilePair){.htmpl = htmpl, .hpath = hpath, .ctmpl = ctmpl, .cpath = cpath};
+	fp[1] = fp[0];
+	fp[2] = (FilePair){.htmpl = ehtmpl, .hpath = ehpath, .ctmpl = ectmpl, .cpath = ecpath};
 	char *q_init = values_init(m->q, m->nq, o->rt);
 	char *p_defaults = values_init(m->p, m->np, o->rt);
 	char *u_defaults = values_init(m->u, m->nu, o->rt);
@@ -754,18 +717,20 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 			        ops_text("forces", &fo));
 		pair_names(&fp[k], prefix.buf);
 	}
-	/* The Jacobians after M and F, whose errors come first; on copies, the Eoms are the caller's. */
-	Eom jac[2] = {*lag, *tmt};
+	return files;
+}
+
+void emit_model(EmitFiles *files, const Model *m, const Eom *lag, const Eom *tmt,
+                const Kinematics *kin, const EmitOpts *o)
+{
+	ctx_enter((Loc){0});
+	FilePair *fp = files->fp;
+	const Eom *eoms[2] = {lag, tmt};
 	for (int k = 0; k < 2; k++) {
-		jac_derive(m, &jac[k]);
 		Str prefix = {0};
-		str_printf(&prefix, "%s_%s", m->name, jac[k].method);
-		jacobian_vars(&fp[k].vs, &jac[k], o, prefix.buf, m->tsym >= 0);
+		str_printf(&prefix, "%s_%s", m->name, eoms[k]->method);
+		jacobian_vars(&fp[k].vs, eoms[k], o, prefix.buf, m->tsym >= 0);
 	}
-	JacCheck jc = jac_check(&jac[0], &jac[1]);
-	if (jc.differ)
-		warn_at((Loc){&m->src, 0, 0}, "the two derivations' Jacobians differ in %d cells; run "
-		        "eomgen --check", jc.differ);
 
 	Vars *vs = &fp[2].vs;
 	Str prefix = {0}, banner = {0}, guard = {0};
@@ -781,32 +746,29 @@ void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V
 	OpCount eo = {0}, po = {0}, wo = {0};
 	static const char *const energy_in[] = {"q", "qd", "p", NULL};
 	static const char *const positions_in[] = {"q", "p", NULL};
-	Node *tv[2] = {T, V};
+	Node *tv[2] = {kin->T, kin->V};
 	set(vs, "ENERGY_BODY", function_body(tv, 2, "TV", energy_in, fn_name(m->name, "energy"),
 	                                     o->rt, &eo));
 	set(vs, "ENERGY_OPS", ops_text("energy", &eo));
-	Node **xy = arena_alloc(sizeof *xy * (size_t)(2 * m->nbodies));
 	Str bnames = {0}, blist = {0};
 	str_puts(&bnames, "{ ");
 	for (int b = 0; b < m->nbodies; b++) {
-		xy[2 * b] = canon(m->bodies[b].x);
-		xy[2 * b + 1] = canon(m->bodies[b].y);
 		str_printf(&bnames, "%s\"%s\"", b ? ", " : "", m->bodies[b].name);
 		str_printf(&blist, "%s%d %s", b ? ", " : "", b, m->bodies[b].name);
 	}
 	str_puts(&bnames, " }");
-	set(vs, "POSITIONS_BODY", function_body(xy, 2 * m->nbodies, "xy", positions_in,
+	set(vs, "POSITIONS_BODY", function_body(kin->body_xy, 2 * m->nbodies, "xy", positions_in,
 	                                        fn_name(m->name, "positions"), o->rt, &po));
 	set(vs, "POSITIONS_OPS", ops_text("positions", &po));
-	Node *power = power_of(m);
+	Node *power = kin->power;
 	set(vs, "POWER_BODY", function_body(&power, 1, "P", m->tsym >= 0 ? force_in_t : force_in,
 	                                    fn_name(m->name, "power"), o->rt, &wo));
 	set(vs, "POWER_OPS", ops_text("power", &wo));
 	set(vs, "NBODIES", fmt_int(m->nbodies));
 	set(vs, "BODY_NAMES", bnames.buf);
 	set(vs, "BODY_LIST", blist.buf);
-	point_vars(vs, m, o);
-	ground_vars(vs, m, o);
+	point_vars(vs, m, kin, o);
+	ground_vars(vs, m, kin, o);
 	pair_names(&fp[2], prefix.buf);
 
 	for (int k = 0; k < 3; k++) {

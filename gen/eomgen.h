@@ -7,8 +7,9 @@
  * the emitter schedules the canonical DAG into flat C through the templates.
  *
  * Requires: C11.  Produces: one section per file of gen/, in the order of the layers, lowest
- * first (util, expr, diff, canon, read, the derivations, eom, check, cse, emit, pipeline); a
- * file uses only the sections above its own.  outset.h and number.h stand alone so the runtime
+ * first (util, expr, diff, canon, read, the derivations, events, eom, check, jacobian,
+ * kinematics, print, cse, lower, stage, emit, pipeline); a file uses only the sections above
+ * its own.  outset.h and number.h stand alone so the runtime
  * can use them too.
  */
 #ifndef EOMGEN_H
@@ -91,6 +92,7 @@ void map_put(Map *m, uint64_t key, void *val);
 void map_clear(Map *m);
 
 void str_putc(Str *s, char c);
+void str_putn(Str *s, const char *t, size_t n);     /* n bytes, NUL bytes too */
 void str_puts(Str *s, const char *t);
 void str_printf(Str *s, const char *fmt, ...) PRINTF(2, 3);
 void str_real(Str *s, double v, int single);
@@ -464,6 +466,27 @@ JacCheck jac_check(const Eom *a, const Eom *b);
 /* One summary line: "jacobians: all N cells agree ..." or "jacobians: K of N cells differ". */
 void jac_check_print(FILE *out, const Eom *a, const Eom *b, const JacCheck *r);
 
+/* ---- kinematics.c: what the model file's functions compute, before emission ---- */
+
+/* Every cell canonical.  Points: the named points in the order of the file, then every body's
+ * centre of mass (npoints = m->npoints + m->nbodies). */
+typedef struct {
+	Node *T, *V;                    /* kinetic and potential energy */
+	Node **body_xy;                 /* 2 nbodies: x, y of each body's centre of mass */
+	Node *power;                    /* P = sum_j qd_j Q_j, the loads' virtual power included */
+	int npoints;
+	Node **point_xy;                /* 2 npoints: x, y of each point */
+	Node **point_J;                 /* 2 npoints * nq, row-major: d xy / dq */
+	Node **point_bias;              /* 2 npoints: (d/dt J) qd */
+	Node **phi;                     /* ncons: the constraints */
+	Node **Phi_q;                   /* ncons * nq, row-major: d phi / dq */
+	Node **gamma;                   /* ncons: -(d/dt Phi_q) qd */
+	Node *ground[2];                /* the ground's normal */
+} Kinematics;
+
+void kin_energy(const Model *m, Kinematics *k);    /* T and V */
+void kin_derive(const Model *m, Kinematics *k);    /* the rest */
+
 /* ---- print.c: the equations in readable form ---- */
 
 typedef enum { PRINT_TEXT, PRINT_LATEX } PrintStyle;
@@ -535,6 +558,15 @@ void event_check_code(Str *s, const Event *ev, const RealType *rt);
 /* A sentence for the reset's comment: the codes event_check_code may return, or "". */
 const char *event_check_doc(const Event *ev);
 
+/* ---- stage.c: the files read and written ---- */
+
+/* Files of one output set, staged in memory order and committed all together: either every
+ * target is replaced or none is (the error's frame discards the set: out_discard). */
+void out_stage(const char *dir, const char *name, const Str *content);
+void out_commit(void);
+void out_discard(void);
+char *read_file(const char *path, size_t *len);
+
 /* ---- emit.c: files through templates ---- */
 
 /* Every template the generator reads, one tag each, in this ORDER: the emitter loads each by its
@@ -566,8 +598,18 @@ typedef struct {
 	const char *includes;   /* extra #include lines for the headers */
 } EmitOpts;
 
-void emit_model(const Model *m, const Eom *lag, const Eom *tmt, Node *T, Node *V,
-                const EmitOpts *o);
+/* The files of one model, filled in two steps that derive nothing, each from what the pipeline
+ * derived before it: emit_methods, from the canonical Eoms and the energy (kin_energy), mass,
+ * forces, dynamics, accel and the events of both methods' files, every body checked against
+ * the limits before the Jacobians are derived; emit_model, after jac_derive of both Eoms and
+ * kin_derive, the Jacobians and the model's own file, and then it writes all six files
+ * together.  Printing makes nodes too (lowering, CSE's keys), and their ids order what is
+ * printed: the pipeline runs the steps between the derivations in the order emission always
+ * made its nodes in, so that the files stay as they were. */
+typedef struct EmitFiles EmitFiles;
+EmitFiles *emit_methods(const Model *m, const Eom *lag, const Eom *tmt, const EmitOpts *o);
+void emit_model(EmitFiles *files, const Model *m, const Eom *lag, const Eom *tmt,
+                const Kinematics *kin, const EmitOpts *o);
 void emit_registry(const char *const *names, int n, const EmitOpts *o);
 /* Every name a model's generated files and its registry entry define at file scope (functions,
  * tables, macros, include guards, the files), each once; in the arena.  Of the model's name and
@@ -590,6 +632,7 @@ typedef struct {
 	int dump;                   /* -d: sizes after each phase; 2: and every canonical cell */
 	int check_only;             /* stop after the cross-check */
 	const EmitOpts *emit;       /* write the files; NULL: write nothing */
+	int registry;               /* with emit: and eom_models.c of this one model (eomsim) */
 	const RealType *schedule;   /* schedule M and F of both methods in each of these types, */
 	int nschedule;              /* in memory (the fuzz harness) */
 } PipeOpts;
@@ -599,8 +642,8 @@ typedef struct {
 	Eom lag, tmt;               /* raw */
 	Eom clag, ctmt;             /* canonical */
 	Check check;
-	JacCheck jcheck;            /* the Jacobians of clag and ctmt, with check_only */
-	Node *T, *V;                /* canonical energy; NULL with check_only */
+	JacCheck jcheck;            /* the Jacobians of clag and ctmt, with check_only or emit */
+	Kinematics kin;             /* with emit; all NULL without */
 } Pipe;
 
 void engine_init(void);         /* a fresh engine; the arena is kept */
@@ -609,14 +652,5 @@ void engine_free(void);         /* everything the engine holds, the arena too */
  * engine stays alive for the caller until engine_free. */
 int pipeline_run(const PipeOpts *o, Pipe *p);
 int pipeline_registry(const char *const *paths, int n, const EmitOpts *o);
-
-/* ---- util.c: file output ---- */
-
-/* Files of one output set, staged in memory order and committed all together: either every
- * target is replaced or none is (an error discards the set). */
-void out_stage(const char *dir, const char *name, const Str *content);
-void out_commit(void);
-void out_discard(void);
-char *read_file(const char *path, size_t *len);
 
 #endif

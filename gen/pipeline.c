@@ -2,12 +2,17 @@
  * pipeline.c: the one owner of the engine's lifetime and of the sequence of phases.
  *
  * Requires: options (PipeOpts).  Produces: read -> derive (Lagrange, TMT) -> canonical form ->
- * events (event.c: their impacts' extended mass matrices by both methods) -> cross-check (with check_only: and the Jacobians' cross-check) -> energy -> emission (the
- * Jacobians derived after M and F are emitted) or scheduling, in that order, as one call; the eomgen
- * command, the fuzz harness and the tests all run a model through it.  Every phase below it is
- * reset from here (no phase resets another): after an error, pipeline_run frees the engine and
- * the scratch arena and returns the error's status; after success the engine stays alive for
- * the caller to inspect until engine_free.  Breaks: the previous model's nodes (engine_init).
+ * events (event.c: their impacts' extended mass matrices by both methods) -> cross-check; then
+ * with check_only the Jacobians and their cross-check; with emit the energy -> emission of M
+ * and F (emit_methods) -> the Jacobians and their cross-check -> kinematics (kinematics.c) ->
+ * emission of the rest and the files (emit_model) -> with registry, that model's eom_models.c;
+ * or scheduling; in that order, as one call.  The eomgen command, eomsim's cache (load.c), the
+ * fuzz harness and the tests all run a model through it.  Every phase below it is reset from
+ * here (no phase resets another), and the one error frame is made here (guarded): after an
+ * error, pipeline_run and pipeline_registry discard the output staged so far, free the engine
+ * and the scratch arena and return the error's status; after pipeline_run's success the engine
+ * stays alive for the caller to inspect until engine_free.  Breaks: the previous model's nodes
+ * (engine_init).
  */
 #include "eomgen.h"
 
@@ -66,8 +71,19 @@ static void canon_sources(const Model *m)
 	ctx_leave(prev);
 }
 
-static void run(const PipeOpts *o, Pipe *p)
+/* The Jacobians of both canonical Eoms, in place, and their cross-check. */
+static void jacobians(const PipeOpts *o, Pipe *p)
 {
+	jac_derive(p->m, &p->clag);
+	jac_derive(p->m, &p->ctmt);
+	p->jcheck = jac_check(&p->clag, &p->ctmt);
+	phase(o->dump, "jacobians");
+}
+
+static void run(const void *in, void *out)
+{
+	const PipeOpts *o = in;
+	Pipe *p = out;
 	engine_init();
 	p->m = o->text ? read_model_text(o->path, o->text, o->len, o->bake, o->nbake)
 	               : read_model(o->path, o->bake, o->nbake);
@@ -96,24 +112,31 @@ static void run(const PipeOpts *o, Pipe *p)
 	p->check = check_eoms(&p->lag, &p->tmt, &p->clag, &p->ctmt);
 	p->check.events_differ = event_differ(m);
 	p->check.differ += p->check.events_differ;
-	if (o->check_only) {    /* emission derives the Jacobians after M and F are emitted */
-		jac_derive(m, &p->clag);
-		jac_derive(m, &p->ctmt);
-		p->jcheck = jac_check(&p->clag, &p->ctmt);
-		phase(o->dump, "jacobians");
+	if (o->check_only) {
+		jacobians(o, p);
 		return;
 	}
 	if (p->check.differ)
 		warn_at((Loc){&m->src, 0, 0}, "the two derivations differ in %d cells; "
 		        "run eomgen --check for the table", p->check.differ);
 
-	Node *T, *V;
-	lagrange_energy(m, &T, &V);
-	p->T = canon(T);
-	p->V = canon(V);
 	if (o->emit) {
-		emit_model(m, &p->clag, &p->ctmt, p->T, p->V, o->emit);
+		/* M and F are emitted first, so that their errors (a body over the limits) come before
+		 * the Jacobians' derivation, and so that the nodes are made in the order that keeps the
+		 * files as they were (see emit_methods in eomgen.h). */
+		kin_energy(m, &p->kin);
+		EmitFiles *files = emit_methods(m, &p->clag, &p->ctmt, o->emit);
+		phase(o->dump, "emit M, F");
+		jacobians(o, p);
+		if (p->jcheck.differ)
+			warn_at((Loc){&m->src, 0, 0}, "the two derivations' Jacobians differ in %d "
+			        "cells; run eomgen --check", p->jcheck.differ);
+		kin_derive(m, &p->kin);
+		phase(o->dump, "kinematics");
+		emit_model(files, m, &p->clag, &p->ctmt, &p->kin, o->emit);
 		phase(o->dump, "emit");
+		if (o->registry)
+			emit_registry(&m->name, 1, o->emit);
 	}
 	for (int k = 0; k < o->nschedule; k++)
 		for (int meth = 0; meth < 2; meth++) {
@@ -125,29 +148,50 @@ static void run(const PipeOpts *o, Pipe *p)
 		}
 }
 
-int pipeline_run(const PipeOpts *o, Pipe *p)
+/* The one error frame of the engine: an error anywhere below body jumps back here, where the
+ * output set staged so far is discarded (no file of it appears) and the engine freed; returns
+ * 0, or the error's status. */
+static int guarded(void (*body)(const void *, void *), const void *in, void *out)
 {
 	jmp_buf on_error, *outer = util_on_error;
-	memset(p, 0, sizeof *p);
 	util_on_error = &on_error;
 	if (setjmp(on_error)) {
 		util_on_error = outer;
+		out_discard();
 		ctx_enter((Loc){0});
 		engine_free();
-		memset(p, 0, sizeof *p);
 		return util_error_status();
 	}
-	run(o, p);
+	body(in, out);
 	ctx_enter((Loc){0});
 	util_on_error = outer;
 	util_flush_warnings();
 	return 0;
 }
 
+int pipeline_run(const PipeOpts *o, Pipe *p)
+{
+	memset(p, 0, sizeof *p);
+	int status = guarded(run, o, p);
+	if (status)
+		memset(p, 0, sizeof *p);
+	return status;
+}
+
+typedef struct {
+	const char *const *paths;
+	int n;
+	const EmitOpts *o;
+} RegistryJob;
+
 /* The registry names each model by its model line, which must match its file name, so that the
  * runtime's name for models/foo.model is foo. */
-static void registry(const char *const *paths, int n, const EmitOpts *o)
+static void registry(const void *in, void *out)
 {
+	const RegistryJob *j = in;
+	const char *const *paths = j->paths;
+	int n = j->n;
+	(void)out;
 	const char **names = arena_alloc(sizeof *names * (size_t)(n ? n : 1));
 	const char ***syms = arena_alloc(sizeof *syms * (size_t)(n ? n : 1));
 	int *nsyms = arena_alloc(sizeof *nsyms * (size_t)(n ? n : 1));
@@ -166,23 +210,14 @@ static void registry(const char *const *paths, int n, const EmitOpts *o)
 		nsyms[i] = emit_symbols(m, &syms[i]);
 	}
 	emit_registry_check(names, paths, (const char *const *const *)syms, nsyms, n);
-	emit_registry(names, n, o);
+	emit_registry(names, n, j->o);
 }
 
 int pipeline_registry(const char *const *paths, int n, const EmitOpts *o)
 {
-	jmp_buf on_error, *outer = util_on_error;
-	util_on_error = &on_error;
-	if (setjmp(on_error)) {
-		util_on_error = outer;
-		ctx_enter((Loc){0});
+	RegistryJob j = {paths, n, o};
+	int status = guarded(registry, &j, NULL);
+	if (!status)
 		engine_free();
-		return util_error_status();
-	}
-	registry(paths, n, o);
-	util_on_error = outer;
-	ctx_enter((Loc){0});
-	util_flush_warnings();
-	engine_free();
-	return 0;
+	return status;
 }

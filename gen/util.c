@@ -4,12 +4,12 @@
  * Requires: nothing of the generator.  Produces: the arena (everything a model needs, freed
  * once), the scratch arena (temporaries of a phase, released in LIFO order, and all at once by
  * the pipeline when an error jumps back), the error context (which model text is being worked
- * on), diagnostics that point at the model text, growing strings, and output files that appear
- * only when the whole model succeeded, all together (outset.c).  Breaks: an error longjmps to util_on_error, past every
- * frame between; nothing a frame malloc'ed may be live then (the memory rule).
+ * on), diagnostics that point at the model text, the time limit, growing strings and the map of
+ * 64-bit keys.  Breaks: an error longjmps to util_on_error, past every frame between; nothing a
+ * frame malloc'ed may be live then (the memory rule).  The jumper cleans up: the pipeline's
+ * frame discards the output staged so far (stage.c) and frees the engine.
  */
 #include "eomgen.h"
-#include "outset.h"
 
 #include <assert.h>
 #include <errno.h>
@@ -18,8 +18,6 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
-#include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 /* ---- arena ---- */
@@ -268,7 +266,6 @@ int util_error_status(void)
 
 static NORETURN void stop(void)
 {
-	out_discard();
 	util_flush_warnings();
 	/* Errors return to the pipeline (or a test's handler), which frees what the model held. */
 	assert(util_on_error);
@@ -453,6 +450,15 @@ void str_putc(Str *s, char c)
 	s->buf[s->len] = 0;
 }
 
+void str_putn(Str *s, const char *t, size_t n)
+{
+	str_reserve(s, n);
+	if (n)
+		memcpy(s->buf + s->len, t, n);
+	s->len += n;
+	s->buf[s->len] = 0;
+}
+
 void str_puts(Str *s, const char *t)
 {
 	size_t n = strlen(t);
@@ -509,73 +515,4 @@ void str_real(Str *s, double v, int single)
 	str_puts(s, buf);
 	if (single)
 		str_putc(s, 'f');
-}
-
-/* ---- files ---- */
-
-char *read_file(const char *path, size_t *len)
-{
-	FILE *f = fopen(path, "rb");
-	if (!f)
-		return NULL;
-	Str s = {0};
-	char buf[65536];
-	size_t n;
-	while ((n = fread(buf, 1, sizeof buf, f)) > 0) {
-		str_reserve(&s, n);
-		memcpy(s.buf + s.len, buf, n);
-		s.len += n;
-	}
-	int bad = ferror(f);
-	fclose(f);
-	if (bad)
-		return NULL;
-	str_reserve(&s, 0);
-	s.buf[s.len] = 0;
-	*len = s.len;
-	return s.buf;
-}
-
-/* The output set being staged: one per model (or registry), committed all together. */
-static Outset *pending;
-static char pending_err[1024];
-static char *pending_dir;
-
-void out_stage(const char *dir, const char *name, const Str *content)
-{
-	if (!pending) {
-		pending = outset_new(pending_err, sizeof pending_err);
-		if (!pending)
-			fatal_at((Loc){0}, "%s", pending_err);
-		pending_dir = arena_strndup(dir, strlen(dir));
-	}
-	Str path = {0};
-	str_printf(&path, "%s/%s", dir, name);
-	int i = outset_add(pending, path.buf);
-	FILE *f = i < 0 ? NULL : outset_file(pending, i);
-	if (!f || (content->len && fwrite(content->buf, 1, content->len, f) != content->len))
-		fatal_at((Loc){0}, "%s", f ? "cannot write the output" : pending_err);
-}
-
-/* Concurrent runs into one folder commit one after the other (a lock on the folder itself,
- * so no file is added to it): a set never mixes with another run's. */
-void out_commit(void)
-{
-	int dfd = open(pending_dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-	if (dfd >= 0)
-		while (flock(dfd, LOCK_EX) != 0 && errno == EINTR)
-			;
-	int bad = outset_commit(pending);
-	if (dfd >= 0)
-		close(dfd);
-	outset_free(pending);
-	pending = NULL;
-	if (bad)
-		fatal_at((Loc){0}, "%s", pending_err);
-}
-
-void out_discard(void)
-{
-	outset_free(pending);
-	pending = NULL;
 }

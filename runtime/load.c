@@ -1,9 +1,10 @@
 /*
  * load.c: from a model file to a loaded RtModel, through a cache of compiled models.
  *
- * Requires: load.h, the generator (gen/eomgen.h, libeomgen: pipeline_run, emit_registry,
- *   emit_template_names), home.h (the templates' and eom.h's folders beside the install), a C
- *   compiler, dlopen, Linux's /proc/self/fd.
+ * Requires: load.h, the generator (gen/eomgen.h, libeomgen: pipeline_run, which writes the
+ *   model's files and its registry and owns the error frame, and emit_template_names), home.h
+ *   (the templates' and eom.h's folders beside the install), a C compiler, dlopen, Linux's
+ *   /proc/self/fd.
  * Produces: rt_load.  The key of a model is its text, the version, a hash of this program's
  *   own file (the generator is linked in), of every template in emit_template_names (the
  *   emitter's one table, in its order) and of eom.h, and the compiler command with its flags.
@@ -643,31 +644,16 @@ static void generate(GenJob *j)
 {
 	static const RealType real_double = {"double", ""};
 	EmitOpts eo = {j->outdir, j->tmpldir, &real_double, 0, ""};
-	PipeOpts po = {.path = j->shown, .text = j->text->s, .len = j->text->len, .emit = &eo};
+	PipeOpts po = {.path = j->shown, .text = j->text->s, .len = j->text->len, .emit = &eo,
+	               .registry = 1};
 	Pipe p;
 	util_time_limit(60);
 	j->status = pipeline_run(&po, &p);
-	if (j->status) {
-		util_time_limit(0);
-		return;
-	}
-	snprintf(j->name, sizeof j->name, "%s", p.m->name);
-	const char *names[1] = {j->name};
-	jmp_buf on_error, *outer = util_on_error;
-	util_on_error = &on_error;
-	if (setjmp(on_error)) {
-		util_on_error = outer;
-		ctx_enter((Loc){0});
-		engine_free();
-		j->status = 1;
-		util_time_limit(0);
-		return;
-	}
-	emit_registry(names, 1, &eo);
-	util_on_error = outer;
-	util_flush_warnings();
-	engine_free();
 	util_time_limit(0);
+	if (j->status)
+		return;
+	snprintf(j->name, sizeof j->name, "%s", p.m->name);
+	engine_free();
 }
 
 static void *gen_thread(void *p)

@@ -1,0 +1,86 @@
+/*
+ * kinematics.c: what the model file's functions compute, derived before emission.
+ *
+ * Requires: a Model read, after the cross-check (the pipeline runs this phase only when it
+ *   writes files); lagrange.c for the energy, diff.c and canon.c.  Produces: a Kinematics, every
+ *   cell in canonical form: the energy T and V (kin_energy, before emission begins); the rest by
+ *   kin_derive, after the Jacobians: each body's centre of mass; the power P of the
+ *   generalized forces and of the bodies' loads; the named points (then every body's centre of
+ *   mass) with their Jacobians d xy / dq and biases (d/dt J) qd; the holonomic constraints phi
+ *   with Phi_q and gamma = -(d/dt Phi_q) qd; the ground's normal.  emit.c prints them and
+ *   derives nothing.  Breaks: nothing; the nodes are the engine's, in the arena.
+ */
+#include "eomgen.h"
+
+/* Jacobian rows d roots[i] / dq (n rows of nq, row-major) and biases diff_time(diff_time(root)),
+ * which is (d/dt J) qd for a velocity-free root, times sign; roots in place, all canonical. */
+static void rows(const Model *m, Node **roots, int n, Node **J, Node **bias, Rat sign)
+{
+	for (int i = 0; i < n; i++) {
+		for (int j = 0; j < m->nq; j++)
+			J[i * m->nq + j] = canon(diff(roots[i], m->q[j].sym));
+		bias[i] = canon(ex_mul(ex_num(sign), diff_time(diff_time(roots[i]))));
+		roots[i] = canon(roots[i]);
+	}
+}
+
+/* P = sum_j qd_j Q_j: the force lines, and the loads through the body Jacobians, whose virtual
+ * power is fx dot(x) + fy dot(y) + tau dot(phi). */
+static Node *power_of(const Model *m)
+{
+	Node *P = ex_int(0);
+	for (int j = 0; j < m->nq; j++)
+		P = ex_add(P, ex_mul(ex_sym(m->qd[j]), m->force[j]));
+	for (int b = 0; b < m->nbodies; b++) {
+		const Body *bd = &m->bodies[b];
+		if (bd->fx)
+			P = ex_add(P, ex_mul(bd->fx, diff_time(bd->x)));
+		if (bd->fy)
+			P = ex_add(P, ex_mul(bd->fy, diff_time(bd->y)));
+		if (bd->tau)
+			P = ex_add(P, ex_mul(bd->tau, diff_time(bd->phi)));
+	}
+	return canon(P);
+}
+
+void kin_energy(const Model *m, Kinematics *k)
+{
+	Node *T, *V;
+	lagrange_energy(m, &T, &V);
+	k->T = canon(T);
+	k->V = canon(V);
+}
+
+/* The order of the steps is the order in which emission used to make these nodes: the node ids,
+ * and with them the generated files, stay as they were. */
+void kin_derive(const Model *m, Kinematics *k)
+{
+	int nb = m->nbodies, nq = m->nq, nc = m->ncons;
+	k->body_xy = arena_alloc(sizeof *k->body_xy * (size_t)(2 * nb + 1));
+	for (int b = 0; b < nb; b++) {
+		k->body_xy[2 * b] = canon(m->bodies[b].x);
+		k->body_xy[2 * b + 1] = canon(m->bodies[b].y);
+	}
+	k->power = power_of(m);
+
+	int np = k->npoints = m->npoints + nb;
+	k->point_xy = arena_alloc(sizeof *k->point_xy * (size_t)(2 * np + 1));
+	k->point_J = arena_alloc(sizeof *k->point_J * (size_t)(2 * np * nq + 1));
+	k->point_bias = arena_alloc(sizeof *k->point_bias * (size_t)(2 * np + 1));
+	for (int i = 0; i < np; i++) {
+		int body = i >= m->npoints;
+		k->point_xy[2 * i] = body ? m->bodies[i - m->npoints].x : m->points[i].x;
+		k->point_xy[2 * i + 1] = body ? m->bodies[i - m->npoints].y : m->points[i].y;
+	}
+	rows(m, k->point_xy, 2 * np, k->point_J, k->point_bias, rat(1, 1));
+
+	k->phi = arena_alloc(sizeof *k->phi * (size_t)(nc + 1));
+	k->Phi_q = arena_alloc(sizeof *k->Phi_q * (size_t)(nc * nq + 1));
+	k->gamma = arena_alloc(sizeof *k->gamma * (size_t)(nc + 1));
+	for (int i = 0; i < nc; i++)
+		k->phi[i] = m->cons[i].phi;
+	rows(m, k->phi, nc, k->Phi_q, k->gamma, rat(-1, 1));
+
+	k->ground[0] = canon(m->ground[0]);
+	k->ground[1] = canon(m->ground[1]);
+}
