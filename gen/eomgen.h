@@ -130,7 +130,7 @@ typedef enum {
 } ExKind;
 
 /* ORDER FnKind: fn_info (expr.c), chain (diff.c), to_poly_uncached (canon.c), ex_fn's constant
- * folding (expr.c), the reader's function names (read.c) and the printer (cse.c) follow this
+ * folding (expr.c), the reader's function names (read_expr.c) and the printer (cse.c) follow this
  * order or switch on it.  The functions of two arguments (nargs 2 in fn_info) are EX_FN nodes
  * with two arguments, made by ex_fn2; sign has no C function (cname NULL): cse.c prints it as a
  * branch-free comparison. */
@@ -421,7 +421,7 @@ void eom_dump(FILE *f, const Model *m, const Eom *e);   /* "M[a,b] = ..." per ce
 
 /* ---- check.c: cross-check ---- */
 
-/* ORDER CellVerdict check_print */
+/* ORDER CellVerdict: check_print (check.c) */
 typedef enum {
 	CELL_EQUAL,             /* one canonical form */
 	CELL_NUMERIC,           /* forms with atoms, equal at every random point */

@@ -179,11 +179,17 @@ double ex_sign(double x)
 
 /* ORDER FnKind */
 const FnInfo fn_info[FN_COUNT] = {
-	{"sin", "sin", 1, sin, NULL}, {"cos", "cos", 1, cos, NULL}, {"tan", "tan", 1, tan, NULL},
-	{"exp", "exp", 1, exp, NULL}, {"log", "log", 1, log, NULL}, {"sqrt", "sqrt", 1, sqrt, NULL},
-	{"abs", "fabs", 1, fabs, NULL}, {"sign", NULL, 1, ex_sign, NULL},
-	{"min", "fmin", 2, NULL, fmin}, {"max", "fmax", 2, NULL, fmax},
-	{"atan2", "atan2", 2, NULL, atan2},
+	[FN_SIN] = {.name = "sin", .cname = "sin", .nargs = 1, .eval = sin},
+	[FN_COS] = {.name = "cos", .cname = "cos", .nargs = 1, .eval = cos},
+	[FN_TAN] = {.name = "tan", .cname = "tan", .nargs = 1, .eval = tan},
+	[FN_EXP] = {.name = "exp", .cname = "exp", .nargs = 1, .eval = exp},
+	[FN_LOG] = {.name = "log", .cname = "log", .nargs = 1, .eval = log},
+	[FN_SQRT] = {.name = "sqrt", .cname = "sqrt", .nargs = 1, .eval = sqrt},
+	[FN_ABS] = {.name = "abs", .cname = "fabs", .nargs = 1, .eval = fabs},
+	[FN_SIGN] = {.name = "sign", .cname = NULL, .nargs = 1, .eval = ex_sign},
+	[FN_MIN] = {.name = "min", .cname = "fmin", .nargs = 2, .eval2 = fmin},
+	[FN_MAX] = {.name = "max", .cname = "fmax", .nargs = 2, .eval2 = fmax},
+	[FN_ATAN2] = {.name = "atan2", .cname = "atan2", .nargs = 2, .eval2 = atan2},
 };
 
 /* ORDER SymClass */

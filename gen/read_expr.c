@@ -529,7 +529,8 @@ static Node *call(Parser *ps, Tok *t)
 	return ex_fn((FnKind)fn, a);
 }
 
-/* primary = NUMBER | "pi" | call | IDENT | field_ref | "(" expr ")" */
+/* primary = NUMBER | "pi" | "t" | call | IDENT | field_ref | point_ref | "(" expr ")"
+ *   ("t": the time, where the reader allows it and no "(" follows) */
 static Node *primary(Parser *ps)
 {
 	Tok *t = rd_next(ps);
@@ -782,8 +783,6 @@ static int scan(Parser *ps, Node *e, unsigned mask, int fn, int *found)
 	}
 	return best;
 }
-
-/* ORDER SymClass */
 
 /* An expression that may not use some classes of symbols: what it is and what it may use.  The
  * time is refused everywhere but in force and load lines (and lets): the derivations assume
