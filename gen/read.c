@@ -94,13 +94,7 @@ static void model_line(Parser *ps, Tok *t)
 
 static Decl *grow_decls(Decl *d, int n, int *cap)
 {
-	if (n < *cap)
-		return d;
-	*cap = *cap ? *cap * 2 : 8;
-	Decl *nd = arena_alloc(sizeof *nd * (size_t)*cap);
-	if (n)
-		memcpy(nd, d, sizeof *nd * (size_t)n);
-	return nd;
+	return rd_grow(d, n, cap, 8, sizeof *d);
 }
 
 static Bake *baked(Model *m, const Tok *t)
@@ -192,13 +186,7 @@ static void body_line(Parser *ps, Tok *kw)
 	if (t->kind != TK_IDENT)
 		fatal_at(t->loc, "expected a body name but found %s", rd_describe(t));
 	Name *n = rd_declare(ps, t, N_BODY, "body");
-	if (m->nbodies == ps->capb) {
-		ps->capb = ps->capb ? ps->capb * 2 : 8;
-		Body *nb = arena_alloc(sizeof *nb * (size_t)ps->capb);
-		if (m->nbodies)
-			memcpy(nb, m->bodies, sizeof *nb * (size_t)m->nbodies);
-		m->bodies = nb;
-	}
+	m->bodies = rd_grow(m->bodies, m->nbodies, &ps->capb, 8, sizeof *m->bodies);
 	Body *b = &m->bodies[m->nbodies];
 	memset(b, 0, sizeof *b);
 	b->name = n->name;
@@ -237,13 +225,7 @@ static void point_line(Parser *ps, Tok *kw)
 	if (t->kind != TK_IDENT)
 		fatal_at(t->loc, "expected a point name but found %s", rd_describe(t));
 	Name *n = rd_declare(ps, t, N_POINT, "point");
-	if (m->npoints == ps->capk) {
-		ps->capk = ps->capk ? ps->capk * 2 : 8;
-		Point *nk = arena_alloc(sizeof *nk * (size_t)ps->capk);
-		if (m->npoints)
-			memcpy(nk, m->points, sizeof *nk * (size_t)m->npoints);
-		m->points = nk;
-	}
+	m->points = rd_grow(m->points, m->npoints, &ps->capk, 8, sizeof *m->points);
 	Point *k = &m->points[m->npoints];
 	memset(k, 0, sizeof *k);
 	k->name = n->name;
@@ -412,13 +394,7 @@ static void constraint_line(Parser *ps, Tok *t)
 			fatal_at(ct->loc, "constraint '%s' is already declared at line %d", m->cons[i].name,
 			         m->cons[i].loc.line);
 	rd_check_identifier(ps, ct, "constraint");
-	if (m->ncons == ps->capc) {
-		ps->capc = ps->capc ? ps->capc * 2 : 8;
-		Constraint *nc = arena_alloc(sizeof *nc * (size_t)ps->capc);
-		if (m->ncons)
-			memcpy(nc, m->cons, sizeof *nc * (size_t)m->ncons);
-		m->cons = nc;
-	}
+	m->cons = rd_grow(m->cons, m->ncons, &ps->capc, 8, sizeof *m->cons);
 	Constraint *c = &m->cons[m->ncons];
 	c->name = arena_strndup(ct->s, (size_t)ct->len);
 	c->phi = rd_expr_at(ps, &c->loc, 1);

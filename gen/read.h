@@ -71,6 +71,11 @@ typedef struct {
 /* The symbols of a quantity fixed during a motion may not include these. */
 #define CONSTANT_IN_MOTION (1u << SYM_Q | 1u << SYM_QD | 1u << SYM_U)
 
+/* ---- read_expr.c: the arrays the reader grows ---- */
+/* a (n entries of size bytes, room for *cap) with room for one more: itself, or a copy in the
+ * arena with twice the room (first entries the first time). */
+void *rd_grow(void *a, int n, int *cap, int first, size_t size);
+
 /* ---- read_expr.c: tokens ---- */
 void rd_tokenize(Parser *ps);
 int rd_clip(int len, int max);

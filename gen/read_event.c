@@ -59,13 +59,7 @@ void rd_event_line(Parser *ps, Tok *t)
 			fatal_at(et->loc, "event '%s' is already declared at line %d", m->events[i].name,
 			         m->events[i].loc.line);
 	rd_check_identifier(ps, et, "event");
-	if (m->nevents == ps->cape) {
-		ps->cape = ps->cape ? ps->cape * 2 : 4;
-		Event *ne = arena_alloc(sizeof *ne * (size_t)ps->cape);
-		if (m->nevents)
-			memcpy(ne, m->events, sizeof *ne * (size_t)m->nevents);
-		m->events = ne;
-	}
+	m->events = rd_grow(m->events, m->nevents, &ps->cape, 4, sizeof *m->events);
 	Event *ev = &m->events[m->nevents];
 	memset(ev, 0, sizeof *ev);
 	ev->name = arena_strndup(et->s, (size_t)et->len);

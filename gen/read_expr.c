@@ -211,6 +211,17 @@ static const char *const reserved_c[] = {
 	"INFINITY", "NAN", "HUGE_VAL", "main",
 };
 
+void *rd_grow(void *a, int n, int *cap, int first, size_t size)
+{
+	if (n < *cap)
+		return a;
+	*cap = *cap ? *cap * 2 : first;
+	void *na = arena_alloc(size * (size_t)*cap);
+	if (n)
+		memcpy(na, a, size * (size_t)n);
+	return na;
+}
+
 static int is_fn_name(const char *s, int len)
 {
 	for (int k = 0; k < FN_COUNT; k++)
@@ -378,13 +389,7 @@ Name *rd_declare(Parser *ps, const Tok *t, NameKind kind, const char *what)
 		fatal_at(t->loc, "'%s' is already declared at line %d", old->name, old->loc.line);
 	if (ps->nnames == MAX_NAMES)
 		fatal_at(t->loc, "more than %d names", MAX_NAMES);
-	if (ps->nnames == ps->capnames) {
-		ps->capnames = ps->capnames ? ps->capnames * 2 : 64;
-		Name *nn = arena_alloc(sizeof *nn * (size_t)ps->capnames);
-		if (ps->nnames)
-			memcpy(nn, ps->names, sizeof *nn * (size_t)ps->nnames);
-		ps->names = nn;
-	}
+	ps->names = rd_grow(ps->names, ps->nnames, &ps->capnames, 64, sizeof *ps->names);
 	Name *n = &ps->names[ps->nnames++];
 	n->name = arena_strndup(t->s, (size_t)t->len);
 	n->kind = kind;
