@@ -34,6 +34,14 @@ Outset *outset_new(char *err, size_t errsize);
  * a path ending in '/', '.' or '..', a directory and a target already in the set are refused. */
 int outset_add(Outset *s, const char *path);
 
+/* Add a target that is the caller's open descriptor fd (standard output, say), written through
+ * like a device, and named name in messages; fd is duplicated, the caller keeps its own. */
+int outset_add_fd(Outset *s, const char *name, int fd);
+
+/* From now on a commit fails on a FIFO that has no reader instead of waiting for one (for a
+ * run that already failed and writes what it has). */
+void outset_nowait(Outset *s);
+
 /* The entry's stream on its temporary (opened on first use), or NULL with err set.  Do not
  * fclose it: outset_commit and outset_abort do. */
 FILE *outset_file(Outset *s, int i);

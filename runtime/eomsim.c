@@ -35,6 +35,7 @@
 #include "plot.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -88,6 +89,7 @@ typedef struct {
 	RtSim sims[RT_NMETHODS];
 	int nsims;
 	char outerr[1024];
+	int stdout_fd;          /* standard output for the files named "-" (a copy, >= 3), or 0 */
 	Outset *out, *data;     /* the files asked for; the plot's data */
 	Csv csvs[RT_NMETHODS];
 	int plot_ix, strip_ix, animate_ix, script_ix;  /* entries of out, or -1 */
@@ -163,6 +165,9 @@ static void cleanup(Run *r)
 	outset_free(r->data);
 	outset_free(r->out);
 	r->data = r->out = NULL;
+	if (r->stdout_fd)
+		close(r->stdout_fd);
+	r->stdout_fd = 0;
 	for (int k = r->nsims - 1; k >= 0; k--)
 		rt_sim_free(&r->sims[k]);
 	r->nsims = 0;
@@ -796,10 +801,43 @@ static void csv_row(FILE *f, double t, const double *x, int n, const double *tv,
 	fputs("\n", f);
 }
 
+/* An output path that names standard output: "-", /dev/stdout, /dev/fd/1, /proc/self/fd/1. */
+static int names_stdout(const char *path)
+{
+	return path && (!strcmp(path, "-") || !strcmp(path, "/dev/stdout") ||
+	                !strcmp(path, "/dev/fd/1") || !strcmp(path, "/proc/self/fd/1"));
+}
+
+/* A file on standard output: stdout then carries that file alone, the run's text goes to stderr
+ * (descriptor 1 becomes a copy of 2; the file is written through a copy of the old 1).  A CSV
+ * that comes with a second table (both methods, a sweep's diagram) is refused there. */
+static void stdout_for_files(Run *r)
+{
+	const char *paths[] = {r->csv, r->json, r->plot, r->strip, r->animate, r->plot_script};
+	int any = 0;
+	for (size_t k = 0; k < sizeof paths / sizeof paths[0]; k++)
+		any |= names_stdout(paths[k]);
+	if (!any)
+		return;
+	if (names_stdout(r->csv) && r->gait && r->sweep_param >= 0)
+		die("--csv %s: a sweep writes two tables (FILE and FILE_bif), standard output takes one",
+		    r->csv);
+	if (names_stdout(r->csv) && !r->gait && r->nmethods == 2)
+		die("--csv %s: both methods write a CSV (FILE and FILE_tmt), standard output takes one: "
+		    "add --method lagrange or --method tmt", r->csv);
+	fflush(stdout);
+	int fd = fcntl(1, F_DUPFD_CLOEXEC, 3);
+	if (fd < 0 || dup2(2, 1) < 0)
+		fail_with(1, "cannot write the files to standard output: %s", strerror(errno));
+	r->stdout_fd = fd;
+}
+
 /* An entry of set for path, or exit 1 with the set's reason. */
 static int add_output(Run *r, Outset *set, const char *path)
 {
-	int ix = outset_add(set, path);
+	int ix = r->stdout_fd && names_stdout(path)
+	         ? outset_add_fd(set, strcmp(path, "-") ? path : "standard output", r->stdout_fd)
+	         : outset_add(set, path);
 	if (ix < 0)
 		fail_with(1, "%s", r->outerr);
 	return ix;
@@ -809,6 +847,7 @@ static int add_output(Run *r, Outset *set, const char *path)
 static void setup(Run *r, int argc, char **argv)
 {
 	parse(r, argc, argv);
+	stdout_for_files(r);
 	const RtModel *m = r->model;
 	for (int k = 0; k < r->nmethods; k++) {
 		r->nsims = k + 1;
@@ -833,18 +872,21 @@ static void setup(Run *r, int argc, char **argv)
 	r->pictures = (PlotRun){m, r->methods, r->nmethods, r->p, r->u, r->q0, r->qd0, r->opt,
 	                        r->t_end, r->snapshots, NULL};
 	if (r->plot && plot_have_gnuplot("plot")) {
-		/* the plot's data are temporaries beside it, never committed */
+		/* the plot's data are temporaries beside its own (in the plot's folder, or in the
+		 * temporary folder for a device or standard output), never committed */
 		FILE *f;
-		if (!(r->data = outset_new(r->outerr, sizeof r->outerr)))
+		const char *tmp;
+		r->plot_ix = add_output(r, r->out, r->plot);
+		if (!(tmp = outset_temp(r->out, r->plot_ix)) ||
+		    !(r->data = outset_new(r->outerr, sizeof r->outerr)))
 			fail_with(1, "%s", r->outerr);
 		r->msg.len = 0;
-		str_add(&r->msg, r->plot);
+		str_add(&r->msg, tmp);
 		str_add(&r->msg, ".data");
 		r->plot_data_ix = add_output(r, r->data, r->msg.s);
 		if (!(f = outset_file(r->data, r->plot_data_ix)))
 			fail_with(1, "%s", r->outerr);
 		plot_data_start(&r->plot_data, f);
-		r->plot_ix = add_output(r, r->out, r->plot);
 	}
 	if (r->strip && plot_have_gnuplot("strip"))
 		r->strip_ix = add_output(r, r->out, r->strip);
@@ -1136,6 +1178,8 @@ static int report(Run *r, int failed)
 		if (status)
 			return status;    /* cleanup removes every temporary: no file changes */
 	}
+	if (failed)
+		outset_nowait(r->out);    /* a FIFO without a reader is not waited for */
 	if (outset_commit(r->out)) {
 		fprintf(stderr, "eomsim: error: %s\n", r->outerr);
 		return 1;
