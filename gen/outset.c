@@ -197,12 +197,12 @@ Outset *outset_new(char *err, size_t errsize)
 	return s;
 }
 
-/* The folder of the temporaries of through targets: $TMPDIR when it is an absolute path, else
- * /tmp (a device's folder, /dev, is no place for them). */
+/* The folder of the temporaries of through targets: $TMPDIR when it is set, else /tmp (a
+ * device's folder, /dev, is no place for them). */
 static const char *scratch_folder(void)
 {
 	const char *t = getenv("TMPDIR");
-	return t && t[0] == '/' ? t : "/tmp";
+	return t && *t ? t : "/tmp";
 }
 
 /* A name in the folder of target, or in folder when it is not NULL: DIR/.BASE.XXXXXX.SUFFIX with

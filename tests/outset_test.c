@@ -7,11 +7,17 @@
  * Checks: a set replaces its targets together; a failure at any point (a directory in the way,
  *   a rename that fails, with links or with renames aside) leaves every old file and no
  *   temporary; a planted symbolic link is replaced, not followed; bad paths are refused with
- *   their reason; SIGTERM during a write leaves the old file and no .part; paths are escaped.
+ *   their reason; SIGTERM during a write leaves the old file and no .part; paths are escaped;
+ *   a FIFO, a character device (/dev/null, /dev/full) and a descriptor are written through and
+ *   stay what they were, a failing one leaving every regular target old; a FIFO without a
+ *   reader is not waited for under outset_nowait; a stream's failed write is reported with its
+ *   reason; every new file is synced before its rename and its folder after the renames.
  */
 #include "outset.h"
 
 #include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
 #include <signal.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,7 +27,8 @@
 
 #include "check.h"
 
-extern int outset_fault_rename, outset_fault_nolink;
+extern int outset_fault_rename, outset_fault_nolink, outset_fault_write;
+extern void (*outset_trace)(const char *what, const char *path);
 
 static const char *dir;
 static char err[1024];
@@ -56,10 +63,20 @@ static const char *get(const char *name)
 	return buf;
 }
 
-/* Files of the folder whose names start with '.' (temporaries and backups), other than . and .. */
+/* Files of the folder (and of the temporary folder, TMPDIR) whose names start with '.'
+ * (temporaries and backups), other than . and .. */
 static int hidden_files(int quiet)
 {
 	int n = 0;
+	DIR *t = opendir(getenv("TMPDIR"));
+	for (struct dirent *e; t && (e = readdir(t));)
+		if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
+			if (!quiet)
+				fprintf(stderr, "  left behind in TMPDIR: %s\n", e->d_name);
+			n++;
+		}
+	if (t)
+		closedir(t);
 	DIR *d = opendir(dir);
 	for (struct dirent *e; d && (e = readdir(d));)
 		if (e->d_name[0] == '.' && strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) {
@@ -79,7 +96,8 @@ static int hidden(void)
 
 static void clean(void)
 {
-	static const char *const names[] = {"a", "b", "c", "d", "outside", "link", NULL};
+	static const char *const names[] = {"a", "b", "c", "d", "outside", "link", "fifo", "got",
+	                                    "tmp", NULL};
 	for (int i = 0; names[i]; i++)
 		unlink(path(names[i]));
 	rmdir(path("c"));
@@ -247,6 +265,162 @@ static void test_signal(void)
 	EXPECT(hidden() == 0, "no .part left");
 }
 
+/* A child reading the FIFO into "got"; its pid. */
+static pid_t reader(void)
+{
+	fflush(NULL);
+	pid_t pid = fork();
+	if (pid == 0) {
+		int in = open(path("fifo"), O_RDONLY), out = open(path("got"), O_WRONLY | O_CREAT, 0644);
+		char buf[256];
+		ssize_t n;
+		while (in >= 0 && out >= 0 && (n = read(in, buf, sizeof buf)) > 0)
+			if (write(out, buf, (size_t)n) != n)
+				break;
+		_exit(0);
+	}
+	return pid;
+}
+
+/* a (regular) and a FIFO with a reader in one set: the FIFO gets the bytes, stays a FIFO */
+static void test_fifo(void)
+{
+	clean();
+	put("a", "old a\n");
+	EXPECT(mkfifo(path("fifo"), 0644) == 0, "mkfifo: %s", strerror(errno));
+	pid_t pid = reader();
+	Outset *s = outset_new(err, sizeof err);
+	int a = outset_add(s, path("a")), f = outset_add(s, path("fifo"));
+	EXPECT(a == 0 && f == 1, "add: %s", err);
+	fputs("new a\n", outset_file(s, a));
+	fputs("through the fifo\n", outset_file(s, f));
+	EXPECT(outset_commit(s) == 0, "commit: %s", err);
+	waitpid(pid, NULL, 0);
+	struct stat st;
+	EXPECT(lstat(path("fifo"), &st) == 0 && S_ISFIFO(st.st_mode), "the FIFO is still a FIFO");
+	EXPECT(!strcmp(get("got"), "through the fifo\n"), "its reader got: '%s'", get("got"));
+	EXPECT(!strcmp(get("a"), "new a\n"), "the regular target replaced");
+	EXPECT(hidden() == 0, "nothing left");
+	outset_free(s);
+}
+
+/* a FIFO nobody reads: under outset_nowait the commit fails at once, every old file kept */
+static void test_fifo_nowait(void)
+{
+	clean();
+	put("a", "old a\n");
+	mkfifo(path("fifo"), 0644);
+	Outset *s = outset_new(err, sizeof err);
+	outset_add(s, path("a"));
+	outset_add(s, path("fifo"));
+	fputs("new a\n", outset_file(s, 0));
+	fputs("nobody\n", outset_file(s, 1));
+	outset_nowait(s);
+	alarm(10);    /* a wait would be the failure: end it */
+	int r = outset_commit(s);
+	alarm(0);
+	EXPECT(r != 0 && strstr(err, "/fifo'") && strstr(err, "no process is reading"),
+	       "no reader: %d %s", r, err);
+	EXPECT(!strcmp(get("a"), "old a\n") && hidden() == 0, "old a, nothing left");
+	struct stat st;
+	EXPECT(lstat(path("fifo"), &st) == 0 && S_ISFIFO(st.st_mode), "the FIFO is still a FIFO");
+	outset_free(s);
+}
+
+/* /dev/null, and a link of ours to it, are written through and stay character devices;
+ * /dev/full fails with ENOSPC naming it, before any regular target changes */
+static void test_devices(void)
+{
+	clean();
+	put("a", "old a\n");
+	EXPECT(symlink("/dev/null", path("link")) == 0, "symlink");
+	Outset *s = outset_new(err, sizeof err);
+	int d = outset_add(s, "/dev/null"), l = outset_add(s, path("link"));
+	EXPECT(d >= 0 && l >= 0, "add: %s", err);
+	fputs("x\n", outset_file(s, d));
+	fputs("y\n", outset_file(s, l));
+	EXPECT(outset_commit(s) == 0, "commit: %s", err);
+	struct stat st;
+	EXPECT(stat("/dev/null", &st) == 0 && S_ISCHR(st.st_mode), "/dev/null is a device still");
+	EXPECT(lstat(path("link"), &st) == 0 && S_ISLNK(st.st_mode), "the link is a link still");
+	outset_free(s);
+	s = outset_new(err, sizeof err);
+	outset_add(s, path("a"));
+	fputs("new a\n", outset_file(s, 0));
+	EXPECT(outset_add(s, "/dev/full") == 1, "add /dev/full: %s", err);
+	fputs("z\n", outset_file(s, 1));
+	EXPECT(outset_commit(s) != 0 && strstr(err, "'/dev/full': No space left on device"),
+	       "/dev/full: %s", err);
+	EXPECT(stat("/dev/full", &st) == 0 && S_ISCHR(st.st_mode), "/dev/full is a device still");
+	EXPECT(!strcmp(get("a"), "old a\n") && hidden() == 0, "old a, nothing left");
+	outset_free(s);
+}
+
+/* a descriptor of the caller's (a pipe): written through, the caller's own left open */
+static void test_descriptor(void)
+{
+	clean();
+	int p[2];
+	EXPECT(pipe(p) == 0, "pipe");
+	Outset *s = outset_new(err, sizeof err);
+	int k = outset_add_fd(s, "standard output", p[1]);
+	EXPECT(k == 0, "add_fd: %s", err);
+	fputs("piped\n", outset_file(s, k));
+	EXPECT(outset_commit(s) == 0, "commit: %s", err);
+	close(p[1]);
+	char buf[64] = {0};
+	EXPECT(read(p[0], buf, sizeof buf - 1) == 6 && !strcmp(buf, "piped\n"), "read: '%s'", buf);
+	close(p[0]);
+	outset_free(s);
+}
+
+/* a stream whose writes fail (ENOSPC): the commit names the target and the reason */
+static void test_write_reason(void)
+{
+	clean();
+	put("a", "old a\n");
+	Outset *s = outset_new(err, sizeof err);
+	outset_add(s, path("a"));
+	outset_fault_write = 0;
+	FILE *f = outset_file(s, 0);
+	outset_fault_write = -1;
+	for (int i = 0; i < 10000; i++)    /* past stdio's buffer: the failure comes mid-stream */
+		fputs("a line of the output\n", f);
+	EXPECT(outset_commit(s) != 0 && strstr(err, "/a': No space left on device"),
+	       "the reason: %s", err);
+	EXPECT(!strcmp(get("a"), "old a\n") && hidden() == 0, "old a, nothing left");
+	outset_free(s);
+}
+
+static char trace[64][256];
+static int ntrace;
+
+static void record(const char *what, const char *p)
+{
+	const char *base = strrchr(p, '/');
+	if (ntrace < 64)
+		snprintf(trace[ntrace++], sizeof trace[0], "%s %s", what,
+		         !strcmp(what, "fsync-folder") ? "DIR" : base ? base + 1 : p);
+}
+
+/* fsync of every temporary, then the renames, then one fsync of their folder */
+static void test_sync_order(void)
+{
+	Outset *s = three();
+	ntrace = 0;
+	outset_trace = record;
+	EXPECT(outset_commit(s) == 0, "commit: %s", err);
+	outset_trace = NULL;
+	static const char *const want[] = {"fsync .a.", "fsync .b.", "fsync .c.", "rename a",
+	                                   "rename b", "rename c", "fsync-folder DIR"};
+	int n = (int)(sizeof want / sizeof want[0]);
+	EXPECT(ntrace == n, "%d steps, want %d", ntrace, n);
+	for (int i = 0; i < n && i < ntrace; i++)
+		EXPECT(!strncmp(trace[i], want[i], strlen(want[i])), "step %d: '%s', want '%s...'", i,
+		       trace[i], want[i]);
+	outset_free(s);
+}
+
 static void test_escape(void)
 {
 	char buf[64];
@@ -265,6 +439,10 @@ int main(int argc, char **argv)
 	}
 	dir = argv[1];
 	mkdir(dir, 0755);
+	static char tmpdir[4096];    /* the through targets' temporaries go there */
+	snprintf(tmpdir, sizeof tmpdir, "%s.tmp", dir);
+	mkdir(tmpdir, 0755);
+	setenv("TMPDIR", tmpdir, 1);
 	run("outset-commit", test_commit);
 	run("outset-directory-in-the-way", test_directory_in_the_way);
 	run("outset-failed-rename-restores", test_failed_rename);
@@ -274,6 +452,12 @@ int main(int argc, char **argv)
 	run("outset-refused", test_refused);
 	run("outset-signal", test_signal);
 	run("outset-escape", test_escape);
+	run("outset-fifo-through", test_fifo);
+	run("outset-fifo-nowait", test_fifo_nowait);
+	run("outset-devices-through", test_devices);
+	run("outset-descriptor-through", test_descriptor);
+	run("outset-write-reason", test_write_reason);
+	run("outset-sync-order", test_sync_order);
 	clean();
 	return failures != 0;
 }
