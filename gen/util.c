@@ -553,8 +553,14 @@ void out_stage(const char *dir, const char *name, const Str *content)
 	str_printf(&path, "%s/%s", dir, name);
 	int i = outset_add(pending, path.buf);
 	FILE *f = i < 0 ? NULL : outset_file(pending, i);
-	if (!f || (content->len && fwrite(content->buf, 1, content->len, f) != content->len))
-		fatal_at((Loc){0}, "%s", f ? "cannot write the output" : pending_err);
+	if (!f)
+		fatal_at((Loc){0}, "%s", pending_err);
+	if (content->len && fwrite(content->buf, 1, content->len, f) != content->len) {
+		char shown[512];
+		int why = errno;
+		fatal_at((Loc){0}, "cannot write '%s': %s", outset_escape(shown, sizeof shown, path.buf),
+		         strerror(why ? why : EIO));
+	}
 }
 
 /* Concurrent runs into one folder commit one after the other (a lock on the folder itself,
