@@ -1,21 +1,29 @@
 /*
  * outset.c: a set of output files written all-or-nothing (see outset.h for the contract).
  *
- * Requires: POSIX.1-2008 (open with O_EXCL|O_NOFOLLOW|O_CLOEXEC, linkat, rename, lstat,
- *   sigaction, sigprocmask); C99 or later.  Nothing of eomgen or the runtime.
+ * Requires: POSIX.1-2008 (open with O_EXCL|O_NOFOLLOW|O_CLOEXEC, linkat, rename, lstat, fsync,
+ *   sigaction, sigprocmask, AF_UNIX sockets); C99 or later.  Nothing of eomgen or the runtime.
  * Produces: Outset and its calls; outset_escape for paths in messages.
  * Breaks: installs handlers for SIGINT, SIGTERM and SIGHUP (those not ignored) the first time a
- *   temporary is created; they unlink the live temporaries of every set and re-raise.
+ *   temporary is created; they unlink the live temporaries of every set and re-raise.  SIGPIPE
+ *   is ignored while a commit writes through, and restored after.
  *
- * A commit, with signals blocked throughout:
- *   1. check: every stream flushed and closed without error, every temporary still a regular
- *      file (lstat), no target a directory;
- *   2. keep: for every target that exists, a backup name .NAME.XXXXXX.old in its folder, made
- *      by linkat (the target stays in place) or, where links are refused, by rename onto a
+ * A commit:
+ *   1. check, signals free: every stream flushed and closed without error, every temporary still
+ *      a regular file (lstat), every target classified again (a directory or block device is
+ *      refused; a target that became a FIFO is written through; one that stopped being one
+ *      fails);
+ *   2. fsync every temporary of a regular target;
+ *   3. open every through target (a FIFO waits for a reader here, interruptible) and copy its
+ *      temporary into it;
+ *   then, with signals blocked:
+ *   4. keep: for every regular target that exists, a backup name .NAME.XXXXXX.old in its folder,
+ *      made by linkat (the target stays in place) or, where links are refused, by rename onto a
  *      placeholder created exclusively;
- *   3. move: rename every temporary onto its target;
- *   4. on a failure in 2 or 3, every backup goes back onto its target (rename is atomic) and
- *      targets that did not exist are unlinked; on success the backups are unlinked.
+ *   5. move: rename every temporary onto its regular target, then fsync each folder once;
+ *   6. on a failure in 4 or 5, every backup goes back onto its target (rename is atomic) and
+ *      targets that did not exist are unlinked; on success the backups are unlinked.  A through
+ *      target is never renamed, restored or unlinked.
  */
 #include "outset.h"
 

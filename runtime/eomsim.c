@@ -15,8 +15,10 @@
  *   controllability and LQR gain on stdout, --json FILE through the output set.  With --gait
  *   or --sweep, no simulation either: walkmap.c's command, the gait or the sweep in words, and
  *   through the output set its JSON (--json), the sweep's tables (--csv) and diagram (--plot),
- *   all or none.  Bad options
- *   exit with status 2, failures with 1, every error on one line
+ *   all or none.  An output path "-" (or /dev/stdout, /dev/fd/1, /proc/self/fd/1) is standard
+ *   output: that file goes there alone (through a copy of descriptor 1) and the run's text to
+ *   stderr (descriptor 1 becomes a copy of 2); a device or FIFO is written through
+ *   (outset.h).  Bad options exit with status 2, failures with 1, every error on one line
  *   "eomsim: error: ...".
  * Breaks: while its files are written, SIGINT, SIGTERM and SIGHUP remove the temporaries
  *   before they end the process (outset.c).
