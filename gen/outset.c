@@ -281,6 +281,27 @@ static int kind(Outset *s, const char *path, int *through)
 
 static int add_entry(Outset *s, const char *path, int through, int tfd);
 
+/* The descriptor a path names as bash's redirections read it: /dev/stdout 1, /dev/stderr 2,
+ * /dev/fd/N and /proc/self/fd/N N; -1 for any other path.  Such a path is written through that
+ * descriptor (its links lead to whatever the descriptor is: a file, a pipe, a socket, which
+ * reopening by name would truncate, refuse or replace). */
+static int names_descriptor(const char *path)
+{
+	static const char *const dirs[] = {"/dev/fd/", "/proc/self/fd/"};
+	if (!strcmp(path, "/dev/stdout"))
+		return 1;
+	if (!strcmp(path, "/dev/stderr"))
+		return 2;
+	for (int k = 0; k < 2; k++) {
+		size_t n = strlen(dirs[k]);
+		if (strncmp(path, dirs[k], n) || !path[n] || strlen(path + n) > 6 ||
+		    strspn(path + n, "0123456789") != strlen(path + n))
+			continue;
+		return atoi(path + n);
+	}
+	return -1;
+}
+
 int outset_add(Outset *s, const char *path)
 {
 	char e1[512];
@@ -296,7 +317,9 @@ int outset_add(Outset *s, const char *path)
 	for (int i = 0; i < s->n; i++)
 		if (!s->e[i]->dropped && !strcmp(s->e[i]->target, path))
 			return fail(s, "'%s' is written twice", ESC(e1, path));
-	int through = 0;
+	int fd = names_descriptor(path), through = 0;
+	if (fd >= 0)
+		return outset_add_fd(s, path, fd);
 	if (kind(s, path, &through))
 		return -1;
 	return add_entry(s, path, through, -1);

@@ -46,7 +46,8 @@ Outset *outset_new(char *err, size_t errsize);
 
 /* Add target path: creates its temporary and returns the entry's index, or -1.  An empty path,
  * a path ending in '/', '.' or '..', a directory, a block device and a target already in the set
- * are refused; a device, FIFO or socket is written through. */
+ * are refused; a device, FIFO or socket is written through, and /dev/stdout, /dev/stderr,
+ * /dev/fd/N and /proc/self/fd/N through that descriptor (as outset_add_fd). */
 int outset_add(Outset *s, const char *path);
 
 /* Add a target that is the caller's open descriptor fd (standard output, say), written through

@@ -366,11 +366,21 @@ static void test_descriptor(void)
 	int k = outset_add_fd(s, "standard output", p[1]);
 	EXPECT(k == 0, "add_fd: %s", err);
 	fputs("piped\n", outset_file(s, k));
+	char name[32];    /* /dev/fd/N names the descriptor itself, as in bash */
+	snprintf(name, sizeof name, "/dev/fd/%d", p[1]);
+	int n = outset_add(s, name);
+	EXPECT(n == 1, "add %s: %s", name, err);
+	fputs("by name\n", outset_file(s, n));
 	EXPECT(outset_commit(s) == 0, "commit: %s", err);
 	close(p[1]);
 	char buf[64] = {0};
-	EXPECT(read(p[0], buf, sizeof buf - 1) == 6 && !strcmp(buf, "piped\n"), "read: '%s'", buf);
+	EXPECT(read(p[0], buf, sizeof buf - 1) == 14 && !strcmp(buf, "piped\nby name\n"),
+	       "read: '%s'", buf);
 	close(p[0]);
+	outset_free(s);
+	s = outset_new(err, sizeof err);
+	EXPECT(outset_add(s, "/dev/fd/999999") < 0 && strstr(err, "Bad file descriptor"),
+	       "a descriptor not open: %s", err);
 	outset_free(s);
 }
 
