@@ -4,7 +4,7 @@
 # stdout: eomsim 1
 # stderr: eomgen: error: cannot write '
 # stderr: /o/biped_
-# stderr: .c': File too large
+# stderr: ': File too large
 # stderr: eomsim: error: cannot write '
 # stderr: /big.csv': File too large
 # no-stderr: cannot write the output
