@@ -1,6 +1,7 @@
 # eomgen: equations of motion of planar multibody models, derived twice, emitted as flat C.
 #
 #   make            build build/eomgen, regenerate what models/ changed, build build/eomsim
+#                   and the man pages build/eomgen.1, build/eomsim.1
 #   make run        the biped's stable gait and 20 steps of it down the slope, both derivations: build/run
 #   make test       run the test suite (last line: N passed, N failed)
 #   make gen        regenerate all of generated/ from models/*.model
@@ -39,6 +40,7 @@ MODELS    = $(wildcard models/*.model)
 NAMES     = $(MODELS:models/%.model=%)
 GEN_C     = $(foreach n,$(NAMES),generated/$(n)_lagrange.c generated/$(n)_tmt.c generated/$(n)_model.c)
 GEN_OUT   = $(GEN_C) generated/eom_models.c
+MANS      = $(B)/eomgen.1 $(B)/eomsim.1
 
 RT_SRC    = runtime/dense.c runtime/rhs.c runtime/rk4.c runtime/cvode_core.c runtime/cvode.c runtime/constrained.c runtime/cvode_proj.c runtime/sim.c \
             runtime/linear.c runtime/walk.c runtime/gait.c runtime/walkmap.c
@@ -60,7 +62,7 @@ RT_CFLAGS = -std=c99 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(SAN) \
 .PHONY: all gen run test bench fuzz clean install uninstall help
 # The generated files are sources of their own (committed), never intermediates to delete.
 .SECONDARY: $(GEN_OUT) $(GEN_OUT:.c=.h)
-all: $(B)/eomgen $(B)/eomsim
+all: $(B)/eomgen $(B)/eomsim $(MANS)
 
 $(B)/gen/%.o: gen/%.c gen/eomgen.h
 	@mkdir -p $(dir $@)
@@ -175,6 +177,16 @@ run: $(B)/eomsim
 	$(B)/eomsim biped --set gamma=0.03 --q0 $$q --qd0 $$qd --steps 20 --csv $(B)/run/biped.csv \
 		--plot $(B)/run/biped.png --strip $(B)/run/biped_strip.png --snapshots 16
 
+# The man pages: each template with its tool's option table (--man) in place of @OPTIONS@,
+# the one table that its parser and --help read too.
+$(B)/eomgen.1: gen/eomgen.1.in $(B)/eomgen
+$(B)/eomsim.1: runtime/eomsim/eomsim.1.in $(B)/eomsim
+$(MANS): Makefile
+	$(B)/$(basename $(notdir $@)) --man >$@.options
+	sed -e 's|@VERSION@|$(VERSION)|' -e '/^@OPTIONS@$$/r $@.options' -e '/^@OPTIONS@$$/d' \
+		$(filter %.1.in,$^) >$@.tmp
+	rm -f $@.options && mv $@.tmp $@
+
 clean:
 	rm -rf $(B)
 
@@ -188,7 +200,6 @@ INCDIR  = $(DESTDIR)$(PREFIX)/include
 DATADIR = $(DESTDIR)$(PREFIX)/share/eomgen
 MANDIR  = $(DESTDIR)$(PREFIX)/share/man/man1
 PCDIR   = $(LIBDIR)/pkgconfig
-MANS    = gen/eomgen.1 runtime/eomsim/eomsim.1
 define NL
 
 
@@ -201,7 +212,7 @@ $(B)/eomrt.pc: runtime/eomrt.pc.in Makefile
 	@mkdir -p $(B)
 	sed -e 's|@VERSION@|$(VERSION)|' -e 's|@LIBS@|$(RT_LIBS) -lm|' runtime/eomrt.pc.in >$@
 
-install: $(B)/eomgen $(B)/eomsim $(B)/libeomrt.a $(B)/eomrt.pc
+install: $(B)/eomgen $(B)/eomsim $(B)/libeomrt.a $(B)/eomrt.pc $(MANS)
 	$(CHECK_PATHS)
 	install -d '$(BINDIR)' '$(LIBDIR)' '$(PCDIR)' '$(INCDIR)' '$(DATADIR)/templates' '$(MANDIR)'
 	install -m 755 $(B)/eomgen $(B)/eomsim '$(BINDIR)/'
@@ -209,9 +220,7 @@ install: $(B)/eomgen $(B)/eomsim $(B)/libeomrt.a $(B)/eomrt.pc
 	install -m 644 $(B)/eomrt.pc '$(PCDIR)/'
 	install -m 644 $(RT_HDR) '$(INCDIR)/'
 	install -m 644 $(TEMPLATES) '$(DATADIR)/templates/'
-	for m in $(MANS); do \
-		sed -e 's|@VERSION@|$(VERSION)|' $$m >'$(MANDIR)'/$${m##*/} && chmod 644 '$(MANDIR)'/$${m##*/} || exit 1; \
-	done
+	install -m 644 $(MANS) '$(MANDIR)/'
 
 # Every file install puts there, and the folders of eomgen's own that are left empty.
 uninstall:

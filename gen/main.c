@@ -1,12 +1,14 @@
 /*
  * main.c: the eomgen command.
  *
- * Requires: the command line.  Produces: the options of one run, handed to the pipeline
- * (pipeline.c), which reads the model, derives it both ways, checks and writes the C files;
+ * Requires: the command line; opttab.h, through which the option table below also makes
+ * --help and eomgen(1)'s option list (eomgen --man).  Produces: the options of one run, handed
+ * to the pipeline (pipeline.c), which reads the model, derives it both ways, checks and writes the C files;
  * the exit status (0, 1 for the model's errors or differing cells under --check, 2 for usage).
  */
 #include "eomgen.h"
 #include "home.h"
+#include "opttab.h"
 #include "outset.h"
 
 #include <errno.h>
@@ -18,27 +20,99 @@
 static const RealType real_double = {"double", ""};
 static const RealType real_float = {"float", "f"};
 
+/* The options, one table from which the parser below, --help and the OPTIONS section of
+ * eomgen(1) (eomgen --man, spliced into eomgen.1.in by the Makefile) are all made.
+ * ORDER: gen_options, the switch in eomgen(). */
+typedef enum {
+	GO_OUT, GO_CHECK, GO_PRINT, GO_REAL, GO_TEMPLATES, GO_BAKE, GO_INCLUDE, GO_REGISTRY,
+	GO_TIME_LIMIT, GO_MAX_MEMORY, GO_DUMP, GO_DUMP_ALL, GO_VERSION, GO_HELP, GO_MAN,
+	GO_COUNT
+} GenOpt;
+
+#define FLAG(n, h, m) {.name = n, .help = h, .man = m}
+#define VALUE(n, a, h, m) {.name = n, .arg = a, .value = 1, .help = h, .man = m}
+
+static const OptSpec gen_options[GO_COUNT] = {
+	[GO_OUT] = VALUE("-o", "DIR",
+		"write the generated files into DIR (default: generated)",
+		"Write the files into \\fIDIR\\fR (default \\fBgenerated\\fR), created when missing."),
+	[GO_CHECK] = FLAG("--check",
+		"compare the two derivations cell by cell, write nothing;\n"
+		"exit 0 when all cells agree, 1 when any differ",
+		"Compare the two derivations and print the table; write nothing.  Exit 0 when every "
+		"cell agrees, 1 when any differs."),
+	[GO_PRINT] = VALUE("--print", "text|latex",
+		"print M and F cell by cell in readable form, write nothing",
+		"Print every cell of M and F from the canonical form, write nothing: \\fBtext\\fR "
+		"expands each into terms with the model's names, grouped by their sine or cosine, "
+		"velocities as \\fINAME\\fR_dot, and reads back as the model language (with "
+		"dot(\\fINAME\\fR) for \\fINAME\\fR_dot), then the ground and the events; "
+		"\\fBlatex\\fR prints the same as two bmatrix blocks (amsmath), velocities as "
+		"\\edot{\\ealpha} and Greek names as Greek letters.  When the two derivations "
+		"differ, a warning says in how many cells, and the Lagrange form is printed."),
+	[GO_REAL] = VALUE("--real", "double|float",
+		"the real type of the generated code (default: double)",
+		"The real type of the generated code (default double)."),
+	[GO_TEMPLATES] = VALUE("--templates", "DIR",
+		"read the file templates from DIR (default: the install's\n"
+		"share/eomgen/templates beside bin/, else the source tree's)",
+		"Read the file templates from \\fIDIR\\fR.  Without it, eomgen uses "
+		"\\fIBIN\\fB/../share/eomgen/templates\\fR beside its own program (so a moved install "
+		"works), else the source tree's \\fBtemplates\\fR."),
+	[GO_BAKE] = VALUE("--bake", "NAME=VALUE[,NAME=VALUE...]",
+		"fold these parameters into constants",
+		"Fold these parameters into constants: exact decimal numbers, with an optional sign, "
+		"that fit a 64-bit rational."),
+	[GO_INCLUDE] = VALUE("--include", "FILE",
+		"add #include \"FILE\" to the generated headers (repeatable)",
+		"Add \\fB#include \"\\fIFILE\\fB\"\\fR to the generated headers (repeatable); "
+		"\\fIFILE\\fR is printable, without quotes or backslashes."),
+	[GO_REGISTRY] = {.name = "--registry", .arg = "MODEL...",
+		.help = "write DIR/eom_models.c, the runtime's table of these models",
+		.man = "Write \\fIDIR\\fB/eom_models.c\\fR, the runtime's table of the models given (each "
+		       "in a file named after its model line).  Refused, naming both models and the "
+		       "name, when a name that one model's generated files define (a function, table, "
+		       "macro or file) is also one of another's."},
+	[GO_TIME_LIMIT] = VALUE("--time-limit", "S",
+		"stop with an error after S seconds (default 60; 0: none)",
+		"Stop with an error after \\fIS\\fR seconds (default 60; 0: none)."),
+	[GO_MAX_MEMORY] = VALUE("--max-memory", "MIB",
+		"stop with an error past MIB MiB of expressions (default 3072)",
+		"Stop with an error past \\fIMIB\\fR MiB of expressions (default 3072)."),
+	[GO_DUMP] = FLAG("-d",
+		"print the size of the DAG after each phase",
+		"Print the size of the expression DAG after each phase (on stderr)."),
+	[GO_DUMP_ALL] = FLAG("-dd",
+		"and every cell of M and F in canonical form",
+		"As -d, and every cell of M and F in canonical form."),
+	[GO_VERSION] = FLAG("--version",
+		"the version",
+		"Print the version and exit."),
+	[GO_HELP] = {.name = "--help", .alias = "-h",
+		.help = "this text",
+		.man = "Print the options and exit."},
+	[GO_MAN] = FLAG("--man",
+		"the options in troff, as in eomgen(1)",
+		"Print this section of the manual page, OPTIONS, in troff and exit: the build makes "
+		"the page from it, so that the page and --help list the same options."),
+};
+
 static NORETURN void usage(int status)
 {
 	FILE *f = status ? stderr : stdout;
-	fputs("usage: eomgen [options] MODEL   (MODEL '-': the model on standard input)\n"
-	      "  -o DIR             write the generated files into DIR (default: generated)\n"
-	      "  --check            compare the two derivations cell by cell, write nothing;\n"
-	      "                     exit 0 when all cells agree, 1 when any differ\n"
-	      "  --print text|latex  print M and F cell by cell in readable form, write nothing\n"
-	      "  --real double|float  the real type of the generated code (default: double)\n"
-	      "  --templates DIR    read the file templates from DIR (default: the install's\n"
-	      "                     share/eomgen/templates beside bin/, else the source tree's)\n"
-	      "  --bake NAME=VALUE[,NAME=VALUE...]  fold these parameters into constants\n"
-	      "  --include FILE     add #include \"FILE\" to the generated headers (repeatable)\n"
-	      "  --registry MODEL...  write DIR/eom_models.c, the runtime's table of these models\n"
-	      "  --time-limit S     stop with an error after S seconds (default 60; 0: none)\n"
-	      "  --max-memory MIB   stop with an error past MIB MiB of expressions (default 3072)\n"
-	      "  -d                 print the size of the DAG after each phase\n"
-	      "  -dd                and every cell of M and F in canonical form\n"
-	      "  --version          the version\n"
-	      "  -h, --help         this text\n", f);
+	fputs("usage: eomgen [options] MODEL   (MODEL '-': the model on standard input)\n", f);
+	opt_help(f, gen_options, GO_COUNT, (OptLayout){19, 2});
 	exit(status);
+}
+
+/* An option's value, or the error that it has none. */
+static const char *need(const char *opt, const char *v)
+{
+	if (!v) {
+		fprintf(stderr, "eomgen: %s needs a value\n", opt);
+		usage(2);
+	}
+	return v;
 }
 
 /* "l=1,m=-0.5": exact decimal values as number_parse reads them, with an optional sign; a
@@ -187,63 +261,75 @@ static int eomgen(int argc, char **argv)
 	const char **models = arena_alloc(sizeof *models * (size_t)argc);
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i];
-		if (!strcmp(a, "-h") || !strcmp(a, "--help"))
+		if (a[0] != '-' || !a[1]) {
+			models[nmodels++] = a;
+			continue;
+		}
+		int o = opt_find(gen_options, GO_COUNT, a);
+		if (o < 0) {
+			fprintf(stderr, "eomgen: unknown option '%s'\n", a);
+			usage(2);
+		}
+		const char *v = gen_options[o].value && i + 1 < argc ? argv[++i] : NULL;
+		switch ((GenOpt)o) {
+		case GO_HELP:
 			usage(0);
-		else if (!strcmp(a, "--version")) {
+		case GO_MAN:
+			opt_man(stdout, gen_options, GO_COUNT);
+			exit(0);
+		case GO_VERSION:
 			printf("eomgen %s\n", home_version);
 			exit(0);
-		}
-		else if (!strcmp(a, "--check"))
+		case GO_CHECK:
 			check = 1;
-		else if (!strcmp(a, "--print")) {
-			const char *v = i + 1 < argc ? argv[++i] : "";
-			if (!strcmp(v, "text"))
+			break;
+		case GO_PRINT:
+			if (v && !strcmp(v, "text"))
 				print = 1 + PRINT_TEXT;
-			else if (!strcmp(v, "latex"))
+			else if (v && !strcmp(v, "latex"))
 				print = 1 + PRINT_LATEX;
 			else {
-				fprintf(stderr, "eomgen: --print takes text or latex, not '%s'\n", v);
+				fprintf(stderr, "eomgen: --print takes text or latex, not '%s'\n", v ? v : "");
 				usage(2);
 			}
-		}
-		else if (!strcmp(a, "-d"))
+			break;
+		case GO_DUMP:
 			dump = 1;
-		else if (!strcmp(a, "-dd"))
+			break;
+		case GO_DUMP_ALL:
 			dump = 2;
-		else if (!strcmp(a, "--registry"))
+			break;
+		case GO_REGISTRY:
 			registry = 1;
-		else if (!strcmp(a, "--time-limit") || !strcmp(a, "--max-memory")) {
-			char *end;
-			long v = i + 1 < argc ? strtol(argv[i + 1], &end, 10) : -1;
-			if (i + 1 == argc || *end || v < 0 || v > 1000000) {
+			break;
+		case GO_TIME_LIMIT:
+		case GO_MAX_MEMORY: {
+			char *end = NULL;
+			long n = v ? strtol(v, &end, 10) : -1;
+			if (!v || *end || n < 0 || n > 1000000) {
 				fprintf(stderr, "eomgen: %s takes a whole number\n", a);
 				usage(2);
 			}
-			i++;
-			if (!strcmp(a, "--time-limit"))
-				time_limit = (unsigned)v;
+			if (o == GO_TIME_LIMIT)
+				time_limit = (unsigned)n;
 			else
-				util_max_memory = (size_t)v << 20;
-		} else if (!strcmp(a, "--bake") || !strcmp(a, "--include")) {
-			if (i + 1 == argc) {
-				fprintf(stderr, "eomgen: %s needs a value\n", a);
-				usage(2);
-			}
-			if (!strcmp(a, "--bake"))
-				nbake = parse_bake(argv[++i], &bake, nbake);
-			else
-				add_include(&includes, argv[++i]);
-		} else if (!strcmp(a, "-o") || !strcmp(a, "--templates") || !strcmp(a, "--real")) {
-			if (i + 1 == argc) {
-				fprintf(stderr, "eomgen: %s needs a value\n", a);
-				usage(2);
-			}
-			const char *v = argv[++i];
-			if (!strcmp(a, "-o"))
-				outdir = v;
-			else if (!strcmp(a, "--templates"))
-				tmpldir = v;
-			else if (!strcmp(v, "double"))
+				util_max_memory = (size_t)n << 20;
+			break;
+		}
+		case GO_BAKE:
+			nbake = parse_bake(need(a, v), &bake, nbake);
+			break;
+		case GO_INCLUDE:
+			add_include(&includes, need(a, v));
+			break;
+		case GO_OUT:
+			outdir = need(a, v);
+			break;
+		case GO_TEMPLATES:
+			tmpldir = need(a, v);
+			break;
+		case GO_REAL:
+			if (!strcmp(need(a, v), "double"))
 				rt = &real_double;
 			else if (!strcmp(v, "float"))
 				rt = &real_float;
@@ -251,11 +337,9 @@ static int eomgen(int argc, char **argv)
 				fprintf(stderr, "eomgen: --real takes double or float, not '%s'\n", v);
 				usage(2);
 			}
-		} else if (a[0] == '-' && a[1]) {
-			fprintf(stderr, "eomgen: unknown option '%s'\n", a);
-			usage(2);
-		} else {
-			models[nmodels++] = a;
+			break;
+		case GO_COUNT:
+			break;
 		}
 	}
 	if (!check && !print && !prepare_outdir(outdir))

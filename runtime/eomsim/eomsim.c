@@ -32,6 +32,7 @@
 #include "load.h"
 #include "number.h"
 #include "input.h"
+#include "options.h"
 #include "outset.h"
 #include "gait.h"
 #include "plot.h"
@@ -119,59 +120,13 @@ typedef struct {
 	long nout;
 } Run;
 
+/* The option lines come from the table that the parser and eomsim(1) read (options.c). */
 static void usage(FILE *f)
 {
 	fputs("usage: eomsim MODEL [options]\n"
 	      "  MODEL: a model of this build (--list), or a model file (a path with a '/' or\n"
-	      "  ending in .model; '-': standard input), generated, compiled and cached\n"
-	      "  --method lagrange|tmt|both   derivation to integrate (default both)\n"
-	      "  --t-end T                    final time (default 1)\n"
-	      "  --every H                    output interval (default 0.01)\n"
-	      "  --q0 v,v,...  --qd0 v,v,...  initial state (default: the model's, else 0)\n"
-	      "  --set name=value[,...]       parameters and inputs by name\n"
-	      "  --input NAME=EXPR|FILE.csv   an input computed from t, q, qd, p, or a t,value table\n"
-	      "  --integrator cvode|rk4       (default cvode when built with SUNDIALS)\n"
-	      "  --rtol R --atol A            CVODE tolerances (default 1e-10, 1e-12)\n"
-	      "  --lmm adams|bdf              CVODE multistep method (default adams)\n"
-	      "  --step H                     RK4 step (default min(every, 1e-3))\n"
-	      "  --steps N                    models with events: stop after N events (default\n"
-	      "                               --t-end N * step time when --t-end is not given)\n"
-	      "  --step-time MAX              models with events: a step longer than MAX seconds\n"
-	      "                               is a fall (default 10; with --gait or --sweep 30)\n"
-	      "  --csv FILE                   write t,q,qd,T,V rows (with both: FILE and FILE_tmt)\n"
-	      "  --plot FILE.png              draw q, qd and the energy balance of every method\n"
-	      "  --strip FILE.png             snapshots of the mechanism evenly over the run\n"
-	      "  --snapshots N                the strip's number of snapshots (default 8)\n"
-	      "  --animate FILE.gif           an animation in real time (gnuplot's animated GIF)\n"
-	      "  --plot-script FILE           also write the gnuplot scripts of the pictures\n"
-	      "  --jacobian analytic|fd       CVODE's Jacobian: the model's (default) or difference\n"
-	      "                               quotients\n"
-	      "  --linearize                  A, B, eigenvalues, equilibrium and controllability at\n"
-	      "                               the initial state, instead of a simulation\n"
-	      "  --json FILE                  with --linearize, --gait or --sweep: also as JSON\n"
-	      "  --gait                       models with events: the period-one gait (Newton on the\n"
-	      "                               step-to-step map), its period, step length, eigenvalues\n"
-	      "  --event NAME                 with --gait or --sweep: the step's event (default: first)\n"
-	      "  --sweep NAME=FROM:TO:STEP    the gait continued over a parameter, and the brute-force\n"
-	      "                               bifurcation diagram (--csv FILE: the gaits, FILE_bif: the\n"
-	      "                               diagram's points; --plot FILE.png: the diagram;\n"
-	      "                               --json FILE: all of it)\n"
-	      "  --gait-budget S              with --gait or --sweep: the CPU seconds of each gait\n"
-	      "                               search and each value's brute force (default 60; a\n"
-	      "                               step of the map at most a tenth of it)\n"
-	      "  --gait-evals N               with --gait or --sweep: the map evaluations of each\n"
-	      "                               gait search (default 100000)\n"
-	      "  --lqr-q v,...  --lqr-r v,... with --linearize: the LQR gain for these diagonal\n"
-	      "                               weights of the state (q then qd) and the inputs\n"
-	      "  --quiet                      print nothing but errors\n"
-	      "  --cc CMD --cflags FLAGS      compile a model file with these (default cc, -O2;\n"
-	      "                               split at white space, no shell)\n"
-	      "  --no-cache                   build a model file afresh, keep nothing (a cache not\n"
-	      "                               yours alone is never used: a warning, then the same)\n"
-	      "                               (cache: $XDG_CACHE_HOME/eomgen or ~/.cache/eomgen,\n"
-	      "                               at most $EOMSIM_CACHE_SIZE bytes, default 256M)\n"
-	      "  --list                       the models of this build\n"
-	      "  --version                    the version\n", f);
+	      "  ending in .model; '-': standard input), generated, compiled and cached\n", f);
+	opt_help(f, sim_options, SO_COUNT, SIM_OPTIONS_LAYOUT);
 }
 
 static Run *current;    /* for die */
@@ -486,131 +441,154 @@ static void parse(Run *r, int argc, char **argv)
 	r->opt.atol = 1e-12;
 	for (int i = 1; i < argc; i++) {
 		const char *a = argv[i];
-		if (!strcmp(a, "-h") || !strcmp(a, "--help")) {
-			usage(stdout);
-			exit(0);
-		}
-		if (!strcmp(a, "--list")) {
-			for (int k = 0; rt_models[k]; k++)
-				printf("%s\n", rt_models[k]->name);
-			exit(0);
-		}
-		if (!strcmp(a, "--version")) {
-			printf("eomsim %s\n", home_version);
-			exit(0);
-		}
-		if (!strcmp(a, "--linearize") || !strcmp(a, "--gait")) {
-			if (!strcmp(a, "--gait"))
-				r->gait = 1;
-			else
-				r->linearize = 1;
-			continue;
-		}
-		if (!strcmp(a, "--quiet") || !strcmp(a, "--no-cache")) {
-			if (!strcmp(a, "--quiet"))
-				r->quiet = r->load.quiet = 1;
-			else
-				r->load.no_cache = 1;
-			continue;
-		}
 		if (a[0] != '-' || !a[1]) {
 			if (model)
 				die("one model at a time ('%s' and '%s')", model, a);
 			model = a;
 			continue;
 		}
-		static const char *const valued[] = {"--method", "--t-end", "--every", "--q0", "--qd0",
-		                                     "--set", "--integrator", "--rtol", "--atol",
-		                                     "--step", "--csv", "--plot", "--strip", "--lmm",
-		                                     "--cc", "--cflags", "--animate", "--snapshots",
-		                                     "--plot-script", "--input", "--jacobian", "--json",
-		                                     "--lqr-q", "--lqr-r", "--steps", "--step-time",
-		                                     "--event", "--sweep", "--gait-budget", "--gait-evals",
-		                                     NULL};
-		int known = 0;
-		for (int k = 0; valued[k]; k++)
-			known |= !strcmp(a, valued[k]);
-		if (!known) {
+		int o = opt_find(sim_options, SO_COUNT, a);
+		if (o < 0) {
 			usage(stderr);
 			die("unknown option '%s'", a);
 		}
-		if (i + 1 == argc)
-			die("%s needs a value", a);
-		const char *v = argv[++i];
-		if (!strcmp(a, "--method"))
+		const char *v = NULL;
+		if (sim_options[o].value) {
+			if (i + 1 == argc)
+				die("%s needs a value", a);
+			v = argv[++i];
+		}
+		switch ((SimOpt)o) {
+		case SO_HELP:
+			usage(stdout);
+			exit(0);
+		case SO_MAN:
+			opt_man(stdout, sim_options, SO_COUNT);
+			exit(0);
+		case SO_LIST:
+			for (int k = 0; rt_models[k]; k++)
+				printf("%s\n", rt_models[k]->name);
+			exit(0);
+		case SO_VERSION:
+			printf("eomsim %s\n", home_version);
+			exit(0);
+		case SO_LINEARIZE:
+			r->linearize = 1;
+			break;
+		case SO_GAIT:
+			r->gait = 1;
+			break;
+		case SO_QUIET:
+			r->quiet = r->load.quiet = 1;
+			break;
+		case SO_NO_CACHE:
+			r->load.no_cache = 1;
+			break;
+		case SO_METHOD:
 			method = v;
-		else if (!strcmp(a, "--t-end")) {
+			break;
+		case SO_T_END:
 			r->t_end = number(a, v);
 			t_end_given = 1;
-		} else if (!strcmp(a, "--steps"))
+			break;
+		case SO_STEPS:
 			steps = v;
-		else if (!strcmp(a, "--step-time"))
+			break;
+		case SO_STEP_TIME:
 			step_time = v;
-		else if (!strcmp(a, "--every"))
+			break;
+		case SO_EVERY:
 			r->every = number(a, v);
-		else if (!strcmp(a, "--q0"))
+			break;
+		case SO_Q0:
 			q0 = v;
-		else if (!strcmp(a, "--qd0"))
+			break;
+		case SO_QD0:
 			qd0 = v;
-		else if (!strcmp(a, "--set"))
+			break;
+		case SO_SET:
 			set = v;
-		else if (!strcmp(a, "--input"))
+			break;
+		case SO_INPUT:
 			add_input_spec(r, v, argc);
-		else if (!strcmp(a, "--rtol"))
+			break;
+		case SO_RTOL:
 			r->opt.rtol = number(a, v);
-		else if (!strcmp(a, "--atol"))
+			break;
+		case SO_ATOL:
 			r->opt.atol = number(a, v);
-		else if (!strcmp(a, "--step"))
+			break;
+		case SO_STEP:
 			step = v;
-		else if (!strcmp(a, "--cc"))
+			break;
+		case SO_CC:
 			r->load.cc = v;
-		else if (!strcmp(a, "--cflags"))
+			break;
+		case SO_CFLAGS:
 			r->load.cflags = v;
-		else if (!strcmp(a, "--csv"))
+			break;
+		case SO_CSV:
 			check_path(a, r->csv = v, 1);
-		else if (!strcmp(a, "--plot"))
+			break;
+		case SO_PLOT:
 			check_path(a, r->plot = v, 1);
-		else if (!strcmp(a, "--strip"))
+			break;
+		case SO_STRIP:
 			check_path(a, r->strip = v, 1);
-		else if (!strcmp(a, "--animate"))
+			break;
+		case SO_ANIMATE:
 			check_path(a, r->animate = v, 1);
-		else if (!strcmp(a, "--plot-script"))
+			break;
+		case SO_PLOT_SCRIPT:
 			check_path(a, r->plot_script = v, 0);
-		else if (!strcmp(a, "--snapshots")) {
+			break;
+		case SO_SNAPSHOTS: {
 			double n = number(a, v);
 			if (!(n >= 2 && n <= PLOT_MAX_SNAPSHOTS && n == floor(n)))
 				die("--snapshots takes a whole number from 2 to %d, not '%s'",
 				    PLOT_MAX_SNAPSHOTS, v);
 			r->snapshots = (int)n;
-		} else if (!strcmp(a, "--json"))
+			break;
+		}
+		case SO_JSON:
 			check_path(a, r->json = v, 0);
-		else if (!strcmp(a, "--event"))
+			break;
+		case SO_EVENT:
 			r->event = v;
-		else if (!strcmp(a, "--gait-budget")) {
+			break;
+		case SO_GAIT_BUDGET:
 			r->gait_budget = number(a, v);
 			if (!(r->gait_budget > 0) || !isfinite(r->gait_budget))
 				die("--gait-budget takes a positive number of CPU seconds, not '%s'", v);
-		} else if (!strcmp(a, "--gait-evals")) {
+			break;
+		case SO_GAIT_EVALS: {
 			double n = number(a, v);
 			if (!(n >= 1 && n <= 1e9 && n == floor(n)))
 				die("--gait-evals takes a whole number from 1 to 1e9, not '%s'", v);
 			r->gait_evals = (long)n;
-		} else if (!strcmp(a, "--sweep")) {
+			break;
+		}
+		case SO_SWEEP:
 			sweep = v;
 			r->gait = 1;
-		} else if (!strcmp(a, "--lqr-q"))
+			break;
+		case SO_LQR_Q:
 			lqr_q = v;
-		else if (!strcmp(a, "--lqr-r"))
+			break;
+		case SO_LQR_R:
 			lqr_r = v;
-		else if (!strcmp(a, "--jacobian")) {
+			break;
+		case SO_JACOBIAN:
 			if (strcmp(v, "analytic") && strcmp(v, "fd"))
 				die("--jacobian takes analytic or fd, not '%s'", v);
 			r->opt.jac_fd = !strcmp(v, "fd");
-		} else if (!strcmp(a, "--lmm")) {
+			break;
+		case SO_LMM:
 			if (strcmp(v, "adams") && strcmp(v, "bdf"))
 				die("--lmm takes adams or bdf, not '%s'", v);
 			r->opt.lmm_bdf = !strcmp(v, "bdf");
-		} else if (!strcmp(a, "--integrator")) {
+			break;
+		case SO_INTEGRATOR:
 			if (!strcmp(v, "rk4"))
 				r->opt.integrator = RT_RK4;
 			else if (!strcmp(v, "cvode")) {
@@ -619,6 +597,9 @@ static void parse(Run *r, int argc, char **argv)
 				r->opt.integrator = RT_CVODE;
 			} else
 				die("--integrator takes cvode or rk4, not '%s'", v);
+			break;
+		case SO_COUNT:
+			break;
 		}
 	}
 	if (!model) {
