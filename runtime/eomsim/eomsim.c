@@ -3,7 +3,8 @@
  * derivations.
  *
  * Requires: eom.h (the runtime), load.h (a model file generated, compiled and loaded through
- *   the cache), gen/outset.h (output sets), plot.h and gnuplot for the pictures.
+ *   the cache), gen/outset.h (output sets), plot.h and gnuplot for the pictures, options.h
+ *   (the option table that parse looks options up in and usage prints, as eomsim(1) does).
  * Produces: the run's table on stdout (nothing but errors under --quiet); on request the CSV of
  *   every method, the plot, the strip, the animation and their scripts (plot.c), all written as
  *   one output set: temporaries beside their targets, moved into place together once
