@@ -490,6 +490,11 @@ job_baked() {
 	fi
 }
 
+# ---- command-line cases: tests/cli/*.t (see cli_case), one job each ----
+job_cli() { # case file
+	cli_case "$1"
+}
+
 # ---- a copy of the tree: a model added to models/ needs only make; make gen with a bad one ----
 job_tree() {
 	rm -rf "$T/tree" && mkdir -p "$T/tree"
@@ -546,7 +551,11 @@ job_sympy() {
 if [ "${1:-}" = --job ]; then
 	k=$2
 	shift 2
-	"job_$@" >"$T/jobs/$k.log" 2>&1
+	if command -v "job_$1" >/dev/null 2>&1; then
+		"job_$@" >"$T/jobs/$k.log" 2>&1
+	else
+		result 1 "job-$1" "tests/run.sh has no function job_$1" >"$T/jobs/$k.log" 2>&1
+	fi
 	echo "$pass $fail $skip" >"$T/jobs/$k.count"
 	exit 0
 fi
