@@ -11,7 +11,9 @@
  *   and the walking of models with events (walk.c: on sim.c and the integrators' root finding,
  *   RtRootOps in rk4.c and cvode.c).  What a program using the library calls (the models,
  *   RtOptions and rt_options_default, rt_sim_init and friends, the linearization) says above
- *   its declaration which arguments may be NULL, who owns what, and where errors go.
+ *   its declaration which arguments may be NULL, who owns what, and where errors go.  No
+ *   function of the library prints, starts a process or exits: errors are messages in the
+ *   caller's structures, and what is said about them is the program's (runtime/eomsim/).
  *
  * The layers, each calling only those below it (a call through a pointer of RtSim, set by the
  * layer that owns it, is no call upward):
@@ -34,8 +36,6 @@
  */
 #ifndef EOM_H
 #define EOM_H
-
-#include <stdio.h>
 
 typedef void (*RtMassFn)(const double *q, const double *p, double *M);
 typedef void (*RtForcesFn)(const double *q, const double *qd, const double *p, const double *u,
@@ -382,10 +382,6 @@ int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, con
 int rt_lqr(RtLinear *L, const double *Qd, const double *Rd);
 /* Release L's arrays (L itself is the caller's). */
 void rt_linear_free(RtLinear *L);
-void rt_linear_print(FILE *f, const RtModel *m, int method, const RtLinear *L);
-/* {"model", "method", "q", "qd", "u", "A", "B", "eigenvalues", "equilibrium"}: one object. */
-void rt_linear_json(FILE *f, const RtModel *m, int method, const RtLinear *L, const double *q,
-                    const double *qd, const double *u);
 
 /* ---- the integrators: rk4.c, cvode.c, cvode_proj.c (without SUNDIALS: cvode_core.c's
  * stand-in, whose init says CVODE is not in this build) ---- */

@@ -3,8 +3,7 @@
  * and bifurcation diagram over a parameter.
  *
  * Requires: gait.h (an RtGaitMap: nothing of a model, nothing of SUNDIALS), LAPACK (dgeev,
- *   dgesv) declared as the Fortran routines they are, POSIX threads and sysconf, gnuplot on
- *   PATH for the PNG only.
+ *   dgesv) declared as the Fortran routines they are, POSIX threads and sysconf.
  * Produces:
  *   - rt_gait_solve: Newton's method on r(x) = P(x) - x, our own rather than KINSOL: the map
  *     is a handful of states, each evaluation a whole step of integration, and what matters is
@@ -29,10 +28,10 @@
  *     force on every value, independent of the others, spread over threads taking the values
  *     in turn under one mutex; each thread's map is a clone with memory of its own.  The
  *     results do not depend on the number of threads.  Each value's brute force has the CPU
- *     time of one search; progress on stderr, a counter on a terminal, else a line per value
- *     and stage.
- *   - the results in words, as CSV and as JSON (a gait's fields written by one function for
- *     --gait and for every point of a sweep; a number that is not finite as null).
+ *     time of one search; its progress goes to the caller's callback (RtSweepOptions.progress),
+ *     each brute force's under the mutex.
+ *   Nothing is printed: every error is a message in the caller's structure (the results in
+ *   words, CSV, JSON and the diagram are eomsim's, runtime/eomsim/gaitcmd.c).
  * Breaks: nothing; a map's set_param is left at the sweep's last value.
  */
 #include "gait.h"
@@ -40,7 +39,7 @@
 #include <float.h>
 #include <math.h>
 #include <pthread.h>
-#include <stdio.h>
+#include <stdio.h>         /* snprintf */
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -480,111 +479,6 @@ done:
 	return rc;
 }
 
-/* ---- output ---- */
-
-static void coord_name(char *buf, size_t size, const char *const *names, int nq, int i)
-{
-	if (names && nq > 0)
-		snprintf(buf, size, "%s%s", names[i % nq], i >= nq ? "'" : "");
-	else
-		snprintf(buf, size, "x%d", i);
-}
-
-void rt_gait_print(FILE *f, const RtGait *g, const char *const *names)
-{
-	int n = g->n, nq = n % 2 ? 0 : n / 2;
-	char nm[96];
-	fprintf(f, "period-one gait: %d Newton iterations, %d steps of the map\n", g->iterations,
-	        g->map_evals);
-	fprintf(f, "fixed point (just after the event):\n");
-	for (int i = 0; i < n; i++) {
-		coord_name(nm, sizeof nm, nq ? names : NULL, nq, i);
-		fprintf(f, "  %-12s % .12f\n", nm, g->x[i]);
-	}
-	fprintf(f, "period       %.12g s\n", g->period);
-	fprintf(f, "step length  %.12g m\n", g->step_length);
-	fprintf(f, "eigenvalues of the step map on the section (%d):\n", g->neig);
-	for (int i = 0; i < g->neig; i++)
-		fprintf(f, "  % .10f %c %.10fi   |lambda| = %.10f\n", g->wr[i], g->wi[i] < 0 ? '-' : '+',
-		        fabs(g->wi[i]), hypot(g->wr[i], g->wi[i]));
-	fprintf(f, "stable: %s\n", g->stable ? "yes" : "no");
-	fprintf(f, "|P(x) - x| = %.3g, last Newton step %.3g, Jacobian error <= %.3g, |DP f|/|f| = "
-	        "%.3g\n", g->residual, g->last_step, g->jac_error, g->deflation);
-}
-
-/* A JSON number: %.17g, -0 as 0, and null for what JSON cannot hold (never NaN). */
-static void json_number(FILE *f, double v)
-{
-	if (isfinite(v))
-		fprintf(f, "%.17g", v == 0 ? 0.0 : v);
-	else
-		fputs("null", f);
-}
-
-static void json_array(FILE *f, const double *v, int n)
-{
-	fputc('[', f);
-	for (int i = 0; i < n; i++) {
-		if (i)
-			fputs(", ", f);
-		json_number(f, v[i]);
-	}
-	fputc(']', f);
-}
-
-static void json_string(FILE *f, const char *s)
-{
-	fputc('"', f);
-	for (; s && *s; s++) {
-		unsigned char c = (unsigned char)*s;
-		if (c == '"' || c == '\\')
-			fprintf(f, "\\%c", c);
-		else if (c < 0x20)
-			fprintf(f, "\\u%04x", c);
-		else
-			fputc(c, f);
-	}
-	fputc('"', f);
-}
-
-/* The fields of a gait, shared by --gait's object and each point of a sweep's: "q", "qd",
- * "period", "step_length", "eigenvalues", "stable" (x: n, its halves q and qd; wr, wi: neig). */
-static void json_gait_fields(FILE *f, int n, const double *x, double period,
-                             double step_length, int neig, const double *wr, const double *wi,
-                             int stable, const char *sep)
-{
-	int nq = n / 2;
-	fputs("\"q\": ", f);
-	json_array(f, x, nq);
-	fputs(", \"qd\": ", f);
-	json_array(f, x + nq, n - nq);
-	fputs(", \"period\": ", f);
-	json_number(f, period);
-	fputs(", \"step_length\": ", f);
-	json_number(f, step_length);
-	fprintf(f, ",%s\"eigenvalues\": [", sep);
-	for (int i = 0; i < neig; i++) {
-		fputs(i ? ", [" : "[", f);
-		json_number(f, wr[i]);
-		fputs(", ", f);
-		json_number(f, wi[i]);
-		fputc(']', f);
-	}
-	fprintf(f, "], \"stable\": %s", stable ? "true" : "false");
-}
-
-void rt_gait_json(FILE *f, const RtGait *g, const char *model, const char *event)
-{
-	fputs("{\"model\": ", f);
-	json_string(f, model);
-	fputs(", \"event\": ", f);
-	json_string(f, event);
-	fputs(", ", f);
-	json_gait_fields(f, g->n, g->x, g->period, g->step_length, g->neig, g->wr, g->wi, g->stable,
-	                 "\n ");
-	fputs("}\n", f);
-}
-
 /* ---- the sweep ---- */
 
 void rt_sweep_defaults(RtSweepOptions *o)
@@ -593,7 +487,6 @@ void rt_sweep_defaults(RtSweepOptions *o)
 	o->steps = 300;
 	o->keep = 32;
 	o->kick = 1e-3;
-	o->progress = -1;
 	rt_gait_defaults(&o->newton);
 }
 
@@ -619,7 +512,7 @@ typedef struct {
 	const RtSweepOptions *o;
 	const double *start;    /* count*n */
 	pthread_mutex_t lock;
-	int next, done, progress;
+	int next, done;
 	int failed;
 	char error[512];
 } SweepJob;
@@ -655,42 +548,14 @@ static void brute_one(SweepJob *j, RtGaitMap *m, int k, double *x, double *px)
 	}
 }
 
-static const char *param_name(const RtSweepOptions *o)
+/* Tell o's progress callback, if any, where the sweep is. */
+static void tell(const RtSweepOptions *o, RtSweepStage stage, const RtSweep *s, int k, int done,
+                 const RtGait *g)
 {
-	return o->name ? o->name : "the parameter";
-}
-
-/* The progress line of value k's brute force (under the job's lock). */
-static void brute_progress(const SweepJob *j, int k)
-{
-	const RtSweep *s = j->s;
-	const char *name = param_name(j->o);
-	if (j->progress == 2)
-		fprintf(stderr, "\rsweep: brute force %d/%d", j->done, s->count);
-	else if (j->progress == 1 && !s->fell[k])
-		fprintf(stderr, "sweep: brute force at %s = %.10g (%d/%d): %d steps\n", name,
-		        s->value[k], j->done, s->count, s->steps);
-	else if (j->progress == 1)
-		fprintf(stderr, "sweep: brute force at %s = %.10g (%d/%d): %s at step %d: %s\n",
-		        name, s->value[k], j->done, s->count,
-		        s->stopped[k] ? "stopped" : "fell", s->fell[k], s->brute_why[k]);
-	fflush(stderr);
-}
-
-/* The progress line of value k's gait, found as g or not (g->error); on a terminal the
- * counter is drawn before the search instead. */
-static void gait_progress(const RtSweep *s, const RtSweepOptions *o, int progress, int k,
-                          const RtGait *g)
-{
-	if (progress == 1 && s->found[k])
-		fprintf(stderr, "sweep: gait at %s = %.10g (%d/%d): found, %s, %d map evaluations, "
-		        "%.3g s\n", param_name(o), s->value[k], k + 1, s->count,
-		        s->stable[k] ? "stable" : "unstable", g->map_evals, g->cpu);
-	else if (progress == 1)
-		fprintf(stderr, "sweep: gait at %s = %.10g (%d/%d): lost after %d map evaluations, "
-		        "%.3g s: %s\n", param_name(o), s->value[k], k + 1, s->count, g->map_evals, g->cpu,
-		        s->why[k]);
-	fflush(stderr);
+	if (!o->progress)
+		return;
+	RtSweepProgress e = {stage, s, k, done, g};
+	o->progress(&e, o->progress_ctx);
 }
 
 static void *sweep_worker(void *arg)
@@ -724,7 +589,7 @@ static void *sweep_worker(void *arg)
 		brute_one(j, &m, k, x, x + n);
 		pthread_mutex_lock(&j->lock);
 		j->done++;
-		brute_progress(j, k);
+		tell(j->o, RT_SWEEP_BRUTE_DONE, j->s, k, j->done, NULL);
 		pthread_mutex_unlock(&j->lock);
 	}
 	if (cloned && m.release)
@@ -800,7 +665,6 @@ int rt_gait_sweep(RtSweep *s, RtGaitMap *map, const double *x0, const RtSweepOpt
 		return -1;
 	}
 	double *start = s->brute_x + (size_t)s->count * (size_t)o->keep;
-	int progress = o->progress >= 0 ? o->progress : isatty(STDERR_FILENO) ? 2 : 1;
 
 	/* the continuation, in order */
 	const double *from = x0;
@@ -808,8 +672,7 @@ int rt_gait_sweep(RtSweep *s, RtGaitMap *map, const double *x0, const RtSweepOpt
 		s->value[k] = o->from + k * o->step;
 		map->set_param(map, s->value[k]);
 		RtGait g;
-		if (progress == 2)
-			fprintf(stderr, "\rsweep: gait %d/%d", k + 1, s->count);
+		tell(o, RT_SWEEP_GAIT_START, s, k, k, NULL);
 		if (rt_gait_solve(&g, map, from, &o->newton) == 0) {
 			s->found[k] = 1;
 			memcpy(s->x + k * n, g.x, sizeof *g.x * (size_t)n);
@@ -821,7 +684,7 @@ int rt_gait_sweep(RtSweep *s, RtGaitMap *map, const double *x0, const RtSweepOpt
 			from = s->x + k * n;
 		} else
 			snprintf(s->why[k], sizeof s->why[k], "%.300s", g.error);
-		gait_progress(s, o, progress, k, &g);
+		tell(o, RT_SWEEP_GAIT_DONE, s, k, k + 1, &g);
 		rt_gait_free(&g);
 		memcpy(start + k * n, from, sizeof *start * (size_t)n);
 	}
@@ -837,7 +700,6 @@ int rt_gait_sweep(RtSweep *s, RtGaitMap *map, const double *x0, const RtSweepOpt
 	j.master = map;
 	j.o = o;
 	j.start = start;
-	j.progress = progress;
 	if (pthread_mutex_init(&j.lock, NULL)) {
 		snprintf(s->error, sizeof s->error, "cannot create a mutex");
 		return -1;
@@ -852,172 +714,9 @@ int rt_gait_sweep(RtSweep *s, RtGaitMap *map, const double *x0, const RtSweepOpt
 	for (int t = 0; t < started; t++)
 		pthread_join(th[t], NULL);
 	pthread_mutex_destroy(&j.lock);
-	if (progress == 2)
-		fputc('\n', stderr);
+	tell(o, RT_SWEEP_END, s, s->count, j.done, NULL);
 	if (j.failed) {
 		snprintf(s->error, sizeof s->error, "the sweep's brute force: %.480s", j.error);
-		return -1;
-	}
-	return 0;
-}
-
-void rt_sweep_table_csv(FILE *f, const RtSweep *s, const char *param, const char *const *names)
-{
-	int n = s->n, nq = n % 2 ? 0 : n / 2;
-	char nm[96];
-	fprintf(f, "%s,found", param);
-	for (int i = 0; i < n; i++) {
-		coord_name(nm, sizeof nm, nq ? names : NULL, nq, i);
-		if (nq && i >= nq)
-			snprintf(nm + strlen(nm) - 1, sizeof nm - strlen(nm) + 1, "_d");
-		fprintf(f, ",%s", nm);
-	}
-	fprintf(f, ",period,step_length,max_abs_eigenvalue,stable\n");
-	for (int k = 0; k < s->count; k++) {
-		fprintf(f, "%.17g,%d", s->value[k], s->found[k]);
-		if (!s->found[k]) {
-			for (int i = 0; i < n + 4; i++)
-				fputc(',', f);
-			fputc('\n', f);
-			continue;
-		}
-		for (int i = 0; i < n; i++)
-			fprintf(f, ",%.17g", s->x[k * n + i]);
-		double mx = 0;
-		for (int i = 0; i < n - 1; i++)
-			mx = fmax(mx, hypot(s->wr[k * n + i], s->wi[k * n + i]));
-		fprintf(f, ",%.17g,%.17g,%.17g,%d\n", s->period[k], s->step_length[k], mx,
-		        s->stable[k]);
-	}
-}
-
-void rt_sweep_brute_csv(FILE *f, const RtSweep *s, const char *param)
-{
-	fprintf(f, "%s,step,period,x0\n", param);
-	for (int k = 0; k < s->count; k++)
-		for (int c = 0; c < s->nbrute[k]; c++)
-			fprintf(f, "%.17g,%d,%.17g,%.17g\n", s->value[k], c + 1, s->brute[k * s->keep + c],
-			        s->brute_x[k * s->keep + c]);
-}
-
-void rt_sweep_json(FILE *f, const RtSweep *s, const char *model, const char *event,
-                   const char *param)
-{
-	int n = s->n;
-	fputs("{\"model\": ", f);
-	json_string(f, model);
-	fputs(", \"event\": ", f);
-	json_string(f, event);
-	fputs(", \"parameter\": ", f);
-	json_string(f, param);
-	fputs(",\n \"points\": [", f);
-	for (int k = 0; k < s->count; k++) {
-		fputs(k ? ",\n  {\"value\": " : "\n  {\"value\": ", f);
-		json_number(f, s->value[k]);
-		if (s->found[k]) {
-			fputs(", \"found\": true, ", f);
-			json_gait_fields(f, n, s->x + k * n, s->period[k], s->step_length[k], n - 1,
-			                 s->wr + k * n, s->wi + k * n, s->stable[k], " ");
-		} else {
-			fputs(", \"found\": false, \"reason\": ", f);
-			json_string(f, s->why[k]);
-		}
-		fputc('}', f);
-	}
-	fprintf(f, "],\n \"diagram\": {\"steps\": %d, \"recorded\": %d, \"values\": [", s->steps,
-	        s->keep);
-	for (int k = 0; k < s->count; k++) {
-		fputs(k ? ",\n  {\"value\": " : "\n  {\"value\": ", f);
-		json_number(f, s->value[k]);
-		if (s->fell[k]) {
-			fprintf(f, ", \"fell\": %d, \"reason\": ", s->fell[k]);
-			json_string(f, s->brute_why[k]);
-			fprintf(f, ", \"stopped\": %s", s->stopped[k] ? "true" : "false");
-		} else
-			fputs(", \"fell\": null", f);
-		fputs(", \"period\": ", f);
-		json_array(f, s->brute + k * s->keep, s->nbrute[k]);
-		fputs(", \"x0\": ", f);
-		json_array(f, s->brute_x + k * s->keep, s->nbrute[k]);
-		fputc('}', f);
-	}
-	fputs("]}}\n", f);
-}
-
-static void gp_string(FILE *g, const char *s)
-{
-	fputc('\'', g);
-	for (; *s; s++) {
-		if (*s == '\'')
-			fputc('\'', g);
-		fputc(*s, g);
-	}
-	fputc('\'', g);
-}
-
-/* The continued gait's periods where stable (want 1) or not (0), a blank line at each gap. */
-static int gait_block(FILE *g, const RtSweep *s, int want, const char *name)
-{
-	int rows = 0, prev = 0;
-	fprintf(g, "$%s << EOD\n", name);
-	for (int k = 0; k < s->count; k++) {
-		int in = s->found[k] && s->stable[k] == want;
-		if (in) {
-			fprintf(g, "%.17g %.17g\n", s->value[k], s->period[k]);
-			rows++;
-		} else if (prev)
-			fputc('\n', g);
-		prev = in;
-	}
-	fputs("EOD\n", g);
-	return rows;
-}
-
-int rt_sweep_png(const RtSweep *s, const char *param, const char *title, const char *png,
-                 char *err, size_t errsize)
-{
-	FILE *g = popen("gnuplot", "w");
-	if (!g) {
-		snprintf(err, errsize, "cannot run gnuplot");
-		return -1;
-	}
-	fputs("set terminal pngcairo size 1000,650 font ',10'\nset output ", g);
-	gp_string(g, png);
-	fputs("\nset termoption noenhanced\nset title ", g);
-	gp_string(g, title);
-	fputs("\nset xlabel ", g);
-	gp_string(g, param);
-	fputs("\nset ylabel 'step period (s)'\nset key below\nset grid\n",
-	      g);
-	int nb = 0;
-	fputs("$brute << EOD\n", g);
-	for (int k = 0; k < s->count; k++)
-		for (int c = 0; c < s->nbrute[k]; c++, nb++)
-			fprintf(g, "%.17g %.17g\n", s->value[k], s->brute[k * s->keep + c]);
-	fputs("EOD\n", g);
-	int ns = gait_block(g, s, 1, "stable"), nu = gait_block(g, s, 0, "unstable");
-	const char *sep = "plot ";
-	if (nb) {
-		fprintf(g, "%s$brute using 1:2 with points pt 7 ps 0.35 lc rgb '#1f4e99' title "
-		        "'the last %d of %d steps'", sep, s->keep, s->steps);
-		sep = ", ";
-	}
-	if (ns) {
-		fprintf(g, "%s$stable using 1:2 with lines lw 2 lc rgb '#c0392b' title "
-		        "'period-one gait, stable'", sep);
-		sep = ", ";
-	}
-	if (nu) {
-		fprintf(g, "%s$unstable using 1:2 with lines lw 1.5 dt 2 lc rgb '#c0392b' title "
-		        "'period-one gait, unstable'", sep);
-		sep = ", ";
-	}
-	if (!nb && !ns && !nu)
-		fputs("set label 1 'no gait and no step at any value' at graph 0.5, 0.5 center\n"
-		      "set xrange [0:1]\nset yrange [0:1]\nplot NaN notitle", g);
-	fputc('\n', g);
-	if (pclose(g) != 0) {
-		snprintf(err, errsize, "gnuplot failed on the bifurcation diagram");
 		return -1;
 	}
 	return 0;

@@ -10,24 +10,21 @@
  *     line search on |P(x) - x|, the map's Jacobian by fourth-order central differences whose
  *     truncation error is estimated, the eigenvalues of the map restricted to the section
  *     (LAPACK dgeev on V' DP V without its first row and column, V orthonormal with first
- *     column f/|f|), the text and the JSON of the result; every search within a budget of map
- *     evaluations and CPU time (RtGaitOptions), stopped with the reason when it is spent;
+ *     column f/|f|); every search within a budget of map evaluations and CPU time
+ *     (RtGaitOptions), stopped with the reason when it is spent;
  *   - rt_gait_sweep: the gait continued over a parameter, and a brute-force bifurcation
- *     diagram with the parameter's values spread over threads; its CSV tables, its JSON and
- *     its PNG (gnuplot);
- *   - rt_walkmap_*, rt_gait_command (walkmap.c): the map of a model with events, one step from
- *     just after an event to just after the next firing of the same event, and the command
- *     eomsim --gait / --sweep calls.
- * Every error is a message in the caller's structure; nothing is printed except by the
- * printing functions and rt_gait_command.
+ *     diagram with the parameter's values spread over threads, its progress told to a
+ *     callback of the caller's (RtSweepOptions.progress);
+ *   - rt_walkmap_* (walkmap.c): the map of a model with events, one step from just after an
+ *     event to just after the next firing of the same event.
+ * Every error is a message in the caller's structure; nothing is printed, no process started
+ * (the gait's and the sweep's text, CSV, JSON and diagram, and the command eomsim --gait /
+ * --sweep, are the program's: runtime/eomsim/gaitcmd.h).
  */
 #ifndef GAIT_H
 #define GAIT_H
 
 #include "eom.h"
-
-#include <stddef.h>
-#include <stdio.h>
 
 /* The state's dimension n of a map is at most this (the Jacobians are n*n on the stack of no
  * one: every buffer is allocated, the bound only refuses nonsense). */
@@ -109,25 +106,39 @@ int rt_gait_jacobian(RtGaitMap *map, const double *x, double *J, double *err, in
 int rt_gait_section_eigenvalues(int n, const double *J, const double *f, double *wr, double *wi,
                                 double *deflation);
 
-/* The result in words: q and qd by name (names: n/2 of them, or NULL for x0, x1, ...), the
- * period, the step length, the eigenvalues and the stability. */
-void rt_gait_print(FILE *f, const RtGait *g, const char *const *names);
-/* {"model", "event", "q", "qd", "period", "step_length", "eigenvalues", "stable"}, numbers
- * with %.17g (null where not finite); q and qd are the halves of x. */
-void rt_gait_json(FILE *f, const RtGait *g, const char *model, const char *event);
-
 /* ---- the sweep ---- */
+
+typedef struct RtSweep RtSweep;
+
+/* Where a sweep is, told to RtSweepOptions.progress. */
+typedef enum {
+	RT_SWEEP_GAIT_START,    /* value k's search begins */
+	RT_SWEEP_GAIT_DONE,     /* value k's search ended: s->found[k] (else s->why[k]), gait the
+	                         * search (its map_evals, cpu) */
+	RT_SWEEP_BRUTE_DONE,    /* value k's brute force ended (s->nbrute[k], s->fell[k],
+	                         * s->stopped[k], s->brute_why[k]), done of them so far */
+	RT_SWEEP_END            /* every brute force ended (done of them), after the threads */
+} RtSweepStage;
+
+typedef struct {
+	RtSweepStage stage;
+	const RtSweep *s;       /* its count, steps and the entries of value k (and below k) */
+	int k;                  /* the value's index (END: s->count) */
+	int done;               /* the values this stage has done (GAIT_DONE, BRUTE_DONE: k's
+	                         * included) */
+	const RtGait *gait;     /* GAIT_DONE only, else NULL */
+} RtSweepProgress;
 
 typedef struct {
 	double from, to, step;  /* the values from, from + step, ... up to to (inclusive) */
-	const char *name;       /* the parameter's, for the progress lines ("the parameter") */
 	int steps, keep;        /* the brute force: steps from the gait, the last keep recorded */
 	double kick;            /* the brute force starts from the gait moved by kick (1e-3) in x */
 	int threads;            /* 0: every core online */
-	/* Progress on stderr: 0 none; 1 a line for every value's gait and every value's brute
-	 * force when each is done; 2 a counter redrawn in place (a terminal); -1: 2 when stderr
-	 * is a terminal, else 1 */
-	int progress;
+	/* Told where the sweep is (NULL: nothing), with progress_ctx: the stages GAIT_START,
+	 * GAIT_DONE and END on the caller's thread, BRUTE_DONE on any of the sweep's threads, one at
+	 * a time (under the sweep's lock: keep it short). */
+	void (*progress)(const RtSweepProgress *e, void *ctx);
+	void *progress_ctx;
 	/* each value's search within newton's budget, each value's brute force within its CPU
 	 * time */
 	RtGaitOptions newton;
@@ -135,7 +146,7 @@ typedef struct {
 
 void rt_sweep_defaults(RtSweepOptions *o);
 
-typedef struct {
+struct RtSweep {
 	int count, n, steps, keep, threads;
 	double *value;          /* count */
 	/* the continued gait at each value: found (1), and where not, why */
@@ -152,7 +163,7 @@ typedef struct {
 	char (*brute_why)[320];
 	void *mem;
 	char error[512];
-} RtSweep;
+};
 
 /* The number of values of from:to:step (to included within step/1e9), or -1 when step is not
  * positive, from > to, or there are more than 1e6. */
@@ -163,24 +174,6 @@ long rt_sweep_count(double from, double to, double step);
  * threads.  0, or -1 with s->error (options, memory, threads); rt_sweep_free either way. */
 int rt_gait_sweep(RtSweep *s, RtGaitMap *map, const double *x0, const RtSweepOptions *o);
 void rt_sweep_free(RtSweep *s);
-
-/* The continued gait: value, found, x..., period, step_length, |lambda| max, stable. */
-void rt_sweep_table_csv(FILE *f, const RtSweep *s, const char *param, const char *const *names);
-/* The whole sweep as one JSON object: {"model", "event", "parameter", "points": [{"value",
- * "found": true, "q", "qd", "period", "step_length", "eigenvalues", "stable"} or {"value",
- * "found": false, "reason"}, ...], "diagram": {"steps", "recorded", "values": [{"value",
- * "fell": STEP or null, ["reason", "stopped",] "period": [...], "x0": [...]}, ...]}} (reason
- * and stopped where it fell: why, and whether the budget stopped it); the gait's fields named as
- * rt_gait_json's, numbers with %.17g, null for a number that is not finite (never NaN). */
-void rt_sweep_json(FILE *f, const RtSweep *s, const char *model, const char *event,
-                   const char *param);
-/* The diagram's points: value, step, period, x0 after the step. */
-void rt_sweep_brute_csv(FILE *f, const RtSweep *s, const char *param);
-/* The diagram as a PNG by gnuplot (the data inline in the script): the brute force's step
- * periods over the values, the continued gait on top (stable solid, unstable dashed).  0, or
- * -1 with the reason in err. */
-int rt_sweep_png(const RtSweep *s, const char *param, const char *title, const char *png,
-                 char *err, size_t errsize);
 
 /* ---- walkmap.c: the step map of a model with events ---- */
 
@@ -198,28 +191,5 @@ typedef struct {
 int rt_walkmap_init(RtGaitMap *map, RtWalkMap *proto, const RtModel *m, int method, int event,
                     const double *p, const double *u, const RtOptions *opt);
 void rt_walkmap_free(RtGaitMap *map);
-
-/* What eomsim --gait [--event NAME] [--sweep NAME=FROM:TO:STEP] [--json FILE] does, with
- * everything parsed by the caller.  The event by name (NULL: the first); the sweep over
- * parameter sweep_param (-1: no sweep) with sweep options so (NULL: defaults; their newton
- * options, the budget among them, are --gait's too).  The gait from
- * (q0, qd0) in words on out; json (NULL: none) gets the JSON of the gait or of the whole
- * sweep; a sweep writes its continued gait's table into table, its diagram's points into
- * brute and its PNG into png (each NULL: none; the caller has checked gnuplot).  A gait (not
- * a sweep) is found again by method other (-1: none) from the same start, and the two are
- * compared in words: the state, the period and the eigenvalues.  0, or 1 with
- * "eomsim: error: ..." on stderr (and then the files are incomplete: the caller drops them). */
-typedef struct {
-	const char *event;
-	int sweep_param;
-	const RtSweepOptions *so;
-	FILE *json, *table, *brute;
-	const char *png;
-	int other;
-} RtGaitCommand;
-
-int rt_gait_command(FILE *out, const RtModel *m, int method, const double *p, const double *u,
-                    const double *q0, const double *qd0, const RtOptions *opt,
-                    const RtGaitCommand *c);
 
 #endif

@@ -16,16 +16,16 @@
  *   state); rt_lqr (refused when (A, B) is not stabilisable; K = R^-1 B' P, P
  *   the stabilising solution of A'P + PA - P B R^-1 B' P + Q = 0 by the Schur method: the
  *   Hamiltonian's real Schur form ordered by dgees with its stable eigenvalues first, P =
- *   U21 U11^-1), the closed loop's eigenvalues (stable by the same tolerance, on |A - B K|_1);
- *   the text and the JSON of both.
+ *   U21 U11^-1), the closed loop's eigenvalues (stable by the same tolerance, on |A - B K|_1).
  * Every matrix of the interface is row-major; the conversions to LAPACK's order are here.
+ * Nothing is printed (the text and the JSON of both are eomsim's: runtime/eomsim/linreport.c).
  */
 #include "eom.h"
 
 #include <float.h>
 #include <math.h>
 #include <stddef.h>
-#include <stdio.h>
+#include <stdio.h>         /* snprintf */
 #include <stdlib.h>
 #include <string.h>
 
@@ -434,88 +434,4 @@ void rt_linear_free(RtLinear *L)
 {
 	free(L->mem);
 	L->mem = NULL;
-}
-
-static void row(FILE *f, const double *v, int n, const char *open, const char *sep,
-                const char *close)
-{
-	fputs(open, f);
-	for (int j = 0; j < n; j++)
-		fprintf(f, "%s%.17g", j ? sep : "", v[j] + 0.0);   /* + 0.0: no "-0" */
-	fputs(close, f);
-}
-
-static void eig_text(FILE *f, const double *wr, const double *wi, int n)
-{
-	for (int i = 0; i < n; i++) {
-		if (wi[i] == 0)
-			fprintf(f, "  %.17g\n", wr[i] + 0.0);
-		else
-			fprintf(f, "  %.17g %c %.17gi\n", wr[i] + 0.0, wi[i] < 0 ? '-' : '+', fabs(wi[i]));
-	}
-}
-
-void rt_linear_print(FILE *f, const RtModel *m, int method, const RtLinear *L)
-{
-	int n = L->n, nu = L->nu, nq = n / 2;
-	fprintf(f, "linearization of %s (%s), state x = (", m->name, m->methods[method].name);
-	for (int i = 0; i < n; i++)
-		fprintf(f, "%s%s%s", i ? ", " : "", m->q_names[i % nq], i < nq ? "" : "_dot");
-	fputs("), inputs (", f);
-	for (int i = 0; i < nu; i++)
-		fprintf(f, "%s%s", i ? ", " : "", m->u_names[i]);
-	fputs(")\n", f);
-	fprintf(f, "equilibrium: %s (largest |xdot| %.3g, tolerance %g)\n",
-	        L->equilibrium ? "true" : "false", L->xdot_max, RT_EQUILIBRIUM_TOL);
-	fprintf(f, "A (%d x %d):\n", n, n);
-	for (int i = 0; i < n; i++)
-		row(f, L->A + i * n, n, "  ", "  ", "\n");
-	fprintf(f, "B (%d x %d):\n", n, nu);
-	for (int i = 0; i < n && nu; i++)
-		row(f, L->B + i * nu, nu, "  ", "  ", "\n");
-	fputs("eigenvalues of A:\n", f);
-	eig_text(f, L->wr, L->wi, n);
-	if (nu)
-		fprintf(f, "controllability: rank %d of %d (singular values of [B, AB, ..., A^%d B] "
-		        "above %.3g)\n", L->ctrb_rank, n, n - 1, L->ctrb_tol);
-	else
-		fputs("controllability: no inputs\n", f);
-	if (nu && L->stabilisable)
-		fprintf(f, "stabilisable: yes (rank [A - lambda I, B] = %d at every eigenvalue with real "
-		        "part not below -%g |A|_1 = %.3g)\n", n, RT_STABILITY_TOL,
-		        -RT_STABILITY_TOL * L->stab_scale);
-	else if (nu)
-		fprintf(f, "stabilisable: no: %s\n", L->stab_why);
-	if (!L->have_lqr)
-		return;
-	fprintf(f, "LQR gain K (%d x %d), u = -K x:\n", nu, n);
-	for (int k = 0; k < nu; k++)
-		row(f, L->K + k * n, n, "  ", "  ", "\n");
-	fprintf(f, "closed-loop eigenvalues of A - B K (%s):\n", L->cl_stable ? "all stable" :
-	        "NOT all stable");
-	eig_text(f, L->cl_wr, L->cl_wi, n);
-	fprintf(f, "static const double %s_K[%d][%d] = {\n", m->name, nu, n);
-	for (int k = 0; k < nu; k++)
-		row(f, L->K + k * n, n, "\t{", ", ", k + 1 < nu ? "},\n" : "}\n");
-	fputs("};\n", f);
-}
-
-void rt_linear_json(FILE *f, const RtModel *m, int method, const RtLinear *L, const double *q,
-                    const double *qd, const double *u)
-{
-	int n = L->n, nu = L->nu;
-	fprintf(f, "{\"model\": \"%s\", \"method\": \"%s\", ", m->name, m->methods[method].name);
-	row(f, q, n / 2, "\"q\": [", ", ", "], ");
-	row(f, qd, n / 2, "\"qd\": [", ", ", "], ");
-	row(f, u, nu, "\"u\": [", ", ", "],\n");
-	fputs(" \"A\": [", f);
-	for (int i = 0; i < n; i++)
-		row(f, L->A + i * n, n, i ? ", [" : "[", ", ", "]");
-	fputs("],\n \"B\": [", f);
-	for (int i = 0; i < n; i++)
-		row(f, L->B + i * nu, nu, i ? ", [" : "[", ", ", "]");
-	fputs("],\n \"eigenvalues\": [", f);
-	for (int i = 0; i < n; i++)
-		fprintf(f, "%s[%.17g, %.17g]", i ? ", " : "", L->wr[i] + 0.0, L->wi[i] + 0.0);
-	fprintf(f, "],\n \"equilibrium\": %s}\n", L->equilibrium ? "true" : "false");
 }

@@ -3,8 +3,10 @@
  * closed form, independent of the program.
  *
  * Requires: runtime/gait.h, libeomrt.a (gait.o only: no model, no integrator), LAPACK,
- *   pthreads; gnuplot for the PNG case (skipped in the count when missing: the case still
- *   checks the CSV).  argv[1]: a scratch folder for the JSON and the diagram.
+ *   pthreads; the program's writers of the JSON, the CSV and the diagram
+ *   (runtime/eomsim/gaitcmd.c, json.c, csv.c, gnuplot.c, compiled in); gnuplot for the PNG
+ *   case (skipped in the count when missing: the case still checks the CSV).  argv[1]: a
+ *   scratch folder for the JSON and the diagram.
  * Produces: the cases of tests/check.h:
  *   - the rimless wheel (spoke half-angle a, slope gamma, a point mass at the hub, massless
  *     spokes).  Between impacts the stance spoke at angle theta from the vertical is an
@@ -28,11 +30,13 @@
  *     tests/published_gait.txt, and the eigenvalues against the exact ones of the variational
  *     equations with the saltation at the heel strike (computed here, at two RK4 steps);
  *   - starts 20 % off, maps that fail (at the start, during the search), a map without a
- *     fixed point, the JSON read back exactly, and the sweep on threads against the same sweep
- *     on one.
+ *     fixed point, the JSON read back exactly, the sweep's progress told to its callback (every
+ *     stage of every value once, the brute forces counted 1 to N, the end last), and the sweep
+ *     on threads against the same sweep on one.
  */
 #include "check.h"
 #include "gait.h"
+#include "gaitcmd.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -296,7 +300,7 @@ static void affine(void)
 	FILE *f = fopen(path, "w+");
 	EXPECT(f != NULL, "cannot write %s", path);
 	if (f && rc == 0) {
-		rt_gait_json(f, &g, "affine", "step");
+		gaitcmd_json(f, &g, "affine", "step");
 		rewind(f);
 		char buf[4096];
 		size_t len = fread(buf, 1, sizeof buf - 1, f);
@@ -428,6 +432,42 @@ static int logistic_clone(const RtGaitMap *src, RtGaitMap *dst)
 	return 0;
 }
 
+/* What a sweep told its progress callback: per value, the stages seen (bits), and the order. */
+typedef struct {
+	int seen[64], starts, gaits, brutes, max_done, ends, after_end, bad_done, no_gait;
+} Told;
+
+static void count_progress(const RtSweepProgress *e, void *ctx)
+{
+	Told *t = ctx;
+	if (t->ends)
+		t->after_end++;
+	int k = e->k;
+	switch (e->stage) {
+	case RT_SWEEP_GAIT_START:
+		t->starts++;
+		t->seen[k & 63] |= 1;
+		t->bad_done += e->done != k;
+		break;
+	case RT_SWEEP_GAIT_DONE:
+		t->gaits++;
+		t->seen[k & 63] |= 2;
+		t->bad_done += e->done != k + 1;
+		t->no_gait += !e->gait;
+		break;
+	case RT_SWEEP_BRUTE_DONE:
+		t->brutes++;
+		t->seen[k & 63] |= 4;
+		t->bad_done += e->done != t->brutes;   /* told one at a time, in the order counted */
+		t->max_done = e->done > t->max_done ? e->done : t->max_done;
+		break;
+	case RT_SWEEP_END:
+		t->ends++;
+		t->bad_done += e->done != e->s->count;
+		break;
+	}
+}
+
 static void sweep_logistic(void)
 {
 	double r = 2.6;
@@ -448,12 +488,25 @@ static void sweep_logistic(void)
 	o.step = 0.05;
 	o.steps = 2000;
 	o.keep = 16;
-	o.progress = 0;
+	o.threads = 3;
+	Told told;
+	memset(&told, 0, sizeof told);
+	o.progress = count_progress;
+	o.progress_ctx = &told;
 	double x0[2] = {0, 0.5};
 	RtSweep s;
 	int rc = rt_gait_sweep(&s, &m, x0, &o);
 	EXPECT(rc == 0, "sweep: %s", s.error);
 	EXPECT(s.count == 17, "%d values", s.count);
+	int all = 1;
+	for (int k = 0; k < 17; k++)
+		all &= told.seen[k] == 7;
+	EXPECT(all && told.starts == 17 && told.gaits == 17 && told.brutes == 17 &&
+	       told.max_done == 17 && told.ends == 1 && !told.after_end && !told.bad_done &&
+	       !told.no_gait, "progress: %d starts, %d gaits, %d brute forces (at most %d done), "
+	       "%d ends, %d after the end, %d wrong counts, %d without the search",
+	       told.starts, told.gaits, told.brutes, told.max_done, told.ends, told.after_end,
+	       told.bad_done, told.no_gait);
 	for (int k = 0; rc == 0 && k < s.count; k++) {
 		double v = s.value[k], ys = 1 - 1 / v;
 		EXPECT(s.found[k], "r = %g: lost: %s", v, s.why[k]);
@@ -481,13 +534,13 @@ static void sweep_logistic(void)
 		FILE *f = fopen(path, "w");
 		EXPECT(f != NULL, "cannot write %s", path);
 		if (f) {
-			rt_sweep_brute_csv(f, &s, "r");
-			rt_sweep_table_csv(f, &s, "r", NULL);
+			gaitcmd_sweep_brute(f, &s, "r");
+			gaitcmd_sweep_table(f, &s, "r", NULL);
 			fclose(f);
 		}
 		if (system("command -v gnuplot >/dev/null 2>&1") == 0) {
 			snprintf(path, sizeof path, "%s/logistic.png", scratch);
-			EXPECT(rt_sweep_png(&s, "r", "logistic map", path, err, sizeof err) == 0, "%s",
+			EXPECT(gaitcmd_sweep_png(&s, "r", "logistic map", path, err, sizeof err) == 0, "%s",
 			       err);
 			f = fopen(path, "rb");
 			unsigned char sig[8] = {0};
@@ -516,7 +569,6 @@ static void sweep_parallel(void)
 		o.step = 0.01;
 		o.steps = 40;
 		o.keep = 8;
-		o.progress = 0;
 		o.threads = t ? 4 : 1;
 		double x0[2] = {w.gamma - w.a, wheel_omega(&w)};
 		rc[t] = rt_gait_sweep(&s[t], &m, x0, &o);

@@ -435,10 +435,13 @@ job_linear() {
 	fi
 }
 
-# ---- gaits of step maps known in closed form: tests/gait_check.c (gait.o alone) ----
+# ---- gaits of step maps known in closed form: tests/gait_check.c (gait.o alone, with the
+# program's writers of the JSON, the CSV and the diagram) ----
 job_gait() {
 	mkdir -p "$T/gait"
-	if $CC $CFLAGS -Iruntime tests/gait_check.c "$B/libeomrt.a" ${RT_LIBS:-} -lm -pthread \
+	if $CC $CFLAGS -D_POSIX_C_SOURCE=200809L -Iruntime -Iruntime/eomsim tests/gait_check.c \
+		runtime/eomsim/gaitcmd.c runtime/eomsim/json.c runtime/eomsim/csv.c \
+		runtime/eomsim/gnuplot.c "$B/libeomrt.a" ${RT_LIBS:-} -lm -pthread \
 		-o "$T/bin/gait_check" 2>"$T/gait.log"; then
 		cases gait "$T/bin/gait_check" "$T/gait"
 	else

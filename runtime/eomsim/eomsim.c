@@ -3,7 +3,8 @@
  * derivations.
  *
  * Requires: eom.h (the runtime), load.h (a model file generated, compiled and loaded through
- *   the cache), gen/outset.h (output sets), plot.h and gnuplot for the pictures.
+ *   the cache), gen/outset.h (output sets), csv.h (the CSV), linreport.h (--linearize in words
+ *   and JSON), gaitcmd.h (--gait, --sweep), plot.h and gnuplot for the pictures.
  * Produces: the run's table on stdout (nothing but errors under --quiet); on request the CSV of
  *   every method, the plot, the strip, the animation and their scripts (plot.c), all written as
  *   one output set: temporaries beside their targets, moved into place together once
@@ -14,7 +15,7 @@
  *   one's length; other models' output is unchanged.  With --linearize, no simulation: linear.c's A, B, eigenvalues,
  *   controllability and LQR gain on stdout, --json FILE through the output set (a model with
  *   constraints, or an LQR that cannot stabilise, is an error naming the option).  With --gait
- *   or --sweep, no simulation either: walkmap.c's command, the gait or the sweep in words, and
+ *   or --sweep, no simulation either: gaitcmd.c's command, the gait or the sweep in words, and
  *   through the output set its JSON (--json), the sweep's tables (--csv) and diagram (--plot),
  *   all or none; every search within --gait-budget and --gait-evals, its map's step within
  *   --step-time.  Bad options
@@ -33,7 +34,9 @@
 #include "number.h"
 #include "input.h"
 #include "outset.h"
-#include "gait.h"
+#include "csv.h"
+#include "gaitcmd.h"
+#include "linreport.h"
 #include "plot.h"
 
 #include <errno.h>
@@ -768,7 +771,7 @@ static int linearize(Run *r)
 		return 1;
 	}
 	if (!r->quiet)
-		rt_linear_print(stdout, m, meth, &L);
+		linreport_print(stdout, m, meth, &L);
 	if (L.have_lqr && !L.cl_stable) {
 		fprintf(stderr, "eomsim: error: the closed loop A - B K is not stable\n");
 		status = 1;
@@ -778,7 +781,7 @@ static int linearize(Run *r)
 		FILE *f = outset_file(r->out, ix);
 		if (!f)
 			fail_with(1, "%s", r->outerr);
-		rt_linear_json(f, m, meth, &L, r->q0, r->qd0, r->u);
+		linreport_json(f, m, meth, &L, r->q0, r->qd0, r->u);
 		if (outset_commit(r->out)) {
 			fprintf(stderr, "eomsim: error: %s\n", r->outerr);
 			status = 1;
@@ -814,17 +817,23 @@ static const char *csv_name(Str *b, const char *file, int k, const char *method)
 
 static void csv_header(FILE *f, const RtModel *m, int events)
 {
-	fputs("t", f);
+	CsvRow w;
+	csv_begin(&w, f);
+	csv_text(&w, "t");
 	for (int i = 0; i < m->nq; i++)
-		fprintf(f, ",%s", m->q_names[i]);
+		csv_text(&w, m->q_names[i]);
 	for (int i = 0; i < m->nq; i++)
-		fprintf(f, ",%s_dot", m->q_names[i]);
-	fputs(",T,V", f);
+		csv_text2(&w, m->q_names[i], "_dot");
+	csv_text(&w, "T");
+	csv_text(&w, "V");
 	for (int i = 0; i < m->nconstraints; i++)
-		fprintf(f, ",lambda_%s", m->constraint_names[i]);
-	if (events)
-		fputs(",event,origin_x,origin_y", f);
-	fputs("\n", f);
+		csv_text2(&w, "lambda_", m->constraint_names[i]);
+	if (events) {
+		csv_text(&w, "event");
+		csv_text(&w, "origin_x");
+		csv_text(&w, "origin_y");
+	}
+	csv_end(&w);
 }
 
 /* lambda: the constraint forces, nc of them (none for an unconstrained model).  origin: the
@@ -833,15 +842,21 @@ static void csv_header(FILE *f, const RtModel *m, int events)
 static void csv_row(FILE *f, double t, const double *x, int n, const double *tv,
                     const double *lambda, int nc, const double *origin, const char *event)
 {
-	fprintf(f, "%.17g", t);
+	CsvRow w;
+	csv_begin(&w, f);
+	csv_number(&w, t);
 	for (int i = 0; i < n; i++)
-		fprintf(f, ",%.17g", x[i]);
-	fprintf(f, ",%.17g,%.17g", tv[0], tv[1]);
+		csv_number(&w, x[i]);
+	csv_number(&w, tv[0]);
+	csv_number(&w, tv[1]);
 	for (int i = 0; i < nc; i++)
-		fprintf(f, ",%.17g", lambda[i]);
-	if (origin)
-		fprintf(f, ",%s,%.17g,%.17g", event ? event : "", origin[0], origin[1]);
-	fputs("\n", f);
+		csv_number(&w, lambda[i]);
+	if (origin) {
+		csv_text(&w, event);
+		csv_number(&w, origin[0]);
+		csv_number(&w, origin[1]);
+	}
+	csv_end(&w);
 }
 
 /* An entry of set for path, or exit 1 with the set's reason. */
@@ -1238,15 +1253,13 @@ static int report(Run *r, int failed)
 	return status;
 }
 
-/* --gait, --sweep: gait.c's command; the JSON, the sweep's tables and its PNG through the
+/* --gait, --sweep: gaitcmd.c's command; the JSON, the sweep's tables and its PNG through the
  * output set (the diagram's points in the --csv FILE with _bif before its extension). */
 static int gait(Run *r)
 {
 	const RtModel *m = r->model;
 	RtSweepOptions so;
 	rt_sweep_defaults(&so);
-	if (r->quiet)
-		so.progress = 0;
 	if (r->gait_budget > 0)
 		so.newton.cpu_time = r->gait_budget;
 	if (r->gait_evals > 0)
@@ -1254,8 +1267,9 @@ static int gait(Run *r)
 	so.from = r->sweep[0];
 	so.to = r->sweep[1];
 	so.step = r->sweep[2];
-	RtGaitCommand c = {r->event, r->sweep_param, &so, NULL, NULL, NULL, NULL,
-	                   r->nmethods == 2 ? r->methods[1] : -1};
+	GaitCommand c = {.event = r->event, .sweep_param = r->sweep_param, .so = &so,
+	                 .other = r->nmethods == 2 ? r->methods[1] : -1,
+	                 .progress = r->quiet ? 0 : -1};
 	if (r->json && !(c.json = outset_file(r->out, add_output(r, r->out, r->json))))
 		fail_with(1, "%s", r->outerr);
 	if (r->csv) {
@@ -1268,8 +1282,8 @@ static int gait(Run *r)
 	if (r->plot && plot_have_gnuplot("the bifurcation diagram") &&
 	    !(c.png = outset_temp(r->out, add_output(r, r->out, r->plot))))
 		fail_with(1, "%s", r->outerr);
-	int status = rt_gait_command(r->quiet ? NULL : stdout, m, r->methods[0], r->p, r->u, r->q0,
-	                             r->qd0, &r->opt, &c);
+	int status = gaitcmd_run(r->quiet ? NULL : stdout, m, r->methods[0], r->p, r->u, r->q0,
+	                         r->qd0, &r->opt, &c);
 	if (status) {
 		outset_abort(r->out);
 		return status;

@@ -1,8 +1,8 @@
 /*
  * plot.c: eomsim's pictures, drawn by gnuplot through a pipe.
  *
- * Requires: plot.h, gen/outset.h (escaped names in messages), rt_cholesky (dense.c), gnuplot on
- *   PATH, POSIX 2008 (popen, open_memstream).
+ * Requires: plot.h, gnuplot.h (gnuplot's strings and its pipe), gen/outset.h (escaped names in
+ *   messages), rt_cholesky (dense.c), gnuplot on PATH, POSIX 2008 (open_memstream).
  * Produces: three pictures, each a script built in memory, copied to PlotRun.script when asked
  *   and piped to gnuplot, which writes into a temporary of the caller's output set (under
  *   PlotRun.quiet its stderr into a temporary file of $TMPDIR or /tmp, shown only if it fails):
@@ -52,6 +52,7 @@
  *     model: the grey line y = 0, the origin fixed.
  */
 #include "plot.h"
+#include "gnuplot.h"
 #include "outset.h"
 
 #include <errno.h>
@@ -75,19 +76,6 @@ int plot_have_gnuplot(const char *what)
 	return 0;
 }
 
-/* A gnuplot string of path ('' for a quote; paths with control characters were refused with
- * the options). */
-static void gp_path(FILE *g, const char *path)
-{
-	fputc('\'', g);
-	for (const char *c = path; *c; c++) {
-		if (*c == '\'')
-			fputc('\'', g);
-		fputc(*c, g);
-	}
-	fputc('\'', g);
-}
-
 /* A script being written: in memory until gnuplot gets it. */
 typedef struct {
 	FILE *f;
@@ -105,7 +93,7 @@ static FILE *script_open(Script *s, const char *out, const char *terminal)
 		return NULL;
 	}
 	fprintf(s->f, "set terminal %s\nset output ", terminal);
-	gp_path(s->f, out);
+	gp_string(s->f, out);
 	fputs("\nset termoption noenhanced\n", s->f);
 	return s->f;
 }
@@ -155,22 +143,18 @@ static int script_run(const PlotRun *pr, Script *s, const char *what, const char
 	int bad = fclose(s->f) != 0;
 	if (!bad && pr->quiet && quiet_command(cmd, sizeof cmd, gnuplot, kept_path, &kept))
 		bad = 1;
-	FILE *g = bad ? NULL : popen(kept ? cmd : gnuplot, "w");
-	if (!bad && !g)
+	int ran = bad ? 0 : gp_run(kept ? cmd : gnuplot, s->text, s->len);
+	if (ran == -1)
 		fprintf(stderr, "eomsim: error: cannot run gnuplot: %s\n", strerror(errno));
-	if (g) {
-		fwrite(s->text, 1, s->len, g);
-		if (pclose(g) != 0) {
-			/* what gnuplot said, then that it failed */
-			char line[1024];
-			while (kept && fgets(line, sizeof line, kept))
-				fputs(line, stderr);
-			fprintf(stderr, "eomsim: error: gnuplot failed on %s\n",
-			        outset_escape(esc, sizeof esc, target));
-			bad = 1;
-		}
-	} else
-		bad = 1;
+	if (ran == -2) {
+		/* what gnuplot said, then that it failed */
+		char line[1024];
+		while (kept && fgets(line, sizeof line, kept))
+			fputs(line, stderr);
+		fprintf(stderr, "eomsim: error: gnuplot failed on %s\n",
+		        outset_escape(esc, sizeof esc, target));
+	}
+	bad = bad || ran != 0;
 	if (kept) {
 		fclose(kept);
 		unlink(kept_path);
@@ -728,7 +712,7 @@ int plot_draw(const PlotRun *pr, const PlotData *d, const char *data, const char
 			if (kind >= P_ENERGY) {
 				int col = base + 2 * nq + (kind == P_ENERGY ? 0 : 2);
 				fputs(first ? "" : ", ", g);
-				gp_path(g, data);
+				gp_string(g, data);
 				fprintf(g, " using 1:%d", col);
 				style(g, meth, meth == RT_LAGRANGE ? light[0] : dark[0], dark[0]);
 				fprintf(g, " title '%s %s'", kind == P_ENERGY ? events ? "T+V_world-E0" :
@@ -736,13 +720,13 @@ int plot_draw(const PlotRun *pr, const PlotData *d, const char *data, const char
 				first = 0;
 				if (kind == P_ENERGY && m->power && k == 0) {
 					fputs(", ", g);
-					gp_path(g, data);
+					gp_string(g, data);
 					fprintf(g, " using 1:%d with lines lw 2 lc rgb '%s' title 'W %s'", col + 1,
 					        light[2], mn);      /* W and impacts: said in the title */
 				}
 				if (kind == P_ENERGY && events && k == 0) {
 					fputs(", ", g);
-					gp_path(g, data);
+					gp_string(g, data);
 					fprintf(g, " using 1:%d with lines lw 2 lc rgb '%s' title 'impacts %s'",
 					        col + 3, light[3], mn);
 				}
@@ -750,7 +734,7 @@ int plot_draw(const PlotRun *pr, const PlotData *d, const char *data, const char
 			}
 			for (int j = 0; j < nc && kind == P_LAMBDA; j++) {
 				fputs(first ? "" : ", ", g);
-				gp_path(g, data);
+				gp_string(g, data);
 				fprintf(g, " using 1:%d", base + 2 * nq + 3 + events + j);
 				style(g, meth, light[j % NCOLOURS], dark[j % NCOLOURS]);
 				fprintf(g, " title 'lambda_%s%s %s'", m->constraint_names[j],
@@ -762,7 +746,7 @@ int plot_draw(const PlotRun *pr, const PlotData *d, const char *data, const char
 					continue;
 				int rate = kind == P_ANGLE_RATE || kind == P_LENGTH_RATE;
 				fputs(first ? "" : ", ", g);
-				gp_path(g, data);
+				gp_string(g, data);
 				fprintf(g, " using 1:%d", base + i + (rate ? nq : 0));
 				style(g, meth, light[i % NCOLOURS], dark[i % NCOLOURS]);
 				fprintf(g, " title '%s%s %s'", m->q_names[i], rate ? "_dot" : "", mn);
