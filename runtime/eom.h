@@ -37,6 +37,8 @@
 #ifndef EOM_H
 #define EOM_H
 
+#include <stddef.h>     /* NULL, which the arguments below may be */
+
 typedef void (*RtMassFn)(const double *q, const double *p, double *M);
 typedef void (*RtForcesFn)(const double *q, const double *qd, const double *p, const double *u,
                            double *F);

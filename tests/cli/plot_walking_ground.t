@@ -1,7 +1,7 @@
 # Preparing walking: a model with events and a ground is drawn on its ground, each figure at its origin's world position: the biped's own descriptor, with its heel strike and its ground (the slope gamma set to 0.1 rad: the normal (sin 0.1, cos 0.1)), three frames whose origin steps 0.4 down the slope; in the strip and the animation the ground's slope is -tan 0.1 through each figure's origin (a square at y = -0.4 k sin 0.1), every figure the first one moved with its origin (in the animation by 0.4 k cos 0.1 in x too), and the strip says "grey: the ground"
 # needs: gnuplot apt-get install gnuplot-nox
 # setup: sed -n '/^#!awk/,/^#!c/p' $CASE | sed '$d' >$W/check.awk && sed -n '/^#!c/,$p' $CASE | sed 1d >$W/walk.c
-# setup: $CC $CFLAGS -Iruntime -Iruntime/eomsim -Igen -Igenerated $W/walk.c runtime/eomsim/plot.c gen/outset.c $B/libeomrt.a $RT_LIBS -lm -o $W/walk
+# setup: $CC $CFLAGS -Iruntime -Iruntime/eomsim -Igen -Igenerated $W/walk.c runtime/eomsim/plot.c runtime/eomsim/gnuplot.c gen/outset.c $B/libeomrt.a $RT_LIBS -lm -o $W/walk
 # run: $W/walk $W
 # no-stderr: error
 # then: awk -f $W/check.awk $W/walk.gp && grep -q '; grey: the ground"$' $W/walk.gp && [ "$(head -c 4 $W/s.png | tail -c 3)" = PNG ] && [ "$(head -c 6 $W/a.gif)" = GIF89a ]
