@@ -290,10 +290,13 @@ class Model:
         self.raw_gravity = None    # the value lists, read once the model is known to be 3-D or planar
         self.raw_loads = []
         self.spatial = False
+        self.cur = None
         self.read()
 
     # names and members
     def lookup(self, n):
+        if n == "R" and self.cur is not None and self.cur.get("R") is not None:
+            return Rot(self.cur["R"])      # inside a body's lines, R is that body's orientation
         if n in self.env:
             return self.env[n]
         raise ModelError("unknown name '%s'" % n)
@@ -345,6 +348,7 @@ class Model:
             if not line:
                 continue
             try:
+                self.cur = cur
                 cur = self.statement(line, cur)
             except ModelError as e:
                 raise ModelError("%s:%d: %s" % (self.path, lineno, e))
