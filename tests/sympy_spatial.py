@@ -63,8 +63,13 @@ class Vec:
 
 
 class Rot:
-    def __init__(self, m):
+    """m: the matrix; f: its factors (unit axis, angle), left to right, kept so that the
+    references can chain frames (KanesMethod) and angular velocities (Lagrange) factor by
+    factor instead of differentiating one large product."""
+
+    def __init__(self, m, f):
         self.m = sp.Matrix(m)
+        self.f = list(f)
 
 
 def is_scalar(v):
@@ -73,17 +78,17 @@ def is_scalar(v):
 
 def rotx(a):
     c, s = sp.cos(a), sp.sin(a)
-    return Rot([[1, 0, 0], [0, c, -s], [0, s, c]])
+    return Rot([[1, 0, 0], [0, c, -s], [0, s, c]], [((1, 0, 0), a)])
 
 
 def roty(a):
     c, s = sp.cos(a), sp.sin(a)
-    return Rot([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+    return Rot([[c, 0, s], [0, 1, 0], [-s, 0, c]], [((0, 1, 0), a)])
 
 
 def rotz(a):
     c, s = sp.cos(a), sp.sin(a)
-    return Rot([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+    return Rot([[c, -s, 0], [s, c, 0], [0, 0, 1]], [((0, 0, 1), a)])
 
 
 def rot_axis(nx, ny, nz, a):
@@ -91,7 +96,7 @@ def rot_axis(nx, ny, nz, a):
     if n2.free_symbols or abs(float(n2) - 1) > 1e-12:
         raise ModelError("rot(): the axis (%s, %s, %s) is not a constant unit vector" % (nx, ny, nz))
     k = sp.Matrix([[0, -nz, ny], [nz, 0, -nx], [-ny, nx, 0]])
-    return Rot(sp.eye(3) + sp.sin(a) * k + (1 - sp.cos(a)) * k * k)
+    return Rot(sp.eye(3) + sp.sin(a) * k + (1 - sp.cos(a)) * k * k, [((nx, ny, nz), a)])
 
 
 # ---- the expression parser: the model language's grammar, with vectors and rotations ----
@@ -258,7 +263,7 @@ def mul(a, b):
     if isinstance(a, Vec) and is_scalar(b):
         return Vec(a.m * b)
     if isinstance(a, Rot) and isinstance(b, Rot):
-        return Rot(a.m * b.m)
+        return Rot(a.m * b.m, a.f + b.f)
     if isinstance(a, Rot) and isinstance(b, Vec):
         return Vec(a.m * b.m)
     raise ModelError("'*' of these operands (a rotation only multiplies a rotation or a vector)")
@@ -296,7 +301,7 @@ class Model:
     # names and members
     def lookup(self, n):
         if n == "R" and self.cur is not None and self.cur.get("R") is not None:
-            return Rot(self.cur["R"])      # inside a body's lines, R is that body's orientation
+            return Rot(self.cur["R"], self.cur["Rf"])      # inside a body's lines, R is that body's orientation
         if n in self.env:
             return self.env[n]
         raise ModelError("unknown name '%s'" % n)
@@ -308,7 +313,7 @@ class Model:
         if field == "R":
             if b.get("R") is None:
                 raise ModelError("'%s' has no R" % n)
-            return Rot(b["R"])
+            return Rot(b["R"], b["Rf"])
         pos = self.position(b)
         if field == "pos":
             return Vec(pos)
@@ -366,7 +371,7 @@ class Model:
                 v = self.parse(text)
                 if len(v) != 1 or not isinstance(v[0], Rot):
                     raise ModelError("R = needs a rotation")
-                cur["R"] = v[0].m
+                cur["R"], cur["Rf"] = v[0].m, v[0].f
                 self.spatial = True
             elif key == "pos":
                 v = self.parse(text)
@@ -457,7 +462,8 @@ class Model:
                         raise ModelError("%s: planar body %s: inertia EXPR needs phi" % (self.path, b["name"]))
                     b["I"] = sp.diag(0, 0, raw[0])
                 if b.get("phi") is not None:
-                    b["R"] = rotz(b["phi"]).m
+                    r = rotz(b["phi"])
+                    b["R"], b["Rf"] = r.m, r.f
             b["pos"] = self.position(b)
         n = 3 if self.spatial else 2
         g = self.raw_gravity or [0] * n
@@ -499,12 +505,19 @@ def kane(md):
     bodies, loads, frames, points = [], [], {}, {}
     for b in md.bodies:
         P = O.locatenew("P_" + b["name"], vec(b["pos"].applyfunc(at_t)))
-        P.set_vel(N, P.pos_from(O).dt(N).subs(qdot_u))
+        P.set_vel(N, P.pos_from(O).dt(N).xreplace(qdot_u))
         points[b["name"]] = P
         if b["R"] is not None:
-            B = ReferenceFrame("B_" + b["name"])
-            B.orient_explicit(N, b["R"].applyfunc(at_t))    # N.dcm(B) = R: world from body
-            B.set_ang_vel(N, B.ang_vel_in(N).subs(qdot_u))
+            # a chain of frames, one per factor of R, each turned about its parent's axis
+            B = N
+            for k, (ax, ang) in enumerate(b["Rf"]):
+                G = ReferenceFrame("B_%s_%d" % (b["name"], k))
+                G.orient_axis(B, at_t(ang), ax[0] * B.x + ax[1] * B.y + ax[2] * B.z)
+                B = G
+            if B is N:
+                B = ReferenceFrame("B_" + b["name"])
+                B.orient_explicit(N, sp.eye(3))
+            B.set_ang_vel(N, B.ang_vel_in(N).xreplace(qdot_u))
             frames[b["name"]] = B
         if b["I"] is not None:
             I = b["I"].applyfunc(at_t)
@@ -536,39 +549,61 @@ def kane(md):
     return M.reshape(n, n), F.reshape(n, 1)
 
 
-# ---- reference 2: Lagrange from T = 1/2 m v.v + 1/2 w.I.w, [w]x = R^T dR/dt (body axes) ----
+# ---- reference 2: Lagrange's equations from T = 1/2 m v.v + 1/2 w.I.w, [w]x = R^T dR/dt ----
+# d/dt(dT/dqd_i) - dT/dq_i = Q_i - dV/dq_i, with T's derivatives taken through v and w by the
+# chain rule (T is a quadratic form in qd: dT/dqd_i = m v.Jv_i + w.I.Jw_i, Jv = dv/dqd,
+# Jw = dw/dqd), instead of differentiating one large scalar T: so M = d2T/dqd2 = sum m Jv'Jv +
+# Jw' I Jw and F_i = Q_i - dV/dq_i + dT/dq_i - [d/dt(dT/dqd_i)] at qdd = 0.  w is in body axes.
 def lagrange(md):
     n = len(md.q)
-    T = sp.Integer(0)
+    qdv = sp.Matrix(md.qd)
     V = md.V
     Q = [md.force.get(s.name, sp.Integer(0)) for s in md.q]
+    M = sp.zeros(n, n)
+    F = sp.zeros(n, 1)
     omega_world = {}
+
+    def ddt(e):          # d/dt at qdd = 0 of an expression of q and qd
+        return (e.jacobian(md.q) * qdv)
     for b in md.bodies:
-        v = b["pos"].jacobian(md.q) * sp.Matrix(md.qd)
-        T += b["mass"] * (v.T * v)[0, 0] / 2
-        V -= b["mass"] * (md.g.T * b["pos"])[0, 0]
+        m = b["mass"]
+        Jv = b["pos"].jacobian(md.q)       # = dv/dqd, with v = Jv qd
+        v = Jv * qdv
+        a0 = ddt(v)
+        V -= m * (md.g.T * b["pos"])[0, 0]
+        if m != 0:
+            M += m * Jv.T * Jv
+            for i in range(n):
+                # m d/dt(v.Jv_i) - m v.dv/dq_i = m a0.Jv_i, since d/dt Jv_i = dv/dq_i
+                F[i] -= m * (a0.T * Jv[:, i])[0, 0]
         if b["R"] is not None:
-            R = b["R"]
-            Rd = sum((sp.diff(R, q) * qd for q, qd in zip(md.q, md.qd)), sp.zeros(3, 3))
-            S = R.T * Rd
-            w = sp.Matrix([S[2, 1], S[0, 2], S[1, 0]])
-            omega_world[b["name"]] = R * w
+            # [w]x = R^T dR/dt by the product rule: for R = A B, w = B^T w(A) + w(B), each
+            # factor's own w from its R_k^T dR_k/dt
+            w = sp.zeros(3, 1)
+            for ax, ang in b["Rf"]:
+                Rk = rot_axis(ax[0], ax[1], ax[2], ang).m
+                Rkd = sum((sp.diff(Rk, q) * qd for q, qd in zip(md.q, md.qd)), sp.zeros(3, 3))
+                S = (Rk.T * Rkd).applyfunc(lambda e: sp.trigsimp(sp.expand(e)))
+                w = Rk.T * w + sp.Matrix([S[2, 1], S[0, 2], S[1, 0]])
+            omega_world[b["name"]] = b["R"] * w
             if b["I"] is not None:
-                T += (w.T * b["I"] * w)[0, 0] / 2
+                I = b["I"]
+                Jw = w.jacobian(md.qd)
+                M += Jw.T * I * Jw
+                Iw = I * w
+                wd0 = ddt(w)
+                for i in range(n):
+                    dTdq = (Iw.T * sp.diff(w, md.q[i]))[0, 0]
+                    dtp = (wd0.T * I * Jw[:, i])[0, 0] + (Iw.T * ddt(Jw[:, i]))[0, 0]
+                    F[i] += dTdq - dtp
     for b, f, tq in md.loads:
         J = b["pos"].jacobian(md.q)
         for i in range(n):
             Q[i] += (f.T * J[:, i])[0, 0]
             if b["name"] in omega_world and any(c != 0 for c in tq):
                 Q[i] += (tq.T * sp.diff(omega_world[b["name"]], md.qd[i]))[0, 0]
-    M = sp.zeros(n, n)
-    F = sp.zeros(n, 1)
     for i in range(n):
-        p = sp.diff(T, md.qd[i])
-        for j in range(n):
-            M[i, j] = sp.diff(p, md.qd[j])
-        conv = sum((sp.diff(p, md.q[k]) * md.qd[k] for k in range(n)), sp.Integer(0))
-        F[i] = Q[i] + sp.diff(T, md.q[i]) - sp.diff(V, md.q[i]) - conv
+        F[i] += Q[i] - sp.diff(V, md.q[i])
     return M, F
 
 
