@@ -22,4 +22,4 @@ event one when sin(px)^2 + cos(px)^2 falling
 event two when h - 1 rising
   set px = -px
 event three when py - h falling
-  set py = h
+  set py = 2*h - py
