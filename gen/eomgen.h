@@ -276,6 +276,16 @@ typedef struct {
 	Node *x, *y, *phi;              /* phi NULL iff inertia NULL */
 	Node *fx, *fy, *tau;            /* loads (summed); NULL when none */
 	Loc load_loc;                   /* the first expression of its last load line */
+	/* 3-D models only (Model.dim 3): x, y, z the centre of mass in the world; R world from
+	 * body, row-major (R[0] NULL: no orientation, a point mass); I3 the inertia about the
+	 * centre of mass in body axes, Ixx, Iyy, Izz, Ixy, Iyz, Izx (the tensor's entries; I3[0]
+	 * NULL: a point mass); fz the load's third component, tq its torque in world axes (tq[0]
+	 * NULL: none) */
+	Node *z;
+	Node *R[9];
+	Node *I3[6];
+	Node *fz;
+	Node *tq[3];
 } Body;
 
 /* A named point without mass (point NAME, then x and y lines). */
@@ -283,6 +293,7 @@ typedef struct {
 	const char *name;
 	Loc loc;
 	Node *x, *y;
+	Node *z;                        /* 3-D models only */
 } Point;
 
 /* A holonomic constraint phi(q, p) = 0; its name names its multiplier lambda_NAME. */
@@ -305,7 +316,8 @@ typedef struct {
 	int cond_sign;                  /* the condition is cond > 0 (+1) or cond < 0 (-1) */
 	int point;                      /* the impact's point (named points, then bodies), -1: none */
 	int release;                    /* the origin leaves the ground: extended coordinates */
-	Node *nx, *ny;                  /* the impact's normal; NULL: both components stop */
+	Node *nx, *ny, *nz;             /* the impact's normal (nz in 3-D); NULL: every component
+	                                   stops */
 	Node *rest;                     /* restitution, 0 when not given */
 	Loc impact_loc;
 	Node **set;                     /* nq new coordinates from the old; NULL: no set line */
@@ -315,12 +327,13 @@ typedef struct {
 	Loc *set_at;                    /* set_n: the expression of each new value */
 	/* event.c */
 	int ne;                         /* coordinates of the impact: nq, or nq + 2 with release */
-	int nimp;                       /* impulse components: 2, 1 (normal) or 0 (no impact) */
+	int nimp;                       /* impulse components: 2 (3 in 3-D), 1 (normal) or 0 (no
+	                                   impact) */
 	Node **Me[2];                   /* ne*ne, canonical, by Lagrange [0] and TMT [1]; with
 	                                   release derived here, else the methods' own M */
 	Node **G;                       /* nimp*ne: the constrained velocities' rows */
 	Node **b;                       /* nimp: -(1 + rest) G qd_e before the impact */
-	Node *nrm[2];                   /* the normal as given (NULL without one) */
+	Node *nrm[3];                   /* the normal as given (NULL without one; nrm[2] 3-D only) */
 	Node **S, **Sd;                 /* nq each: S(q) and S_q(q) qd */
 	int nset;                       /* the coordinates a set line names */
 	int *set_idx;                   /* nset: their indices, in order */
@@ -349,7 +362,8 @@ typedef struct {
 	int *qd;                        /* symbol of the velocity of each coordinate */
 	int nbodies;
 	Body *bodies;
-	Node *gx, *gy;
+	int dim;                        /* 2, or 3 when a body or point has z, pos or R */
+	Node *gx, *gy, *gz;             /* gz NULL in a planar model */
 	Node *potential;                /* extra potential energy */
 	Loc potential_loc;              /* its last potential line's expression; line 0: none */
 	Node **force;                   /* generalized force of each coordinate */
@@ -363,7 +377,8 @@ typedef struct {
 	int tsym;                       /* the symbol of the time t, or -1: the model does not use it */
 	int nevents;
 	Event *events;                  /* in the order of the file */
-	Node *ground[2];                /* the ground's normal, of p; default 0, 1 */
+	Node *ground[3];                /* the ground's normal, of p; default 0, 1 (0, 0, 1 in 3-D);
+	                                   ground[2] NULL in a planar model */
 	Loc ground_loc;
 } Model;
 

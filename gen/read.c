@@ -20,6 +20,7 @@
 #include "read.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -49,6 +50,8 @@ static void finish_body(Parser *ps)
 		ps->cur_point = -1;
 		if (!k->x || !k->y)
 			fatal_at(k->loc, "point '%s' has no %s coordinate", k->name, !k->x ? "x" : "y");
+		if (ps->dim == 3 && !k->z)
+			fatal_at(k->loc, "point '%s' has no z coordinate", k->name);
 	}
 	Body *b = cur_body(ps);
 	ps->cur_body = -1;
@@ -56,8 +59,13 @@ static void finish_body(Parser *ps)
 		return;
 	if (!b->x || !b->y)
 		fatal_at(b->loc, "body '%s' has no %s coordinate", b->name, !b->x ? "x" : "y");
+	if (ps->dim == 3 && !b->z)
+		fatal_at(b->loc, "body '%s' has no z coordinate", b->name);
 	if (b->inertia && !b->phi)
 		fatal_at(b->loc, "body '%s' has an inertia but no phi", b->name);
+	if (b->I3[0] && !b->R[0])
+		fatal_at(b->loc, "body '%s' has an inertia but no R: a rigid body's orientation is "
+		         "its R line (a point mass has no inertia)", b->name);
 }
 
 /* Model names become C identifiers at file scope and, upper-cased, macro names and include
@@ -162,7 +170,8 @@ static void declarations(Parser *ps, Tok *kw)
 	rd_expect_eol(ps);
 }
 
-/* let = "let" IDENT "=" expr NEWLINE            the name is visible from the next line on */
+/* let = "let" IDENT "=" expr NEWLINE            the name is visible from the next line on; a
+ *       scalar, a vector or a rotation */
 static void let_line(Parser *ps, Tok *t)
 {
 	(void)t;
@@ -171,13 +180,103 @@ static void let_line(Parser *ps, Tok *t)
 		fatal_at(n->loc, "expected a name but found %s", rd_describe(n));
 	rd_expect(ps, '=');
 	ps->defining = arena_strndup(n->s, (size_t)n->len);
-	Node *v = rd_expr_at(ps, NULL, 0);    /* before declaring: not visible in itself */
+	Val v = rd_value_at(ps, NULL, 0);    /* before declaring: not visible in itself */
 	ps->defining = NULL;
-	rd_declare(ps, n, N_LET, "let")->node = v;
+	Name *nm = rd_declare(ps, n, N_LET, "let");
+	if (v.n == 1) {
+		nm->node = v.v[0];
+	} else {
+		nm->val = arena_alloc(sizeof *nm->val);
+		*nm->val = v;
+	}
 	rd_expect_eol(ps);
 }
 
-/* body = "body" IDENT { ("mass" | "inertia") expr } NEWLINE { field }     a mass is required */
+/* The eigenvalues of the symmetric 3 by 3 matrix a (row-major), in ascending order (the
+ * trigonometric solution of the characteristic cubic). */
+static void eigen3(const double *a, double *ev)
+{
+	double p1 = a[1] * a[1] + a[2] * a[2] + a[5] * a[5];
+	double q = (a[0] + a[4] + a[8]) / 3;
+	if (p1 == 0) {
+		double d[3] = {a[0], a[4], a[8]};
+		for (int i = 0; i < 3; i++)
+			for (int j = i + 1; j < 3; j++)
+				if (d[j] < d[i]) {
+					double t = d[i];
+					d[i] = d[j];
+					d[j] = t;
+				}
+		memcpy(ev, d, sizeof d);
+		return;
+	}
+	double p2 = (a[0] - q) * (a[0] - q) + (a[4] - q) * (a[4] - q) + (a[8] - q) * (a[8] - q) +
+	            2 * p1;
+	double p = sqrt(p2 / 6), b[9];
+	for (int i = 0; i < 9; i++)
+		b[i] = (a[i] - (i % 4 == 0 ? q : 0)) / p;
+	double r = (b[0] * (b[4] * b[8] - b[5] * b[7]) - b[1] * (b[3] * b[8] - b[5] * b[6]) +
+	            b[2] * (b[3] * b[7] - b[4] * b[6])) / 2;
+	double phi = r <= -1 ? EX_PI / 3 : r >= 1 ? 0 : acos(r) / 3;
+	ev[2] = q + 2 * p * cos(phi);
+	ev[0] = q + 2 * p * cos(phi + 2 * EX_PI / 3);
+	ev[1] = 3 * q - ev[0] - ev[2];
+}
+
+/* A constant inertia tensor (entries Ixx, Iyy, Izz, Ixy, Iyz, Izx) is positive definite and its
+ * principal moments satisfy the triangle inequalities (each at most the sum of the other two:
+ * a body's mass lies somewhere); one of parameters is taken as given. */
+static void check_inertia(Node *const *I, Loc at, const char *body)
+{
+	double v[6];
+	for (int k = 0; k < 6; k++)
+		if (!read_constant(I[k], &v[k]))
+			return;
+	double a[9] = {v[0], v[3], v[5], v[3], v[1], v[4], v[5], v[4], v[2]}, ev[3];
+	eigen3(a, ev);
+	double tr = v[0] + v[1] + v[2], tol = 1e-12 * fabs(tr);
+	if (!(ev[0] > tol))
+		fatal_at(at, "the inertia of body '%s' is not positive definite (its smallest principal "
+		         "moment is %g)", body, ev[0]);
+	if (ev[2] > ev[0] + ev[1] + tol)
+		fatal_at(at, "the inertia of body '%s' violates the triangle inequality: its principal "
+		         "moments %g, %g, %g, and %g exceeds the sum of the other two", body, ev[0],
+		         ev[1], ev[2], ev[2]);
+}
+
+/* The inertia of a body of a 3-D model: "IXX, IYY, IZZ [, IXY, IYZ, IZX]" (the products 0
+ * without them), each of parameters only. */
+static void inertia3(Parser *ps, Body *b, Tok *k)
+{
+	Loc at, first = rd_peek(ps)->loc;
+	int n = 0;
+	for (;;) {
+		b->I3[n] = rd_expr_at(ps, &at, 0);
+		Str what = {0};
+		str_printf(&what, "the inertia of body '%s'", b->name);
+		rd_restrict_to(ps, b->I3[n], at, CONSTANT_IN_MOTION, what.buf,
+		               "masses and inertias may use parameters only");
+		n++;
+		if (!rd_is_punct(rd_peek(ps), ','))
+			break;
+		if (n == 6)
+			fatal_at(rd_peek(ps)->loc, "inertia takes 'IXX, IYY, IZZ' or 'IXX, IYY, IZZ, IXY, "
+			         "IYZ, IZX', not more");
+		rd_next(ps);
+	}
+	if (n != 3 && n != 6)
+		fatal_at(n < 3 ? rd_peek(ps)->loc : at, "a body of a 3-D model takes its inertia as 'IXX, "
+		         "IYY, IZZ' or 'IXX, IYY, IZZ, IXY, IYZ, IZX' (%d value%s given)", n,
+		         n == 1 ? "" : "s");
+	for (; n < 6; n++)
+		b->I3[n] = ex_int(0);
+	(void)k;
+	check_inertia(b->I3, first, b->name);
+}
+
+/* body = "body" IDENT { ("mass" | "inertia") expr } NEWLINE { field }     a mass is required;
+ *        in a 3-D model the inertia is "inertia" expr "," expr "," expr [ "," expr "," expr ","
+ *        expr ] */
 static void body_line(Parser *ps, Tok *kw)
 {
 	(void)kw;
@@ -201,10 +300,17 @@ static void body_line(Parser *ps, Tok *kw)
 			slot = &b->inertia;
 		else
 			fatal_at(k->loc, "expected 'mass' or 'inertia' but found %s", rd_describe(k));
-		if (*slot)
+		if (*slot || (slot == &b->inertia && b->I3[0]))
 			fatal_at(k->loc, "'%.*s' given twice", k->len, k->s);
+		if (slot == &b->inertia && ps->dim == 3) {
+			inertia3(ps, b, k);
+			continue;
+		}
 		Loc at;
 		*slot = rd_expr_at(ps, &at, 0);
+		if (slot == &b->inertia && rd_is_punct(rd_peek(ps), ','))
+			fatal_at(rd_peek(ps)->loc, "a planar model's inertia is one value, about the "
+			         "centre of mass (a 3-D model's bodies have z, pos or R lines)");
 		Str what = {0};
 		str_printf(&what, "the %.*s of body '%s'", k->len, k->s, b->name);
 		rd_restrict_to(ps, *slot, at, CONSTANT_IN_MOTION, what.buf,
@@ -235,13 +341,43 @@ static void point_line(Parser *ps, Tok *kw)
 	ps->cur_point = n->index;
 }
 
-/* A point's field line: x or y, as a body's. */
+/* pos = V: a vector for x, y, z, none of them given before. */
+static void vector_field(Parser *ps, Tok *k, Node **xyz, const char *kind, const char *name)
+{
+	if (xyz[0] || xyz[1] || xyz[2])
+		fatal_at(k->loc, "%s '%s' has pos and %s lines: give its position once", kind, name,
+		         xyz[0] ? "x" : xyz[1] ? "y" : "z");
+	if (!rd_is_punct(rd_peek(ps), '='))
+		fatal_at(rd_peek(ps)->loc, "expected '=' after 'pos' but found %s",
+		         rd_describe(rd_peek(ps)));
+	rd_next(ps);
+	Loc at;
+	Val v = rd_value_at(ps, &at, 0);
+	if (v.n != 3)
+		fatal_at(at, "pos is a vector, not %s", rd_type_name(v.n));
+	Str what = {0};
+	str_printf(&what, "pos of %s '%s'", kind, name);
+	for (int c = 0; c < 3; c++) {
+		rd_restrict_to(ps, v.v[c], at, 1u << SYM_U, what.buf,
+		               "positions are functions of coordinates and parameters");
+		rd_no_sign(ps, v.v[c], at, what.buf);
+		xyz[c] = v.v[c];
+	}
+	rd_expect_eol(ps);
+}
+
+/* A point's field line: x or y, as a body's (and z or pos in a 3-D model). */
 static void point_field_line(Parser *ps, Tok *k)
 {
 	Point *pt = &ps->m->points[ps->cur_point];
-	if (rd_is_word(k, "phi"))
-		fatal_at(k->loc, "point '%s' has no phi: a point has x and y only", pt->name);
-	Node **slot = rd_is_word(k, "x") ? &pt->x : &pt->y;
+	if (rd_is_word(k, "phi") || rd_is_word(k, "R"))
+		fatal_at(k->loc, "point '%s' has no %.*s: a point has %s only", pt->name, k->len, k->s,
+		         ps->dim == 3 ? "x, y and z (or pos)" : "x and y");
+	if (rd_is_word(k, "pos")) {
+		vector_field(ps, k, &pt->x, "point", pt->name);
+		return;
+	}
+	Node **slot = rd_is_word(k, "x") ? &pt->x : rd_is_word(k, "y") ? &pt->y : &pt->z;
 	if (*slot)
 		fatal_at(k->loc, "point '%s' has %.*s twice", pt->name, k->len, k->s);
 	if (!rd_is_punct(rd_peek(ps), '='))
@@ -257,7 +393,33 @@ static void point_field_line(Parser *ps, Tok *k)
 	rd_expect_eol(ps);
 }
 
-/* field = ("x" | "y" | "phi") "=" expr NEWLINE   only after a body line, each at most once */
+/* R = a rotation, of coordinates and parameters: the body's orientation, world from body. */
+static void rotation_field(Parser *ps, Tok *k, Body *b)
+{
+	if (b->R[0])
+		fatal_at(k->loc, "body '%s' has R twice", b->name);
+	if (!rd_is_punct(rd_peek(ps), '='))
+		fatal_at(rd_peek(ps)->loc, "expected '=' after 'R' but found %s",
+		         rd_describe(rd_peek(ps)));
+	rd_next(ps);
+	Loc at;
+	Val v = rd_value_at(ps, &at, 0);
+	if (v.n != 9)
+		fatal_at(at, "R is a rotation (a product of rotx, roty, rotz, rot and earlier bodies' R), "
+		         "not %s", rd_type_name(v.n));
+	Str what = {0};
+	str_printf(&what, "R of body '%s'", b->name);
+	for (int c = 0; c < 9; c++) {
+		rd_restrict_to(ps, v.v[c], at, 1u << SYM_U, what.buf,
+		               "an orientation is a function of coordinates and parameters");
+		rd_no_sign(ps, v.v[c], at, what.buf);
+		b->R[c] = v.v[c];
+	}
+	rd_expect_eol(ps);
+}
+
+/* field = ("x" | "y" | "phi") "=" expr NEWLINE   only after a body line, each at most once;
+ *         in a 3-D model ("x" | "y" | "z") "=" expr | "pos" "=" vector | "R" "=" rotation */
 static void field_line(Parser *ps, Tok *k)
 {
 	if (ps->cur_point >= 0) {
@@ -267,7 +429,24 @@ static void field_line(Parser *ps, Tok *k)
 	Body *b = cur_body(ps);
 	if (!b)
 		fatal_at(k->loc, "'%.*s =' outside a body", k->len, k->s);
-	Node **slot = rd_is_word(k, "x") ? &b->x : rd_is_word(k, "y") ? &b->y : &b->phi;
+	if (ps->dim == 3 && rd_is_word(k, "phi"))
+		fatal_at(k->loc, "phi is the angle of a planar body: a body of a 3-D model has its "
+		         "orientation in an R line");
+	if (rd_is_word(k, "pos")) {
+		if (!b->z && (b->x || b->y))
+			fatal_at(k->loc, "body '%s' has pos and %s lines: give its position once", b->name,
+			         b->x ? "x" : "y");
+		Node *xyz[3] = {b->x, b->y, b->z};
+		vector_field(ps, k, xyz, "body", b->name);
+		b->x = xyz[0], b->y = xyz[1], b->z = xyz[2];
+		return;
+	}
+	if (rd_is_word(k, "R")) {
+		rotation_field(ps, k, b);
+		return;
+	}
+	Node **slot = rd_is_word(k, "x") ? &b->x : rd_is_word(k, "y") ? &b->y
+	            : rd_is_word(k, "z") ? &b->z : &b->phi;
 	if (*slot)
 		fatal_at(k->loc, "body '%s' has %.*s twice", b->name, k->len, k->s);
 	if (!rd_is_punct(rd_peek(ps), '='))
@@ -290,15 +469,25 @@ static void gravity_line(Parser *ps, Tok *t)
 	Model *m = ps->m;
 	if (m->gx)
 		fatal_at(t->loc, "gravity given twice");
-	Loc gxl, gyl;
+	Loc gxl, gyl, gzl;
+	const char *form = ps->dim == 3 ? "three components 'gx, gy, gz'" : "two components 'gx, gy'";
 	m->gx = rd_expr_at(ps, &gxl, 0);
 	Tok *c = rd_peek(ps);
 	if (!rd_is_punct(c, ','))
-		fatal_at(c->loc, "gravity takes two components 'gx, gy' but found %s", rd_describe(c));
+		fatal_at(c->loc, "gravity takes %s but found %s", form, rd_describe(c));
 	rd_next(ps);
 	m->gy = rd_expr_at(ps, &gyl, 0);
+	if (ps->dim == 3) {
+		c = rd_peek(ps);
+		if (!rd_is_punct(c, ','))
+			fatal_at(c->loc, "gravity takes %s but found %s", form, rd_describe(c));
+		rd_next(ps);
+		m->gz = rd_expr_at(ps, &gzl, 0);
+		rd_restrict_to(ps, m->gz, gzl, CONSTANT_IN_MOTION, "gravity", "a uniform field may use "
+		            "parameters only");
+	}
 	if (rd_is_punct(rd_peek(ps), ','))
-		fatal_at(rd_peek(ps)->loc, "gravity takes two components 'gx, gy', not more");
+		fatal_at(rd_peek(ps)->loc, "gravity takes %s, not more", form);
 	rd_restrict_to(ps, m->gx, gxl, CONSTANT_IN_MOTION, "gravity", "a uniform field may use "
 	            "parameters only");
 	rd_restrict_to(ps, m->gy, gyl, CONSTANT_IN_MOTION, "gravity", "a uniform field may use "
@@ -338,7 +527,38 @@ static void potential_line(Parser *ps, Tok *t)
 	rd_expect_eol(ps);
 }
 
-/* load = "load" IDENT expr "," expr [ "," expr ] NEWLINE     fx, fy [, tau] on an earlier body */
+/* A 3-D load: fx, fy, fz [, tx, ty, tz], in world axes, at the centre of mass. */
+static void load3(Parser *ps, Body *b, Tok *bt)
+{
+	static const char *const form = "'fx, fy, fz' or 'fx, fy, fz, tx, ty, tz'";
+	Node *v[6] = {0};
+	int k = 0;
+	Loc at;
+	for (;;) {
+		v[k] = rd_expr_at(ps, k ? NULL : &at, 1);
+		k++;
+		if (!rd_is_punct(rd_peek(ps), ','))
+			break;
+		if (k == 6)
+			fatal_at(rd_peek(ps)->loc, "load takes %s, not more", form);
+		rd_next(ps);
+	}
+	if (k != 3 && k != 6)
+		fatal_at(rd_peek(ps)->loc, "a load of a 3-D model takes %s (%d value%s given)", form, k,
+		         k == 1 ? "" : "s");
+	if (k == 6 && !b->R[0])
+		fatal_at(bt->loc, "a torque on body '%s', which has no R", b->name);
+	b->load_loc = at;
+	b->fx = sum(b->fx, v[0]);
+	b->fy = sum(b->fy, v[1]);
+	b->fz = sum(b->fz, v[2]);
+	for (int c = 0; c < 3 && k == 6; c++)
+		b->tq[c] = sum(b->tq[c], v[3 + c]);
+	rd_expect_eol(ps);
+}
+
+/* load = "load" IDENT expr "," expr [ "," expr ] NEWLINE     fx, fy [, tau] on an earlier body;
+ *        "load" IDENT expr "," expr "," expr [ "," expr "," expr "," expr ] in a 3-D model */
 static void load_line(Parser *ps, Tok *t)
 {
 	(void)t;
@@ -355,9 +575,13 @@ static void load_line(Parser *ps, Tok *t)
 	if (n->kind != N_BODY)
 		fatal_at(bt->loc, "'%s' is not a body", n->name);
 	Body *b = &m->bodies[n->index];
-	Node *v[3] = {0};
+	Node *v[6] = {0};
 	int k = 0;
 	Loc at;
+	if (ps->dim == 3) {
+		load3(ps, b, bt);
+		return;
+	}
 	for (;;) {
 		v[k] = rd_expr_at(ps, k ? NULL : &at, 1);
 		k++;
@@ -439,6 +663,9 @@ static const Word words[] = {
 	{"x", W_FIELD, field_line},
 	{"y", W_FIELD, field_line},
 	{"phi", W_FIELD, field_line},
+	{"z", W_FIELD, field_line},
+	{"pos", W_FIELD, field_line},
+	{"R", W_FIELD, field_line},
 	{"mass", W_RESERVED, NULL},
 	{"inertia", W_RESERVED, NULL},
 	{"dot", W_RESERVED, NULL},
@@ -506,6 +733,20 @@ static void statement(Parser *ps)
 	ctx_leave(prev);
 }
 
+/* Is the model 3-D: does a line give a body or point z, pos or R ("z =" and so on at the start
+ * of a line)?  Known before the first statement, so that every planar-only form is an error
+ * where it stands. */
+static int is_spatial(const Parser *ps)
+{
+	for (int i = 0; i + 1 < ps->ntok; i++) {
+		const Tok *t = &ps->toks[i];
+		if ((i == 0 || ps->toks[i - 1].kind == TK_NL) && rd_is_punct(&ps->toks[i + 1], '=') &&
+		    (rd_is_word(t, "z") || rd_is_word(t, "pos") || rd_is_word(t, "R")))
+			return 1;
+	}
+	return 0;
+}
+
 /* The generalized forces grow with the coordinates, which may be declared on several lines. */
 static void grow_forces(Parser *ps)
 {
@@ -528,8 +769,8 @@ static void warn_unused(const Model *m)
 {
 	int ns = ex_nsyms();
 	unsigned char *moved = arena_alloc((size_t)ns), *used = arena_alloc((size_t)ns);
-	Node **r = arena_alloc(sizeof *r * (size_t)(8 * m->nbodies + m->nq + 5 + 2 * m->npoints +
-	                                            m->ncons + m->nevents * (5 + m->nq)));
+	Node **r = arena_alloc(sizeof *r * (size_t)(30 * m->nbodies + m->nq + 7 + 3 * m->npoints +
+	                                            m->ncons + m->nevents * (6 + m->nq)));
 	int n = 0;
 	for (int b = 0; b < m->nbodies; b++) {
 		const Body *bd = &m->bodies[b];
@@ -537,6 +778,10 @@ static void warn_unused(const Model *m)
 		r[n++] = bd->y;
 		if (bd->inertia)
 			r[n++] = bd->phi;
+		if (bd->z)
+			r[n++] = bd->z;
+		for (int c = 0; c < 9 && bd->I3[0]; c++)
+			r[n++] = bd->R[c];
 	}
 	ex_mark_symbols(r, n, moved);
 	for (int b = 0; b < m->nbodies; b++) {
@@ -544,24 +789,35 @@ static void warn_unused(const Model *m)
 		Node *more[5] = {bd->mass, bd->inertia, bd->fx, bd->fy, bd->tau};
 		for (int k = 0; k < 5; k++)
 			r[n++] = more[k];
+		Node *more3[13] = {bd->fz, bd->tq[0], bd->tq[1], bd->tq[2], bd->I3[0], bd->I3[1],
+		                   bd->I3[2], bd->I3[3], bd->I3[4], bd->I3[5]};
+		for (int k = 0; k < 13; k++)
+			if (more3[k])
+				r[n++] = more3[k];
 	}
 	r[n++] = m->gx;
 	r[n++] = m->gy;
+	if (m->gz)
+		r[n++] = m->gz;
 	r[n++] = m->potential;
 	for (int i = 0; i < m->nq; i++)
 		r[n++] = m->force[i];
 	for (int i = 0; i < m->npoints; i++) {
 		r[n++] = m->points[i].x;
 		r[n++] = m->points[i].y;
+		if (m->points[i].z)
+			r[n++] = m->points[i].z;
 	}
 	for (int i = 0; i < m->ncons; i++)
 		r[n++] = m->cons[i].phi;
 	r[n++] = m->ground[0];
 	r[n++] = m->ground[1];
+	if (m->ground[2])
+		r[n++] = m->ground[2];
 	for (int i = 0; i < m->nevents; i++) {
 		const Event *ev = &m->events[i];
-		Node *own[5] = {ev->guard, ev->cond, ev->nx, ev->ny, ev->rest};
-		for (int k = 0; k < 5; k++)
+		Node *own[6] = {ev->guard, ev->cond, ev->nx, ev->ny, ev->rest, ev->nz};
+		for (int k = 0; k < 6; k++)
 			if (own[k])
 				r[n++] = own[k];
 		for (int k = 0; ev->set && k < m->nq; k++)
@@ -606,6 +862,7 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 		any = ps.toks[i].kind != TK_NL && ps.toks[i].kind != TK_EOF;
 	if (!any)
 		fatal_at(whole, "empty model: no 'model' line and no coordinates");
+	ps.dim = m->dim = is_spatial(&ps) ? 3 : 2;
 	grow_forces(&ps);
 	while (rd_peek(&ps)->kind != TK_EOF) {
 		if (rd_peek(&ps)->kind == TK_NL) {
@@ -630,6 +887,8 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 	if (!m->gx) {
 		m->gx = ex_int(0);
 		m->gy = ex_int(0);
+		if (m->dim == 3)
+			m->gz = ex_int(0);
 	}
 	if (!m->potential)
 		m->potential = ex_int(0);

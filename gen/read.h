@@ -36,11 +36,18 @@ typedef struct {
 
 typedef enum { N_COORD, N_PARAM, N_INPUT, N_LET, N_BODY, N_POINT } NameKind;
 
+/* A value of an expression: a scalar (n 1), a vector (n 3) or a rotation (n 9, row-major). */
+typedef struct {
+	int n;
+	Node *v[9];
+} Val;
+
 typedef struct {
 	const char *name;
 	NameKind kind;
 	int index;          /* symbol, or body index */
-	Node *node;         /* N_LET */
+	Node *node;         /* N_LET of a scalar */
+	Val *val;           /* N_LET of a vector or a rotation (node NULL) */
 	Loc loc;
 	int next;           /* the next name with the same hash, + 1; 0 ends the chain */
 } Name;
@@ -52,6 +59,7 @@ typedef struct {
 	Name *names;
 	int nnames, capnames;
 	int dot_ok;         /* dot() allowed in the expression being read */
+	int dim;            /* 2, or 3: a line of the file gives a body or point z, pos or R */
 	int *tsym;          /* the time's symbol (-1 until its first use); NULL: no time here */
 	int depth;
 	int cur_body;       /* index of the body whose field lines may follow, or -1 */
@@ -97,8 +105,13 @@ Name *rd_lookup(Parser *ps, const char *s, int len);
 NORETURN void rd_unknown(Parser *ps, const Tok *t, const char *what, int kind);
 Node *rd_number(const Tok *t);
 int rd_coordinate(Parser *ps, Tok *t);
-/* An expression and where it starts; dot() read when dot_ok. */
+/* An expression and where it starts; dot() read when dot_ok.  rd_expr_at's is a scalar (a
+ * vector or rotation is an error at loc), rd_value_at's of any type. */
 Node *rd_expr_at(Parser *ps, Loc *loc, int dot_ok);
+Val rd_value_at(Parser *ps, Loc *loc, int dot_ok);
+const char *rd_type_name(int n);
+/* The index of a function of vectors and rotations (rotx, roty, rotz, rot, cross), or -1. */
+int rd_spatial_fn(const char *s, int len);    /* "a scalar", "a vector", "a rotation" */
 /* An error at loc when e has a symbol of a class in forbidden: what it is, and why. */
 void rd_restrict_to(Parser *ps, Node *e, Loc loc, unsigned forbidden, const char *what,
                     const char *why);

@@ -21,12 +21,14 @@ void rd_ground_line(Parser *ps, Tok *t)
 	Model *m = ps->m;
 	if (m->ground[0])
 		fatal_at(t->loc, "ground given twice (the first is at line %d)", m->ground_loc.line);
-	Loc at[2];
-	for (int k = 0; k < 2; k++) {
+	Loc at[3];
+	int nc = ps->dim == 3 ? 3 : 2;
+	const char *form = nc == 3 ? "'nx, ny, nz'" : "'nx, ny'";
+	for (int k = 0; k < nc; k++) {
 		if (k) {
 			Tok *c = rd_peek(ps);
 			if (!rd_is_punct(c, ','))
-				fatal_at(c->loc, "ground takes its normal 'nx, ny' but found %s", rd_describe(c));
+				fatal_at(c->loc, "ground takes its normal %s but found %s", form, rd_describe(c));
 			rd_next(ps);
 		}
 		m->ground[k] = rd_expr_at(ps, &at[k], 0);
@@ -34,8 +36,9 @@ void rd_ground_line(Parser *ps, Tok *t)
 		            "the ground is fixed: its normal may use parameters only");
 	}
 	if (rd_is_punct(rd_peek(ps), ','))
-		fatal_at(rd_peek(ps)->loc, "ground takes its normal 'nx, ny', not more");
-	if (ex_is_zero(canon(m->ground[0])) && ex_is_zero(canon(m->ground[1])))
+		fatal_at(rd_peek(ps)->loc, "ground takes its normal %s, not more", form);
+	if (ex_is_zero(canon(m->ground[0])) && ex_is_zero(canon(m->ground[1])) &&
+	    (nc == 2 || ex_is_zero(canon(m->ground[2]))))
 		fatal_at(at[0], "the ground's normal is zero");
 	m->ground_loc = at[0];
 	rd_expect_eol(ps);
@@ -200,7 +203,20 @@ void rd_impact_line(Parser *ps, Tok *t)
 			rd_next(ps);
 			ev->ny = rd_expr_at(ps, &at, 1);
 			rd_restrict_to(ps, ev->ny, at, 1u << SYM_QD | 1u << SYM_U, "the impact's normal", may);
-			if (ex_is_zero(canon(ev->nx)) && ex_is_zero(canon(ev->ny)))
+			if (ps->dim == 3) {
+				if (!rd_is_punct(rd_peek(ps), ','))
+					fatal_at(rd_peek(ps)->loc, "normal takes three components 'nx, ny, nz' in a "
+					         "3-D model but found %s", rd_describe(rd_peek(ps)));
+				rd_next(ps);
+				ev->nz = rd_expr_at(ps, &at, 1);
+				rd_restrict_to(ps, ev->nz, at, 1u << SYM_QD | 1u << SYM_U, "the impact's normal",
+				               may);
+			} else if (rd_is_punct(rd_peek(ps), ',')) {
+				fatal_at(rd_peek(ps)->loc, "normal takes two components 'nx, ny' in a planar "
+				         "model, not more");
+			}
+			if (ex_is_zero(canon(ev->nx)) && ex_is_zero(canon(ev->ny)) &&
+			    (!ev->nz || ex_is_zero(canon(ev->nz))))
 				fatal_at(at, "the impact's normal is zero");
 		} else if (rd_is_word(k, "restitution")) {
 			if (ev->rest)
@@ -299,6 +315,8 @@ void rd_finish_events(Model *m)
 		         "the constraint '%s'", m->name, m->cons[0].name);
 	if (!m->ground[0]) {
 		m->ground[0] = ex_int(0);
-		m->ground[1] = ex_int(1);
+		m->ground[1] = ex_int(m->dim != 3);
+		if (m->dim == 3)
+			m->ground[2] = ex_int(1);
 	}
 }

@@ -17,6 +17,7 @@
 #include "read.h"
 
 #include <errno.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -282,7 +283,7 @@ void rd_check_identifier(Parser *ps, const Tok *t, const char *what)
 		         MAX_IDENT);
 	if (ps->is_keyword(t->s, t->len))
 		fatal_at(t->loc, "'%s' is a keyword and cannot be %s %s name", buf, article(what), what);
-	if (is_fn_name(t->s, t->len) >= 0)
+	if (is_fn_name(t->s, t->len) >= 0 || rd_spatial_fn(t->s, t->len) >= 0)
 		fatal_at(t->loc, "'%s' is a function and cannot be %s %s name", buf, article(what), what);
 	for (size_t i = 0; i < sizeof reserved_c / sizeof *reserved_c; i++)
 		if (!strcmp(buf, reserved_c[i]))
@@ -415,7 +416,7 @@ int rd_later_body(Parser *ps, const Tok *t)
 
 /* ---- expressions ---- */
 
-static Node *expr(Parser *ps);
+static Val value(Parser *ps);
 
 static void enter(Parser *ps, const Tok *t)
 {
@@ -423,12 +424,126 @@ static void enter(Parser *ps, const Tok *t)
 		fatal_at(t->loc, "expression nested deeper than %d levels", MAX_DEPTH);
 }
 
-/* field_ref = IDENT "." ("x" | "y" | "phi")      IDENT a body declared earlier */
-static Node *body_field(Parser *ps, Name *n, const Tok *field)
+static Val scalar(Node *e)
+{
+	Val v = {1, {e}};
+	return v;
+}
+
+static Val vector3(Node *x, Node *y, Node *z)
+{
+	Val v = {3, {x, y, z}};
+	return v;
+}
+
+const char *rd_type_name(int n)
+{
+	return n == 1 ? "a scalar" : n == 3 ? "a vector" : "a rotation";
+}
+
+/* The scalar v, or an error at loc: what takes a scalar. */
+static Node *need_scalar(Val v, Loc loc, const char *what)
+{
+	if (v.n != 1)
+		fatal_at(loc, "%s takes a scalar, not %s", what, rd_type_name(v.n));
+	return v.v[0];
+}
+
+/* The rotation of angle a about the unit axis (nx, ny, nz), R = c I + s [n]x + (1 - c) n n';
+ * about x, y or z in the closed forms of rotx, roty and rotz. */
+static Val rotation(int axis, Node *const *n, Node *a)
+{
+	Node *c = ex_fn(FN_COS, a), *s = ex_fn(FN_SIN, a);
+	Node *o = ex_int(0), *one = ex_int(1);
+	Val r = {9, {0}};
+	if (axis == 0) {
+		Node *v[9] = {one, o, o, o, c, ex_neg(s), o, s, c};
+		memcpy(r.v, v, sizeof v);
+	} else if (axis == 1) {
+		Node *v[9] = {c, o, s, o, one, o, ex_neg(s), o, c};
+		memcpy(r.v, v, sizeof v);
+	} else if (axis == 2) {
+		Node *v[9] = {c, ex_neg(s), o, s, c, o, o, o, one};
+		memcpy(r.v, v, sizeof v);
+	} else {
+		Node *k = ex_sub(one, c);
+		Node *skew[9] = {o, ex_neg(n[2]), n[1], n[2], o, ex_neg(n[0]), ex_neg(n[1]), n[0], o};
+		for (int i = 0; i < 3; i++)
+			for (int j = 0; j < 3; j++)
+				r.v[3 * i + j] = ex_add(ex_add(i == j ? c : o, ex_mul(s, skew[3 * i + j])),
+				                        ex_mulv((Node *[]){k, n[i], n[j]}, 3));
+	}
+	return r;
+}
+
+/* a * b of rotations (3 by 3) or of a rotation and a vector (3 by 1). */
+static Val matmul(Val a, Val b)
+{
+	int cols = b.n / 3;
+	Val r = {b.n, {0}};
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < cols; j++) {
+			Node *t[3];
+			for (int k = 0; k < 3; k++)
+				t[k] = ex_mul(a.v[3 * i + k], b.v[k * cols + j]);
+			r.v[i * cols + j] = ex_addv(t, 3);
+		}
+	return r;
+}
+
+static Val scale(Node *s, Val v)
+{
+	for (int i = 0; i < v.n; i++)
+		v.v[i] = ex_mul(s, v.v[i]);
+	return v;
+}
+
+/* a * b by their types, or an error at the operator. */
+static Val times(Val a, Val b, const Tok *op)
+{
+	if (a.n == 1 && b.n == 1)
+		return scalar(ex_mul(a.v[0], b.v[0]));
+	if (a.n == 1 && b.n == 3)
+		return scale(a.v[0], b);
+	if (a.n == 3 && b.n == 1)
+		return scale(b.v[0], a);
+	if (a.n == 9 && b.n != 1)
+		return matmul(a, b);
+	if (a.n == 3 && b.n == 3)
+		fatal_at(op->loc, "a vector times a vector: use cross(A, B), or write the products of "
+		         "the components");
+	fatal_at(op->loc, "%s times %s", rd_type_name(a.n), rd_type_name(b.n));
+}
+
+/* field_ref = IDENT "." ("x" | "y" | "phi")      IDENT a body declared earlier
+ *           | IDENT "." ("x" | "y" | "z" | "pos" | "R")       in a 3-D model */
+static Val body_field(Parser *ps, Name *n, const Tok *field)
 {
 	Body *b = &ps->m->bodies[n->index];
 	Node *v = NULL;
-	if (rd_is_word(field, "x"))
+	if (ps->dim == 3) {
+		if (rd_is_word(field, "pos")) {
+			if (!b->x || !b->y || !b->z)
+				fatal_at(field->loc, "body '%s' has no position yet", b->name);
+			return vector3(b->x, b->y, b->z);
+		}
+		if (rd_is_word(field, "R")) {
+			if (!b->R[0])
+				fatal_at(field->loc, "body '%s' has no R yet", b->name);
+			Val r = {9, {0}};
+			memcpy(r.v, b->R, sizeof r.v);
+			return r;
+		}
+		if (rd_is_word(field, "x"))
+			v = b->x;
+		else if (rd_is_word(field, "y"))
+			v = b->y;
+		else if (rd_is_word(field, "z"))
+			v = b->z;
+		else
+			fatal_at(field->loc, "a body of a 3-D model has fields x, y, z, pos and R, not %s",
+			         rd_describe(field));
+	} else if (rd_is_word(field, "x"))
 		v = b->x;
 	else if (rd_is_word(field, "y"))
 		v = b->y;
@@ -438,23 +553,34 @@ static Node *body_field(Parser *ps, Name *n, const Tok *field)
 		fatal_at(field->loc, "a body has fields x, y and phi, not %s", rd_describe(field));
 	if (!v)
 		fatal_at(field->loc, "body '%s' has no %.*s yet", b->name, field->len, field->s);
-	return v;
+	return scalar(v);
 }
 
-/* point_ref = IDENT "." ("x" | "y")                IDENT a point declared earlier */
-static Node *point_field(Parser *ps, Name *n, const Tok *field)
+/* point_ref = IDENT "." ("x" | "y")                IDENT a point declared earlier
+ *           | IDENT "." ("x" | "y" | "z" | "pos")  in a 3-D model */
+static Val point_field(Parser *ps, Name *n, const Tok *field)
 {
 	Point *k = &ps->m->points[n->index];
 	Node *v = NULL;
+	if (ps->dim == 3 && rd_is_word(field, "pos")) {
+		if (!k->x || !k->y || !k->z)
+			fatal_at(field->loc, "point '%s' has no position yet", k->name);
+		return vector3(k->x, k->y, k->z);
+	}
 	if (rd_is_word(field, "x"))
 		v = k->x;
 	else if (rd_is_word(field, "y"))
 		v = k->y;
+	else if (ps->dim == 3 && rd_is_word(field, "z"))
+		v = k->z;
+	else if (ps->dim == 3)
+		fatal_at(field->loc, "a point of a 3-D model has fields x, y, z and pos, not %s",
+		         rd_describe(field));
 	else
 		fatal_at(field->loc, "a point has fields x and y, not %s", rd_describe(field));
 	if (!v)
 		fatal_at(field->loc, "point '%s' has no %.*s yet", k->name, field->len, field->s);
-	return v;
+	return scalar(v);
 }
 
 /* NUMBER, exactly: a model's numbers are rationals (the text was checked by tokenize). */
@@ -470,10 +596,86 @@ Node *rd_number(const Tok *t)
 static int symbol_of_class(Parser *ps, Node *e, unsigned mask);
 static int has_fn(Parser *ps, Node *e, FnKind fn);
 
-/* call = (FUNCTION | "dot") "(" expr [ "," expr ] ")"
- * dot() only in force, load and event lines; two arguments for min, max and atan2(y, x) */
-static Node *call(Parser *ps, Tok *t)
+/* The functions of vectors and rotations, beside FnKind's scalar ones. */
+static const char *const spatial_fns[] = {"rotx", "roty", "rotz", "rot", "cross"};
+enum { SP_ROTX, SP_ROTY, SP_ROTZ, SP_ROT, SP_CROSS, SP_COUNT };
+
+int rd_spatial_fn(const char *s, int len)
 {
+	for (int k = 0; k < SP_COUNT; k++)
+		if ((size_t)len == strlen(spatial_fns[k]) && !memcmp(s, spatial_fns[k], (size_t)len))
+			return k;
+	return -1;
+}
+
+/* spatial_call = ("rotx" | "roty" | "rotz") "(" expr ")" | "rot" "(" expr "," expr "," expr ","
+ *                expr ")" | "cross" "(" expr "," expr ")"
+ * rot's axis is a constant unit vector; cross takes two vectors. */
+static Val spatial_call(Parser *ps, int fn)
+{
+	Tok *open = rd_next(ps);
+	int nargs = fn == SP_ROT ? 4 : fn == SP_CROSS ? 2 : 1;
+	Val a[4];
+	Loc at[4];
+	enter(ps, open);
+	for (int k = 0; k < nargs; k++) {
+		Tok *c = rd_peek(ps);
+		if (k) {
+			if (!rd_is_punct(c, ','))
+				fatal_at(c->loc, "%s() takes %d arguments but found %s", spatial_fns[fn], nargs,
+				         rd_describe(c));
+			rd_next(ps);
+		}
+		at[k] = rd_peek(ps)->loc;
+		a[k] = value(ps);
+	}
+	Tok *c = rd_peek(ps);
+	if (rd_is_punct(c, ','))
+		fatal_at(c->loc, "%s() takes %d argument%s, not more", spatial_fns[fn], nargs,
+		         nargs > 1 ? "s" : "");
+	if (!rd_is_punct(c, ')'))
+		fatal_at(c->loc, "expected ')' to close the '(' at column %d but found %s",
+		         open->loc.col, rd_describe(c));
+	rd_next(ps);
+	ps->depth--;
+	if (fn == SP_CROSS) {
+		for (int k = 0; k < 2; k++)
+			if (a[k].n != 3)
+				fatal_at(at[k], "cross() takes two vectors, not %s", rd_type_name(a[k].n));
+		Node **u = a[0].v, **v = a[1].v;
+		return vector3(ex_sub(ex_mul(u[1], v[2]), ex_mul(u[2], v[1])),
+		               ex_sub(ex_mul(u[2], v[0]), ex_mul(u[0], v[2])),
+		               ex_sub(ex_mul(u[0], v[1]), ex_mul(u[1], v[0])));
+	}
+	Str what = {0};
+	str_printf(&what, "%s()", spatial_fns[fn]);
+	for (int k = 0; k < nargs; k++)
+		need_scalar(a[k], at[k], what.buf);
+	if (fn != SP_ROT)
+		return rotation(fn, NULL, a[0].v[0]);
+	Node *n[3] = {a[0].v[0], a[1].v[0], a[2].v[0]};
+	double len2 = 0, x[3];
+	for (int k = 0; k < 3; k++) {
+		if (!read_constant(n[k], &x[k]))
+			fatal_at(at[k], "rot()'s axis is a constant: its components may not use "
+			         "coordinates or parameters");
+		len2 += x[k] * x[k];
+	}
+	Node *sq = canon(ex_addv((Node *[]){ex_powi(n[0], 2), ex_powi(n[1], 2), ex_powi(n[2], 2)}, 3));
+	int unit = sq->kind == EX_NUM ? rat_is(sq->num, 1) : fabs(len2 - 1) <= 1e-12;
+	if (!unit)
+		fatal_at(at[0], "rot()'s axis (%g, %g, %g) is not a unit vector (its length is %.15g)",
+		         x[0], x[1], x[2], sqrt(len2));
+	return rotation(SP_ROT, n, a[3].v[0]);
+}
+
+/* call = (FUNCTION | "dot") "(" expr [ "," expr ] ")" | spatial_call
+ * dot() only in force, load and event lines; two arguments for min, max and atan2(y, x) */
+static Val call(Parser *ps, Tok *t)
+{
+	int sp = rd_spatial_fn(t->s, t->len);
+	if (sp >= 0 && !rd_lookup(ps, t->s, t->len))
+		return spatial_call(ps, sp);
 	Tok *open = rd_next(ps);
 	int fn = is_fn_name(t->s, t->len);
 	int isdot = rd_is_word(t, "dot");
@@ -486,15 +688,19 @@ static Node *call(Parser *ps, Tok *t)
 	if (isdot && !ps->dot_ok)
 		fatal_at(t->loc, "dot() is allowed only in force and load lines (and in an event's condition)");
 	int nargs = isdot ? 1 : fn_info[fn].nargs;
+	Str what = {0};
+	str_printf(&what, "%.*s()", t->len, t->s);
 	enter(ps, open);
-	Node *a = expr(ps), *b = NULL;
+	Loc aat = rd_peek(ps)->loc;
+	Node *a = need_scalar(value(ps), aat, what.buf), *b = NULL;
 	Tok *c = rd_peek(ps);
 	if (nargs == 2) {
 		if (!rd_is_punct(c, ','))
 			fatal_at(c->loc, "%.*s() takes two arguments but found %s", t->len, t->s,
 			         rd_describe(c));
 		rd_next(ps);
-		b = expr(ps);
+		Loc bat = rd_peek(ps)->loc;
+		b = need_scalar(value(ps), bat, what.buf);
 		c = rd_peek(ps);
 		if (rd_is_punct(c, ','))
 			fatal_at(c->loc, "%.*s() takes two arguments, not more", t->len, t->s);
@@ -523,26 +729,46 @@ static Node *call(Parser *ps, Tok *t)
 		Loc prev = ctx_enter(t->loc);
 		Node *d = diff_time(a);
 		ctx_leave(prev);
-		return d;
+		return scalar(d);
 	}
 	if (a->kind == EX_NUM && ((fn == FN_SQRT && a->num.num < 0) ||
 	                          (fn == FN_LOG && a->num.num <= 0)))
 		fatal_at(t->loc, "%s of the constant %g is not a real number", fn_info[fn].name,
 		         rat_to_double(a->num));
 	if (b)
-		return ex_fn2((FnKind)fn, a, b);
-	return ex_fn((FnKind)fn, a);
+		return scalar(ex_fn2((FnKind)fn, a, b));
+	return scalar(ex_fn((FnKind)fn, a));
 }
 
 /* primary = NUMBER | "pi" | "t" | call | IDENT | field_ref | point_ref | "(" expr ")"
- *   ("t": the time, where the reader allows it and no "(" follows) */
-static Node *primary(Parser *ps)
+ *         | "(" expr "," expr "," expr ")"                a vector of three scalars
+ *   ("t": the time, where the reader allows it and no "(" follows; "R" in a body's lines,
+ *   unless it is a declared name: that body's orientation) */
+static Val primary(Parser *ps)
 {
 	Tok *t = rd_next(ps);
 	if (rd_is_punct(t, '(')) {
 		enter(ps, t);
-		Node *e = expr(ps);
+		Loc at = rd_peek(ps)->loc;
+		Val e = value(ps);
 		Tok *c = rd_peek(ps);
+		if (rd_is_punct(c, ',')) {
+			Val v = {3, {0}};
+			v.v[0] = need_scalar(e, at, "a vector's component");
+			for (int k = 1; k < 3; k++) {
+				c = rd_peek(ps);
+				if (!rd_is_punct(c, ','))
+					fatal_at(c->loc, "a vector has three components '(x, y, z)' but found %s",
+					         rd_describe(c));
+				rd_next(ps);
+				at = rd_peek(ps)->loc;
+				v.v[k] = need_scalar(value(ps), at, "a vector's component");
+			}
+			c = rd_peek(ps);
+			if (rd_is_punct(c, ','))
+				fatal_at(c->loc, "a vector has three components '(x, y, z)', not more");
+			e = v;
+		}
 		if (!rd_is_punct(c, ')'))
 			fatal_at(c->loc, "expected ')' to close the '(' at column %d but found %s", t->loc.col,
 			         rd_describe(c));
@@ -551,61 +777,81 @@ static Node *primary(Parser *ps)
 		return e;
 	}
 	if (t->kind == TK_NUM)
-		return rd_number(t);
+		return scalar(rd_number(t));
 	if (t->kind != TK_IDENT)
 		fatal_at(t->loc, "expected an expression but found %s", rd_describe(t));
 	if (rd_is_word(t, "pi"))
-		return ex_sym(0);
+		return scalar(ex_sym(0));
 	if (rd_is_word(t, "t") && ps->tsym && !rd_is_punct(rd_peek(ps), '(')) {
 		if (*ps->tsym < 0)
 			*ps->tsym = ex_symbol("t", SYM_T, 0);
-		return ex_sym(*ps->tsym);
+		return scalar(ex_sym(*ps->tsym));
 	}
 	if (rd_is_punct(rd_peek(ps), '('))
 		return call(ps, t);
 	Name *n = rd_lookup(ps, t->s, t->len);
+	if (!n && rd_is_word(t, "R") && ps->cur_body >= 0 && ps->m->bodies[ps->cur_body].R[0]) {
+		Val r = {9, {0}};
+		memcpy(r.v, ps->m->bodies[ps->cur_body].R, sizeof r.v);
+		return r;
+	}
 	if (!n) {
-		if (is_fn_name(t->s, t->len) >= 0 || rd_is_word(t, "dot"))
+		if (is_fn_name(t->s, t->len) >= 0 || rd_is_word(t, "dot") ||
+		    rd_spatial_fn(t->s, t->len) >= 0)
 			fatal_at(t->loc, "function '%.*s' needs an argument in parentheses", t->len, t->s);
 		int later = rd_later_body(ps, t);
 		if (later)
 			fatal_at(t->loc, "body '%.*s' is defined later, at line %d; a body may use only "
 			         "earlier bodies", t->len, t->s, later);
+		if (rd_is_word(t, "R") && ps->cur_body >= 0)
+			fatal_at(t->loc, "body '%s' has no R yet: its R line comes first",
+			         ps->m->bodies[ps->cur_body].name);
 		rd_unknown(ps, t, "name", -1);
 	}
 	if (n->kind == N_BODY) {
-		if (!rd_is_punct(rd_peek(ps), '.'))
+		if (!rd_is_punct(rd_peek(ps), '.')) {
+			if (ps->dim == 3)
+				fatal_at(t->loc, "'%s' is a body; use %s.pos, %s.R, %s.x, %s.y or %s.z",
+				         n->name, n->name, n->name, n->name, n->name, n->name);
 			fatal_at(t->loc, "'%s' is a body; use %s.x, %s.y or %s.phi", n->name, n->name, n->name,
 			         n->name);
+		}
 		rd_next(ps);
 		Tok *f = rd_next(ps);
 		return body_field(ps, n, f);
 	}
 	if (n->kind == N_POINT) {
-		if (!rd_is_punct(rd_peek(ps), '.'))
+		if (!rd_is_punct(rd_peek(ps), '.')) {
+			if (ps->dim == 3)
+				fatal_at(t->loc, "'%s' is a point; use %s.pos, %s.x, %s.y or %s.z", n->name,
+				         n->name, n->name, n->name, n->name);
 			fatal_at(t->loc, "'%s' is a point; use %s.x or %s.y", n->name, n->name, n->name);
+		}
 		rd_next(ps);
 		return point_field(ps, n, rd_next(ps));
 	}
 	if (rd_is_punct(rd_peek(ps), '.'))
 		fatal_at(rd_peek(ps)->loc, "'%s' is not a body", n->name);
 	if (n->kind == N_LET)
-		return n->node;
-	return ex_sym(n->index);
+		return n->val ? *n->val : scalar(n->node);
+	return scalar(ex_sym(n->index));
 }
 
-static Node *unary(Parser *ps);
+static Val unary(Parser *ps);
 
 /* power = primary [ "^" unary ]            right-associative: 2^3^2 = 2^9, -x^2 = -(x^2) */
-static Node *power(Parser *ps)
+static Val power(Parser *ps)
 {
-	Node *b = primary(ps);
+	Loc bat = rd_peek(ps)->loc;
+	Val bv = primary(ps);
 	Tok *t = rd_peek(ps);
 	if (!rd_is_punct(t, '^'))
-		return b;
+		return bv;
+	Node *b = need_scalar(bv, bat, "'^'");
 	rd_next(ps);
 	enter(ps, t);
-	Node *e = unary(ps);
+	Loc eat = rd_peek(ps)->loc;
+	Node *e = need_scalar(unary(ps), eat, "'^'");
 	ps->depth--;
 	if (ex_is_zero(b) && e->kind == EX_NUM && e->num.num < 0)
 		fatal_at(t->loc, "division by zero");
@@ -614,19 +860,25 @@ static Node *power(Parser *ps)
 	Loc prev = ctx_enter(t->loc);
 	Node *r = ex_pow(b, e);
 	ctx_leave(prev);
-	return r;
+	return scalar(r);
 }
 
 /* unary = ("-" | "+") unary | power */
-static Node *unary(Parser *ps)
+static Val unary(Parser *ps)
 {
 	Tok *t = rd_peek(ps);
 	if (rd_is_punct(t, '-') || rd_is_punct(t, '+')) {
 		rd_next(ps);
 		enter(ps, t);
-		Node *e = unary(ps);
+		Val e = unary(ps);
 		ps->depth--;
-		return t->s[0] == '-' ? ex_neg(e) : e;
+		if (t->s[0] == '+')
+			return e;
+		if (e.n == 9)
+			fatal_at(t->loc, "the negative of a rotation is not a rotation");
+		for (int i = 0; i < e.n; i++)
+			e.v[i] = ex_neg(e.v[i]);
+		return e;
 	}
 	return power(ps);
 }
@@ -652,11 +904,15 @@ static void push(Operands *o, Node *e)
 }
 
 /* term = unary { ("*" | "/") unary }
- * The product is made once, at the end, in the context of its last operator. */
-static Node *term(Parser *ps)
+ * The product of scalars is made once, at the end, in the context of its last operator; once a
+ * vector or rotation comes, the product is made from left to right by the operands' types. */
+static Val term(Parser *ps)
 {
 	Operands f = {0};
-	push(&f, unary(ps));
+	Val acc = unary(ps);
+	int typed = acc.n != 1;
+	if (!typed)
+		push(&f, acc.v[0]);
 	Loc outer = {0};
 	int ops = 0;
 	for (;;) {
@@ -664,51 +920,82 @@ static Node *term(Parser *ps)
 		if (!rd_is_punct(t, '*') && !rd_is_punct(t, '/'))
 			break;
 		rd_next(ps);
-		Node *r = unary(ps);
+		Val rv = unary(ps);
 		Loc was = ctx_enter(t->loc);
 		if (!ops++)
 			outer = was;
-		if (t->s[0] == '*')
-			push(&f, r);
-		else if (ex_is_zero(r) || ex_is_zero(canon(r)))
+		if (t->s[0] == '/') {
+			if (rv.n != 1)
+				fatal_at(t->loc, "a division by %s", rd_type_name(rv.n));
+			if (typed && acc.n == 9)
+				fatal_at(t->loc, "a rotation divided by a scalar is not a rotation");
+		}
+		if (!typed && rv.n != 1) {
+			typed = 1;
+			Node *s = f.n == 1 ? f.v[0] : ex_mulv(f.v, f.n);
+			acc = times(scalar(s), rv, t);
+			continue;
+		}
+		Node *r = rv.v[0];
+		if (t->s[0] == '*') {
+			if (typed)
+				acc = times(acc, rv, t);
+			else
+				push(&f, r);
+		} else if (ex_is_zero(r) || ex_is_zero(canon(r))) {
 			fatal_at(t->loc, "division by zero");
-		else
+		} else if (typed) {
+			acc = scale(ex_powi(r, -1), acc);
+		} else {
 			push(&f, ex_powi(r, -1));
+		}
 	}
-	Node *e = f.n == 1 ? f.v[0] : ex_mulv(f.v, f.n);
+	if (!typed)
+		acc = scalar(f.n == 1 ? f.v[0] : ex_mulv(f.v, f.n));
 	if (ops)
 		ctx_leave(outer);
-	return e;
+	return acc;
 }
 
 /* expr = term { ("+" | "-") term }
- * The sum is made once, at the end, in the context of its last operator. */
-static Node *expr(Parser *ps)
+ * The sum is made once, at the end, in the context of its last operator; the terms are all
+ * scalars or all vectors (a sum of rotations is not a rotation). */
+static Val value(Parser *ps)
 {
-	Operands t = {0};
-	push(&t, term(ps));
+	Operands t[3] = {{0}};
+	Val first = term(ps);
+	for (int i = 0; i < first.n && first.n != 9; i++)
+		push(&t[i], first.v[i]);
 	Loc outer = {0};
 	int ops = 0;
 	for (;;) {
 		Tok *op = rd_peek(ps);
 		if (!rd_is_punct(op, '+') && !rd_is_punct(op, '-'))
 			break;
+		if (first.n == 9)
+			fatal_at(op->loc, "a sum of rotations is not a rotation");
 		rd_next(ps);
-		Node *r = term(ps);
+		Val r = term(ps);
 		Loc was = ctx_enter(op->loc);
 		if (!ops++)
 			outer = was;
-		push(&t, op->s[0] == '+' ? r : ex_neg(r));
+		if (r.n != first.n)
+			fatal_at(op->loc, "%s %s %s", rd_type_name(first.n), op->s[0] == '+' ? "plus" :
+			         "minus", rd_type_name(r.n));
+		for (int i = 0; i < r.n; i++)
+			push(&t[i], op->s[0] == '+' ? r.v[i] : ex_neg(r.v[i]));
 	}
-	Node *e = t.n == 1 ? t.v[0] : ex_addv(t.v, t.n);
+	if (first.n != 9)
+		for (int i = 0; i < first.n; i++)
+			first.v[i] = t[i].n == 1 ? t[i].v[0] : ex_addv(t[i].v, t[i].n);
 	if (ops)
 		ctx_leave(outer);
-	return e;
+	return first;
 }
 
 /* One expression of a statement, in the error context of its first token (which *loc receives,
  * for later messages). */
-Node *rd_expr_at(Parser *ps, Loc *loc, int dot_ok)
+Val rd_value_at(Parser *ps, Loc *loc, int dot_ok)
 {
 	if (loc)
 		*loc = rd_peek(ps)->loc;
@@ -719,13 +1006,25 @@ Node *rd_expr_at(Parser *ps, Loc *loc, int dot_ok)
 	ps->depth = 0;
 	Loc start = t->loc;
 	Loc prev = ctx_enter(start);
-	Node *e = expr(ps);
+	Val e = value(ps);
 	ctx_leave(prev);
 	ps->dot_ok = 0;
-	if (e->depth > EX_MAX_DEPTH)
-		fatal_at(start, "expression nested deeper than %d levels (counting lets and body "
-		         "fields)", EX_MAX_DEPTH);
+	for (int i = 0; i < e.n; i++)
+		if (e.v[i]->depth > EX_MAX_DEPTH)
+			fatal_at(start, "expression nested deeper than %d levels (counting lets and body "
+			         "fields)", EX_MAX_DEPTH);
 	return e;
+}
+
+Node *rd_expr_at(Parser *ps, Loc *loc, int dot_ok)
+{
+	Loc at;
+	Val e = rd_value_at(ps, &at, dot_ok);
+	if (loc)
+		*loc = at;
+	if (e.n != 1)
+		fatal_at(at, "expected a scalar here but found %s", rd_type_name(e.n));
+	return e.v[0];
 }
 
 /* ---- symbols of an expression ---- */
