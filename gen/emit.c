@@ -94,6 +94,8 @@ const char *const emit_template_names[EMIT_TEMPLATES] = {
 	[EMIT_EVENT_SET] = "method_event_set.c.in",
 	[EMIT_REGISTRY] = "registry.c.in",
 	[EMIT_REGISTRY_MODEL] = "registry_model.c.in",
+	[EMIT_MODEL_SPATIAL_H] = "model_spatial.h.in",
+	[EMIT_MODEL_SPATIAL_C] = "model_spatial.c.in",
 };
 
 /* The template of tag which (emit_template_names), whole; its path in *path. */
@@ -296,15 +298,17 @@ static void point_vars(Vars *vs, const Model *m, const Kinematics *kin, const Em
 		str_printf(&list, "%s%d %s%s", i ? ", " : "", i, name, body ? " (centre of mass)" : "");
 	}
 	str_puts(&names, " }");
-	static const char *const pos_in[] = {"q", "p", "xy", NULL};
+	int d = kin->dim;
+	const char *xy = d == 3 ? "xyz" : "xy";
+	const char *const pos_in[] = {"q", "p", xy, NULL};
 	static const char *const jac_in[] = {"q", "p", "J", NULL};
 	static const char *const bias_in[] = {"q", "qd", "p", "b", NULL};
 	OpCount po = {0}, jo = {0}, bo = {0};
-	set(vs, "POINTS_BODY", function_body(kin->point_xy, 2 * np, "xy", pos_in,
+	set(vs, "POINTS_BODY", function_body(kin->point_xy, d * np, xy, pos_in,
 	                                     fn_name(m->name, "points"), o->rt, &po));
-	set(vs, "POINT_JACOBIANS_BODY", function_body(kin->point_J, 2 * np * nq, "J", jac_in,
+	set(vs, "POINT_JACOBIANS_BODY", function_body(kin->point_J, d * np * nq, "J", jac_in,
 	                                              fn_name(m->name, "point_jacobians"), o->rt, &jo));
-	set(vs, "POINT_BIAS_BODY", function_body(kin->point_bias, 2 * np, "b", bias_in,
+	set(vs, "POINT_BIAS_BODY", function_body(kin->point_bias, d * np, "b", bias_in,
 	                                         fn_name(m->name, "point_bias"), o->rt, &bo));
 	set(vs, "POINTS_OPS", ops_text("points", &po));
 	set(vs, "POINT_JACOBIANS_OPS", ops_text("point Jacobians", &jo));
@@ -565,6 +569,54 @@ static void events_vars(Vars *vs, const Model *m, int meth, const char *prefix,
 	set(vs, "EVENTS_CODE", code.buf ? code.buf : "");
 }
 
+/* What differs between a planar and a 3-D model's file: the array of positions (xy, xyz), the
+ * comments that count their components, and in 3-D NAME_DIM and the orientations (from the
+ * spatial templates; nothing in a planar model). */
+static void spatial_vars(Vars *vs, const Model *m, const Kinematics *kin, const EmitOpts *o)
+{
+	int d = kin->dim;
+	set(vs, "XY", d == 3 ? "xyz" : "xy");
+	set(vs, "DIM", fmt_int(d));
+	if (d == 2) {
+		set(vs, "POSITIONS_DOC", "xy[2*i], xy[2*i + 1]: the centre of mass of body i, in the "
+		    "world frame.");
+		set(vs, "POINTS_DOC", "xy[2*i], xy[2*i + 1]: the\n * position of point i in the world "
+		    "frame (2*NPOINTS values).");
+		set(vs, "POINT_JACOBIANS_DOC", "J: 2*NPOINTS rows of NQ, row-major; row 2*i + c is "
+		    "d(x, y)_c of point i / dq.");
+		set(vs, "GROUND_DOC", "The ground: the line through the origin with this normal (unit "
+		    "length, pointing to the\n * mechanism's side), of the parameters only (the model's "
+		    "ground line; 0, 1 without one).");
+		set(vs, "SPATIAL_DECL", "");
+		set(vs, "SPATIAL_CODE", "");
+		return;
+	}
+	set(vs, "POSITIONS_DOC", "xyz[3*i], xyz[3*i + 1], xyz[3*i + 2]: the centre of mass of body "
+	    "i, in the world frame.");
+	set(vs, "POINTS_DOC", "xyz[3*i + c]: the\n * position of point i in the world frame "
+	    "(3*NPOINTS values, c = 0, 1, 2 for x, y, z).");
+	set(vs, "POINT_JACOBIANS_DOC", "J: 3*NPOINTS rows of NQ, row-major; row 3*i + c is d(x, y, "
+	    "z)_c of point i / dq.");
+	set(vs, "GROUND_DOC", "The ground: the plane through the origin with this normal (unit "
+	    "length, pointing to the\n * mechanism's side), of the parameters only (the model's "
+	    "ground line; 0, 0, 1 without one).");
+	static const char *const in[] = {"q", "p", NULL};
+	OpCount ro = {0};
+	int nr = 9 * m->nbodies;
+	static const char *const out[] = {"R"};
+	set(vs, "ORIENTATIONS_BODY", lowered_body(kin->body_R, &nr, out, 1, in,
+	                                          fn_name(m->name, "orientations"), o->rt, &ro));
+	set(vs, "ORIENTATIONS_OPS", ops_text("orientations", &ro));
+	char *hpath, *cpath;
+	char *h = load_template(o->tmpldir, EMIT_MODEL_SPATIAL_H, &hpath);
+	char *c = load_template(o->tmpldir, EMIT_MODEL_SPATIAL_C, &cpath);
+	Str decl = {0}, code = {0};
+	fill(&decl, h, hpath, vs);
+	fill(&code, c, cpath, vs);
+	set(vs, "SPATIAL_DECL", decl.buf);
+	set(vs, "SPATIAL_CODE", code.buf);
+}
+
 /* NEVENTS, EVENT_NAMES, EVENT_LIST and the ground of the model file. */
 static void ground_vars(Vars *vs, const Model *m, const Kinematics *kin, const EmitOpts *o)
 {
@@ -579,10 +631,18 @@ static void ground_vars(Vars *vs, const Model *m, const Kinematics *kin, const E
 	set(vs, "NEVENTS", fmt_int(m->nevents));
 	set(vs, "EVENT_NAMES", names.buf);
 	set(vs, "EVENT_LIST", list.buf ? list.buf : "none");
-	Node *n[2] = {kin->ground[0], kin->ground[1]};
+	Node *n[3] = {kin->ground[0], kin->ground[1], kin->ground[2]};
 	OpCount go = {0};
-	set(vs, "GROUND_BODY", function_body(n, 2, "normal", in, fn_name(m->name, "ground"), o->rt,
+	int d = kin->dim;
+	set(vs, "GROUND_BODY", function_body(n, d, "normal", in, fn_name(m->name, "ground"), o->rt,
 	                                     &go));
+	Str sq = {0}, dv = {0};
+	for (int c = 0; c < d; c++) {
+		str_printf(&sq, "%snormal[%d]*normal[%d]", c ? " + " : "", c, c);
+		str_printf(&dv, "\tnormal[%d] /= s;\n", c);
+	}
+	set(vs, "GROUND_SQUARES", sq.buf);
+	set(vs, "GROUND_DIVIDE", dv.buf);
 	set(vs, "GROUND_OPS", ops_text("ground", &go));
 	set(vs, "SQRT", o->rt->suffix[0] == 'f' ? "sqrtf" : "sqrt");
 }
@@ -745,7 +805,6 @@ void emit_model(EmitFiles *files, const Model *m, const Eom *lag, const Eom *tmt
 	set(vs, "PREFIX", prefix.buf);
 	OpCount eo = {0}, po = {0}, wo = {0};
 	static const char *const energy_in[] = {"q", "qd", "p", NULL};
-	static const char *const positions_in[] = {"q", "p", NULL};
 	Node *tv[2] = {kin->T, kin->V};
 	set(vs, "ENERGY_BODY", function_body(tv, 2, "TV", energy_in, fn_name(m->name, "energy"),
 	                                     o->rt, &eo));
@@ -757,9 +816,13 @@ void emit_model(EmitFiles *files, const Model *m, const Eom *lag, const Eom *tmt
 		str_printf(&blist, "%s%d %s", b ? ", " : "", b, m->bodies[b].name);
 	}
 	str_puts(&bnames, " }");
-	set(vs, "POSITIONS_BODY", function_body(kin->body_xy, 2 * m->nbodies, "xy", positions_in,
+	int d = kin->dim;
+	const char *xy = d == 3 ? "xyz" : "xy";
+	const char *const positions_in[] = {"q", "p", xy, NULL};
+	set(vs, "POSITIONS_BODY", function_body(kin->body_xy, d * m->nbodies, xy, positions_in,
 	                                        fn_name(m->name, "positions"), o->rt, &po));
 	set(vs, "POSITIONS_OPS", ops_text("positions", &po));
+	spatial_vars(vs, m, kin, o);
 	Node *power = kin->power;
 	set(vs, "POWER_BODY", function_body(&power, 1, "P", m->tsym >= 0 ? force_in_t : force_in,
 	                                    fn_name(m->name, "power"), o->rt, &wo));
@@ -805,6 +868,8 @@ static const char *const symbol_patterns[] = {
 	"$_POINT_NAMES", "$_NCONSTRAINTS", "$_CONSTRAINT_NAMES", "$_NEVENTS", "$_EVENT_NAMES",
 	"@_energy", "@_positions", "@_points", "@_point_jacobians", "@_point_bias",
 	"@_constraints", "@_constraint_jacobian", "@_constraint_bias", "@_power", "@_ground",
+	/* model_spatial.{h,c}.in */
+	"$_DIM", "@_orientations",
 	/* registry_model.c.in */
 	"@_q_names", "@_p_names", "@_u_names", "@_q_init", "@_p_defaults", "@_u_defaults",
 	"@_body_names", "@_point_names", "@_constraint_names", "%_rt", "%_jrt", "%_art",

@@ -417,6 +417,12 @@ typedef struct {
 
 void lagrange_derive(const Model *m, Eom *out);
 void lagrange_energy(const Model *m, Node **kinetic, Node **potential);
+/* 3-D bodies (with R): w, the angular velocity in body axes from w~ = R' dR/dt, w = (W32, W13,
+ * W21), each entry canonical (orthogonality and sin^2 + cos^2 = 1 applied); the inertia tensor,
+ * row-major; the load's torque in body axes, R' tau. */
+void lagrange_omega(const Body *b, Node **w);
+void lagrange_inertia(const Body *b, Node **I);
+void lagrange_torque_body(const Body *b, Node **tb);
 void tmt_derive(const Model *m, Eom *out);
 
 /* ---- event.c: the events' derivations ---- */
@@ -483,11 +489,17 @@ void jac_check_print(FILE *out, const Eom *a, const Eom *b, const JacCheck *r);
 
 /* ---- kinematics.c: what the model file's functions compute, before emission ---- */
 
-/* Every cell canonical.  Points: the named points in the order of the file, then every body's
- * centre of mass (npoints = m->npoints + m->nbodies). */
+/* Every cell canonical but body_R.  Points: the named points in the order of the file, then every body's
+ * centre of mass (npoints = m->npoints + m->nbodies).  In a 3-D model (dim 3) each position
+ * has three components, x, y, z, where the planar one has two: "2" below is dim. */
 typedef struct {
+	int dim;                        /* the model's: 2 or 3 */
 	Node *T, *V;                    /* kinetic and potential energy */
 	Node **body_xy;                 /* 2 nbodies: x, y of each body's centre of mass */
+	Node **body_R;                  /* 3-D: 9 nbodies, each body's R row-major (identity for
+	                                   a body without one) as the model writes it, not
+	                                   canonical (the product is shorter than its expansion);
+	                                   NULL in a planar model */
 	Node *power;                    /* P = sum_j qd_j Q_j, the loads' virtual power included */
 	int npoints;
 	Node **point_xy;                /* 2 npoints: x, y of each point */
@@ -496,7 +508,7 @@ typedef struct {
 	Node **phi;                     /* ncons: the constraints */
 	Node **Phi_q;                   /* ncons * nq, row-major: d phi / dq */
 	Node **gamma;                   /* ncons: -(d/dt Phi_q) qd */
-	Node *ground[2];                /* the ground's normal */
+	Node *ground[3];                /* the ground's normal (dim components) */
 } Kinematics;
 
 void kin_energy(const Model *m, Kinematics *k);    /* T and V */
@@ -599,6 +611,8 @@ typedef enum {
 	EMIT_EVENT_SET,         /* an event's relabelling */
 	EMIT_REGISTRY,          /* eom_models.c */
 	EMIT_REGISTRY_MODEL,    /* one model's descriptor in it */
+	EMIT_MODEL_SPATIAL_H,   /* a 3-D model's NAME_DIM and orientations, in NAME_model.h */
+	EMIT_MODEL_SPATIAL_C,   /* its orientations function */
 	EMIT_TEMPLATES
 } EmitTemplate;
 

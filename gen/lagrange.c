@@ -4,6 +4,9 @@
  * Requires: a Model.  Produces: raw M and F with M qdd = F, where
  *   T = sum 1/2 m (xd^2 + yd^2) + 1/2 I phid^2,   V = -sum m (gx x + gy y) + potential,
  *   M = d2T/dqd dqd,   F = Q + dT/dq - dV/dq - (d2T/dqd dq) qd.
+ * In a 3-D model T = sum 1/2 m v.v + 1/2 w' I w and V = -sum m g.pos + potential, w the
+ * body-axes angular velocity from w~ = R' dR/dt (lagrange_omega, shared with tmt.c), and the
+ * loads' part of Q is f . dpos/dq_j + (R' tau) . dw/dqd_j.
  * The last term is computed as the derivative of the momenta dT/dqd along qd (diff_time), which is
  * that sum without forming every second partial.  Q holds the force lines and the loads mapped
  * through the body Jacobians.  Breaks nothing: the Model is read only.  Errors deep in the
@@ -11,12 +14,69 @@
  */
 #include "eomgen.h"
 
+void lagrange_omega(const Body *b, Node **w)
+{
+	Node *Rd[9];
+	for (int k = 0; k < 9; k++)
+		Rd[k] = diff_time(b->R[k]);
+	/* (R' Rd)_ij = sum_k R_ki Rd_kj; w = (W32, W13, W21) */
+	static const int ij[3][2] = {{2, 1}, {0, 2}, {1, 0}};
+	for (int a = 0; a < 3; a++) {
+		Node *t[3];
+		for (int k = 0; k < 3; k++)
+			t[k] = ex_mul(b->R[3 * k + ij[a][0]], Rd[3 * k + ij[a][1]]);
+		w[a] = canon(ex_addv(t, 3));
+	}
+}
+
+void lagrange_inertia(const Body *b, Node **I)
+{
+	/* Ixx, Iyy, Izz, Ixy, Iyz, Izx into the symmetric tensor, row-major */
+	static const int at[9] = {0, 3, 5, 3, 1, 4, 5, 4, 2};
+	for (int k = 0; k < 9; k++)
+		I[k] = b->I3[at[k]];
+}
+
+void lagrange_torque_body(const Body *b, Node **tb)
+{
+	for (int a = 0; a < 3; a++) {
+		Node *t[3];
+		for (int k = 0; k < 3; k++)
+			t[k] = ex_mul(b->R[3 * k + a], b->tq[k]);
+		tb[a] = ex_addv(t, 3);
+	}
+}
+
+/* The 3-D loads' virtual power along q_j: f . dpos/dq_j + (R' tau) . dw/dqd_j. */
+static Node *load_power3(const Model *m, int j)
+{
+	int q = m->q[j].sym;
+	Node *Q = ex_int(0);
+	for (int b = 0; b < m->nbodies; b++) {
+		const Body *bd = &m->bodies[b];
+		Node *f[3] = {bd->fx, bd->fy, bd->fz}, *pos[3] = {bd->x, bd->y, bd->z};
+		for (int c = 0; c < 3; c++)
+			if (f[c])
+				Q = ex_add(Q, ex_mul(f[c], diff(pos[c], q)));
+		if (bd->tq[0]) {
+			Node *w[3], *tb[3];
+			lagrange_omega(bd, w);
+			lagrange_torque_body(bd, tb);
+			for (int a = 0; a < 3; a++)
+				Q = ex_add(Q, ex_mul(tb[a], diff(w[a], m->qd[j])));
+		}
+	}
+	return Q;
+}
+
 /* Q_j: the force lines on q_j plus the virtual power of the loads, fx dx/dq_j + fy dy/dq_j +
  * tau dphi/dq_j. */
 static Node *generalized_force(const Model *m, int j)
 {
 	int q = m->q[j].sym;
 	Node *Q = m->force[j];
+	if (m->dim == 3)
+		return ex_add(Q, load_power3(m, j));
 	for (int b = 0; b < m->nbodies; b++) {
 		const Body *bd = &m->bodies[b];
 		if (bd->fx)
@@ -29,8 +89,42 @@ static Node *generalized_force(const Model *m, int j)
 	return Q;
 }
 
+/* T and V of a 3-D model. */
+static void energy3(const Model *m, Node **kinetic, Node **potential)
+{
+	Node *half = ex_num(rat(1, 2));
+	Node *T = ex_int(0), *V = m->potential;
+	for (int b = 0; b < m->nbodies; b++) {
+		const Body *bd = &m->bodies[b];
+		Loc prev = ctx_enter(bd->loc);
+		Node *pos[3] = {bd->x, bd->y, bd->z}, *g[3] = {m->gx, m->gy, m->gz}, *v2[3], *pot[3];
+		for (int c = 0; c < 3; c++) {
+			v2[c] = ex_powi(diff_time(pos[c]), 2);
+			pot[c] = ex_mul(g[c], pos[c]);
+		}
+		T = ex_add(T, ex_mul(ex_mul(half, bd->mass), ex_addv(v2, 3)));
+		if (bd->I3[0]) {
+			Node *w[3], *I[9], *t[9];
+			lagrange_omega(bd, w);
+			lagrange_inertia(bd, I);
+			for (int a = 0; a < 3; a++)
+				for (int c = 0; c < 3; c++)
+					t[3 * a + c] = ex_mulv((Node *[]){w[a], I[3 * a + c], w[c]}, 3);
+			T = ex_add(T, ex_mul(half, ex_addv(t, 9)));
+		}
+		V = ex_sub(V, ex_mul(bd->mass, ex_addv(pot, 3)));
+		ctx_leave(prev);
+	}
+	*kinetic = T;
+	*potential = V;
+}
+
 void lagrange_energy(const Model *m, Node **kinetic, Node **potential)
 {
+	if (m->dim == 3) {
+		energy3(m, kinetic, potential);
+		return;
+	}
 	Node *half = ex_num(rat(1, 2));
 	Node *T = ex_int(0), *V = m->potential;
 	for (int b = 0; b < m->nbodies; b++) {

@@ -6,7 +6,12 @@
  *   M = T' diag(m, m, I) T,
  *   g_i = sum_jk d2x_i/dq_j dq_k qd_j qd_k     (the full Hessian: cross terms included),
  *   F = Q + T' (f - diag(m) g),
- * f being gravity and the loads, and -dV/dq of the extra potential part of Q.  Breaks nothing:
+ * f being gravity and the loads, and -dV/dq of the extra potential part of Q.  In a 3-D model,
+ * from the Jacobians Jv = dpos/dq and Jw = dw/dqd (w in body axes, lagrange_omega):
+ *   M = sum m Jv'Jv + Jw' I Jw,
+ *   F = Q + sum Jv' (f - m (dJv/dt) qd) + Jw' (R' tau - I (dJw/dt) qd - w x (I w)) - dV/dq,
+ * (dJv/dt) qd being the time derivative of pos taken twice and (dJw/dt) qd = sum_k dw/dq_k qd_k
+ * (w is linear in qd).  Breaks nothing:
  * the Model is read only.  Errors deep in the algebra point at the body of the row being built,
  * at the potential, or at the model line for sums over bodies.
  */
@@ -19,8 +24,129 @@ typedef struct {
 	Loc loc;        /* its body, for errors */
 } Row;
 
+/* What the sums over a 3-D body take from it. */
+typedef struct {
+	Node **jv, **jw;        /* 3 rows of n each: Jv, Jw (jw NULL: no rotation) */
+	Node *I[9];
+	Node *fv[3];            /* f - m (dJv/dt) qd */
+	Node *fw[3];            /* R' tau - I (dJw/dt) qd - w x (I w) */
+	int rigid;
+} Spatial;
+
+static Node *sum_of(Node **t, int n)
+{
+	return n ? ex_addv(t, n) : ex_int(0);
+}
+
+static void tmt_derive3(const Model *m, Eom *out)
+{
+	int n = m->nq, nb = m->nbodies;
+	Loc outer = ctx_enter(m->name_loc);
+	Spatial *sp = arena_alloc(sizeof *sp * (size_t)nb);
+	for (int b = 0; b < nb; b++) {
+		const Body *bd = &m->bodies[b];
+		Spatial *s = &sp[b];
+		ctx_enter(bd->loc);
+		Node *pos[3] = {bd->x, bd->y, bd->z}, *g[3] = {m->gx, m->gy, m->gz};
+		Node *f[3] = {bd->fx, bd->fy, bd->fz};
+		s->jv = arena_alloc(sizeof *s->jv * (size_t)(3 * n));
+		for (int c = 0; c < 3; c++) {
+			for (int j = 0; j < n; j++)
+				s->jv[c * n + j] = diff(pos[c], m->q[j].sym);
+			Node *fc = ex_mul(bd->mass, g[c]);
+			if (f[c])
+				fc = ex_add(fc, f[c]);
+			s->fv[c] = ex_sub(fc, ex_mul(bd->mass, diff_time(diff_time(pos[c]))));
+		}
+		s->rigid = bd->I3[0] || bd->tq[0];
+		if (!s->rigid)
+			continue;
+		Node *w[3], *Iw[3], *wd[3], *tb[3] = {0};
+		lagrange_omega(bd, w);
+		if (bd->I3[0]) {
+			lagrange_inertia(bd, s->I);
+		} else {
+			for (int k = 0; k < 9; k++)
+				s->I[k] = ex_int(0);
+		}
+		if (bd->tq[0])
+			lagrange_torque_body(bd, tb);
+		s->jw = arena_alloc(sizeof *s->jw * (size_t)(3 * n));
+		for (int a = 0; a < 3; a++) {
+			for (int j = 0; j < n; j++)
+				s->jw[a * n + j] = diff(w[a], m->qd[j]);
+			wd[a] = diff_time(w[a]);
+		}
+		for (int a = 0; a < 3; a++)
+			Iw[a] = ex_addv((Node *[]){ex_mul(s->I[3 * a], w[0]), ex_mul(s->I[3 * a + 1], w[1]),
+			                           ex_mul(s->I[3 * a + 2], w[2])}, 3);
+		for (int a = 0; a < 3; a++) {
+			int b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+			Node *t[5];
+			int nt = 0;
+			if (tb[0])
+				t[nt++] = tb[a];
+			for (int c = 0; c < 3; c++)
+				t[nt++] = ex_neg(ex_mul(s->I[3 * a + c], wd[c]));
+			t[nt++] = ex_neg(ex_sub(ex_mul(w[b1], Iw[b2]), ex_mul(w[b2], Iw[b1])));
+			s->fw[a] = ex_addv(t, nt);
+		}
+	}
+
+	out->method = "tmt";
+	out->n = n;
+	out->M = arena_alloc(sizeof(Node *) * (size_t)(n * n));
+	out->F = arena_alloc(sizeof(Node *) * (size_t)n);
+	Node **terms = arena_alloc(sizeof *terms * (size_t)(12 * nb + 2));
+	for (int j = 0; j < n; j++)
+		for (int k = 0; k < n; k++) {
+			int nt = 0;
+			for (int b = 0; b < nb; b++) {
+				const Spatial *s = &sp[b];
+				ctx_enter(m->bodies[b].loc);
+				for (int c = 0; c < 3; c++)
+					if (!ex_is_zero(s->jv[c * n + j]) && !ex_is_zero(s->jv[c * n + k]))
+						terms[nt++] = ex_mulv((Node *[]){m->bodies[b].mass, s->jv[c * n + j],
+						                                 s->jv[c * n + k]}, 3);
+				if (!s->rigid)
+					continue;
+				for (int a = 0; a < 3; a++)
+					for (int c = 0; c < 3; c++)
+						if (!ex_is_zero(s->jw[a * n + j]) && !ex_is_zero(s->jw[c * n + k]) &&
+						    !ex_is_zero(s->I[3 * a + c]))
+							terms[nt++] = ex_mulv((Node *[]){s->I[3 * a + c], s->jw[a * n + j],
+							                                 s->jw[c * n + k]}, 3);
+			}
+			ctx_enter(m->name_loc);
+			out->M[j * n + k] = sum_of(terms, nt);
+		}
+	for (int j = 0; j < n; j++) {
+		int nt = 0;
+		for (int b = 0; b < nb; b++) {
+			const Spatial *s = &sp[b];
+			ctx_enter(m->bodies[b].loc);
+			for (int c = 0; c < 3; c++)
+				if (!ex_is_zero(s->jv[c * n + j]))
+					terms[nt++] = ex_mul(s->jv[c * n + j], s->fv[c]);
+			for (int a = 0; a < 3 && s->rigid; a++)
+				if (!ex_is_zero(s->jw[a * n + j]))
+					terms[nt++] = ex_mul(s->jw[a * n + j], s->fw[a]);
+		}
+		ctx_enter(m->name_loc);
+		Node *F = ex_add(sum_of(terms, nt), m->force[j]);
+		ctx_enter(m->potential_loc.src ? m->potential_loc : m->name_loc);
+		out->F[j] = ex_sub(F, diff(m->potential, m->q[j].sym));
+	}
+	eom_measure(out);
+	ctx_leave(outer);
+}
+
 void tmt_derive(const Model *m, Eom *out)
 {
+	if (m->dim == 3) {
+		tmt_derive3(m, out);
+		return;
+	}
 	int n = m->nq, nr = 0;
 	Row *rows = arena_alloc(sizeof *rows * (size_t)(3 * m->nbodies));
 	for (int b = 0; b < m->nbodies; b++) {
