@@ -417,13 +417,14 @@ static char *event_summary(const Model *m, const Event *ev)
 	if (ev->point >= 0) {
 		str_printf(&s, "an impact of %s", point_title(m, ev->point));
 		if (ev->release)
-			str_puts(&s, ", the origin released (solved in the coordinates (x0, y0, q), "
-			         "extended by a free translation of the whole model)");
+			str_printf(&s, ", the origin released (solved in the coordinates (%s, q), "
+			           "extended by a free translation of the whole model)",
+			           m->dim == 3 ? "x0, y0, z0" : "x0, y0");
 		if (ev->nx)
 			str_puts(&s, ": its velocity along the normal becomes -e times its value");
 		else
-			str_puts(&s, ": both components of its velocity become -e times their values "
-			         "(e = 0: it stops)");
+			str_printf(&s, ": %s components of its velocity become -e times their values "
+			           "(e = 0: it stops)", m->dim == 3 ? "all three" : "both");
 	}
 	if (ev->set) {
 		str_puts(&s, ev->point >= 0 ? "; then the relabelling of" : "the relabelling of");
@@ -472,6 +473,7 @@ static void event_files(const Model *m, const Event *ev, int meth, const char *p
 	           ev->point < 0 ? "the relabelling q_out = S(q), qd_out = S_q(q) qd." :
 	           "the impact, M (qd+ - qd-) = G' L with G qd+ = -e G qd- (solved by the Schur "
 	           "complement), then the relabelling q_out = S(q), qd_out = S_q(q) qd+.",
+	           k == 3 ? "3 values, the impulse on the mechanism at the point (world x, y, z)" :
 	           k == 2 ? "2 values, the impulse on the mechanism at the point (world x, y)" :
 	           k == 1 ? "1 value, the impulse on the mechanism along the unit normal (the "
 	           "normal is normalised)" : "not written (no impact); it may be NULL",
@@ -500,23 +502,25 @@ static void event_files(const Model *m, const Event *ev, int meth, const char *p
 	Str helpers = {0}, reset = {0};
 	event_check_code(&reset, ev, rt);
 	if (ev->point >= 0) {
-		int counts[4] = {ne * ne, k * ne, k, ev->nx ? 2 : 0};
-		Node **roots = arena_alloc(sizeof *roots * (size_t)(ne * ne + k * ne + k + 2));
+		int nn = ev->nx ? m->dim : 0;
+		int counts[4] = {ne * ne, k * ne, k, nn};
+		Node **roots = arena_alloc(sizeof *roots * (size_t)(ne * ne + k * ne + k + 3));
 		memcpy(roots, ev->Me[meth], sizeof *roots * (size_t)(ne * ne));
 		memcpy(roots + ne * ne, ev->G, sizeof *roots * (size_t)(k * ne));
 		memcpy(roots + ne * ne + k * ne, ev->b, sizeof *roots * (size_t)k);
 		if (ev->nx)
-			memcpy(roots + ne * ne + k * ne + k, ev->nrm, sizeof *roots * 2);
+			memcpy(roots + ne * ne + k * ne + k, ev->nrm, sizeof *roots * (size_t)nn);
 		set(&vs, "EV_NE", fmt_int(ne));
 		set(&vs, "EV_NIMP", fmt_int(k));
-		set(&vs, "EV_EXTENDED", ev->release ? ", in the coordinates (x0, y0, q)" : "");
+		set(&vs, "EV_EXTENDED", !ev->release ? "" : m->dim == 3 ?
+		    ", in the coordinates (x0, y0, z0, q)" : ", in the coordinates (x0, y0, q)");
 		set(&vs, "EV_TERMS_BODY", lowered_body(roots, counts, terms_out, 4, terms_in,
 		                                       fn_name(fname.buf, "terms"), rt, &to));
 		set(&vs, "EV_TERMS_OPS", ops_text("impact terms", &to));
 		fill(&helpers, t->terms, t->tpath, &vs);
 		const char *r = rt->real;
-		str_printf(&reset, "\t%s M[%d], G[%d], b[%d], nrm[2], W[%d], qdp[%d];\n", r, ne * ne,
-		           k * ne, k, k * ne, nq);
+		str_printf(&reset, "\t%s M[%d], G[%d], b[%d], nrm[%d], W[%d], qdp[%d];\n", r, ne * ne,
+		           k * ne, k, m->dim, k * ne, nq);
 		str_printf(&reset, "\t%s_terms(q, qd, p, M, G, b, nrm);\n", fname.buf);
 		event_solve_code(&reset, ev, nq, rt);
 	} else {

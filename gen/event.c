@@ -36,11 +36,11 @@
 #include <math.h>
 #include <string.h>
 
-/* The symbol of the translation's coordinate k (0: x0, 1: y0), made on the first call with its
+/* The symbol of the translation's coordinate k (0: x0, 1: y0, 2: z0), made on the first call with its
  * velocity.  It never reaches generated code: Me does not depend on it. */
 static int origin_symbol(const Model *m, int k)
 {
-	static const char *const names[2] = {"origin_x", "origin_y"};
+	static const char *const names[3] = {"origin_x", "origin_y", "origin_z"};
 	for (int s = 0; s < ex_nsyms(); s++) {
 		Symbol *y = ex_sym_info(s);
 		if (y->cls == SYM_Q && !strcmp(y->name, names[k]))
@@ -58,28 +58,34 @@ static int origin_symbol(const Model *m, int k)
 static Model extended(const Model *m)
 {
 	Model e = *m;
-	int n = m->nq + 2;
+	int d = m->dim, n = m->nq + d;
 	e.nq = n;
 	e.q = arena_alloc(sizeof *e.q * (size_t)n);
 	e.qd = arena_alloc(sizeof *e.qd * (size_t)n);
-	Node *o[2];
-	for (int k = 0; k < 2; k++) {
+	Node *o[3];
+	for (int k = 0; k < d; k++) {
 		int s = origin_symbol(m, k);
 		e.q[k] = (Decl){.sym = s, .loc = m->name_loc};
 		e.qd[k] = ex_sym_info(s)->vel;
 		o[k] = ex_sym(s);
 	}
-	memcpy(e.q + 2, m->q, sizeof *e.q * (size_t)m->nq);
-	memcpy(e.qd + 2, m->qd, sizeof *e.qd * (size_t)m->nq);
+	memcpy(e.q + d, m->q, sizeof *e.q * (size_t)m->nq);
+	memcpy(e.qd + d, m->qd, sizeof *e.qd * (size_t)m->nq);
 	e.bodies = arena_alloc(sizeof *e.bodies * (size_t)m->nbodies);
 	for (int b = 0; b < m->nbodies; b++) {
 		Body bd = m->bodies[b];
 		bd.x = ex_add(bd.x, o[0]);
 		bd.y = ex_add(bd.y, o[1]);
 		bd.fx = bd.fy = bd.tau = NULL;
+		if (d == 3) {
+			bd.z = ex_add(bd.z, o[2]);
+			bd.fz = bd.tq[0] = bd.tq[1] = bd.tq[2] = NULL;
+		}
 		e.bodies[b] = bd;
 	}
 	e.gx = e.gy = e.potential = ex_int(0);
+	if (d == 3)
+		e.gz = e.gx;
 	e.force = arena_alloc(sizeof *e.force * (size_t)n);
 	e.force_loc = arena_alloc(sizeof *e.force_loc * (size_t)n);
 	for (int j = 0; j < n; j++) {
@@ -90,48 +96,62 @@ static Model extended(const Model *m)
 	return e;
 }
 
-static void point_xy(const Model *m, int i, Node **x, Node **y)
+/* The position of point i (named points, then bodies): x, y and in 3-D z. */
+static void point_xy(const Model *m, int i, Node **p)
 {
 	if (i < m->npoints) {
-		*x = m->points[i].x;
-		*y = m->points[i].y;
+		p[0] = m->points[i].x;
+		p[1] = m->points[i].y;
+		p[2] = m->points[i].z;
 	} else {
-		*x = m->bodies[i - m->npoints].x;
-		*y = m->bodies[i - m->npoints].y;
+		p[0] = m->bodies[i - m->npoints].x;
+		p[1] = m->bodies[i - m->npoints].y;
+		p[2] = m->bodies[i - m->npoints].z;
 	}
 }
 
 static void impact(Model *m, Event *ev, const Eom *lag, const Eom *tmt)
 {
-	int n = m->nq, off = ev->release ? 2 : 0, ne = n + off;
-	Node *x, *y;
-	point_xy(m, ev->point, &x, &y);
+	int dim = m->dim, n = m->nq, off = ev->release ? dim : 0, ne = n + off;
+	Node *x[3];
+	point_xy(m, ev->point, x);
 	ev->ne = ne;
-	ev->nimp = ev->nx ? 1 : 2;
-	/* the rows of x and y, then combined along the normal */
-	Node **rows = arena_alloc(sizeof *rows * (size_t)(2 * ne));
-	for (int c = 0; c < 2; c++) {
-		if (off) {
-			rows[c * ne] = ex_int(c == 0);
-			rows[c * ne + 1] = ex_int(c == 1);
-		}
+	ev->nimp = ev->nx ? 1 : dim;
+	/* the rows of x, y (and z), then combined along the normal */
+	Node **rows = arena_alloc(sizeof *rows * (size_t)(dim * ne));
+	for (int c = 0; c < dim; c++) {
+		for (int k = 0; k < off; k++)
+			rows[c * ne + k] = ex_int(c == k);
 		for (int j = 0; j < n; j++)
-			rows[c * ne + off + j] = diff(c ? y : x, m->q[j].sym);
+			rows[c * ne + off + j] = diff(x[c], m->q[j].sym);
 	}
-	Node *v[2] = {diff_time(x), diff_time(y)};
+	Node *v[3] = {diff_time(x[0]), diff_time(x[1]), NULL};
+	if (dim == 3)
+		v[2] = diff_time(x[2]);
 	Node *scale = ex_neg(ex_add(ex_int(1), ev->rest));
 	ev->G = arena_alloc(sizeof *ev->G * (size_t)(ev->nimp * ne));
 	ev->b = arena_alloc(sizeof *ev->b * (size_t)ev->nimp);
-	if (ev->nx) {
+	if (ev->nx && dim == 3) {
+		Node *nv[3] = {ev->nx, ev->ny, ev->nz};
+		for (int j = 0; j < ne; j++)
+			ev->G[j] = canon(ex_addv((Node *[]){ex_mul(nv[0], rows[j]),
+			                                    ex_mul(nv[1], rows[ne + j]),
+			                                    ex_mul(nv[2], rows[2 * ne + j])}, 3));
+		ev->b[0] = canon(ex_mul(scale, ex_addv((Node *[]){ex_mul(nv[0], v[0]),
+		                                                 ex_mul(nv[1], v[1]),
+		                                                 ex_mul(nv[2], v[2])}, 3)));
+		for (int c = 0; c < 3; c++)
+			ev->nrm[c] = canon(nv[c]);
+	} else if (ev->nx) {
 		for (int j = 0; j < ne; j++)
 			ev->G[j] = canon(ex_add(ex_mul(ev->nx, rows[j]), ex_mul(ev->ny, rows[ne + j])));
 		ev->b[0] = canon(ex_mul(scale, ex_add(ex_mul(ev->nx, v[0]), ex_mul(ev->ny, v[1]))));
 		ev->nrm[0] = canon(ev->nx);
 		ev->nrm[1] = canon(ev->ny);
 	} else {
-		for (int j = 0; j < 2 * ne; j++)
+		for (int j = 0; j < dim * ne; j++)
 			ev->G[j] = canon(rows[j]);
-		for (int c = 0; c < 2; c++)
+		for (int c = 0; c < dim; c++)
 			ev->b[c] = canon(ex_mul(scale, v[c]));
 	}
 	if (!ev->release) {
@@ -415,6 +435,20 @@ void event_solve_code(Str *s, const Event *ev, int nq, const RealType *rt)
 	str_puts(s, "\tif (!(A0_0 > 0))\n\t\treturn -1;\n");
 	if (k == 1) {
 		str_printf(s, "\tconst %s Lt0 = b[0]/A0_0;\n", r);
+	} else if (k == 3) {
+		/* Cramer's rule, the determinant against the product of the diagonal (Hadamard) */
+		str_printf(s, "\tconst %s c0 = A1_1*A2_2 - A1_2*A2_1;\n", r);
+		str_printf(s, "\tconst %s c1 = A1_2*A2_0 - A1_0*A2_2;\n", r);
+		str_printf(s, "\tconst %s c2 = A1_0*A2_1 - A1_1*A2_0;\n", r);
+		str_printf(s, "\tconst %s det = A0_0*c0 + A0_1*c1 + A0_2*c2;\n\tif (!(det > ", r);
+		real(s, rt->suffix[0] == 'f' ? 1e-6 : 1e-12, rt);
+		str_puts(s, "*A0_0*A1_1*A2_2))\n\t\treturn -1;\n");
+		str_printf(s, "\tconst %s Lt0 = (c0*b[0] + (A0_2*A2_1 - A0_1*A2_2)*b[1] + "
+		           "(A0_1*A1_2 - A0_2*A1_1)*b[2])/det;\n", r);
+		str_printf(s, "\tconst %s Lt1 = (c1*b[0] + (A0_0*A2_2 - A0_2*A2_0)*b[1] + "
+		           "(A0_2*A1_0 - A0_0*A1_2)*b[2])/det;\n", r);
+		str_printf(s, "\tconst %s Lt2 = (c2*b[0] + (A0_1*A2_0 - A0_0*A2_1)*b[1] + "
+		           "(A0_0*A1_1 - A0_1*A1_0)*b[2])/det;\n", r);
 	} else {
 		str_printf(s, "\tconst %s det = A0_0*A1_1 - A0_1*A1_0;\n\tif (!(det > ", r);
 		real(s, rt->suffix[0] == 'f' ? 1e-6 : 1e-12, rt);
@@ -435,10 +469,14 @@ void event_solve_code(Str *s, const Event *ev, int nq, const RealType *rt)
 			str_printf(s, " - rho*b[%d]", c);
 		str_puts(s, ";\n");
 	}
-	if (ev->nx)
+	if (ev->nx && ev->nz)
+		str_printf(s, "\timpulse[0] = L0*sqrt%s(nrm[0]*nrm[0] + nrm[1]*nrm[1] + nrm[2]*nrm[2]);\n",
+		           rt->suffix);
+	else if (ev->nx)
 		str_printf(s, "\timpulse[0] = L0*sqrt%s(nrm[0]*nrm[0] + nrm[1]*nrm[1]);\n", rt->suffix);
 	else
-		str_puts(s, "\timpulse[0] = L0;\n\timpulse[1] = L1;\n");
+		for (int c = 0; c < k; c++)
+			str_printf(s, "\timpulse[%d] = L%d;\n", c, c);
 }
 
 /* Statements, each line indented once more (inside a block of the reset). */

@@ -18,6 +18,13 @@
  *   the magnitudes of the terms that make it (an entry that cancels to zero, as the Coriolis
  *   terms of one pendulum do, is then compared to the size of what cancelled); the reference's
  *   R itself against M qdd - F of the generated code (independent-jacobians-MODEL).
+ * A 3-D model has no phi: its bodies' rotational rows come from R itself, evaluated in the same
+ * numbers.  Jw, column j, from w~ = R' dR/dq_j; w and the convective angular acceleration from
+ * w~ = R' Rdot and d/dt w~ = Rdot' Rdot + R' Rddot (the e1, e2 and e1 e2 parts of R along the
+ * motion); then M = sum m Jv'Jv + Jw' I Jw and F = Q - dV/dq + sum Jv' (f - m a_c) +
+ * Jw' (R' tau - I alpha_c - w x I w) (the Newton-Euler equations by virtual power), and
+ * R = M qdd - F = sum Jv' (m a - f) + Jw' (I alpha + w x I w - R' tau) - Q + dV/dq with the
+ * full accelerations, its derivatives along e3 as in the plane.
  * The states are random, floats so that the float code sees the same one; a model whose forces
  * take the time is checked at a random t too.  The worst errors go to stderr.
  *
@@ -232,6 +239,123 @@ static Model *m;
 static Row *rows;
 static int nr;
 
+/* ---- 3-D bodies ---- */
+
+/* The e_s part of x and its derivative along e3 (s without E3), as a number of the e3 part only. */
+static TD part(TD x, int s)
+{
+	TD r = td(x.c[s]);
+	r.c[E3] = x.c[s | E3];
+	return r;
+}
+
+/* Skew entries (W32, W13, W21) of A' B, 3 by 3 row-major. */
+static void skew_of(const TD *A, const TD *B, TD *w)
+{
+	static const int ij[3][2] = {{2, 1}, {0, 2}, {1, 0}};
+	for (int a = 0; a < 3; a++) {
+		w[a] = td(0);
+		for (int k = 0; k < 3; k++)
+			w[a] = tadd(w[a], tmul(A[3 * k + ij[a][0]], B[3 * k + ij[a][1]]));
+	}
+}
+
+/* The full product A' B, entry (i, j). */
+static TD atb(const TD *A, const TD *B, int i, int j)
+{
+	TD r = td(0);
+	for (int k = 0; k < 3; k++)
+		r = tadd(r, tmul(A[3 * k + i], B[3 * k + j]));
+	return r;
+}
+
+static TD tneg(TD x)
+{
+	for (int s = 0; s < NTD; s++)
+		x.c[s] = -x.c[s];
+	return x;
+}
+
+/* The inertia tensor of body b, row-major, from its six entries. */
+static void inertia_of(const Body *bd, TD *I)
+{
+	static const int at[9] = {0, 3, 5, 3, 1, 4, 5, 4, 2};
+	for (int k = 0; k < 9; k++)
+		I[k] = part(heval(bd->I3[at[k]]), 0);
+}
+
+/* At the seeds set (e1, e2 along the motion; e3 along a variable or not at all), body b's
+ * linear term m a - f - m g (world) and rotational term I alpha + w x I w - R' tau (body axes),
+ * each with its e3 part: a and alpha with their e1 e2 parts (those of qdd, 0 when qdd is not
+ * seeded, when they are the convective accelerations). */
+static void body3_terms(const Body *bd, TD *lin, TD *rot)
+{
+	Node *pos[3] = {bd->x, bd->y, bd->z}, *f[3] = {bd->fx, bd->fy, bd->fz};
+	Node *g[3] = {m->gx, m->gy, m->gz};
+	TD ms = part(heval(bd->mass), 0);
+	for (int c = 0; c < 3; c++) {
+		TD a = part(heval(pos[c]), E1 | E2);
+		TD fc = f[c] ? part(heval(f[c]), 0) : td(0);
+		fc = tadd(fc, tmul(ms, part(heval(g[c]), 0)));
+		lin[c] = tadd(tmul(ms, a), tneg(fc));
+	}
+	for (int a = 0; a < 3; a++)
+		rot[a] = td(0);
+	if (!bd->R[0])
+		return;
+	TD R[9], Rd[9], Rdd[9], w[3], al[3], I[9], Iw[3];
+	for (int k = 0; k < 9; k++) {
+		TD x = heval(bd->R[k]);
+		R[k] = part(x, 0);
+		Rd[k] = part(x, E1);
+		Rdd[k] = part(x, E1 | E2);
+	}
+	skew_of(R, Rd, w);
+	static const int ij[3][2] = {{2, 1}, {0, 2}, {1, 0}};
+	for (int a = 0; a < 3; a++)
+		al[a] = tadd(atb(Rd, Rd, ij[a][0], ij[a][1]), atb(R, Rdd, ij[a][0], ij[a][1]));
+	if (bd->I3[0])
+		inertia_of(bd, I);
+	else
+		for (int k = 0; k < 9; k++)
+			I[k] = td(0);
+	for (int a = 0; a < 3; a++) {
+		Iw[a] = td(0);
+		for (int c = 0; c < 3; c++)
+			Iw[a] = tadd(Iw[a], tmul(I[3 * a + c], w[c]));
+	}
+	for (int a = 0; a < 3; a++) {
+		int b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+		TD r = tadd(tmul(w[b1], Iw[b2]), tneg(tmul(w[b2], Iw[b1])));
+		for (int c = 0; c < 3; c++)
+			r = tadd(r, tmul(I[3 * a + c], al[c]));
+		for (int k = 0; k < 3 && bd->tq[0]; k++)
+			r = tadd(r, tneg(tmul(R[3 * k + a], part(heval(bd->tq[k]), 0))));
+		rot[a] = r;
+	}
+}
+
+/* With e1 along q_j (and e3 as set): body b's columns Jv (world) and Jw (body axes), each with
+ * its e3 part. */
+static void body3_columns(const Body *bd, TD *jv, TD *jw)
+{
+	Node *pos[3] = {bd->x, bd->y, bd->z};
+	for (int c = 0; c < 3; c++)
+		jv[c] = part(heval(pos[c]), E1);
+	for (int a = 0; a < 3; a++)
+		jw[a] = td(0);
+	if (!bd->R[0])
+		return;
+	TD R[9], dR[9];
+	for (int k = 0; k < 9; k++) {
+		TD x = heval(bd->R[k]);
+		R[k] = part(x, 0);
+		dR[k] = part(x, E1);
+	}
+	skew_of(R, dR, jw);
+}
+
+
 /* Every symbol's value (no derivative parts) at the state. */
 static void set_state(const double *q, const double *qd, const double *p, const double *u,
                       double t)
@@ -271,9 +395,58 @@ static void independent_derivation(void)
 	double *Mt = calloc((size_t)(n * n), sizeof *Mt), *Ft = calloc((size_t)n, sizeof *Ft);
 	double *J = calloc((size_t)(nr * n), sizeof *J), *g = calloc((size_t)nr, sizeof *g);
 	double worst = 0, t;
+	int nb = m->nbodies;
+	TD *jv = calloc((size_t)(3 * nb * n + 1), sizeof *jv), *jw = calloc((size_t)(3 * nb * n + 1),
+	                                                                    sizeof *jw);
+	TD *lin = calloc((size_t)(3 * nb + 1), sizeof *lin), *rot = calloc((size_t)(3 * nb + 1),
+	                                                                   sizeof *rot);
 	for (int k = 0; k < points; k++) {
 		random_state(q, qd, qdd, p, u, &t);
 		set_state(q, qd, p, u, t);
+		if (m->dim == 3) {
+			/* columns with e1 along q_j; the convective terms with e1, e2 along qd */
+			for (int j = 0; j < n; j++) {
+				symval[m->q[j].sym].c[E1] = 1;
+				pass();
+				for (int b = 0; b < nb; b++)
+					body3_columns(&m->bodies[b], &jv[(b * n + j) * 3], &jw[(b * n + j) * 3]);
+				Fr[j] = heval(m->force[j]).c[0] - heval(m->potential).c[E1];
+				symval[m->q[j].sym].c[E1] = 0;
+			}
+			for (int j = 0; j < n; j++)
+				symval[m->q[j].sym].c[E1] = symval[m->q[j].sym].c[E2] = qd[j];
+			pass();
+			for (int b = 0; b < nb; b++)
+				body3_terms(&m->bodies[b], &lin[3 * b], &rot[3 * b]);
+			for (int j = 0; j < n; j++)
+				symval[m->q[j].sym].c[E1] = symval[m->q[j].sym].c[E2] = 0;
+			pass();
+			for (int j = 0; j < n; j++) {
+				for (int l = 0; l < n; l++) {
+					double s = 0;
+					for (int b = 0; b < nb; b++) {
+						const Body *bd = &m->bodies[b];
+						const TD *a = &jv[(b * n + j) * 3], *c = &jv[(b * n + l) * 3];
+						double ms = heval(bd->mass).c[0];
+						for (int r = 0; r < 3; r++)
+							s += ms * a[r].c[0] * c[r].c[0];
+						if (!bd->I3[0])
+							continue;
+						TD I[9];
+						inertia_of(bd, I);
+						const TD *wa = &jw[(b * n + j) * 3], *wc = &jw[(b * n + l) * 3];
+						for (int r = 0; r < 3; r++)
+							for (int cc = 0; cc < 3; cc++)
+								s += wa[r].c[0] * I[3 * r + cc].c[0] * wc[cc].c[0];
+					}
+					Mr[j * n + l] = s;
+				}
+				for (int b = 0; b < nb; b++)
+					for (int r = 0; r < 3; r++)
+						Fr[j] -= jv[(b * n + j) * 3 + r].c[0] * lin[3 * b + r].c[0] +
+						         jw[(b * n + j) * 3 + r].c[0] * rot[3 * b + r].c[0];
+			}
+		} else {
 		/* Jacobian columns: seed e1 along q_j. */
 		for (int j = 0; j < n; j++) {
 			symval[m->q[j].sym].c[E1] = 1;
@@ -307,6 +480,7 @@ static void independent_derivation(void)
 				Fr[j] += J[i * n + j] * (f - mass * g[i]);
 			}
 		}
+		}
 		LAG(mass)(q, p, Ml);
 		LAG(forces)(TIME_ARG(t) q, qd, p, u, Fl);
 		TMT(mass)(q, p, Mt);
@@ -332,7 +506,7 @@ static void independent_derivation(void)
 	}
 	fprintf(stderr, "  %s: %d random states, largest relative error %.2g (bound 1e-10)\n",
 	        m->name, points, worst);
-	void *owned[] = {q, qd, qdd, p, u, Mr, Fr, Ml, Fl, Mt, Ft, J, g};
+	void *owned[] = {q, qd, qdd, p, u, Mr, Fr, Ml, Fl, Mt, Ft, J, g, jv, jw, lin, rot};
 	for (size_t i = 0; i < sizeof owned / sizeof *owned; i++)
 		free(owned[i]);
 }
@@ -355,6 +529,8 @@ static void ref_jacobians(const double *qd, const double *qdd, double *r, double
 	double *w = calloc((size_t)nr, sizeof *w), *dw = calloc((size_t)nr, sizeof *dw);
 	double *R = calloc((size_t)n, sizeof *R), *dR = calloc((size_t)n, sizeof *dR);
 	double *aR = calloc((size_t)n, sizeof *aR);
+	TD *lin = calloc((size_t)(3 * m->nbodies + 1), sizeof *lin);
+	TD *rot = calloc((size_t)(3 * m->nbodies + 1), sizeof *rot);
 	for (int k = 0; k < nx; k++) {
 		symval[x_sym(k)].c[E3] = 1;
 		/* q(s) = q + qd s + qdd s^2 / 2 with s = e1 + e2: the e1 e2 part of x_i is its
@@ -367,6 +543,8 @@ static void ref_jacobians(const double *qd, const double *qdd, double *r, double
 		}
 		pass();
 		TD gx = heval(m->gx), gy = heval(m->gy);
+		for (int b = 0; b < m->nbodies && m->dim == 3; b++)
+			body3_terms(&m->bodies[b], &lin[3 * b], &rot[3 * b]);
 		for (int i = 0; i < nr; i++) {
 			TD x = heval(rows[i].x), ms = heval(rows[i].mass);
 			TD f = rows[i].load ? heval(rows[i].load) : td(0);
@@ -401,6 +579,19 @@ static void ref_jacobians(const double *qd, const double *qdd, double *r, double
 				dR[j] += x.c[E1 | E3] * w[i] + x.c[E1] * dw[i];
 				aR[j] += fabs(x.c[E1 | E3] * w[i]) + fabs(x.c[E1] * dw[i]);
 			}
+			for (int b = 0; b < m->nbodies && m->dim == 3; b++) {
+				TD jv[3], jw[3];
+				body3_columns(&m->bodies[b], jv, jw);
+				for (int r = 0; r < 3; r++) {
+					TD a = tmul(jv[r], lin[3 * b + r]), c = tmul(jw[r], rot[3 * b + r]);
+					R[j] += a.c[0] + c.c[0];
+					dR[j] += a.c[E3] + c.c[E3];
+					aR[j] += fabs(jv[r].c[E3] * lin[3 * b + r].c[0]) +
+					         fabs(jv[r].c[0] * lin[3 * b + r].c[E3]) +
+					         fabs(jw[r].c[E3] * rot[3 * b + r].c[0]) +
+					         fabs(jw[r].c[0] * rot[3 * b + r].c[E3]);
+				}
+			}
 			symval[m->q[j].sym].c[E1] = 0;
 		}
 		symval[x_sym(k)].c[E3] = 0;
@@ -413,7 +604,7 @@ static void ref_jacobians(const double *qd, const double *qdd, double *r, double
 		if (k == 0)
 			memcpy(r, R, sizeof *r * (size_t)n);
 	}
-	free(w), free(dw), free(R), free(dR), free(aR);
+	free(w), free(dw), free(R), free(dR), free(aR), free(lin), free(rot);
 }
 
 /* The largest error of got against ref (cnt values) relative to the largest entry of mag, the
@@ -527,7 +718,7 @@ int main(int argc, char **argv)
 		return 1;
 	}
 	rows = calloc((size_t)(3 * m->nbodies), sizeof *rows);
-	for (int b = 0; b < m->nbodies; b++) {
+	for (int b = 0; b < m->nbodies && m->dim == 2; b++) {
 		Body *bd = &m->bodies[b];
 		Node *mass = bd->mass ? bd->mass : ex_int(0);
 		rows[nr++] = (Row){bd->x, mass, bd->fx, 1};
