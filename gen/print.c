@@ -7,7 +7,10 @@
  * `l^2*m*cos(alpha + beta)/2` as text, `\frac{l^{2} m \cos\left(\alpha + \beta\right)}{2}` in a
  * LaTeX bmatrix.  Velocities print as alpha_dot and \dot{\alpha}; Greek names set as Greek.
  * Then the ground and the events (when the model has them), as text in the model's own lines
- * (ground, event, impact, set) with canonical expressions, or in LaTeX one display each.
+ * (ground, event, impact, set) with canonical expressions, or in LaTeX one display each.  A
+ * 3-D model's bodies come first: each one's position as a vector, its R as a rotation (rows) and
+ * its angular velocity w in body axes, text (x, y, z) and [[r11, r12, r13], ...] or LaTeX
+ * column vectors and matrices.
  * Breaks nothing.
  */
 #include "eomgen.h"
@@ -370,6 +373,75 @@ static void text_name(const Printer *p, const char *name)
 	}
 }
 
+/* ---- 3-D: vectors and rotations ---- */
+
+/* n canonical entries as a vector (n 3) or a rotation (n 9, row-major). */
+static void spatial(const Printer *p, Node *const *v, int n)
+{
+	Str *o = p->out;
+	int rows = 3, cols = n / 3;
+	if (latex(p)) {
+		str_puts(o, cols == 1 ? "\\begin{pmatrix} " : "\\begin{bmatrix} ");
+		for (int r = 0; r < rows; r++)
+			for (int c = 0; c < cols; c++) {
+				if (c)
+					str_puts(o, " & ");
+				else if (r)
+					str_puts(o, " \\\\ ");
+				canonical(p, v[r * cols + c]);
+			}
+		str_puts(o, cols == 1 ? " \\end{pmatrix}" : " \\end{bmatrix}");
+		return;
+	}
+	str_puts(o, cols == 1 ? "(" : "[");
+	for (int r = 0; r < rows; r++) {
+		if (r)
+			str_puts(o, ", ");
+		if (cols > 1)
+			str_putc(o, '[');
+		for (int c = 0; c < cols; c++) {
+			if (c)
+				str_puts(o, ", ");
+			canonical(p, v[r * cols + c]);
+		}
+		if (cols > 1)
+			str_putc(o, ']');
+	}
+	str_puts(o, cols == 1 ? ")" : "]");
+}
+
+/* Each body's position, R and angular velocity (3-D models only). */
+static void bodies(const Printer *p)
+{
+	const Model *m = p->m;
+	Str *o = p->out;
+	str_puts(o, latex(p) ? "% the bodies: position (world), orientation R (world from body), "
+	         "angular velocity w (body axes)\n" : "# the bodies: position (world), orientation R "
+	         "(world from body), angular velocity w (body axes)\n");
+	for (int b = 0; b < m->nbodies; b++) {
+		const Body *bd = &m->bodies[b];
+		Node *pos[3] = {canon(bd->x), canon(bd->y), canon(bd->z)}, *R[9], *w[3];
+		if (latex(p)) {
+			str_puts(o, "\\[\n\\text{");
+			text_name(p, bd->name);
+			str_puts(o, ": } p = ");
+		} else {
+			str_printf(o, "body %s\n  pos = ", bd->name);
+		}
+		spatial(p, pos, 3);
+		if (bd->R[0]) {
+			for (int k = 0; k < 9; k++)
+				R[k] = canon(bd->R[k]);
+			lagrange_omega(bd, w);
+			str_puts(o, latex(p) ? ", \\quad R = " : "\n  R = ");
+			spatial(p, R, 9);
+			str_puts(o, latex(p) ? ", \\quad \\omega = " : "\n  w = ");
+			spatial(p, w, 3);
+		}
+		str_puts(o, latex(p) ? "\n\\]\n" : "\n");
+	}
+}
+
 static const char *impact_point(const Model *m, int i)
 {
 	return i < m->npoints ? m->points[i].name : m->bodies[i - m->npoints].name;
@@ -399,6 +471,10 @@ static void event_text(const Printer *p, const Event *ev)
 			canonical(p, ev->nrm[0]);
 			str_puts(o, ", ");
 			canonical(p, ev->nrm[1]);
+			if (ev->nz) {
+				str_puts(o, ", ");
+				canonical(p, ev->nrm[2]);
+			}
 		}
 		if (!ev->release) {
 			str_puts(o, " restitution ");
@@ -442,12 +518,16 @@ static void event_latex(const Printer *p, const Event *ev)
 		else if (ev->nx)
 			str_puts(o, " along the normal } ");
 		else
-			str_puts(o, ", both components}");
+			str_puts(o, m->dim == 3 ? ", all three components}" : ", both components}");
 		if (ev->nx) {
 			open_paren(p);
 			canonical(p, ev->nrm[0]);
 			str_puts(o, ", ");
 			canonical(p, ev->nrm[1]);
+			if (ev->nz) {
+				str_puts(o, ", ");
+				canonical(p, ev->nrm[2]);
+			}
 			close_paren(p);
 		}
 		if (!ev->release) {
@@ -484,6 +564,10 @@ static void events(const Printer *p)
 		canonical(p, canon(m->ground[0]));
 		str_puts(o, ", ");
 		canonical(p, canon(m->ground[1]));
+		if (m->ground[2]) {
+			str_puts(o, ", ");
+			canonical(p, canon(m->ground[2]));
+		}
 		close_paren(p);
 		str_puts(o, "\n\\]\n");
 	} else {
@@ -491,6 +575,10 @@ static void events(const Printer *p)
 		canonical(p, canon(m->ground[0]));
 		str_puts(o, ", ");
 		canonical(p, canon(m->ground[1]));
+		if (m->ground[2]) {
+			str_puts(o, ", ");
+			canonical(p, canon(m->ground[2]));
+		}
 		str_putc(o, '\n');
 	}
 	for (int i = 0; i < m->nevents; i++)
@@ -503,6 +591,8 @@ void print_eom(FILE *f, const Model *m, const Eom *e, PrintStyle style)
 	Printer p = {m, style, &out};
 	int n = e->n;
 	header(&p);
+	if (m->dim == 3)
+		bodies(&p);
 	if (style == PRINT_LATEX) {
 		str_puts(&out, "\\[\n\\mathbf{M} = \\begin{bmatrix}\n");
 		for (int i = 0; i < n; i++) {
