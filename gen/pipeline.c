@@ -67,6 +67,19 @@ static void canon_sources(const Model *m)
 			if (own[k])
 				canon(own[k]);
 		}
+		if (m->dim != 3)
+			continue;
+		/* a 3-D body's z and R, then its load's fz and torque */
+		ctx_enter(bd->loc);
+		canon(bd->z);
+		for (int k = 0; k < 9 && bd->R[0]; k++)
+			canon(bd->R[k]);
+		if (bd->load_loc.src)
+			ctx_enter(bd->load_loc);
+		Node *load[4] = {bd->fz, bd->tq[0], bd->tq[1], bd->tq[2]};
+		for (int k = 0; k < 4; k++)
+			if (load[k])
+				canon(load[k]);
 	}
 	ctx_leave(prev);
 }
