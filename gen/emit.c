@@ -4,7 +4,8 @@
  * Requires: a Model, its two canonical Eoms, and what the pipeline derived for it: the energy
  * (kin_energy) before emit_methods, the Jacobians (jac_derive) and the Kinematics (kin_derive)
  * before emit_model; this file prints and derives nothing; stage.c writes the files.  Produces:
- * NAME_lagrange.{h,c}, NAME_tmt.{h,c} and NAME_model.{h,c} in the output folder, staged and
+ * NAME_lagrange.{h,c}, NAME_tmt.{h,c} and NAME_model.{h,c} in the output folder (with a 3-D
+ * model's NAME_DIM and orientations in the last, from the spatial templates), staged and
  * committed only once all of them are complete; and the registry of models for the runtime.  Every template is read by its tag in emit_template_names (the one
  * table of them, which eomsim's cache key covers whole).  Every {{KEY}} of a template is filled
  * here, in one table; no

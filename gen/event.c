@@ -14,15 +14,16 @@
  * solved with:
  *   - without release, each method's own M (already cross-checked);
  *   - with release, in the coordinates q_e = (x0, y0, q) extended by a free translation of the
- *     whole model (x0, y0 added to every body's x and y): the extended model is derived by
+ *     whole model (x0, y0 added to every body's x and y; in 3-D (x0, y0, z0, q), z0 added to
+ *     z): the extended model is derived by
  *     lagrange_derive and tmt_derive themselves, so Me is the Hessian of the kinetic energy in
  *     the extended velocities by one and T_e' diag(m, m, I) T_e by the other, and the two are
  *     compared cell by cell as check.c compares M.
- *   G = J (2 x nq, the point's Jacobian) or n' J with a normal, and with release [I2 J] or
- *   n' [I2 J].  Since qd_e before the impact is (0, 0, qd), G qd_e is the point's velocity.
+ *   G = J (2 x nq, the point's Jacobian; 3 x nq in 3-D) or n' J with a normal, and with release
+ *   [I2 J] or n' [I2 J] ([I3 J] in 3-D).  Since qd_e before the impact is (0, 0, qd), G qd_e is the point's velocity.
  * The generated reset (event_solve_code) solves Me (qd_e+ - qd_e-) = G' L, G qd_e+ = -e G qd_e-
- * by the Schur complement: W = Me^-1 G' by an unrolled L D L' (lower.c's, factored once for both
- * columns of a 2-component impact), (G W) L = b by hand.
+ * by the Schur complement: W = Me^-1 G' by an unrolled L D L' (lower.c's, factored once for all
+ * columns of a 2- or 3-component impact), (G W) L = b by hand (Cramer's rule for 3).
  * With release, Me is singular whenever the masses have fewer than nq + 2 degrees of freedom (a
  * point-mass rimless wheel: its hub has two), while the impact is still well posed (the KKT
  * matrix is regular); so there Me + rho G'G is factored instead, rho = tr Me / tr G'G > 0, which

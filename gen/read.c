@@ -6,7 +6,10 @@
  *
  * Requires: a file, and ex_init (the symbols and nodes it makes are the engine's).  Produces: a
  * Model whose expressions are DAG nodes over the model's symbols (coordinates, their velocities,
- * parameters, inputs); lets and body references are substituted, dot() is applied.  Every user
+ * parameters, inputs); lets and body references are substituted, dot() is applied.  The model is
+ * planar or 3-D (Model.dim), decided before the first statement from its lines (is_spatial);
+ * a 3-D body's pos and R are stored as their components, its inertia as the tensor's six
+ * entries (checked where constant).  Every user
  * error stops here with FILE:LINE:COL and a caret; while an expression is built, the error
  * context (ctx_enter) is its own line, so an overflow deep in the engine points there too.
  * Breaks: the error context is left at the model line for the phases after.

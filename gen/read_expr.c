@@ -8,7 +8,10 @@
  *   suggestion for a misspelt one (every name checked, a coordinate's C_dot reserved for its
  *   velocity), and expressions read into DAG nodes with lets and body and
  *   point fields substituted, dot() applied, each checked for the classes of symbols it may
- *   use.  The grammar of an expression, one rule above each function that reads it.
+ *   use; an expression's value is typed (Val: a scalar, a vector or a rotation, of 1, 3 or 9
+ *   nodes), with rotx, roty, rotz, rot and cross, and a type error is the model's error at its
+ *   operator or argument.  A scalar expression makes the nodes it made before types existed, in
+ *   the same order (the generated files depend on the order).  The grammar of an expression, one rule above each function that reads it.
  * Breaks: nothing; the statements (read.c, read_event.c) build on it.
  *
  * expr      = term { ("+" | "-") term }
