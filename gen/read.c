@@ -347,6 +347,9 @@ static void point_line(Parser *ps, Tok *kw)
 /* pos = V: a vector for x, y, z, none of them given before. */
 static void vector_field(Parser *ps, Tok *k, Node **xyz, const char *kind, const char *name)
 {
+	if (xyz[0] && xyz[1] && xyz[2])
+		fatal_at(k->loc, "%s '%s' has its position already: give it once, by pos or by x, y "
+		         "and z", kind, name);
 	if (xyz[0] || xyz[1] || xyz[2])
 		fatal_at(k->loc, "%s '%s' has pos and %s lines: give its position once", kind, name,
 		         xyz[0] ? "x" : xyz[1] ? "y" : "z");
@@ -436,9 +439,6 @@ static void field_line(Parser *ps, Tok *k)
 		fatal_at(k->loc, "phi is the angle of a planar body: a body of a 3-D model has its "
 		         "orientation in an R line");
 	if (rd_is_word(k, "pos")) {
-		if (!b->z && (b->x || b->y))
-			fatal_at(k->loc, "body '%s' has pos and %s lines: give its position once", b->name,
-			         b->x ? "x" : "y");
 		Node *xyz[3] = {b->x, b->y, b->z};
 		vector_field(ps, k, xyz, "body", b->name);
 		b->x = xyz[0], b->y = xyz[1], b->z = xyz[2];

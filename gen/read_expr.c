@@ -806,7 +806,7 @@ static Val primary(Parser *ps)
 		if (later)
 			fatal_at(t->loc, "body '%.*s' is defined later, at line %d; a body may use only "
 			         "earlier bodies", t->len, t->s, later);
-		if (rd_is_word(t, "R") && ps->cur_body >= 0)
+		if (rd_is_word(t, "R") && ps->dim == 3 && ps->cur_body >= 0)
 			fatal_at(t->loc, "body '%s' has no R yet: its R line comes first",
 			         ps->m->bodies[ps->cur_body].name);
 		rd_unknown(ps, t, "name", -1);
