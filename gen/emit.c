@@ -103,9 +103,10 @@ static char *load_template(const char *dir, EmitTemplate which, char **path)
 	Str p = {0};
 	str_printf(&p, "%s/%s", dir, name);
 	size_t len;
-	char *t = read_file(p.buf, &len);
+	const char *why = "";
+	char *t = read_file(p.buf, &len, &why);
 	if (!t)
-		fatal("cannot read template '%s'", p.buf);
+		fatal("cannot read template '%s': %s", p.buf, why);
 	if (strlen(t) != len)
 		fatal("template '%s' holds a NUL byte", p.buf);
 	*path = p.buf;

@@ -565,7 +565,7 @@ const char *event_check_doc(const Event *ev);
 void out_stage(const char *dir, const char *name, const Str *content);
 void out_commit(void);
 void out_discard(void);
-char *read_file(const char *path, size_t *len);
+char *read_file(const char *path, size_t *len, const char **why);
 
 /* ---- emit.c: files through templates ---- */
 

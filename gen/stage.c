@@ -2,9 +2,10 @@
  * stage.c: the generator's files: the templates read whole, the outputs staged and committed.
  *
  * Requires: util.c (arena, strings, diagnostics) and outset.c (the write-aside-and-rename of a
- *   set of files, git's lockfile).  Produces: read_file; out_stage, out_commit and out_discard:
- *   the files of one output set (a model's six, or the registry) are written to temporaries
- *   beside their targets and appear only when the whole set succeeded, all together.
+ *   set of files, git's lockfile).  Produces: read_file (a regular file whole; anything else,
+ *   a FIFO or a device, is refused with the reason, never waited on); out_stage, out_commit and
+ *   out_discard: the files of one output set (a model's six, or the registry) are written to
+ *   temporaries beside their targets and appear only when the whole set succeeded, together.
  *   Concurrent runs into one folder commit one after the other (a lock on the folder).
  * Breaks: an error while a set is pending leaves its temporaries until the error's frame calls
  *   out_discard (the pipeline's does, before it frees the engine); a signal removes them
@@ -17,13 +18,32 @@
 #include <fcntl.h>
 #include <string.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
-char *read_file(const char *path, size_t *len)
+char *read_file(const char *path, size_t *len, const char **why)
 {
-	FILE *f = fopen(path, "rb");
-	if (!f)
+	/* O_NONBLOCK: a FIFO with no writer opens at once (and is then refused below). */
+	int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+	struct stat st;
+	if (fd < 0 || fstat(fd, &st) != 0) {
+		*why = strerror(errno);
+		if (fd >= 0)
+			close(fd);
 		return NULL;
+	}
+	if (!S_ISREG(st.st_mode)) {
+		*why = S_ISDIR(st.st_mode) ? "it is a folder, not a regular file"
+		                           : "it is not a regular file (a FIFO, device or socket)";
+		close(fd);
+		return NULL;
+	}
+	FILE *f = fdopen(fd, "rb");
+	if (!f) {
+		*why = strerror(errno);
+		close(fd);
+		return NULL;
+	}
 	Str s = {0};
 	char buf[65536];
 	size_t n;
@@ -31,9 +51,12 @@ char *read_file(const char *path, size_t *len)
 	while ((n = fread(buf, 1, sizeof buf, f)) > 0)
 		str_putn(&s, buf, n);
 	int bad = ferror(f);
+	int saved = errno;
 	fclose(f);
-	if (bad)
+	if (bad) {
+		*why = strerror(saved);
 		return NULL;
+	}
 	*len = s.len;
 	return s.buf;
 }

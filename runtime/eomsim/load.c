@@ -169,12 +169,19 @@ static uint64_t fnv(uint64_t h, const void *p, size_t n)
 }
 #define FNV_INIT 0xcbf29ce484222325u
 
-/* The hash of a file's bytes, or 0 when it cannot be read. */
+/* The hash of a file's bytes, or 0 when it cannot be read or is not a regular file (opened
+ * without blocking: a FIFO or device in its place is left to the generator to refuse, by name). */
 static uint64_t hash_file(const char *path)
 {
-	FILE *f = fopen(path, "rb");
-	if (!f)
+	int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+	struct stat st;
+	if (fd < 0)
 		return 0;
+	FILE *f = fstat(fd, &st) == 0 && S_ISREG(st.st_mode) ? fdopen(fd, "rb") : NULL;
+	if (!f) {
+		close(fd);
+		return 0;
+	}
 	char chunk[65536];
 	size_t n;
 	uint64_t h = FNV_INIT;
