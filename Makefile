@@ -193,8 +193,19 @@ define NL
 
 
 endef
-BADPATH = $(or $(findstring ',$(DESTDIR)$(PREFIX)),$(findstring ",$(DESTDIR)$(PREFIX)),$(findstring \,$(DESTDIR)$(PREFIX)),$(findstring $$,$(value DESTDIR)$(value PREFIX)),$(findstring $(NL),$(DESTDIR)$(PREFIX)))
-CHECK_PATHS = $(if $(BADPATH),@echo "make: DESTDIR and PREFIX may not contain a quote or backslash or dollar or newline" >&2; exit 2)
+BADPATH = $(or $(findstring $$,$(value DESTDIR)$(value PREFIX)),$(findstring ',$(DESTDIR)$(PREFIX)),$(findstring ",$(DESTDIR)$(PREFIX)),$(findstring \,$(DESTDIR)$(PREFIX)),$(findstring $(NL),$(DESTDIR)$(PREFIX)))
+# A relative PREFIX after a DESTDIR would be glued to its last name (DESTDIR=/tmp/d PREFIX=usr
+# is /tmp/dusr, beside DESTDIR, not in it).
+RELPREFIX = $(and $(DESTDIR),$(PREFIX),$(if $(filter /%,$(firstword $(PREFIX))),,relative))
+CHECK_PATHS = $(if $(BADPATH),@echo "make: DESTDIR and PREFIX may not contain a quote or backslash or dollar or newline" >&2; exit 2,$(if $(RELPREFIX),@echo "make: PREFIX must be an absolute path when DESTDIR is set (it is '$(PREFIX)')" >&2; exit 2))
+
+# A dollar is refused before the recipe is expanded: make expands every line of a recipe before it
+# runs the first, so a DESTDIR of '$$(shell ...)' would run its command before CHECK_PATHS.
+ifneq ($(filter install uninstall,$(MAKECMDGOALS)),)
+ifneq ($(findstring $$,$(value DESTDIR)$(value PREFIX)),)
+$(error DESTDIR and PREFIX may not contain a quote or backslash or dollar or newline)
+endif
+endif
 
 # Relative to its own folder (${pcfiledir}), so that a moved install still answers.
 $(B)/eomrt.pc: runtime/eomrt.pc.in Makefile
