@@ -860,13 +860,28 @@ static int names_stdout(const char *path)
 
 /* A file on standard output: stdout then carries that file alone, the run's text goes to stderr
  * (descriptor 1 becomes a copy of 2; the file is written through a copy of the old 1).  A CSV
- * that comes with a second table (both methods, a sweep's diagram) is refused there. */
+ * that comes with a second table (both methods, a sweep's diagram) is refused there, and onto
+ * any target that is not a regular file. */
 static void stdout_for_files(Run *r)
 {
 	const char *paths[] = {r->csv, r->json, r->plot, r->strip, r->animate, r->plot_script};
 	int any = 0;
 	for (size_t k = 0; k < sizeof paths / sizeof paths[0]; k++)
 		any |= names_stdout(paths[k]);
+	/* A device, FIFO or socket (or a link to one) is written through and takes one table too:
+	 * the second would be a new regular file beside it (--csv /dev/null made /dev/null_tmt). */
+	struct stat st;
+	if (r->csv && !names_stdout(r->csv) && stat(r->csv, &st) == 0 && !S_ISREG(st.st_mode) &&
+	    !S_ISDIR(st.st_mode)) {
+		if (r->gait && r->sweep_param >= 0)
+			die("--csv %s: a sweep writes two tables (FILE and FILE_bif), and '%s' is not a "
+			    "regular file (a device, FIFO or socket takes one; FILE_bif would be a new file "
+			    "beside it)", r->csv, r->csv);
+		if (!r->gait && r->nmethods == 2)
+			die("--csv %s: both methods write a CSV (FILE and FILE_tmt), and '%s' is not a "
+			    "regular file (a device, FIFO or socket takes one; FILE_tmt would be a new file "
+			    "beside it): add --method lagrange or --method tmt", r->csv, r->csv);
+	}
 	if (!any)
 		return;
 	if (names_stdout(r->csv) && r->gait && r->sweep_param >= 0)
