@@ -345,8 +345,45 @@ void rt_describe_state(RtSim *sim, double t, const double *x, const char *msg);
  * times its largest. */
 #define RT_STABILITY_TOL 1e-7
 
+/* What rt_linearize_with is told (indices into the model's q_names); every field 0 or NULL:
+ * the defaults. */
 typedef struct {
-	int n, nu;              /* n = 2 nq: x = (q, qd) */
+	/* A constrained model's independent coordinates, nq - nconstraints of them; NULL: the
+	 * columns of Phi_q that QR with column pivoting (dgeqp3) takes last.  The rest (dependent)
+	 * must have an invertible Phi_q at the state. */
+	const int *independent;
+	int nindependent;
+	/* The coordinates kept in x, each with its speed, in this order (each one independent);
+	 * NULL: every independent coordinate and speed, less, at a state that is not an
+	 * equilibrium, the cyclic coordinates (their columns of A zero: the equations do not depend
+	 * on them), whose speeds stay. */
+	const int *states;
+	int nstates;
+	/* Without states: the coordinates kept (every independent speed stays), instead of those
+	 * the search for cyclic ones keeps; what a sweep passes on from its first value, so that x
+	 * is the same at every value.  NULL: searched. */
+	const int *keep_q;
+	int nkeep_q;
+} RtLinOptions;
+
+typedef struct {
+	/* x = (q[state_q[0]], ..., q[state_q[nxq-1]], qd[state_q[nxq]], ..., qd[state_q[n-1]]):
+	 * n = 2 nq for a model without constraints and options; for a constrained one the
+	 * independent coordinates and speeds (on the constraint manifold: the dependent ones
+	 * follow), less those left out */
+	int n, nu;
+	int nxq, *state_q;
+	int full_n;             /* 2 * nind: x before states were left out */
+	int nind, *independent; /* the independent coordinates (all of them without constraints) */
+	double *q, *qd;         /* the state linearized about (nq each): on the constraints */
+	double fd_error;        /* constrained: the difference quotients' error estimate (Ridders),
+	                         * relative to the largest entry of A and B; 0: analytic */
+	int steady;             /* every kept state's rate at most RT_EQUILIBRIUM_TOL */
+	double kept_xdot_max;
+	char note[512];         /* what was done: the state projected, coordinates left out ("") */
+	const char *error_opt;  /* with error: the option it is about ("--independent", "--states")
+	                         * or NULL */
+	void *imem;
 	double *A, *B;          /* n*n and n*nu, row-major: xdot ~ A dx + B du */
 	double *wr, *wi;        /* the eigenvalues of A (dgeev) */
 	double *xdot;           /* f(x, u) at the point */
@@ -371,12 +408,24 @@ typedef struct {
  * (q, qd, u), into L (overwritten; its arrays are L's own until rt_linear_free).  None of the
  * arrays may be NULL (pass m->p_defaults, m->q_init and zeros for the defaults): p has m->np
  * reals, q and qd m->nq, and u m->nu + 1: the inputs, then the time t at which forces that
- * depend on time are taken (the forces' convention above).  0, or -1 with L->error (a model
- * with constraints is refused: its linearization is not that of its unconnected bodies; a model
- * without Jacobians, M not positive definite, a linearization that is not finite);
- * rt_linear_free either way. */
+ * depend on time are taken (the forces' convention above).  A model without constraints: from
+ * its generated Jacobians.  One with holonomic constraints: the reduced dynamics on the
+ * constraint manifold, x = (q_ind, qd_ind), the dependent coordinates by Newton on phi = 0 and
+ * their speeds -Phi_dep^-1 Phi_ind qd_ind, qdd from the index-1 solve [[M, -Phi_q'], [Phi_q, 0]]
+ * (qdd, lambda) = (F, gamma), differentiated by Ridders' extrapolation of central differences
+ * (L->fd_error); a state off the constraints is projected first (L->note says so).  0, or -1
+ * with L->error (and L->error_opt when an option is at fault: the independent coordinates
+ * named are not nq - nc or leave Phi_q singular, a state named is dependent; a model without
+ * Jacobians, M not positive definite, singular constraints, a linearization that is not
+ * finite); rt_linear_free either way.  o NULL: the defaults. */
+int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p,
+                      const double *u, const double *q, const double *qd, const RtLinOptions *o);
+/* rt_linearize_with with the defaults. */
 int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, const double *u,
                  const double *q, const double *qd);
+/* State i's name ("th1", or "th1_dot" for a speed) into b, returned. */
+const char *rt_linear_state_name(const RtLinear *L, const RtModel *m, int i, char *b,
+                                 size_t size);
 /* After a successful rt_linearize: K from the continuous algebraic Riccati equation with
  * Q = diag(Qd) (n reals, >= 0) and R = diag(Rd) (nu reals, > 0), neither NULL; L->K, the
  * closed loop's eigenvalues L->cl_wr, L->cl_wi and L->cl_stable filled, L->have_lqr set.  0, or

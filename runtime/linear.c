@@ -29,6 +29,23 @@
 #include <stdlib.h>
 #include <string.h>
 
+/* Newton on phi = 0 for the dependent coordinates: at most this many steps. */
+#define RT_LIN_NEWTON 50
+/* Ridders' tableau: rows, the factor by which each row's step shrinks, the first step
+ * (relative to 1 + |x_k|) and the largest number of degrees of freedom. */
+#define RT_LIN_NTAB 10
+#define RT_LIN_CON 1.4
+#define RT_LIN_H0 0.05
+#define RT_LIN_STACK 512
+/* Phi_q has full row rank, and its dependent columns are invertible, when the ratio of the
+ * smallest to the largest pivot (singular value) is above this. */
+#define RT_LIN_RANK_TOL 1e-10
+/* A state this close (largest component) to the constraints is on them. */
+#define RT_LIN_ON 1e-10
+/* A coordinate is cyclic when its column of A is at most this times |A|_1 (plus the
+ * difference quotients' error). */
+#define RT_LIN_CYCLIC_TOL 1e-9
+
 void dgeev_(const char *jobvl, const char *jobvr, const int *n, double *a, const int *lda,
             double *wr, double *wi, double *vl, const int *ldvl, double *vr, const int *ldvr,
             double *work, const int *lwork, int *info, size_t ljobvl, size_t ljobvr);
@@ -43,6 +60,8 @@ void zgesvd_(const char *jobu, const char *jobvt, const int *m, const int *n, do
              const int *lda, double *s, double *u, const int *ldu, double *vt, const int *ldvt,
              double *work, const int *lwork, double *rwork, int *info, size_t ljobu,
              size_t ljobvt);
+void dgeqp3_(const int *m, const int *n, double *a, const int *lda, int *jpvt, double *tau,
+             double *work, const int *lwork, int *info);
 void dgesv_(const int *n, const int *nrhs, double *a, const int *lda, int *ipiv, double *b,
             const int *ldb, int *info);
 
@@ -145,7 +164,7 @@ static int pbh_rank(const RtLinear *L, double re, double im, double *z)
  * test, each pair and each repeated value once.  -1 when LAPACK fails. */
 static int stabilisability(RtLinear *L, const RtModel *m)
 {
-	int n = L->n, nq = n / 2;
+	int n = L->n;
 	double *z = malloc(sizeof *z * (size_t)(2 * n));
 	if (!z)
 		return -1;
@@ -200,7 +219,7 @@ static int stabilisability(RtLinear *L, const RtModel *m)
 			if (hypot(tr, ti) <= 1e-6)
 				continue;
 			len += (size_t)term_text(L->stab_why + len, size - len, !terms++, tr, ti,
-			                         m->q_names[i % nq], i < nq ? "" : "_dot");
+			                         m->q_names[L->state_q[i]], i < L->nxq ? "" : "_dot");
 		}
 		if (len < size)
 			len += (size_t)snprintf(L->stab_why + len, size - len, " moves as exp(lambda t) "
@@ -212,46 +231,230 @@ static int stabilisability(RtLinear *L, const RtModel *m)
 	return 0;
 }
 
-int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, const double *u,
-                 const double *q, const double *qd)
+/* ---- the full linearization, before states are left out: x = (q_ind, qd_ind) ---- */
+
+/* What the difference quotients of a constrained model need: the model at p and u, the base
+ * state (consistent), the independent and dependent coordinates and the buffers. */
+typedef struct {
+	const RtModel *m;
+	const RtMethod *me;
+	const double *p;
+	double *u;              /* nu + 1: a copy, perturbed for B */
+	int nq, nc, ni;
+	const int *ind, *dep;
+	double *q0, *qd0;       /* the consistent base state */
+	double *q, *qd, *M, *F, *G, *phi, *K, *rhs, *Gd, *y;
+	int *ipiv;
+} Red;
+
+/* Solve the nc x nc Gd (row-major, copied) against the nc values of y in place (dgesv).  0, or
+ * -1 when it is singular. */
+static int dep_solve(Red *R, const double *Gd, double *y)
 {
-	memset(L, 0, sizeof *L);
-	const RtMethod *me = &m->methods[method];
+	int nc = R->nc, one = 1, info;
+	for (int i = 0; i < nc; i++)
+		for (int j = 0; j < nc; j++)
+			R->K[i + j * nc] = Gd[i * nc + j];
+	dgesv_(&nc, &one, R->K, &nc, R->ipiv, y, &nc, &info);
+	return info ? -1 : 0;
+}
+
+/* Gd = the columns dep of G (nc x nq). */
+static void dep_columns(const Red *R, const double *G, double *Gd)
+{
+	for (int i = 0; i < R->nc; i++)
+		for (int j = 0; j < R->nc; j++)
+			Gd[i * R->nc + j] = G[i * R->nq + R->dep[j]];
+}
+
+/* R->q, R->qd: the consistent state with the independent coordinates qi and speeds qdi: the
+ * dependent coordinates by Newton on phi = 0 from R->q0 (steps -Gd^-1 phi until the correction
+ * is rounding), their speeds -Gd^-1 G_ind qdi.  0, or -1 (singular, or no convergence). */
+static int red_state(Red *R, const double *qi, const double *qdi)
+{
+	int nq = R->nq, nc = R->nc;
+	memcpy(R->q, R->q0, sizeof *R->q * (size_t)nq);
+	for (int k = 0; k < R->ni; k++)
+		R->q[R->ind[k]] = qi[k];
+	double scale = 1;
+	for (int i = 0; i < nq; i++)
+		scale = fmax(scale, fabs(R->q[i]));
+	int done = 0;
+	for (int it = 0; it < RT_LIN_NEWTON && !done; it++) {
+		R->m->constraints(R->q, R->p, R->phi);
+		R->m->constraint_jacobian(R->q, R->p, R->G);
+		dep_columns(R, R->G, R->Gd);
+		if (dep_solve(R, R->Gd, R->phi))
+			return -1;
+		double big = 0;
+		for (int j = 0; j < nc; j++) {
+			R->q[R->dep[j]] -= R->phi[j];
+			big = fmax(big, fabs(R->phi[j]));
+		}
+		if (!isfinite(big))
+			return -1;
+		/* one more step after the correction reached rounding */
+		done = big <= 16 * DBL_EPSILON * scale;
+		if (done) {
+			R->m->constraints(R->q, R->p, R->phi);
+			R->m->constraint_jacobian(R->q, R->p, R->G);
+			dep_columns(R, R->G, R->Gd);
+			if (dep_solve(R, R->Gd, R->phi))
+				return -1;
+			for (int j = 0; j < nc; j++)
+				R->q[R->dep[j]] -= R->phi[j];
+		}
+	}
+	if (!done)
+		return -1;
+	R->m->constraint_jacobian(R->q, R->p, R->G);
+	dep_columns(R, R->G, R->Gd);
+	memset(R->qd, 0, sizeof *R->qd * (size_t)nq);
+	for (int k = 0; k < R->ni; k++)
+		R->qd[R->ind[k]] = qdi[k];
+	for (int i = 0; i < nc; i++) {
+		double s = 0;
+		for (int k = 0; k < R->ni; k++)
+			s += R->G[i * nq + R->ind[k]] * qdi[k];
+		R->y[i] = -s;
+	}
+	if (dep_solve(R, R->Gd, R->y))
+		return -1;
+	for (int j = 0; j < nc; j++)
+		R->qd[R->dep[j]] = R->y[j];
+	return 0;
+}
+
+/* The independent accelerations at the consistent state of (qi, qdi) and R->u: the index-1
+ * solve [[M, -G'], [G, 0]] (qdd, lambda) = (F, gamma) by dgesv, qdd restricted to ind, into
+ * out (ni).  0, or -1. */
+static int red_qdd(Red *R, const double *qi, const double *qdi, double *out)
+{
+	if (red_state(R, qi, qdi))
+		return -1;
+	int nq = R->nq, nc = R->nc, n = nq + nc, one = 1, info;
+	R->me->mass(R->q, R->p, R->M);
+	R->me->forces(R->q, R->qd, R->p, R->u, R->rhs);
+	R->m->constraint_bias(R->q, R->qd, R->p, R->rhs + nq);
+	double *K = R->K;
+	memset(K, 0, sizeof *K * (size_t)(n * n));
+	for (int i = 0; i < nq; i++)
+		for (int j = 0; j < nq; j++)
+			K[i + j * n] = R->M[i * nq + j];
+	for (int a = 0; a < nc; a++)
+		for (int j = 0; j < nq; j++) {
+			K[nq + a + j * n] = R->G[a * nq + j];
+			K[j + (nq + a) * n] = -R->G[a * nq + j];
+		}
+	dgesv_(&n, &one, K, &n, R->ipiv, R->rhs, &n, &info);
+	if (info)
+		return -1;
+	for (int k = 0; k < R->ni; k++) {
+		out[k] = R->rhs[R->ind[k]];
+		if (!isfinite(out[k]))
+			return -1;
+	}
+	return 0;
+}
+
+/* f at the base with variable k moved by h: k < ni a coordinate, < 2 ni a speed, else an
+ * input. */
+static int red_at(Red *R, double *xi, int k, double h, double *out)
+{
+	int ni = R->ni;
+	double keep = 0;
+	if (k < 2 * ni)
+		xi[k] += h;
+	else
+		keep = R->u[k - 2 * ni], R->u[k - 2 * ni] += h;
+	int bad = red_qdd(R, xi, xi + ni, out);
+	if (k < 2 * ni)
+		xi[k] -= h;
+	else
+		R->u[k - 2 * ni] = keep;
+	return bad;
+}
+
+/* Ridders' extrapolation of central differences (Numerical Recipes' dfridr, for a vector):
+ * the derivative of the ni accelerations by variable k into d, the tableau's error estimate
+ * (largest component) into *err.  h0: the first step, shrunk by RT_LIN_CON each row.  0, or -1
+ * when the state cannot be made consistent at any step tried. */
+static int ridders(Red *R, double *xi, int k, double h0, double *d, double *err, double *work)
+{
+	int ni = R->ni, nt = RT_LIN_NTAB;
+	double *a = work, *fp = a + nt * nt * ni, *fm = fp + ni;
+	double c2 = RT_LIN_CON * RT_LIN_CON;
+	/* a first step at which both sides are consistent */
+	int tries = 0;
+	while (red_at(R, xi, k, h0, fp) || red_at(R, xi, k, -h0, fm)) {
+		if (++tries == 20)
+			return -1;
+		h0 /= 4;
+	}
+#define TAB(i, j) (a + ((i) * nt + (j)) * ni)
+	for (int c = 0; c < ni; c++)
+		TAB(0, 0)[c] = (fp[c] - fm[c]) / (2 * h0);
+	*err = HUGE_VAL;
+	double h = h0;
+	memcpy(d, TAB(0, 0), sizeof *d * (size_t)ni);
+	for (int i = 1; i < nt; i++) {
+		h /= RT_LIN_CON;
+		if (red_at(R, xi, k, h, fp) || red_at(R, xi, k, -h, fm))
+			return -1;
+		for (int c = 0; c < ni; c++)
+			TAB(0, i)[c] = (fp[c] - fm[c]) / (2 * h);
+		double fac = c2;
+		for (int j = 1; j <= i; j++) {
+			double errt = 0;
+			for (int c = 0; c < ni; c++) {
+				TAB(j, i)[c] = (TAB(j - 1, i)[c] * fac - TAB(j - 1, i - 1)[c]) / (fac - 1);
+				errt = fmax(errt, fmax(fabs(TAB(j, i)[c] - TAB(j - 1, i)[c]),
+				                       fabs(TAB(j, i)[c] - TAB(j - 1, i - 1)[c])));
+			}
+			fac *= c2;
+			if (errt <= *err) {
+				*err = errt;
+				memcpy(d, TAB(j, i), sizeof *d * (size_t)ni);
+			}
+		}
+		double last = 0;
+		for (int c = 0; c < ni; c++)
+			last = fmax(last, fabs(TAB(i, i)[c] - TAB(i - 1, i - 1)[c]));
+		if (last >= 2 * *err)
+			break;
+	}
+#undef TAB
+	return 0;
+}
+
+/* "th1, th3": the names of the coordinates idx[0..n), into b. */
+static void names_of(char *b, size_t size, const RtModel *m, const int *idx, int n)
+{
+	size_t len = 0;
+	b[0] = 0;
+	for (int i = 0; i < n && len < size; i++)
+		len += (size_t)snprintf(b + len, size - len, "%s%s", i ? ", " : "", m->q_names[idx[i]]);
+}
+
+const char *rt_linear_state_name(const RtLinear *L, const RtModel *m, int i, char *b,
+                                 size_t size)
+{
+	snprintf(b, size, "%s%s", m->q_names[L->state_q[i]], i < L->nxq ? "" : "_dot");
+	return b;
+}
+
+/* The full A (2nq x 2nq), B and xdot of a model without constraints, from its Jacobians:
+ * A = [[0, I], [-M^-1 R_q, -M^-1 R_qd]], B = [[0], [-M^-1 R_u]]. */
+static int analytic(RtLinear *L, const RtModel *m, const RtMethod *me, const double *p,
+                    const double *u, const double *q, const double *qd, double *Af, double *Bf,
+                    double *xf)
+{
 	int nq = m->nq, n = 2 * nq, nu = m->nu;
-	L->n = n;
-	L->nu = nu;
-	if (m->nconstraints > 0) {
-		size_t len = (size_t)snprintf(L->error, sizeof L->error, "model '%s' has constraints (",
-		                              m->name);
-		for (int i = 0; i < m->nconstraints && len < sizeof L->error; i++)
-			len += (size_t)snprintf(L->error + len, sizeof L->error - len, "%s%s", i ? ", " : "",
-			                        m->constraint_names[i]);
-		if (len < sizeof L->error)
-			snprintf(L->error + len, sizeof L->error - len, "); the linearization of constrained "
-			         "models is not supported yet (that of its unconnected bodies would be wrong)");
-		return -1;
-	}
-	if (!me->jacobians) {
-		snprintf(L->error, sizeof L->error, "model '%s' has no Jacobians (regenerate it)",
-		         m->name);
-		return -1;
-	}
-	size_t need = (size_t)(n * n + n * nu + 4 * n + nu * n + 2 * n) + (size_t)(3 * nq * nq +
-	              nq * nu + 2 * nq) + 1;
-	double *w = calloc(need, sizeof *w);
+	double *w = calloc((size_t)(3 * nq * nq + nq * nu + 2 * nq) + 1, sizeof *w);
 	if (!w) {
 		snprintf(L->error, sizeof L->error, "out of memory");
 		return -1;
 	}
-	L->mem = w;
-	L->A = w, w += n * n;
-	L->B = w, w += n * nu;
-	L->wr = w, w += n;
-	L->wi = w, w += n;
-	L->xdot = w, w += 2 * n;
-	L->K = w, w += nu * n;
-	L->cl_wr = w, w += n;
-	L->cl_wi = w, w += n;
 	double *M = w, *Rq = M + nq * nq, *Rqd = Rq + nq * nq, *Ru = Rqd + nq * nq;
 	double *qdd = Ru + nq * nu, *col = qdd + nq;
 	me->mass(q, p, M);
@@ -260,14 +463,15 @@ int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, con
 	if (bad) {
 		snprintf(L->error, sizeof L->error, "the mass matrix is not positive definite (pivot "
 		         "%d, %s) at the state of the linearization", bad, m->q_names[bad - 1]);
+		free(w);
 		return -1;
 	}
 	rt_cholesky_solve(nq, M, qdd);
 	me->jacobians(q, qd, qdd, p, u, Rq, Rqd, Ru);
 	for (int i = 0; i < nq; i++) {
-		L->A[i * n + nq + i] = 1;
-		L->xdot[i] = qd[i];
-		L->xdot[nq + i] = qdd[i];
+		Af[i * n + nq + i] = 1;
+		xf[i] = qd[i];
+		xf[nq + i] = qdd[i];
 	}
 	for (int k = 0; k < n + nu; k++) {
 		for (int i = 0; i < nq; i++)
@@ -275,20 +479,424 @@ int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, con
 		rt_cholesky_solve(nq, M, col);
 		for (int i = 0; i < nq; i++) {
 			if (k < n)
-				L->A[(nq + i) * n + k] = -col[i];
+				Af[(nq + i) * n + k] = -col[i];
 			else
-				L->B[(nq + i) * nu + k - n] = -col[i];
+				Bf[(nq + i) * nu + k - n] = -col[i];
 		}
 	}
-	for (int i = 0; i < n * n + n * nu; i++)
-		if (!isfinite(L->A[i])) {
+	free(w);
+	return 0;
+}
+
+/* The condition of Gd (nc x nc, row-major): its smallest singular value over its largest, 0
+ * when LAPACK fails. */
+static double dep_condition(int nc, const double *Gd)
+{
+	int lwork = 5 * nc + 64, info, one = 1;
+	double *a = malloc(sizeof *a * (size_t)(nc * nc + nc + lwork));
+	if (!a)
+		return 0;
+	memcpy(a, Gd, sizeof *a * (size_t)(nc * nc));
+	double *s = a + nc * nc, *work = s + nc, dummy;
+	dgesvd_("N", "N", &nc, &nc, a, &nc, s, &dummy, &one, &dummy, &one, work, &lwork, &info, 1,
+	        1);
+	double r = info || !(s[0] > 0) ? 0 : s[nc - 1] / s[0];
+	free(a);
+	return r;
+}
+
+/* The independent coordinates of a constrained model at q (R->ind, R->dep, both in the model's
+ * order): the named ones, or the columns of Phi_q that QR with column pivoting (dgeqp3) does
+ * not take as pivots.  0, or -1 with L->error. */
+static int choose_independent(RtLinear *L, Red *R, const RtLinOptions *o, const double *q,
+                              int *ind, int *dep)
+{
+	const RtModel *m = R->m;
+	int nq = R->nq, nc = R->nc, ni = R->ni;
+	int *is_dep = calloc((size_t)nq, sizeof *is_dep);
+	if (!is_dep) {
+		snprintf(L->error, sizeof L->error, "out of memory");
+		return -1;
+	}
+	m->constraint_jacobian(q, R->p, R->G);
+	if (o->independent) {
+		for (int i = 0; i < nq; i++)
+			is_dep[i] = 1;
+		for (int k = 0; k < o->nindependent; k++)
+			is_dep[o->independent[k]] = 0;
+		int given = 0;
+		for (int i = 0; i < nq; i++)
+			given += !is_dep[i];
+		if (given != o->nindependent || given != ni) {
+			L->error_opt = "--independent";
+			snprintf(L->error, sizeof L->error, "model '%s' has %d degree%s of freedom (%d "
+			         "coordinates, %d constraints): name %d different independent "
+			         "coordinate%s, not %d", m->name, ni, ni == 1 ? "" : "s", nq, nc, ni,
+			         ni == 1 ? "" : "s", o->nindependent);
+			free(is_dep);
+			return -1;
+		}
+	} else {
+		int lwork = 3 * nq + 64 + 64 * nq, info;
+		double *a = malloc(sizeof *a * (size_t)(nc * nq + nq + lwork));
+		int *jpvt = calloc((size_t)nq, sizeof *jpvt);
+		if (!a || !jpvt) {
+			free(a);
+			free(jpvt);
+			free(is_dep);
+			snprintf(L->error, sizeof L->error, "out of memory");
+			return -1;
+		}
+		for (int i = 0; i < nc; i++)
+			for (int j = 0; j < nq; j++)
+				a[i + j * nc] = R->G[i * nq + j];
+		dgeqp3_(&nc, &nq, a, &nc, jpvt, a + nc * nq, a + nc * nq + nq, &lwork, &info);
+		double r0 = fabs(a[0]), rl = fabs(a[(nc - 1) + (nc - 1) * nc]);
+		for (int k = 0; k < nc; k++)
+			is_dep[jpvt[k] - 1] = 1;
+		free(a);
+		free(jpvt);
+		if (info || !(rl > RT_LIN_RANK_TOL * r0)) {
+			snprintf(L->error, sizeof L->error, "the constraints of model '%s' are redundant "
+			         "or singular at this state: Phi_q has no full row rank (QR with column "
+			         "pivoting: |R_%d%d| / |R_11| = %.3g)", m->name, nc, nc, r0 > 0 ? rl / r0 : 0);
+			free(is_dep);
+			return -1;
+		}
+	}
+	for (int i = 0, a = 0, b = 0; i < nq; i++) {
+		if (is_dep[i])
+			dep[b++] = i;
+		else
+			ind[a++] = i;
+	}
+	free(is_dep);
+	return 0;
+}
+
+/* Whether the dependent coordinates are determined by the independent ones at R->q's
+ * configuration q: Phi_q restricted to them invertible (condition above RT_LIN_RANK_TOL).
+ * 0, or -1 with L->error naming them. */
+static int check_dependent(RtLinear *L, Red *R, const double *q)
+{
+	R->m->constraint_jacobian(q, R->p, R->G);
+	dep_columns(R, R->G, R->Gd);
+	double cond = dep_condition(R->nc, R->Gd);
+	if (cond > RT_LIN_RANK_TOL)
+		return 0;
+	char d[256], i[256];
+	names_of(d, sizeof d, R->m, R->dep, R->nc);
+	names_of(i, sizeof i, R->m, R->ind, R->ni);
+	L->error_opt = "--independent";
+	snprintf(L->error, sizeof L->error, "Phi_q restricted to the dependent coordinates (%s) is "
+	         "singular at this state (smallest singular value / largest = %.3g): the "
+	         "constraints do not determine them from %s; name other independent coordinates",
+	         d, cond, i);
+	return -1;
+}
+
+/* The full A (2 ni x 2 ni), B and xdot of a constrained model in its independent coordinates
+ * and speeds, by Ridders' extrapolation of central differences of the reduced dynamics (every
+ * perturbed state made consistent by red_state); L->fd_error the largest error estimate
+ * relative to the largest entry.  R->q0 is the consistent base state. */
+static int numeric(RtLinear *L, Red *R, double *Af, double *Bf, double *xf)
+{
+	int ni = R->ni, n = 2 * ni, nu = R->m->nu, nt = RT_LIN_NTAB;
+	double *w = calloc((size_t)(n + ni + nt * nt * ni + 2 * ni) + 1, sizeof *w);
+	if (!w) {
+		snprintf(L->error, sizeof L->error, "out of memory");
+		return -1;
+	}
+	double *xi = w, *d = xi + n, *work = d + ni;
+	for (int k = 0; k < ni; k++) {
+		xi[k] = R->q0[R->ind[k]];
+		xi[ni + k] = R->qd0[R->ind[k]];
+	}
+	if (red_qdd(R, xi, xi + ni, xf + ni)) {
+		snprintf(L->error, sizeof L->error, "the index-1 system [[M, -Phi_q'], [Phi_q, 0]] is "
+		         "singular at the state of the linearization");
+		free(w);
+		return -1;
+	}
+	memcpy(xf, xi + ni, sizeof *xf * (size_t)ni);
+	double worst = 0, big = 0;
+	for (int i = 0; i < ni; i++)
+		Af[i * n + ni + i] = 1;
+	for (int k = 0; k < n + nu; k++) {
+		double x0 = k < n ? xi[k] : R->u[k - n], err;
+		if (ridders(R, xi, k, RT_LIN_H0 * fmax(1, fabs(x0)), d, &err, work)) {
+			snprintf(L->error, sizeof L->error, "the dependent coordinates cannot be solved "
+			         "from the independent ones near the state of the linearization");
+			free(w);
+			return -1;
+		}
+		worst = fmax(worst, err);
+		for (int i = 0; i < ni; i++) {
+			if (k < n)
+				Af[(ni + i) * n + k] = d[i];
+			else
+				Bf[(ni + i) * nu + k - n] = d[i];
+			big = fmax(big, fabs(d[i]));
+		}
+	}
+	L->fd_error = big > 0 ? worst / big : worst;
+	free(w);
+	return 0;
+}
+
+int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, const double *u,
+                 const double *q, const double *qd)
+{
+	return rt_linearize_with(L, m, method, p, u, q, qd, NULL);
+}
+
+int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p,
+                      const double *u, const double *q, const double *qd, const RtLinOptions *o)
+{
+	static const RtLinOptions none;
+	memset(L, 0, sizeof *L);
+	if (!o)
+		o = &none;
+	const RtMethod *me = &m->methods[method];
+	int nq = m->nq, nu = m->nu, nc = m->nconstraints;
+	if (!nc && o->independent) {
+		L->error_opt = "--independent";
+		snprintf(L->error, sizeof L->error, "model '%s' has no constraints: every coordinate "
+		         "is independent", m->name);
+		return -1;
+	}
+	if (nc && (!m->constraints || !m->constraint_jacobian || !m->constraint_bias)) {
+		snprintf(L->error, sizeof L->error, "model '%s' has constraints but not their "
+		         "functions (regenerate it)", m->name);
+		return -1;
+	}
+	if (!nc && !me->jacobians) {
+		snprintf(L->error, sizeof L->error, "model '%s' has no Jacobians (regenerate it)",
+		         m->name);
+		return -1;
+	}
+	if (nc >= nq) {
+		snprintf(L->error, sizeof L->error, "model '%s' has %d constraints on %d coordinates: "
+		         "no degree of freedom to linearize", m->name, nc, nq);
+		return -1;
+	}
+	int ni = nq - nc, N = 2 * ni;
+	size_t need = (size_t)(N * N + N * nu + 2 * N + 2 * N + nu * N + 2 * N + 2 * nq) +
+	              (size_t)(N * N + N * nu + N) + 1;
+	double *w = calloc(need, sizeof *w);
+	int *iw = calloc((size_t)(2 * N + nq) + 1, sizeof *iw);
+	L->mem = w;
+	L->imem = iw;
+	if (!w || !iw) {
+		snprintf(L->error, sizeof L->error, "out of memory");
+		return -1;
+	}
+	L->A = w, w += N * N;
+	L->B = w, w += N * nu;
+	L->wr = w, w += N;
+	L->wi = w, w += N;
+	L->xdot = w, w += 2 * N;
+	L->K = w, w += nu * N;
+	L->cl_wr = w, w += N;
+	L->cl_wi = w, w += N;
+	L->q = w, w += nq;
+	L->qd = w, w += nq;
+	double *Af = w, *Bf = Af + N * N, *xf = Bf + N * nu;
+	L->state_q = iw;
+	int *ind = iw + N, *dep = ind + ni;
+	L->independent = ind;
+	L->nind = ni;
+	memcpy(L->q, q, sizeof *q * (size_t)nq);
+	memcpy(L->qd, qd, sizeof *qd * (size_t)nq);
+	if (!nc) {
+		for (int i = 0; i < nq; i++)
+			ind[i] = i;
+		if (analytic(L, m, me, p, u, q, qd, Af, Bf, xf))
+			return -1;
+	} else {
+		Red R = {.m = m, .me = me, .p = p, .nq = nq, .nc = nc, .ni = ni, .ind = ind,
+		         .dep = dep};
+		int nk = nq + nc;
+		double *rw = calloc((size_t)(nu + 1 + 4 * nq + nq * nq + 2 * nc * nq + nc + nk * nk +
+		                             nk + nc * nc + nc) + 1, sizeof *rw);
+		int *ipiv = calloc((size_t)nk + 1, sizeof *ipiv);
+		if (!rw || !ipiv) {
+			free(rw);
+			free(ipiv);
+			snprintf(L->error, sizeof L->error, "out of memory");
+			return -1;
+		}
+		double *r = rw;
+		R.u = r, r += nu + 1;
+		R.qd0 = r, r += nq;
+		R.q = r, r += nq;
+		R.qd = r, r += nq;
+		R.rhs = r, r += nk;
+		R.M = r, r += nq * nq;
+		R.G = r, r += nc * nq;
+		R.F = r, r += nc * nq;
+		R.phi = r, r += nc;
+		R.K = r, r += nk * nk;
+		R.Gd = r, r += nc * nc;
+		R.y = r, r += nc;
+		R.ipiv = ipiv;
+		R.q0 = L->q;
+		memcpy(R.u, u, sizeof *u * (size_t)(nu + 1));
+		int bad = choose_independent(L, &R, o, q, ind, dep) ||
+		          (o->independent && check_dependent(L, &R, q));
+		double qi[RT_LIN_STACK], *qip = ni <= RT_LIN_STACK / 2 ? qi : NULL;
+		if (!bad && !qip) {
+			snprintf(L->error, sizeof L->error, "model '%s' has more than %d degrees of "
+			         "freedom", m->name, RT_LIN_STACK / 2);
+			bad = 1;
+		}
+		if (!bad) {
+			for (int k = 0; k < ni; k++) {
+				qi[k] = q[ind[k]];
+				qi[ni + k] = qd[ind[k]];
+			}
+			if (red_state(&R, qi, qi + ni) || check_dependent(L, &R, R.q)) {
+				if (!L->error[0]) {
+					char d[256];
+					names_of(d, sizeof d, m, dep, nc);
+					snprintf(L->error, sizeof L->error, "the dependent coordinates (%s) cannot "
+					         "be solved from the independent ones at this state (Newton on phi "
+					         "= 0 does not converge)", d);
+				}
+				bad = 1;
+			}
+		}
+		if (!bad) {
+			double dq = 0, dv = 0;
+			for (int i = 0; i < nq; i++) {
+				dq = fmax(dq, fabs(R.q[i] - q[i]));
+				dv = fmax(dv, fabs(R.qd[i] - qd[i]));
+			}
+			memcpy(L->q, R.q, sizeof *q * (size_t)nq);
+			memcpy(L->qd, R.qd, sizeof *qd * (size_t)nq);
+			memcpy(R.qd0, R.qd, sizeof *qd * (size_t)nq);
+			if (dq > RT_LIN_ON || dv > RT_LIN_ON) {
+				char d[256];
+				names_of(d, sizeof d, m, dep, nc);
+				snprintf(L->note, sizeof L->note, "the state was not on the constraints: the "
+				         "dependent coordinates (%s) and their rates were solved from the "
+				         "independent ones (q moved by up to %.3g, qd by up to %.3g)", d, dq, dv);
+			}
+			bad = numeric(L, &R, Af, Bf, xf);
+		}
+		free(rw);
+		free(ipiv);
+		if (bad)
+			return -1;
+	}
+	for (int i = 0; i < N * N + N * nu; i++)
+		if (!isfinite(Af[i])) {
 			snprintf(L->error, sizeof L->error, "the linearization is not finite at this state");
 			return -1;
 		}
 	L->xdot_max = 0;
-	for (int i = 0; i < n; i++)
-		L->xdot_max = fmax(L->xdot_max, fabs(L->xdot[i]));
+	for (int i = 0; i < N; i++)
+		L->xdot_max = fmax(L->xdot_max, fabs(xf[i]));
 	L->equilibrium = L->xdot_max <= RT_EQUILIBRIUM_TOL;
+	/* the states kept: sel[i] is state i's index in the full x */
+	int *sel = dep + nc, nxq = 0, nxs = 0;
+	int *keepq = calloc((size_t)(2 * ni) + 1, sizeof *keepq), *keeps = keepq ? keepq + ni : NULL;
+	int *order = calloc((size_t)ni + 1, sizeof *order);
+	if (!keepq || !order) {
+		free(keepq);
+		free(order);
+		snprintf(L->error, sizeof L->error, "out of memory");
+		return -1;
+	}
+	double scale = fmax(norm1(N, Af), 1), tol = RT_LIN_CYCLIC_TOL * scale +
+	               100 * L->fd_error * scale;
+	int norder = 0;
+	if (o->states) {
+		for (int s = 0; s < o->nstates; s++) {
+			int k = 0;
+			while (k < ni && ind[k] != o->states[s])
+				k++;
+			if (k == ni) {
+				char i[256];
+				names_of(i, sizeof i, m, ind, ni);
+				L->error_opt = "--states";
+				snprintf(L->error, sizeof L->error, "%s is a dependent coordinate at this state "
+				         "(the independent ones are %s): name it with --independent",
+				         m->q_names[o->states[s]], i);
+				free(keepq);
+				free(order);
+				return -1;
+			}
+			if (!keepq[k])
+				order[norder++] = k;
+			keepq[k] = keeps[k] = 1;
+		}
+	} else {
+		char left[256];
+		size_t len = 0;
+		left[0] = 0;
+		for (int k = 0; k < ni; k++) {
+			double col = 0;
+			for (int i = 0; i < N; i++)
+				col = fmax(col, fabs(Af[i * N + k]));
+			keepq[k] = L->equilibrium || col > tol;
+			if (o->keep_q) {
+				keepq[k] = 0;
+				for (int j = 0; j < o->nkeep_q; j++)
+					keepq[k] |= o->keep_q[j] == ind[k];
+			}
+			keeps[k] = 1;
+			order[norder++] = k;
+			if (!keepq[k] && len < sizeof left)
+				len += (size_t)snprintf(left + len, sizeof left - len, "%s%s", len ? ", " : "",
+				                        m->q_names[ind[k]]);
+		}
+		if (len) {
+			size_t nl = strlen(L->note);
+			snprintf(L->note + nl, sizeof L->note - nl, "%snot an equilibrium: the cyclic "
+			         "coordinates (the equations do not depend on them) %s are left out of x",
+			         nl ? "; " : "", left);
+		}
+	}
+	for (int s = 0; s < norder; s++)
+		if (keepq[order[s]])
+			sel[nxq++] = order[s], L->state_q[nxq - 1] = ind[order[s]];
+	for (int s = 0; s < norder; s++)
+		if (keeps[order[s]]) {
+			sel[nxq + nxs] = ni + order[s];
+			L->state_q[nxq + nxs++] = ind[order[s]];
+		}
+	free(keepq);
+	free(order);
+	int n = nxq + nxs;
+	L->n = n;
+	L->nu = nu;
+	L->nxq = nxq;
+	L->full_n = N;
+	/* the dropped states' coefficients in the kept equations */
+	double couple = 0;
+	for (int i = 0; i < n; i++) {
+		for (int j = 0; j < N; j++) {
+			int kept = 0;
+			for (int k = 0; k < n; k++)
+				kept |= sel[k] == j;
+			if (!kept)
+				couple = fmax(couple, fabs(Af[sel[i] * N + j]));
+		}
+		for (int j = 0; j < n; j++)
+			L->A[i * n + j] = Af[sel[i] * N + sel[j]];
+		for (int c = 0; c < nu; c++)
+			L->B[i * nu + c] = Bf[sel[i] * nu + c];
+		L->xdot[i] = xf[sel[i]];
+		L->kept_xdot_max = fmax(L->kept_xdot_max, fabs(xf[sel[i]]));
+	}
+	if (o->states && couple > tol) {
+		size_t nl = strlen(L->note);
+		snprintf(L->note + nl, sizeof L->note - nl, "%sthe states left out enter the kept "
+		         "states' equations (a coefficient of %.3g): A is the linearization with them "
+		         "held at the state", nl ? "; " : "", couple);
+	}
+	L->steady = L->kept_xdot_max <= RT_EQUILIBRIUM_TOL;
 	if (eigenvalues(n, L->A, L->wr, L->wi)) {
 		snprintf(L->error, sizeof L->error, "LAPACK dgeev failed on A");
 		return -1;
@@ -433,5 +1041,7 @@ int rt_lqr(RtLinear *L, const double *Qd, const double *Rd)
 void rt_linear_free(RtLinear *L)
 {
 	free(L->mem);
+	free(L->imem);
 	L->mem = NULL;
+	L->imem = NULL;
 }

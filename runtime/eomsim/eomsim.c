@@ -93,6 +93,13 @@ typedef struct {
 	double gait_budget;
 	long gait_evals;
 	double *lqr_q, *lqr_r;  /* --lqr-q, --lqr-r: the diagonals of the weights */
+	const char *lqr_q_text, *lqr_r_text;   /* their text, read once A's size is known */
+	/* --independent, --states: the coordinates by index; --linearize --sweep */
+	RtLinOptions lino;
+	int *lin_idx;
+	int lin_sweep;
+	RtLinear lin;           /* --linearize's, freed by cleanup */
+	int have_lin;
 	RtLoadOpts load;
 	long steps;             /* --steps N: stop after N events (0: at --t-end only) */
 	double steps_capped;    /* without --t-end: the time N steps could take, past the end, or 0 */
@@ -155,6 +162,11 @@ static void cleanup(Run *r)
 	free(r->input_specs);
 	r->inputs = NULL;
 	r->input_specs = NULL;
+	if (r->have_lin)
+		rt_linear_free(&r->lin);
+	r->have_lin = 0;
+	free(r->lin_idx);
+	r->lin_idx = NULL;
 	free(r->lqr_r);
 	free(r->lqr_q);
 	r->lqr_q = r->lqr_r = NULL;
@@ -386,32 +398,10 @@ static void make_inputs(Run *r)
 	r->opt.input_ctx = r->inputs;
 }
 
-/* --gait, --event, --sweep NAME=FROM:TO:STEP: what goes with them, the event and the sweep's
- * parameter by name. */
-static void gait_options(Run *r, const char *sweep, int steps)
+/* --sweep NAME=FROM:TO:STEP: the parameter by name and the three numbers, into r. */
+static void sweep_spec(Run *r, const char *sweep)
 {
 	const RtModel *m = r->model;
-	if (r->linearize)
-		die("--linearize and --gait (or --sweep) are two analyses: one at a time");
-	if (steps)
-		die("--gait and --sweep take no --steps (a gait is one step)");
-	if (r->strip || r->animate || r->plot_script || r->ninputs)
-		die("--gait and --sweep take no --strip, --animate, --plot-script or --input");
-	if (!r->events)
-		die("--gait: model %s has no events (no `event` lines): it has no step to repeat",
-		    m->name);
-	if (r->event) {
-		int k = 0;
-		while (k < m->nevents && strcmp(m->methods[r->methods[0]].events[k].name, r->event))
-			k++;
-		if (k == m->nevents)
-			die("--event: model %s has no event '%s'", m->name, r->event);
-	}
-	if (!sweep) {
-		if (r->csv || r->plot)
-			die("--csv and --plot go with --sweep (the continued gait and its diagram)");
-		return;
-	}
 	const char *eq = strchr(sweep, '=');
 	if (!eq || eq == sweep)
 		die("--sweep takes NAME=FROM:TO:STEP, not '%s'", sweep);
@@ -438,11 +428,81 @@ static void gait_options(Run *r, const char *sweep, int steps)
 		    sweep);
 }
 
+/* --gait, --event, --sweep NAME=FROM:TO:STEP: what goes with them, the event and the sweep's
+ * parameter by name. */
+static void gait_options(Run *r, const char *sweep, int steps)
+{
+	const RtModel *m = r->model;
+	if (r->linearize)
+		die("--linearize and --gait (or --sweep) are two analyses: one at a time");
+	if (steps)
+		die("--gait and --sweep take no --steps (a gait is one step)");
+	if (r->strip || r->animate || r->plot_script || r->ninputs)
+		die("--gait and --sweep take no --strip, --animate, --plot-script or --input");
+	if (!r->events)
+		die("--gait: model %s has no events (no `event` lines): it has no step to repeat",
+		    m->name);
+	if (r->event) {
+		int k = 0;
+		while (k < m->nevents && strcmp(m->methods[r->methods[0]].events[k].name, r->event))
+			k++;
+		if (k == m->nevents)
+			die("--event: model %s has no event '%s'", m->name, r->event);
+	}
+	if (!sweep) {
+		if (r->csv || r->plot)
+			die("--csv and --plot go with --sweep (the continued gait and its diagram)");
+		return;
+	}
+	sweep_spec(r, sweep);
+}
+
+/* --independent NAMES, --states NAMES: coordinates by name, each once, into r->lino. */
+static int coordinate_list(Run *r, const char *opt, const char *text, int *out)
+{
+	const RtModel *m = r->model;
+	int k = 0;
+	char *rest = copy_of(r, text);
+	for (char *tok = field(&rest); tok; tok = field(&rest)) {
+		filled(opt, tok, k);
+		int i = 0;
+		while (i < m->nq && strcmp(m->q_names[i], tok))
+			i++;
+		if (i == m->nq)
+			die("%s: model %s has no coordinate '%s'; its coordinates are %s", opt, m->name,
+			    tok, names_list(&r->msg, "", m->q_names, m->nq, "", ", "));
+		for (int j = 0; j < k; j++)
+			if (out[j] == i)
+				die("%s: '%s' is named twice", opt, tok);
+		if (k == m->nq)
+			die("%s: more names than coordinates", opt);
+		out[k++] = i;
+	}
+	if (!k)
+		die("%s takes coordinates by name, comma-separated", opt);
+	return k;
+}
+
+static void lin_names(Run *r, const char *independent, const char *states)
+{
+	int nq = r->model->nq;
+	if (!(r->lin_idx = calloc((size_t)(2 * nq) + 1, sizeof *r->lin_idx)))
+		fail_with(1, "out of memory");
+	if (independent) {
+		r->lino.independent = r->lin_idx;
+		r->lino.nindependent = coordinate_list(r, "--independent", independent, r->lin_idx);
+	}
+	if (states) {
+		r->lino.states = r->lin_idx + nq;
+		r->lino.nstates = coordinate_list(r, "--states", states, r->lin_idx + nq);
+	}
+}
+
 static void parse(Run *r, int argc, char **argv)
 {
 	const char *model = NULL, *q0 = NULL, *qd0 = NULL, *set = NULL, *step = NULL;
 	const char *method = "both", *lqr_q = NULL, *lqr_r = NULL, *steps = NULL, *step_time = NULL;
-	const char *sweep = NULL;
+	const char *sweep = NULL, *independent = NULL, *states = NULL;
 	int t_end_given = 0;
 	r->t_end = 1;
 	r->every = 0.01;
@@ -488,6 +548,12 @@ static void parse(Run *r, int argc, char **argv)
 			break;
 		case SO_GAIT:
 			r->gait = 1;
+			break;
+		case SO_INDEPENDENT:
+			independent = v;
+			break;
+		case SO_STATES:
+			states = v;
 			break;
 		case SO_QUIET:
 			r->quiet = r->load.quiet = 1;
@@ -581,7 +647,6 @@ static void parse(Run *r, int argc, char **argv)
 		}
 		case SO_SWEEP:
 			sweep = v;
-			r->gait = 1;
 			break;
 		case SO_LQR_Q:
 			lqr_q = v;
@@ -713,6 +778,15 @@ static void parse(Run *r, int argc, char **argv)
 	if (r->ninputs)
 		make_inputs(r);
 	r->sweep_param = -1;
+	if (sweep && r->linearize && !r->gait) {
+		r->lin_sweep = 1;
+		sweep_spec(r, sweep);
+	} else if (sweep)
+		r->gait = 1;
+	if ((independent || states) && !r->linearize)
+		die("--independent and --states go with --linearize");
+	if (independent || states)
+		lin_names(r, independent, states);
 	if (r->gait)
 		gait_options(r, sweep, steps != NULL);
 	else if (r->event)
@@ -723,17 +797,25 @@ static void parse(Run *r, int argc, char **argv)
 		die("--json goes with --linearize, --gait or --sweep");
 	if ((lqr_q || lqr_r) && !r->linearize)
 		die("--lqr-q and --lqr-r go with --linearize");
-	if (r->linearize && (r->csv || r->plot || r->strip))
-		die("--linearize writes no --csv, --plot or --strip");
+	if (r->linearize && !r->lin_sweep && (r->csv || r->plot || r->strip))
+		die("--linearize writes no --csv, --plot or --strip (with --sweep: --csv and --plot)");
+	if (r->lin_sweep && (r->strip || r->animate || r->plot_script || lqr_q))
+		die("--linearize --sweep takes no --strip, --animate, --plot-script, --lqr-q or --lqr-r");
 	if (!lqr_q != !lqr_r)
 		die("--lqr-q and --lqr-r go together");
 	if (lqr_q && !m->nu)
 		die("--lqr-q and --lqr-r: model '%s' has no inputs (no `inputs` line), so there is no "
 		    "LQR gain to compute", m->name);
-	if (lqr_q) {
-		r->lqr_q = weights(r, "--lqr-q", lqr_q, 2 * m->nq, "the state (q then qd)");
-		r->lqr_r = weights(r, "--lqr-r", lqr_r, m->nu, "the inputs");
+	if (lqr_q && !m->nconstraints && !states) {
+		/* the state's size is known now unless cyclic coordinates are left out */
+		int n = 2 * m->nq, k = 1;
+		for (const char *c = lqr_q; *c; c++)
+			k += *c == ',';
+		if (k != n)
+			die("--lqr-q: expected %d values, one for each of the state (q then qd)", n);
 	}
+	r->lqr_q_text = lqr_q;
+	r->lqr_r_text = lqr_r;
 	if (r->steps_capped > 0 && !r->quiet)
 		fprintf(stderr, "eomsim: warning: --steps %ld without --t-end: the run ends at t = %g "
 		        "(%.0f output times of --every %g), before the %g s that %ld steps of at most %g s "
@@ -744,39 +826,88 @@ static void parse(Run *r, int argc, char **argv)
 
 static int add_output(Run *r, Outset *set, const char *path);
 
-/* --linearize: the text on stdout, the JSON through the output set. */
+/* --linearize: the text on stdout, the JSON through the output set; with --sweep the
+ * eigenvalues along it, its CSV and picture too. */
 static int linearize(Run *r)
 {
 	const RtModel *m = r->model;
 	int meth = r->methods[0];
-	RtLinear L;
+	RtLinear *L = &r->lin;
 	int status = 0;
-	const char *opt = "--linearize";
-	if (!rt_linearize(&L, m, meth, r->p, r->u, r->q0, r->qd0))
-		opt = r->lqr_q && rt_lqr(&L, r->lqr_q, r->lqr_r) ? "--lqr-q and --lqr-r" : NULL;
-	if (opt) {
-		fprintf(stderr, "eomsim: error: %s: %s\n", opt, L.error);
-		rt_linear_free(&L);
+	r->have_lin = 1;
+	if (rt_linearize_with(L, m, meth, r->p, r->u, r->q0, r->qd0, &r->lino)) {
+		fprintf(stderr, "eomsim: error: %s: %s\n", L->error_opt ? L->error_opt : "--linearize",
+		        L->error);
 		return 1;
 	}
-	if (!r->quiet)
-		linreport_print(stdout, m, meth, &L);
-	if (L.have_lqr && !L.cl_stable) {
-		fprintf(stderr, "eomsim: error: the closed loop A - B K is not stable\n");
-		status = 1;
-	}
-	if (r->json && !status) {
-		int ix = add_output(r, r->out, r->json);
-		FILE *f = outset_file(r->out, ix);
-		if (!f)
-			fail_with(1, "%s", r->outerr);
-		linreport_json(f, m, meth, &L, r->q0, r->qd0, r->u);
-		if (outset_commit(r->out)) {
-			fprintf(stderr, "eomsim: error: %s\n", r->outerr);
-			status = 1;
+	if (L->note[0] && !r->quiet)
+		fprintf(stderr, "eomsim: warning: --linearize: %s\n", L->note);
+	if (r->lqr_q_text) {
+		Str what = {0};
+		char name[128];
+		str_add(&what, "the state (");
+		for (int i = 0; i < L->n; i++) {
+			str_add(&what, i ? ", " : "");
+			str_add(&what, rt_linear_state_name(L, m, i, name, sizeof name));
+		}
+		str_add(&what, ")");
+		int full = !m->nconstraints && L->n == 2 * m->nq;
+		r->lqr_q = weights(r, "--lqr-q", r->lqr_q_text, L->n, full ? "the state (q then qd)" :
+		                   what.s);
+		free(what.s);
+		r->lqr_r = weights(r, "--lqr-r", r->lqr_r_text, m->nu, "the inputs");
+		if (rt_lqr(L, r->lqr_q, r->lqr_r)) {
+			fprintf(stderr, "eomsim: error: --lqr-q and --lqr-r: %s\n", L->error);
+			return 1;
 		}
 	}
-	rt_linear_free(&L);
+	if (!r->quiet)
+		linreport_print(stdout, m, meth, L);
+	if (L->have_lqr && !L->cl_stable) {
+		fprintf(stderr, "eomsim: error: the closed loop A - B K is not stable\n");
+		return 1;
+	}
+	LinSweep sw = {0};
+	if (r->lin_sweep) {
+		if (linreport_sweep(&sw, m, meth, r->p, r->u, r->q0, r->qd0, &r->lino, r->sweep_param,
+		                    r->sweep[0], r->sweep[1], r->sweep[2])) {
+			fprintf(stderr, "eomsim: error: --sweep: %s\n", sw.error);
+			linreport_sweep_free(&sw);
+			return 1;
+		}
+		if (!r->quiet)
+			linreport_sweep_print(stdout, m, &sw);
+		if (r->csv) {
+			FILE *f = outset_file(r->out, add_output(r, r->out, r->csv));
+			if (!f)
+				fail_with(1, "%s", r->outerr);
+			linreport_sweep_csv(f, m, &sw);
+		}
+		const char *png;
+		char err[256] = "";
+		if (r->plot && plot_have_gnuplot("the eigenvalue plot")) {
+			if (!(png = outset_temp(r->out, add_output(r, r->out, r->plot))))
+				fail_with(1, "%s", r->outerr);
+			if (linreport_sweep_png(m, &sw, png, err, sizeof err) || !plot_wrote(png, r->plot)) {
+				if (err[0])
+					fprintf(stderr, "eomsim: error: --plot: %s\n", err);
+				status = 1;
+			}
+		}
+	}
+	if (r->json && !status) {
+		FILE *f = outset_file(r->out, add_output(r, r->out, r->json));
+		if (!f)
+			fail_with(1, "%s", r->outerr);
+		linreport_json(f, m, meth, L, L->q, L->qd, r->u, r->lin_sweep ? &sw : NULL);
+	}
+	linreport_sweep_free(&sw);
+	if (status)
+		outset_abort(r->out);
+	else if (outset_commit(r->out)) {
+		fprintf(stderr, "eomsim: error: %s\n", r->outerr);
+		status = 1;
+	}
 	return status;
 }
 

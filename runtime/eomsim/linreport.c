@@ -9,8 +9,12 @@
  */
 #include "linreport.h"
 #include "json.h"
+#include "gnuplot.h"
+#include "gait.h"
 
 #include <math.h>
+#include <stdlib.h>
+#include <string.h>
 
 static void row(FILE *f, const double *v, int n, const char *open, const char *sep,
                 const char *close)
@@ -33,16 +37,28 @@ static void eig_text(FILE *f, const double *wr, const double *wi, int n)
 
 void linreport_print(FILE *f, const RtModel *m, int method, const RtLinear *L)
 {
-	int n = L->n, nu = L->nu, nq = n / 2;
+	int n = L->n, nu = L->nu;
+	char name[128];
 	fprintf(f, "linearization of %s (%s), state x = (", m->name, m->methods[method].name);
 	for (int i = 0; i < n; i++)
-		fprintf(f, "%s%s%s", i ? ", " : "", m->q_names[i % nq], i < nq ? "" : "_dot");
+		fprintf(f, "%s%s", i ? ", " : "", rt_linear_state_name(L, m, i, name, sizeof name));
 	fputs("), inputs (", f);
 	for (int i = 0; i < nu; i++)
 		fprintf(f, "%s%s", i ? ", " : "", m->u_names[i]);
 	fputs(")\n", f);
+	if (m->nconstraints) {
+		fputs("independent coordinates: ", f);
+		for (int i = 0; i < L->nind; i++)
+			fprintf(f, "%s%s", i ? ", " : "", m->q_names[L->independent[i]]);
+		fprintf(f, " (of %d, under %d constraints); A and B by Ridders' extrapolation of "
+		        "central differences, estimated error %.2g of their largest entry\n", m->nq,
+		        m->nconstraints, L->fd_error);
+	}
 	fprintf(f, "equilibrium: %s (largest |xdot| %.3g, tolerance %g)\n",
 	        L->equilibrium ? "true" : "false", L->xdot_max, RT_EQUILIBRIUM_TOL);
+	if (L->n < L->full_n)
+		fprintf(f, "steady in the states kept: %s (largest of their |xdot| %.3g)\n",
+		        L->steady ? "true" : "false", L->kept_xdot_max);
 	fprintf(f, "A (%d x %d):\n", n, n);
 	for (int i = 0; i < n; i++)
 		row(f, L->A + i * n, n, "  ", "  ", "\n");
@@ -89,7 +105,7 @@ static void json_matrix(FILE *f, const double *a, int rows, int cols)
 }
 
 void linreport_json(FILE *f, const RtModel *m, int method, const RtLinear *L, const double *q,
-                    const double *qd, const double *u)
+                    const double *qd, const double *u, const LinSweep *sw)
 {
 	int n = L->n, nu = L->nu;
 	JsonList o, e;
@@ -99,11 +115,19 @@ void linreport_json(FILE *f, const RtModel *m, int method, const RtLinear *L, co
 	json_key(&o, 0, "method");
 	json_string(f, m->methods[method].name);
 	json_key(&o, 0, "q");
-	json_numbers(f, q, n / 2);
+	json_numbers(f, q, m->nq);
 	json_key(&o, 0, "qd");
-	json_numbers(f, qd, n / 2);
+	json_numbers(f, qd, m->nq);
 	json_key(&o, 0, "u");
 	json_numbers(f, u, nu);
+	json_key(&o, 0, "states");
+	json_open(&e, f, '[', NULL);
+	for (int i = 0; i < n; i++) {
+		char name[128];
+		json_next(&e, 0);
+		json_string(f, rt_linear_state_name(L, m, i, name, sizeof name));
+	}
+	json_close(&e);
 	json_key(&o, 1, "A");
 	json_matrix(f, L->A, n, n);
 	json_key(&o, 1, "B");
@@ -118,6 +142,270 @@ void linreport_json(FILE *f, const RtModel *m, int method, const RtLinear *L, co
 	json_close(&e);
 	json_key(&o, 1, "equilibrium");
 	json_bool(f, L->equilibrium);
+	if (sw) {
+		JsonList w, v, x;
+		json_key(&o, 1, "sweep");
+		json_open(&w, f, '{', "  ");
+		json_key(&w, 0, "parameter");
+		json_string(f, m->p_names[sw->param]);
+		json_key(&w, 1, "values");
+		json_numbers(f, sw->values, sw->count);
+		json_key(&w, 1, "eigenvalues");
+		json_open(&v, f, '[', "    ");
+		for (int k = 0; k < sw->count; k++) {
+			json_next(&v, 1);
+			json_open(&x, f, '[', NULL);
+			for (int i = 0; i < sw->n; i++) {
+				double pair[2] = {sw->wr[k * sw->n + i], sw->wi[k * sw->n + i]};
+				json_next(&x, 0);
+				json_numbers(f, pair, 2);
+			}
+			json_close(&x);
+		}
+		json_close(&v);
+		json_key(&w, 1, "stable_intervals");
+		json_open(&v, f, '[', NULL);
+		for (int k = 0; k < sw->nintervals; k++) {
+			json_next(&v, 0);
+			json_numbers(f, sw->intervals + 2 * k, 2);
+		}
+		json_close(&v);
+		json_close(&w);
+	}
 	json_close(&o);
 	fputc('\n', f);
+}
+
+/* ---- --linearize --sweep ---- */
+
+static int by_eigenvalue(const void *a, const void *b)
+{
+	const double *x = a, *y = b;
+	if (x[0] != y[0])
+		return x[0] < y[0] ? -1 : 1;
+	return (x[1] > y[1]) - (x[1] < y[1]);
+}
+
+/* The largest real part of A's eigenvalues with p[param] = v, sorted pairs into pairs (2 n);
+ * 0, or -1 with s->error. */
+static int at_value(LinSweep *s, const RtModel *m, int method, double *p, const double *u,
+                    const double *q, const double *qd, const RtLinOptions *o, double v,
+                    double *maxre, double *pairs)
+{
+	RtLinear L;
+	double keep = p[s->param];
+	p[s->param] = v;
+	int bad = rt_linearize_with(&L, m, method, p, u, q, qd, o);
+	p[s->param] = keep;
+	if (!bad && s->n && L.n != s->n) {
+		snprintf(L.error, sizeof L.error, "x has %d states here, %d at the first value", L.n,
+		         s->n);
+		bad = 1;
+	}
+	if (bad) {
+		snprintf(s->error, sizeof s->error, "%s=%.17g: %s", m->p_names[s->param], v, L.error);
+		rt_linear_free(&L);
+		return -1;
+	}
+	*maxre = -HUGE_VAL;
+	for (int i = 0; i < L.n; i++) {
+		pairs[2 * i] = L.wr[i] + 0.0;
+		pairs[2 * i + 1] = L.wi[i] + 0.0;
+		*maxre = fmax(*maxre, L.wr[i]);
+	}
+	qsort(pairs, (size_t)L.n, 2 * sizeof *pairs, by_eigenvalue);
+	rt_linear_free(&L);
+	return 0;
+}
+
+int linreport_sweep(LinSweep *s, const RtModel *m, int method, double *p, const double *u,
+                    const double *q, const double *qd, const RtLinOptions *o, int param,
+                    double from, double to, double step)
+{
+	memset(s, 0, sizeof *s);
+	s->param = param;
+	long count = rt_sweep_count(from, to, step);
+	if (count < 1) {
+		snprintf(s->error, sizeof s->error, "no values to sweep");
+		return -1;
+	}
+	/* the first value fixes the independent coordinates and the coordinates kept */
+	RtLinear L0;
+	double keep = p[param];
+	p[param] = from;
+	int bad = rt_linearize_with(&L0, m, method, p, u, q, qd, o);
+	p[param] = keep;
+	if (bad) {
+		snprintf(s->error, sizeof s->error, "%s=%.17g: %s", m->p_names[param], from, L0.error);
+		rt_linear_free(&L0);
+		return -1;
+	}
+	int n = L0.n, nq = m->nq;
+	RtLinOptions fixed = o ? *o : (RtLinOptions){0};
+	int *idx = calloc((size_t)(2 * nq) + 1, sizeof *idx);
+	size_t need = (size_t)count * (size_t)(1 + 2 * n + 2) + (size_t)(2 * n);
+	double *w = calloc(need, sizeof *w);
+	s->mem = w;
+	if (!idx || !w) {
+		free(idx);
+		rt_linear_free(&L0);
+		snprintf(s->error, sizeof s->error, "out of memory");
+		return -1;
+	}
+	if (m->nconstraints) {
+		memcpy(idx, L0.independent, sizeof *idx * (size_t)L0.nind);
+		fixed.independent = idx;
+		fixed.nindependent = L0.nind;
+	}
+	if (!fixed.states) {
+		memcpy(idx + nq, L0.state_q, sizeof *idx * (size_t)L0.nxq);
+		fixed.keep_q = idx + nq;
+		fixed.nkeep_q = L0.nxq;
+	}
+	rt_linear_free(&L0);
+	s->n = n;
+	s->count = (int)count;
+	s->values = w, w += count;
+	s->wr = w, w += count * n;
+	s->wi = w, w += count * n;
+	s->intervals = w, w += 2 * count;
+	double *pairs = w, *maxre = calloc((size_t)count, sizeof *maxre);
+	if (!maxre) {
+		free(idx);
+		snprintf(s->error, sizeof s->error, "out of memory");
+		return -1;
+	}
+	int status = 0;
+	for (long k = 0; k < count && !status; k++) {
+		double v = k == count - 1 && fabs(from + (double)k * step - to) < 1e-9 * step ? to :
+		           from + (double)k * step;
+		s->values[k] = v;
+		status = at_value(s, m, method, p, u, q, qd, &fixed, v, &maxre[k], pairs);
+		for (int i = 0; i < n && !status; i++) {
+			s->wr[k * n + i] = pairs[2 * i];
+			s->wi[k * n + i] = pairs[2 * i + 1];
+		}
+	}
+	/* the stable intervals: every change between neighbours bisected */
+	double start = 0;
+	int open = 0;
+	for (long k = 0; k < count && !status; k++) {
+		int st = maxre[k] < 0;
+		if (k == 0 || st == open) {
+			if (k == 0 && st)
+				start = s->values[0];
+			open = k == 0 ? st : open;
+			continue;
+		}
+		double a = s->values[k - 1], b = s->values[k], mr;
+		while (b - a > LINREPORT_BISECT_TOL && !status) {
+			double c = 0.5 * (a + b);
+			if (c <= a || c >= b)
+				break;
+			status = at_value(s, m, method, p, u, q, qd, &fixed, c, &mr, pairs);
+			if ((mr < 0) == open)
+				a = c;
+			else
+				b = c;
+		}
+		double end = 0.5 * (a + b);
+		if (open) {
+			s->intervals[2 * s->nintervals] = start;
+			s->intervals[2 * s->nintervals++ + 1] = end;
+		} else
+			start = end;
+		open = st;
+	}
+	if (!status && open) {
+		s->intervals[2 * s->nintervals] = start;
+		s->intervals[2 * s->nintervals++ + 1] = s->values[count - 1];
+	}
+	free(maxre);
+	free(idx);
+	return status;
+}
+
+void linreport_sweep_free(LinSweep *s)
+{
+	free(s->mem);
+	s->mem = NULL;
+}
+
+void linreport_sweep_print(FILE *f, const RtModel *m, const LinSweep *s)
+{
+	const char *name = m->p_names[s->param];
+	fprintf(f, "sweep of %s from %.17g to %.17g: %d values, %d eigenvalues each\n", name,
+	        s->values[0], s->values[s->count - 1], s->count, s->n);
+	if (!s->nintervals)
+		fputs("stable intervals (every eigenvalue with a negative real part): none\n", f);
+	else
+		fputs("stable intervals (every eigenvalue with a negative real part; inner ends by "
+		      "bisection to 1e-10):\n", f);
+	for (int k = 0; k < s->nintervals; k++)
+		fprintf(f, "  %.17g <= %s <= %.17g\n", s->intervals[2 * k], name,
+		        s->intervals[2 * k + 1]);
+}
+
+void linreport_sweep_csv(FILE *f, const RtModel *m, const LinSweep *s)
+{
+	fputs(m->p_names[s->param], f);
+	for (int i = 0; i < s->n; i++)
+		fprintf(f, ",re%d,im%d", i + 1, i + 1);
+	fputc('\n', f);
+	for (int k = 0; k < s->count; k++) {
+		fprintf(f, "%.17g", s->values[k]);
+		for (int i = 0; i < s->n; i++)
+			fprintf(f, ",%.17g,%.17g", s->wr[k * s->n + i], s->wi[k * s->n + i]);
+		fputc('\n', f);
+	}
+}
+
+int linreport_sweep_png(const RtModel *m, const LinSweep *s, const char *png, char *err,
+                        size_t errsize)
+{
+	char *text = NULL;
+	size_t len = 0;
+	FILE *g = open_memstream(&text, &len);
+	if (!g) {
+		snprintf(err, errsize, "out of memory");
+		return -1;
+	}
+	fputs("set terminal pngcairo size 900,800 font ',10'\nset output ", g);
+	gp_string(g, png);
+	fputs("\nset termoption noenhanced\nset grid\nset key off\n$eig << EOD\n", g);
+	for (int k = 0; k < s->count; k++) {
+		fprintf(g, "%.17g", s->values[k]);
+		for (int i = 0; i < s->n; i++)
+			fprintf(g, " %.17g %.17g", s->wr[k * s->n + i], s->wi[k * s->n + i]);
+		fputc('\n', g);
+	}
+	fputs("EOD\nset multiplot layout 2,1 title ", g);
+	char title[256];
+	snprintf(title, sizeof title, "%s: eigenvalues of A against %s", m->name,
+	         m->p_names[s->param]);
+	gp_string(g, title);
+	fputs("\nset xlabel ", g);
+	gp_string(g, m->p_names[s->param]);
+	fputs("\nset ylabel 'real part (1/s)'\n", g);
+	for (int k = 0; k < s->nintervals; k++)
+		fprintf(g, "set object %d rect from %.17g, graph 0 to %.17g, graph 1 behind fc rgb "
+		        "'#e6f2e6' fs solid noborder\n", k + 1, s->intervals[2 * k],
+		        s->intervals[2 * k + 1]);
+	fprintf(g, "plot for [i=1:%d] $eig using 1:(column(2*i)) with points pt 7 ps 0.4 lc rgb "
+	        "'#1f4e99', 0 with lines lc rgb '#000000'\n", s->n);
+	fputs("unset object\nset ylabel 'imaginary part (1/s)'\n", g);
+	fprintf(g, "plot for [i=1:%d] $eig using 1:(column(2*i+1)) with points pt 7 ps 0.4 lc rgb "
+	        "'#c0392b'\nunset multiplot\n", s->n);
+	if (fclose(g)) {
+		free(text);
+		snprintf(err, errsize, "out of memory");
+		return -1;
+	}
+	int r = gp_run("gnuplot", text, len);
+	free(text);
+	if (r == -1)
+		snprintf(err, errsize, "cannot run gnuplot");
+	else if (r)
+		snprintf(err, errsize, "gnuplot failed on the eigenvalue plot");
+	return r ? -1 : 0;
 }

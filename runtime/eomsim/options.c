@@ -114,17 +114,49 @@ const OptSpec sim_options[SO_COUNT] = {
 		"the constraints), and its statistics say so."),
 	[SO_LINEARIZE] = FLAG("--linearize",
 		"A, B, eigenvalues, equilibrium and controllability at\n"
-		"the initial state, instead of a simulation",
-		"Instead of a simulation: A (2NQ x 2NQ, state q then qd) and B (2NQ x NU) of "
-		"xdot = f(x, u) at the initial state and inputs, the eigenvalues of A (LAPACK dgeev), "
-		"whether the state is an equilibrium (every |xdot| at most 1e-9), the rank of "
-		"[B, AB, ...] with its tolerance, and whether (A, B) is stabilisable (the PBH test).  "
-		"The first method of --method is used.  A model with constraints is refused (not "
-		"supported yet)."),
+		"the initial state, instead of a simulation (with\n"
+		"--sweep NAME=FROM:TO:STEP: the eigenvalues along it)",
+		"Instead of a simulation: A and B of xdot = f(x, u) at the initial state and inputs, "
+		"the eigenvalues of A (LAPACK dgeev), whether the state is an equilibrium (every "
+		"|xdot| at most 1e-9), the rank of [B, AB, ...] with its tolerance, and whether "
+		"(A, B) is stabilisable (the PBH test).  The first method of --method is used.  For a "
+		"model without constraints x = (q, qd), from the generated Jacobians.  For a model "
+		"with constraints x holds the independent coordinates and their speeds (--independent), "
+		"the dependent ones following on the constraints: the reduced dynamics, differentiated "
+		"by Ridders' extrapolation of central differences, every perturbed state made "
+		"consistent (the text gives the error estimate); a state off the constraints is "
+		"projected first, the dependent coordinates solved from the independent ones, with a "
+		"warning.  At a state that is not an equilibrium, the cyclic coordinates (the "
+		"equations do not depend on them: their columns of A zero) are left out of x, their "
+		"speeds kept, so that a steady motion has its eigenvalues (--states chooses instead).  "
+		"With --sweep \\fINAME\\fB=\\fIFROM\\fB:\\fITO\\fB:\\fISTEP\\fR: A's "
+		"eigenvalues at every value of the parameter (sorted by real part, then imaginary), "
+		"their table with --csv (columns NAME, re1, im1, ...), a plot of their real and "
+		"imaginary parts against the parameter with --plot, the JSON key sweep with --json, "
+		"and the stable intervals, where every eigenvalue has a negative real part, each end "
+		"refined by bisection to 1e-10 of the parameter (an end at FROM or TO is the sweep's)."),
+	[SO_INDEPENDENT] = VALUE("--independent", "NAMES",
+		"with --linearize, a model with constraints: its\n"
+		"independent coordinates (default: by pivoting on Phi_q)",
+		"With --linearize, for a model with constraints: the independent coordinates, "
+		"comma-separated, as many as its degrees of freedom (default: those that QR with "
+		"column pivoting of Phi_q at the state leaves, LAPACK dgeqp3).  Phi_q restricted to the "
+		"others must be invertible at the state, else an error names them."),
+	[SO_STATES] = VALUE("--states", "NAMES",
+		"with --linearize: the coordinates kept in x, each with\n"
+		"its speed (default: all but the cyclic ones off an\n"
+		"equilibrium)",
+		"With --linearize: the coordinates kept in x, comma-separated, each with its speed "
+		"(--states phi,delta: x = (phi, delta, phi_dot, delta_dot)); each must be independent.  "
+		"The others are held at the state; when they enter the kept states' equations, a "
+		"warning says so."),
 	[SO_JSON] = VALUE("--json", "FILE",
 		"with --linearize, --gait or --sweep: also as JSON (-: stdout)",
-		"With --linearize: one JSON object with the fields model, method, q, qd, u, A, B, "
-		"eigenvalues ([re, im] pairs) and equilibrium.  With --gait: one object with model, "
+		"With --linearize: one JSON object with the fields model, method, q, qd (the state "
+		"linearized about, on the constraints), u, states (the names of x's components), A, "
+		"B, eigenvalues ([re, im] pairs) and equilibrium; with --sweep also sweep: parameter, "
+		"values, eigenvalues (per value, [re, im] pairs) and stable_intervals ([from, to] "
+		"pairs).  With --gait: one object with model, "
 		"event, q, qd, period, step_length, eigenvalues and stable.  With --sweep: the whole "
 		"sweep, model, event, parameter, the points (each value's gait, or found: false and "
 		"the reason) and the diagram.  Numbers are written with %.17g, and one that is not "
