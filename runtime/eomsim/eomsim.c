@@ -1027,7 +1027,7 @@ static void setup(Run *r, int argc, char **argv)
 	parse(r, argc, argv);
 	stdout_for_files(r);
 	const RtModel *m = r->model;
-	for (int k = 0; k < r->nmethods; k++) {
+	for (int k = 0; k < r->nmethods && !r->linearize; k++) {
 		r->nsims = k + 1;
 		if (rt_sim_init(&r->sims[k], m, r->methods[k], r->p, r->u, r->q0, r->qd0, &r->opt))
 			fail_with(1, "%s", r->sims[k].error);
@@ -1037,8 +1037,8 @@ static void setup(Run *r, int argc, char **argv)
 	r->plot_ix = r->strip_ix = r->animate_ix = r->script_ix = -1;
 	if (!(r->out = outset_new(r->outerr, sizeof r->outerr)))
 		fail_with(1, "%s", r->outerr);
-	if (r->gait)
-		return;         /* gait() names its own files */
+	if (r->gait || r->linearize)
+		return;         /* gait() and linearize() name their own files */
 	for (int k = 0; k < r->nmethods && r->csv; k++) {
 		Csv *c = &r->csvs[k];
 		c->set = r->out;
