@@ -10,7 +10,8 @@
  * a 0.2 rad offset in a nonlinear RK4 simulation of the generated M and F with u = -K (x - x*);
  * two pendulums with the torque on one (a descriptor by hand): the other's mode +-i sqrt(g/L2)
  * found not stabilisable by name and no LQR gain, the closed loop not called stable on a
- * rounding error; the four-bar and the slider-crank refused for their constraints; CVODE with
+ * rounding error; the slider-crank at rest against its hand reduction to one coordinate (and
+ * with another coordinate independent), the four-bar's estimate; CVODE with
  * the analytic Jacobian against difference quotients.
  */
 #include "eom.h"
@@ -270,23 +271,63 @@ static void test_not_stabilisable(void)
 	}
 }
 
-/* A model with constraints is refused by name, not linearized as its unconnected bodies. */
+/* The slider-crank (two constraints) at its hanging rest state th = -pi/2, sin ph = r/L: the
+ * reduction to th by hand, M_eff = mr r^2/3 + (ml + ms) r^2 (the rod's rate is 0 there, its
+ * centre and the slider move with r thd), V'' = g r (mr + ml)/2, the friction -c r^2 thd and
+ * the torque on th: A = [[0, 1], [-V''/M_eff, -c r^2/M_eff]], B = [0, 1/M_eff], to 1e-8 of the
+ * largest entry, by both methods; with s named independent (s = s* + r (th - th*) to first
+ * order) the same eigenvalues and B = [0, r/M_eff].  The fourbar's default state (not at rest)
+ * is linearized too, in th1, with an error estimate below 1e-8. */
 static void test_constrained(void)
 {
-	const char *names[] = {"fourbar", "slider_crank"};
-	for (int k = 0; k < 2; k++) {
-		const RtModel *m = rt_find_model(names[k]);
-		EXPECT(m && m->nconstraints > 0, "no %s with constraints", names[k]);
-		if (!m)
-			continue;
-		double qd[8] = {0}, u[2] = {0};
+	const RtModel *m = rt_find_model("slider_crank");
+	EXPECT(m && m->nconstraints == 2 && m->nq == 3, "no slider_crank with two constraints");
+	if (!m)
+		return;
+	const double *p = m->p_defaults;
+	double r = p[0], Lr = p[1], mr = p[2], ml = p[3], ms = p[4], g = p[5], c = p[6];
+	EXPECT(!strcmp(m->p_names[0], "r") && !strcmp(m->p_names[6], "c"), "parameters reordered");
+	double ph = asin(r / Lr), q[3] = {-PI / 2, ph, Lr * cos(ph)}, qd[3] = {0}, u[2] = {0};
+	double Me = mr * r * r / 3 + (ml + ms) * r * r, K = g * r * (mr + ml) / 2;
+	double want_A[4] = {0, 1, -K / Me, -c * r * r / Me}, want_B[2] = {0, 1 / Me};
+	for (int meth = 0; meth < RT_NMETHODS; meth++) {
 		RtLinear L;
-		int st = rt_linearize(&L, m, RT_LAGRANGE, m->p_defaults, u, m->q_init, qd);
-		char want[64];
-		snprintf(want, sizeof want, "model '%s' has constraints (%s", names[k],
-		         m->constraint_names[0]);
-		EXPECT(st && strstr(L.error, want) && strstr(L.error, "not supported"), "%s: %d %s",
-		       names[k], st, L.error);
+		int st = rt_linearize(&L, m, meth, p, u, q, qd);
+		EXPECT(!st, "slider_crank: %s", L.error);
+		if (!st) {
+			EXPECT(L.n == 2 && L.nxq == 1 && L.state_q[0] == 0 && L.state_q[1] == 0,
+			       "x is not (th, th_dot)");
+			double worst = 0;
+			for (int i = 0; i < 4; i++)
+				worst = fmax(worst, fabs(L.A[i] - want_A[i]));
+			for (int i = 0; i < 2; i++)
+				worst = fmax(worst, fabs(L.B[i] - want_B[i]));
+			EXPECT(worst <= 1e-8 * (K / Me), "A, B off the hand reduction by %g", worst);
+			EXPECT(L.equilibrium && L.fd_error < 1e-8, "equilibrium %d, error %g",
+			       L.equilibrium, L.fd_error);
+			fprintf(stderr, "  slider_crank %s: A, B against the hand reduction: %.2g of |A|; "
+			       "estimate %.2g\n", m->methods[meth].name, worst / (K / Me), L.fd_error);
+		}
+		rt_linear_free(&L);
+	}
+	int ind = 2;
+	RtLinOptions o = {.independent = &ind, .nindependent = 1};
+	RtLinear L;
+	int st = rt_linearize_with(&L, m, RT_LAGRANGE, p, u, q, qd, &o);
+	EXPECT(!st, "slider_crank, s independent: %s", L.error);
+	if (!st) {
+		double tr = L.A[0] + L.A[3], det = L.A[0] * L.A[3] - L.A[1] * L.A[2];
+		EXPECT(L.state_q[0] == 2 && fabs(tr - want_A[3]) <= 1e-8 * K / Me &&
+		       fabs(det + want_A[2]) <= 1e-8 * K / Me && fabs(L.B[1] - r / Me) <= 1e-8 / Me,
+		       "s independent: trace %g det %g B %g", tr, det, L.B[1]);
+	}
+	rt_linear_free(&L);
+	const RtModel *f = rt_find_model("fourbar");
+	EXPECT(f != NULL, "no fourbar");
+	if (f) {
+		st = rt_linearize(&L, f, RT_TMT, f->p_defaults, u, f->q_init, qd);
+		EXPECT(!st && L.n == 2 && L.state_q[0] == 0 && L.fd_error < 1e-8 && !L.equilibrium,
+		       "fourbar: %d %s", st, L.error);
 		rt_linear_free(&L);
 	}
 }
@@ -339,7 +380,7 @@ int main(int argc, char **argv)
 	run("linearize-pendulum-at-rest", test_pendulum);
 	run("lqr-cartpole-closed-loop", test_lqr);
 	run("lqr-not-stabilisable", test_not_stabilisable);
-	run("linearize-constrained-refused", test_constrained);
+	run("linearize-constrained", test_constrained);
 	run("cvode-analytic-jacobian", test_cvode_jacobian);
 	return failures != 0;
 }
