@@ -3,20 +3,29 @@
  * an LQR gain, with LAPACK.
  *
  * Requires: eom.h, rhs.c (rt_cholesky, rt_cholesky_solve), a method with generated Jacobians
- *   and a model without constraints (one with them is refused: A and B of its unconnected
- *   bodies would be wrong); LAPACK (dgeev, dgesvd, zgesvd, dgees, dgesv; Debian's
- *   liblapack-dev), declared here as the Fortran routines they are (column-major, every
- *   argument by pointer, complex numbers as pairs of doubles, the hidden lengths of the
- *   character arguments last).
- * Produces: rt_linearize (A, B of xdot = f(x, u), x = (q, qd), from M qdd = F: A = [[0, I],
- *   [-M^-1 R_q, -M^-1 R_qd]], B = [[0], [-M^-1 R_u]], R = M qdd - F), its eigenvalues, whether
- *   the state is an equilibrium, the rank of [B, AB, ..., A^(n-1) B], stabilisability (the PBH
+ *   (a model without constraints) or a model's constraint functions (phi, Phi_q, gamma);
+ *   LAPACK (dgeev, dgesvd, zgesvd, dgees, dgesv, dgeqp3; Debian's liblapack-dev), declared
+ *   here as the Fortran routines they are (column-major, every argument by pointer, complex
+ *   numbers as pairs of doubles, the hidden lengths of the character arguments last).
+ * Produces: rt_linearize_with (and rt_linearize, its defaults): A, B of xdot = f(x, u).
+ *   Without constraints x = (q, qd), from M qdd = F: A = [[0, I], [-M^-1 R_q, -M^-1 R_qd]],
+ *   B = [[0], [-M^-1 R_u]], R = M qdd - F.  With holonomic constraints x = (q_ind, qd_ind), the
+ *   independent coordinates named or those QR with column pivoting of Phi_q (dgeqp3) leaves;
+ *   the reduced dynamics (q_dep by Newton on phi = 0, qd_dep = -Phi_dep^-1 Phi_ind qd_ind, qdd
+ *   from the index-1 KKT solve by dgesv) differentiated by Ridders' extrapolation of central
+ *   differences, with its error estimate; a state off the constraints projected first (a
+ *   note).  Then the states kept (named, or all less the cyclic coordinates off an
+ *   equilibrium), its eigenvalues, whether the state is an equilibrium (and steady in the
+ *   states kept), the rank of [B, AB, ..., A^(n-1) B], stabilisability (the PBH
  *   test, rank [A - lambda I, B] = n by zgesvd, at every eigenvalue that is not stable, stable
  *   meaning a real part below -RT_STABILITY_TOL |A|_1, and the mode that fails named by the
  *   state); rt_lqr (refused when (A, B) is not stabilisable; K = R^-1 B' P, P
  *   the stabilising solution of A'P + PA - P B R^-1 B' P + Q = 0 by the Schur method: the
  *   Hamiltonian's real Schur form ordered by dgees with its stable eigenvalues first, P =
- *   U21 U11^-1), the closed loop's eigenvalues (stable by the same tolerance, on |A - B K|_1).
+ *   U21 U11^-1), the closed loop's eigenvalues (stable by the same tolerance, on |A - B K|_1);
+ *   rt_linear_state_name.
+ * Breaks: independent coordinates whose complement leaves Phi_q singular, a state named that is
+ *   dependent, singular constraints: errors naming them (L->error, L->error_opt), never a NaN.
  * Every matrix of the interface is row-major; the conversions to LAPACK's order are here.
  * Nothing is printed (the text and the JSON of both are eomsim's: runtime/eomsim/linreport.c).
  */

@@ -14,8 +14,10 @@
  *   --step-time MAX makes a longer step a fall): its CSV gets the columns event, origin_x,
  *   origin_y and two rows at every event, its summary the steps, their mean period and the last
  *   one's length; other models' output is unchanged.  With --linearize, no simulation: linear.c's A, B, eigenvalues,
- *   controllability and LQR gain on stdout, --json FILE through the output set (a model with
- *   constraints, or an LQR that cannot stabilise, is an error naming the option).  With --gait
+ *   controllability and LQR gain on stdout (--independent, --states: x's coordinates), --json
+ *   FILE through the output set; with --sweep the eigenvalues along a parameter and their
+ *   stable intervals (linreport.c), --csv and --plot too (an LQR that cannot stabilise, or
+ *   coordinates that cannot be x's, is an error naming the option).  With --gait
  *   or --sweep, no simulation either: gaitcmd.c's command, the gait or the sweep in words, and
  *   through the output set its JSON (--json), the sweep's tables (--csv) and diagram (--plot),
  *   all or none; every search within --gait-budget and --gait-evals, its map's step within

@@ -1,10 +1,13 @@
 /*
  * linreport.c: the linearization and the LQR gain in words and as JSON, for eomsim
- * --linearize.
+ * --linearize, and --linearize --sweep.
  *
- * Requires: linreport.h, json.h (the JSON), an RtLinear filled by rt_linearize (and rt_lqr).
+ * Requires: linreport.h, json.h (the JSON), gnuplot.h (the sweep's picture), gait.h
+ *   (rt_sweep_count), an RtLinear filled by rt_linearize_with (and rt_lqr).
  * Produces: the text (matrices row by row with %.17g, -0 written as 0; eigenvalues as re or
- *   re +- im i; K also as a C array to paste into a controller) and the JSON object.
+ *   re +- im i; K also as a C array to paste into a controller) and the JSON object; the sweep
+ *   of a parameter (linreport_sweep: the eigenvalues sorted at every value, the stable
+ *   intervals' ends by bisection) and its text, CSV, picture and JSON key.
  * Breaks: nothing.
  */
 #include "linreport.h"
