@@ -252,7 +252,7 @@ typedef struct {
 	int nq, nc, ni;
 	const int *ind, *dep;
 	double *q0, *qd0;       /* the consistent base state */
-	double *q, *qd, *M, *F, *G, *phi, *K, *rhs, *Gd, *y;
+	double *q, *qd, *M, *G, *phi, *K, *rhs, *Gd, *y;
 	int *ipiv;
 } Red;
 
@@ -726,7 +726,7 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 		Red R = {.m = m, .me = me, .p = p, .nq = nq, .nc = nc, .ni = ni, .ind = ind,
 		         .dep = dep};
 		int nk = nq + nc;
-		double *rw = calloc((size_t)(nu + 1 + 4 * nq + nq * nq + 2 * nc * nq + nc + nk * nk +
+		double *rw = calloc((size_t)(nu + 1 + 4 * nq + nq * nq + nc * nq + nc + nk * nk +
 		                             nk + nc * nc + nc) + 1, sizeof *rw);
 		int *ipiv = calloc((size_t)nk + 1, sizeof *ipiv);
 		if (!rw || !ipiv) {
@@ -743,7 +743,6 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 		R.rhs = r, r += nk;
 		R.M = r, r += nq * nq;
 		R.G = r, r += nc * nq;
-		R.F = r, r += nc * nq;
 		R.phi = r, r += nc;
 		R.K = r, r += nk * nk;
 		R.Gd = r, r += nc * nc;
