@@ -548,6 +548,38 @@ job_sympy() {
 	fi
 }
 
+# ---- optional: SymPy on the 3-D models, tests/sympy_spatial.py ----
+# tests/spatial/*.model and the 3-D models of tests/models (those with an R, pos or z line), each
+# generated into a scratch folder of its own set (the two sets share model names), then derived
+# twice by SymPy (KanesMethod and Lagrange) and compared with both generated methods.  A model
+# that does not generate is a failure of its own; the others are still compared.
+job_sympy_spatial() {
+	if ! python3 -c 'import sympy' 2>/dev/null; then
+		skipped sympy-spatial "python3 with sympy not installed"
+		return
+	fi
+	for set in spatial models; do
+		D=$T/spatial/$set
+		mkdir -p "$D"
+		if [ $set = spatial ]; then
+			list=$(ls tests/spatial/*.model)
+		else
+			list=$(grep -lE '^[[:space:]]*(R|pos|z)[[:space:]]*=' tests/models/*.model)
+		fi
+		ok=""
+		for m in $list; do
+			n=$(basename "$m" .model)
+			if "$B/eomgen" "$m" -o "$D" >"$D/$n.gen.log" 2>&1; then
+				ok="$ok $m"
+			else
+				result 1 "sympy-spatial-generate-$set-$n" "$(head -n 1 "$D/$n.gen.log")"
+			fi
+		done
+		# shellcheck disable=SC2086
+		cases "sympy-spatial-$set" python3 tests/sympy_spatial.py "$D" $ok
+	done
+}
+
 # ---- the driver ----
 # One job: the function job_NAME with its argument, in a process of its own (so its counters are
 # its own), its output kept in $T/jobs/K.log and its counts in $T/jobs/K.count.
@@ -590,6 +622,7 @@ plan() {
 	echo "1 9 tree"
 	echo "1 9 valgrind"
 	echo "2 8 sympy"
+	echo "1 9 sympy_spatial"
 }
 
 rm -rf "$T"
