@@ -653,6 +653,44 @@ static int numeric(RtLinear *L, Red *R, double *Af, double *Bf, double *xf)
 	return 0;
 }
 
+/* Whether independent coordinate k (of ind, ni of them), whose column of A is zero at the
+ * state, is cyclic: its column must be zero at a second state too, the independent coordinates
+ * and speeds moved by a tenth of their size (at least 0.1) in a fixed pattern, with the same
+ * independent coordinates and every state kept.  A coordinate whose effect only vanishes to
+ * first order at the state (a slider-crank at its dead centre) is then kept.  1: cyclic. */
+static int cyclic_elsewhere(const RtLinear *L, const RtModel *m, int method, const double *p,
+                            const double *u, const int *ind, int ni, int k)
+{
+	int nq = m->nq;
+	double *q = calloc((size_t)(2 * nq) + 1, sizeof *q), *qd = q ? q + nq : NULL;
+	if (!q)
+		return 0;
+	memcpy(q, L->q, sizeof *q * (size_t)nq);
+	memcpy(qd, L->qd, sizeof *qd * (size_t)nq);
+	for (int j = 0; j < ni; j++) {
+		double sign = (j % 2) ? -1 : 1, f = 0.1 * (1 + 0.37 * j);
+		q[ind[j]] += sign * f * fmax(1, fabs(q[ind[j]]));
+		qd[ind[j]] -= sign * f * fmax(1, fabs(qd[ind[j]]));
+	}
+	RtLinOptions o2 = {.states = ind, .nstates = ni};
+	if (m->nconstraints) {
+		o2.independent = ind;
+		o2.nindependent = ni;
+	}
+	RtLinear L2;
+	int cyclic = 0;
+	if (!rt_linearize_with(&L2, m, method, p, u, q, qd, &o2) && L2.n == 2 * ni) {
+		double scale = fmax(norm1(L2.n, L2.A), 1);
+		double tol = RT_LIN_CYCLIC_TOL * scale + 100 * L2.fd_error * scale, col = 0;
+		for (int i = 0; i < L2.n; i++)
+			col = fmax(col, fabs(L2.A[i * L2.n + k]));
+		cyclic = col <= tol;
+	}
+	rt_linear_free(&L2);
+	free(q);
+	return cyclic;
+}
+
 int rt_linearize(RtLinear *L, const RtModel *m, int method, const double *p, const double *u,
                  const double *q, const double *qd)
 {
@@ -847,7 +885,8 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 			double col = 0;
 			for (int i = 0; i < N; i++)
 				col = fmax(col, fabs(Af[i * N + k]));
-			keepq[k] = L->equilibrium || col > tol;
+			keepq[k] = L->equilibrium || col > tol ||
+			           (!o->keep_q && !cyclic_elsewhere(L, m, method, p, u, ind, ni, k));
 			if (o->keep_q) {
 				keepq[k] = 0;
 				for (int j = 0; j < o->nkeep_q; j++)
