@@ -28,7 +28,7 @@ typedef struct {
 } Var;
 
 typedef struct {
-	Var v[64];
+	Var v[96];
 	int n;
 } Vars;
 
@@ -97,6 +97,8 @@ const char *const emit_template_names[EMIT_TEMPLATES] = {
 	[EMIT_REGISTRY_MODEL] = "registry_model.c.in",
 	[EMIT_MODEL_SPATIAL_H] = "model_spatial.h.in",
 	[EMIT_MODEL_SPATIAL_C] = "model_spatial.c.in",
+	[EMIT_MODEL_VELOCITY_H] = "model_velocity.h.in",
+	[EMIT_MODEL_VELOCITY_C] = "model_velocity.c.in",
 };
 
 /* The template of tag which (emit_template_names), whole; its path in *path. */
@@ -622,6 +624,60 @@ static void spatial_vars(Vars *vs, const Model *m, const Kinematics *kin, const 
 	set(vs, "SPATIAL_CODE", code.buf);
 }
 
+/* VELOCITY_DECL and VELOCITY_CODE of the model file: the velocity constraints' A and biases and
+ * the initial rates (from the velocity templates), or nothing for a model with neither. */
+static void velocity_vars(Vars *vs, const Model *m, const Kinematics *kin, const EmitOpts *o)
+{
+	int nv = m->nvcons, nq = m->nq;
+	if (!nv && !m->qd_init) {
+		set(vs, "VELOCITY_DECL", "");
+		set(vs, "VELOCITY_CODE", "");
+		return;
+	}
+	Str names = {0}, list = {0}, given = {0};
+	str_puts(&names, "{ ");
+	for (int i = 0; i < nv; i++) {
+		str_printf(&names, "%s\"%s\"", i ? ", " : "", m->vcons[i].name);
+		str_printf(&list, "%s%d %s", i ? ", " : "", i, m->vcons[i].name);
+	}
+	str_puts(&names, nv ? " }" : "0 }");
+	Node **rates = arena_alloc(sizeof *rates * (size_t)nq);
+	str_puts(&given, "{ ");
+	for (int i = 0; i < nq; i++) {
+		Node *r = m->qd_init ? m->qd_init[i] : NULL;
+		rates[i] = r ? canon(r) : ex_int(0);
+		str_printf(&given, "%s%d", i ? ", " : "", r != NULL);
+	}
+	str_puts(&given, " }");
+	static const char *const a_in[] = {"q", "p", "A", NULL};
+	static const char *const b_in[] = {"q", "qd", "p", "b", NULL};
+	static const char *const v_in[] = {"p", "qd", NULL};
+	OpCount ao = {0}, bo = {0}, vo = {0};
+	set(vs, "VELOCITY_JACOBIAN_BODY", function_body(kin->A, nv * nq, "A", a_in,
+	                                                fn_name(m->name, "velocity_jacobian"), o->rt,
+	                                                &ao));
+	set(vs, "VELOCITY_BIAS_BODY", function_body(kin->A_bias, nv, "b", b_in,
+	                                            fn_name(m->name, "velocity_bias"), o->rt, &bo));
+	set(vs, "VELOCITIES_BODY", function_body(rates, nq, "qd", v_in,
+	                                         fn_name(m->name, "velocities"), o->rt, &vo));
+	set(vs, "VELOCITY_JACOBIAN_OPS", ops_text("velocity constraint Jacobian", &ao));
+	set(vs, "VELOCITY_BIAS_OPS", ops_text("velocity constraint bias", &bo));
+	set(vs, "VELOCITIES_OPS", ops_text("initial rates", &vo));
+	set(vs, "NVELOCITY", fmt_int(nv));
+	set(vs, "VELOCITY_NAMES", names.buf);
+	set(vs, "VELOCITY_LIST", list.buf ? list.buf : "none");
+	set(vs, "VELOCITY_GIVEN", given.buf);
+	set(vs, "VELOCITIES_FN", m->qd_init ? fn_name(m->name, "velocities") : "NULL");
+	char *hpath, *cpath;
+	char *h = load_template(o->tmpldir, EMIT_MODEL_VELOCITY_H, &hpath);
+	char *c = load_template(o->tmpldir, EMIT_MODEL_VELOCITY_C, &cpath);
+	Str decl = {0}, code = {0};
+	fill(&decl, h, hpath, vs);
+	fill(&code, c, cpath, vs);
+	set(vs, "VELOCITY_DECL", decl.buf);
+	set(vs, "VELOCITY_CODE", code.buf);
+}
+
 /* NEVENTS, EVENT_NAMES, EVENT_LIST and the ground of the model file. */
 static void ground_vars(Vars *vs, const Model *m, const Kinematics *kin, const EmitOpts *o)
 {
@@ -837,6 +893,7 @@ void emit_model(EmitFiles *files, const Model *m, const Eom *lag, const Eom *tmt
 	set(vs, "BODY_LIST", blist.buf);
 	point_vars(vs, m, kin, o);
 	ground_vars(vs, m, kin, o);
+	velocity_vars(vs, m, kin, o);
 	pair_names(&fp[2], prefix.buf);
 
 	for (int k = 0; k < 3; k++) {
@@ -873,6 +930,9 @@ static const char *const symbol_patterns[] = {
 	"$_POINT_NAMES", "$_NCONSTRAINTS", "$_CONSTRAINT_NAMES", "$_NEVENTS", "$_EVENT_NAMES",
 	"@_energy", "@_positions", "@_points", "@_point_jacobians", "@_point_bias",
 	"@_constraints", "@_constraint_jacobian", "@_constraint_bias", "@_power", "@_ground",
+	/* model_velocity.{h,c}.in */
+	"$_NVELOCITY", "$_VELOCITY_NAMES", "$_VELOCITY_FIELDS", "@_velocity_names",
+	"@_velocity_jacobian", "@_velocity_bias", "@_velocities", "@_velocity_given",
 	/* model_spatial.{h,c}.in */
 	"$_DIM", "@_orientations",
 	/* registry_model.c.in */

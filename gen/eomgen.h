@@ -303,6 +303,27 @@ typedef struct {
 	Node *phi;
 } Constraint;
 
+/* A velocity constraint A(q) qd = 0 (constraint NAME velocity EXPR, EXPR checked linear and
+ * homogeneous in the velocities where it is read); its name names its multiplier lambda_NAME.
+ * A rolling's two no-slip rows are two of them, NAME_1 and NAME_2. */
+typedef struct {
+	const char *name;
+	Loc loc;                        /* its expression (a rolling's: its name) */
+	Node *expr;                     /* A(q) qd */
+} VConstraint;
+
+/* A thin disk rolling on the ground (rolling NAME BODY radius R [axis AX, AY, AZ]): the body
+ * index, its radius and its axis in body axes (default 0, 1, 0).  The reader turns it, once the
+ * ground is known, into a holonomic constraint NAME (the contact point's height) and two velocity
+ * constraints NAME_1, NAME_2 (no slip along the disk's forward direction and across it). */
+typedef struct {
+	const char *name;
+	Loc loc;
+	int body;
+	Node *radius;
+	Node *axis[3];
+} Rolling;
+
 /* An event (event NAME when GUARD falling|rising [if COND > 0 | < 0], then its impact and set
  * lines).  The reader fills the first part; event.c derives the rest (canonical, shared by both
  * methods unless said otherwise). */
@@ -373,13 +394,21 @@ typedef struct {
 	int npoints;
 	Point *points;                  /* named points, in the order of the file */
 	int ncons;
-	Constraint *cons;               /* holonomic constraints, in the order of the file */
+	Constraint *cons;               /* holonomic constraints, in the order of the file, then
+	                                   each rolling's contact constraint */
 	int tsym;                       /* the symbol of the time t, or -1: the model does not use it */
 	int nevents;
 	Event *events;                  /* in the order of the file */
 	Node *ground[3];                /* the ground's normal, of p; default 0, 1 (0, 0, 1 in 3-D);
 	                                   ground[2] NULL in a planar model */
 	Loc ground_loc;
+	int nvcons;
+	VConstraint *vcons;             /* velocity constraints, in the order of the file, then
+	                                   each rolling's two no-slip rows */
+	int nrolling;
+	Rolling *rolling;               /* in the order of the file */
+	Node **qd_init;                 /* nq initial rates of the velocities lines, of p (NULL
+	                                   entries: left out); NULL: no velocities line */
 } Model;
 
 Model *read_model(const char *path, Bake *bake, int nbake);
@@ -509,6 +538,8 @@ typedef struct {
 	Node **Phi_q;                   /* ncons * nq, row-major: d phi / dq */
 	Node **gamma;                   /* ncons: -(d/dt Phi_q) qd */
 	Node *ground[3];                /* the ground's normal (dim components) */
+	Node **A;                       /* nvcons * nq, row-major: d (A qd)_i / d qd */
+	Node **A_bias;                  /* nvcons: -(d/dt A) qd */
 } Kinematics;
 
 void kin_energy(const Model *m, Kinematics *k);    /* T and V */
@@ -613,6 +644,8 @@ typedef enum {
 	EMIT_REGISTRY_MODEL,    /* one model's descriptor in it */
 	EMIT_MODEL_SPATIAL_H,   /* a 3-D model's NAME_DIM and orientations, in NAME_model.h */
 	EMIT_MODEL_SPATIAL_C,   /* its orientations function */
+	EMIT_MODEL_VELOCITY_H,  /* velocity constraints and initial rates, in NAME_model.h */
+	EMIT_MODEL_VELOCITY_C,  /* their functions */
 	EMIT_TEMPLATES
 } EmitTemplate;
 

@@ -7,7 +7,8 @@
  *   kin_derive, after the Jacobians: each body's centre of mass (and in 3-D its R); the power P of the
  *   generalized forces and of the bodies' loads; the named points (then every body's centre of
  *   mass) with their Jacobians d xy / dq and biases (d/dt J) qd; the holonomic constraints phi
- *   with Phi_q and gamma = -(d/dt Phi_q) qd; the ground's normal.  emit.c prints them and
+ *   with Phi_q and gamma = -(d/dt Phi_q) qd; the ground's normal; the velocity constraints'
+ *   rows A and biases -(d/dt A) qd.  emit.c prints them and
  *   derives nothing.  Breaks: nothing; the nodes are the engine's, in the arena.
  */
 #include "eomgen.h"
@@ -55,6 +56,21 @@ static Node *power_of(const Model *m)
 			P = ex_add(P, ex_mul(bd->tau, diff_time(bd->phi)));
 	}
 	return canon(P);
+}
+
+/* The velocity constraints' rows A_ij = d (A qd)_i / d qd_j and biases -(d/dt A) qd, which is
+ * -diff_time(A qd) for an expression linear in qd (the reader checked it), all canonical.
+ * Made after everything else, so that a model without them makes the same nodes as before. */
+static void velocity_rows(const Model *m, Kinematics *k)
+{
+	int nv = m->nvcons, nq = m->nq;
+	k->A = arena_alloc(sizeof *k->A * (size_t)(nv * nq + 1));
+	k->A_bias = arena_alloc(sizeof *k->A_bias * (size_t)(nv + 1));
+	for (int i = 0; i < nv; i++) {
+		for (int j = 0; j < nq; j++)
+			k->A[i * nq + j] = canon(diff(m->vcons[i].expr, m->qd[j]));
+		k->A_bias[i] = canon(ex_neg(diff_time(m->vcons[i].expr)));
+	}
 }
 
 void kin_energy(const Model *m, Kinematics *k)
@@ -108,4 +124,5 @@ void kin_derive(const Model *m, Kinematics *k)
 
 	for (int c = 0; c < d; c++)
 		k->ground[c] = canon(m->ground[c]);
+	velocity_rows(m, k);
 }

@@ -607,20 +607,32 @@ static void load_line(Parser *ps, Tok *t)
 	rd_expect_eol(ps);
 }
 
-/* constraint = "constraint" IDENT expr NEWLINE   Phi(q, p) = 0; IDENT names its multiplier */
+/* Is the constraint's name followed by the word velocity that starts the velocity form (a word
+ * velocity followed by an operator, a comma or the line's end is a name in an expression)? */
+static int velocity_form(Parser *ps)
+{
+	if (!rd_is_word(rd_peek(ps), "velocity"))
+		return 0;
+	const Tok *after = &ps->toks[ps->pos + 1];
+	if (after->kind == TK_NL || after->kind == TK_EOF)
+		return 0;
+	if (after->kind != TK_PUNCT)
+		return 1;
+	return rd_is_punct(after, '(') || rd_is_punct(after, '-');
+}
+
+/* constraint = "constraint" IDENT expr NEWLINE   Phi(q, p) = 0; IDENT names its multiplier
+ *            | "constraint" IDENT "velocity" expr NEWLINE   A(q, p) qd = 0 (read_velocity.c) */
 static void constraint_line(Parser *ps, Tok *t)
 {
 	(void)t;
 	Model *m = ps->m;
 	Tok *ct = rd_next(ps);
-	if (ct->kind != TK_IDENT)
-		fatal_at(ct->loc, "expected a constraint name but found %s", rd_describe(ct));
-	for (int i = 0; i < m->ncons; i++)
-		if (strlen(m->cons[i].name) == (size_t)ct->len &&
-		    !memcmp(m->cons[i].name, ct->s, (size_t)ct->len))
-			fatal_at(ct->loc, "constraint '%s' is already declared at line %d", m->cons[i].name,
-			         m->cons[i].loc.line);
-	rd_check_identifier(ps, ct, "constraint");
+	if (velocity_form(ps)) {
+		rd_velocity_constraint(ps, ct);
+		return;
+	}
+	rd_check_constraint_name(ps, ct);
 	m->cons = rd_grow(m->cons, m->ncons, &ps->capc, 8, sizeof *m->cons);
 	Constraint *c = &m->cons[m->ncons];
 	c->name = arena_strndup(ct->s, (size_t)ct->len);
@@ -660,6 +672,8 @@ static const Word words[] = {
 	{"point", W_STATEMENT, point_line},
 	{"constraint", W_STATEMENT, constraint_line},
 	{"ground", W_STATEMENT, rd_ground_line},
+	{"rolling", W_STATEMENT, rd_rolling_line},
+	{"velocities", W_STATEMENT, rd_velocities_line},
 	{"event", W_STATEMENT, rd_event_line},
 	{"impact", W_EVENT_LINE, rd_impact_line},
 	{"set", W_EVENT_LINE, rd_set_line},
@@ -709,7 +723,7 @@ static NORETURN void unknown_keyword(const Tok *t)
 }
 
 /* statement = model | declarations | let | body | point | field | gravity | force | potential
- *           | load | constraint | ground | event | impact | set
+ *           | load | constraint | ground | rolling | velocities | event | impact | set
  * Everything a line builds is in the error context of its line. */
 static void statement(Parser *ps)
 {
@@ -773,7 +787,7 @@ static void warn_unused(const Model *m)
 	int ns = ex_nsyms();
 	unsigned char *moved = arena_alloc((size_t)ns), *used = arena_alloc((size_t)ns);
 	Node **r = arena_alloc(sizeof *r * (size_t)(30 * m->nbodies + m->nq + 7 + 3 * m->npoints +
-	                                            m->ncons + m->nevents * (6 + m->nq)));
+	                                            m->ncons + m->nevents * (6 + m->nq) + m->nvcons + m->nq));
 	int n = 0;
 	for (int b = 0; b < m->nbodies; b++) {
 		const Body *bd = &m->bodies[b];
@@ -813,6 +827,11 @@ static void warn_unused(const Model *m)
 	}
 	for (int i = 0; i < m->ncons; i++)
 		r[n++] = m->cons[i].phi;
+	for (int i = 0; i < m->nvcons; i++)
+		r[n++] = m->vcons[i].expr;
+	for (int i = 0; m->qd_init && i < m->nq; i++)
+		if (m->qd_init[i])
+			r[n++] = m->qd_init[i];
 	r[n++] = m->ground[0];
 	r[n++] = m->ground[1];
 	if (m->ground[2])
@@ -884,6 +903,7 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 	if (!m->nbodies)
 		fatal_at(first, "no bodies: add a 'body' line");
 	rd_finish_events(m);
+	rd_finish_velocity(&ps);
 	m->qd = arena_alloc(sizeof(int) * (size_t)m->nq);
 	for (int i = 0; i < m->nq; i++)
 		m->qd[i] = ex_sym_info(m->q[i].sym)->vel;

@@ -67,6 +67,7 @@ typedef struct {
 	int cur_event;      /* index of the event whose impact and set lines may follow, or -1 */
 	const char *defining;   /* the name a let line is defining */
 	int capq, capp, capu, capb, capf, capk, capc, cape;
+	int capv, caprl, capr;  /* read_velocity.c: vcons, rolling, qd_init */
 	uint32_t *seen, capseen, stamp;     /* symbol_of_class: a stamp per node */
 	Node **stack;
 	size_t capstack;
@@ -123,5 +124,15 @@ void rd_event_line(Parser *ps, Tok *t);
 void rd_impact_line(Parser *ps, Tok *t);
 void rd_set_line(Parser *ps, Tok *t);
 void rd_finish_events(Model *m);
+
+/* ---- read_velocity.c: velocity constraints, rollings, initial rates ---- */
+/* A constraint name (ct) not yet used by a constraint or a rolling, or an error. */
+void rd_check_constraint_name(Parser *ps, const Tok *ct);
+/* The rest of a constraint line whose name ct is followed by the word velocity. */
+void rd_velocity_constraint(Parser *ps, Tok *ct);
+void rd_rolling_line(Parser *ps, Tok *t);
+void rd_velocities_line(Parser *ps, Tok *t);
+/* After rd_finish_events (the ground known): each rolling's constraints; qd_init nq long. */
+void rd_finish_velocity(Parser *ps);
 
 #endif

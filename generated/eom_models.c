@@ -108,6 +108,11 @@ static const RtModel biped_model = {
 	biped_constraint_bias,
 	BIPED_NEVENTS,
 	biped_ground,
+#ifdef BIPED_VELOCITY_FIELDS
+	BIPED_VELOCITY_FIELDS
+#else
+	0, NULL, NULL, NULL, NULL, NULL,
+#endif
 };
 
 #include "biped_foot_lagrange.h"
@@ -215,6 +220,11 @@ static const RtModel biped_foot_model = {
 	biped_foot_constraint_bias,
 	BIPED_FOOT_NEVENTS,
 	biped_foot_ground,
+#ifdef BIPED_FOOT_VELOCITY_FIELDS
+	BIPED_FOOT_VELOCITY_FIELDS
+#else
+	0, NULL, NULL, NULL, NULL, NULL,
+#endif
 };
 
 #include "cartpole_lagrange.h"
@@ -322,6 +332,11 @@ static const RtModel cartpole_model = {
 	cartpole_constraint_bias,
 	CARTPOLE_NEVENTS,
 	cartpole_ground,
+#ifdef CARTPOLE_VELOCITY_FIELDS
+	CARTPOLE_VELOCITY_FIELDS
+#else
+	0, NULL, NULL, NULL, NULL, NULL,
+#endif
 };
 
 #include "chain4_lagrange.h"
@@ -429,6 +444,11 @@ static const RtModel chain4_model = {
 	chain4_constraint_bias,
 	CHAIN4_NEVENTS,
 	chain4_ground,
+#ifdef CHAIN4_VELOCITY_FIELDS
+	CHAIN4_VELOCITY_FIELDS
+#else
+	0, NULL, NULL, NULL, NULL, NULL,
+#endif
 };
 
 #include "fourbar_lagrange.h"
@@ -536,6 +556,11 @@ static const RtModel fourbar_model = {
 	fourbar_constraint_bias,
 	FOURBAR_NEVENTS,
 	fourbar_ground,
+#ifdef FOURBAR_VELOCITY_FIELDS
+	FOURBAR_VELOCITY_FIELDS
+#else
+	0, NULL, NULL, NULL, NULL, NULL,
+#endif
 };
 
 #include "pendulum_lagrange.h"
@@ -643,6 +668,11 @@ static const RtModel pendulum_model = {
 	pendulum_constraint_bias,
 	PENDULUM_NEVENTS,
 	pendulum_ground,
+#ifdef PENDULUM_VELOCITY_FIELDS
+	PENDULUM_VELOCITY_FIELDS
+#else
+	0, NULL, NULL, NULL, NULL, NULL,
+#endif
 };
 
 #include "rimless_lagrange.h"
@@ -750,6 +780,123 @@ static const RtModel rimless_model = {
 	rimless_constraint_bias,
 	RIMLESS_NEVENTS,
 	rimless_ground,
+#ifdef RIMLESS_VELOCITY_FIELDS
+	RIMLESS_VELOCITY_FIELDS
+#else
+	0, NULL, NULL, NULL, NULL, NULL,
+#endif
+};
+
+#include "rolling_disk_lagrange.h"
+#include "rolling_disk_tmt.h"
+#include "rolling_disk_model.h"
+
+static const char *const rolling_disk_q_names[] = ROLLING_DISK_Q_NAMES;
+static const char *const rolling_disk_p_names[] = ROLLING_DISK_P_NAMES;
+static const char *const rolling_disk_u_names[] = ROLLING_DISK_U_NAMES;
+static const double rolling_disk_q_init[] = ROLLING_DISK_Q_INIT;
+static const double rolling_disk_p_defaults[] = ROLLING_DISK_P_DEFAULTS;
+static const double rolling_disk_u_defaults[] = ROLLING_DISK_U_DEFAULTS;
+static const char *const rolling_disk_body_names[] = ROLLING_DISK_BODY_NAMES;
+static const char *const rolling_disk_point_names[] = ROLLING_DISK_POINT_NAMES;
+static const char *const rolling_disk_constraint_names[] = ROLLING_DISK_CONSTRAINT_NAMES;
+
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if ROLLING_DISK_FORCES_TAKE_T
+static void rolling_disk_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	rolling_disk_lagrange_forces(u[ROLLING_DISK_NU], q, qd, p, u, F);
+}
+
+static void rolling_disk_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	rolling_disk_tmt_forces(u[ROLLING_DISK_NU], q, qd, p, u, F);
+}
+
+static void rolling_disk_lagrange_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	rolling_disk_lagrange_jacobians(u[ROLLING_DISK_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static void rolling_disk_tmt_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	rolling_disk_tmt_jacobians(u[ROLLING_DISK_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static int rolling_disk_lagrange_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return rolling_disk_lagrange_accel(u[ROLLING_DISK_NU], q, qd, p, u, qdd, work);
+}
+
+static int rolling_disk_tmt_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return rolling_disk_tmt_accel(u[ROLLING_DISK_NU], q, qd, p, u, qdd, work);
+}
+
+static void rolling_disk_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	rolling_disk_power(u[ROLLING_DISK_NU], q, qd, p, u, P);
+}
+#else
+#define rolling_disk_lagrange_rt rolling_disk_lagrange_forces
+#define rolling_disk_tmt_rt rolling_disk_tmt_forces
+#define rolling_disk_power_rt rolling_disk_power
+#define rolling_disk_lagrange_jrt rolling_disk_lagrange_jacobians
+#define rolling_disk_lagrange_art rolling_disk_lagrange_accel
+#define rolling_disk_tmt_art rolling_disk_tmt_accel
+#define rolling_disk_tmt_jrt rolling_disk_tmt_jacobians
+#endif
+
+#if ROLLING_DISK_NEVENTS
+static const RtEvent rolling_disk_lagrange_events[] = ROLLING_DISK_LAGRANGE_EVENTS;
+static const RtEvent rolling_disk_tmt_events[] = ROLLING_DISK_TMT_EVENTS;
+#define rolling_disk_lagrange_ev rolling_disk_lagrange_events
+#define rolling_disk_tmt_ev rolling_disk_tmt_events
+#else
+#define rolling_disk_lagrange_ev NULL
+#define rolling_disk_tmt_ev NULL
+#endif
+
+static const RtModel rolling_disk_model = {
+	"rolling_disk",
+	ROLLING_DISK_NQ, ROLLING_DISK_NP, ROLLING_DISK_NU,
+	rolling_disk_q_names, rolling_disk_p_names, rolling_disk_u_names,
+	rolling_disk_q_init, rolling_disk_p_defaults, rolling_disk_u_defaults,
+	{
+		{"lagrange", rolling_disk_lagrange_mass, rolling_disk_lagrange_rt, rolling_disk_lagrange_jrt,
+		 rolling_disk_lagrange_art, rolling_disk_lagrange_ev},
+		{"tmt", rolling_disk_tmt_mass, rolling_disk_tmt_rt, rolling_disk_tmt_jrt, rolling_disk_tmt_art,
+		 rolling_disk_tmt_ev},
+	},
+	rolling_disk_energy,
+	ROLLING_DISK_NBODIES,
+	rolling_disk_body_names,
+	rolling_disk_positions,
+	rolling_disk_power_rt,
+	ROLLING_DISK_NPOINTS,
+	rolling_disk_point_names,
+	rolling_disk_points,
+	rolling_disk_point_jacobians,
+	rolling_disk_point_bias,
+	ROLLING_DISK_NCONSTRAINTS,
+	rolling_disk_constraint_names,
+	rolling_disk_constraints,
+	rolling_disk_constraint_jacobian,
+	rolling_disk_constraint_bias,
+	ROLLING_DISK_NEVENTS,
+	rolling_disk_ground,
+#ifdef ROLLING_DISK_VELOCITY_FIELDS
+	ROLLING_DISK_VELOCITY_FIELDS
+#else
+	0, NULL, NULL, NULL, NULL, NULL,
+#endif
 };
 
 #include "slider_crank_lagrange.h"
@@ -857,6 +1004,11 @@ static const RtModel slider_crank_model = {
 	slider_crank_constraint_bias,
 	SLIDER_CRANK_NEVENTS,
 	slider_crank_ground,
+#ifdef SLIDER_CRANK_VELOCITY_FIELDS
+	SLIDER_CRANK_VELOCITY_FIELDS
+#else
+	0, NULL, NULL, NULL, NULL, NULL,
+#endif
 };
 
 const RtModel *const rt_models[] = {
@@ -867,6 +1019,7 @@ const RtModel *const rt_models[] = {
 	&fourbar_model,
 	&pendulum_model,
 	&rimless_model,
+	&rolling_disk_model,
 	&slider_crank_model,
 	NULL,
 };

@@ -40,7 +40,8 @@
 #define RT_ROUNDING (8 * DBL_EPSILON)
 
 typedef struct {
-	int nq, nc;
+	int nq, nc;     /* nc: every row, the holonomic ones (nh), then the velocity ones */
+	int nh;
 	double *M, *F, *G, *A, *S, *d, *g, *y, *phi;
 	double *x0;     /* the state a projection started from (2 nq), for its lengths and messages */
 } Cons;
@@ -50,10 +51,17 @@ static Cons *cons_of(RtSim *sim)
 	return sim->cons;
 }
 
+static int project(RtSim *sim, double *x, double *dq, double *dv, const int *given);
+
 int rt_constrained_init(RtSim *sim)
 {
+	return rt_constrained_init_given(sim, NULL);
+}
+
+int rt_constrained_init_given(RtSim *sim, const int *given)
+{
 	const RtModel *m = sim->model;
-	int nq = m->nq, nc = m->nconstraints;
+	int nq = m->nq, nc = rt_nmultipliers(m);
 	Cons *c = calloc(1, sizeof *c);
 	sim->cons = c;
 	sim->lambda = calloc((size_t)nc, sizeof *sim->lambda);
@@ -66,6 +74,7 @@ int rt_constrained_init(RtSim *sim)
 	}
 	c->nq = nq;
 	c->nc = nc;
+	c->nh = m->nconstraints;
 	c->M = w, w += nq * nq;
 	c->F = w, w += nq;
 	c->x0 = w, w += 2 * nq;
@@ -77,7 +86,7 @@ int rt_constrained_init(RtSim *sim)
 	c->y = w, w += nc;
 	c->phi = w, w += nc;
 	double dq = 0, dv = 0;
-	if (rt_constrained_project(sim, sim->x, &dq, &dv))
+	if (project(sim, sim->x, &dq, &dv, given))
 		return -1;
 	if (dq > 1e-12 || dv > 1e-12)
 		snprintf(sim->warning, sizeof sim->warning,
@@ -102,24 +111,25 @@ void rt_constrained_free(RtSim *sim)
 static int singular(RtSim *sim, double t, const double *x, int k)
 {
 	const RtModel *m = sim->model;
-	int nc = m->nconstraints;
+	int nc = cons_of(sim)->nc;
 	char msg[256];
 	size_t len = (size_t)snprintf(msg, sizeof msg, "the constraint%s", nc > 1 ? "s" : "");
 	for (int i = 0; i < nc && len < sizeof msg; i++)
 		len += (size_t)snprintf(msg + len, sizeof msg - len, "%s '%s'", i ? "," : "",
-		                        m->constraint_names[i]);
+		                        rt_multiplier_name(m, i));
 	if (len < sizeof msg)
-		snprintf(msg + len, sizeof msg - len, " %s redundant or singular: Phi_q has no full "
-		         "row rank ('%s' %s)", nc > 1 ? "are" : "is", m->constraint_names[k],
+		snprintf(msg + len, sizeof msg - len, " %s redundant or singular: %s has no full "
+		         "row rank ('%s' %s)", nc > 1 ? "are" : "is", m->nvelocity ? "[Phi_q; A]" :
+		         "Phi_q", rt_multiplier_name(m, k),
 		         k ? "depends on those before it" : "does not change with q here");
 	rt_describe_state(sim, t, x, msg);
 	return -1;
 }
 
-/* Factor S (nc x nc) in place; k >= 0 the constraint that depends on those before it, or -1. */
-static int factor(Cons *c)
+/* Factor S (nc x nc, nc its first rows: all, or the holonomic ones) in place; k >= 0 the
+ * constraint that depends on those before it, or -1. */
+static int factor(Cons *c, int nc)
 {
-	int nc = c->nc;
 	for (int i = 0; i < nc; i++)
 		c->d[i] = c->S[i * nc + i];
 	int bad = rt_cholesky(nc, c->S);
@@ -131,11 +141,11 @@ static int factor(Cons *c)
 	return -1;
 }
 
-/* S = G G' and its factor; 0, or -1 (singular) with sim->error. */
+/* S = G G' of the holonomic rows and its factor; 0, or -1 (singular) with sim->error. */
 static int gram(RtSim *sim, double t, const double *x)
 {
 	Cons *c = cons_of(sim);
-	int nq = c->nq, nc = c->nc;
+	int nq = c->nq, nc = c->nh;
 	for (int a = 0; a < nc; a++)
 		for (int b = 0; b < nc; b++) {
 			double s = 0;
@@ -143,19 +153,37 @@ static int gram(RtSim *sim, double t, const double *x)
 				s += c->G[a * nq + i] * c->G[b * nq + i];
 			c->S[a * nc + b] = s;
 		}
-	int k = factor(c);
+	int k = factor(c, nc);
 	return k >= 0 ? singular(sim, t, x, k) : 0;
+}
+
+/* Every row of the constraints' Jacobian at q: Phi_q, then A. */
+static void rows_at(RtSim *sim, const double *q, double *G)
+{
+	const RtModel *m = sim->model;
+	Cons *c = cons_of(sim);
+	if (c->nh)
+		m->constraint_jacobian(q, sim->p, G);
+	if (c->nc > c->nh)
+		m->velocity_jacobian(q, sim->p, G + c->nh * c->nq);
 }
 
 /* qd -= M^-1 G' (G M^-1 G')^-1 G qd at q, twice (the second pass takes what rounding left of
  * G qd after the first): the velocity the constraints' impulse leaves, the closest in the
- * kinetic energy's metric, so that T changes only to second order in G qd.  G in place; 0, or
- * -1 with sim->error. */
-static int velocity_onto(RtSim *sim, const double *x, double *qd)
+ * kinetic energy's metric, so that T changes only to second order in G qd.  With given (NULL:
+ * none), the rates given[i] marks are held and only the others change, the closest in the
+ * metric of M's rows and columns of those (the consistent initial rates of a model's
+ * velocities lines); 1 when those cannot meet every row (nothing changed, no error).  G in
+ * place; 0, or -1 with sim->error. */
+static int velocity_onto(RtSim *sim, const double *x, double *qd, const int *given)
 {
 	Cons *c = cons_of(sim);
 	int nq = c->nq, nc = c->nc;
 	sim->method->mass(x, sim->p, c->M);
+	for (int i = 0; i < nq && given; i++)
+		if (given[i])
+			for (int j = 0; j < nq; j++)
+				c->M[i * nq + j] = c->M[j * nq + i] = i == j;
 	int bad = rt_cholesky(nq, c->M);
 	if (bad) {
 		char msg[128];
@@ -166,6 +194,9 @@ static int velocity_onto(RtSim *sim, const double *x, double *qd)
 	}
 	for (int a = 0; a < nc; a++) {
 		memcpy(c->A + a * nq, c->G + a * nq, sizeof(double) * (size_t)nq);
+		for (int i = 0; i < nq && given; i++)
+			if (given[i])
+				c->A[a * nq + i] = 0;
 		rt_cholesky_solve(nq, c->M, c->A + a * nq);
 	}
 	for (int a = 0; a < nc; a++)
@@ -175,7 +206,9 @@ static int velocity_onto(RtSim *sim, const double *x, double *qd)
 				s += c->G[a * nq + i] * c->A[b * nq + i];
 			c->S[a * nc + b] = s;
 		}
-	int k = factor(c);
+	int k = factor(c, nc);
+	if (k >= 0 && given)
+		return 1;
 	if (k >= 0)
 		return singular(sim, sim->t, x, k);
 	for (int pass = 0; pass < 2; pass++) {
@@ -203,15 +236,22 @@ static double norm_inf(const double *v, int n)
 
 int rt_constrained_project(RtSim *sim, double *x, double *dq, double *dv)
 {
+	return project(sim, x, dq, dv, NULL);
+}
+
+/* rt_constrained_project, and with given (NULL: none) the rates not given solved first from
+ * the velocity constraints (velocity_onto), which dv does not count. */
+static int project(RtSim *sim, double *x, double *dq, double *dv, const int *given)
+{
 	const RtModel *m = sim->model;
 	Cons *c = cons_of(sim);
-	int nq = c->nq, nc = c->nc;
+	int nq = c->nq, nc = c->nh;
 	memcpy(c->x0, x, sizeof(double) * (size_t)(2 * nq));
 	/* Newton until its correction stops shrinking (at rounding, where it can shrink no more):
 	 * a state on phi = 0 to the last bits, whatever tolerance the integrator had */
-	double last = INFINITY, before = INFINITY, r;
+	double last = INFINITY, before = INFINITY, r = 0;
 	int it = 0;
-	for (;; it++) {
+	for (; nc; it++) {
 		m->constraints(x, sim->p, c->phi);
 		r = norm_inf(c->phi, nc);
 		double scale = 1 + norm_inf(x, nq);
@@ -245,8 +285,14 @@ int rt_constrained_project(RtSim *sim, double *x, double *dq, double *dv)
 		rt_describe_state(sim, sim->t, c->x0, msg);
 		return -1;
 	}
-	m->constraint_jacobian(x, sim->p, c->G);
-	if (velocity_onto(sim, x, x + nq))
+	rows_at(sim, x, c->G);
+	if (given) {
+		int k = velocity_onto(sim, x, x + nq, given);
+		if (k < 0)
+			return -1;
+		memcpy(c->x0 + nq, x + nq, sizeof(double) * (size_t)nq);
+	}
+	if (velocity_onto(sim, x, x + nq, NULL))
 		return -1;
 	double s = 0, v = 0;
 	for (int i = 0; i < nq; i++) {
@@ -264,7 +310,9 @@ void rt_constrained_residuals(const RtSim *sim, double *phi, double *phi_dot)
 {
 	const RtModel *m = sim->model;
 	Cons *c = sim->cons;    /* its buffer for Phi_q: the simulation itself is not changed */
-	int nq = c->nq, nc = c->nc;
+	int nq = c->nq, nc = c->nh;
+	if (!nc)
+		return;
 	m->constraints(sim->x, sim->p, phi);
 	m->constraint_jacobian(sim->x, sim->p, c->G);
 	for (int a = 0; a < nc; a++) {
@@ -273,6 +321,33 @@ void rt_constrained_residuals(const RtSim *sim, double *phi, double *phi_dot)
 			s += c->G[a * nq + i] * sim->x[nq + i];
 		phi_dot[a] = s;
 	}
+}
+
+void rt_velocity_residuals(const RtSim *sim, double *a_qd)
+{
+	const RtModel *m = sim->model;
+	Cons *c = sim->cons;
+	int nq = c->nq, nv = c->nc - c->nh;
+	if (!nv)
+		return;
+	m->velocity_jacobian(sim->x, sim->p, c->G);
+	for (int a = 0; a < nv; a++) {
+		double s = 0;
+		for (int i = 0; i < nq; i++)
+			s += c->G[a * nq + i] * sim->x[nq + i];
+		a_qd[a] = s;
+	}
+}
+
+int rt_nmultipliers(const RtModel *m)
+{
+	return m->nconstraints + m->nvelocity;
+}
+
+const char *rt_multiplier_name(const RtModel *m, int i)
+{
+	return i < m->nconstraints ? m->constraint_names[i]
+	                           : m->velocity_names[i - m->nconstraints];
 }
 
 /* qdd (nq) and lambda (nc) at (t, x), the forces at the inputs and the time as rt_inputs_at
@@ -298,8 +373,11 @@ static int solve(RtSim *sim, double t, const double *x, double *qdd, double *lam
 		return -1;
 	}
 	rt_cholesky_solve(nq, c->M, c->F);
-	m->constraint_jacobian(x, sim->p, c->G);
-	m->constraint_bias(x, x + nq, sim->p, c->g);
+	rows_at(sim, x, c->G);
+	if (c->nh)
+		m->constraint_bias(x, x + nq, sim->p, c->g);
+	if (nc > c->nh)
+		m->velocity_bias(x, x + nq, sim->p, c->g + c->nh);
 	for (int a = 0; a < nc; a++) {
 		memcpy(c->A + a * nq, c->G + a * nq, sizeof(double) * (size_t)nq);
 		rt_cholesky_solve(nq, c->M, c->A + a * nq);
@@ -316,7 +394,7 @@ static int solve(RtSim *sim, double t, const double *x, double *qdd, double *lam
 			c->S[a * nc + b] = s;
 		}
 	}
-	int k = factor(c);
+	int k = factor(c, nc);
 	if (k >= 0)
 		return singular(sim, t, x, k);
 	rt_cholesky_solve(nc, c->S, lambda);

@@ -125,7 +125,23 @@ typedef struct {
 	 * this normal (pointing to the mechanism's side; `ground NX, NY`, default 0, 1). */
 	int nevents;
 	void (*ground)(const double *p, double *normal);
+	/* Velocity constraints A(q) qd = 0 (`constraint NAME velocity`, a `rolling`'s NAME_1 and
+	 * NAME_2): M qdd = F + Phi_q' lambda + A' mu, A qdd = -(dA/dt) qd; the multipliers are
+	 * sim->lambda after the holonomic ones.  nvelocity 0 (the functions NULL): none. */
+	int nvelocity;
+	const char *const *velocity_names;
+	RtKinematicsFn velocity_jacobian;   /* A: nvelocity rows of nq */
+	RtBiasFn velocity_bias;             /* -(dA/dt) qd: nvelocity */
+	/* The initial rates of the model's `velocities` lines, of p (nq values; 0 where
+	 * velocity_given[i] is 0: a rate left out, solved from the constraints).  NULL: none. */
+	void (*velocities)(const double *p, double *qd);
+	const int *velocity_given;
 } RtModel;
+
+/* The multipliers of a model: nconstraints + nvelocity (sim->lambda's length), and the name of
+ * the i-th (a holonomic constraint's, then a velocity constraint's). */
+int rt_nmultipliers(const RtModel *m);
+const char *rt_multiplier_name(const RtModel *m, int i);
 
 /* ---- using the library (README: "Using the runtime library") ----
  *
@@ -289,7 +305,9 @@ struct RtSim {
  *           p and u are not copied: the simulation keeps the pointers (sim->p, sim->u) and
  *           reads them at every evaluation, so the arrays must outlive it.
  *   q0      the initial positions, m->nq reals (m->q_names).  NULL: m->q_init.
- *   qd0     the initial velocities, m->nq reals.  NULL: zero (at rest).
+ *   qd0     the initial velocities, m->nq reals.  NULL: the model's `velocities` lines
+ *           (m->velocities; the rates they leave out solved from the constraints, the others
+ *           held), or zero (at rest) for a model without.
  *           q0 and qd0 are copied into sim->x; for a model with constraints the state is
  *           first projected onto them (sim->warning says how far it moved).
  *   opt     copied into sim->opt.  NULL: rt_options_default().
@@ -398,6 +416,9 @@ extern const RtIntegratorOps rt_rk4_ops, rt_cvode_ops, rt_cvode_proj_ops;
 /* Buffers, and sim->x projected onto the constraints (sim->warning says how far).  0, or -1
  * with sim->error (a singular set of constraints, no consistent state nearby). */
 int rt_constrained_init(RtSim *sim);
+/* rt_constrained_init, the rates given marks (nq flags; NULL: none) held while the others are
+ * solved from the constraints (the model's velocities lines), before the projection. */
+int rt_constrained_init_given(RtSim *sim, const int *given);
 void rt_constrained_free(RtSim *sim);
 /* x = (q, qd) in place: Gauss-Newton to phi(q) = 0 (minimum-norm steps) until the correction
  * is rounding, then qd onto the null space of Phi_q in the metric of M (the velocity the
@@ -411,6 +432,8 @@ int rt_constrained_lambda(RtSim *sim);
 /* phi and Phi_q qd at sim->x, nconstraints each: how far the state is off the
  * constraints. */
 void rt_constrained_residuals(const RtSim *sim, double *phi, double *phi_dot);
+/* A qd at sim->x, nvelocity values: how far the state is off the velocity constraints. */
+void rt_velocity_residuals(const RtSim *sim, double *a_qd);
 
 /* ---- walk.c: events, impacts, steps ---- */
 

@@ -81,7 +81,7 @@ int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const
 	}
 	sim->model = m;
 	sim->method = &m->methods[method];
-	sim->rhs = m->nconstraints ? rt_constrained_rhs : rt_unconstrained_rhs;
+	sim->rhs = rt_nmultipliers(m) ? rt_constrained_rhs : rt_unconstrained_rhs;
 	sim->p = p;
 	sim->u = u;
 	sim->n = 2 * m->nq;
@@ -101,16 +101,19 @@ int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const
 		return -1;
 	}
 	memcpy(sim->x, q0, sizeof(double) * (size_t)m->nq);
-	if (qd0)    /* NULL: at rest (calloc's zeros) */
+	if (qd0)    /* NULL: the model's velocities lines, or at rest (calloc's zeros) */
 		memcpy(sim->x + m->nq, qd0, sizeof(double) * (size_t)m->nq);
+	else if (m->velocities)
+		m->velocities(p, sim->x + m->nq);
 	int r = 0;
 	for (int i = 0; i < sim->n && !r; i++)
 		if (!isfinite(sim->x[i])) {
 			rt_describe_state(sim, 0, sim->x, "the initial state is not finite");
 			r = -1;
 		}
-	if (!r && m->nconstraints)
-		r = rt_constrained_init(sim);
+	if (!r && rt_nmultipliers(m))
+		r = rt_constrained_init_given(sim, qd0 || !m->velocities ? NULL
+		                                                   : m->velocity_given);
 	if (!r && (r = rt_rhs(sim, 0, sim->x, xdot)) > 0)
 		rt_describe_state(sim, 0, sim->x, "the accelerations are not finite");
 	if (!r) {
@@ -141,8 +144,8 @@ int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const
 	free(xdot);
 	if (r)
 		return -1;
-	sim->ops = (m->nconstraints ? rt_constrained_integrators : rt_integrators)[opt->integrator];
-	if (m->nconstraints && rt_constrained_lambda(sim))
+	sim->ops = (rt_nmultipliers(m) ? rt_constrained_integrators : rt_integrators)[opt->integrator];
+	if (rt_nmultipliers(m) && rt_constrained_lambda(sim))
 		return -1;
 	if (sim->ops->init(sim))
 		return -1;
@@ -154,9 +157,9 @@ int rt_sim_advance(RtSim *sim, double tout)
 	int r = sim->ops->advance(sim, tout);
 	sim->ops->stats(sim);
 	/* an integrator that does not project (RK4): back onto the constraints at every output */
-	if (!r && sim->model->nconstraints && !sim->ops->projects)
+	if (!r && rt_nmultipliers(sim->model) && !sim->ops->projects)
 		r = rt_constrained_project(sim, sim->x, NULL, NULL);
-	if (!r && sim->model->nconstraints)
+	if (!r && rt_nmultipliers(sim->model))
 		r = rt_constrained_lambda(sim);
 	for (int i = 0; i < sim->n && !r; i++)
 		if (!isfinite(sim->x[i])) {

@@ -121,7 +121,7 @@ static void walk_free(RtSim *sim);
 static int walk_setup(RtSim *sim)
 {
 	const RtModel *m = sim->model;
-	if (m->nconstraints) {
+	if (rt_nmultipliers(m)) {
 		snprintf(sim->error, sizeof sim->error,
 		         "model %s has events and constraints: events are not supported with "
 		         "constraints", m->name);

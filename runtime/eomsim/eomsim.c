@@ -77,6 +77,8 @@ typedef struct {
 	int methods[RT_NMETHODS], nmethods;
 	double t_end, every;
 	double *q0, *qd0, *p, *u;
+	int qd0_model;      /* qd0 is the model's velocities lines (no --qd0): the simulations
+	                       solve the rates they leave out (rt_sim_init's qd0 NULL) */
 	RtOptions opt;
 	double rk4_step;        /* RK4: the step it really takes over a full output interval */
 	const char *csv, *plot, *strip, *animate, *plot_script;
@@ -710,6 +712,10 @@ static void parse(Run *r, int argc, char **argv)
 		numbers(r, "--qd0", qd0, r->qd0, m->nq, m->q_names, "_dot");
 	if (set)
 		set_values(r, set);
+	if (!qd0 && m->velocities) {
+		m->velocities(r->p, r->qd0);
+		r->qd0_model = 1;
+	}
 	if (r->ninputs)
 		make_inputs(r);
 	r->sweep_param = -1;
@@ -815,8 +821,8 @@ static void csv_header(FILE *f, const RtModel *m, int events)
 		csv_text2(&w, m->q_names[i], "_dot");
 	csv_text(&w, "T");
 	csv_text(&w, "V");
-	for (int i = 0; i < m->nconstraints; i++)
-		csv_text2(&w, "lambda_", m->constraint_names[i]);
+	for (int i = 0; i < rt_nmultipliers(m); i++)
+		csv_text2(&w, "lambda_", rt_multiplier_name(m, i));
 	if (events) {
 		csv_text(&w, "event");
 		csv_text(&w, "origin_x");
@@ -898,7 +904,8 @@ static void setup(Run *r, int argc, char **argv)
 	const RtModel *m = r->model;
 	for (int k = 0; k < r->nmethods; k++) {
 		r->nsims = k + 1;
-		if (rt_sim_init(&r->sims[k], m, r->methods[k], r->p, r->u, r->q0, r->qd0, &r->opt))
+		if (rt_sim_init(&r->sims[k], m, r->methods[k], r->p, r->u, r->q0,
+		                r->qd0_model ? NULL : r->qd0, &r->opt))
 			fail_with(1, "%s", r->sims[k].error);
 		if (k == 0 && r->sims[0].warning[0] && !r->quiet)
 			fprintf(stderr, "eomsim: warning: %s\n", r->sims[0].warning);
@@ -916,7 +923,8 @@ static void setup(Run *r, int argc, char **argv)
 			fail_with(1, "%s", r->outerr);
 		csv_header(c->f, m, r->events);
 	}
-	r->pictures = (PlotRun){m, r->methods, r->nmethods, r->p, r->u, r->q0, r->qd0, r->opt,
+	r->pictures = (PlotRun){m, r->methods, r->nmethods, r->p, r->u, r->q0,
+	                        r->qd0_model ? NULL : r->qd0, r->opt,
 	                        r->t_end, r->snapshots, NULL, r->quiet};
 	if (r->plot && plot_have_gnuplot("plot")) {
 		/* the plot's data are temporaries beside its own (in the plot's folder, or in the
@@ -951,7 +959,7 @@ static void print_banner(const Run *r)
 	const RtModel *m = r->model;
 	int nm = r->nmethods, n = 2 * m->nq;
 	printf("eomsim %s: method %s, ", m->name, nm == 2 ? "both" : m->methods[r->methods[0]].name);
-	if (r->opt.integrator == RT_CVODE && m->nconstraints)
+	if (r->opt.integrator == RT_CVODE && rt_nmultipliers(m))
 		printf("integrator CVODE (BDF projected onto the constraints, rtol %g, atol %g)",
 		       r->opt.rtol, r->opt.atol);
 	else if (r->opt.integrator == RT_CVODE)
@@ -993,7 +1001,7 @@ static double output_row(Run *r, int j, double t, const double *x, const double 
 		r->worked = P != 0;
 	}
 	if (r->csvs[j].f)
-		csv_row(r->csvs[j].f, t, x, 2 * m->nq, tv, s->lambda, m->nconstraints,
+		csv_row(r->csvs[j].f, t, x, 2 * m->nq, tv, s->lambda, rt_nmultipliers(m),
 		        r->events ? origin : NULL, event);
 	return e;
 }
@@ -1111,7 +1119,8 @@ static void print_state(const RtModel *m, const char *label, const double *x)
 	putchar('\n');
 }
 
-/* A line per constraint: how far each method's final state is off it, |phi| and |Phi_q qd|. */
+/* A line per constraint: how far each method's final state is off it, |phi| and |Phi_q qd|,
+ * then |A qd| for each velocity constraint. */
 static void print_constraints(const Run *r)
 {
 	const RtModel *m = r->model;
@@ -1129,6 +1138,18 @@ static void print_constraints(const Run *r)
 		putchar('\n');
 	}
 	free(phi);
+	int nv = m->nvelocity;
+	double *aqd = calloc((size_t)nv + 1, sizeof *aqd);
+	for (int a = 0; a < nv && aqd; a++) {
+		printf("constraint %s at the end:", m->velocity_names[a]);
+		for (int j = 0; j < r->nmethods; j++) {
+			rt_velocity_residuals(&r->sims[j], aqd);
+			printf("%s %s |A qd| = %.2g", j ? ";" : "", m->methods[r->methods[j]].name,
+			       fabs(aqd[a]));
+		}
+		putchar('\n');
+	}
+	free(aqd);
 }
 
 static void print_summary(const Run *r)
@@ -1181,7 +1202,7 @@ static void print_summary(const Run *r)
 			char jac[160];
 			if (s->analytic_jac)
 				snprintf(jac, sizeof jac, "analytic Jacobian");
-			else if (m->nconstraints)
+			else if (rt_nmultipliers(m))
 				snprintf(jac, sizeof jac, "%ld rhs for them: difference quotients, the "
 				         "generated code has no second derivatives of the constraints",
 				         s->lin_rhs_evals);
