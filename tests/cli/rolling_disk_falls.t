@@ -1,0 +1,5 @@
+# The rolling disk started nearly upright (lean 0.05) falls at a low spin (1 rad/s, the centre at 0.1 m/s): its lean passes 1 rad within 0.5 s; spun fast (15 rad/s) it stays up, the lean below 0.1 for 2 s (gyroscopic stability); the constraints hold to 1e-10 at the end of both
+# run: z=$(awk 'BEGIN { printf "%.17g", 0.1 * cos(0.05) }'); $EOMSIM rolling_disk --q0 0,0,$z,0,0.05,0 --set spin=1 --t-end 0.5 --method lagrange --csv $W/slow.csv >$W/slow.out && $EOMSIM rolling_disk --q0 0,0,$z,0,0.05,0 --set spin=15 --t-end 2 --method lagrange --csv $W/fast.csv
+# then: awk -F, 'NR > 1 && $6 > m { m = $6 } END { exit !(NR == 52 && m > 1) }' $W/slow.csv
+# then: awk -F, 'function abs(v) { return v < 0 ? -v : v } NR > 1 && abs($6) > m { m = abs($6) } END { exit !(NR == 202 && m < 0.1) }' $W/fast.csv
+# then: cat $W/slow.out $W/stdout | awk -F' = |, ' '/^constraint coin / { if (!($2 + 0 < 1e-10 && $4 + 0 < 1e-10)) bad = 1; n++ } /^constraint coin_/ { if (!($2 + 0 < 1e-10)) bad = 1; n++ } END { exit bad || n != 6 }'
