@@ -1,8 +1,8 @@
 /*
  * read.c: the model file: its statements, dispatched from the one table `words`, and the file
- * itself.  The reader is three files, each calling only those below it: read.c (this one),
- * read_event.c (the ground and the events), read_expr.c (tokens, names, expressions); read.h
- * is their own header.
+ * itself.  The reader is four files, each calling only those below it: read.c (this one),
+ * read_event.c (the ground and the events), read_velocity.c (velocity constraints, rollings,
+ * initial rates), read_expr.c (tokens, names, expressions); read.h is their own header.
  *
  * Requires: a file, and ex_init (the symbols and nodes it makes are the engine's).  Produces: a
  * Model whose expressions are DAG nodes over the model's symbols (coordinates, their velocities,

@@ -1,5 +1,7 @@
 /*
- * constrained.c: models with holonomic constraints phi(q) = 0, M qdd = F + Phi_q' lambda.
+ * constrained.c: models with holonomic constraints phi(q) = 0, M qdd = F + Phi_q' lambda, and
+ * velocity constraints A(q) qd = 0 (their rows stacked under Phi_q: G = [Phi_q; A], the
+ * multipliers lambda then mu in one vector, the biases gamma then -(dA/dt) qd).
  *
  * The index-1 form: at every evaluation M qdd - Phi_q' lambda = F and Phi_q qdd = gamma
  * (gamma = -(d Phi_q/dt) qd, generated) are solved through the Schur complement
@@ -7,14 +9,16 @@
  * off phi = 0 and Phi_q qd = 0 like any integration of an index-1 form; the projection puts a
  * state back on both, the same that makes the initial state consistent: minimum-norm
  * Gauss-Newton steps dq = -Phi_q' (Phi_q Phi_q')^-1 phi until the correction is rounding, then
- * qd -= M^-1 Phi_q' (Phi_q M^-1 Phi_q')^-1 Phi_q qd, so that both hold to rounding whatever the
- * integrator's tolerance.  The projected CVODE (cvode_proj.c) applies it after every step; an
+ * qd -= M^-1 G' (G M^-1 G')^-1 G qd (Phi_q qd = 0 and A qd = 0 together), so that all hold to
+ * rounding whatever the integrator's tolerance.  The projected CVODE (cvode_proj.c) applies it after every step; an
  * integrator that does not project (RK4) is projected after every advance (sim.c).
  *
  * Requires: eom.h, rhs.c (rt_inputs_at: the inputs and the time the forces get), dense.c
- *   (rt_cholesky, rt_describe_state); a model with nconstraints > 0 and its generated
- *   constraint functions.
- * Produces: rt_constrained_init (buffers, the initial projection and its warning),
+ *   (rt_cholesky, rt_describe_state); a model with nconstraints + nvelocity > 0 and its
+ *   generated constraint functions.
+ * Produces: rt_constrained_init and rt_constrained_init_given (buffers, the initial rates left
+ *   out solved, the initial projection and its warning), rt_velocity_residuals (A qd),
+ *   rt_nmultipliers and rt_multiplier_name,
  *   rt_constrained_rhs (sim.c makes it sim->rhs), rt_constrained_project,
  *   rt_constrained_lambda, rt_constrained_residuals (phi and Phi_q qd at the state),
  *   rt_constrained_free.
