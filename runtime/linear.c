@@ -706,6 +706,13 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 		o = &none;
 	const RtMethod *me = &m->methods[method];
 	int nq = m->nq, nu = m->nu, nc = m->nconstraints;
+	if (m->nvelocity > 0) {
+		snprintf(L->error, sizeof L->error, "model '%s' has velocity constraints (%s%s); the "
+		         "linearization of models with velocity constraints is not supported yet (that "
+		         "of the unconstrained speeds would be wrong)", m->name, m->velocity_names[0],
+		         m->nvelocity > 1 ? ", ..." : "");
+		return -1;
+	}
 	if (!nc && o->independent) {
 		L->error_opt = "--independent";
 		snprintf(L->error, sizeof L->error, "model '%s' has no constraints: every coordinate "
