@@ -108,6 +108,13 @@ static const RtModel biped_model = {
 	biped_constraint_bias,
 	BIPED_NEVENTS,
 	biped_ground,
+#ifdef BIPED_DIM
+	BIPED_DIM,
+	biped_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "biped_foot_lagrange.h"
@@ -215,6 +222,13 @@ static const RtModel biped_foot_model = {
 	biped_foot_constraint_bias,
 	BIPED_FOOT_NEVENTS,
 	biped_foot_ground,
+#ifdef BIPED_FOOT_DIM
+	BIPED_FOOT_DIM,
+	biped_foot_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "cartpole_lagrange.h"
@@ -322,6 +336,13 @@ static const RtModel cartpole_model = {
 	cartpole_constraint_bias,
 	CARTPOLE_NEVENTS,
 	cartpole_ground,
+#ifdef CARTPOLE_DIM
+	CARTPOLE_DIM,
+	cartpole_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "chain4_lagrange.h"
@@ -429,6 +450,13 @@ static const RtModel chain4_model = {
 	chain4_constraint_bias,
 	CHAIN4_NEVENTS,
 	chain4_ground,
+#ifdef CHAIN4_DIM
+	CHAIN4_DIM,
+	chain4_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "fourbar_lagrange.h"
@@ -536,6 +564,13 @@ static const RtModel fourbar_model = {
 	fourbar_constraint_bias,
 	FOURBAR_NEVENTS,
 	fourbar_ground,
+#ifdef FOURBAR_DIM
+	FOURBAR_DIM,
+	fourbar_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "pendulum_lagrange.h"
@@ -643,6 +678,13 @@ static const RtModel pendulum_model = {
 	pendulum_constraint_bias,
 	PENDULUM_NEVENTS,
 	pendulum_ground,
+#ifdef PENDULUM_DIM
+	PENDULUM_DIM,
+	pendulum_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "rimless_lagrange.h"
@@ -750,6 +792,13 @@ static const RtModel rimless_model = {
 	rimless_constraint_bias,
 	RIMLESS_NEVENTS,
 	rimless_ground,
+#ifdef RIMLESS_DIM
+	RIMLESS_DIM,
+	rimless_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "slider_crank_lagrange.h"
@@ -857,6 +906,13 @@ static const RtModel slider_crank_model = {
 	slider_crank_constraint_bias,
 	SLIDER_CRANK_NEVENTS,
 	slider_crank_ground,
+#ifdef SLIDER_CRANK_DIM
+	SLIDER_CRANK_DIM,
+	slider_crank_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 const RtModel *const rt_models[] = {

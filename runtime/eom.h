@@ -62,12 +62,14 @@ typedef struct {
 	int direction;          /* -1: falling, +1: rising */
 	int point;              /* the impact's point (index into point_names), -1: no impact */
 	int release;            /* the origin leaves the ground and moves to the point */
-	int nimpulse;           /* the impulse's length: 2 (the point stops), 1 (normal), 0 */
+	int nimpulse;           /* the impulse's length: 2 (3 in 3-D: without a normal), 1 (along
+	                         * the normal), 0 */
 	double (*guard)(const double *q, const double *p);
 	/* 1 when the `if` holds (or there is none), 0 when not */
 	int (*enabled)(const double *q, const double *qd, const double *p);
 	/* The impact, then the relabelling: q_out, qd_out (nq each) and the impulse applied to the
-	 * mechanism at the point (world x, y; or along the normal).  0, or nonzero when the impact's
+	 * mechanism at the point (world x, y, and z in 3-D; or along the normal: 3 reals are
+	 * always room enough).  0, or nonzero when the impact's
 	 * KKT system is singular at q, or one of the RtResetCheck codes (q_out, qd_out not written). */
 	int (*reset)(const double *q, const double *qd, const double *p, double *q_out,
 	             double *qd_out, double *impulse);
@@ -106,14 +108,14 @@ typedef struct {
 	RtEnergyFn energy;
 	int nbodies;
 	const char *const *body_names;
-	RtPositionsFn positions;    /* the bodies' centres of mass, x and y of each */
+	RtPositionsFn positions;    /* the bodies' centres of mass: x, y (z) of each (dim) */
 	RtPowerFn power; /* qd . Q of the force lines and loads, NULL when unknown */
 	/* The points: the named points, then every body's centre of mass (by the body's name). */
 	int npoints;
 	const char *const *point_names;
-	RtKinematicsFn points;          /* x, y of each: 2*npoints */
-	RtKinematicsFn point_jacobians; /* 2*npoints rows of nq */
-	RtBiasFn point_bias;            /* (dJ/dt) qd: 2*npoints */
+	RtKinematicsFn points;          /* x, y (z) of each: dim*npoints */
+	RtKinematicsFn point_jacobians; /* dim*npoints rows of nq */
+	RtBiasFn point_bias;            /* (dJ/dt) qd: dim*npoints */
 	/* Holonomic constraints phi(q, p) = 0: M qdd = F + Phi_q' lambda, Phi_q qdd = gamma.
 	 * nconstraints 0 (and the functions NULL, in a descriptor written by hand): none. */
 	int nconstraints;
@@ -121,10 +123,19 @@ typedef struct {
 	RtKinematicsFn constraints;         /* phi: nconstraints */
 	RtKinematicsFn constraint_jacobian; /* Phi_q: nconstraints rows of nq */
 	RtBiasFn constraint_bias;           /* gamma = -(d Phi_q/dt) qd: nconstraints */
-	/* Events (each method's RtMethod.events), and the ground: the line through the origin with
-	 * this normal (pointing to the mechanism's side; `ground NX, NY`, default 0, 1). */
+	/* Events (each method's RtMethod.events), and the ground: the line (the plane, in 3-D)
+	 * through the origin with this normal of dim components (pointing to the mechanism's side;
+	 * `ground NX, NY`, default 0, 1; `ground NX, NY, NZ`, default 0, 0, 1). */
 	int nevents;
 	void (*ground)(const double *p, double *normal);
+	/* The dimension (rt_model_dim): 3 for a 3-D model, whose positions, points, their
+	 * Jacobians and biases and the ground's normal have x, y, z; 2 for a planar one, x, y (0
+	 * in a descriptor written by hand before there were 3-D models: planar too). */
+	int dim;
+	/* A 3-D model's orientations: R[9*i + 3*r + c], row r, column c of body i's rotation,
+	 * world from body (its columns the body's axes in the world; the identity for a point
+	 * mass without R).  NULL for a planar model. */
+	RtKinematicsFn orientations;
 } RtModel;
 
 /* ---- using the library (README: "Using the runtime library") ----
@@ -139,6 +150,9 @@ typedef struct {
  * and static: never freed, never written.  The arrays a caller gives are read as they are
  * (no copies unless said), and none is written.  A function declared here that fails says why
  * in a buffer of the structure it was given (RtSim.error, RtLinear.error) and prints nothing. */
+
+/* m's dimension: 3 for a 3-D model, else 2 (RtModel.dim 2, or 0). */
+int rt_model_dim(const RtModel *m);
 
 /* Every built-in model (the models/ of the build), in the order of models/, then NULL. */
 extern const RtModel *const rt_models[];
@@ -261,9 +275,9 @@ struct RtSim {
 	double *lambda;
 	void *cons;
 	char warning[256];
-	/* Models with events: the origin's world position (moved by every release), walk.c's
-	 * state. */
-	double origin[2];
+	/* Models with events: the origin's world position, x, y (and z for a 3-D model; 0 for a
+	 * planar one), moved by every release; walk.c's state. */
+	double origin[3];
 	void *walk;
 	void (*walk_free)(RtSim *sim);  /* set by walk.c with sim->walk; rt_sim_free calls it */
 	/* Models with events: what the resets did to the energy since rt_sim_init (walk.c, at each
@@ -417,8 +431,8 @@ void rt_constrained_residuals(const RtSim *sim, double *phi, double *phi_dot);
 typedef struct {
 	int event;              /* the event's index in RtModel's order */
 	double t;               /* when it fired */
-	double impulse[2];      /* its impulse (the event's nimpulse of them) */
-	double origin_before[2];
+	double impulse[3];      /* its impulse (the event's nimpulse of them; the rest 0) */
+	double origin_before[3];
 	const double *x_before; /* the state just before the reset (n reals, walk.c's: valid until
 	                         * the next call) */
 } RtHit;

@@ -1,17 +1,17 @@
 /*
- * sim.c: the simulation driver, and models by name.
+ * sim.c: the simulation driver, models by name, and a model's dimension.
  *
  * Requires: eom.h; rhs.c and constrained.c, the right-hand sides (one chosen for the model at
  *   init, as sim->rhs, which the integrators evaluate), constrained.c's initial projection,
  *   multipliers and projection; an integrator only through its RtIntegratorOps in
  *   rt_integrators[] (a model with constraints: rt_constrained_integrators[]), asked whether
  *   it projects (RtIntegratorOps.projects).
- * Produces: rt_find_model, rt_options_default, rt_sim_init, rt_sim_advance, rt_sim_free, rt_rhs
- *   (sim->rhs).
+ * Produces: rt_find_model, rt_model_dim, rt_options_default, rt_sim_init, rt_sim_advance,
+ *   rt_sim_free, rt_rhs (sim->rhs).
  *   rt_sim_init takes NULL for the parameters, inputs and positions (the model's defaults), the
  *   velocities (zero) and the options (rt_options_default).  A simulation checks its
- *   initial state (finite, with finite accelerations and energy and a positive definite M)
- *   and its events' restitutions of parameters (in [0, 1]: each impact's reset is called once
+ *   dimension (2 or 3), its initial state (finite, with finite accelerations and energy and a
+ *   positive definite M) and its events' restitutions of parameters (in [0, 1]: each impact's reset is called once
  *   for its code RT_RESET_RESTITUTION) before the integrator starts, and its state after every
  *   advance.  rt_sim_advance
  *   integrates past a model's events; walk.c, above, stops at them (its state freed here
@@ -45,6 +45,11 @@ const RtModel *rt_find_model(const char *name)
 	return NULL;
 }
 
+int rt_model_dim(const RtModel *m)
+{
+	return m->dim == 3 ? 3 : 2;
+}
+
 RtOptions rt_options_default(void)
 {
 	RtOptions o;
@@ -67,6 +72,11 @@ int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const
 	}
 	if ((unsigned)method >= RT_NMETHODS) {
 		snprintf(sim->error, sizeof sim->error, "no method %d (RT_LAGRANGE or RT_TMT)", method);
+		return -1;
+	}
+	if (m->dim != 0 && m->dim != 2 && m->dim != 3) {
+		snprintf(sim->error, sizeof sim->error, "model '%s' has dimension %d: 2 (planar) or 3 "
+		         "(spatial) only", m->name, m->dim);
 		return -1;
 	}
 	/* NULL: the model's own arrays, which outlive the simulation (sim->p, sim->u are kept) */
@@ -128,7 +138,7 @@ int rt_sim_init(RtSim *sim, const RtModel *m, int method, const double *p, const
 	 * any state (its outputs into xdot, unused) */
 	for (int i = 0; i < m->nevents && !r && sim->method->events; i++) {
 		const RtEvent *ev = &sim->method->events[i];
-		double imp[2] = {0, 0};
+		double imp[3] = {0, 0, 0};
 		if (ev->reset && ev->point >= 0 &&
 		    ev->reset(sim->x, sim->x + m->nq, p, xdot, xdot + m->nq, imp) == RT_RESET_RESTITUTION) {
 			snprintf(sim->error, sizeof sim->error, "the restitution of event %s is %.15g at "

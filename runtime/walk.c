@@ -9,10 +9,11 @@
  *   nothing of it).  The root functions are the events' guards, then every body's height
  *   above the ground (its centre of mass dotted with the ground's normal: positions are
  *   relative to the origin, which is on the ground), falling: a body reaching the ground is a
- *   fall.  A guard's zero where its condition does not hold is integrated past.  At an event:
- *   the reset (the impact and the relabelling) into buffers of its own, the origin moved to
- *   the impact's point (at the state before the reset) when the event releases it, the
- *   integrator restarted at the new state; what the reset did to V and T summed in
+ *   fall (in 3-D the ground is the plane through the origin, its normal of three
+ *   components).  A guard's zero where its condition does not hold is integrated past.  At an
+ *   event: the reset (the impact and the relabelling) into buffers of its own, the origin moved
+ *   to the impact's point (at the state before the reset; x, y and in 3-D z) when the event
+ *   releases it, the integrator restarted at the new state; what the reset did to V and T summed in
  *   sim->v_offset and sim->impact_work.  A step (the time from the start or the last event)
  *   longer than opt.step_time is a fall too.
  *   At an event, a restitution of the coordinates outside [0, 1] or a relabelling that is not
@@ -31,11 +32,12 @@ typedef struct {
 	const RtRootOps *ops;
 	RtRoots roots;
 	int *direction;         /* the guards' directions, then -1 for every body */
-	double normal[2];       /* the ground's */
-	double *xy;             /* the bodies' positions (2 * nbodies), the points' (2 * npoints) */
+	int dim;                /* rt_model_dim: 2, or 3 (x, y, z) */
+	double normal[3];       /* the ground's (dim of them) */
+	double *xy;             /* the bodies' positions (dim * nbodies), the points' (dim * npoints) */
 	double *pts;
 	double *x_before, *q_out, *qd_out;
-	double impulse[2];
+	double impulse[3];
 	double t_last;          /* the start, or the latest event */
 	int last;               /* the latest event, -1 before the first (or after a restart) */
 	/* per body: 1 + the first event whose impact's point is its centre of mass (RtModel's points: the named
@@ -45,10 +47,12 @@ typedef struct {
 	long quick;             /* events in a row each within RT_ZENO_DT of the one before */
 } Walk;
 
-/* The height above the ground of body b. */
+/* The height above the ground of body b: its position dotted with the normal. */
 static double height(const Walk *w, int b)
 {
-	return w->xy[2 * b] * w->normal[0] + w->xy[2 * b + 1] * w->normal[1];
+	const double *r = w->xy + w->dim * b;
+	double h = r[0] * w->normal[0] + r[1] * w->normal[1];
+	return w->dim == 3 ? h + r[2] * w->normal[2] : h;
 }
 
 /* The root of body b's fall: its height, or for a body that is an impact's point (which sits
@@ -59,7 +63,8 @@ static double fall_root(const Walk *w, int b)
 	double h = height(w, b);
 	if (!w->impacts[b])
 		return h;
-	return h + 1e-9 * (1 + fabs(w->xy[2 * b]) + fabs(w->xy[2 * b + 1]));
+	const double *r = w->xy + w->dim * b;
+	return h + 1e-9 * (1 + fabs(r[0]) + fabs(r[1]) + (w->dim == 3 ? fabs(r[2]) : 0));
 }
 
 static int walk_g(RtSim *sim, double t, const double *x, double *out)
@@ -134,17 +139,17 @@ static int walk_setup(RtSim *sim)
 	}
 	sim->walk = w;
 	sim->walk_free = walk_free;
-	int nr = m->nevents + m->nbodies, nq = m->nq;
+	int nr = m->nevents + m->nbodies, nq = m->nq, dim = w->dim = rt_model_dim(m);
 	w->direction = calloc((size_t)nr + 1, sizeof *w->direction);
-	w->xy = calloc(2 * (size_t)m->nbodies + 2 * (size_t)m->npoints + 4 * (size_t)nq + 1,
+	w->xy = calloc((size_t)dim * ((size_t)m->nbodies + (size_t)m->npoints) + 4 * (size_t)nq + 1,
 	               sizeof *w->xy);
 	w->impacts = calloc((size_t)m->nbodies + 1, sizeof *w->impacts);
 	if (!w->direction || !w->xy || !w->impacts) {
 		snprintf(sim->error, sizeof sim->error, "out of memory");
 		return -1;
 	}
-	w->pts = w->xy + 2 * m->nbodies;
-	w->x_before = w->pts + 2 * m->npoints;
+	w->pts = w->xy + dim * m->nbodies;
+	w->x_before = w->pts + dim * m->npoints;
 	w->q_out = w->x_before + 2 * nq;
 	w->qd_out = w->q_out + nq;
 	for (int i = 0; i < m->nevents; i++)
@@ -157,18 +162,19 @@ static int walk_setup(RtSim *sim)
 			w->impacts[b] = i + 1;
 	}
 	w->normal[0] = 0;
-	w->normal[1] = 1;
+	w->normal[1] = dim == 3 ? 0 : 1;
+	w->normal[2] = dim == 3 ? 1 : 0;
 	if (m->ground)
 		m->ground(sim->p, w->normal);
-	double len = hypot(w->normal[0], w->normal[1]);
+	double len = hypot(hypot(w->normal[0], w->normal[1]), w->normal[2]);
 	if (!(len > 0) || !isfinite(len)) {
 		snprintf(sim->error, sizeof sim->error,
 		         "the ground's normal of model %s has no direction at these parameters (zero, "
 		         "or not finite)", m->name);
 		return -1;
 	}
-	w->normal[0] /= len;
-	w->normal[1] /= len;
+	for (int c = 0; c < dim; c++)
+		w->normal[c] /= len;
 	w->roots = (RtRoots){nr, w->direction, walk_g, walk_stops};
 	w->t_last = sim->t;
 	w->last = -1;
@@ -204,22 +210,34 @@ static void walk_free(RtSim *sim)
 
 enum { BELOW, REACHED };       /* how a body fell: below the ground already, or reaching it */
 
+/* The ground as the messages name it: the line through the origin with normal (NX, NY), or
+ * the plane with (NX, NY, NZ). */
+static void ground_text(const Walk *w, char *buf, size_t size)
+{
+	if (w->dim == 3)
+		snprintf(buf, size, "the plane through the origin with normal (%g, %g, %g)",
+		         w->normal[0], w->normal[1], w->normal[2]);
+	else
+		snprintf(buf, size, "the line through the origin with normal (%g, %g)", w->normal[0],
+		         w->normal[1]);
+}
+
 /* A fall: sim->error says which body and where, with the state. */
 static int fell(RtSim *sim, int body, int how)
 {
-	char msg[400];
+	char msg[480], ground[128];
 	Walk *w = sim->walk;
 	const char *name = sim->model->body_names[body];
+	ground_text(w, ground, sizeof ground);
 	if (how == BELOW && w->last >= 0)
 		snprintf(msg, sizeof msg, "body %s's centre of mass is below the ground after event "
-		         "%s's reset: the reset puts it there (the ground: the line through the origin "
-		         "with normal (%g, %g))", name, sim->method->events[w->last].name, w->normal[0],
-		         w->normal[1]);
+		         "%s's reset: the reset puts it there (the ground: %s)", name,
+		         sim->method->events[w->last].name, ground);
 	else if (how == BELOW)
 		snprintf(msg, sizeof msg, "body %s's centre of mass is below the ground before the run "
-		         "goes on (the ground: the line through the origin with normal (%g, %g), the "
-		         "model's `ground NX, NY`, 0, 1 without one): start it above the ground, or give "
-		         "the model the ground it moves on", name, w->normal[0], w->normal[1]);
+		         "goes on (the ground: %s, the model's %s): start it above the ground, or give "
+		         "the model the ground it moves on", name, ground, w->dim == 3 ?
+		         "`ground NX, NY, NZ`, 0, 0, 1 without one" : "`ground NX, NY`, 0, 1 without one");
 	else if (w->impacts[body])
 		snprintf(msg, sizeof msg, "body %s went through the ground where event %s's impact "
 		         "should stop it: the impact did not fire there (its guard, condition or "
@@ -274,8 +292,9 @@ int rt_sim_advance_events(RtSim *sim, double tout, RtHit *hit)
 		return fell(sim, which - m->nevents, REACHED);
 	const RtEvent *ev = &sim->method->events[which];
 	memcpy(w->x_before, sim->x, sizeof(double) * (size_t)n);
-	*hit = (RtHit){which, sim->t, {0, 0}, {sim->origin[0], sim->origin[1]}, w->x_before};
-	w->impulse[0] = w->impulse[1] = 0;
+	*hit = (RtHit){which, sim->t, {0, 0, 0}, {sim->origin[0], sim->origin[1], sim->origin[2]},
+	               w->x_before};
+	w->impulse[0] = w->impulse[1] = w->impulse[2] = 0;
 	memcpy(w->q_out, sim->x, sizeof(double) * (size_t)nq);    /* no reset: the state stays */
 	memcpy(w->qd_out, sim->x + nq, sizeof(double) * (size_t)nq);
 	int rr = ev->reset ? ev->reset(sim->x, sim->x + nq, sim->p, w->q_out, w->qd_out, w->impulse)
@@ -295,12 +314,12 @@ int rt_sim_advance_events(RtSim *sim, double tout, RtHit *hit)
 		rt_describe_state(sim, sim->t, sim->x, msg);
 		return -1;
 	}
-	hit->impulse[0] = w->impulse[0];
-	hit->impulse[1] = ev->nimpulse > 1 ? w->impulse[1] : 0;
+	for (int c = 0; c < ev->nimpulse && c < 3; c++)
+		hit->impulse[c] = w->impulse[c];
 	if (ev->release && m->points && ev->point >= 0 && ev->point < m->npoints) {
 		m->points(w->x_before, sim->p, w->pts);
-		sim->origin[0] += w->pts[2 * ev->point];
-		sim->origin[1] += w->pts[2 * ev->point + 1];
+		for (int c = 0; c < w->dim; c++)
+			sim->origin[c] += w->pts[w->dim * ev->point + c];
 	}
 	memcpy(sim->x, w->q_out, sizeof(double) * (size_t)nq);
 	memcpy(sim->x + nq, w->qd_out, sizeof(double) * (size_t)nq);

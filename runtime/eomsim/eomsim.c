@@ -12,7 +12,7 @@
  *   everything succeeded (after a failed integration, the CSVs alone, saying they are
  *   incomplete).  A model with events walks through them (walk.c; --steps N stops after N,
  *   --step-time MAX makes a longer step a fall): its CSV gets the columns event, origin_x,
- *   origin_y and two rows at every event, its summary the steps, their mean period and the last
+ *   origin_y (and origin_z for a 3-D model) and two rows at every event, its summary the steps, their mean period and the last
  *   one's length; other models' output is unchanged.  With --linearize, no simulation: linear.c's A, B, eigenvalues,
  *   controllability and LQR gain on stdout, --json FILE through the output set (a model with
  *   constraints, or an LQR that cannot stabilise, is an error naming the option).  With --gait
@@ -821,15 +821,18 @@ static void csv_header(FILE *f, const RtModel *m, int events)
 		csv_text(&w, "event");
 		csv_text(&w, "origin_x");
 		csv_text(&w, "origin_y");
+		if (rt_model_dim(m) == 3)
+			csv_text(&w, "origin_z");
 	}
 	csv_end(&w);
 }
 
 /* lambda: the constraint forces, nc of them (none for an unconstrained model).  origin: the
- * origin's world position, for a model with events (NULL otherwise), with the event's name on
- * the rows just before and just after it (NULL: an ordinary row). */
+ * origin's world position (dim components), for a model with events (NULL otherwise), with the
+ * event's name on the rows just before and just after it (NULL: an ordinary row). */
 static void csv_row(FILE *f, double t, const double *x, int n, const double *tv,
-                    const double *lambda, int nc, const double *origin, const char *event)
+                    const double *lambda, int nc, const double *origin, int dim,
+                    const char *event)
 {
 	CsvRow w;
 	csv_begin(&w, f);
@@ -844,6 +847,8 @@ static void csv_row(FILE *f, double t, const double *x, int n, const double *tv,
 		csv_text(&w, event);
 		csv_number(&w, origin[0]);
 		csv_number(&w, origin[1]);
+		if (dim == 3)
+			csv_number(&w, origin[2]);
 	}
 	csv_end(&w);
 }
@@ -994,7 +999,7 @@ static double output_row(Run *r, int j, double t, const double *x, const double 
 	}
 	if (r->csvs[j].f)
 		csv_row(r->csvs[j].f, t, x, 2 * m->nq, tv, s->lambda, m->nconstraints,
-		        r->events ? origin : NULL, event);
+		        r->events ? origin : NULL, rt_model_dim(m), event);
 	return e;
 }
 
@@ -1028,8 +1033,9 @@ static int advance_to(Run *r, int j, double t)
 		if (r->nev[j]++ == 0)
 			r->t_first[j] = hit.t;
 		r->t_last[j] = hit.t;
-		r->step_len[j] = hypot(s->origin[0] - hit.origin_before[0],
-		                       s->origin[1] - hit.origin_before[1]);
+		r->step_len[j] = hypot(hypot(s->origin[0] - hit.origin_before[0],
+		                             s->origin[1] - hit.origin_before[1]),
+		                       s->origin[2] - hit.origin_before[2]);
 		r->t_done = hit.t;
 		if (j == 0 && !r->quiet) {
 			char tail[160];
@@ -1168,7 +1174,11 @@ static void print_summary(const Run *r)
 			       (double)(r->nev[j] - 1));
 		if (r->nev[j] >= 1)
 			printf(", last step length %.10g (at t = %.10g)", r->step_len[j], r->t_last[j]);
-		printf(", origin at (%.10g, %.10g)\n", s->origin[0], s->origin[1]);
+		if (rt_model_dim(r->model) == 3)
+			printf(", origin at (%.10g, %.10g, %.10g)\n", s->origin[0], s->origin[1],
+			       s->origin[2]);
+		else
+			printf(", origin at (%.10g, %.10g)\n", s->origin[0], s->origin[1]);
 	}
 	for (int j = 0; j < nm; j++) {
 		const RtStats *s = &r->sims[j].stats;
