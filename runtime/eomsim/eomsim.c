@@ -81,6 +81,7 @@ typedef struct {
 	double rk4_step;        /* RK4: the step it really takes over a full output interval */
 	const char *csv, *plot, *strip, *animate, *plot_script;
 	int snapshots;          /* the strip's */
+	const char *view;       /* --view's word (NULL: not given, iso) */
 	int quiet;
 	int linearize;          /* --linearize: A, B, eigenvalues (linear.c) instead of a run */
 	const char *json;       /* its --json FILE (and --gait's) */
@@ -386,6 +387,30 @@ static void make_inputs(Run *r)
 	r->opt.input_ctx = r->inputs;
 }
 
+/* --view's projection (NULL: iso); the word was checked by view_option. */
+static PlotView view_of(const char *word)
+{
+	for (int v = 0; word && v < PLOT_NVIEWS; v++)
+		if (!strcmp(word, plot_view_names[v]))
+			return (PlotView)v;
+	return PLOT_VIEW_ISO;
+}
+
+/* --view: one of plot_view_names, for a 3-D model's --strip or --animate. */
+static void view_option(Run *r)
+{
+	int known = 0;
+	for (int v = 0; v < PLOT_NVIEWS; v++)
+		known |= !strcmp(r->view, plot_view_names[v]);
+	if (!known)
+		die("--view takes iso, xz, yz or xy, not '%s'", r->view);
+	if (!r->strip && !r->animate)
+		die("--view goes with --strip or --animate");
+	if (rt_model_dim(r->model) != 3)
+		die("--view: model %s is planar: its pictures are drawn in its own plane",
+		    r->model->name);
+}
+
 /* --gait, --event, --sweep NAME=FROM:TO:STEP: what goes with them, the event and the sweep's
  * parameter by name. */
 static void gait_options(Run *r, const char *sweep, int steps)
@@ -552,6 +577,9 @@ static void parse(Run *r, int argc, char **argv)
 			break;
 		case SO_PLOT_SCRIPT:
 			check_path(a, r->plot_script = v, 0);
+			break;
+		case SO_VIEW:
+			r->view = v;
 			break;
 		case SO_SNAPSHOTS: {
 			double n = number(a, v);
@@ -721,6 +749,8 @@ static void parse(Run *r, int argc, char **argv)
 		die("--gait-budget and --gait-evals go with --gait or --sweep");
 	if (r->json && !r->linearize && !r->gait)
 		die("--json goes with --linearize, --gait or --sweep");
+	if (r->view)
+		view_option(r);
 	if ((lqr_q || lqr_r) && !r->linearize)
 		die("--lqr-q and --lqr-r go with --linearize");
 	if (r->linearize && (r->csv || r->plot || r->strip))
@@ -922,7 +952,7 @@ static void setup(Run *r, int argc, char **argv)
 		csv_header(c->f, m, r->events);
 	}
 	r->pictures = (PlotRun){m, r->methods, r->nmethods, r->p, r->u, r->q0, r->qd0, r->opt,
-	                        r->t_end, r->snapshots, NULL, r->quiet};
+	                        r->t_end, r->snapshots, NULL, r->quiet, view_of(r->view)};
 	if (r->plot && plot_have_gnuplot("plot")) {
 		/* the plot's data are temporaries beside its own (in the plot's folder, or in the
 		 * temporary folder for a device or standard output), never committed */

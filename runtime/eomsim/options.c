@@ -92,7 +92,7 @@ const OptSpec sim_options[SO_COUNT] = {
 	[SO_STRIP] = VALUE("--strip", "FILE.png",
 		"snapshots of the mechanism evenly over the run",
 		"A strip of stick figures: snapshots of the mechanism evenly over the whole run, on a "
-		"ground line."),
+		"ground line (a 3-D model projected by --view, on a grid)."),
 	[SO_SNAPSHOTS] = VALUE("--snapshots", "N",
 		"the strip's number of snapshots (default 8)",
 		"The strip's number of snapshots, a whole number from 2 up (default 8), whatever "
@@ -101,6 +101,13 @@ const OptSpec sim_options[SO_COUNT] = {
 		"an animation in real time (gnuplot's animated GIF)",
 		"An animation of the mechanism in real time, gnuplot's animated GIF (a frame every "
 		"0.04 s; past 750 frames a longer interval)."),
+	[SO_VIEW] = VALUE("--view", "iso|xz|yz|xy",
+		"a 3-D model's projection in the pictures (default iso)",
+		"How --strip and --animate project a 3-D model: iso (default), the isometric view "
+		"from (1, 1, 1) with x to the lower left, y to the lower right and z up; xz, yz or xy, "
+		"onto the plane of those two world axes (seen from \\-y, +x and +z).  The ground is "
+		"drawn as a grid, each body with an orientation as its axes (x red, y green, z blue).  "
+		"A planar model is drawn in its own plane: --view is an error there."),
 	[SO_PLOT_SCRIPT] = VALUE("--plot-script", "FILE",
 		"also write the gnuplot scripts of the pictures",
 		"Also write the gnuplot scripts of the pictures (--plot, --strip, --animate) to "

@@ -188,9 +188,9 @@ static double *alloc_doubles(size_t n)
 
 int plot_is_angle(const RtModel *m, const double *p, const double *q0, int i)
 {
-	int nb = m->nbodies, periodic = 1;
-	double *q = alloc_doubles((size_t)m->nq), *a = alloc_doubles(2 * (size_t)nb),
-	       *b = alloc_doubles(2 * (size_t)nb);
+	int nb = m->nbodies, periodic = 1, dim = rt_model_dim(m);
+	double *q = alloc_doubles((size_t)m->nq), *a = alloc_doubles((size_t)dim * (size_t)nb),
+	       *b = alloc_doubles((size_t)dim * (size_t)nb);
 	if (!q || !a || !b)
 		periodic = 0;
 	for (int c = 0; c < NCONFIG && periodic; c++) {
@@ -198,7 +198,7 @@ int plot_is_angle(const RtModel *m, const double *p, const double *q0, int i)
 		m->positions(q, p, a);
 		q[i] += TWO_PI;
 		m->positions(q, p, b);
-		for (int k = 0; k < 2 * nb; k++)
+		for (int k = 0; k < dim * nb; k++)
 			if (!(fabs(a[k] - b[k]) <= 1e-9 * (1 + fabs(a[k]))))
 				periodic = 0;
 	}
@@ -219,17 +219,17 @@ static int named_points(const RtModel *m)
 	return m->points && m->npoints > m->nbodies ? m->npoints - m->nbodies : 0;
 }
 
-/* x, y of every element at q: the named points (through buf, 2 * npoints), then the centres of
- * mass. */
+/* x, y (z) of every element at q: the named points (through buf, dim * npoints), then the
+ * centres of mass. */
 static void elements_at(const RtModel *m, const double *q, const double *p, double *xy,
                         double *buf)
 {
-	int nn = named_points(m);
+	int nn = named_points(m), dim = rt_model_dim(m);
 	if (nn) {
 		m->points(q, p, buf);
-		memcpy(xy, buf, 2 * (size_t)nn * sizeof *xy);
+		memcpy(xy, buf, (size_t)dim * (size_t)nn * sizeof *xy);
 	}
-	m->positions(q, p, xy + 2 * nn);
+	m->positions(q, p, xy + dim * nn);
 }
 
 /* q onto phi(q) = 0 by Gauss-Newton with minimum-norm steps, q -= Phi_q' (Phi_q Phi_q')^-1 phi;
@@ -270,19 +270,20 @@ static int project(const RtModel *m, const double *p, double *q, double *work)
 /* The nodes' positions at the test configurations: the elements 0 .. n-1, the origin n, the
  * pivots n+1 ... */
 typedef struct {
-	int nconf, nnode;
-	double *pos;    /* nconf x nnode x 2 */
+	int nconf, nnode, dim;
+	double *pos;    /* nconf x nnode x dim */
 } Configs;
 
 static const double *at(const Configs *C, int c, int node)
 {
-	return C->pos + 2 * ((size_t)c * (size_t)C->nnode + (size_t)node);
+	return C->pos + (size_t)C->dim * ((size_t)c * (size_t)C->nnode + (size_t)node);
 }
 
 static double dist(const Configs *C, int c, int a, int b)
 {
 	const double *u = at(C, c, a), *v = at(C, c, b);
-	return hypot(u[0] - v[0], u[1] - v[1]);
+	double d = hypot(u[0] - v[0], u[1] - v[1]);
+	return C->dim == 3 ? hypot(d, u[2] - v[2]) : d;
 }
 
 /* a and b at one distance, not 0, at every configuration */
@@ -330,6 +331,11 @@ static int spokes(const Configs *C, const int *active, int first, int n, int a, 
 		const double *u = at(C, 0, a), *v = at(C, 0, e), *w = at(C, 0, c);
 		double ae = dist(C, 0, a, e);
 		double cross = (v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0]);
+		if (C->dim == 3) {      /* the length of the cross product */
+			double cx = (v[1] - u[1]) * (w[2] - u[2]) - (v[2] - u[2]) * (w[1] - u[1]),
+			       cy = (v[2] - u[2]) * (w[0] - u[0]) - (v[0] - u[0]) * (w[2] - u[2]);
+			cross = hypot(hypot(cx, cy), cross);
+		}
 		if (fabs(cross) > TOL * ae * (1 + ae))
 			return 1;
 	}
@@ -370,13 +376,81 @@ typedef struct {
 	int spoked;             /* a line between two points of a body left to its centre's spokes */
 	int walking;            /* events and a ground: drawn on the ground, offset by the origin */
 	double tangent[2];      /* the ground's direction (walking) */
+	/* 3-D (dim 3): drawn projected (PlotRun.view); the ground's unit normal and two unit
+	 * vectors along the ground (the grid's directions), and per body whether its axes are
+	 * drawn (its R is not the identity at every test configuration: a point mass without R
+	 * has none) */
+	int dim;
+	double normal[3], along_u[3], along_v[3];
+	int *triad, ntriad;
 } Figure;
 
 static void figure_free(Figure *fig)
 {
 	free(fig->pivot);
 	free(fig->line);
+	free(fig->triad);
 	memset(fig, 0, sizeof *fig);
+}
+
+/* a x b into out */
+static void cross3(const double *a, const double *b, double *out)
+{
+	out[0] = a[1] * b[2] - a[2] * b[1];
+	out[1] = a[2] * b[0] - a[0] * b[2];
+	out[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+static void unit3(double *v)
+{
+	double len = hypot(hypot(v[0], v[1]), v[2]);
+	for (int c = 0; c < 3; c++)
+		v[c] /= len;
+}
+
+/* A 3-D figure's ground and triads (q: nq reals of room).  0, or 1: out of memory. */
+static int spatial_of(const PlotRun *pr, Figure *fig, double *q)
+{
+	const RtModel *m = pr->model;
+	int nb = m->nbodies;
+	fig->normal[0] = fig->normal[1] = 0;
+	fig->normal[2] = 1;
+	if (m->ground)
+		m->ground(pr->p, fig->normal);
+	double len = hypot(hypot(fig->normal[0], fig->normal[1]), fig->normal[2]);
+	if (!(len > 0) || !isfinite(len)) {
+		fig->normal[0] = fig->normal[1] = 0;
+		fig->normal[2] = 1;
+	} else
+		unit3(fig->normal);
+	/* u across the world axis least along the normal, v = n x u */
+	double axis[3] = {0, 0, 0};
+	int k = 0;
+	for (int c = 1; c < 3; c++)
+		if (fabs(fig->normal[c]) < fabs(fig->normal[k]))
+			k = c;
+	axis[k] = 1;
+	cross3(axis, fig->normal, fig->along_u);
+	unit3(fig->along_u);
+	cross3(fig->normal, fig->along_u, fig->along_v);
+	fig->triad = calloc((size_t)nb + 1, sizeof *fig->triad);
+	double *R = alloc_doubles(9 * (size_t)nb);
+	if (!fig->triad || !R) {
+		free(R);
+		return 1;
+	}
+	for (int c = 0; c < NCONFIG && m->orientations; c++) {
+		config(m, pr->q0, c, q);
+		m->orientations(q, pr->p, R);
+		for (int b = 0; b < nb; b++)
+			for (int e = 0; e < 9; e++)
+				if (!(fabs(R[9 * b + e] - (e % 4 == 0)) <= 1e-12))
+					fig->triad[b] = 1;
+	}
+	for (int b = 0; b < nb; b++)
+		fig->ntriad += fig->triad[b];
+	free(R);
+	return 0;
 }
 
 /* Configurations on the constraints; all NCONFIG of them unprojected when fewer than 4 could
@@ -391,7 +465,8 @@ static void configs_of(const PlotRun *pr, Configs *C, double *q, double *buf, do
 			config(m, pr->q0, c, q);
 			if (pass == 0 && project(m, pr->p, q, work))
 				continue;
-			elements_at(m, q, pr->p, C->pos + 2 * (size_t)C->nconf * (size_t)C->nnode, buf);
+			elements_at(m, q, pr->p,
+			            C->pos + (size_t)C->dim * (size_t)C->nconf * (size_t)C->nnode, buf);
 			C->nconf++;
 		}
 		if (C->nconf >= 4)
@@ -436,8 +511,9 @@ static int figure_of(const PlotRun *pr, Figure *fig)
 	memset(fig, 0, sizeof *fig);
 	fig->nnamed = named_points(m);
 	int n = fig->n = fig->nnamed + m->nbodies, nnode = 2 * n + 1, origin = n;
-	Configs C = {0, nnode, alloc_doubles(NCONFIG * 2 * (size_t)nnode)};
-	double *q = alloc_doubles((size_t)nq), *buf = alloc_doubles(2 * (size_t)m->npoints),
+	int dim = fig->dim = rt_model_dim(m);
+	Configs C = {0, nnode, dim, alloc_doubles(NCONFIG * (size_t)dim * (size_t)nnode)};
+	double *q = alloc_doubles((size_t)nq), *buf = alloc_doubles((size_t)dim * (size_t)m->npoints),
 	       *work = alloc_doubles((size_t)nc * (size_t)(nq + nc + 2));
 	int *active = calloc((size_t)nnode + 1, sizeof *active);
 	fig->pivot = alloc_doubles(2 * (size_t)n);
@@ -454,7 +530,7 @@ static int figure_of(const PlotRun *pr, Figure *fig)
 			if (active[e] && active[origin] && coincide(&C, origin, e))
 				active[origin] = 0, fig->origin_joint = 1;
 		}
-		for (int e = 0; e < n; e++)
+		for (int e = 0; e < n && dim == 2; e++)
 			if (active[e])
 				add_pivot(fig, &C, active, e);
 		int nodes = n + 1 + fig->npivot;
@@ -481,7 +557,9 @@ static int figure_of(const PlotRun *pr, Figure *fig)
 			}
 		}
 		fig->walking = m->nevents > 0 && m->ground != NULL;
-		if (fig->walking) {
+		if (dim == 3)
+			bad = spatial_of(pr, fig, q);
+		else if (fig->walking) {
 			double normal[2];
 			m->ground(pr->p, normal);
 			fig->tangent[0] = normal[1];
@@ -785,6 +863,8 @@ void plot_frames_free(PlotFrames *fr)
 	free(fr->frame_xy);
 	free(fr->snap_origin);
 	free(fr->frame_origin);
+	free(fr->snap_R);
+	free(fr->frame_R);
 	memset(fr, 0, sizeof *fr);
 }
 
@@ -800,29 +880,37 @@ static int sample_advance(RtSim *sim, double t)
 	return r < 0 ? -1 : 0;
 }
 
-/* The figure's elements and the origin's world position at sim's state. */
+/* The figure's elements, the origin's world position and (3-D) the bodies' orientations at
+ * sim's state (R NULL: planar). */
 static void sample_at(const RtSim *sim, const PlotRun *pr, double *xy, double *origin,
-                      double *buf)
+                      double *R, double *buf)
 {
-	elements_at(pr->model, sim->x, pr->p, xy, buf);
-	origin[0] = sim->origin[0];
-	origin[1] = sim->origin[1];
+	const RtModel *m = pr->model;
+	int dim = rt_model_dim(m);
+	elements_at(m, sim->x, pr->p, xy, buf);
+	memcpy(origin, sim->origin, (size_t)dim * sizeof *origin);
+	if (R && m->orientations)
+		m->orientations(sim->x, pr->p, R);
 }
 
 int plot_sample(const PlotRun *pr, PlotFrames *fr, int snapshots, int frames)
 {
 	const RtModel *m = pr->model;
-	size_t per = 2 * (size_t)(named_points(m) + m->nbodies);
+	int dim = rt_model_dim(m);
+	size_t per = (size_t)dim * (size_t)(named_points(m) + m->nbodies), nr = 9 * (size_t)m->nbodies;
 	memset(fr, 0, sizeof *fr);
+	fr->dim = dim;
 	fr->nsnap = snapshots ? pr->snapshots : 0;
 	fr->frame_dt = frames ? plot_frame_dt(pr->t_end, &fr->nframes) : 0;
 	double *buf = NULL;
 	if (!(fr->snap_t = alloc_doubles((size_t)fr->nsnap)) ||
 	    !(fr->snap_xy = alloc_doubles(per * (size_t)fr->nsnap)) ||
 	    !(fr->frame_xy = alloc_doubles(per * (size_t)fr->nframes)) ||
-	    !(fr->snap_origin = alloc_doubles(2 * (size_t)fr->nsnap)) ||
-	    !(fr->frame_origin = alloc_doubles(2 * (size_t)fr->nframes)) ||
-	    !(buf = alloc_doubles(2 * (size_t)m->npoints)))
+	    !(fr->snap_origin = alloc_doubles((size_t)dim * (size_t)fr->nsnap)) ||
+	    !(fr->frame_origin = alloc_doubles((size_t)dim * (size_t)fr->nframes)) ||
+	    (dim == 3 && !(fr->snap_R = alloc_doubles(nr * (size_t)fr->nsnap))) ||
+	    (dim == 3 && !(fr->frame_R = alloc_doubles(nr * (size_t)fr->nframes))) ||
+	    !(buf = alloc_doubles((size_t)dim * (size_t)m->npoints)))
 		return -1;
 	for (int k = 0; k < fr->nsnap; k++)
 		fr->snap_t[k] = plot_snapshot_time(k, fr->nsnap, pr->t_end);
@@ -837,11 +925,13 @@ int plot_sample(const PlotRun *pr, PlotFrames *fr, int snapshots, int frames)
 		if (t > sim.t && (bad = sample_advance(&sim, t)) != 0)
 			break;
 		if (ts <= t + 1e-12 * pr->t_end) {
-			sample_at(&sim, pr, fr->snap_xy + per * (size_t)i, fr->snap_origin + 2 * i, buf);
+			sample_at(&sim, pr, fr->snap_xy + per * (size_t)i, fr->snap_origin + dim * i,
+			          fr->snap_R ? fr->snap_R + nr * (size_t)i : NULL, buf);
 			i++;
 		}
 		if (tf <= t + 1e-12 * pr->t_end) {
-			sample_at(&sim, pr, fr->frame_xy + per * (size_t)j, fr->frame_origin + 2 * j, buf);
+			sample_at(&sim, pr, fr->frame_xy + per * (size_t)j, fr->frame_origin + dim * j,
+			          fr->frame_R ? fr->frame_R + nr * (size_t)j : NULL, buf);
 			j++;
 		}
 	}
@@ -850,6 +940,152 @@ int plot_sample(const PlotRun *pr, PlotFrames *fr, int snapshots, int frames)
 	rt_sim_free(&sim);
 	free(buf);
 	return bad ? -1 : 0;
+}
+
+/* ---- a 3-D figure on the screen ---- */
+
+const char *const plot_view_names[PLOT_NVIEWS] = {"iso", "xz", "yz", "xy"};
+
+/* r, in world axes, on the screen of view v (x right, y up; lengths kept in the plane of the
+ * screen) */
+static void on_screen(PlotView v, const double *r, double *out)
+{
+	switch (v) {
+	case PLOT_VIEW_XZ:
+		out[0] = r[0], out[1] = r[2];
+		break;
+	case PLOT_VIEW_YZ:
+		out[0] = r[1], out[1] = r[2];
+		break;
+	case PLOT_VIEW_XY:
+		out[0] = r[0], out[1] = r[1];
+		break;
+	default:
+		out[0] = (r[1] - r[0]) / sqrt(2.0);
+		out[1] = (2 * r[2] - r[0] - r[1]) / sqrt(6.0);
+	}
+}
+
+/* The drawing of n 3-D figures on the screen: their elements and origins projected, the grid of
+ * the ground and the bodies' axes, each as segments (x0, y0, x1, y1) from its figure's frame
+ * (the projected origin of the model's frame). */
+typedef struct {
+	double *xy, *origin;    /* per figure: 2 * Figure.n, and 2 */
+	int ngrid;
+	double *grid;           /* per figure: ngrid segments */
+	double *triad;          /* per figure: Figure.ntriad x 3 axes (x, y, z) segments */
+} Projected;
+
+static void projected_free(Projected *P)
+{
+	free(P->xy);
+	free(P->origin);
+	free(P->grid);
+	free(P->triad);
+	memset(P, 0, sizeof *P);
+}
+
+/* A round grid spacing for a span: 1, 2 or 5 times a power of ten, about 6 cells across. */
+static double grid_step(double span)
+{
+	double raw = span / 6, p10 = pow(10, floor(log10(raw))), f = raw / p10;
+	return (f < 1.5 ? 1 : f < 3.5 ? 2 : f < 7.5 ? 5 : 10) * p10;
+}
+
+#define PLOT_GRID_MAX 40        /* grid lines in each direction, at most */
+
+/* Project n figures (xyz: 3 * Figure.n each, the model's frame; origin: 3 each, the world; R:
+ * 9 * nbodies each).  world: the grid in the world (the animation: one ground under every
+ * frame), else in each figure's own frame (the strip).  0, or -1 (said). */
+static int projected_of(const PlotRun *pr, const Figure *fig, const double *xyz,
+                        const double *origin, const double *R, int n, int world, Projected *P)
+{
+	int ne = fig->n, nb = pr->model->nbodies;
+	memset(P, 0, sizeof *P);
+	P->xy = alloc_doubles(2 * (size_t)ne * (size_t)n);
+	P->origin = alloc_doubles(2 * (size_t)n);
+	P->grid = alloc_doubles(4 * (2 * PLOT_GRID_MAX + 2) * (size_t)n);
+	P->triad = alloc_doubles(12 * (size_t)fig->ntriad * (size_t)n);
+	if (!P->xy || !P->origin || !P->grid || !P->triad) {
+		projected_free(P);
+		return -1;
+	}
+	/* the size of the figures (for the axes' length) and the ground's extent along it */
+	double size = 0, lo[2] = {0, 0}, hi[2] = {0, 0};
+	for (int f = 0; f < n; f++) {
+		const double *e = xyz + 3 * (size_t)ne * (size_t)f, *o = origin + 3 * f;
+		on_screen(pr->view, o, P->origin + 2 * f);
+		double xlo = 0, xhi = 0, ylo = 0, yhi = 0;
+		for (int k = -1; k < ne; k++) {
+			double r[3] = {0, 0, 0};
+			double *sxy = k < 0 ? NULL : P->xy + 2 * ((size_t)ne * (size_t)f + (size_t)k);
+			if (k >= 0)
+				memcpy(r, e + 3 * k, sizeof r);
+			if (sxy) {
+				on_screen(pr->view, r, sxy);
+				xlo = fmin(xlo, sxy[0]), xhi = fmax(xhi, sxy[0]);
+				ylo = fmin(ylo, sxy[1]), yhi = fmax(yhi, sxy[1]);
+			}
+			for (int c = 0; world && c < 3; c++)
+				r[c] += o[c];
+			double u = r[0] * fig->along_u[0] + r[1] * fig->along_u[1] + r[2] * fig->along_u[2],
+			       v = r[0] * fig->along_v[0] + r[1] * fig->along_v[1] + r[2] * fig->along_v[2];
+			lo[0] = fmin(lo[0], u), hi[0] = fmax(hi[0], u);
+			lo[1] = fmin(lo[1], v), hi[1] = fmax(hi[1], v);
+		}
+		size = fmax(size, fmax(xhi - xlo, yhi - ylo));
+	}
+	size = fmax(size, 1e-3);
+	double span = fmax(fmax(hi[0] - lo[0], hi[1] - lo[1]), size), pad = 0.15 * span;
+	double step = grid_step(span + 2 * pad);
+	long i0[2], i1[2];
+	for (int d = 0; d < 2; d++) {
+		i0[d] = (long)floor((lo[d] - pad) / step);
+		i1[d] = (long)ceil((hi[d] + pad) / step);
+		if (i1[d] - i0[d] > PLOT_GRID_MAX)
+			i1[d] = i0[d] + PLOT_GRID_MAX;
+	}
+	/* the grid's lines in the plane: u = i step for v across, then v = i step */
+	double *seg = P->grid;
+	for (int d = 0; d < 2; d++)
+		for (long i = i0[d]; i <= i1[d]; i++) {
+			double a = (double)i * step, ends[2][3];
+			for (int end = 0; end < 2; end++) {
+				double b = (double)(end ? i1[1 - d] : i0[1 - d]) * step;
+				double u = d == 0 ? a : b, v = d == 0 ? b : a;
+				for (int c = 0; c < 3; c++)
+					ends[end][c] = u * fig->along_u[c] + v * fig->along_v[c];
+			}
+			on_screen(pr->view, ends[0], seg);
+			on_screen(pr->view, ends[1], seg + 2);
+			seg += 4;
+		}
+	P->ngrid = (int)((seg - P->grid) / 4);
+	for (int f = n - 1; f >= 0; f--) {
+		double *g = P->grid + 4 * (size_t)P->ngrid * (size_t)f;
+		memmove(g, P->grid, 4 * (size_t)P->ngrid * sizeof *g);
+		for (int k = 0; world && k < 4 * P->ngrid; k++)
+			g[k] -= P->origin[2 * f + k % 2];
+	}
+	/* every body's axes from its centre of mass, a fifth of the figure's size long */
+	double len = 0.2 * size;
+	for (int f = 0; f < n; f++) {
+		double *t = P->triad + 12 * (size_t)fig->ntriad * (size_t)f;
+		for (int b = 0; b < nb; b++) {
+			if (!fig->triad[b])
+				continue;
+			const double *c = xyz + 3 * ((size_t)ne * (size_t)f + (size_t)(fig->nnamed + b)),
+			             *Rb = R + 9 * ((size_t)nb * (size_t)f + (size_t)b);
+			for (int axis = 0; axis < 3; axis++, t += 4) {
+				double tip[3];
+				for (int r = 0; r < 3; r++)
+					tip[r] = c[r] + len * Rb[3 * r + axis];
+				on_screen(pr->view, c, t);
+				on_screen(pr->view, tip, t + 2);
+			}
+		}
+	}
+	return 0;
 }
 
 /* The box every figure fits: over the times given, each figure f at (ox[f], oy[f]) from its
@@ -868,7 +1104,7 @@ static void box_add(Box *b, double x, double y)
 }
 
 static Box figure_box(const Figure *fig, const double *xy, const double *origin, int n,
-                      int world_x)
+                      int world_x, const Projected *P)
 {
 	Box b = {INFINITY, -INFINITY, INFINITY, -INFINITY};
 	for (int f = 0; f < n; f++) {
@@ -882,6 +1118,13 @@ static Box figure_box(const Figure *fig, const double *xy, const double *origin,
 			box_add(&b, ox + fig->pivot[2 * k], o[1] + fig->pivot[2 * k + 1]);
 		for (int k = 0; k < fig->n; k++)
 			box_add(&b, ox + e[2 * k], o[1] + e[2 * k + 1]);
+		/* 3-D: the grid's and the axes' ends */
+		const double *g = P ? P->grid + 4 * (size_t)P->ngrid * (size_t)f : NULL,
+		             *t = P ? P->triad + 12 * (size_t)fig->ntriad * (size_t)f : NULL;
+		for (int k = 0; P && k < 2 * P->ngrid; k++)
+			box_add(&b, ox + g[2 * k], o[1] + g[2 * k + 1]);
+		for (int k = 0; P && k < 6 * fig->ntriad; k++)
+			box_add(&b, ox + t[2 * k], o[1] + t[2 * k + 1]);
 	}
 	double size = fmax(fmax(b.xhi - b.xlo, b.yhi - b.ylo), 1e-3), pad = 0.08 * size;
 	b.xlo -= pad;
@@ -897,12 +1140,26 @@ static double off(double y, double o)
 	return o != 0 ? y + o : y;
 }
 
-/* One figure's part, the model's frame at (fx, fy): 0 the ground from x0 to x1, 1 the lines,
- * 2 the centres, 3 the origin when it is a joint and the pivots, 4 the named points. */
-static void figure_data(FILE *g, const Figure *fig, const double *xy, double fx, double fy,
-                        double x0, double x1, int part)
+/* A segment (x0, y0, x1, y1) from a figure's frame at (fx, fy) */
+static void segment_data(FILE *g, const double *s, double fx, double fy)
 {
-	if (part == 0 && !fig->walking)
+	fprintf(g, "%.9g %.9g\n%.9g %.9g\n\n", fx + s[0], off(s[1], fy), fx + s[2], off(s[3], fy));
+}
+
+/* One figure's part, the model's frame at (fx, fy): 0 the ground from x0 to x1 (3-D: its
+ * grid, P's figure f), 1 the lines, 2 the centres, 3 the origin when it is a joint and the
+ * pivots, 4 the named points, 5, 6, 7 the bodies' x, y, z axes (3-D). */
+static void figure_data(FILE *g, const Figure *fig, const double *xy, double fx, double fy,
+                        double x0, double x1, int part, const Projected *P, int f)
+{
+	if (part == 0 && P) {
+		for (int k = 0; k < P->ngrid; k++)
+			segment_data(g, P->grid + 4 * ((size_t)P->ngrid * (size_t)f + (size_t)k), fx, fy);
+	} else if (part >= 5 && P) {
+		for (int b = 0; b < fig->ntriad; b++)
+			segment_data(g, P->triad + 12 * ((size_t)fig->ntriad * (size_t)f + (size_t)b) +
+			             4 * (part - 5), fx, fy);
+	} else if (part == 0 && !fig->walking)
 		fprintf(g, "%.9g 0\n%.9g 0\n\n", x0, x1);
 	else if (part == 0 && fabs(fig->tangent[0]) > 1e-12) {
 		double slope = fig->tangent[1] / fig->tangent[0];
@@ -926,26 +1183,38 @@ static void figure_data(FILE *g, const Figure *fig, const double *xy, double fx,
 
 static void figure_plot(FILE *g, const Figure *fig)
 {
-	fputs("plot '-' with lines lw 3 lc rgb '#a0a0a0' notitle, "
-	      "'-' with lines lw 3 lc rgb '#2b4f81' notitle, "
+	fputs(fig->dim == 3 ? "plot '-' with lines lw 1 lc rgb '#b4b4b4' notitle, " :
+	      "plot '-' with lines lw 3 lc rgb '#a0a0a0' notitle, ", g);
+	fputs("'-' with lines lw 3 lc rgb '#2b4f81' notitle, "
 	      "'-' with points pt 7 ps 1.4 lc rgb '#c0392b' notitle, "
 	      "'-' with points pt 5 ps 1.1 lc rgb 'black' notitle", g);
 	if (fig->nnamed)
 		fputs(", '-' with points pt 13 ps 1.2 lc rgb '#1b7a1b' notitle", g);
+	if (fig->ntriad)
+		fputs(", '-' with lines lw 2 lc rgb '#d62728' notitle, "
+		      "'-' with lines lw 2 lc rgb '#2ca02c' notitle, "
+		      "'-' with lines lw 2 lc rgb '#1f77b4' notitle", g);
 	fputc('\n', g);
 }
 
 /* The blocks of n figures, figure f's frame at (fx[f], fy[f]), its ground from centre[f] - half
- * to centre[f] + half (a block with nothing to draw holds one NaN point). */
+ * to centre[f] + half (3-D: P's figures first, first + 1, ...; a block with nothing to draw
+ * holds one NaN point). */
 static void figures(FILE *g, const Figure *fig, const double *xy, const double *fx,
-                    const double *fy, const double *centre, double half, int n)
+                    const double *fy, const double *centre, double half, int n,
+                    const Projected *P, int first)
 {
 	size_t per = 2 * (size_t)fig->n;
-	for (int part = 0; part < (fig->nnamed ? 5 : 4); part++) {
+	int parts[8], nparts = 0;
+	for (int part = 0; part < 8; part++)
+		if (part < 4 || (part == 4 && fig->nnamed) || (part > 4 && fig->ntriad))
+			parts[nparts++] = part;
+	for (int k = 0; k < nparts; k++) {
+		int part = parts[k];
 		long before = ftell(g);
 		for (int f = 0; f < n; f++)
 			figure_data(g, fig, xy + per * (size_t)f, fx[f], fy[f], centre[f] - half,
-			            centre[f] + half, part);
+			            centre[f] + half, part, P, first + f);
 		if (ftell(g) == before)
 			fputs("NaN NaN\n", g);
 		fputs("e\n", g);
@@ -962,7 +1231,12 @@ static void figure_rule(FILE *g, const Figure *fig)
 		fputs(", two points of a body each to its centre, not to each other", g);
 	fputs(fig->npivot ? " (squares: the origin and the ground's pivots as joints)" :
 	      " (a square: the origin as a joint)", g);
-	fputs(fig->walking ? "; grey: the ground" : "; grey: y = 0", g);
+	if (fig->dim == 3)
+		fprintf(g, "; grey: the ground's grid (the plane through the origin with normal (%.3g, "
+		        "%.3g, %.3g))%s", fig->normal[0], fig->normal[1], fig->normal[2],
+		        fig->ntriad ? "; each body's axes x red, y green, z blue" : "");
+	else
+		fputs(fig->walking ? "; grey: the ground" : "; grey: y = 0", g);
 }
 
 int plot_strip(const PlotRun *pr, const PlotFrames *fr, const char *out, const char *target)
@@ -970,9 +1244,18 @@ int plot_strip(const PlotRun *pr, const PlotFrames *fr, const char *out, const c
 	const RtModel *m = pr->model;
 	int n = fr->nsnap;
 	Figure fig;
+	Projected P3, *P = NULL;
 	if (figure_of(pr, &fig))
 		return -1;
-	Box b = figure_box(&fig, fr->snap_xy, fr->snap_origin, n, 0);
+	const double *xy = fr->snap_xy, *origin = fr->snap_origin;
+	if (fig.dim == 3) {
+		if (projected_of(pr, &fig, xy, origin, fr->snap_R, n, 0, &P3)) {
+			figure_free(&fig);
+			return -1;
+		}
+		P = &P3, xy = P3.xy, origin = P3.origin;
+	}
+	Box b = figure_box(&fig, xy, origin, n, 0, P);
 	double w = b.xhi - b.xlo, h = b.yhi - b.ylo;
 	/* pixels per unit: figures 320 px high, at least 130 px apart (room for the labels), the
 	 * strip at most 2400 px wide */
@@ -993,6 +1276,8 @@ int plot_strip(const PlotRun *pr, const PlotFrames *fr, const char *out, const c
 		free(dy);
 		free(centre);
 		figure_free(&fig);
+		if (P)
+			projected_free(P);
 		return -1;
 	}
 	fputs("unset key\nunset border\nunset xtics\nunset ytics\n", g);
@@ -1002,23 +1287,29 @@ int plot_strip(const PlotRun *pr, const PlotFrames *fr, const char *out, const c
 	        (double)(bottom + phh) / H);
 	fprintf(g, "set xrange [%.9g:%.9g]\nset yrange [%.9g:%.9g]\n", -0.5 * gap,
 	        ((double)n - 0.5) * gap, b.ylo, b.ylo + (double)phh / s);
-	fprintf(g, "set title \"%s (%s): %d snapshots evenly over t = 0 .. %g s\\n", m->name,
+	fprintf(g, "set title \"%s (%s): %d snapshots evenly over t = 0 .. %g s", m->name,
 	        m->methods[pr->methods[0]].name, n, pr->t_end);
+	if (fig.dim == 3)
+		fprintf(g, ", view %s%s", plot_view_names[pr->view], pr->view == PLOT_VIEW_ISO ?
+		        " (x to the lower left, y to the lower right, z up)" : "");
+	fputs("\\n", g);
 	figure_rule(g, &fig);
 	fputs("\"\n", g);
 	for (int f = 0; f < n; f++) {
 		centre[f] = (double)f * gap;
 		dx[f] = centre[f] - (b.xlo + b.xhi) / 2;
-		dy[f] = fr->snap_origin[2 * f + 1];
+		dy[f] = origin[2 * f + 1];
 		fprintf(g, "set label %d 't = %.4g s' at first %.9g, screen %.5f center\n", f + 1,
 		        fr->snap_t[f], centre[f], (bottom - 18.0) / H);
 	}
 	figure_plot(g, &fig);
-	figures(g, &fig, fr->snap_xy, dx, dy, centre, 0.45 * gap, n);
+	figures(g, &fig, xy, dx, dy, centre, 0.45 * gap, n, P, 0);
 	free(dx);
 	free(dy);
 	free(centre);
 	figure_free(&fig);
+	if (P)
+		projected_free(P);
 	return script_run(pr, &sc, "strip", target);
 }
 
@@ -1027,9 +1318,18 @@ int plot_animate(const PlotRun *pr, const PlotFrames *fr, const char *out, const
 	const RtModel *m = pr->model;
 	int n = fr->nframes;
 	Figure fig;
+	Projected P3, *P = NULL;
 	if (figure_of(pr, &fig))
 		return -1;
-	Box b = figure_box(&fig, fr->frame_xy, fr->frame_origin, n, 1);
+	const double *fxy = fr->frame_xy, *forigin = fr->frame_origin;
+	if (fig.dim == 3) {
+		if (projected_of(pr, &fig, fxy, forigin, fr->frame_R, n, 1, &P3)) {
+			figure_free(&fig);
+			return -1;
+		}
+		P = &P3, fxy = P3.xy, forigin = P3.origin;
+	}
+	Box b = figure_box(&fig, fxy, forigin, n, 1, P);
 	double w = b.xhi - b.xlo, h = b.yhi - b.ylo;
 	double s = fmin(560 / w, 440 / h);  /* pixels per unit: the figure fits 560 x 440 */
 	int pw = (int)ceil(w * s), phh = (int)ceil(h * s), left = 20, top = 50, bottom = 20;
@@ -1041,6 +1341,8 @@ int plot_animate(const PlotRun *pr, const PlotFrames *fr, const char *out, const
 	FILE *g = script_open(&sc, out, term);
 	if (!g) {
 		figure_free(&fig);
+		if (P)
+			projected_free(P);
 		return -1;
 	}
 	fputs("unset key\nunset border\nunset xtics\nunset ytics\n", g);
@@ -1050,15 +1352,21 @@ int plot_animate(const PlotRun *pr, const PlotFrames *fr, const char *out, const
 	        (double)(bottom + phh) / H);
 	fprintf(g, "set xrange [%.9g:%.9g]\nset yrange [%.9g:%.9g]\n", b.xlo, b.xhi, b.ylo, b.yhi);
 	for (int f = 0; f < n; f++) {
-		const double *xy = fr->frame_xy + 2 * (size_t)fig.n * (size_t)f,
-		             *o = fr->frame_origin + 2 * f;
-		fprintf(g, "# frame %d\nset title '%s (%s)  t = %.2f s'\n", f + 1, m->name,
-		        m->methods[pr->methods[0]].name, (double)f * fr->frame_dt);
+		const double *xy = fxy + 2 * (size_t)fig.n * (size_t)f, *o = forigin + 2 * f;
+		if (fig.dim == 3)
+			fprintf(g, "# frame %d\nset title '%s (%s, view %s)  t = %.2f s'\n", f + 1,
+			        m->name, m->methods[pr->methods[0]].name, plot_view_names[pr->view],
+			        (double)f * fr->frame_dt);
+		else
+			fprintf(g, "# frame %d\nset title '%s (%s)  t = %.2f s'\n", f + 1, m->name,
+			        m->methods[pr->methods[0]].name, (double)f * fr->frame_dt);
 		double centre = (b.xlo + b.xhi) / 2;
 		figure_plot(g, &fig);
-		figures(g, &fig, xy, &o[0], &o[1], &centre, w / 2, 1);
+		figures(g, &fig, xy, &o[0], &o[1], &centre, w / 2, 1, P, f);
 	}
 	figure_free(&fig);
+	if (P)
+		projected_free(P);
 	return script_run(pr, &sc, "animation", target);
 }
 

@@ -6,7 +6,8 @@
  *   model, energy drift and, where the model gives the power of its non-conservative forces,
  *   their work; for a walker the energy from the world's frame and the impacts' work), the
  *   strip of snapshots and the animated GIF of the mechanism drawn through its points (on the
- *   ground, offset by the origin's world position, for a model with events), and
+ *   ground, offset by the origin's world position, for a model with events; a 3-D model
+ *   projected, on its ground drawn as a grid, each body's axes as a triad), and
  *   the check that gnuplot is there and wrote something.  Paths reach gnuplot quoted as
  *   gnuplot strings; a path with a control character must have been refused before.
  */
@@ -22,6 +23,14 @@
 #define PLOT_FRAME_DT 0.04          /* the animation's frame interval, s: 25 frames a second */
 #define PLOT_MAX_FRAMES 750         /* longer runs take a longer interval, still in real time */
 
+/* How a 3-D model is projected (--view): the isometric view from (1, 1, 1), x to the lower left,
+ * y to the lower right, z up; or onto a plane of two world axes, seen from the third (xz from
+ * -y, yz from +x, xy from +z).  ORDER: plot_view_names */
+typedef enum { PLOT_VIEW_ISO, PLOT_VIEW_XZ, PLOT_VIEW_YZ, PLOT_VIEW_XY, PLOT_NVIEWS } PlotView;
+
+/* "iso", "xz", "yz", "xy", in PlotView's order. */
+extern const char *const plot_view_names[PLOT_NVIEWS];
+
 /* What the pictures are of: the run as eomsim set it up. */
 typedef struct {
 	const RtModel *model;
@@ -33,6 +42,7 @@ typedef struct {
 	int snapshots;                  /* the strip's */
 	FILE *script;                   /* every gnuplot script is copied here, or NULL */
 	int quiet;                      /* gnuplot's stderr kept, and shown only if it fails */
+	PlotView view;                  /* a 3-D model's projection (a planar one's is its plane) */
 } PlotRun;
 
 /* The plot's data: one row per output time, written by plot_data_row into f (a temporary of
@@ -50,13 +60,15 @@ typedef struct {
 	long rows;
 } PlotData;
 
-/* The sampled states the strip and the animation draw, per time: x, y of the named points then
- * of the centres of mass (2 * (npoints - nbodies) + 2 * nbodies, in the model's frame), and the
- * origin's world position (2; RtSim.origin, moved by a walker's steps). */
+/* The sampled states the strip and the animation draw, per time: x, y (z) of the named points
+ * then of the centres of mass (dim * (npoints - nbodies) + dim * nbodies, in the model's frame),
+ * and the origin's world position (dim; RtSim.origin, moved by a walker's steps); for a 3-D
+ * model every body's orientation (9 * nbodies, RtModel.orientations' layout; NULL planar). */
 typedef struct {
-	int nsnap, nframes;
+	int nsnap, nframes, dim;
 	double *snap_t, *snap_xy, *frame_xy;
 	double *snap_origin, *frame_origin;
+	double *snap_R, *frame_R;
 	double frame_dt;
 } PlotFrames;
 
