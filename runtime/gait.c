@@ -93,7 +93,7 @@ static int all_finite(int n, const double *v)
  * of the CPU time budget at most (map->cpu_deadline), and no more than is left. */
 static int map_step(RtGaitMap *map, const double *x, double *px, double *out, Budget *b)
 {
-	double o[3] = {0, 0, 0};
+	double o[4] = {0, 0, 0, 0};
 	map->error[0] = 0;
 	map->cpu_deadline = 0;
 	if (b->max_evals > 0 && b->evals >= b->max_evals) {
@@ -127,7 +127,7 @@ static int map_step(RtGaitMap *map, const double *x, double *px, double *out, Bu
 	}
 	if (r)
 		return -1;
-	if (!all_finite(map->n, px) || !all_finite(3, o)) {
+	if (!all_finite(map->n, px) || !all_finite(4, o)) {
 		snprintf(map->error, sizeof map->error, "the map's value is not finite");
 		return -1;
 	}
@@ -361,7 +361,7 @@ int rt_gait_solve(RtGait *g, RtGaitMap *map, const double *x0, const RtGaitOptio
 	g->jac = w, w += n * n;
 	double *px = w, *r = w + n, *dx = w + 2 * n, *xt = w + 3 * n, *pt = w + 4 * n,
 	       *f = w + 5 * n, *a = w + 6 * n;
-	double out[3], out_t[3];
+	double out[4], out_t[4];
 	int rc = -1, r0;
 	Budget b = budget_of(o->max_evals, o->cpu_time);
 	memcpy(g->x, x0, sizeof *g->x * (size_t)n);
@@ -449,7 +449,8 @@ int rt_gait_solve(RtGait *g, RtGaitMap *map, const double *x0, const RtGaitOptio
 	g->period = out[0];
 	g->disp[0] = out[1];
 	g->disp[1] = out[2];
-	g->step_length = hypot(out[1], out[2]);
+	g->disp[2] = out[3];
+	g->step_length = hypot(hypot(out[1], out[2]), out[3]);
 	if ((r0 = jacobian(map, g->x, g->jac, &g->jac_error, &b))) {
 		snprintf(g->error, sizeof g->error, r0 == -2 ? "the search stopped at the fixed point: "
 		         "%.500s" : "the map fails near the fixed point: %.500s", map->error);
@@ -524,7 +525,7 @@ static void brute_one(SweepJob *j, RtGaitMap *m, int k, double *x, double *px)
 	RtSweep *s = j->s;
 	int n = s->n, steps = j->o->steps, keep = s->keep;
 	Budget b = budget_of(0, j->o->newton.cpu_time);
-	double out[3];
+	double out[4];
 	if (m->set_param)
 		m->set_param(m, s->value[k]);
 	for (int i = 0; i < n; i++)

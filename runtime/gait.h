@@ -34,8 +34,8 @@ typedef struct RtGaitMap RtGaitMap;
 
 struct RtGaitMap {
 	int n;
-	/* One step from x: px = P(x) (n), out[0] the step's period, out[1], out[2] the origin's
-	 * displacement.  0, or -1 with the reason in m->error (a fall, no event, a failed
+	/* One step from x: px = P(x) (n), out[0] the step's period, out[1], out[2], out[3] the
+	 * origin's displacement, x, y, z (z 0 for a planar model).  0, or -1 with the reason in m->error (a fall, no event, a failed
 	 * integration), or -2 with m->error when it gave up at cpu_deadline. */
 	int (*step)(RtGaitMap *m, const double *x, double *px, double *out);
 	/* The vector field at x (n).  0, or -1 with m->error. */
@@ -72,7 +72,7 @@ void rt_gait_defaults(RtGaitOptions *o);
 typedef struct {
 	int n;
 	double *x;              /* the fixed point, n */
-	double period, disp[2], step_length;  /* step_length = |disp| */
+	double period, disp[3], step_length;  /* step_length = |disp|; disp[2] 0 when planar */
 	int neig;               /* n - 1 */
 	double *wr, *wi;        /* the section's eigenvalues, by decreasing modulus */
 	int stable;             /* every |eigenvalue| < 1 */

@@ -6,7 +6,7 @@
  * Produces: rt_walkmap_init/free, an RtGaitMap on one event of the model: P(x) integrates from
  *   x = (q, qd) at t = 0 until that event fires (other events fire and pass), and returns the
  *   state after its reset, the time, and the origin's displacement (sim.origin after minus
- *   before); f(x) = (qd, qdd) by rt_rhs.  Every evaluation is a simulation of its own (its
+ *   before: x, y, z); f(x) = (qd, qdd) by rt_rhs.  Every evaluation is a simulation of its own (its
  *   CVODE memory made and freed in the call), so a clone only copies p and u: the sweep's
  *   threads share nothing.  Nothing is printed (the command eomsim --gait and --sweep run is
  *   the program's: runtime/eomsim/gaitcmd.c).
@@ -38,7 +38,7 @@ static int walk_step(RtGaitMap *map, const double *x, double *px, double *out)
 		rt_sim_free(&sim);
 		return -1;
 	}
-	double o0 = sim.origin[0], o1 = sim.origin[1];
+	double o0 = sim.origin[0], o1 = sim.origin[1], o2 = sim.origin[2];
 	const char *ev = m->methods[w->method].events[w->event].name;
 	for (;;) {
 		RtHit hit;
@@ -63,6 +63,7 @@ static int walk_step(RtGaitMap *map, const double *x, double *px, double *out)
 			out[0] = sim.t;
 			out[1] = sim.origin[0] - o0;
 			out[2] = sim.origin[1] - o1;
+			out[3] = sim.origin[2] - o2;
 			rc = 0;
 			break;
 		}

@@ -372,7 +372,7 @@ static double rk4_error(const double *x, const RtModel *m, int method, int ev, c
 	RtGaitMap map;
 	memset(&map, 0, sizeof map);
 	int n = 2 * m->nq;
-	double px[2 * RT_GAIT_MAX_N], out[3], d = -1;
+	double px[2 * RT_GAIT_MAX_N], out[4], d = -1;
 	if (n <= 2 * RT_GAIT_MAX_N && !rt_walkmap_init(&map, NULL, m, method, ev, p, u, &half) &&
 	    !map.step(&map, x, px, out)) {
 		d = 0;
