@@ -20,7 +20,8 @@
  *   - the animation (GIF): frames every PLOT_FRAME_DT s, played in real time.
  *   Errors on stderr as "eomsim: error: ...".
  * Breaks: nothing; a model without constraints, named points or events gets the scripts (and the
- *   data) it got before the points were drawn.
+ *   data) it got before the points were drawn.  PlotFrames sampled without orientations (a
+ *   3-D model's snap_R, frame_R NULL) are drawn without axes.
  *
  * The rules, from the model's functions alone (the runtime knows no joints):
  *   - a coordinate is an angle when the positions are 2 pi periodic in it at several
@@ -50,6 +51,13 @@
  *     position at its time (RtSim.origin, moved by every step): the animation in the world, the
  *     strip with each snapshot in its slot, x from its own origin and y in the world.  Any other
  *     model: the grey line y = 0, the origin fixed.
+ *   - a 3-D model (RtModel.dim 3): the rules above measured in 3-D (no pivots are fitted), then
+ *     every figure projected by PlotRun.view (plot_view_names); the ground the grey grid of the
+ *     plane through the origin with the model's normal (the world's for the animation, each
+ *     snapshot's own frame for the strip), over the figures' extent in round steps; each body
+ *     whose R is not the identity at every test configuration drawn with its axes, the
+ *     columns of R from its centre, x red, y green, z blue, a fifth of the figure's size.
+ *     A planar model's scripts are those it had before 3-D models.
  */
 #include "plot.h"
 #include "gnuplot.h"
@@ -1249,6 +1257,8 @@ int plot_strip(const PlotRun *pr, const PlotFrames *fr, const char *out, const c
 		return -1;
 	const double *xy = fr->snap_xy, *origin = fr->snap_origin;
 	if (fig.dim == 3) {
+		if (!fr->snap_R)
+			fig.ntriad = 0;         /* frames sampled without the orientations */
 		if (projected_of(pr, &fig, xy, origin, fr->snap_R, n, 0, &P3)) {
 			figure_free(&fig);
 			return -1;
@@ -1323,6 +1333,8 @@ int plot_animate(const PlotRun *pr, const PlotFrames *fr, const char *out, const
 		return -1;
 	const double *fxy = fr->frame_xy, *forigin = fr->frame_origin;
 	if (fig.dim == 3) {
+		if (!fr->frame_R)
+			fig.ntriad = 0;
 		if (projected_of(pr, &fig, fxy, forigin, fr->frame_R, n, 1, &P3)) {
 			figure_free(&fig);
 			return -1;

@@ -65,11 +65,12 @@ typedef struct {
  * and the origin's world position (dim; RtSim.origin, moved by a walker's steps); for a 3-D
  * model every body's orientation (9 * nbodies, RtModel.orientations' layout; NULL planar). */
 typedef struct {
-	int nsnap, nframes, dim;
+	int nsnap, nframes;
 	double *snap_t, *snap_xy, *frame_xy;
 	double *snap_origin, *frame_origin;
-	double *snap_R, *frame_R;
 	double frame_dt;
+	int dim;                        /* rt_model_dim of the model sampled */
+	double *snap_R, *frame_R;
 } PlotFrames;
 
 /* Whether gnuplot can be run; says on stderr which picture (what) is not drawn when not. */
