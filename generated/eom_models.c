@@ -113,6 +113,13 @@ static const RtModel biped_model = {
 #else
 	0, NULL, NULL, NULL, NULL, NULL,
 #endif
+#ifdef BIPED_DIM
+	BIPED_DIM,
+	biped_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "biped_foot_lagrange.h"
@@ -224,6 +231,13 @@ static const RtModel biped_foot_model = {
 	BIPED_FOOT_VELOCITY_FIELDS
 #else
 	0, NULL, NULL, NULL, NULL, NULL,
+#endif
+#ifdef BIPED_FOOT_DIM
+	BIPED_FOOT_DIM,
+	biped_foot_orientations,
+#else
+	2,
+	NULL,
 #endif
 };
 
@@ -337,6 +351,13 @@ static const RtModel cartpole_model = {
 #else
 	0, NULL, NULL, NULL, NULL, NULL,
 #endif
+#ifdef CARTPOLE_DIM
+	CARTPOLE_DIM,
+	cartpole_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "chain4_lagrange.h"
@@ -448,6 +469,13 @@ static const RtModel chain4_model = {
 	CHAIN4_VELOCITY_FIELDS
 #else
 	0, NULL, NULL, NULL, NULL, NULL,
+#endif
+#ifdef CHAIN4_DIM
+	CHAIN4_DIM,
+	chain4_orientations,
+#else
+	2,
+	NULL,
 #endif
 };
 
@@ -561,6 +589,13 @@ static const RtModel fourbar_model = {
 #else
 	0, NULL, NULL, NULL, NULL, NULL,
 #endif
+#ifdef FOURBAR_DIM
+	FOURBAR_DIM,
+	fourbar_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "pendulum_lagrange.h"
@@ -672,6 +707,13 @@ static const RtModel pendulum_model = {
 	PENDULUM_VELOCITY_FIELDS
 #else
 	0, NULL, NULL, NULL, NULL, NULL,
+#endif
+#ifdef PENDULUM_DIM
+	PENDULUM_DIM,
+	pendulum_orientations,
+#else
+	2,
+	NULL,
 #endif
 };
 
@@ -785,6 +827,13 @@ static const RtModel rimless_model = {
 #else
 	0, NULL, NULL, NULL, NULL, NULL,
 #endif
+#ifdef RIMLESS_DIM
+	RIMLESS_DIM,
+	rimless_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "rolling_disk_lagrange.h"
@@ -897,6 +946,13 @@ static const RtModel rolling_disk_model = {
 #else
 	0, NULL, NULL, NULL, NULL, NULL,
 #endif
+#ifdef ROLLING_DISK_DIM
+	ROLLING_DISK_DIM,
+	rolling_disk_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "slider_crank_lagrange.h"
@@ -1008,6 +1064,13 @@ static const RtModel slider_crank_model = {
 	SLIDER_CRANK_VELOCITY_FIELDS
 #else
 	0, NULL, NULL, NULL, NULL, NULL,
+#endif
+#ifdef SLIDER_CRANK_DIM
+	SLIDER_CRANK_DIM,
+	slider_crank_orientations,
+#else
+	2,
+	NULL,
 #endif
 };
 

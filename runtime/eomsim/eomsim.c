@@ -12,7 +12,7 @@
  *   everything succeeded (after a failed integration, the CSVs alone, saying they are
  *   incomplete).  A model with events walks through them (walk.c; --steps N stops after N,
  *   --step-time MAX makes a longer step a fall): its CSV gets the columns event, origin_x,
- *   origin_y and two rows at every event, its summary the steps, their mean period and the last
+ *   origin_y (and origin_z for a 3-D model) and two rows at every event, its summary the steps, their mean period and the last
  *   one's length; other models' output is unchanged.  With --linearize, no simulation: linear.c's A, B, eigenvalues,
  *   controllability and LQR gain on stdout (--independent, --states: x's coordinates), --json
  *   FILE through the output set; with --sweep the eigenvalues along a parameter and their
@@ -85,6 +85,7 @@ typedef struct {
 	double rk4_step;        /* RK4: the step it really takes over a full output interval */
 	const char *csv, *plot, *strip, *animate, *plot_script;
 	int snapshots;          /* the strip's */
+	const char *view;       /* --view's word (NULL: not given, iso) */
 	int quiet;
 	int linearize;          /* --linearize: A, B, eigenvalues (linear.c) instead of a run */
 	const char *json;       /* its --json FILE (and --gait's) */
@@ -402,6 +403,30 @@ static void make_inputs(Run *r)
 	r->opt.input_ctx = r->inputs;
 }
 
+/* --view's projection (NULL: iso); the word was checked by view_option. */
+static PlotView view_of(const char *word)
+{
+	for (int v = 0; word && v < PLOT_NVIEWS; v++)
+		if (!strcmp(word, plot_view_names[v]))
+			return (PlotView)v;
+	return PLOT_VIEW_ISO;
+}
+
+/* --view: one of plot_view_names, for a 3-D model's --strip or --animate. */
+static void view_option(Run *r)
+{
+	int known = 0;
+	for (int v = 0; v < PLOT_NVIEWS; v++)
+		known |= !strcmp(r->view, plot_view_names[v]);
+	if (!known)
+		die("--view takes iso, xz, yz or xy, not '%s'", r->view);
+	if (!r->strip && !r->animate)
+		die("--view goes with --strip or --animate");
+	if (rt_model_dim(r->model) != 3)
+		die("--view: model %s is planar: its pictures are drawn in its own plane",
+		    r->model->name);
+}
+
 /* --sweep NAME=FROM:TO:STEP: the parameter by name and the three numbers, into r. */
 static void sweep_spec(Run *r, const char *sweep)
 {
@@ -623,6 +648,9 @@ static void parse(Run *r, int argc, char **argv)
 		case SO_PLOT_SCRIPT:
 			check_path(a, r->plot_script = v, 0);
 			break;
+		case SO_VIEW:
+			r->view = v;
+			break;
 		case SO_SNAPSHOTS: {
 			double n = number(a, v);
 			if (!(n >= 2 && n <= PLOT_MAX_SNAPSHOTS && n == floor(n)))
@@ -803,6 +831,8 @@ static void parse(Run *r, int argc, char **argv)
 		die("--gait-budget and --gait-evals go with --gait or --sweep");
 	if (r->json && !r->linearize && !r->gait)
 		die("--json goes with --linearize, --gait or --sweep");
+	if (r->view)
+		view_option(r);
 	if ((lqr_q || lqr_r) && !r->linearize)
 		die("--lqr-q and --lqr-r go with --linearize");
 	if (r->linearize && !r->lin_sweep && (r->csv || r->plot || r->strip))
@@ -960,15 +990,18 @@ static void csv_header(FILE *f, const RtModel *m, int events)
 		csv_text(&w, "event");
 		csv_text(&w, "origin_x");
 		csv_text(&w, "origin_y");
+		if (rt_model_dim(m) == 3)
+			csv_text(&w, "origin_z");
 	}
 	csv_end(&w);
 }
 
 /* lambda: the constraint forces, nc of them (none for an unconstrained model).  origin: the
- * origin's world position, for a model with events (NULL otherwise), with the event's name on
- * the rows just before and just after it (NULL: an ordinary row). */
+ * origin's world position (dim components), for a model with events (NULL otherwise), with the
+ * event's name on the rows just before and just after it (NULL: an ordinary row). */
 static void csv_row(FILE *f, double t, const double *x, int n, const double *tv,
-                    const double *lambda, int nc, const double *origin, const char *event)
+                    const double *lambda, int nc, const double *origin, int dim,
+                    const char *event)
 {
 	CsvRow w;
 	csv_begin(&w, f);
@@ -983,6 +1016,8 @@ static void csv_row(FILE *f, double t, const double *x, int n, const double *tv,
 		csv_text(&w, event);
 		csv_number(&w, origin[0]);
 		csv_number(&w, origin[1]);
+		if (dim == 3)
+			csv_number(&w, origin[2]);
 	}
 	csv_end(&w);
 }
@@ -1073,7 +1108,7 @@ static void setup(Run *r, int argc, char **argv)
 	}
 	r->pictures = (PlotRun){m, r->methods, r->nmethods, r->p, r->u, r->q0,
 	                        r->qd0_model ? NULL : r->qd0, r->opt,
-	                        r->t_end, r->snapshots, NULL, r->quiet};
+	                        r->t_end, r->snapshots, NULL, r->quiet, view_of(r->view)};
 	if (r->plot && plot_have_gnuplot("plot")) {
 		/* the plot's data are temporaries beside its own (in the plot's folder, or in the
 		 * temporary folder for a device or standard output), never committed */
@@ -1150,7 +1185,7 @@ static double output_row(Run *r, int j, double t, const double *x, const double 
 	}
 	if (r->csvs[j].f)
 		csv_row(r->csvs[j].f, t, x, 2 * m->nq, tv, s->lambda, rt_nmultipliers(m),
-		        r->events ? origin : NULL, event);
+		        r->events ? origin : NULL, rt_model_dim(m), event);
 	return e;
 }
 
@@ -1184,8 +1219,9 @@ static int advance_to(Run *r, int j, double t)
 		if (r->nev[j]++ == 0)
 			r->t_first[j] = hit.t;
 		r->t_last[j] = hit.t;
-		r->step_len[j] = hypot(s->origin[0] - hit.origin_before[0],
-		                       s->origin[1] - hit.origin_before[1]);
+		r->step_len[j] = hypot(hypot(s->origin[0] - hit.origin_before[0],
+		                             s->origin[1] - hit.origin_before[1]),
+		                       s->origin[2] - hit.origin_before[2]);
 		r->t_done = hit.t;
 		if (j == 0 && !r->quiet) {
 			char tail[160];
@@ -1337,7 +1373,11 @@ static void print_summary(const Run *r)
 			       (double)(r->nev[j] - 1));
 		if (r->nev[j] >= 1)
 			printf(", last step length %.10g (at t = %.10g)", r->step_len[j], r->t_last[j]);
-		printf(", origin at (%.10g, %.10g)\n", s->origin[0], s->origin[1]);
+		if (rt_model_dim(r->model) == 3)
+			printf(", origin at (%.10g, %.10g, %.10g)\n", s->origin[0], s->origin[1],
+			       s->origin[2]);
+		else
+			printf(", origin at (%.10g, %.10g)\n", s->origin[0], s->origin[1]);
 	}
 	for (int j = 0; j < nm; j++) {
 		const RtStats *s = &r->sims[j].stats;
