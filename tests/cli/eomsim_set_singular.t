@@ -2,9 +2,9 @@
 # setup: sed -n '/^model/,$p' $CASE >$W/relab.model
 # run: export XDG_CACHE_HOME=$(realpath $W)/cache; $EOMSIM $W/relab.model --t-end 0.6 --quiet --method lagrange --q0 0,1
 # status: 1
-# stderr: the relabelling of event cross (its set line) is not invertible here
+# stderr: the relabelling of event level (its set line) is not invertible here
 # stderr: at t = 0.45152
-# then: export XDG_CACHE_HOME=$(realpath $W)/cache; $EOMSIM $W/relab.model --t-end 0.6 --quiet --method lagrange --q0 0.5,1 --csv $W/r.csv && awk -F, '$8 == "cross" { n++; v = $5 } END { w = -sqrt(2 * 9.81) / 2; exit !(n == 2 && v - w < 1e-6 && w - v < 1e-6) }' $W/r.csv
+# then: export XDG_CACHE_HOME=$(realpath $W)/cache; $EOMSIM $W/relab.model --t-end 0.6 --quiet --method lagrange --q0 0.5,1 --csv $W/r.csv && awk -F, '$8 == "level" { n++; v = $5 } END { w = -sqrt(2 * 9.81) / 2; exit !(n == 2 && v - w < 1e-6 && w - v < 1e-6) }' $W/r.csv
 model relab
 coordinates x y
 parameters  m=1 g=9.81
@@ -12,5 +12,5 @@ body ball mass m
   x = x
   y = y + 10
 gravity 0, -g
-event cross when y falling
+event level when y falling
   set y = x*y
