@@ -578,9 +578,9 @@ void event_solve_code(Str *s, const Event *ev, int nq, const RealType *rt);
  * RT_RESET_RESTITUTION, RT_RESET_RESTITUTION_Q and RT_RESET_SINGULAR_SET).  A restitution that is
  * not constant outside [0, 1] returns -2 (of parameters only: the runtime calls the reset before
  * the run to find it) or -3 (it depends on q), its value in impulse[0]; a relabelling whose
- * Jacobian is not constant and singular (its determinant relative to its rows' lengths below
- * 1e-12) returns -4, that ratio in impulse[0] when impulse is not NULL.  Nothing for an event
- * that needs no check. */
+ * Jacobian is not constant and singular at q (its determinant scaled by q and S, event.c's
+ * sensitivity_det, below 1e-12; 1e-5 in float) returns -4, that determinant in impulse[0] when
+ * impulse is not NULL.  Nothing for an event that needs no check. */
 void event_check_code(Str *s, const Event *ev, const RealType *rt);
 /* A sentence for the reset's comment: the codes event_check_code may return, or "". */
 const char *event_check_doc(const Event *ev);

@@ -9,7 +9,8 @@
  * the velocities (diff_time), which is how the velocities follow it, with Js, S_q among the
  * coordinates the set lines name (S_q is invertible iff Js is: a relabelling constant and
  * singular is refused at its line, one that is not constant is checked by the reset, as is a
- * restitution that is not constant: event_check_code); for an impact, the rows G
+ * restitution that is not constant: event_check_code; singular means a determinant scaled by
+ * the sizes of q and S(q), sensitivity_det, below 1e-12); for an impact, the rows G
  * of the constrained velocities and b = -(1 + e) G qd_e, and Me, the mass matrix the impact is
  * solved with:
  *   - without release, each method's own M (already cross-checked);
@@ -203,47 +204,63 @@ static void guard_varies(const Event *ev)
 	        "so the event never happens", ev->name, v.buf);
 }
 
-/* |det J| / prod_i |row i| of the n x n matrix J (destroyed): in [0, 1] by Hadamard's inequality,
- * 1 for orthogonal rows, 0 when singular (or a row is zero); NaN when J is not finite.  Rows
- * scaled to unit length, then Gaussian elimination with partial pivoting.  The generated reset
- * does the same (event_check_code). */
-static double relative_det(double *J, int n)
+/* How far a relabelling is from losing a velocity: the determinant of its Jacobian Js made
+ * dimensionless, with each row longer than 1 first scaled to length 1.  Entry (i, j) is
+ *   A_ij = dS_i/dq_j * w_j / (|S_i(q)| + w_i),   w_j = max(|q_j|, 1),
+ * the change of the new value of coordinate i per relative change of the old q_j, against the
+ * size of coordinate i after and before (the 1 in w keeps coordinates near 0 from dividing by
+ * 0).  A row or column scale that the measure itself recomputes from Js, such as each row's own
+ * length, cancels the size of the entries: a 1 x 1 Js would give +-1 unless it is exactly 0.
+ * These scales come from q and S instead, so a valid relabelling gives O(1) (x' = -x: 1 / (1 +
+ * |x|/w); x' = x + c: 1 / (1 + |x + c|/w); a swap of two coordinates the same) while a fold
+ * gives its size (x' = cos(pi x) - 1 at x = 1: dS/dx = -pi sin(pi) = -3.8e-16, A = -1.3e-16).
+ * Rows longer than 1 are scaled down to length 1 (never up), so the result is in [-1, 1] by
+ * Hadamard's inequality, and a large but nearly dependent pair of rows counts as nearly
+ * singular.  Without q (a constant Js, checked once here), A = Js: the w = 1, S = 0 of
+ * unit-size coordinates, which makes every row at least as long as at any q with all |q_j| <= 1
+ * (there w = 1 and the row scale is 1 / (|S_i| + 1) <= 1), so a Js refused here is refused at
+ * each such q.  sensitivity_det takes A (destroyed) and does the rest, then Gaussian
+ * elimination with partial pivoting; NaN when A is not finite.  The generated reset does the
+ * same from the scaling on (event_check_code). */
+static double sensitivity_det(double *A, int n)
 {
 	double d = 1;
 	for (int i = 0; i < n; i++) {
 		double r = 0;
 		for (int j = 0; j < n; j++)
-			r += J[n * i + j] * J[n * i + j];
+			r += A[n * i + j] * A[n * i + j];
 		r = sqrt(r);
-		if (!(r > 0))
-			return r == 0 ? 0 : r;
-		for (int j = 0; j < n; j++)
-			J[n * i + j] /= r;
+		if (r != r)
+			return r;
+		if (r > 1)
+			for (int j = 0; j < n; j++)
+				A[n * i + j] /= r;
 	}
 	for (int k = 0; k < n && d != 0; k++) {
 		int piv = k;
 		for (int i = k + 1; i < n; i++)
-			if (fabs(J[n * i + k]) > fabs(J[n * piv + k]))
+			if (fabs(A[n * i + k]) > fabs(A[n * piv + k]))
 				piv = i;
 		if (piv != k) {
 			d = -d;
 			for (int j = 0; j < n; j++) {
-				double x = J[n * k + j];
-				J[n * k + j] = J[n * piv + j];
-				J[n * piv + j] = x;
+				double x = A[n * k + j];
+				A[n * k + j] = A[n * piv + j];
+				A[n * piv + j] = x;
 			}
 		}
-		d *= J[n * k + k];
+		d *= A[n * k + k];
 		for (int i = k + 1; i < n && d != 0; i++) {
-			double f = J[n * i + k] / J[n * k + k];
+			double f = A[n * i + k] / A[n * k + k];
 			for (int j = k; j < n; j++)
-				J[n * i + j] -= f * J[n * k + j];
+				A[n * i + j] -= f * A[n * k + j];
 		}
 	}
 	return d;
 }
 
-/* Below this |det S_q| / prod |row|, a relabelling is taken as not invertible. */
+/* Below this |sensitivity_det| (in double; 1e-5 in float), a relabelling is taken as not
+ * invertible. */
 #define EVENT_SINGULAR 1e-12
 
 /* The relabelling's Jacobian on the coordinates the set lines name (Js).  The velocities follow
@@ -280,13 +297,13 @@ static void relabelling(const Model *m, Event *ev)
 	int constant = 1;
 	for (int c = 0; c < ns * ns && constant; c++)
 		constant = read_constant(ev->Js[c], &J[c]);
-	double d = constant ? relative_det(J, ns) : 1;
+	double d = constant ? sensitivity_det(J, ns) : 1;
 	scratch_release(top);
 	ev->set_check = !constant;
 	if (!(fabs(d) > EVENT_SINGULAR))
 		fatal_at(ev->set_loc, "event '%s''s relabelling is not invertible: its Jacobian on the "
-		         "coordinates it sets is singular (determinant %g relative to its rows' lengths), "
-		         "so the velocities cannot follow it", ev->name, d);
+		         "coordinates it sets is singular (determinant %g, scaled to unit-size "
+		         "coordinates), so the velocities cannot follow it", ev->name, d);
 }
 
 void event_derive(Model *m, const Eom *lag, const Eom *tmt)
@@ -512,26 +529,39 @@ void event_check_code(Str *s, const Event *ev, const RealType *rt)
 	}
 	if (ev->set_check) {
 		int n = ev->nset;
-		Str c = {0};
-		cse_emit(&c, ev->Js, n * n, "Js", rt, &ops);
-		str_printf(s, "\t{\n\t\t/* the relabelling's Jacobian on the coordinates it sets: "
-		           "|det| relative to its rows'\n\t\t * lengths, by elimination with partial "
-		           "pivoting; singular, the velocities cannot follow it */\n\t\t%s Js[%d];\n",
-		           r, n * n);
+		Str c = {0}, iq = {0};
+		Node **roots = arena_alloc(sizeof *roots * (size_t)(n * n + n));
+		memcpy(roots, ev->Js, sizeof *roots * (size_t)(n * n));
+		for (int a = 0; a < n; a++) {
+			roots[n * n + a] = ev->S[ev->set_idx[a]];
+			str_printf(&iq, "%s%d", a ? ", " : "", ev->set_idx[a]);
+		}
+		cse_emit(&c, roots, n * n + n, "Js", rt, &ops);
+		str_printf(s, "\t{\n\t\t/* the relabelling's Jacobian on the coordinates it sets "
+		           "(Js[0..%d], then S of those\n\t\t * coordinates): entry (i, j) scaled by "
+		           "w_j / (|S_i| + w_i), w = max(|q|, 1), rows longer\n\t\t * than 1 to length "
+		           "1, then its determinant by elimination with partial pivoting (event.c's\n"
+		           "\t\t * sensitivity_det); near 0, the velocities cannot follow it */\n"
+		           "\t\tstatic const int iq[%d] = {%s};\n\t\t%s Js[%d], w[%d];\n",
+		           n * n - 1, n, iq.buf, r, n * n + n, n);
 		indented(s, &c);
 		str_printf(s,
 		           "\t\t%s d = 1;\n"
+		           "\t\tfor (int j = 0; j < %d; j++)\n"
+		           "\t\t\tw[j] = fabs%s(q[iq[j]]) > 1 ? fabs%s(q[iq[j]]) : 1;\n"
 		           "\t\tfor (int i = 0; i < %d; i++) {\n"
 		           "\t\t\t%s len = 0;\n"
-		           "\t\t\tfor (int j = 0; j < %d; j++)\n"
+		           "\t\t\tfor (int j = 0; j < %d; j++) {\n"
+		           "\t\t\t\tJs[%d*i + j] *= w[j]/(fabs%s(Js[%d + i]) + w[i]);\n"
 		           "\t\t\t\tlen += Js[%d*i + j]*Js[%d*i + j];\n"
+		           "\t\t\t}\n"
 		           "\t\t\tlen = sqrt%s(len);\n"
-		           "\t\t\tif (!(len > 0))\n"
-		           "\t\t\t\td = 0;\n"
-		           "\t\t\telse\n"
+		           "\t\t\tif (len != len)\n"
+		           "\t\t\t\td = len;\n"
+		           "\t\t\telse if (len > 1)\n"
 		           "\t\t\t\tfor (int j = 0; j < %d; j++)\n"
 		           "\t\t\t\t\tJs[%d*i + j] /= len;\n"
-		           "\t\t}\n", r, n, r, n, n, n, f, n, n);
+		           "\t\t}\n", r, n, f, f, n, r, n, n, f, n * n, n, n, f, n, n);
 		str_printf(s,
 		           "\t\tfor (int k = 0; k < %d && d != 0; k++) {\n"
 		           "\t\t\tint piv = k;\n"
@@ -568,8 +598,10 @@ const char *event_check_doc(const Event *ev)
 		           "outside [0, 1], its value in impulse[0].", -ev->rest_check,
 		           ev->rest_check == 2 ? "parameters only" : "the coordinates");
 	if (ev->set_check)
-		str_puts(&s, "  Returns -4 when the relabelling is not invertible at q (|det S_q| "
-		         "relative to its rows' lengths is below 1e-12, that ratio in impulse[0] when "
+		str_puts(&s, "  Returns -4 when the relabelling is not invertible at q (the "
+		         "determinant of S_q on the coordinates it sets, entry (i, j) scaled by w_j / "
+		         "(|S_i| + w_i) with w = max(|q|, 1) and rows longer than 1 to length 1, is "
+		         "below 1e-12 in magnitude, 1e-5 in float; that determinant in impulse[0] when "
 		         "impulse is not NULL).");
 	return s.buf ? s.buf : "";
 }

@@ -75,8 +75,8 @@ typedef struct {
 
 /* A reset's codes for what only a run can check (event.c's event_check_code makes them): a
  * restitution outside [0, 1] of parameters only, or of the coordinates (its value in
- * impulse[0]); a relabelling whose Jacobian is singular at q (|det| relative to its rows' lengths
- * in impulse[0], when impulse is not NULL). */
+ * impulse[0]); a relabelling whose Jacobian is singular at q (its determinant scaled to the sizes
+ * of q and of the new values in impulse[0], when impulse is not NULL). */
 enum { RT_RESET_RESTITUTION = -2, RT_RESET_RESTITUTION_Q = -3, RT_RESET_SINGULAR_SET = -4 };
 
 /* The forces and the power take u with one element more than the inputs: u[nu] is the time t

@@ -287,8 +287,9 @@ int rt_sim_advance_events(RtSim *sim, double tout, RtHit *hit)
 			         "[0, 1]", ev->name, w->impulse[0]);
 		else if (rr == RT_RESET_SINGULAR_SET)
 			snprintf(msg, sizeof msg, "the relabelling of event %s (its set line) is not "
-			         "invertible here: its Jacobian's determinant is %.3g relative to its rows' "
-			         "lengths, so the velocities cannot follow it", ev->name, w->impulse[0]);
+			         "invertible here: its Jacobian's determinant, scaled to the sizes of the "
+			         "coordinates and their new values, is %.3g, so the velocities cannot follow "
+			         "it", ev->name, w->impulse[0]);
 		else
 			snprintf(msg, sizeof msg, "the impact of event %s is singular (its KKT system)",
 			         ev->name);
