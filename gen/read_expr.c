@@ -286,7 +286,9 @@ void rd_check_identifier(Parser *ps, const Tok *t, const char *what)
 		         MAX_IDENT);
 	if (ps->is_keyword(t->s, t->len))
 		fatal_at(t->loc, "'%s' is a keyword and cannot be %s %s name", buf, article(what), what);
-	if (is_fn_name(t->s, t->len) >= 0 || rd_spatial_fn(t->s, t->len) >= 0)
+	/* rotx, roty, rotz, rot and cross are functions of 3-D models only: a planar model written
+	 * before them may use those names */
+	if (is_fn_name(t->s, t->len) >= 0 || (ps->dim == 3 && rd_spatial_fn(t->s, t->len) >= 0))
 		fatal_at(t->loc, "'%s' is a function and cannot be %s %s name", buf, article(what), what);
 	for (size_t i = 0; i < sizeof reserved_c / sizeof *reserved_c; i++)
 		if (!strcmp(buf, reserved_c[i]))
