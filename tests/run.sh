@@ -229,7 +229,7 @@ job_cortex() {
 		# Objects may reference math functions and, for double on a single-precision FPU, the
 		# compiler's own arithmetic helpers (__aeabi_d*); no writable data at all.
 		allowed='^(sinf?|cosf?|tanf?|expf?|logf?|sqrtf?|powf?|fabsf?|fminf?|fmaxf?|atan2f?|__aeabi_[a-z0-9]+)$'
-		for m in models/*.model tests/models/functions.model tests/models/driven.model; do
+		for m in models/*.model tests/models/functions.model tests/models/driven.model tests/models/arm3.model tests/models/tumble.model; do
 			n=$(basename "$m" .model)
 			st=0
 			for dir in "$T/gen" "$T/float"; do
