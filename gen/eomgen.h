@@ -232,6 +232,9 @@ typedef struct {
 void eval_begin(Eval *ev, const double *vals);
 double eval(Eval *ev, Node *e);
 void eval_end(Eval *ev);
+/* 1, and e's value in *v, when e has no symbol but pi (a constant that may not fold to a
+ * rational: sqrt(2), log(10)); 0 when it depends on anything else. */
+int ex_constant(Node *e, double *v);
 
 /* ---- diff.c: differentiation on the DAG ---- */
 
@@ -415,9 +418,6 @@ Model *read_model(const char *path, Bake *bake, int nbake);
 void read_reset(void);      /* free what a failed read left */
 Model *read_model_text(const char *path, const char *text, size_t len, Bake *bake, int nbake);
 
-/* read_event.c: 1, and e's value in *v, when e has no symbol but pi (a constant that may not
- * fold to a rational: sqrt(2), log(10)); 0 when it depends on anything else. */
-int read_constant(Node *e, double *v);
 
 /* The first --bake entry naming no parameter of m, or NULL.  A usage error, not a model error:
  * the caller prints "eomgen: --bake: model 'M' has no parameter 'N'" and exits with status 2. */

@@ -296,7 +296,7 @@ static void relabelling(const Model *m, Event *ev)
 	double *J = scratch_alloc(sizeof *J * (size_t)(ns * ns));
 	int constant = 1;
 	for (int c = 0; c < ns * ns && constant; c++)
-		constant = read_constant(ev->Js[c], &J[c]);
+		constant = ex_constant(ev->Js[c], &J[c]);
 	double d = constant ? sensitivity_det(J, ns) : 1;
 	scratch_release(top);
 	ev->set_check = !constant;
@@ -327,7 +327,7 @@ void event_derive(Model *m, const Eom *lag, const Eom *tmt)
 		ev->ne = n;
 		if (ev->point >= 0) {
 			double e;
-			if (!read_constant(canon(ev->rest), &e))
+			if (!ex_constant(canon(ev->rest), &e))
 				ev->rest_check = ex_depends_on_class(canon(ev->rest), SYM_Q) ? 3 : 2;
 			ctx_enter(ev->impact_loc);
 			impact(m, ev, lag, tmt);

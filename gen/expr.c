@@ -860,3 +860,23 @@ double eval(Eval *ev, Node *e)
 	ev->cache[e->id] = v;
 	return v;
 }
+
+/* 1, and e's value in double in *v, when e has no symbol but pi (a constant that may not fold
+ * to a rational: sqrt(2), log(10)); 0 when it depends on anything else. */
+int ex_constant(Node *e, double *v)
+{
+	size_t top = scratch_mark();
+	unsigned char *mark = scratch_alloc((size_t)ex_nsyms());
+	ex_mark_symbols(&e, 1, mark);
+	int constant = 1;
+	for (int s = 0; s < ex_nsyms() && constant; s++)
+		constant = !mark[s] || ex_sym_info(s)->cls == SYM_PI;
+	scratch_release(top);
+	if (!constant)
+		return 0;
+	Eval ev;
+	eval_begin(&ev, NULL);     /* pi is the only symbol, and eval knows its value */
+	*v = eval(&ev, e);
+	eval_end(&ev);
+	return 1;
+}

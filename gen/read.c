@@ -233,7 +233,7 @@ static void check_inertia(Node *const *I, Loc at, const char *body)
 {
 	double v[6];
 	for (int k = 0; k < 6; k++)
-		if (!read_constant(I[k], &v[k]))
+		if (!ex_constant(I[k], &v[k]))
 			return;
 	double a[9] = {v[0], v[3], v[5], v[3], v[1], v[4], v[5], v[4], v[2]}, ev[3];
 	eigen3(a, ev);

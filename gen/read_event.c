@@ -125,24 +125,6 @@ static int impact_point(Parser *ps, Tok *pt)
 	fatal_at(pt->loc, "'%s' is not a point or a body", n->name);
 }
 
-int read_constant(Node *e, double *v)
-{
-	size_t top = scratch_mark();
-	unsigned char *mark = scratch_alloc((size_t)ex_nsyms());
-	ex_mark_symbols(&e, 1, mark);
-	int constant = 1;
-	for (int s = 0; s < ex_nsyms() && constant; s++)
-		constant = !mark[s] || ex_sym_info(s)->cls == SYM_PI;
-	scratch_release(top);
-	if (!constant)
-		return 0;
-	Eval ev;
-	eval_begin(&ev, NULL);     /* pi is the only symbol, and eval knows its value */
-	*v = eval(&ev, e);
-	eval_end(&ev);
-	return 1;
-}
-
 /* A restitution that is a constant (after folding and --bake) lies in [0, 1]: above 1 the impact
  * creates energy, below 0 the constrained velocity keeps its sign (the point goes on into the
  * ground).  A rational is compared exactly; any other constant (pi, sqrt(2), log(10)) by its
@@ -165,7 +147,7 @@ static void restitution_in_range(Node *e, Loc at)
 		fatal_at(at, "the restitution is %s, outside [0, 1]: %s", v.buf, why[c->num.num > 0]);
 	}
 	double v;
-	if (!read_constant(c, &v))
+	if (!ex_constant(c, &v))
 		return;
 	if (!isfinite(v))
 		fatal_at(at, "the restitution is not a finite number (%g)", v);

@@ -661,7 +661,7 @@ static Val spatial_call(Parser *ps, int fn)
 	Node *n[3] = {a[0].v[0], a[1].v[0], a[2].v[0]};
 	double len2 = 0, x[3];
 	for (int k = 0; k < 3; k++) {
-		if (!read_constant(n[k], &x[k]))
+		if (!ex_constant(n[k], &x[k]))
 			fatal_at(at[k], "rot()'s axis is a constant: its components may not use "
 			         "coordinates or parameters");
 		len2 += x[k] * x[k];

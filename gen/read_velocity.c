@@ -96,7 +96,7 @@ static int parameter_value(Parser *ps, Node *e, Loc at, const char *what, double
 {
 	rd_restrict_to(ps, e, at, CONSTANT_IN_MOTION, what, "a disk's radius and axis may use "
 	               "parameters only");
-	return read_constant(e, v);
+	return ex_constant(e, v);
 }
 
 /* rolling = "rolling" IDENT IDENT "radius" expr [ "axis" expr "," expr "," expr ] NEWLINE
