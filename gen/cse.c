@@ -16,13 +16,14 @@
  */
 #include "eomgen.h"
 
+#include <ctype.h>
 #include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
 typedef struct {
-	Str *out;
-	size_t start;       /* out->len when this function began */
+	Str *out;           /* the piece being written */
+	size_t start;       /* out->len when the function (split: the statement) began */
 	const char *fname;  /* the function's name, for the size limit's error */
 	const RealType *rt;
 	uint32_t *uses;     /* by node id */
@@ -30,6 +31,12 @@ typedef struct {
 	uint32_t *nest;     /* by node id: brackets its inline text nests at most */
 	int ntemp;
 	OpCount *ops;
+	const CseSplit *split;  /* NULL: one body */
+	Str *piece;         /* split: the pieces' bodies */
+	int npiece, cappiece;
+	int *def;           /* split: by temporary, the piece that computes it */
+	int *slot;          /* split: by temporary, its cell of w[], or -1 */
+	int nslot;
 } Cse;
 
 static void print_real(Str *s, const RealType *rt, double v)
@@ -211,8 +218,47 @@ static void body(Cse *c, Node *e, int prec);
 
 static NORETURN void too_big(const Cse *c)
 {
+	if (c->split)
+		fatal("a statement of the generated function %s exceeds the limit of %d bytes of C "
+		      "(CSE_MAX_BYTES)", c->fname, CSE_MAX_BYTES);
 	fatal("the generated function %s exceeds the limit of %d bytes of C per function "
 	      "(CSE_MAX_BYTES)", c->fname, CSE_MAX_BYTES);
+}
+
+/* Temporary t where it is used: a local of the current piece, or the cell of w[] that the
+ * piece computing it stores it in (that store is added to that piece here, on first use). */
+static void temp_ref(Cse *c, int t)
+{
+	if (!c->split || c->def[t] == c->npiece - 1) {
+		str_printf(c->out, "t%d", t);
+		return;
+	}
+	if (c->slot[t] < 0) {
+		c->slot[t] = c->nslot++;
+		str_printf(&c->piece[c->def[t]], "\tw[%d] = t%d;\n", c->slot[t], t);
+	}
+	str_printf(c->out, "w[%d]", c->slot[t]);
+}
+
+/* Before each statement: split, a piece past CSE_PIECE_BYTES ends and the next begins. */
+static void statement(Cse *c)
+{
+	if (!c->split) {
+		if (c->out->len - c->start > CSE_MAX_BYTES)
+			too_big(c);
+		return;
+	}
+	if (!c->npiece || c->out->len > CSE_PIECE_BYTES) {
+		if (c->npiece == c->cappiece) {
+			int cap = c->cappiece ? 2 * c->cappiece : 8;
+			c->piece = scratch_grow(c->piece, sizeof *c->piece * (size_t)c->cappiece,
+			                        sizeof *c->piece * (size_t)cap);
+			c->cappiece = cap;
+		}
+		c->piece[c->npiece] = (Str){0};
+		c->out = &c->piece[c->npiece++];
+	}
+	c->start = c->out->len;
 }
 
 static void expr(Cse *c, Node *e, int prec)
@@ -231,7 +277,7 @@ static void expr(Cse *c, Node *e, int prec)
 	}
 	int t = c->temp[e->id];
 	if (t >= 0) {
-		str_printf(c->out, "t%d", t);
+		temp_ref(c, t);
 		return;
 	}
 	body(c, e, prec);
@@ -370,16 +416,104 @@ static uint32_t nesting(const Cse *c, const Node *e)
 	return d + 2;
 }
 
-void cse_function(Str *code, Node **roots, int n, const char *outname, const char *fname,
-                  const RealType *rt, OpCount *ops)
+static int is_zero(const Node *e)
 {
+	return e->kind == EX_NUM && e->num.num == 0;
+}
+
+/* Does code use name as a whole identifier: an array (name[) or, for t, the scalar? */
+int cse_uses(const char *code, const char *name)
+{
+	size_t n = strlen(name);
+	int scalar = !strcmp(name, "t");
+	for (const char *p = code; p && (p = strstr(p, name)); p++) {
+		if (p != code && (isalnum((unsigned char)p[-1]) || p[-1] == '_'))
+			continue;
+		if (scalar ? !(isalnum((unsigned char)p[n]) || p[n] == '_') : p[n] == '[')
+			return 1;
+	}
+	return 0;
+}
+
+/* The pieces as static functions into split->pieces, and into code the body that calls them
+ * in order with one work array w[] for the temporaries that one piece computes and a later one
+ * uses. */
+static void assemble(Cse *c, Str *code)
+{
+	const CseSplit *sp = c->split;
+	const char *r = c->rt->real;
+	for (int k = 0; k < c->npiece; k++) {
+		Str *b = &c->piece[k];
+		str_printf(sp->pieces, "\n/* part %d of %d of %s */\nstatic void %s_part%d(%s", k + 1,
+		           c->npiece, sp->name, sp->name, k, sp->params);
+		if (c->nslot)
+			str_printf(sp->pieces, ", %s *w", r);
+		str_puts(sp->pieces, ")\n{\n");
+		const char *a = sp->args;
+		while (*a) {
+			size_t n = strcspn(a, ", ");
+			Str name = {0};
+			str_putn(&name, a, n);
+			if (!cse_uses(b->buf ? b->buf : "", name.buf))
+				str_printf(sp->pieces, "\t(void)%s;\n", name.buf);
+			a += n;
+			a += strspn(a, ", ");
+		}
+		if (c->nslot && !cse_uses(b->buf ? b->buf : "", "w"))
+			str_puts(sp->pieces, "\t(void)w;\n");
+		str_puts(sp->pieces, b->buf ? b->buf : "");
+		str_puts(sp->pieces, "}\n");
+	}
+	if (c->nslot)
+		str_printf(code, "\t%s w[%d];\n", r, c->nslot);
+	for (int k = 0; k < c->npiece; k++)
+		str_printf(code, "\t%s_part%d(%s%s);\n", sp->name, k, sp->args, c->nslot ? ", w" : "");
+}
+
+/* The outputs of one array: its zero cells (more than CSE_ZERO_LINES of them) by one loop,
+ * then the others; or every cell in order. */
+static void outputs(Cse *c, Node **roots, int n, const char *name)
+{
+	int zeros = 0;
+	for (int i = 0; i < n; i++)
+		zeros += is_zero(roots[i]);
+	int loop = zeros > CSE_ZERO_LINES;
+	if (loop) {
+		statement(c);
+		str_printf(c->out, "\tfor (int i = 0; i < %d; i++)\n\t\t%s[i] = ", n, name);
+		print_real(c->out, c->rt, 0.0);
+		str_puts(c->out, ";\n");
+	}
+	for (int i = 0; i < n; i++) {
+		if (loop && is_zero(roots[i]))
+			continue;
+		statement(c);
+		str_printf(c->out, "\t%s[%d] = ", name, i);
+		expr(c, roots[i], 0);
+		str_puts(c->out, ";\n");
+	}
+}
+
+int cse_emit_parts(Str *code, Node **pre, int npre, Node **roots, const int *counts,
+                   const char *const *names, int nparts, const char *fname, const RealType *rt,
+                   OpCount *ops, const CseSplit *split)
+{
+	int n = 0;
+	for (int k = 0; k < nparts; k++)
+		n += counts[k];
 	size_t mark = scratch_mark();
+	Node **all = scratch_alloc(sizeof *all * (size_t)(npre + n + 1));
+	if (npre)
+		memcpy(all, pre, sizeof *all * (size_t)npre);
+	if (n)
+		memcpy(all + npre, roots, sizeof *all * (size_t)n);
 	Cse c = {0};
 	c.out = code;
 	c.start = code->len;
 	c.fname = fname;
 	c.rt = rt;
 	c.ops = ops;
+	c.split = split;
 	uint32_t cap = ex_count() + 4096;
 	c.uses = scratch_alloc(sizeof *c.uses * cap);
 	c.temp = scratch_alloc(sizeof *c.temp * cap);
@@ -388,7 +522,11 @@ void cse_function(Str *code, Node **roots, int n, const char *outname, const cha
 		c.temp[i] = -1;
 	Node **order;
 	int norder;
-	count(&c, roots, n, &order, &norder);
+	count(&c, all, npre + n, &order, &norder);
+	if (split) {
+		c.def = scratch_alloc(sizeof *c.def * (size_t)(norder + 1));
+		c.slot = scratch_alloc(sizeof *c.slot * (size_t)(norder + 1));
+	}
 	for (int i = 0; i < norder; i++) {
 		Node *e = order[i];
 		/* Inline text stays two brackets under the bound, so that the body of any temporary
@@ -398,19 +536,33 @@ void cse_function(Str *code, Node **roots, int n, const char *outname, const cha
 			c.nest[e->id] = d;
 			continue;
 		}
-		str_printf(code, "\tconst %s t%d = ", rt->real, c.ntemp);
+		statement(&c);
+		str_printf(c.out, "\tconst %s t%d = ", rt->real, c.ntemp);
 		body(&c, e, 0);
-		str_puts(code, ";\n");
+		str_puts(c.out, ";\n");
+		if (split) {
+			c.def[c.ntemp] = c.npiece - 1;
+			c.slot[c.ntemp] = -1;
+		}
 		c.temp[e->id] = c.ntemp++;
 	}
-	for (int i = 0; i < n; i++) {
-		str_printf(code, "\t%s[%d] = ", outname, i);
-		expr(&c, roots[i], 0);
-		str_puts(code, ";\n");
-	}
-	if (code->len - c.start > CSE_MAX_BYTES)
+	for (int k = 0, at = npre; k < nparts; at += counts[k++])
+		outputs(&c, all + at, counts[k], names[k]);
+	if (!split && code->len - c.start > CSE_MAX_BYTES)
 		too_big(&c);
+	int pieces = split && c.npiece > 1 ? c.npiece : 1;
+	if (split && c.npiece == 1)
+		str_puts(code, c.piece[0].buf ? c.piece[0].buf : "");
+	else if (split)
+		assemble(&c, code);
 	scratch_release(mark);
+	return pieces;
+}
+
+void cse_function(Str *code, Node **roots, int n, const char *outname, const char *fname,
+                  const RealType *rt, OpCount *ops)
+{
+	cse_emit_parts(code, NULL, 0, roots, &n, &outname, 1, fname, rt, ops, NULL);
 }
 
 void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealType *rt,
@@ -419,48 +571,4 @@ void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealTyp
 	Str fname = {0};
 	str_printf(&fname, "computing %s", outname);
 	cse_function(code, roots, n, outname, fname.buf, rt, ops);
-}
-
-/* ---- several output arrays, and nodes scheduled first ---- */
-
-/* Like cse_emit, for roots that go to several arrays (the first counts[0] roots to names[0], the
- * next counts[1] to names[1], ...), after the nodes pre[0..npre), which take the first
- * temporaries in their order (sin and cos of one argument next to each other).  Built on
- * cse_emit: the pre nodes are roots too, and its output lines "\t@[i] = ...;" are renamed here,
- * those of the pre nodes dropped. */
-void cse_emit_parts(Str *code, Node **pre, int npre, Node **roots, const int *counts,
-                    const char *const *names, int nparts, const char *fname,
-                    const RealType *rt, OpCount *ops)
-{
-	int n = 0;
-	for (int k = 0; k < nparts; k++)
-		n += counts[k];
-	size_t top = scratch_mark();
-	Node **all = scratch_alloc(sizeof *all * (size_t)(npre + n + 1));
-	memcpy(all, pre, sizeof *all * (size_t)npre);
-	memcpy(all + npre, roots, sizeof *all * (size_t)n);
-	Str tmp = {0};
-	cse_function(&tmp, all, npre + n, "@", fname, rt, ops);
-	scratch_release(top);
-	for (char *line = tmp.buf; line && *line;) {
-		char *end = strchr(line, '\n');
-		end = end ? end + 1 : line + strlen(line);
-		if (strncmp(line, "\t@[", 3)) {
-			for (char *c = line; c < end; c++)
-				str_putc(code, *c);
-			line = end;
-			continue;
-		}
-		char *rest;
-		long i = strtol(line + 3, &rest, 10) - npre;
-		int k = 0;
-		while (i >= 0 && k < nparts && i >= counts[k])
-			i -= counts[k++];
-		if (i >= 0) {
-			str_printf(code, "\t%s[%ld", names[k], i);
-			for (char *c = rest; c < end; c++)
-				str_putc(code, *c);
-		}
-		line = end;
-	}
 }

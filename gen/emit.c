@@ -238,9 +238,41 @@ static char *fn_name(const char *prefix, const char *what)
 
 /* ---- the bodies of mass, forces, dynamics (sin and cos lowered) and accel ---- */
 
+/* Where a method file's function may be split: its C name cname, its parameters ins (the time
+ * t a scalar, the others arrays; a name of outs in ins is skipped) then outs. */
+typedef struct {
+	const char *cname;
+	Str *pieces;        /* the file's pieces (PIECES) */
+} SplitTo;
+
+static CseSplit split_of(const SplitTo *to, const char *const *ins, const char *const *outs,
+                         int nouts, const RealType *rt)
+{
+	Str params = {0}, args = {0};
+	for (const char *const *a = ins; *a; a++) {
+		int out = 0;
+		for (int k = 0; k < nouts; k++)
+			out |= !strcmp(*a, outs[k]);
+		if (out)
+			continue;
+		if (!strcmp(*a, "t"))
+			str_printf(&params, "%s%s t", params.len ? ", " : "", rt->real);
+		else
+			str_printf(&params, "%sconst %s *%s", params.len ? ", " : "", rt->real, *a);
+		str_printf(&args, "%s%s", args.len ? ", " : "", *a);
+	}
+	for (int k = 0; k < nouts; k++) {
+		str_printf(&params, "%s%s *%s", params.len ? ", " : "", rt->real, outs[k]);
+		str_printf(&args, "%s%s", args.len ? ", " : "", outs[k]);
+	}
+	return (CseSplit){to->cname, params.buf, args.buf, to->pieces};
+}
+
+/* The body of a method file's function: over CSE_PIECE_BYTES, calls of its pieces (SplitTo);
+ * to NULL, one body under CSE_MAX_BYTES. */
 static char *lowered_body(Node **roots, const int *counts, const char *const *outs, int nouts,
-                          const char *const *ins, const char *fname, const RealType *rt,
-                          OpCount *ops)
+                          const char *const *ins, const char *fname, const SplitTo *to,
+                          const RealType *rt, OpCount *ops)
 {
 	int n = 0;
 	for (int k = 0; k < nouts; k++)
@@ -248,18 +280,29 @@ static char *lowered_body(Node **roots, const int *counts, const char *const *ou
 	Lowered lw;
 	lower_trig(roots, n, &lw);
 	Str code = {0};
-	cse_emit_parts(&code, lw.pre, lw.npre, lw.roots, counts, outs, nouts, fname, rt, ops);
+	CseSplit split = {0};
+	if (to)
+		split = split_of(to, ins, outs, nouts, rt);
+	int pieces = cse_emit_parts(&code, lw.pre, lw.npre, lw.roots, counts, outs, nouts, fname, rt,
+	                            ops, to ? &split : NULL);
 	Str s = {0};
-	for (const char *const *a = ins; *a; a++)
+	for (const char *const *a = ins; *a && pieces == 1; a++)
 		if (!uses(&code, *a))
 			str_printf(&s, "\t(void)%s;\n", *a);
 	str_puts(&s, code.buf ? code.buf : "");
 	return s.buf;
 }
 
+static SplitTo *split_to(Str *pieces, const char *prefix, const char *what)
+{
+	SplitTo *to = arena_alloc(sizeof *to);
+	*to = (SplitTo){fn_name(prefix, what), pieces};
+	return to;
+}
+
 /* DYNAMICS_BODY, DYNAMICS_OPS, ACCEL_BODY, ACCEL_OPS, ACCEL_WORK of one method's files. */
 static void dynamics_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char *prefix,
-                          const char *const *in)
+                          const char *const *in, Str *pieces)
 {
 	static const char *const outs[] = {"M", "F"};
 	int n = e->n, counts[2] = {n * n, n};
@@ -268,10 +311,13 @@ static void dynamics_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char 
 	memcpy(roots + n * n, e->F, sizeof *roots * (size_t)n);
 	OpCount dyn = {0}, solve = {0};
 	set(vs, "DYNAMICS_BODY", lowered_body(roots, counts, outs, 2, in, fn_name(prefix, "dynamics"),
-	                                      o->rt, &dyn));
+	                                      split_to(pieces, prefix, "dynamics"), o->rt, &dyn));
 	set(vs, "DYNAMICS_OPS", ops_text("mass matrix and forces", &dyn));
 	Str code = {0};
-	lower_ldlt(&code, n, o->rt, &solve);
+	unsigned char *nz = arena_alloc((size_t)(n * n + 1));
+	for (int i = 0; i < n * n; i++)
+		nz[i] = !(e->M[i]->kind == EX_NUM && e->M[i]->num.num == 0);
+	lower_ldlt(&code, n, nz, o->rt, &solve);
 	set(vs, "ACCEL_BODY", code.buf ? code.buf : "");
 	set(vs, "ACCEL_OPS", ops_text("the L D L' solve after dynamics", &solve));
 	set(vs, "ACCEL_WORK", fmt_int(n * n));
@@ -342,7 +388,7 @@ static void point_vars(Vars *vs, const Model *m, const Kinematics *kin, const Em
 /* JAC_Q_BODY, JAC_QD_BODY, JAC_U_BODY and JAC_OPS: dR/dq, dR/dqd, dR/du (jacobian.c), one
  * function each so that a NULL output costs nothing and each stays under CSE_MAX_BYTES. */
 static void jacobian_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char *prefix,
-                          int uses_t)
+                          int uses_t, Str *pieces)
 {
 	/* with the time first where the model uses it, as the forces take it */
 	static const char *const in_qs[] = {"t", "q", "qd", "qdd", "p", "u", NULL};
@@ -354,11 +400,13 @@ static void jacobian_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char 
 	int nn = e->n * e->n, nu = e->n * e->nu;
 	OpCount a = {0}, b = {0}, c = {0};
 	set(vs, "JAC_Q_BODY", lowered_body(e->Rq, &nn, oq, 1, in_q, fn_name(prefix, "jacobians (dR/dq)"),
-	                                   o->rt, &a));
+	                                   split_to(pieces, prefix, "jac_q"), o->rt, &a));
 	set(vs, "JAC_QD_BODY", lowered_body(e->Rqd, &nn, oqd, 1, in, fn_name(prefix,
-	                                    "jacobians (dR/dqd)"), o->rt, &b));
+	                                    "jacobians (dR/dqd)"), split_to(pieces, prefix, "jac_qd"),
+	                                    o->rt, &b));
 	set(vs, "JAC_U_BODY", lowered_body(e->Ru, &nu, ou, 1, in_u, fn_name(prefix,
-	                                   "jacobians (dR/du)"), o->rt, &c));
+	                                   "jacobians (dR/du)"), split_to(pieces, prefix, "jac_u"),
+	                                   o->rt, &c));
 	Str s = {0};
 	str_printf(&s, "%s; %s; %s", ops_text("dR/dq", &a), ops_text("dR/dqd", &b),
 	           ops_text("dR/du", &c));
@@ -481,14 +529,14 @@ static void event_files(const Model *m, const Event *ev, int meth, const char *p
 	int one = 1;
 	Node *guard = ev->guard;
 	set(&vs, "EV_GUARD_BODY", lowered_body(&guard, &one, guard_out, 1, guard_in,
-	                                       fn_name(fname.buf, "guard"), rt, &go));
+	                                       fn_name(fname.buf, "guard"), NULL, rt, &go));
 	set(&vs, "EV_GUARD_OPS", ops_text("guard", &go));
 	Str en = {0};
 	if (ev->cond) {
 		Node *cond = ev->cond;
 		str_printf(&en, "\t%s c[1];\n%s\treturn c[0] %c 0;\n", rt->real,
 		           lowered_body(&cond, &one, cond_out, 1, cond_in, fn_name(fname.buf, "enabled"),
-		                        rt, &co), ev->cond_sign > 0 ? '>' : '<');
+		                        NULL, rt, &co), ev->cond_sign > 0 ? '>' : '<');
 	} else {
 		str_puts(&en, "\t(void)q;\n\t(void)qd;\n\t(void)p;\n\treturn 1;\n");
 	}
@@ -507,7 +555,7 @@ static void event_files(const Model *m, const Event *ev, int meth, const char *p
 		set(&vs, "EV_NIMP", fmt_int(k));
 		set(&vs, "EV_EXTENDED", ev->release ? ", in the coordinates (x0, y0, q)" : "");
 		set(&vs, "EV_TERMS_BODY", lowered_body(roots, counts, terms_out, 4, terms_in,
-		                                       fn_name(fname.buf, "terms"), rt, &to));
+		                                       fn_name(fname.buf, "terms"), NULL, rt, &to));
 		set(&vs, "EV_TERMS_OPS", ops_text("impact terms", &to));
 		fill(&helpers, t->terms, t->tpath, &vs);
 		const char *r = rt->real;
@@ -525,7 +573,7 @@ static void event_files(const Model *m, const Event *ev, int meth, const char *p
 		memcpy(roots, ev->S, sizeof *roots * (size_t)nq);
 		memcpy(roots + nq, ev->Sd, sizeof *roots * (size_t)nq);
 		set(&vs, "EV_SET_BODY", lowered_body(roots, counts, set_out, 2, cond_in,
-		                                     fn_name(fname.buf, "set"), rt, &so));
+		                                     fn_name(fname.buf, "set"), NULL, rt, &so));
 		set(&vs, "EV_SET_OPS", ops_text("relabelling", &so));
 		fill(&helpers, t->set, t->spath, &vs);
 		str_printf(&reset, "\t%s qs[%d], qds[%d];\n\t%s_set(q, %s, p, qs, qds);\n", rt->real, nq,
@@ -620,6 +668,7 @@ typedef struct {
 	Vars vs;
 	const char *htmpl, *hpath, *ctmpl, *cpath;
 	char *hname, *cname;
+	Str *pieces;            /* a method file's: the pieces of its split functions */
 } FilePair;
 
 static void pair_names(FilePair *fp, const char *prefix)
@@ -704,11 +753,14 @@ EmitFiles *emit_methods(const Model *m, const Eom *lag, const Eom *tmt, const Em
 		const char *const *fin = m->tsym >= 0 ? force_in_t : force_in;
 		int nm = e->n * e->n;
 		static const char *const mass_out[] = {"M"}, *const force_out[] = {"F"};
+		Str *pieces = fp[k].pieces = arena_alloc(sizeof *pieces);
 		set(vs, "MASS_BODY", lowered_body(e->M, &nm, mass_out, 1, mass_in,
-		                                  fn_name(prefix.buf, "mass"), o->rt, &mo));
+		                                  fn_name(prefix.buf, "mass"),
+		                                  split_to(pieces, prefix.buf, "mass"), o->rt, &mo));
 		set(vs, "FORCES_BODY", lowered_body(e->F, &e->n, force_out, 1, fin,
-		                                    fn_name(prefix.buf, "forces"), o->rt, &fo));
-		dynamics_vars(vs, e, o, prefix.buf, fin);
+		                                    fn_name(prefix.buf, "forces"),
+		                                    split_to(pieces, prefix.buf, "forces"), o->rt, &fo));
+		dynamics_vars(vs, e, o, prefix.buf, fin, pieces);
 		events_vars(vs, m, k, prefix.buf, o, &et);
 		set(vs, "MASS_OPS", ops_text("mass matrix", &mo));
 		set(vs, "FORCES_OPS", ops_text("forces", &fo));
@@ -729,7 +781,8 @@ void emit_model(EmitFiles *files, const Model *m, const Eom *lag, const Eom *tmt
 	for (int k = 0; k < 2; k++) {
 		Str prefix = {0};
 		str_printf(&prefix, "%s_%s", m->name, eoms[k]->method);
-		jacobian_vars(&fp[k].vs, eoms[k], o, prefix.buf, m->tsym >= 0);
+		jacobian_vars(&fp[k].vs, eoms[k], o, prefix.buf, m->tsym >= 0, fp[k].pieces);
+		set(&fp[k].vs, "PIECES", fp[k].pieces->buf ? fp[k].pieces->buf : "");
 	}
 
 	Vars *vs = &fp[2].vs;

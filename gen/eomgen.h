@@ -509,13 +509,28 @@ typedef struct {
  * CSE_MAX_NESTING: brackets per line.  clang refuses more than 256, and deep lines cost both
  * compilers stack; 32 leaves room, and the shipped models stay far below it, so it only changes
  * the output of deep expressions (a Horner chain of 130 powers: a temporary every 8 levels).
- * CSE_MAX_BYTES: C per function.  Compile time grows faster than the size: at 250 KB, gcc -O2
- * takes 10 s and clang -O2 19 s for one long sum of power products, 1 MB takes them 47 s and
- * 132 s, and 105 KB of ordinary statements (a 30-link chain) takes gcc 8 s.  1 MiB keeps a
- * 50-link chain (its largest function, dR/dq, is 465 KB) and refuses what no compiler finishes
- * in minutes (the 20 MB of a product of 10 sums of powers). */
+ * CSE_MAX_BYTES: C per function body.  Compile time grows faster than the size: at 250 KB,
+ * gcc -O2 takes 10 s and clang -O2 19 s for one long sum of power products, 1 MB takes them 47 s
+ * and 132 s, and 105 KB of ordinary statements (a 30-link chain) takes gcc 8 s.  A function that
+ * may be split (CseSplit) is: past CSE_PIECE_BYTES its statements go on in a static function of
+ * their own, so no function of the output is much larger, and only one statement over
+ * CSE_MAX_BYTES is refused (the 20 MB of a product of 10 sums of powers); the others are refused
+ * whole past CSE_MAX_BYTES.
+ * CSE_ZERO_LINES: an output array with more zero cells than this writes them by one loop. */
 #define CSE_MAX_NESTING 32
 #define CSE_MAX_BYTES 1048576
+#define CSE_PIECE_BYTES 262144
+#define CSE_ZERO_LINES 3
+
+/* How a generated function is split into pieces: its C name (the pieces are static
+ * NAME_part0, NAME_part1, ... defined into pieces), its parameter list as C text and its
+ * parameters' names as the arguments of a call ("q, qd, p, u, M"). */
+typedef struct {
+	const char *name;
+	const char *params;
+	const char *args;
+	Str *pieces;
+} CseSplit;
 
 /* Flat C statements computing out[i] = roots[i]; the body of the generated function fname
  * (named in the size limit's error).  cse_emit names it by its output array. */
@@ -523,10 +538,14 @@ void cse_function(Str *code, Node **roots, int n, const char *outname, const cha
                   const RealType *rt, OpCount *ops);
 void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealType *rt,
               OpCount *ops);
-/* The same for roots going to several arrays, after nodes scheduled first (see cse.c). */
-void cse_emit_parts(Str *code, Node **pre, int npre, Node **roots, const int *counts,
-                    const char *const *names, int nparts, const char *fname,
-                    const RealType *rt, OpCount *ops);
+/* The same for roots going to several arrays, after nodes scheduled first; with split (or
+ * NULL), the body may call pieces of it instead (see cse.c).  Returns the number of pieces
+ * (1: the body is the statements themselves). */
+int cse_emit_parts(Str *code, Node **pre, int npre, Node **roots, const int *counts,
+                   const char *const *names, int nparts, const char *fname, const RealType *rt,
+                   OpCount *ops, const CseSplit *split);
+/* Does the C text use name as a whole identifier: an array (name[), or the scalar t? */
+int cse_uses(const char *code, const char *name);
 
 /* ---- lower.c: rewrites for emission only (after the cross-check) ---- */
 
@@ -538,8 +557,11 @@ typedef struct {
 } Lowered;
 
 void lower_trig(Node **roots, int n, Lowered *out);
-/* The unrolled L D L' solve of M qdd = F in place: M (work) holds M, qdd holds F on entry. */
-void lower_ldlt(Str *code, int n, const RealType *rt, OpCount *ops);
+/* The unrolled L D L' solve of M qdd = F in place: M (work) holds M, qdd holds F on entry.  nz
+ * (n * n, or NULL for dense) marks the cells of M that are not identically zero: the solve runs
+ * over that pattern in a minimum-degree order and writes qdd in the coordinates' order.  The
+ * factor alone is dense, in the coordinates' order. */
+void lower_ldlt(Str *code, int n, const unsigned char *nz, const RealType *rt, OpCount *ops);
 void lower_ldlt_factor(Str *code, int n, const RealType *rt, OpCount *ops);
 
 /* ---- event.c, continued: the events' generated reset ---- */

@@ -422,78 +422,178 @@ void lower_trig(Node **roots, int n, Lowered *out)
 	scratch_release(top);
 }
 
-/* " - sum_{k < m} x_k y_k" for x_k = e{i}_{k} (of row i) and y_k = l{r}_{k}, or nothing. */
-static void minus_dot(Str *s, int m, int i, int r, OpCount *ops)
+/* The symbolic L D L' of a symmetric pattern: an elimination order by minimum degree (ties to
+ * the lowest index, so a dense matrix keeps its own order) and the pattern of L in that order. */
+typedef struct {
+	int n;
+	int *perm;              /* position -> coordinate */
+	unsigned char *l;       /* l[i * n + j], j < i: L_ij is not identically zero */
+} Pattern;
+
+static void pattern_of(Pattern *pt, int n, const unsigned char *nz)
 {
-	if (!m)
+	size_t nn = (size_t)n * (size_t)n;
+	pt->n = n;
+	pt->perm = arena_alloc(sizeof *pt->perm * (size_t)(n + 1));
+	pt->l = arena_alloc(nn + 1);
+	unsigned char *g = scratch_alloc(nn + 1);          /* the elimination graph */
+	int *deg = scratch_alloc(sizeof *deg * (size_t)(n + 1));
+	int *pos = scratch_alloc(sizeof *pos * (size_t)(n + 1));
+	unsigned char *gone = scratch_alloc((size_t)n + 1);
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++)
+			if (i != j && (!nz || nz[i * n + j] || nz[j * n + i]))
+				g[i * n + j] = 1;
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++)
+			deg[i] += g[i * n + j];
+	for (int k = 0; k < n; k++) {
+		int v = -1;
+		for (int i = 0; i < n; i++)
+			if (!gone[i] && (v < 0 || deg[i] < deg[v]))
+				v = i;
+		pt->perm[k] = v;
+		pos[v] = k;
+		gone[v] = 1;
+		/* its neighbours left become a clique; they are column k of L */
+		for (int a = 0; a < n; a++) {
+			if (!g[v * n + a] || gone[a])
+				continue;
+			deg[a]--;
+			for (int b = 0; b < n; b++)
+				if (b != a && g[v * n + b] && !gone[b] && !g[a * n + b]) {
+					g[a * n + b] = 1;
+					deg[a]++;
+				}
+		}
+	}
+	for (int v = 0; v < n; v++)
+		for (int a = 0; a < n; a++)
+			if (pos[a] > pos[v] && g[v * n + a])
+				pt->l[pos[a] * n + pos[v]] = 1;
+}
+
+static int has(const Pattern *pt, int i, int j)
+{
+	return pt->l[i * pt->n + j];
+}
+
+/* "A - sum_k x_k y_k" over the k < m where L_ik and L_jk are not zero, for x_k = e{i}_{k} and
+ * y_k = l{j}_{k}. */
+static void minus_dot(Str *s, const Pattern *pt, const char *a, int m, int i, int j, OpCount *ops)
+{
+	int terms = 0;
+	for (int k = 0; k < m; k++)
+		terms += has(pt, i, k) && (i == j || has(pt, j, k));
+	str_puts(s, a);
+	if (!terms)
 		return;
-	str_puts(s, m > 1 ? " - (" : " - ");
+	str_puts(s, terms > 1 ? " - (" : " - ");
 	ops->adds++;
+	int t = 0;
 	for (int k = 0; k < m; k++) {
-		if (k) {
+		if (!has(pt, i, k) || (i != j && !has(pt, j, k)))
+			continue;
+		if (t++) {
 			str_puts(s, " + ");
 			ops->adds++;
 		}
-		str_printf(s, "e%d_%d*l%d_%d", i, k, r, k);
+		str_printf(s, "e%d_%d*l%d_%d", i, k, j, k);
 		ops->muls++;
 	}
-	if (m > 1)
+	if (terms > 1)
 		str_putc(s, ')');
 }
 
 /*
- * M = L D L', unrolled into named values: M (the caller's work array) holds the matrix, of which
- * the lower triangle is read once.  Row i: e_ij = (L D)_ij = A_ij - sum_{k<j} e_ik l_jk,
- * l_ij = e_ij / D_j, D_i = A_ii - sum_{k<i} e_ik l_ik and r_i = 1 / D_i; a pivot that is not
- * positive (or NaN) returns its 1-based index.
+ * M = L D L' in the order of pt, unrolled into named values (positions, not coordinates): M (the
+ * caller's work array) holds the matrix, of which the lower triangle is read once.  Row i:
+ * e_ij = (L D)_ij = A_ij - sum_{k<j} e_ik l_jk, l_ij = e_ij / D_j, D_i = A_ii - sum_{k<i} e_ik l_ik
+ * and r_i = 1 / D_i, each only where L is not identically zero; a pivot that is not positive (or
+ * NaN) returns its coordinate's 1-based index.
  */
-void lower_ldlt_factor(Str *s, int n, const RealType *rt, OpCount *ops)
+static void factor(Str *s, const Pattern *pt, const RealType *rt, OpCount *ops)
 {
 	const char *r = rt->real;
+	int n = pt->n;
 	for (int i = 0; i < n; i++) {
+		int pi = pt->perm[i];
 		for (int j = 0; j < i; j++) {
-			str_printf(s, "\tconst %s e%d_%d = M[%d]", r, i, j, i * n + j);
-			minus_dot(s, j, i, j, ops);
+			if (!has(pt, i, j))
+				continue;
+			int pj = pt->perm[j], hi = pi > pj ? pi : pj, lo = pi > pj ? pj : pi;
+			Str a = {0};
+			str_printf(&a, "M[%d]", hi * n + lo);
+			str_printf(s, "\tconst %s e%d_%d = ", r, i, j);
+			/* A_ij from M, even where M's cell is zero: the pattern decides only the sums */
+			minus_dot(s, pt, a.buf, j, i, j, ops);
 			str_puts(s, ";\n");
 		}
 		for (int j = 0; j < i; j++) {
+			if (!has(pt, i, j))
+				continue;
 			str_printf(s, "\tconst %s l%d_%d = e%d_%d*r%d;\n", r, i, j, i, j, j);
 			ops->muls++;
 		}
-		str_printf(s, "\tconst %s d%d = M[%d]", r, i, i * n + i);
-		minus_dot(s, i, i, i, ops);
-		str_printf(s, ";\n\tif (!(d%d > 0))\n\t\treturn %d;\n\tconst %s r%d = ", i, i + 1, r, i);
+		Str a = {0};
+		str_printf(&a, "M[%d]", pi * n + pi);
+		str_printf(s, "\tconst %s d%d = ", r, i);
+		minus_dot(s, pt, a.buf, i, i, i, ops);
+		str_printf(s, ";\n\tif (!(d%d > 0))\n\t\treturn %d;\n\tconst %s r%d = ", i, pi + 1, r, i);
 		str_real(s, 1.0, rt->suffix[0] == 'f');
 		str_printf(s, "/d%d;\n", i);
 		ops->divs++;
 	}
 }
 
-/* M qdd = F by L D L' (lower_ldlt_factor; qdd holds F on entry), then L y = F,
- * x = D^-1 y - L' x. */
-void lower_ldlt(Str *s, int n, const RealType *rt, OpCount *ops)
+void lower_ldlt_factor(Str *s, int n, const RealType *rt, OpCount *ops)
+{
+	size_t top = scratch_mark();
+	Pattern pt;
+	pattern_of(&pt, n, NULL);
+	factor(s, &pt, rt, ops);
+	scratch_release(top);
+}
+
+/* M qdd = F by L D L' (factor; qdd holds F on entry), then L y = P F, x = D^-1 y - L' x and
+ * qdd = P' x: the outputs in the coordinates' order. */
+void lower_ldlt(Str *s, int n, const unsigned char *nz, const RealType *rt, OpCount *ops)
 {
 	const char *r = rt->real;
-	lower_ldlt_factor(s, n, rt, ops);
+	size_t top = scratch_mark();
+	Pattern pt;
+	pattern_of(&pt, n, nz);
+	factor(s, &pt, rt, ops);
 	for (int i = 0; i < n; i++) {
-		str_printf(s, "\tconst %s y%d = qdd[%d]", r, i, i);
-		for (int k = 0; k < i; k++) {
-			str_printf(s, "%sl%d_%d*y%d", k ? " + " : i > 1 ? " - (" : " - ", i, k, k);
+		str_printf(s, "\tconst %s y%d = qdd[%d]", r, i, pt.perm[i]);
+		int m = 0;
+		for (int k = 0; k < i; k++)
+			m += has(&pt, i, k);
+		for (int k = 0, t = 0; k < i; k++) {
+			if (!has(&pt, i, k))
+				continue;
+			str_printf(s, "%sl%d_%d*y%d", t++ ? " + " : m > 1 ? " - (" : " - ", i, k, k);
 			ops->adds++;
 			ops->muls++;
 		}
-		str_puts(s, i > 1 ? ");\n" : ";\n");
+		str_puts(s, m > 1 ? ");\n" : ";\n");
 	}
 	for (int i = n - 1; i >= 0; i--) {
 		str_printf(s, "\tconst %s x%d = y%d*r%d", r, i, i, i);
 		ops->muls++;
-		for (int k = i + 1; k < n; k++) {
-			str_printf(s, "%sl%d_%d*x%d", k > i + 1 ? " + " : n - i > 2 ? " - (" : " - ", k, i, k);
+		int m = 0;
+		for (int k = i + 1; k < n; k++)
+			m += has(&pt, k, i);
+		for (int k = i + 1, t = 0; k < n; k++) {
+			if (!has(&pt, k, i))
+				continue;
+			str_printf(s, "%sl%d_%d*x%d", t++ ? " + " : m > 1 ? " - (" : " - ", k, i, k);
 			ops->adds++;
 			ops->muls++;
 		}
-		str_puts(s, n - i > 2 ? ");\n" : ";\n");
+		str_puts(s, m > 1 ? ");\n" : ";\n");
 	}
 	for (int i = 0; i < n; i++)
-		str_printf(s, "\tqdd[%d] = x%d;\n", i, i);
+		str_printf(s, "\tqdd[%d] = x%d;\n", pt.perm[i], i);
+	scratch_release(top);
 }

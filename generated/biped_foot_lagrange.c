@@ -113,7 +113,7 @@ void biped_foot_lagrange_dynamics(const double *q, const double *qd, const doubl
 	F[3] = u[1] - 0.5*p[0]*p[1]*p[3]*t4 + 0.5*t20*t17*p[1]*t7;
 }
 
-/* the L D L' solve after dynamics: 22 additions, 32 multiplications, 4 divisions, 0 function calls */
+/* the L D L' solve after dynamics: 17 additions, 26 multiplications, 4 divisions, 0 function calls */
 int biped_foot_lagrange_accel(const double *q, const double *qd, const double *p,
         const double *u, double *qdd, double *work)
 {
@@ -123,14 +123,12 @@ int biped_foot_lagrange_accel(const double *q, const double *qd, const double *p
 	if (!(d0 > 0))
 		return 1;
 	const double r0 = 1.0/d0;
-	const double e1_0 = M[4];
-	const double l1_0 = e1_0*r0;
-	const double d1 = M[5] - e1_0*l1_0;
+	const double d1 = M[5];
 	if (!(d1 > 0))
 		return 2;
 	const double r1 = 1.0/d1;
 	const double e2_0 = M[8];
-	const double e2_1 = M[9] - e2_0*l1_0;
+	const double e2_1 = M[9];
 	const double l2_0 = e2_0*r0;
 	const double l2_1 = e2_1*r1;
 	const double d2 = M[10] - (e2_0*l2_0 + e2_1*l2_1);
@@ -138,7 +136,7 @@ int biped_foot_lagrange_accel(const double *q, const double *qd, const double *p
 		return 3;
 	const double r2 = 1.0/d2;
 	const double e3_0 = M[12];
-	const double e3_1 = M[13] - e3_0*l1_0;
+	const double e3_1 = M[13];
 	const double e3_2 = M[14] - (e3_0*l2_0 + e3_1*l2_1);
 	const double l3_0 = e3_0*r0;
 	const double l3_1 = e3_1*r1;
@@ -148,13 +146,13 @@ int biped_foot_lagrange_accel(const double *q, const double *qd, const double *p
 		return 4;
 	const double r3 = 1.0/d3;
 	const double y0 = qdd[0];
-	const double y1 = qdd[1] - l1_0*y0;
+	const double y1 = qdd[1];
 	const double y2 = qdd[2] - (l2_0*y0 + l2_1*y1);
 	const double y3 = qdd[3] - (l3_0*y0 + l3_1*y1 + l3_2*y2);
 	const double x3 = y3*r3;
 	const double x2 = y2*r2 - l3_2*x3;
 	const double x1 = y1*r1 - (l2_1*x2 + l3_1*x3);
-	const double x0 = y0*r0 - (l1_0*x1 + l2_0*x2 + l3_0*x3);
+	const double x0 = y0*r0 - (l2_0*x2 + l3_0*x3);
 	qdd[0] = x0;
 	qdd[1] = x1;
 	qdd[2] = x2;
@@ -187,20 +185,14 @@ static void biped_foot_lagrange_jac_q(const double *q, const double *qd, const d
 	const double t17 = -0.5*t13*t15*p[1]*t8;
 	const double t18 = -0.5*t15*p[1]*qdd[2]*t7;
 	const double t19 = -0.5*t11*t15*p[1]*t8;
-	Rq[0] = 0.0;
-	Rq[1] = 0.0;
+	for (int i = 0; i < 16; i++)
+		Rq[i] = 0.0;
 	Rq[2] = t10*t1 + t11*p[0]*t9*t2;
 	Rq[3] = -0.5*t12*t4 - 0.5*t14*t5;
-	Rq[4] = 0.0;
-	Rq[5] = 0.0;
 	Rq[6] = t11*p[0]*(p[2] + 1.5*p[1])*t1 + t10*t2;
 	Rq[7] = -0.5*t14*t4 + 0.5*t12*t5;
-	Rq[8] = 0.0;
-	Rq[9] = 0.0;
 	Rq[10] = p[0]*qdd[0]*t9*t1 + p[0]*(p[1]*(-1.5*p[3] - 1.5*qdd[1]) + p[2]*(-p[3] - qdd[1]))*t2 + t16 + t17;
 	Rq[11] = t16 + t17;
-	Rq[12] = 0.0;
-	Rq[13] = 0.0;
 	Rq[14] = t18 + t19;
 	Rq[15] = -0.5*p[0]*p[1]*qdd[0]*t4 + p[0]*p[1]*(0.5*p[3] + 0.5*qdd[1])*t5 + t18 + t19;
 }
@@ -219,22 +211,14 @@ static void biped_foot_lagrange_jac_qd(const double *q, const double *qd, const 
 	const double t7 = qd[3]*p[0]*p[1];
 	const double t8 = p[0]*p[0];
 	const double t9 = sin(q[2] + q[3]);
-	Rqd[0] = 0.0;
-	Rqd[1] = 0.0;
+	for (int i = 0; i < 16; i++)
+		Rqd[i] = 0.0;
 	Rqd[2] = t6*t1;
 	Rqd[3] = -t7*t4;
-	Rqd[4] = 0.0;
-	Rqd[5] = 0.0;
 	Rqd[6] = t6*t2;
 	Rqd[7] = t7*t5;
-	Rqd[8] = 0.0;
-	Rqd[9] = 0.0;
-	Rqd[10] = 0.0;
 	Rqd[11] = -qd[3]*t8*p[1]*t9;
-	Rqd[12] = 0.0;
-	Rqd[13] = 0.0;
 	Rqd[14] = -qd[2]*t8*p[1]*t9;
-	Rqd[15] = 0.0;
 }
 
 static void biped_foot_lagrange_jac_u(const double *q, const double *qd, const double *p,
@@ -244,13 +228,9 @@ static void biped_foot_lagrange_jac_u(const double *q, const double *qd, const d
 	(void)qd;
 	(void)p;
 	(void)u;
-	Ru[0] = 0.0;
-	Ru[1] = 0.0;
-	Ru[2] = 0.0;
-	Ru[3] = 0.0;
+	for (int i = 0; i < 8; i++)
+		Ru[i] = 0.0;
 	Ru[4] = -1.0;
-	Ru[5] = 0.0;
-	Ru[6] = 0.0;
 	Ru[7] = -1.0;
 }
 

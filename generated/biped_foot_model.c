@@ -72,35 +72,21 @@ void biped_foot_point_jacobians(const double *q, const double *p, double *J)
 	const double t5 = q[3] - p[4];
 	const double t6 = cos(t5);
 	const double t7 = sin(t5);
+	for (int i = 0; i < 32; i++)
+		J[i] = 0.0;
 	J[0] = 1.0;
-	J[1] = 0.0;
-	J[2] = 0.0;
-	J[3] = 0.0;
-	J[4] = 0.0;
 	J[5] = 1.0;
-	J[6] = 0.0;
-	J[7] = 0.0;
 	J[8] = 1.0;
-	J[9] = 0.0;
 	J[10] = 0.5*p[0]*t1;
-	J[11] = 0.0;
-	J[12] = 0.0;
 	J[13] = 1.0;
 	J[14] = -0.5*p[0]*t2;
-	J[15] = 0.0;
 	J[16] = 1.0;
-	J[17] = 0.0;
 	J[18] = t3;
-	J[19] = 0.0;
-	J[20] = 0.0;
 	J[21] = 1.0;
 	J[22] = t4;
-	J[23] = 0.0;
 	J[24] = 1.0;
-	J[25] = 0.0;
 	J[26] = t3;
 	J[27] = 0.5*p[0]*t6;
-	J[28] = 0.0;
 	J[29] = 1.0;
 	J[30] = t4;
 	J[31] = 0.5*p[0]*t7;
@@ -142,14 +128,10 @@ void biped_foot_constraint_jacobian(const double *q, const double *p, double *Ph
 {
 	(void)q;
 	(void)p;
+	for (int i = 0; i < 8; i++)
+		Phi_q[i] = 0.0;
 	Phi_q[0] = 1.0;
-	Phi_q[1] = 0.0;
-	Phi_q[2] = 0.0;
-	Phi_q[3] = 0.0;
-	Phi_q[4] = 0.0;
 	Phi_q[5] = 1.0;
-	Phi_q[6] = 0.0;
-	Phi_q[7] = 0.0;
 }
 
 /* constraint bias: 0 additions, 0 multiplications, 0 divisions, 0 function calls */

@@ -38,13 +38,11 @@ void cartpole_point_jacobians(const double *q, const double *p, double *J)
 {
 	const double t0 = cos(q[1]);
 	const double t1 = sin(q[1]);
+	for (int i = 0; i < 8; i++)
+		J[i] = 0.0;
 	J[0] = 1.0;
-	J[1] = 0.0;
-	J[2] = 0.0;
-	J[3] = 0.0;
 	J[4] = 1.0;
 	J[5] = 0.5*p[2]*t0;
-	J[6] = 0.0;
 	J[7] = 0.5*p[2]*t1;
 }
 

@@ -239,22 +239,20 @@ static void chain4_lagrange_jac_qd(const double *q, const double *qd, const doub
 	const double t8 = sin(q[1] - q[2]);
 	const double t9 = sin(q[1] - q[3]);
 	const double t10 = sin(q[2] - q[3]);
-	Rqd[0] = 0.0;
+	for (int i = 0; i < 16; i++)
+		Rqd[i] = 0.0;
 	Rqd[1] = 5.0*t1*t2;
 	Rqd[2] = 3.0*t3*t4;
 	Rqd[3] = t5*t6;
 	Rqd[4] = -5.0*t7*t2;
-	Rqd[5] = 0.0;
 	Rqd[6] = 3.0*t3*t8;
 	Rqd[7] = t5*t9;
 	Rqd[8] = -3.0*t7*t4;
 	Rqd[9] = -3.0*t1*t8;
-	Rqd[10] = 0.0;
 	Rqd[11] = t5*t10;
 	Rqd[12] = -t7*t6;
 	Rqd[13] = -t1*t9;
 	Rqd[14] = -t3*t10;
-	Rqd[15] = 0.0;
 }
 
 static void chain4_lagrange_jac_u(const double *q, const double *qd, const double *p,

@@ -65,35 +65,21 @@ void fourbar_point_jacobians(const double *q, const double *p, double *J)
 	const double t5 = cos(q[1]);
 	const double t6 = sin(q[2]);
 	const double t7 = cos(q[2]);
+	for (int i = 0; i < 30; i++)
+		J[i] = 0.0;
 	J[0] = t1;
-	J[1] = 0.0;
-	J[2] = 0.0;
 	J[3] = t3;
-	J[4] = 0.0;
-	J[5] = 0.0;
 	J[6] = t1;
 	J[7] = -p[1]*t4;
-	J[8] = 0.0;
 	J[9] = t3;
 	J[10] = p[1]*t5;
-	J[11] = 0.0;
 	J[12] = -0.5*p[0]*t0;
-	J[13] = 0.0;
-	J[14] = 0.0;
 	J[15] = 0.5*p[0]*t2;
-	J[16] = 0.0;
-	J[17] = 0.0;
 	J[18] = t1;
 	J[19] = -0.5*p[1]*t4;
-	J[20] = 0.0;
 	J[21] = t3;
 	J[22] = 0.5*p[1]*t5;
-	J[23] = 0.0;
-	J[24] = 0.0;
-	J[25] = 0.0;
 	J[26] = -0.5*p[2]*t6;
-	J[27] = 0.0;
-	J[28] = 0.0;
 	J[29] = 0.5*p[2]*t7;
 }
 

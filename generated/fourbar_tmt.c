@@ -8,14 +8,12 @@ void fourbar_tmt_mass(const double *q, const double *p, double *M)
 {
 	const double t0 = cos(q[0] - q[1]);
 	const double t1 = 0.5*p[0]*p[1]*p[5]*t0;
+	for (int i = 0; i < 9; i++)
+		M[i] = 0.0;
 	M[0] = p[0]*p[0]*(0.3333333333333333*p[4] + p[5]);
 	M[1] = t1;
-	M[2] = 0.0;
 	M[3] = t1;
 	M[4] = 0.3333333333333333*p[1]*p[1]*p[5];
-	M[5] = 0.0;
-	M[6] = 0.0;
-	M[7] = 0.0;
 	M[8] = 0.3333333333333333*p[2]*p[2]*p[6];
 }
 
@@ -45,53 +43,47 @@ void fourbar_tmt_dynamics(const double *q, const double *qd, const double *p,
 	const double t4 = cos(q[2]);
 	const double t5 = 0.5*p[0]*p[1]*p[5]*(t1*t3 + t0*t2);
 	const double t6 = t0*t3 - t1*t2;
+	for (int i = 0; i < 9; i++)
+		M[i] = 0.0;
 	M[0] = p[0]*p[0]*(0.3333333333333333*p[4] + p[5]);
 	M[1] = t5;
-	M[2] = 0.0;
 	M[3] = t5;
 	M[4] = 0.3333333333333333*p[1]*p[1]*p[5];
-	M[5] = 0.0;
-	M[6] = 0.0;
-	M[7] = 0.0;
 	M[8] = 0.3333333333333333*p[2]*p[2]*p[6];
 	F[0] = u[0] + p[0]*p[7]*(-0.5*p[4] - p[5])*t1 - 0.5*qd[1]*qd[1]*p[0]*p[1]*p[5]*t6;
 	F[1] = -0.5*p[1]*p[5]*p[7]*t3 + 0.5*qd[0]*qd[0]*p[0]*p[1]*p[5]*t6;
 	F[2] = -0.5*p[2]*p[6]*p[7]*t4;
 }
 
-/* the L D L' solve after dynamics: 10 additions, 16 multiplications, 3 divisions, 0 function calls */
+/* the L D L' solve after dynamics: 3 additions, 7 multiplications, 3 divisions, 0 function calls */
 int fourbar_tmt_accel(const double *q, const double *qd, const double *p,
         const double *u, double *qdd, double *work)
 {
 	double *M = work;
 	fourbar_tmt_dynamics(q, qd, p, u, M, qdd);
-	const double d0 = M[0];
+	const double d0 = M[8];
 	if (!(d0 > 0))
-		return 1;
-	const double r0 = 1.0/d0;
-	const double e1_0 = M[3];
-	const double l1_0 = e1_0*r0;
-	const double d1 = M[4] - e1_0*l1_0;
-	if (!(d1 > 0))
-		return 2;
-	const double r1 = 1.0/d1;
-	const double e2_0 = M[6];
-	const double e2_1 = M[7] - e2_0*l1_0;
-	const double l2_0 = e2_0*r0;
-	const double l2_1 = e2_1*r1;
-	const double d2 = M[8] - (e2_0*l2_0 + e2_1*l2_1);
-	if (!(d2 > 0))
 		return 3;
+	const double r0 = 1.0/d0;
+	const double d1 = M[0];
+	if (!(d1 > 0))
+		return 1;
+	const double r1 = 1.0/d1;
+	const double e2_1 = M[3];
+	const double l2_1 = e2_1*r1;
+	const double d2 = M[4] - e2_1*l2_1;
+	if (!(d2 > 0))
+		return 2;
 	const double r2 = 1.0/d2;
-	const double y0 = qdd[0];
-	const double y1 = qdd[1] - l1_0*y0;
-	const double y2 = qdd[2] - (l2_0*y0 + l2_1*y1);
+	const double y0 = qdd[2];
+	const double y1 = qdd[0];
+	const double y2 = qdd[1] - l2_1*y1;
 	const double x2 = y2*r2;
 	const double x1 = y1*r1 - l2_1*x2;
-	const double x0 = y0*r0 - (l1_0*x1 + l2_0*x2);
-	qdd[0] = x0;
-	qdd[1] = x1;
-	qdd[2] = x2;
+	const double x0 = y0*r0;
+	qdd[2] = x0;
+	qdd[0] = x1;
+	qdd[1] = x2;
 	return 0;
 }
 
@@ -111,14 +103,12 @@ static void fourbar_tmt_jac_q(const double *q, const double *qd, const double *q
 	const double t8 = t1*t3 + t0*t2;
 	const double t9 = p[0]*p[1]*p[5]*qdd[0];
 	const double t10 = qd[0]*qd[0]*p[0]*p[1]*p[5];
+	for (int i = 0; i < 9; i++)
+		Rq[i] = 0.0;
 	Rq[0] = p[0]*p[7]*(-0.5*p[4] - p[5])*t0 - 0.5*t5*t6 + 0.5*t7*t8;
 	Rq[1] = 0.5*t5*t6 - 0.5*t7*t8;
-	Rq[2] = 0.0;
 	Rq[3] = -0.5*t9*t6 - 0.5*t10*t8;
 	Rq[4] = -0.5*p[1]*p[5]*p[7]*t2 + 0.5*t9*t6 + 0.5*t10*t8;
-	Rq[5] = 0.0;
-	Rq[6] = 0.0;
-	Rq[7] = 0.0;
 	Rq[8] = -0.5*p[2]*p[6]*p[7]*t4;
 }
 
@@ -127,15 +117,10 @@ static void fourbar_tmt_jac_qd(const double *q, const double *qd, const double *
 {
 	(void)u;
 	const double t0 = sin(q[0] - q[1]);
-	Rqd[0] = 0.0;
+	for (int i = 0; i < 9; i++)
+		Rqd[i] = 0.0;
 	Rqd[1] = qd[1]*p[0]*p[1]*p[5]*t0;
-	Rqd[2] = 0.0;
 	Rqd[3] = -qd[0]*p[0]*p[1]*p[5]*t0;
-	Rqd[4] = 0.0;
-	Rqd[5] = 0.0;
-	Rqd[6] = 0.0;
-	Rqd[7] = 0.0;
-	Rqd[8] = 0.0;
 }
 
 static void fourbar_tmt_jac_u(const double *q, const double *qd, const double *p,

@@ -56,30 +56,17 @@ void slider_crank_point_jacobians(const double *q, const double *p, double *J)
 	const double t3 = p[0]*t2;
 	const double t4 = sin(q[1]);
 	const double t5 = cos(q[1]);
+	for (int i = 0; i < 24; i++)
+		J[i] = 0.0;
 	J[0] = t1;
-	J[1] = 0.0;
-	J[2] = 0.0;
 	J[3] = t3;
-	J[4] = 0.0;
-	J[5] = 0.0;
 	J[6] = -0.5*p[0]*t0;
-	J[7] = 0.0;
-	J[8] = 0.0;
 	J[9] = 0.5*p[0]*t2;
-	J[10] = 0.0;
-	J[11] = 0.0;
 	J[12] = t1;
 	J[13] = -0.5*p[1]*t4;
-	J[14] = 0.0;
 	J[15] = t3;
 	J[16] = 0.5*p[1]*t5;
-	J[17] = 0.0;
-	J[18] = 0.0;
-	J[19] = 0.0;
 	J[20] = 1.0;
-	J[21] = 0.0;
-	J[22] = 0.0;
-	J[23] = 0.0;
 }
 
 /* point biases: 2 additions, 14 multiplications, 0 divisions, 4 function calls */
