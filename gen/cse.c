@@ -8,11 +8,15 @@
  * become products (a shared power is a temporary of its own), constants are printed with the
  * fewest digits that read back to the same value.
  *
- * Two limits keep every function within what the compilers take: a line nests at most
- * CSE_MAX_NESTING brackets (a deeper subexpression becomes a temporary of its own, so this only
- * changes the output of deep expressions), and a function holds at most CSE_MAX_BYTES of C (past
- * that the model is refused).  Every temporary of the scheduling comes from the scratch arena,
- * so an error that jumps back to a caller leaks nothing.
+ * Output cells that are a canonical zero are written by one loop per array when there are more
+ * than CSE_ZERO_LINES of them.  Limits keep every function within what the compilers take: a
+ * line nests at most CSE_MAX_NESTING brackets (a deeper subexpression becomes a temporary of its
+ * own, so this only changes the output of deep expressions); a function that may be split
+ * (CseSplit) goes on in a new static piece past CSE_PIECE_BYTES, the temporaries that a later
+ * piece uses passed through a local array w[] of the calling body, and only one statement over
+ * CSE_MAX_BYTES is refused; any other function holds at most CSE_MAX_BYTES of C (past that the
+ * model is refused).  Every temporary of the scheduling comes from the scratch arena, so an
+ * error that jumps back to a caller leaks nothing.
  */
 #include "eomgen.h"
 

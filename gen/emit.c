@@ -10,8 +10,10 @@
  * here, in one table; no
  * pass pastes C together.  The only model text that reaches the files is checked identifiers.
  * Every function body and every value is made (and checked against the limits) before the first
- * file is written.  Breaks: a model whose files would not compile (a constant out of range, a
- * function over CSE_MAX_BYTES, NAME_BAKED over EMIT_MAX_BAKED) or a registry where two models
+ * file is written.  A method file's functions (mass, forces, dynamics, accel, the Jacobians)
+ * past CSE_PIECE_BYTES call static pieces of themselves, defined at the file's top (PIECES).
+ * Breaks: a model whose files would not compile (a constant out of range, a statement over
+ * CSE_MAX_BYTES or a model file's or event's function over it, NAME_BAKED over EMIT_MAX_BAKED) or a registry where two models
  * (or one model twice) would define one name (emit_symbols: every file-scope name of the
  * templates) is refused.
  */
@@ -318,7 +320,9 @@ static void dynamics_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char 
 	for (int i = 0; i < n * n; i++)
 		nz[i] = !(e->M[i]->kind == EX_NUM && e->M[i]->num.num == 0);
 	lower_ldlt(&code, n, nz, o->rt, &solve);
-	set(vs, "ACCEL_BODY", code.buf ? code.buf : "");
+	Str body = {0};
+	lower_split_solve(&body, code.buf ? code.buf : "", fn_name(prefix, "accel"), o->rt, pieces);
+	set(vs, "ACCEL_BODY", body.buf ? body.buf : "");
 	set(vs, "ACCEL_OPS", ops_text("the L D L' solve after dynamics", &solve));
 	set(vs, "ACCEL_WORK", fmt_int(n * n));
 	if (o->verbose)
@@ -386,7 +390,7 @@ static void point_vars(Vars *vs, const Model *m, const Kinematics *kin, const Em
 }
 
 /* JAC_Q_BODY, JAC_QD_BODY, JAC_U_BODY and JAC_OPS: dR/dq, dR/dqd, dR/du (jacobian.c), one
- * function each so that a NULL output costs nothing and each stays under CSE_MAX_BYTES. */
+ * function each so that a NULL output costs nothing; each split into pieces when long. */
 static void jacobian_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char *prefix,
                           int uses_t, Str *pieces)
 {

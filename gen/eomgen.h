@@ -563,6 +563,11 @@ void lower_trig(Node **roots, int n, Lowered *out);
  * factor alone is dense, in the coordinates' order. */
 void lower_ldlt(Str *code, int n, const unsigned char *nz, const RealType *rt, OpCount *ops);
 void lower_ldlt_factor(Str *code, int n, const RealType *rt, OpCount *ops);
+/* The solve's text as the body of accel, or, past CSE_PIECE_BYTES, as calls of static pieces
+ * name_part0, ... (defined into pieces) that pass the values one computes and a later one uses
+ * through a local array; each returns a failed pivot as the solve does. */
+void lower_split_solve(Str *code, const char *text, const char *name, const RealType *rt,
+                       Str *pieces);
 
 /* ---- event.c, continued: the events' generated reset ---- */
 

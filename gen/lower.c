@@ -1,6 +1,7 @@
 /*
  * lower.c: rewrites for emission only: sin and cos from the coordinates' own, and the unrolled
- * L D L' solve of the generated accel.
+ * L D L' solve of the generated accel over M's nonzero pattern (a minimum-degree elimination
+ * order, qdd written in the coordinates' order), as static pieces when it is long.
  *
  * Requires: the roots of one generated function in canonical form (after the cross-check; the
  * canonical DAG itself is left as it is).  Produces: new roots in which sin(L) and cos(L) of a
@@ -595,5 +596,138 @@ void lower_ldlt(Str *s, int n, const unsigned char *nz, const RealType *rt, OpCo
 	}
 	for (int i = 0; i < n; i++)
 		str_printf(s, "\tqdd[%d] = x%d;\n", pt.perm[i], i);
+	scratch_release(top);
+}
+
+/* ---- a solve too long for one function: static pieces ---- */
+
+/* The key of a value of the solve (e3_1, l3_1, d3, r3, y3, x3), or 0 for any other name. */
+static uint64_t value_key(const char *p, size_t n)
+{
+	if (n < 2 || !strchr("elrdyx", p[0]))
+		return 0;
+	uint64_t i = 0, j = 0;
+	size_t k = 1;
+	for (; k < n && p[k] >= '0' && p[k] <= '9'; k++)
+		i = i * 10 + (uint64_t)(p[k] - '0');
+	if (k == 1)
+		return 0;
+	if (k < n) {
+		if (p[k] != '_' || k + 1 == n)
+			return 0;
+		for (k++; k < n && p[k] >= '0' && p[k] <= '9'; k++)
+			j = j * 10 + (uint64_t)(p[k] - '0');
+		if (k < n)
+			return 0;
+		j++;
+	}
+	return (uint64_t)(unsigned char)p[0] << 56 | i << 28 | j;
+}
+
+typedef struct {
+	int piece;          /* the piece that defines it */
+	int slot;           /* its cell of w[], or -1 */
+} Value;
+
+static int is_ident(char c)
+{
+	return c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
+
+void lower_split_solve(Str *code, const char *text, const char *name, const RealType *rt,
+                       Str *pieces)
+{
+	const char *r = rt->real;
+	size_t len = strlen(text);
+	if (len <= CSE_PIECE_BYTES) {
+		str_puts(code, text);
+		return;
+	}
+	size_t top = scratch_mark();
+	Map vals = {.in_scratch = 1};
+	int cap = 8, np = 0, nslot = 0;
+	Str *piece = scratch_alloc(sizeof *piece * (size_t)cap);
+	for (const char *p = text; *p;) {
+		/* one statement: a line, or the two lines of a pivot's check */
+		const char *end = strchr(p, '\n');
+		end = end ? end + 1 : p + strlen(p);
+		if (!strncmp(p, "\tif (", 5) && *end) {
+			const char *e2 = strchr(end, '\n');
+			end = e2 ? e2 + 1 : end + strlen(end);
+		}
+		if (!np || piece[np - 1].len > CSE_PIECE_BYTES) {
+			if (np == cap) {
+				piece = scratch_grow(piece, sizeof *piece * (size_t)cap,
+				                     sizeof *piece * (size_t)cap * 2);
+				cap *= 2;
+			}
+			piece[np++] = (Str){0};
+		}
+		Str *s = &piece[np - 1];
+		const char *q = p;
+		uint64_t def = 0;
+		Str decl = {0};
+		str_printf(&decl, "\tconst %s ", r);
+		if (!strncmp(q, decl.buf, decl.len)) {
+			const char *nm = q + decl.len;
+			size_t nn = strcspn(nm, " ");
+			def = value_key(nm, nn);
+			str_putn(s, q, decl.len + nn);
+			q = nm + nn;
+		}
+		while (q < end) {
+			if (*q >= '0' && *q <= '9') {
+				const char *b = q;
+				while (q < end && (is_ident(*q) || *q == '.' ||
+				                   ((*q == '-' || *q == '+') && (q[-1] == 'e' || q[-1] == 'E'))))
+					q++;
+				str_putn(s, b, (size_t)(q - b));
+				continue;
+			}
+			if (!is_ident(*q)) {
+				str_putc(s, *q++);
+				continue;
+			}
+			const char *b = q;
+			while (q < end && is_ident(*q))
+				q++;
+			uint64_t key = value_key(b, (size_t)(q - b));
+			Value *v = key ? map_get(&vals, key) : NULL;
+			if (!v || v->piece == np - 1) {
+				str_putn(s, b, (size_t)(q - b));
+				continue;
+			}
+			if (v->slot < 0) {
+				v->slot = nslot++;
+				str_printf(&piece[v->piece], "\tw[%d] = %.*s;\n", v->slot, (int)(q - b), b);
+			}
+			str_printf(s, "w[%d]", v->slot);
+		}
+		if (def) {
+			Value *v = scratch_alloc(sizeof *v);
+			*v = (Value){np - 1, -1};
+			map_put(&vals, def, v);
+		}
+		p = end;
+	}
+	for (int k = 0; k < np; k++) {
+		const char *b = piece[k].buf ? piece[k].buf : "";
+		str_printf(pieces, "\n/* part %d of %d of %s */\nstatic int %s_part%d(const %s *M, %s *qdd%s%s%s)\n{\n",
+		           k + 1, np, name, name, k, r, r, nslot ? ", " : "", nslot ? r : "",
+		           nslot ? " *w" : "");
+		if (!cse_uses(b, "M"))
+			str_puts(pieces, "\t(void)M;\n");
+		if (!cse_uses(b, "qdd"))
+			str_puts(pieces, "\t(void)qdd;\n");
+		if (nslot && !cse_uses(b, "w"))
+			str_puts(pieces, "\t(void)w;\n");
+		str_printf(pieces, "%s\treturn 0;\n}\n", b);
+	}
+	if (nslot)
+		str_printf(code, "\t%s w[%d];\n", r, nslot);
+	str_puts(code, "\tint k;\n");
+	for (int k = 0; k < np; k++)
+		str_printf(code, "\tif ((k = %s_part%d(M, qdd%s)) != 0)\n\t\treturn k;\n", name, k,
+		           nslot ? ", w" : "");
 	scratch_release(top);
 }

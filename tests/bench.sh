@@ -4,7 +4,9 @@
 # per call of dynamics, mass + forces and accel for the biped and 10-, 20- and 50-link chains)
 # against SymPy's KanesMethod + cse for the same chains (tests/bench/sympy_peer.py, when python3
 # with SymPy is installed; its files are kept in build/bench/peer and reused), sin/cos calls,
-# operators and cc -O2 compile time per file; and the firmware loop's size on a Cortex-M4.
+# operators and cc -O2 compile time per file; the method file of 80 independent point masses
+# (its size and compile time: structural zeros) and the generation of a 100-link chain (time,
+# peak memory, the sizes per phase); and the firmware loop's size on a Cortex-M4.
 # Times are thread CPU time, so that other work on the machine counts little; nothing else
 # depends on them.  BENCH_SYMPY_MAX: seconds SymPy may take for one chain (default 600).
 set -u
@@ -43,6 +45,36 @@ sh tests/chain_model.sh 50 >"$D/chain50.model"
 for m in models/*.model; do time_gen "$m" 1; done
 time_gen "$D/chain20.model" 1
 time_gen "$D/chain50.model" 10
+echo
+echo "structural zeros: 80 independent point masses (tests/masses_model.sh 80: M diagonal)"
+sh tests/masses_model.sh 80 >"$D/masses80.model"
+mkdir -p "$D/masses"
+if "$B/eomgen" "$D/masses80.model" -o "$D/masses"; then
+	bytes=$(wc -c <"$D/masses/masses80_lagrange.c" | tr -d ' ')
+	/usr/bin/time -f '%U %S' -o "$D/masses/time" cc -O2 -c "$D/masses/masses80_lagrange.c" \
+		-o "$D/masses/m.o" 2>/dev/null
+	ct=$(awk '{ printf "%.2f", $1 + $2 }' "$D/masses/time")
+	awk -v b="$bytes" -v ct="$ct" 'BEGIN {
+		printf "  masses80_lagrange.c %7.1f KB   target < 100 KB   %-4s   cc -O2 %6.2f s CPU   target < 10 s   %s\n",
+			b / 1000, b < 100000 ? "ok" : "BIG", ct, ct < 10 ? "ok" : "SLOW" }'
+fi
+
+echo
+echo "a 100-link chain, Jacobians included (tests/chain_model.sh 100; one run: wall time, peak RSS)"
+sh tests/chain_model.sh 100 >"$D/chain100.model"
+mkdir -p "$D/chain100"
+if /usr/bin/time -f '%e %U %S %M' -o "$D/chain100/time" "$B/eomgen" -d --time-limit 600 \
+	"$D/chain100.model" -o "$D/chain100" 2>"$D/chain100/phases"; then
+	awk '{ printf "  chain100 generation %7.2f s wall (%.2f s CPU)   target < 2 s   %-4s   peak %5.0f MB   target < 300 MB   %s\n",
+		$1, $2 + $3, $1 < 2 ? "ok" : "SLOW", $4 / 1024, $4 / 1024 < 300 ? "ok" : "BIG" }' "$D/chain100/time"
+	grep 'after' "$D/chain100/phases" | sed 's/^eomgen: /    /'
+	big=$(awk '/^(void|int|static void|static int) / { b = 0 } { b += length($0) + 1 }
+		/^}/ { if (b > m) m = b } END { print m }' "$D/chain100"/*.c)
+	echo "    largest function of its files: $big bytes of C (split past 262144; limit 1048576)"
+else
+	echo "  chain100: $(grep -v after "$D/chain100/phases" | head -n 1)"
+fi
+
 echo
 echo "operations of the emitted code"
 for m in models/*.model "$D/chain20.model" "$D/chain50.model"; do ops "$m"; done
