@@ -63,14 +63,12 @@ void biped_seed_point_jacobians(const double *q, const double *p, double *J)
 	const double t5 = q[1] - p[4];
 	const double t6 = cos(t5);
 	const double t7 = sin(t5);
+	for (int i = 0; i < 12; i++)
+		J[i] = 0.0;
 	J[0] = 0.5*p[0]*t1;
-	J[1] = 0.0;
 	J[2] = -0.5*p[0]*t2;
-	J[3] = 0.0;
 	J[4] = t3;
-	J[5] = 0.0;
 	J[6] = t4;
-	J[7] = 0.0;
 	J[8] = t3;
 	J[9] = 0.5*p[0]*t6;
 	J[10] = t4;
