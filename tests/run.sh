@@ -226,9 +226,11 @@ job_float() { # model file
 job_cortex() {
 	if command -v $ARMCC >/dev/null 2>&1; then
 		mkdir -p "$T/m4"
-		# Objects may reference math functions and, for double on a single-precision FPU, the
-		# compiler's own arithmetic helpers (__aeabi_d*); no writable data at all.
-		allowed='^(sinf?|cosf?|tanf?|expf?|logf?|sqrtf?|powf?|fabsf?|fminf?|fmaxf?|atan2f?|__aeabi_[a-z0-9]+)$'
+		# Objects may reference math functions, for double on a single-precision FPU the
+		# compiler's own arithmetic helpers (__aeabi_d*), and memset, which gcc makes of the loop
+		# that writes an array's zero cells (gcc requires memset of every freestanding
+		# environment); no writable data at all.
+		allowed='^(sinf?|cosf?|tanf?|expf?|logf?|sqrtf?|powf?|fabsf?|fminf?|fmaxf?|atan2f?|memset|__aeabi_[a-z0-9]+)$'
 		for m in models/*.model tests/models/functions.model tests/models/driven.model; do
 			n=$(basename "$m" .model)
 			st=0
