@@ -511,7 +511,7 @@ static void minus_dot(Str *s, const Pattern *pt, const char *a, int m, int i, in
  * caller's work array) holds the matrix, of which the lower triangle is read once.  Row i:
  * e_ij = (L D)_ij = A_ij - sum_{k<j} e_ik l_jk, l_ij = e_ij / D_j, D_i = A_ii - sum_{k<i} e_ik l_ik
  * and r_i = 1 / D_i, each only where L is not identically zero; a pivot that is not positive (or
- * NaN) returns its coordinate's 1-based index.
+ * NaN) returns its 1-based index in the elimination order.
  */
 static void factor(Str *s, const Pattern *pt, const RealType *rt, OpCount *ops)
 {
@@ -540,7 +540,7 @@ static void factor(Str *s, const Pattern *pt, const RealType *rt, OpCount *ops)
 		str_printf(&a, "M[%d]", pi * n + pi);
 		str_printf(s, "\tconst %s d%d = ", r, i);
 		minus_dot(s, pt, a.buf, i, i, i, ops);
-		str_printf(s, ";\n\tif (!(d%d > 0))\n\t\treturn %d;\n\tconst %s r%d = ", i, pi + 1, r, i);
+		str_printf(s, ";\n\tif (!(d%d > 0))\n\t\treturn %d;\n\tconst %s r%d = ", i, i + 1, r, i);
 		str_real(s, 1.0, rt->suffix[0] == 'f');
 		str_printf(s, "/d%d;\n", i);
 		ops->divs++;

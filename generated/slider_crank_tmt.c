@@ -61,17 +61,17 @@ int slider_crank_tmt_accel(const double *q, const double *qd, const double *p,
 	slider_crank_tmt_dynamics(q, qd, p, u, M, qdd);
 	const double d0 = M[8];
 	if (!(d0 > 0))
-		return 3;
+		return 1;
 	const double r0 = 1.0/d0;
 	const double d1 = M[0];
 	if (!(d1 > 0))
-		return 1;
+		return 2;
 	const double r1 = 1.0/d1;
 	const double e2_1 = M[3];
 	const double l2_1 = e2_1*r1;
 	const double d2 = M[4] - e2_1*l2_1;
 	if (!(d2 > 0))
-		return 2;
+		return 3;
 	const double r2 = 1.0/d2;
 	const double y0 = qdd[2];
 	const double y1 = qdd[0];
