@@ -1,6 +1,7 @@
 /*
  * lower.c: rewrites for emission only: sin and cos from the coordinates' own, and the unrolled
- * L D L' solve of the generated accel.
+ * L D L' solve of the generated accel over M's nonzero pattern (a minimum-degree elimination
+ * order, qdd written in the coordinates' order), as static pieces when it is long.
  *
  * Requires: the roots of one generated function in canonical form (after the cross-check; the
  * canonical DAG itself is left as it is).  Produces: new roots in which sin(L) and cos(L) of a
@@ -422,46 +423,123 @@ void lower_trig(Node **roots, int n, Lowered *out)
 	scratch_release(top);
 }
 
-/* " - sum_{k < m} x_k y_k" for x_k = e{i}_{k} (of row i) and y_k = l{r}_{k}, or nothing. */
-static void minus_dot(Str *s, int m, int i, int r, OpCount *ops)
+/* The symbolic L D L' of a symmetric pattern: an elimination order by minimum degree (ties to
+ * the lowest index, so a dense matrix keeps its own order) and the pattern of L in that order. */
+typedef struct {
+	int n;
+	int *perm;              /* position -> coordinate */
+	unsigned char *l;       /* l[i * n + j], j < i: L_ij is not identically zero */
+} Pattern;
+
+static void pattern_of(Pattern *pt, int n, const unsigned char *nz)
 {
-	if (!m)
+	size_t nn = (size_t)n * (size_t)n;
+	pt->n = n;
+	pt->perm = arena_alloc(sizeof *pt->perm * (size_t)(n + 1));
+	pt->l = arena_alloc(nn + 1);
+	unsigned char *g = scratch_alloc(nn + 1);          /* the elimination graph */
+	int *deg = scratch_alloc(sizeof *deg * (size_t)(n + 1));
+	int *pos = scratch_alloc(sizeof *pos * (size_t)(n + 1));
+	unsigned char *gone = scratch_alloc((size_t)n + 1);
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++)
+			if (i != j && (!nz || nz[i * n + j] || nz[j * n + i]))
+				g[i * n + j] = 1;
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++)
+			deg[i] += g[i * n + j];
+	for (int k = 0; k < n; k++) {
+		int v = -1;
+		for (int i = 0; i < n; i++)
+			if (!gone[i] && (v < 0 || deg[i] < deg[v]))
+				v = i;
+		pt->perm[k] = v;
+		pos[v] = k;
+		gone[v] = 1;
+		/* its neighbours left become a clique; they are column k of L */
+		for (int a = 0; a < n; a++) {
+			if (!g[v * n + a] || gone[a])
+				continue;
+			deg[a]--;
+			for (int b = 0; b < n; b++)
+				if (b != a && g[v * n + b] && !gone[b] && !g[a * n + b]) {
+					g[a * n + b] = 1;
+					deg[a]++;
+				}
+		}
+	}
+	for (int v = 0; v < n; v++)
+		for (int a = 0; a < n; a++)
+			if (pos[a] > pos[v] && g[v * n + a])
+				pt->l[pos[a] * n + pos[v]] = 1;
+}
+
+static int has(const Pattern *pt, int i, int j)
+{
+	return pt->l[i * pt->n + j];
+}
+
+/* "A - sum_k x_k y_k" over the k < m where L_ik and L_jk are not zero, for x_k = e{i}_{k} and
+ * y_k = l{j}_{k}. */
+static void minus_dot(Str *s, const Pattern *pt, const char *a, int m, int i, int j, OpCount *ops)
+{
+	int terms = 0;
+	for (int k = 0; k < m; k++)
+		terms += has(pt, i, k) && (i == j || has(pt, j, k));
+	str_puts(s, a);
+	if (!terms)
 		return;
-	str_puts(s, m > 1 ? " - (" : " - ");
+	str_puts(s, terms > 1 ? " - (" : " - ");
 	ops->adds++;
+	int t = 0;
 	for (int k = 0; k < m; k++) {
-		if (k) {
+		if (!has(pt, i, k) || (i != j && !has(pt, j, k)))
+			continue;
+		if (t++) {
 			str_puts(s, " + ");
 			ops->adds++;
 		}
-		str_printf(s, "e%d_%d*l%d_%d", i, k, r, k);
+		str_printf(s, "e%d_%d*l%d_%d", i, k, j, k);
 		ops->muls++;
 	}
-	if (m > 1)
+	if (terms > 1)
 		str_putc(s, ')');
 }
 
 /*
- * M = L D L', unrolled into named values: M (the caller's work array) holds the matrix, of which
- * the lower triangle is read once.  Row i: e_ij = (L D)_ij = A_ij - sum_{k<j} e_ik l_jk,
- * l_ij = e_ij / D_j, D_i = A_ii - sum_{k<i} e_ik l_ik and r_i = 1 / D_i; a pivot that is not
- * positive (or NaN) returns its 1-based index.
+ * M = L D L' in the order of pt, unrolled into named values (positions, not coordinates): M (the
+ * caller's work array) holds the matrix, of which the lower triangle is read once.  Row i:
+ * e_ij = (L D)_ij = A_ij - sum_{k<j} e_ik l_jk, l_ij = e_ij / D_j, D_i = A_ii - sum_{k<i} e_ik l_ik
+ * and r_i = 1 / D_i, each only where L is not identically zero; a pivot that is not positive (or
+ * NaN) returns its 1-based index in the elimination order.
  */
-void lower_ldlt_factor(Str *s, int n, const RealType *rt, OpCount *ops)
+static void factor(Str *s, const Pattern *pt, const RealType *rt, OpCount *ops)
 {
 	const char *r = rt->real;
+	int n = pt->n;
 	for (int i = 0; i < n; i++) {
+		int pi = pt->perm[i];
 		for (int j = 0; j < i; j++) {
-			str_printf(s, "\tconst %s e%d_%d = M[%d]", r, i, j, i * n + j);
-			minus_dot(s, j, i, j, ops);
+			if (!has(pt, i, j))
+				continue;
+			int pj = pt->perm[j], hi = pi > pj ? pi : pj, lo = pi > pj ? pj : pi;
+			Str a = {0};
+			str_printf(&a, "M[%d]", hi * n + lo);
+			str_printf(s, "\tconst %s e%d_%d = ", r, i, j);
+			/* A_ij from M, even where M's cell is zero: the pattern decides only the sums */
+			minus_dot(s, pt, a.buf, j, i, j, ops);
 			str_puts(s, ";\n");
 		}
 		for (int j = 0; j < i; j++) {
+			if (!has(pt, i, j))
+				continue;
 			str_printf(s, "\tconst %s l%d_%d = e%d_%d*r%d;\n", r, i, j, i, j, j);
 			ops->muls++;
 		}
-		str_printf(s, "\tconst %s d%d = M[%d]", r, i, i * n + i);
-		minus_dot(s, i, i, i, ops);
+		Str a = {0};
+		str_printf(&a, "M[%d]", pi * n + pi);
+		str_printf(s, "\tconst %s d%d = ", r, i);
+		minus_dot(s, pt, a.buf, i, i, i, ops);
 		str_printf(s, ";\n\tif (!(d%d > 0))\n\t\treturn %d;\n\tconst %s r%d = ", i, i + 1, r, i);
 		str_real(s, 1.0, rt->suffix[0] == 'f');
 		str_printf(s, "/d%d;\n", i);
@@ -469,31 +547,187 @@ void lower_ldlt_factor(Str *s, int n, const RealType *rt, OpCount *ops)
 	}
 }
 
-/* M qdd = F by L D L' (lower_ldlt_factor; qdd holds F on entry), then L y = F,
- * x = D^-1 y - L' x. */
-void lower_ldlt(Str *s, int n, const RealType *rt, OpCount *ops)
+void lower_ldlt_factor(Str *s, int n, const RealType *rt, OpCount *ops)
+{
+	size_t top = scratch_mark();
+	Pattern pt;
+	pattern_of(&pt, n, NULL);
+	factor(s, &pt, rt, ops);
+	scratch_release(top);
+}
+
+/* M qdd = F by L D L' (factor; qdd holds F on entry), then L y = P F, x = D^-1 y - L' x and
+ * qdd = P' x: the outputs in the coordinates' order. */
+void lower_ldlt(Str *s, int n, const unsigned char *nz, const RealType *rt, OpCount *ops)
 {
 	const char *r = rt->real;
-	lower_ldlt_factor(s, n, rt, ops);
+	size_t top = scratch_mark();
+	Pattern pt;
+	pattern_of(&pt, n, nz);
+	factor(s, &pt, rt, ops);
 	for (int i = 0; i < n; i++) {
-		str_printf(s, "\tconst %s y%d = qdd[%d]", r, i, i);
-		for (int k = 0; k < i; k++) {
-			str_printf(s, "%sl%d_%d*y%d", k ? " + " : i > 1 ? " - (" : " - ", i, k, k);
+		str_printf(s, "\tconst %s y%d = qdd[%d]", r, i, pt.perm[i]);
+		int m = 0;
+		for (int k = 0; k < i; k++)
+			m += has(&pt, i, k);
+		for (int k = 0, t = 0; k < i; k++) {
+			if (!has(&pt, i, k))
+				continue;
+			str_printf(s, "%sl%d_%d*y%d", t++ ? " + " : m > 1 ? " - (" : " - ", i, k, k);
 			ops->adds++;
 			ops->muls++;
 		}
-		str_puts(s, i > 1 ? ");\n" : ";\n");
+		str_puts(s, m > 1 ? ");\n" : ";\n");
 	}
 	for (int i = n - 1; i >= 0; i--) {
 		str_printf(s, "\tconst %s x%d = y%d*r%d", r, i, i, i);
 		ops->muls++;
-		for (int k = i + 1; k < n; k++) {
-			str_printf(s, "%sl%d_%d*x%d", k > i + 1 ? " + " : n - i > 2 ? " - (" : " - ", k, i, k);
+		int m = 0;
+		for (int k = i + 1; k < n; k++)
+			m += has(&pt, k, i);
+		for (int k = i + 1, t = 0; k < n; k++) {
+			if (!has(&pt, k, i))
+				continue;
+			str_printf(s, "%sl%d_%d*x%d", t++ ? " + " : m > 1 ? " - (" : " - ", k, i, k);
 			ops->adds++;
 			ops->muls++;
 		}
-		str_puts(s, n - i > 2 ? ");\n" : ";\n");
+		str_puts(s, m > 1 ? ");\n" : ";\n");
 	}
 	for (int i = 0; i < n; i++)
-		str_printf(s, "\tqdd[%d] = x%d;\n", i, i);
+		str_printf(s, "\tqdd[%d] = x%d;\n", pt.perm[i], i);
+	scratch_release(top);
+}
+
+/* ---- a solve too long for one function: static pieces ---- */
+
+/* The key of a value of the solve (e3_1, l3_1, d3, r3, y3, x3), or 0 for any other name. */
+static uint64_t value_key(const char *p, size_t n)
+{
+	if (n < 2 || !strchr("elrdyx", p[0]))
+		return 0;
+	uint64_t i = 0, j = 0;
+	size_t k = 1;
+	for (; k < n && p[k] >= '0' && p[k] <= '9'; k++)
+		i = i * 10 + (uint64_t)(p[k] - '0');
+	if (k == 1)
+		return 0;
+	if (k < n) {
+		if (p[k] != '_' || k + 1 == n)
+			return 0;
+		for (k++; k < n && p[k] >= '0' && p[k] <= '9'; k++)
+			j = j * 10 + (uint64_t)(p[k] - '0');
+		if (k < n)
+			return 0;
+		j++;
+	}
+	return (uint64_t)(unsigned char)p[0] << 56 | i << 28 | j;
+}
+
+typedef struct {
+	int piece;          /* the piece that defines it */
+	int slot;           /* its cell of w[], or -1 */
+} Value;
+
+static int is_ident(char c)
+{
+	return c == '_' || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
+
+void lower_split_solve(Str *code, const char *text, const char *name, const RealType *rt,
+                       Str *pieces)
+{
+	const char *r = rt->real;
+	size_t len = strlen(text);
+	if (len <= CSE_PIECE_BYTES) {
+		str_puts(code, text);
+		return;
+	}
+	size_t top = scratch_mark();
+	Map vals = {.in_scratch = 1};
+	int cap = 8, np = 0, nslot = 0;
+	Str *piece = scratch_alloc(sizeof *piece * (size_t)cap);
+	for (const char *p = text; *p;) {
+		/* one statement: a line, or the two lines of a pivot's check */
+		const char *end = strchr(p, '\n');
+		end = end ? end + 1 : p + strlen(p);
+		if (!strncmp(p, "\tif (", 5) && *end) {
+			const char *e2 = strchr(end, '\n');
+			end = e2 ? e2 + 1 : end + strlen(end);
+		}
+		if (!np || piece[np - 1].len > CSE_PIECE_BYTES) {
+			if (np == cap) {
+				piece = scratch_grow(piece, sizeof *piece * (size_t)cap,
+				                     sizeof *piece * (size_t)cap * 2);
+				cap *= 2;
+			}
+			piece[np++] = (Str){0};
+		}
+		Str *s = &piece[np - 1];
+		const char *q = p;
+		uint64_t def = 0;
+		Str decl = {0};
+		str_printf(&decl, "\tconst %s ", r);
+		if (!strncmp(q, decl.buf, decl.len)) {
+			const char *nm = q + decl.len;
+			size_t nn = strcspn(nm, " ");
+			def = value_key(nm, nn);
+			str_putn(s, q, decl.len + nn);
+			q = nm + nn;
+		}
+		while (q < end) {
+			if (*q >= '0' && *q <= '9') {
+				const char *b = q;
+				while (q < end && (is_ident(*q) || *q == '.' ||
+				                   ((*q == '-' || *q == '+') && (q[-1] == 'e' || q[-1] == 'E'))))
+					q++;
+				str_putn(s, b, (size_t)(q - b));
+				continue;
+			}
+			if (!is_ident(*q)) {
+				str_putc(s, *q++);
+				continue;
+			}
+			const char *b = q;
+			while (q < end && is_ident(*q))
+				q++;
+			uint64_t key = value_key(b, (size_t)(q - b));
+			Value *v = key ? map_get(&vals, key) : NULL;
+			if (!v || v->piece == np - 1) {
+				str_putn(s, b, (size_t)(q - b));
+				continue;
+			}
+			if (v->slot < 0) {
+				v->slot = nslot++;
+				str_printf(&piece[v->piece], "\tw[%d] = %.*s;\n", v->slot, (int)(q - b), b);
+			}
+			str_printf(s, "w[%d]", v->slot);
+		}
+		if (def) {
+			Value *v = scratch_alloc(sizeof *v);
+			*v = (Value){np - 1, -1};
+			map_put(&vals, def, v);
+		}
+		p = end;
+	}
+	for (int k = 0; k < np; k++) {
+		const char *b = piece[k].buf ? piece[k].buf : "";
+		str_printf(pieces, "\n/* part %d of %d of %s */\nstatic int %s_part%d(const %s *M, %s *qdd%s%s%s)\n{\n",
+		           k + 1, np, name, name, k, r, r, nslot ? ", " : "", nslot ? r : "",
+		           nslot ? " *w" : "");
+		if (!cse_uses(b, "M"))
+			str_puts(pieces, "\t(void)M;\n");
+		if (!cse_uses(b, "qdd"))
+			str_puts(pieces, "\t(void)qdd;\n");
+		if (nslot && !cse_uses(b, "w"))
+			str_puts(pieces, "\t(void)w;\n");
+		str_printf(pieces, "%s\treturn 0;\n}\n", b);
+	}
+	if (nslot)
+		str_printf(code, "\t%s w[%d];\n", r, nslot);
+	str_puts(code, "\tint k;\n");
+	for (int k = 0; k < np; k++)
+		str_printf(code, "\tif ((k = %s_part%d(M, qdd%s)) != 0)\n\t\treturn k;\n", name, k,
+		           nslot ? ", w" : "");
+	scratch_release(top);
 }
