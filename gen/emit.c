@@ -665,7 +665,8 @@ static void spatial_vars(Vars *vs, const Model *m, const Kinematics *kin, const 
 	int nr = 9 * m->nbodies;
 	static const char *const out[] = {"R"};
 	set(vs, "ORIENTATIONS_BODY", lowered_body(kin->body_R, &nr, out, 1, in,
-	                                          fn_name(m->name, "orientations"), o->rt, &ro));
+	                                          fn_name(m->name, "orientations"), NULL, o->rt,
+	                                          &ro));
 	set(vs, "ORIENTATIONS_OPS", ops_text("orientations", &ro));
 	char *hpath, *cpath;
 	char *h = load_template(o->tmpldir, EMIT_MODEL_SPATIAL_H, &hpath);

@@ -58,24 +58,11 @@ void rolling_disk_point_jacobians(const double *q, const double *p, double *J)
 {
 	(void)q;
 	(void)p;
+	for (int i = 0; i < 18; i++)
+		J[i] = 0.0;
 	J[0] = 1.0;
-	J[1] = 0.0;
-	J[2] = 0.0;
-	J[3] = 0.0;
-	J[4] = 0.0;
-	J[5] = 0.0;
-	J[6] = 0.0;
 	J[7] = 1.0;
-	J[8] = 0.0;
-	J[9] = 0.0;
-	J[10] = 0.0;
-	J[11] = 0.0;
-	J[12] = 0.0;
-	J[13] = 0.0;
 	J[14] = 1.0;
-	J[15] = 0.0;
-	J[16] = 0.0;
-	J[17] = 0.0;
 }
 
 /* point biases: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
@@ -103,12 +90,10 @@ void rolling_disk_constraint_jacobian(const double *q, const double *p, double *
 	const double t0 = cos(2.0*q[4]);
 	const double t1 = sqrt(0.5 + 0.5*t0);
 	const double t2 = sin(2.0*q[4]);
-	Phi_q[0] = 0.0;
-	Phi_q[1] = 0.0;
+	for (int i = 0; i < 6; i++)
+		Phi_q[i] = 0.0;
 	Phi_q[2] = 1.0;
-	Phi_q[3] = 0.0;
 	Phi_q[4] = 0.5*p[1]/t1*t2;
-	Phi_q[5] = 0.0;
 }
 
 /* constraint bias: 3 additions, 12 multiplications, 2 divisions, 3 function calls */
@@ -167,18 +152,15 @@ void rolling_disk_velocity_jacobian(const double *q, const double *p, double *A)
 	const double t12 = sin(3.0*q[4]);
 	const double t13 = cos(q[4]);
 	const double t14 = cos(3.0*q[4]);
+	for (int i = 0; i < 12; i++)
+		A[i] = 0.0;
 	A[0] = t7;
 	A[1] = 0.5*t2*t8 + 0.5*t2*t9;
-	A[2] = 0.0;
 	A[3] = -0.25*t10*t11 - 0.25*t10*t12;
-	A[4] = 0.0;
 	A[5] = -0.5*t10 - 0.5*t10*t0;
 	A[6] = -0.5*t2*t8 - 0.5*t2*t9;
 	A[7] = t7;
-	A[8] = 0.0;
-	A[9] = 0.0;
 	A[10] = 0.75*t10*t13 + 0.25*t10*t14;
-	A[11] = 0.0;
 }
 
 /* velocity constraint bias: 38 additions, 99 multiplications, 4 divisions, 18 function calls */
@@ -233,10 +215,8 @@ const int rolling_disk_velocity_given[] = { 0, 0, 0, 1, 1, 1 };
 /* initial rates: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
 void rolling_disk_velocities(const double *p, double *qd)
 {
-	qd[0] = 0.0;
-	qd[1] = 0.0;
-	qd[2] = 0.0;
+	for (int i = 0; i < 6; i++)
+		qd[i] = 0.0;
 	qd[3] = p[3];
-	qd[4] = 0.0;
 	qd[5] = p[4];
 }

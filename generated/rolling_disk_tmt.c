@@ -9,41 +9,15 @@ void rolling_disk_tmt_mass(const double *q, const double *p, double *M)
 	const double t0 = sin(q[4]);
 	const double t1 = p[0]*p[1]*p[1];
 	const double t2 = 0.5*t1*t0;
+	for (int i = 0; i < 36; i++)
+		M[i] = 0.0;
 	M[0] = p[0];
-	M[1] = 0.0;
-	M[2] = 0.0;
-	M[3] = 0.0;
-	M[4] = 0.0;
-	M[5] = 0.0;
-	M[6] = 0.0;
 	M[7] = p[0];
-	M[8] = 0.0;
-	M[9] = 0.0;
-	M[10] = 0.0;
-	M[11] = 0.0;
-	M[12] = 0.0;
-	M[13] = 0.0;
 	M[14] = p[0];
-	M[15] = 0.0;
-	M[16] = 0.0;
-	M[17] = 0.0;
-	M[18] = 0.0;
-	M[19] = 0.0;
-	M[20] = 0.0;
 	M[21] = 0.375*t1 - 0.125*t1*(1.0 - 2.0*t0*t0);
-	M[22] = 0.0;
 	M[23] = t2;
-	M[24] = 0.0;
-	M[25] = 0.0;
-	M[26] = 0.0;
-	M[27] = 0.0;
 	M[28] = 0.25*t1;
-	M[29] = 0.0;
-	M[30] = 0.0;
-	M[31] = 0.0;
-	M[32] = 0.0;
 	M[33] = t2;
-	M[34] = 0.0;
 	M[35] = 0.5*t1;
 }
 
@@ -77,41 +51,15 @@ void rolling_disk_tmt_dynamics(const double *q, const double *qd, const double *
 	const double t4 = 0.5*t3*t0;
 	const double t5 = qd[3]*qd[4]*p[0]*t2;
 	const double t6 = 2.0*t0*t1;
+	for (int i = 0; i < 36; i++)
+		M[i] = 0.0;
 	M[0] = p[0];
-	M[1] = 0.0;
-	M[2] = 0.0;
-	M[3] = 0.0;
-	M[4] = 0.0;
-	M[5] = 0.0;
-	M[6] = 0.0;
 	M[7] = p[0];
-	M[8] = 0.0;
-	M[9] = 0.0;
-	M[10] = 0.0;
-	M[11] = 0.0;
-	M[12] = 0.0;
-	M[13] = 0.0;
 	M[14] = p[0];
-	M[15] = 0.0;
-	M[16] = 0.0;
-	M[17] = 0.0;
-	M[18] = 0.0;
-	M[19] = 0.0;
-	M[20] = 0.0;
 	M[21] = 0.375*t3 - 0.125*t3*(1.0 - 2.0*t0*t0);
-	M[22] = 0.0;
 	M[23] = t4;
-	M[24] = 0.0;
-	M[25] = 0.0;
-	M[26] = 0.0;
-	M[27] = 0.0;
 	M[28] = 0.25*t3;
-	M[29] = 0.0;
-	M[30] = 0.0;
-	M[31] = 0.0;
-	M[32] = 0.0;
 	M[33] = t4;
-	M[34] = 0.0;
 	M[35] = 0.5*t3;
 	F[0] = 0.0;
 	F[1] = 0.0;
@@ -121,7 +69,7 @@ void rolling_disk_tmt_dynamics(const double *q, const double *qd, const double *
 	F[5] = -0.5*t5*t1;
 }
 
-/* the L D L' solve after dynamics: 65 additions, 86 multiplications, 6 divisions, 0 function calls */
+/* the L D L' solve after dynamics: 3 additions, 10 multiplications, 6 divisions, 0 function calls */
 int rolling_disk_tmt_accel(const double *q, const double *qd, const double *p,
         const double *u, double *qdd, double *work)
 {
@@ -131,73 +79,45 @@ int rolling_disk_tmt_accel(const double *q, const double *qd, const double *p,
 	if (!(d0 > 0))
 		return 1;
 	const double r0 = 1.0/d0;
-	const double e1_0 = M[6];
-	const double l1_0 = e1_0*r0;
-	const double d1 = M[7] - e1_0*l1_0;
+	const double d1 = M[7];
 	if (!(d1 > 0))
 		return 2;
 	const double r1 = 1.0/d1;
-	const double e2_0 = M[12];
-	const double e2_1 = M[13] - e2_0*l1_0;
-	const double l2_0 = e2_0*r0;
-	const double l2_1 = e2_1*r1;
-	const double d2 = M[14] - (e2_0*l2_0 + e2_1*l2_1);
+	const double d2 = M[14];
 	if (!(d2 > 0))
 		return 3;
 	const double r2 = 1.0/d2;
-	const double e3_0 = M[18];
-	const double e3_1 = M[19] - e3_0*l1_0;
-	const double e3_2 = M[20] - (e3_0*l2_0 + e3_1*l2_1);
-	const double l3_0 = e3_0*r0;
-	const double l3_1 = e3_1*r1;
-	const double l3_2 = e3_2*r2;
-	const double d3 = M[21] - (e3_0*l3_0 + e3_1*l3_1 + e3_2*l3_2);
+	const double d3 = M[28];
 	if (!(d3 > 0))
 		return 4;
 	const double r3 = 1.0/d3;
-	const double e4_0 = M[24];
-	const double e4_1 = M[25] - e4_0*l1_0;
-	const double e4_2 = M[26] - (e4_0*l2_0 + e4_1*l2_1);
-	const double e4_3 = M[27] - (e4_0*l3_0 + e4_1*l3_1 + e4_2*l3_2);
-	const double l4_0 = e4_0*r0;
-	const double l4_1 = e4_1*r1;
-	const double l4_2 = e4_2*r2;
-	const double l4_3 = e4_3*r3;
-	const double d4 = M[28] - (e4_0*l4_0 + e4_1*l4_1 + e4_2*l4_2 + e4_3*l4_3);
+	const double d4 = M[21];
 	if (!(d4 > 0))
 		return 5;
 	const double r4 = 1.0/d4;
-	const double e5_0 = M[30];
-	const double e5_1 = M[31] - e5_0*l1_0;
-	const double e5_2 = M[32] - (e5_0*l2_0 + e5_1*l2_1);
-	const double e5_3 = M[33] - (e5_0*l3_0 + e5_1*l3_1 + e5_2*l3_2);
-	const double e5_4 = M[34] - (e5_0*l4_0 + e5_1*l4_1 + e5_2*l4_2 + e5_3*l4_3);
-	const double l5_0 = e5_0*r0;
-	const double l5_1 = e5_1*r1;
-	const double l5_2 = e5_2*r2;
-	const double l5_3 = e5_3*r3;
+	const double e5_4 = M[33];
 	const double l5_4 = e5_4*r4;
-	const double d5 = M[35] - (e5_0*l5_0 + e5_1*l5_1 + e5_2*l5_2 + e5_3*l5_3 + e5_4*l5_4);
+	const double d5 = M[35] - e5_4*l5_4;
 	if (!(d5 > 0))
 		return 6;
 	const double r5 = 1.0/d5;
 	const double y0 = qdd[0];
-	const double y1 = qdd[1] - l1_0*y0;
-	const double y2 = qdd[2] - (l2_0*y0 + l2_1*y1);
-	const double y3 = qdd[3] - (l3_0*y0 + l3_1*y1 + l3_2*y2);
-	const double y4 = qdd[4] - (l4_0*y0 + l4_1*y1 + l4_2*y2 + l4_3*y3);
-	const double y5 = qdd[5] - (l5_0*y0 + l5_1*y1 + l5_2*y2 + l5_3*y3 + l5_4*y4);
+	const double y1 = qdd[1];
+	const double y2 = qdd[2];
+	const double y3 = qdd[4];
+	const double y4 = qdd[3];
+	const double y5 = qdd[5] - l5_4*y4;
 	const double x5 = y5*r5;
 	const double x4 = y4*r4 - l5_4*x5;
-	const double x3 = y3*r3 - (l4_3*x4 + l5_3*x5);
-	const double x2 = y2*r2 - (l3_2*x3 + l4_2*x4 + l5_2*x5);
-	const double x1 = y1*r1 - (l2_1*x2 + l3_1*x3 + l4_1*x4 + l5_1*x5);
-	const double x0 = y0*r0 - (l1_0*x1 + l2_0*x2 + l3_0*x3 + l4_0*x4 + l5_0*x5);
+	const double x3 = y3*r3;
+	const double x2 = y2*r2;
+	const double x1 = y1*r1;
+	const double x0 = y0*r0;
 	qdd[0] = x0;
 	qdd[1] = x1;
 	qdd[2] = x2;
-	qdd[3] = x3;
-	qdd[4] = x4;
+	qdd[4] = x3;
+	qdd[3] = x4;
 	qdd[5] = x5;
 	return 0;
 }
@@ -213,42 +133,11 @@ static void rolling_disk_tmt_jac_q(const double *q, const double *qd, const doub
 	const double t3 = p[0]*t2*qdd[3];
 	const double t4 = qd[3]*qd[4]*p[0]*t2;
 	const double t5 = 1.0 - 2.0*t0*t0;
-	Rq[0] = 0.0;
-	Rq[1] = 0.0;
-	Rq[2] = 0.0;
-	Rq[3] = 0.0;
-	Rq[4] = 0.0;
-	Rq[5] = 0.0;
-	Rq[6] = 0.0;
-	Rq[7] = 0.0;
-	Rq[8] = 0.0;
-	Rq[9] = 0.0;
-	Rq[10] = 0.0;
-	Rq[11] = 0.0;
-	Rq[12] = 0.0;
-	Rq[13] = 0.0;
-	Rq[14] = 0.0;
-	Rq[15] = 0.0;
-	Rq[16] = 0.0;
-	Rq[17] = 0.0;
-	Rq[18] = 0.0;
-	Rq[19] = 0.0;
-	Rq[20] = 0.0;
-	Rq[21] = 0.0;
+	for (int i = 0; i < 36; i++)
+		Rq[i] = 0.0;
 	Rq[22] = -0.5*qd[4]*qd[5]*p[0]*t2*t0 + 0.5*p[0]*t2*qdd[5]*t1 + 0.25*t3*2.0*t0*t1 + 0.5*t4*t5;
-	Rq[23] = 0.0;
-	Rq[24] = 0.0;
-	Rq[25] = 0.0;
-	Rq[26] = 0.0;
-	Rq[27] = 0.0;
 	Rq[28] = 0.5*qd[3]*qd[5]*p[0]*t2*t0 - 0.25*qd[3]*qd[3]*p[0]*t2*t5;
-	Rq[29] = 0.0;
-	Rq[30] = 0.0;
-	Rq[31] = 0.0;
-	Rq[32] = 0.0;
-	Rq[33] = 0.0;
 	Rq[34] = -0.5*t4*t0 + 0.5*t3*t1;
-	Rq[35] = 0.0;
 }
 
 static void rolling_disk_tmt_jac_qd(const double *q, const double *qd, const double *p,
@@ -263,42 +152,15 @@ static void rolling_disk_tmt_jac_qd(const double *q, const double *qd, const dou
 	const double t5 = qd[5]*p[0]*t2;
 	const double t6 = qd[3]*p[0]*t2;
 	const double t7 = 0.5*t3*t1;
-	Rqd[0] = 0.0;
-	Rqd[1] = 0.0;
-	Rqd[2] = 0.0;
-	Rqd[3] = 0.0;
-	Rqd[4] = 0.0;
-	Rqd[5] = 0.0;
-	Rqd[6] = 0.0;
-	Rqd[7] = 0.0;
-	Rqd[8] = 0.0;
-	Rqd[9] = 0.0;
-	Rqd[10] = 0.0;
-	Rqd[11] = 0.0;
-	Rqd[12] = 0.0;
-	Rqd[13] = 0.0;
-	Rqd[14] = 0.0;
-	Rqd[15] = 0.0;
-	Rqd[16] = 0.0;
-	Rqd[17] = 0.0;
-	Rqd[18] = 0.0;
-	Rqd[19] = 0.0;
-	Rqd[20] = 0.0;
+	for (int i = 0; i < 36; i++)
+		Rqd[i] = 0.0;
 	Rqd[21] = 0.25*t3*t4;
 	Rqd[22] = 0.5*t5*t1 + 0.25*t6*t4;
 	Rqd[23] = t7;
-	Rqd[24] = 0.0;
-	Rqd[25] = 0.0;
-	Rqd[26] = 0.0;
 	Rqd[27] = -0.5*t5*t1 - 0.25*t6*t4;
-	Rqd[28] = 0.0;
 	Rqd[29] = -0.5*t6*t1;
-	Rqd[30] = 0.0;
-	Rqd[31] = 0.0;
-	Rqd[32] = 0.0;
 	Rqd[33] = t7;
 	Rqd[34] = 0.5*t6*t1;
-	Rqd[35] = 0.0;
 }
 
 static void rolling_disk_tmt_jac_u(const double *q, const double *qd, const double *p,
