@@ -299,18 +299,7 @@ int gaitcmd_sweep_png(const RtSweep *s, const char *param, const char *title, co
 		return -1;
 	}
 	sweep_script(g, s, param, title, png);
-	if (fclose(g)) {
-		free(text);
-		snprintf(err, errsize, "out of memory");
-		return -1;
-	}
-	int r = gp_run("gnuplot", text, len);
-	free(text);
-	if (r == -1)
-		snprintf(err, errsize, "cannot run gnuplot");
-	else if (r)
-		snprintf(err, errsize, "gnuplot failed on the bifurcation diagram");
-	return r ? -1 : 0;
+	return gp_run_stream(g, &text, &len, "the bifurcation diagram", err, errsize);
 }
 
 /* ---- the progress of a sweep, on stderr ---- */

@@ -399,16 +399,5 @@ int linreport_sweep_png(const RtModel *m, const LinSweep *s, const char *png, ch
 	fputs("unset object\nset ylabel 'imaginary part (1/s)'\n", g);
 	fprintf(g, "plot for [i=1:%d] $eig using 1:(column(2*i+1)) with points pt 7 ps 0.4 lc rgb "
 	        "'#c0392b'\nunset multiplot\n", s->n);
-	if (fclose(g)) {
-		free(text);
-		snprintf(err, errsize, "out of memory");
-		return -1;
-	}
-	int r = gp_run("gnuplot", text, len);
-	free(text);
-	if (r == -1)
-		snprintf(err, errsize, "cannot run gnuplot");
-	else if (r)
-		snprintf(err, errsize, "gnuplot failed on the eigenvalue plot");
-	return r ? -1 : 0;
+	return gp_run_stream(g, &text, &len, "the eigenvalue plot", err, errsize);
 }
