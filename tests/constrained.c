@@ -70,7 +70,8 @@ static double fd_check(const RtModel *m, RtKinematicsFn f, RtKinematicsFn jac, R
 	return worst;
 }
 
-/* Every model of the build: the point and constraint Jacobians and biases at random states. */
+/* Every model of the build: the point and constraint Jacobians and biases at random states
+ * (2 or 3 rows a point, by the model's dimension). */
 static void test_kinematics(void)
 {
 	unsigned seed = 12;
@@ -85,7 +86,7 @@ static void test_kinematics(void)
 				q[j] = urand(&seed), qd[j] = urand(&seed);
 			double b;
 			wj = fmax(wj, fd_check(m, m->points, m->point_jacobians, m->point_bias,
-			                       2 * m->npoints, 1, q, qd, &b));
+			                       rt_model_dim(m) * m->npoints, 1, q, qd, &b));
 			wb = fmax(wb, b);
 			if (m->nconstraints) {
 				cj = fmax(cj, fd_check(m, m->constraints, m->constraint_jacobian,
