@@ -122,6 +122,125 @@ static const RtModel biped_model = {
 #endif
 };
 
+#include "biped3d_lagrange.h"
+#include "biped3d_tmt.h"
+#include "biped3d_model.h"
+
+static const char *const biped3d_q_names[] = BIPED3D_Q_NAMES;
+static const char *const biped3d_p_names[] = BIPED3D_P_NAMES;
+static const char *const biped3d_u_names[] = BIPED3D_U_NAMES;
+static const double biped3d_q_init[] = BIPED3D_Q_INIT;
+static const double biped3d_p_defaults[] = BIPED3D_P_DEFAULTS;
+static const double biped3d_u_defaults[] = BIPED3D_U_DEFAULTS;
+static const char *const biped3d_body_names[] = BIPED3D_BODY_NAMES;
+static const char *const biped3d_point_names[] = BIPED3D_POINT_NAMES;
+static const char *const biped3d_constraint_names[] = BIPED3D_CONSTRAINT_NAMES;
+
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if BIPED3D_FORCES_TAKE_T
+static void biped3d_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	biped3d_lagrange_forces(u[BIPED3D_NU], q, qd, p, u, F);
+}
+
+static void biped3d_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	biped3d_tmt_forces(u[BIPED3D_NU], q, qd, p, u, F);
+}
+
+static void biped3d_lagrange_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	biped3d_lagrange_jacobians(u[BIPED3D_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static void biped3d_tmt_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	biped3d_tmt_jacobians(u[BIPED3D_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static int biped3d_lagrange_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return biped3d_lagrange_accel(u[BIPED3D_NU], q, qd, p, u, qdd, work);
+}
+
+static int biped3d_tmt_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return biped3d_tmt_accel(u[BIPED3D_NU], q, qd, p, u, qdd, work);
+}
+
+static void biped3d_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	biped3d_power(u[BIPED3D_NU], q, qd, p, u, P);
+}
+#else
+#define biped3d_lagrange_rt biped3d_lagrange_forces
+#define biped3d_tmt_rt biped3d_tmt_forces
+#define biped3d_power_rt biped3d_power
+#define biped3d_lagrange_jrt biped3d_lagrange_jacobians
+#define biped3d_lagrange_art biped3d_lagrange_accel
+#define biped3d_tmt_art biped3d_tmt_accel
+#define biped3d_tmt_jrt biped3d_tmt_jacobians
+#endif
+
+#if BIPED3D_NEVENTS
+static const RtEvent biped3d_lagrange_events[] = BIPED3D_LAGRANGE_EVENTS;
+static const RtEvent biped3d_tmt_events[] = BIPED3D_TMT_EVENTS;
+#define biped3d_lagrange_ev biped3d_lagrange_events
+#define biped3d_tmt_ev biped3d_tmt_events
+#else
+#define biped3d_lagrange_ev NULL
+#define biped3d_tmt_ev NULL
+#endif
+
+static const RtModel biped3d_model = {
+	"biped3d",
+	BIPED3D_NQ, BIPED3D_NP, BIPED3D_NU,
+	biped3d_q_names, biped3d_p_names, biped3d_u_names,
+	biped3d_q_init, biped3d_p_defaults, biped3d_u_defaults,
+	{
+		{"lagrange", biped3d_lagrange_mass, biped3d_lagrange_rt, biped3d_lagrange_jrt,
+		 biped3d_lagrange_art, biped3d_lagrange_ev},
+		{"tmt", biped3d_tmt_mass, biped3d_tmt_rt, biped3d_tmt_jrt, biped3d_tmt_art,
+		 biped3d_tmt_ev},
+	},
+	biped3d_energy,
+	BIPED3D_NBODIES,
+	biped3d_body_names,
+	biped3d_positions,
+	biped3d_power_rt,
+	BIPED3D_NPOINTS,
+	biped3d_point_names,
+	biped3d_points,
+	biped3d_point_jacobians,
+	biped3d_point_bias,
+	BIPED3D_NCONSTRAINTS,
+	biped3d_constraint_names,
+	biped3d_constraints,
+	biped3d_constraint_jacobian,
+	biped3d_constraint_bias,
+	BIPED3D_NEVENTS,
+	biped3d_ground,
+#ifdef BIPED3D_VELOCITY_FIELDS
+	BIPED3D_VELOCITY_FIELDS
+#else
+	0, NULL, NULL, NULL, NULL, NULL,
+#endif
+#ifdef BIPED3D_DIM
+	BIPED3D_DIM,
+	biped3d_orientations,
+#else
+	2,
+	NULL,
+#endif
+};
+
 #include "biped_foot_lagrange.h"
 #include "biped_foot_tmt.h"
 #include "biped_foot_model.h"
@@ -1076,6 +1195,7 @@ static const RtModel slider_crank_model = {
 
 const RtModel *const rt_models[] = {
 	&biped_model,
+	&biped3d_model,
 	&biped_foot_model,
 	&cartpole_model,
 	&chain4_model,
