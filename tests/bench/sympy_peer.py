@@ -1,14 +1,19 @@
 #!/usr/bin/env python3
-"""sympy_peer.py N OUT.c: the benchmark's peer for tests/chain_model.sh N, from SymPy.
+"""sympy_peer.py N|sN OUT.c: the benchmark's peer for tests/chain_model.sh N or, given sN, for
+tests/spatial_chain_model.sh N, from SymPy.
 
 The chain of N rods with absolute angles (a length l_i and a mass m_i of its own, inertia
-m_i l_i^2 / 12 about the centre, gravity g) by SymPy's KanesMethod, the mass matrix and the
-forcing each through sympy.cse and printed with ccode into C functions with eomgen's signatures:
+m_i l_i^2 / 12 about the centre, gravity g), or the spatial chain of N rods on universal joints
+(each frame by ReferenceFrame.orient_axis about its parent's x, then about that frame's y;
+inertia m_i l_i^2 / 12, m_i l_i^2 / 12, m_i l_i^2 / 200), by SymPy's KanesMethod with the
+generalized speeds the coordinates' rates, the mass matrix and the forcing each through
+sympy.cse and printed with ccode into C functions with eomgen's signatures:
 
   void peer_mass(const double *q, const double *p, double *M);
   void peer_forces(const double *q, const double *qd, const double *p, const double *u, double *F);
 
-p is ordered as the model's parameters (g, l1, m1, l2, m2, ...).  Prints the seconds SymPy took.
+p is ordered as the model's parameters (g, l1, m1, l2, m2, ...); q as its coordinates (a1, b1,
+a2, b2, ... in the spatial chain).  Prints the seconds SymPy took.
 """
 import sys
 import time
@@ -49,6 +54,41 @@ def chain(n):
     return q, w, params, km.mass_matrix, km.forcing
 
 
+def spatial(n):
+    q, w = [], []
+    for i in range(1, n + 1):
+        q += dynamicsymbols('a%d b%d' % (i, i))
+        w += dynamicsymbols('ua%d ub%d' % (i, i))
+    g = sp.Symbol('g')
+    ls = sp.symbols('l1:%d' % (n + 1))
+    ms = sp.symbols('m1:%d' % (n + 1))
+    N = ReferenceFrame('N')
+    O = Point('O')
+    O.set_vel(N, 0)
+    bodies, loads = [], []
+    joint, parent = O, N
+    for i in range(n):
+        A = ReferenceFrame('A%d' % i)
+        A.orient_axis(parent, parent.x, q[2 * i])
+        B = ReferenceFrame('B%d' % i)
+        B.orient_axis(A, A.y, q[2 * i + 1])
+        c = joint.locatenew('C%d' % i, -ls[i] / 2 * B.z)
+        c.v2pt_theory(joint, N, B)
+        nxt = joint.locatenew('P%d' % i, -ls[i] * B.z)
+        nxt.v2pt_theory(joint, N, B)
+        I = inertia(B, ms[i] * ls[i] ** 2 / 12, ms[i] * ls[i] ** 2 / 12, ms[i] * ls[i] ** 2 / 200)
+        bodies.append(RigidBody('R%d' % i, c, B, ms[i], (I, c)))
+        loads.append((c, -ms[i] * g * N.z))
+        joint, parent = nxt, B
+    kd = [q[i].diff() - w[i] for i in range(2 * n)]
+    km = KanesMethod(N, q_ind=q, u_ind=w, kd_eqs=kd)
+    km.kanes_equations(bodies, loads)
+    params = [g]
+    for i in range(n):
+        params += [ls[i], ms[i]]
+    return q, w, params, km.mass_matrix, km.forcing
+
+
 def function(name, args, outname, exprs, subs):
     repl, red = sp.cse(exprs)
     lines = ['void %s(%s)' % (name, args), '{']
@@ -61,17 +101,22 @@ def function(name, args, outname, exprs, subs):
 
 
 def main():
-    n, out = int(sys.argv[1]), sys.argv[2]
-    t0 = time.time()
-    q, w, params, M, F = chain(n)
-    Q = [sp.Symbol('q[%d]' % i) for i in range(n)]
-    W = [sp.Symbol('qd[%d]' % i) for i in range(n)]
+    arg, out = sys.argv[1], sys.argv[2]
+    t0, c0 = time.time(), time.process_time()
+    if arg.startswith('s'):
+        n, name = int(arg[1:]), 'schain' + arg[1:]
+        q, w, params, M, F = spatial(n)
+    else:
+        n, name = int(arg), 'chain' + arg
+        q, w, params, M, F = chain(n)
+    Q = [sp.Symbol('q[%d]' % i) for i in range(len(q))]
+    W = [sp.Symbol('qd[%d]' % i) for i in range(len(q))]
     P = [sp.Symbol('p[%d]' % i) for i in range(len(params))]
     M = msubs(M, dict(zip(q, Q)), dict(zip(w, W)))
     F = msubs(F, dict(zip(q, Q)), dict(zip(w, W)))
     subs = dict(zip(params, P))
-    text = ['/* SymPy %s KanesMethod + cse + ccode: chain%d (tests/bench/sympy_peer.py) */' %
-            (sp.__version__, n), '#include <math.h>', '',
+    text = ['/* SymPy %s KanesMethod + cse + ccode: %s (tests/bench/sympy_peer.py) */' %
+            (sp.__version__, name), '#include <math.h>', '',
             'void peer_mass(const double *q, const double *p, double *M);',
             'void peer_forces(const double *q, const double *qd, const double *p, '
             'const double *u, double *F);', '']
@@ -85,7 +130,7 @@ def main():
                       'const double *p, const double *u, double *F)\n{\n\t(void)u;', 1)
     with open(out, 'w') as f:
         f.write(src)
-    print('%.1f' % (time.time() - t0))
+    print('%.1f s wall, %.1f s CPU' % (time.time() - t0, time.process_time() - c0))
 
 
 main()
