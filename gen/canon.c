@@ -18,6 +18,17 @@
  * has a positive coefficient, sin(-L) = -sin(L), cos(-L) = cos(L); and its multiple of pi lies in
  * [0, 1/2) by the shifts sin(L + pi) = -sin(L) and sin(L + pi/2) = cos(L), cos(L + pi/2) = -sin(L).
  *
+ * A 3-D model's forms are made in the product mode (canon_set_product, after canon_reset):
+ * there sin and cos of a linear argument are expanded by the addition formulas into products of
+ * sin and cos of its single terms (an integer multiple n v by the multiple-angle formulas in v,
+ * a constant or a fractional multiple c v as an angle of its own), which are monomial variables,
+ * and sin^2 is rewritten 1 - cos^2 wherever it arises.  That keeps the products of the
+ * rotations of different joints as products: a chain's orientations have as many terms as the
+ * product of their rotations has, where the sums of angles of the planar form would double them
+ * at every joint.  The basis (powers of cos, times sin or not, per angle) is unique for
+ * independent angles; angles that are fractions of one another (v and v/2) are not reduced
+ * against each other, so there equal expressions may compare different (never the reverse).
+ *
  * Breaks: the order of node creation (the forms are memoised per node and built on first use),
  * which fixes the order of the terms the emitter prints: canonicalise in the same order to get
  * the same files.  canon_reset (called by the pipeline) forgets every form.
@@ -83,7 +94,10 @@ typedef struct {
 	Lin *arg;
 } Trig;
 
+static Mono *mono_divide(Mono *m, Node *v, int64_t k);
 static Map mono_tab, lin_tab, mono_mul_cache, lin_cache;
+static Map elem_tab;    /* product mode: sin and cos of single angles, by node id, to their partner */
+static int product_mode;
 static uint32_t nmono, nlin;
 static Mono *one;
 static Poly **memo;     /* by node id */
@@ -414,6 +428,66 @@ static int term_mul(const Term *a, const Term *b, Term *out)
 	return n;
 }
 
+/* Product mode: the exponent of the first sin factor of m that is 2 or more, with its cos. */
+static int square_of_sin(const Mono *m, int *at, Node **cosine)
+{
+	for (int i = 0; i < m->n; i++) {
+		if (m->f[i].e < 2)
+			continue;
+		Node *v = m->f[i].v;
+		if (v->kind != EX_FN || v->op != FN_SIN)
+			continue;
+		Node *c = map_get(&elem_tab, v->id);
+		if (c) {
+			*at = i;
+			*cosine = c;
+			return 1;
+		}
+	}
+	return 0;
+}
+
+/* Product mode: the terms t[0..n) with every sin^2 of a single angle rewritten 1 - cos^2,
+ * collected. */
+static Poly *reduce_squares(const Term *t, int n)
+{
+	size_t cap = (size_t)n + 16;
+	Term *w = malloc(sizeof *w * cap);
+	if (!w)
+		fatal("out of memory");
+	memcpy(w, t, sizeof *w * (size_t)n);
+	size_t k = (size_t)n;
+	for (size_t i = 0; i < k;) {
+		int at;
+		Node *c;
+		if (!square_of_sin(w[i].m, &at, &c)) {
+			i++;
+			continue;
+		}
+		if (k == cap) {
+			cap *= 2;
+			Term *nw = realloc(w, sizeof *w * cap);
+			if (!nw) {
+				free(w);
+				fatal("out of memory");
+			}
+			w = nw;
+		}
+		Mono *rest = mono_divide(w[i].m, w[i].m->f[at].v, 2);
+		w[k] = (Term){rat_neg(w[i].c), mono_mul(rest, mono_var(c, 2)), TRIG_NONE, NULL};
+		w[i].m = rest;
+		k++;
+	}
+	if (k > (size_t)CANON_MAX_TERMS * 2) {
+		free(w);
+		fatal("expression too large: more than %d terms in canonical form", CANON_MAX_TERMS);
+	}
+	int m = collect(w, (int)k);
+	Poly *p = poly_make(w, m);
+	free(w);
+	return p;
+}
+
 static Poly *poly_mul(const Poly *a, const Poly *b)
 {
 	if (!a->n || !b->n)
@@ -429,6 +503,11 @@ static Poly *poly_mul(const Poly *a, const Poly *b)
 	for (int i = 0; i < a->n; i++)
 		for (int j = 0; j < b->n; j++)
 			n += term_mul(&a->t[i], &b->t[j], t + n);
+	if (product_mode) {
+		Poly *p = reduce_squares(t, n);
+		scratch_release(top);
+		return p;
+	}
 	n = collect(t, n);
 	Poly *p = poly_make(t, n);
 	scratch_release(top);
@@ -708,6 +787,71 @@ static int as_linear(const Poly *p, LinTerm *out)
 	return 1;
 }
 
+/* Product mode: sin and cos of the single angle c v (c > 0; v NULL for the constant c), as the
+ * monomial variables they are, each registered with its partner. */
+static void elem_pair(Node *v, Rat c, Poly **sp, Poly **cp)
+{
+	LinTerm t = {v, c};
+	Node *arg = lin_node(lin_intern(&t, 1));
+	Node *s = ex_fn(FN_SIN, arg), *co = ex_fn(FN_COS, arg);
+	if (!map_get(&elem_tab, s->id)) {
+		map_put(&elem_tab, s->id, co);
+		map_put(&elem_tab, co->id, s);
+	}
+	*sp = poly_var(s);
+	*cp = poly_var(co);
+}
+
+static Poly *poly_scale(const Poly *a, Rat c)
+{
+	size_t top = scratch_mark();
+	Term *t = scratch_alloc(sizeof *t * (size_t)(a->n ? a->n : 1));
+	for (int i = 0; i < a->n; i++) {
+		t[i] = a->t[i];
+		t[i].c = rat_mul(a->t[i].c, c);
+	}
+	Poly *p = poly_make(t, c.num ? a->n : 0);
+	scratch_release(top);
+	return p;
+}
+
+/* sin and cos of u + w from those of u and of w. */
+static void angle_sum(Poly *su, Poly *cu, Poly *sw, Poly *cw, Poly **s, Poly **c)
+{
+	Poly *ss[2] = {poly_mul(su, cw), poly_mul(cu, sw)};
+	Poly *cc[2] = {poly_mul(cu, cw), poly_scale(poly_mul(su, sw), rat(-1, 1))};
+	*s = poly_sum(ss, 2);
+	*c = poly_sum(cc, 2);
+}
+
+#define MULTIPLE_MAX 64
+
+/* Product mode: sign * kind(L) of a normalised L, by the addition formulas over its terms. */
+static Poly *trig_product(Trig tr)
+{
+	Poly *s = poly_const(rat(0, 1)), *c = poly_const(rat(1, 1));
+	for (int i = 0; i < tr.arg->n; i++) {
+		LinTerm t = tr.arg->t[i];
+		int neg = t.c.num < 0;
+		Rat a = neg ? rat_neg(t.c) : t.c;
+		Poly *st, *ct;
+		if (t.v && !is_pi(t.v) && a.den == 1 && a.num <= MULTIPLE_MAX) {
+			Poly *s1, *c1;
+			elem_pair(t.v, rat(1, 1), &s1, &c1);
+			st = s1;
+			ct = c1;
+			for (int64_t k = 1; k < a.num; k++)
+				angle_sum(st, ct, s1, c1, &st, &ct);
+		} else {
+			elem_pair(t.v, a, &st, &ct);
+		}
+		if (neg)
+			st = poly_scale(st, rat(-1, 1));
+		angle_sum(s, c, st, ct, &s, &c);
+	}
+	return poly_scale(tr.kind == TRIG_SIN ? s : c, rat(tr.sign, 1));
+}
+
 static Poly *trig_poly(FnKind fn, Poly *arg)
 {
 	LinTerm *lt = arena_alloc(sizeof *lt * (size_t)(arg->n ? arg->n : 1));
@@ -715,10 +859,20 @@ static Poly *trig_poly(FnKind fn, Poly *arg)
 		return poly_var(ex_fn(fn, poly_node(arg)));
 	qsort(lt, (size_t)arg->n, sizeof *lt, (int (*)(const void *, const void *))lt_order);
 	Trig tr = trig_normalize(fn == FN_SIN ? TRIG_SIN : TRIG_COS, lt, arg->n);
+	if (product_mode && tr.kind != TRIG_NONE)
+		return trig_product(tr);
 	if (tr.kind == TRIG_NONE)
 		return poly_const(rat(tr.sign, 1));
 	Term t = {rat(tr.sign, 1), unit(), tr.kind, tr.arg};
 	return poly_make(&t, 1);
+}
+
+static int mono_has_elem(const Mono *m)
+{
+	for (int i = 0; i < m->n && product_mode; i++)
+		if (map_get(&elem_tab, m->f[i].v->id))
+			return 1;
+	return 0;
 }
 
 /* p^n for a negative n: exact for a single term without trig, otherwise an atom 1/P' with P'
@@ -728,7 +882,7 @@ static Poly *poly_negpow(Poly *b, int64_t n)
 	if (!b->n)
 		fatal("division by zero");
 	Rat c = b->t[0].c;
-	if (b->n == 1 && b->t[0].trig == TRIG_NONE) {
+	if (b->n == 1 && b->t[0].trig == TRIG_NONE && !mono_has_elem(b->t[0].m)) {
 		Term t = {rat_pow(c, n), mono_pow(b->t[0].m, n), TRIG_NONE, NULL};
 		return poly_make(&t, 1);
 	}
@@ -808,6 +962,8 @@ void canon_reset(void)
 	map_clear(&lin_tab);
 	map_clear(&mono_mul_cache);
 	map_clear(&lin_cache);
+	map_clear(&elem_tab);
+	product_mode = 0;
 	free(memo);
 	memo = NULL;
 	memo_cap = 0;
@@ -815,6 +971,11 @@ void canon_reset(void)
 	one = NULL;
 }
 
+
+void canon_set_product(int on)
+{
+	product_mode = on;
+}
 
 Node *canon(Node *e)
 {
@@ -852,7 +1013,7 @@ int canon_has_atoms(Node *e)
 	Poly *p = to_poly(e);
 	for (int i = 0; i < p->n; i++)
 		for (int k = 0; k < p->t[i].m->n; k++)
-			if (p->t[i].m->f[k].v->kind != EX_SYM)
+			if (p->t[i].m->f[k].v->kind != EX_SYM && !map_get(&elem_tab, p->t[i].m->f[k].v->id))
 				return 1;
 	return 0;
 }

@@ -242,6 +242,7 @@ void diff_reset(void);
 /* ---- canon.c: canonical form of trig polynomials ---- */
 
 void canon_reset(void);
+void canon_set_product(int on); /* after canon_reset: sin, cos of single angles as variables */
 Node *canon(Node *e);           /* a node for e's canonical form: equal forms, equal pointers */
 int canon_has_atoms(Node *e);   /* does e (canonical) contain functions outside the class? */
 size_t canon_terms(Node *e);

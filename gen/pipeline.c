@@ -111,6 +111,11 @@ static void run(const void *in, void *out)
 	tmt_derive(m, &p->tmt);
 	phase(o->dump, "tmt");
 
+	if (m->dim == 3) {
+		/* the reader's forms were planar ones: a 3-D model's are products (canon.c) */
+		canon_reset();
+		canon_set_product(1);
+	}
 	canon_sources(m);
 	p->clag = eom_copy(&p->lag);
 	p->ctmt = eom_copy(&p->tmt);
