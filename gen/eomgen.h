@@ -385,6 +385,8 @@ typedef struct {
 
 Model *read_model(const char *path, Bake *bake, int nbake);
 void read_reset(void);      /* free what a failed read left */
+/* The rotation r (9 nodes) as a product a * b the model wrote, or 0 when it was not one. */
+int read_rotation_factors(Node *const *r, Node **a, Node **b);
 Model *read_model_text(const char *path, const char *text, size_t len, Bake *bake, int nbake);
 
 /* read_event.c: 1, and e's value in *v, when e has no symbol but pi (a constant that may not

@@ -5,7 +5,8 @@
  *   T = sum 1/2 m (xd^2 + yd^2) + 1/2 I phid^2,   V = -sum m (gx x + gy y) + potential,
  *   M = d2T/dqd dqd,   F = Q + dT/dq - dV/dq - (d2T/dqd dq) qd.
  * In a 3-D model T = sum 1/2 m v.v + 1/2 w' I w and V = -sum m g.pos + potential, w the
- * body-axes angular velocity from w~ = R' dR/dt (lagrange_omega, shared with tmt.c), and the
+ * body-axes angular velocity from w~ = R' dR/dt (lagrange_omega, shared with tmt.c; for a
+ * product R = A B the model wrote, by the composition rule w = B' w_A + w_B), and the
  * loads' part of Q is f . dpos/dq_j + (R' tau) . dw/dqd_j.
  * The last term is computed as the derivative of the momenta dT/dqd along qd (diff_time), which is
  * that sum without forming every second partial.  Q holds the force lines and the loads mapped
@@ -14,19 +15,40 @@
  */
 #include "eomgen.h"
 
-void lagrange_omega(const Body *b, Node **w)
+/* w of the rotation R: for a product R = A B that the model wrote, by the composition rule
+ * w = B' w_A + w_B; otherwise from R' dR/dt. */
+static void omega_of(Node *const *R, Node **w)
 {
+	Node *A[9], *B[9];
+	if (read_rotation_factors(R, A, B)) {
+		Node *wa[3], *wb[3];
+		omega_of(A, wa);
+		omega_of(B, wb);
+		for (int a = 0; a < 3; a++) {
+			Node *t[4];
+			for (int k = 0; k < 3; k++)
+				t[k] = ex_mul(B[3 * k + a], wa[k]);
+			t[3] = wb[a];
+			w[a] = canon(ex_addv(t, 4));
+		}
+		return;
+	}
 	Node *Rd[9];
 	for (int k = 0; k < 9; k++)
-		Rd[k] = diff_time(b->R[k]);
+		Rd[k] = diff_time(R[k]);
 	/* (R' Rd)_ij = sum_k R_ki Rd_kj; w = (W32, W13, W21) */
 	static const int ij[3][2] = {{2, 1}, {0, 2}, {1, 0}};
 	for (int a = 0; a < 3; a++) {
 		Node *t[3];
 		for (int k = 0; k < 3; k++)
-			t[k] = ex_mul(b->R[3 * k + ij[a][0]], Rd[3 * k + ij[a][1]]);
+			t[k] = ex_mul(R[3 * k + ij[a][0]], Rd[3 * k + ij[a][1]]);
 		w[a] = canon(ex_addv(t, 3));
 	}
+}
+
+void lagrange_omega(const Body *b, Node **w)
+{
+	omega_of(b->R, w);
 }
 
 void lagrange_inertia(const Body *b, Node **I)

@@ -106,16 +106,16 @@ static void run(const void *in, void *out)
 		fatal_usage("--bake: model '%s' has no parameter '%s'", m->name, unused->name);
 	ctx_enter(m->name_loc);
 	phase(o->dump, "read");
-	lagrange_derive(m, &p->lag);
-	phase(o->dump, "lagrange");
-	tmt_derive(m, &p->tmt);
-	phase(o->dump, "tmt");
-
 	if (m->dim == 3) {
 		/* the reader's forms were planar ones: a 3-D model's are products (canon.c) */
 		canon_reset();
 		canon_set_product(1);
 	}
+	lagrange_derive(m, &p->lag);
+	phase(o->dump, "lagrange");
+	tmt_derive(m, &p->tmt);
+	phase(o->dump, "tmt");
+
 	canon_sources(m);
 	p->clag = eom_copy(&p->lag);
 	p->ctmt = eom_copy(&p->tmt);

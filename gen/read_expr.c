@@ -10,7 +10,8 @@
  *   point fields substituted, dot() applied, each checked for the classes of symbols it may
  *   use; an expression's value is typed (Val: a scalar, a vector or a rotation, of 1, 3 or 9
  *   nodes), with rotx, roty, rotz, rot and cross, and a type error is the model's error at its
- *   operator or argument.  A scalar expression makes the nodes it made before types existed, in
+ *   operator or argument; a product of rotations is remembered with its two factors
+ *   (read_rotation_factors, for the angular velocity by the composition rule, lagrange.c).  A scalar expression makes the nodes it made before types existed, in
  *   the same order (the generated files depend on the order).  The grammar of an expression, one rule above each function that reads it.
  * Breaks: nothing; the statements (read.c, read_event.c) build on it.
  *
@@ -300,6 +301,7 @@ void rd_check_identifier(Parser *ps, const Tok *t, const char *what)
 /* Name hash to the index + 1 of the latest name with that hash; one parse at a time, emptied by
  * read_reset (also after an error). */
 static Map by_hash;
+static Map factors;     /* the products of rotations read, by rotation_key of the product */
 
 static Eval constants;
 static int constants_on;
@@ -307,6 +309,7 @@ static int constants_on;
 void read_reset(void)
 {
 	map_clear(&by_hash);
+	map_clear(&factors);
 	if (constants_on)
 		eval_end(&constants);
 	constants_on = 0;
@@ -479,7 +482,30 @@ static Val rotation(int axis, Node *const *n, Node *a)
 	return r;
 }
 
-/* a * b of rotations (3 by 3) or of a rotation and a vector (3 by 1). */
+typedef struct {
+	Node *r[9], *a[9], *b[9];
+} Factors;
+
+static uint64_t rotation_key(Node *const *r)
+{
+	uint64_t h = 0x9e3779b97f4a7c15ull;
+	for (int k = 0; k < 9; k++)
+		h = (h ^ r[k]->id) * 0x100000001b3ull;
+	return h;
+}
+
+int read_rotation_factors(Node *const *r, Node **a, Node **b)
+{
+	const Factors *f = map_get(&factors, rotation_key(r));
+	if (!f || memcmp(f->r, r, sizeof f->r))
+		return 0;
+	memcpy(a, f->a, sizeof f->a);
+	memcpy(b, f->b, sizeof f->b);
+	return 1;
+}
+
+/* a * b of rotations (3 by 3) or of a rotation and a vector (3 by 1); a product of rotations is
+ * remembered with its factors (read_rotation_factors). */
 static Val matmul(Val a, Val b)
 {
 	int cols = b.n / 3;
@@ -491,6 +517,13 @@ static Val matmul(Val a, Val b)
 				t[k] = ex_mul(a.v[3 * i + k], b.v[k * cols + j]);
 			r.v[i * cols + j] = ex_addv(t, 3);
 		}
+	if (b.n == 9 && !read_rotation_factors(r.v, (Node *[9]){0}, (Node *[9]){0})) {
+		Factors *f = arena_alloc(sizeof *f);
+		memcpy(f->r, r.v, sizeof f->r);
+		memcpy(f->a, a.v, sizeof f->a);
+		memcpy(f->b, b.v, sizeof f->b);
+		map_put(&factors, rotation_key(r.v), f);
+	}
 	return r;
 }
 
