@@ -4,7 +4,9 @@
 # per call of dynamics, mass + forces and accel for the biped and 10-, 20- and 50-link chains)
 # against SymPy's KanesMethod + cse for the same chains (tests/bench/sympy_peer.py, when python3
 # with SymPy is installed; its files are kept in build/bench/peer and reused), sin/cos calls,
-# operators and cc -O2 compile time per file; and the firmware loop's size on a Cortex-M4.
+# operators and cc -O2 compile time per file; a spatial chain of rods on universal joints against
+# SymPy (generation time, memory, operators, ns per call) and the three ways of writing one
+# orientation; and the firmware loop's size on a Cortex-M4.
 # Times are thread CPU time, so that other work on the machine counts little; nothing else
 # depends on them.  BENCH_SYMPY_MAX: seconds SymPy may take for one chain (default 600).
 set -u
@@ -129,6 +131,79 @@ for m in models/biped.model 10 20 50; do
 done
 echo "  verdict: SymPy's mass+forcing over dynamics, over mass+forces, SymPy's accel over accel"
 
+echo
+echo "spatial chain of n rods on universal joints, about x then the rotated y (tests/spatial_chain_model.sh n,"
+echo "2n coordinates): eomgen's CPU seconds and peak memory for the whole generation (limits:"
+echo "BENCH_SPATIAL_LIMIT s, default 60, and 2048 MiB; after a failure the larger n are not tried),"
+echo "SymPy's KanesMethod with frames chained by orient_axis + cse + ccode (CPU seconds; n in"
+echo "BENCH_SPATIAL_SYMPY, default 2 3 4 5; its files kept in build/bench/peer), and the operators"
+echo "(+ - * / in the text) of eomgen's dynamics and of SymPy's mass + forcing"
+P3=$D/spatial
+mkdir -p "$P3"
+printf '  %-3s %4s %9s %9s %9s %9s   %s\n' n nq "eomgen s" "MiB" "SymPy s" "x faster" "ops eomgen/SymPy"
+fail3=
+for k in 2 3 4 5 6 7 8 9 10; do
+	f=$P3/schain$k.model
+	sh tests/spatial_chain_model.sh "$k" >"$f"
+	c=$P3/schain${k}_lagrange.c
+	if [ -n "$fail3" ]; then
+		gt=-; mem=-; rm -f "$c"
+	elif /usr/bin/time -f '%U %S %M' -o "$P3/time" "$B/eomgen" --time-limit "${BENCH_SPATIAL_LIMIT:-60}" \
+		--max-memory 2048 "$f" -o "$P3" >"$P3/gen.log" 2>&1; then
+		gt=$(awk '{ printf "%.2f", $1 + $2 }' "$P3/time")
+		mem=$(awk '{ printf "%.0f", $3 / 1024 }' "$P3/time")
+	else
+		gt=fail; mem=-; rm -f "$c"
+		fail3="$k: $(grep -m 1 error "$P3/gen.log")"
+	fi
+	pc=$D/peer/schain$k.c
+	pt=-
+	if [ $peer = 1 ] && echo " ${BENCH_SPATIAL_SYMPY:-2 3 4 5} " | grep -q " $k "; then
+		if [ ! -s "$pc" ] || [ ! -s "$pc.time" ] || [ "$pc" -ot tests/bench/sympy_peer.py ]; then
+			rm -f "$pc.time"
+			timeout "${BENCH_SYMPY_MAX:-600}" python3 tests/bench/sympy_peer.py "s$k" "$pc.tmp" >"$P3/sympy.log" 2>&1 &&
+				mv "$pc.tmp" "$pc" && sed -n 's/.* s wall, \([0-9.]*\) s CPU$/\1/p' "$P3/sympy.log" >"$pc.time" ||
+				{ rm -f "$pc" "$pc.tmp"; echo "  schain$k: SymPy did not finish in ${BENCH_SYMPY_MAX:-600} s"; }
+		fi
+		[ -s "$pc.time" ] && pt=$(cat "$pc.time")
+	fi
+	ours=-; theirs=-
+	[ -s "$c" ] && ours=$(fn_text "$c" dynamics | opers)
+	[ "$pt" != - ] && [ -s "$pc" ] && theirs=$(opers <"$pc")
+	x=$(awk -v a="$gt" -v b="$pt" 'BEGIN { if (a + 0 > 0 && b + 0 > 0) printf "%.0f", b / a; else print "-" }')
+	printf '  %-3s %4s %9s %9s %9s %9s   %s/%s\n' "$k" $((2 * k)) "$gt" "$mem" "$pt" "$x" "$ours" "$theirs"
+done
+[ -n "$fail3" ] && echo "  eomgen failed at n = $fail3"
+echo "  targets: n = 5 at least 50x faster than SymPy, n = 10 under 2 s, fewer operations than SymPy"
+echo "  ns per call (harness.c): eomgen's dynamics, SymPy's mass + forcing, the ratio, their largest"
+echo "  relative difference"
+for k in 2 3 4 5; do
+	n=schain$k
+	c=$P3/${n}_lagrange.c
+	pc=$D/peer/$n.c
+	if [ ! -s "$c" ] || [ ! -s "$pc" ]; then
+		echo "  $n: skipped ($( [ -s "$c" ] || printf 'eomgen did not generate it' ; [ -s "$c" ] && printf 'no SymPy file'))"
+		continue
+	fi
+	N=$(echo "$n" | tr 'a-z' 'A-Z')
+	cc -O2 -c "$c" -o "$P3/$n.o" && cc -O2 -c "$pc" -o "$P3/$n.peer.o" &&
+		cc -O2 -DMODEL="$n" -DMODEL_UPPER="$N" -DPEER -include "$P3/${n}_lagrange.h" \
+			tests/bench/harness.c "$P3/$n.o" "$P3/$n.peer.o" -lm -o "$P3/h_$n" || continue
+	set -- $("$P3/h_$n")
+	awk -v n="$n" -v d="$1" -v pm="$4" -v diff="$6" 'BEGIN {
+		v = (pm / d >= 1.5) ? "ok" : "target 1.5x"
+		printf "  %-8s dynamics %7s ns   SymPy %7s ns   %.2fx %s   difference %s\n", n, d, pm, pm / d, v, diff }'
+done
+echo "  one orientation written three ways (tests/models/ways_*.model): the operations of M and F"
+w3=
+for w in product chain axis; do
+	"$B/eomgen" "tests/models/ways_$w.model" -o "$P3" >/dev/null 2>&1 || { echo "  ways_$w: failed"; continue; }
+	o=$(awk '/^\/\* (mass matrix|forces): / { sub(/^\/\* /, ""); sub(/ \*\/$/, ""); printf "%s%s", s, $0; s = "; " }' "$P3/ways_${w}_lagrange.c")
+	printf '  %-13s %s\n' "ways_$w" "$o"
+	w3="$w3$o
+"
+done
+[ "$(printf '%s' "$w3" | sort -u | wc -l)" = 1 ] && echo "  the three are equal: ok" || echo "  the three DIFFER"
 echo
 echo "CVODE with and without the analytic Jacobian (eomsim --jacobian analytic|fd, lagrange;"
 echo "chains 10 s from 0.5 rad at rtol 1e-10, atol 1e-12; the stiff spring pendulum (k = 1e6) 100 s at"
