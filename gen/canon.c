@@ -628,18 +628,28 @@ static int64_t exponent_of(const Mono *m, const Node *v)
 
 #define FACTOR_MAX_TERMS 2000
 
+
+
 /*
  * sum c_i m_i as a node, factored for evaluation: a variable that every term holds is pulled out
- * (to its smallest power), otherwise the variable that most terms hold splits the sum as
- * v*(...) + (...), recursively.  Shared sub-sums are then shared nodes.  The node expands back to
+ * (to its smallest power), otherwise the variable that most terms hold (in the product mode a
+ * velocity first) splits the sum as v*(...) + (...), recursively.  Shared sub-sums are then shared nodes.  The node expands back to
  * exactly this sum, so the form stays one per polynomial.
  */
+/* Product mode: a velocity that two or more terms hold splits the sum before anything else, so
+ * that the velocity terms of a force come out as sums of qd_j (sum of qd_k C_jk), the C_jk
+ * shared by the rows. */
+static int rank_bonus(const Node *v, int n)
+{
+	return v->kind == EX_SYM && ex_sym_info(v->op)->cls == SYM_QD ? n : 0;
+}
+
 static Node *factor_sum(CoefTerm *t, int n)
 {
 	if (n == 1)
 		return coef_term(t[0].c, t[0].m);
 	Node *best = NULL;
-	int best_count = 1;
+	int best_count = 1, best_held = 0;
 	if (n <= FACTOR_MAX_TERMS)
 		for (int i = 0; i < n; i++)
 			for (int k = 0; k < t[i].m->n; k++) {
@@ -654,9 +664,13 @@ static Node *factor_sum(CoefTerm *t, int n)
 				int count = 0;
 				for (int j = i; j < n; j++)
 					count += exponent_of(t[j].m, v) > 0;
+				int held = count;
+				if (product_mode && count > 1)
+					count += rank_bonus(v, n);
 				if (count > best_count || (count == best_count && best && v->id < best->id)) {
 					best = v;
 					best_count = count;
+					best_held = held;
 				}
 			}
 	if (!best) {
@@ -678,7 +692,7 @@ static Node *factor_sum(CoefTerm *t, int n)
 		if (e > 0 && e < k)
 			k = e;
 	}
-	if (best_count < n)
+	if (best_held < n)
 		k = 1;
 	for (int i = 0; i < n; i++) {
 		if (exponent_of(t[i].m, best) > 0)
