@@ -627,6 +627,7 @@ static int64_t exponent_of(const Mono *m, const Node *v)
 }
 
 #define FACTOR_MAX_TERMS 2000
+#define FACTOR_MAX_PRODUCT 1000000
 
 
 
@@ -644,13 +645,54 @@ static int rank_bonus(const Node *v, int n)
 	return v->kind == EX_SYM && ex_sym_info(v->op)->cls == SYM_QD ? n : 0;
 }
 
+static int by_id(const void *a, const void *b)
+{
+	uint32_t x = (*(Node *const *)a)->id, y = (*(Node *const *)b)->id;
+	return (x > y) - (x < y);
+}
+
+/* Product mode: the variable that splits t[0..n), by the rule of factor_sum, counted by sorting
+ * the variables of all terms (the sums of a chain's forces have many thousands of terms). */
+static Node *split_variable(const CoefTerm *t, int n, int *held)
+{
+	size_t nv = 0;
+	for (int i = 0; i < n; i++)
+		nv += (size_t)t[i].m->n;
+	size_t top = scratch_mark();
+	Node **v = scratch_alloc(sizeof *v * (nv ? nv : 1));
+	nv = 0;
+	for (int i = 0; i < n; i++)
+		for (int k = 0; k < t[i].m->n; k++)
+			if (t[i].m->f[k].e > 0)
+				v[nv++] = t[i].m->f[k].v;
+	qsort(v, nv, sizeof *v, by_id);
+	Node *best = NULL;
+	int best_count = 1;
+	for (size_t i = 0; i < nv;) {
+		size_t j = i;
+		while (j < nv && v[j] == v[i])
+			j++;
+		int count = (int)(j - i), c = count > 1 ? count + rank_bonus(v[i], n) : count;
+		if (c > best_count) {
+			best = v[i];
+			best_count = c;
+			*held = count;
+		}
+		i = j;
+	}
+	scratch_release(top);
+	return best;
+}
+
 static Node *factor_sum(CoefTerm *t, int n)
 {
 	if (n == 1)
 		return coef_term(t[0].c, t[0].m);
 	Node *best = NULL;
 	int best_count = 1, best_held = 0;
-	if (n <= FACTOR_MAX_TERMS)
+	if (product_mode && n <= FACTOR_MAX_PRODUCT)
+		best = split_variable(t, n, &best_held);
+	else if (n <= FACTOR_MAX_TERMS)
 		for (int i = 0; i < n; i++)
 			for (int k = 0; k < t[i].m->n; k++) {
 				Node *v = t[i].m->f[k].v;
