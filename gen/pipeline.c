@@ -1,7 +1,8 @@
 /*
  * pipeline.c: the one owner of the engine's lifetime and of the sequence of phases.
  *
- * Requires: options (PipeOpts).  Produces: read -> derive (Lagrange, TMT) -> canonical form ->
+ * Requires: options (PipeOpts).  Produces: read -> (a 3-D model: the canonical form's product
+ * mode, canon.c, from here on) -> derive (Lagrange, TMT) -> canonical form ->
  * events (event.c: their impacts' extended mass matrices by both methods) -> cross-check; then
  * with check_only the Jacobians and their cross-check; with emit the energy -> emission of M
  * and F (emit_methods) -> the Jacobians and their cross-check -> kinematics (kinematics.c) ->
