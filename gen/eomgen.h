@@ -245,6 +245,7 @@ void diff_reset(void);
 /* ---- canon.c: canonical form of trig polynomials ---- */
 
 void canon_reset(void);
+void canon_set_product(int on); /* after canon_reset: sin, cos of single angles as variables */
 Node *canon(Node *e);           /* a node for e's canonical form: equal forms, equal pointers */
 int canon_has_atoms(Node *e);   /* does e (canonical) contain functions outside the class? */
 size_t canon_terms(Node *e);
@@ -416,6 +417,8 @@ typedef struct {
 
 Model *read_model(const char *path, Bake *bake, int nbake);
 void read_reset(void);      /* free what a failed read left */
+/* The rotation r (9 nodes) as a product a * b the model wrote, or 0 when it was not one. */
+int read_rotation_factors(Node *const *r, Node **a, Node **b);
 Model *read_model_text(const char *path, const char *text, size_t len, Bake *bake, int nbake);
 
 

@@ -1,7 +1,8 @@
 /*
  * pipeline.c: the one owner of the engine's lifetime and of the sequence of phases.
  *
- * Requires: options (PipeOpts).  Produces: read -> derive (Lagrange, TMT) -> canonical form ->
+ * Requires: options (PipeOpts).  Produces: read -> (a 3-D model: the canonical form's product
+ * mode, canon.c, from here on) -> derive (Lagrange, TMT) -> canonical form ->
  * events (event.c: their impacts' extended mass matrices by both methods) -> cross-check; then
  * with check_only the Jacobians and their cross-check; with emit the energy -> emission of M
  * and F (emit_methods) -> the Jacobians and their cross-check -> kinematics (kinematics.c) ->
@@ -106,6 +107,11 @@ static void run(const void *in, void *out)
 		fatal_usage("--bake: model '%s' has no parameter '%s'", m->name, unused->name);
 	ctx_enter(m->name_loc);
 	phase(o->dump, "read");
+	if (m->dim == 3) {
+		/* the reader's forms were planar ones: a 3-D model's are products (canon.c) */
+		canon_reset();
+		canon_set_product(1);
+	}
 	lagrange_derive(m, &p->lag);
 	phase(o->dump, "lagrange");
 	tmt_derive(m, &p->tmt);

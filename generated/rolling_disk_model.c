@@ -3,14 +3,13 @@
 
 #include <math.h>
 
-/* energy: 7 additions, 28 multiplications, 0 divisions, 2 function calls */
+/* energy: 7 additions, 26 multiplications, 0 divisions, 2 function calls */
 void rolling_disk_energy(const double *q, const double *qd, const double *p, double *TV)
 {
-	const double t0 = qd[3]*qd[3];
-	const double t1 = p[1]*p[1];
+	const double t0 = p[1]*p[1];
+	const double t1 = cos(q[4]);
 	const double t2 = sin(q[4]);
-	const double t3 = cos(2.0*q[4]);
-	TV[0] = p[0]*(p[1]*p[1]*(0.125*qd[4]*qd[4] + 0.1875*t0 + 0.25*qd[5]*qd[5]) + 0.5*qd[0]*qd[0] + 0.5*qd[1]*qd[1] + 0.5*qd[2]*qd[2]) + 0.5*qd[3]*qd[5]*p[0]*t1*t2 - 0.0625*t0*p[0]*t1*t3;
+	TV[0] = qd[3]*(qd[3]*p[0]*t0*(-0.125*t1*t1 + 0.25) + 0.5*qd[5]*p[0]*t0*t2) + p[0]*(p[1]*p[1]*(0.25*qd[5]*qd[5] + 0.125*qd[4]*qd[4]) + 0.5*qd[0]*qd[0] + 0.5*qd[1]*qd[1] + 0.5*qd[2]*qd[2]);
 	TV[1] = q[2]*p[0]*p[2];
 }
 
@@ -76,36 +75,36 @@ void rolling_disk_point_bias(const double *q, const double *qd, const double *p,
 	b[2] = 0.0;
 }
 
-/* constraints: 2 additions, 3 multiplications, 0 divisions, 2 function calls */
+/* constraints: 1 additions, 2 multiplications, 0 divisions, 2 function calls */
 void rolling_disk_constraints(const double *q, const double *p, double *phi)
 {
-	const double t0 = cos(2.0*q[4]);
-	const double t1 = sqrt(0.5 + 0.5*t0);
+	const double t0 = cos(q[4]);
+	const double t1 = sqrt(t0*t0);
 	phi[0] = q[2] - p[1]*t1;
 }
 
-/* constraint Jacobian: 1 additions, 5 multiplications, 1 divisions, 3 function calls */
+/* constraint Jacobian: 0 additions, 3 multiplications, 1 divisions, 3 function calls */
 void rolling_disk_constraint_jacobian(const double *q, const double *p, double *Phi_q)
 {
-	const double t0 = cos(2.0*q[4]);
-	const double t1 = sqrt(0.5 + 0.5*t0);
-	const double t2 = sin(2.0*q[4]);
+	const double t0 = cos(q[4]);
+	const double t1 = sin(q[4]);
+	const double t2 = sqrt(t0*t0);
 	for (int i = 0; i < 6; i++)
 		Phi_q[i] = 0.0;
 	Phi_q[2] = 1.0;
-	Phi_q[4] = 0.5*p[1]/t1*t2;
+	Phi_q[4] = p[1]*t0*t1/t2;
 }
 
-/* constraint bias: 3 additions, 12 multiplications, 2 divisions, 3 function calls */
+/* constraint bias: 3 additions, 10 multiplications, 2 divisions, 2 function calls */
 void rolling_disk_constraint_bias(const double *q, const double *qd, const double *p,
         double *gamma)
 {
-	const double t0 = qd[4]*qd[4];
-	const double t1 = cos(2.0*q[4]);
-	const double t2 = sqrt(0.5 + 0.5*t1);
-	const double t3 = t0*p[1]/(t2*t2*t2);
-	const double t4 = cos(4.0*q[4]);
-	gamma[0] = -0.125*t3 - t0*p[1]/t2*t1 + 0.125*t3*t4;
+	const double t0 = cos(q[4]);
+	const double t1 = t0*t0;
+	const double t2 = sqrt(t1);
+	const double t3 = 1.0/t2;
+	const double t4 = 1.0/(t2*t2*t2);
+	gamma[0] = qd[4]*qd[4]*p[1]*(t0*t0*(-2.0*t3 - t4 + t1*t4) + t3);
 }
 
 /* power: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
@@ -134,80 +133,52 @@ void rolling_disk_ground(const double *p, double *normal)
 
 const char *const rolling_disk_velocity_names[] = ROLLING_DISK_VELOCITY_NAMES;
 
-/* velocity constraint Jacobian: 9 additions, 28 multiplications, 2 divisions, 10 function calls */
+/* velocity constraint Jacobian: 0 additions, 15 multiplications, 2 divisions, 5 function calls */
 void rolling_disk_velocity_jacobian(const double *q, const double *p, double *A)
 {
-	const double t0 = cos(2.0*q[4]);
-	const double t1 = sqrt(0.5 + 0.5*t0);
-	const double t2 = 1.0/t1;
-	const double t3 = q[3] + q[4];
-	const double t4 = cos(t3);
-	const double t5 = q[3] - q[4];
-	const double t6 = cos(t5);
-	const double t7 = 0.5*t2*t4 + 0.5*t2*t6;
-	const double t8 = sin(t3);
-	const double t9 = sin(t5);
-	const double t10 = p[1]/(t1*t1);
-	const double t11 = sin(q[4]);
-	const double t12 = sin(3.0*q[4]);
-	const double t13 = cos(q[4]);
-	const double t14 = cos(3.0*q[4]);
+	const double t0 = cos(q[3]);
+	const double t1 = cos(q[4]);
+	const double t2 = t1*t1;
+	const double t3 = sqrt(t2);
+	const double t4 = 1.0/t3;
+	const double t5 = t0*t1*t4;
+	const double t6 = sin(q[3]);
+	const double t7 = t6*t1*t4;
+	const double t8 = sin(q[4]);
+	const double t9 = 1.0/(t3*t3);
 	for (int i = 0; i < 12; i++)
 		A[i] = 0.0;
-	A[0] = t7;
-	A[1] = 0.5*t2*t8 + 0.5*t2*t9;
-	A[3] = -0.25*t10*t11 - 0.25*t10*t12;
-	A[5] = -0.5*t10 - 0.5*t10*t0;
-	A[6] = -0.5*t2*t8 - 0.5*t2*t9;
-	A[7] = t7;
-	A[10] = 0.75*t10*t13 + 0.25*t10*t14;
+	A[0] = t5;
+	A[1] = t7;
+	A[3] = -p[1]*t2*t8*t9;
+	A[5] = -p[1]*t2*t9;
+	A[6] = -t7;
+	A[7] = t5;
+	A[10] = p[1]*t1*t1*t1*t9;
 }
 
-/* velocity constraint bias: 38 additions, 99 multiplications, 4 divisions, 18 function calls */
+/* velocity constraint bias: 16 additions, 49 multiplications, 4 divisions, 5 function calls */
 void rolling_disk_velocity_bias(const double *q, const double *qd, const double *p,
         double *b)
 {
-	const double t0 = cos(2.0*q[4]);
-	const double t1 = sqrt(0.5 + 0.5*t0);
-	const double t2 = 1.0/(t1*t1);
-	const double t3 = 1.0/(t1*t1*t1*t1);
-	const double t4 = cos(q[4]);
-	const double t5 = 1.0/t1;
-	const double t6 = 1.0/(t1*t1*t1);
-	const double t7 = qd[4]*(0.5*t5 - 0.125*t6);
-	const double t8 = qd[3]*t5;
-	const double t9 = 0.5*t8;
-	const double t10 = t7 + t9;
-	const double t11 = qd[0]*t10;
-	const double t12 = q[3] + q[4];
-	const double t13 = sin(t12);
-	const double t14 = qd[4]*(-0.5*t5 + 0.125*t6);
-	const double t15 = -0.5*t8;
-	const double t16 = cos(t12);
-	const double t17 = t14 + t9;
-	const double t18 = qd[0]*t17;
-	const double t19 = q[3] - q[4];
-	const double t20 = sin(t19);
-	const double t21 = cos(t19);
-	const double t22 = sin(2.0*q[4]);
-	const double t23 = 0.75*t2;
-	const double t24 = cos(3.0*q[4]);
-	const double t25 = sin(4.0*q[4]);
-	const double t26 = qd[0]*qd[4]*t6;
-	const double t27 = q[3] + 3.0*q[4];
-	const double t28 = sin(t27);
-	const double t29 = qd[1]*qd[4]*t6;
-	const double t30 = cos(t27);
-	const double t31 = q[3] - 3.0*q[4];
-	const double t32 = sin(t31);
-	const double t33 = cos(t31);
-	const double t34 = cos(5.0*q[4]);
-	const double t35 = qd[4]*qd[4];
-	const double t36 = sin(q[4]);
-	const double t37 = sin(3.0*q[4]);
-	const double t38 = sin(5.0*q[4]);
-	b[0] = qd[3]*qd[4]*p[1]*(0.25*t2 + 0.25*t3)*t4 + t11*t13 + qd[1]*(t14 + t15)*t16 + t18*t20 + qd[1]*(t7 + t15)*t21 + qd[4]*qd[5]*p[1]*(-t2 + 0.5*t3)*t22 + qd[3]*qd[4]*p[1]*(t23 - 0.125*t3)*t24 + 0.25*qd[4]*qd[5]*p[1]*t3*t25 - 0.125*t26*t28 + 0.125*t29*t30 + 0.125*t26*t32 - 0.125*t29*t33 - 0.125*qd[3]*qd[4]*p[1]*t3*t34;
-	b[1] = t35*p[1]*(t23 - 0.25*t3)*t36 + qd[1]*t10*t13 + t11*t16 + qd[1]*t17*t20 + t18*t21 + t35*p[1]*(t23 - 0.375*t3)*t37 - 0.125*t29*t28 - 0.125*t26*t30 + 0.125*t29*t32 + 0.125*t26*t33 - 0.125*t35*p[1]*t3*t38;
+	const double t0 = cos(q[4]);
+	const double t1 = t0*t0;
+	const double t2 = sqrt(t1);
+	const double t3 = 1.0/(t2*t2);
+	const double t4 = 3.0*t3;
+	const double t5 = 1.0/(t2*t2*t2*t2);
+	const double t6 = t1*t5;
+	const double t7 = -2.0*t6;
+	const double t8 = -2.0*t3;
+	const double t9 = cos(q[3]);
+	const double t10 = sin(q[4]);
+	const double t11 = 1.0/t2;
+	const double t12 = t1/(t2*t2*t2);
+	const double t13 = t10*(t11 - t12);
+	const double t14 = t9*t13;
+	const double t15 = sin(q[3]);
+	b[0] = qd[4]*(qd[3]*p[1]*t0*(t0*t0*(t4 + 2.0*t5 + t7) + t8) + qd[0]*t14 + qd[1]*t15*t13 + qd[5]*p[1]*t0*t10*(t8 + 2.0*t6)) + qd[3]*t0*(qd[0]*t15*t11 - qd[1]*t9*t11);
+	b[1] = qd[4]*(qd[0]*t15*t10*(t12 - t11) + qd[1]*t14 + qd[4]*p[1]*t1*t10*(t7 + t4)) + qd[3]*t0*(qd[1]*t15*t11 + qd[0]*t9*t11);
 }
 
 const int rolling_disk_velocity_given[] = { 0, 0, 0, 1, 1, 1 };
