@@ -3,6 +3,118 @@
 
 #include <stddef.h>
 
+#include "bicycle_lagrange.h"
+#include "bicycle_tmt.h"
+#include "bicycle_model.h"
+
+static const char *const bicycle_q_names[] = BICYCLE_Q_NAMES;
+static const char *const bicycle_p_names[] = BICYCLE_P_NAMES;
+static const char *const bicycle_u_names[] = BICYCLE_U_NAMES;
+static const double bicycle_q_init[] = BICYCLE_Q_INIT;
+static const double bicycle_p_defaults[] = BICYCLE_P_DEFAULTS;
+static const double bicycle_u_defaults[] = BICYCLE_U_DEFAULTS;
+static const char *const bicycle_body_names[] = BICYCLE_BODY_NAMES;
+static const char *const bicycle_point_names[] = BICYCLE_POINT_NAMES;
+static const char *const bicycle_constraint_names[] = BICYCLE_CONSTRAINT_NAMES;
+
+/* The runtime calls every model alike: u holds the NU inputs, then the time (u[NU] = t). */
+#if BICYCLE_FORCES_TAKE_T
+static void bicycle_lagrange_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	bicycle_lagrange_forces(u[BICYCLE_NU], q, qd, p, u, F);
+}
+
+static void bicycle_tmt_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *F)
+{
+	bicycle_tmt_forces(u[BICYCLE_NU], q, qd, p, u, F);
+}
+
+static void bicycle_lagrange_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	bicycle_lagrange_jacobians(u[BICYCLE_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static void bicycle_tmt_jrt(const double *q, const double *qd, const double *qdd,
+        const double *p, const double *u, double *Rq, double *Rqd, double *Ru)
+{
+	bicycle_tmt_jacobians(u[BICYCLE_NU], q, qd, qdd, p, u, Rq, Rqd, Ru);
+}
+
+static int bicycle_lagrange_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return bicycle_lagrange_accel(u[BICYCLE_NU], q, qd, p, u, qdd, work);
+}
+
+static int bicycle_tmt_art(const double *q, const double *qd, const double *p,
+        const double *u, double *qdd, double *work)
+{
+	return bicycle_tmt_accel(u[BICYCLE_NU], q, qd, p, u, qdd, work);
+}
+
+static void bicycle_power_rt(const double *q, const double *qd, const double *p,
+        const double *u, double *P)
+{
+	bicycle_power(u[BICYCLE_NU], q, qd, p, u, P);
+}
+#else
+#define bicycle_lagrange_rt bicycle_lagrange_forces
+#define bicycle_tmt_rt bicycle_tmt_forces
+#define bicycle_power_rt bicycle_power
+#define bicycle_lagrange_jrt bicycle_lagrange_jacobians
+#define bicycle_lagrange_art bicycle_lagrange_accel
+#define bicycle_tmt_art bicycle_tmt_accel
+#define bicycle_tmt_jrt bicycle_tmt_jacobians
+#endif
+
+#if BICYCLE_NEVENTS
+static const RtEvent bicycle_lagrange_events[] = BICYCLE_LAGRANGE_EVENTS;
+static const RtEvent bicycle_tmt_events[] = BICYCLE_TMT_EVENTS;
+#define bicycle_lagrange_ev bicycle_lagrange_events
+#define bicycle_tmt_ev bicycle_tmt_events
+#else
+#define bicycle_lagrange_ev NULL
+#define bicycle_tmt_ev NULL
+#endif
+
+static const RtModel bicycle_model = {
+	"bicycle",
+	BICYCLE_NQ, BICYCLE_NP, BICYCLE_NU,
+	bicycle_q_names, bicycle_p_names, bicycle_u_names,
+	bicycle_q_init, bicycle_p_defaults, bicycle_u_defaults,
+	{
+		{"lagrange", bicycle_lagrange_mass, bicycle_lagrange_rt, bicycle_lagrange_jrt,
+		 bicycle_lagrange_art, bicycle_lagrange_ev},
+		{"tmt", bicycle_tmt_mass, bicycle_tmt_rt, bicycle_tmt_jrt, bicycle_tmt_art,
+		 bicycle_tmt_ev},
+	},
+	bicycle_energy,
+	BICYCLE_NBODIES,
+	bicycle_body_names,
+	bicycle_positions,
+	bicycle_power_rt,
+	BICYCLE_NPOINTS,
+	bicycle_point_names,
+	bicycle_points,
+	bicycle_point_jacobians,
+	bicycle_point_bias,
+	BICYCLE_NCONSTRAINTS,
+	bicycle_constraint_names,
+	bicycle_constraints,
+	bicycle_constraint_jacobian,
+	bicycle_constraint_bias,
+	BICYCLE_NEVENTS,
+	bicycle_ground,
+#ifdef BICYCLE_VELOCITY_FIELDS
+	BICYCLE_VELOCITY_FIELDS
+#else
+	0, NULL, NULL, NULL, NULL, NULL,
+#endif
+};
+
 #include "biped_lagrange.h"
 #include "biped_tmt.h"
 #include "biped_model.h"
@@ -1012,6 +1124,7 @@ static const RtModel slider_crank_model = {
 };
 
 const RtModel *const rt_models[] = {
+	&bicycle_model,
 	&biped_model,
 	&biped_foot_model,
 	&cartpole_model,
