@@ -382,6 +382,12 @@ typedef struct {
 	 * is the same at every value.  NULL: searched. */
 	const int *keep_q;
 	int nkeep_q;
+	/* A model with velocity constraints: its independent speeds, nq - nconstraints -
+	 * nvelocity of them (what a sweep passes on from its first value); NULL: the columns of
+	 * [Phi_q; A] that QR with column pivoting leaves, the dependent coordinates' rates taken
+	 * first, the rates of the states named and then those of the velocities lines last. */
+	const int *independent_speeds;
+	int nindependent_speeds;
 } RtLinOptions;
 
 typedef struct {
@@ -391,8 +397,10 @@ typedef struct {
 	 * follow), less those left out */
 	int n, nu;
 	int nxq, *state_q;
-	int full_n;             /* 2 * nind: x before states were left out */
+	int full_n;             /* nind + nspeeds: x before states were left out */
 	int nind, *independent; /* the independent coordinates (all of them without constraints) */
+	int nspeeds, *speeds;   /* the independent speeds (the rates of these coordinates): the
+	                         * independent coordinates' without velocity constraints */
 	double *q, *qd;         /* the state linearized about (nq each): on the constraints */
 	double fd_error;        /* constrained: the difference quotients' error estimate (Ridders),
 	                         * relative to the largest entry of A and B; 0: analytic */

@@ -251,6 +251,12 @@ typedef struct {
 	double *u;              /* nu + 1: a copy, perturbed for B */
 	int nq, nc, ni;
 	const int *ind, *dep;
+	/* the velocity constraints (nv rows) and the independent speeds: ns of them, sind, the
+	 * dependent ones sdep (nc + nv); without velocity constraints ns = ni, sind = ind and
+	 * sdep = dep.  f's values: nout = ni (the independent accelerations) without, ni + ns (the
+	 * independent coordinates' rates, then the independent speeds' accelerations) with. */
+	int nv, ns, nout;
+	const int *sind, *sdep;
 	double *q0, *qd0;       /* the consistent base state */
 	double *q, *qd, *M, *G, *phi, *K, *rhs, *Gd, *y;
 	int *ipiv;
@@ -258,14 +264,29 @@ typedef struct {
 
 /* Solve the nc x nc Gd (row-major, copied) against the nc values of y in place (dgesv).  0, or
  * -1 when it is singular. */
-static int dep_solve(Red *R, const double *Gd, double *y)
+static int dep_solve_n(Red *R, int nc, const double *Gd, double *y)
 {
-	int nc = R->nc, one = 1, info;
+	int one = 1, info;
 	for (int i = 0; i < nc; i++)
 		for (int j = 0; j < nc; j++)
 			R->K[i + j * nc] = Gd[i * nc + j];
 	dgesv_(&nc, &one, R->K, &nc, R->ipiv, y, &nc, &info);
 	return info ? -1 : 0;
+}
+
+static int dep_solve(Red *R, const double *Gd, double *y)
+{
+	return dep_solve_n(R, R->nc, Gd, y);
+}
+
+/* The stacked [Phi_q; A] at R->q into R->G (nc + nv rows of nq; Phi_q alone without velocity
+ * constraints, as the Newton left it). */
+static void stacked(Red *R)
+{
+	if (R->nc)
+		R->m->constraint_jacobian(R->q, R->p, R->G);
+	if (R->nv)
+		R->m->velocity_jacobian(R->q, R->p, R->G + R->nc * R->nq);
 }
 
 /* Gd = the columns dep of G (nc x nq). */
@@ -288,7 +309,7 @@ static int red_state(Red *R, const double *qi, const double *qdi)
 	double scale = 1;
 	for (int i = 0; i < nq; i++)
 		scale = fmax(scale, fabs(R->q[i]));
-	int done = 0;
+	int done = !nc;
 	for (int it = 0; it < RT_LIN_NEWTON && !done; it++) {
 		R->m->constraints(R->q, R->p, R->phi);
 		R->m->constraint_jacobian(R->q, R->p, R->G);
@@ -316,35 +337,43 @@ static int red_state(Red *R, const double *qi, const double *qdi)
 	}
 	if (!done)
 		return -1;
-	R->m->constraint_jacobian(R->q, R->p, R->G);
-	dep_columns(R, R->G, R->Gd);
+	/* the speeds: [Phi_q; A] qd = 0 for the dependent ones */
+	int nk = nc + R->nv;
+	stacked(R);
+	for (int i = 0; i < nk; i++)
+		for (int j = 0; j < nk; j++)
+			R->Gd[i * nk + j] = R->G[i * nq + R->sdep[j]];
 	memset(R->qd, 0, sizeof *R->qd * (size_t)nq);
-	for (int k = 0; k < R->ni; k++)
-		R->qd[R->ind[k]] = qdi[k];
-	for (int i = 0; i < nc; i++) {
+	for (int k = 0; k < R->ns; k++)
+		R->qd[R->sind[k]] = qdi[k];
+	for (int i = 0; i < nk; i++) {
 		double s = 0;
-		for (int k = 0; k < R->ni; k++)
-			s += R->G[i * nq + R->ind[k]] * qdi[k];
+		for (int k = 0; k < R->ns; k++)
+			s += R->G[i * nq + R->sind[k]] * qdi[k];
 		R->y[i] = -s;
 	}
-	if (dep_solve(R, R->Gd, R->y))
+	if (dep_solve_n(R, nk, R->Gd, R->y))
 		return -1;
-	for (int j = 0; j < nc; j++)
-		R->qd[R->dep[j]] = R->y[j];
+	for (int j = 0; j < nk; j++)
+		R->qd[R->sdep[j]] = R->y[j];
 	return 0;
 }
 
-/* The independent accelerations at the consistent state of (qi, qdi) and R->u: the index-1
- * solve [[M, -G'], [G, 0]] (qdd, lambda) = (F, gamma) by dgesv, qdd restricted to ind, into
- * out (ni).  0, or -1. */
+/* f at the consistent state of (qi, qdi) and R->u, into out (R->nout): the index-1 solve
+ * [[M, -G'], [G, 0]] (qdd, lambda) = (F, gamma) by dgesv, G = [Phi_q; A] and gamma their
+ * biases, qdd restricted to the independent speeds, after the independent coordinates' rates
+ * when there are velocity constraints.  0, or -1. */
 static int red_qdd(Red *R, const double *qi, const double *qdi, double *out)
 {
 	if (red_state(R, qi, qdi))
 		return -1;
-	int nq = R->nq, nc = R->nc, n = nq + nc, one = 1, info;
+	int nq = R->nq, nc = R->nc + R->nv, n = nq + nc, one = 1, info;
 	R->me->mass(R->q, R->p, R->M);
 	R->me->forces(R->q, R->qd, R->p, R->u, R->rhs);
-	R->m->constraint_bias(R->q, R->qd, R->p, R->rhs + nq);
+	if (R->nc)
+		R->m->constraint_bias(R->q, R->qd, R->p, R->rhs + nq);
+	if (R->nv)
+		R->m->velocity_bias(R->q, R->qd, R->p, R->rhs + nq + R->nc);
 	double *K = R->K;
 	memset(K, 0, sizeof *K * (size_t)(n * n));
 	for (int i = 0; i < nq; i++)
@@ -358,39 +387,42 @@ static int red_qdd(Red *R, const double *qi, const double *qdi, double *out)
 	dgesv_(&n, &one, K, &n, R->ipiv, R->rhs, &n, &info);
 	if (info)
 		return -1;
-	for (int k = 0; k < R->ni; k++) {
-		out[k] = R->rhs[R->ind[k]];
+	int off = R->nout - R->ns;
+	for (int k = 0; k < off; k++)
+		out[k] = R->qd[R->ind[k]];
+	for (int k = 0; k < R->ns; k++)
+		out[off + k] = R->rhs[R->sind[k]];
+	for (int k = 0; k < R->nout; k++)
 		if (!isfinite(out[k]))
 			return -1;
-	}
 	return 0;
 }
 
-/* f at the base with variable k moved by h: k < ni a coordinate, < 2 ni a speed, else an
+/* f at the base with variable k moved by h: k < ni a coordinate, < ni + ns a speed, else an
  * input. */
 static int red_at(Red *R, double *xi, int k, double h, double *out)
 {
-	int ni = R->ni;
+	int ni = R->ni, n = ni + R->ns;
 	double keep = 0;
-	if (k < 2 * ni)
+	if (k < n)
 		xi[k] += h;
 	else
-		keep = R->u[k - 2 * ni], R->u[k - 2 * ni] += h;
+		keep = R->u[k - n], R->u[k - n] += h;
 	int bad = red_qdd(R, xi, xi + ni, out);
-	if (k < 2 * ni)
+	if (k < n)
 		xi[k] -= h;
 	else
-		R->u[k - 2 * ni] = keep;
+		R->u[k - n] = keep;
 	return bad;
 }
 
 /* Ridders' extrapolation of central differences (Numerical Recipes' dfridr, for a vector):
- * the derivative of the ni accelerations by variable k into d, the tableau's error estimate
+ * the derivative of the nout values of f by variable k into d, the tableau's error estimate
  * (largest component) into *err.  h0: the first step, shrunk by RT_LIN_CON each row.  0, or -1
  * when the state cannot be made consistent at any step tried. */
 static int ridders(Red *R, double *xi, int k, double h0, double *d, double *err, double *work)
 {
-	int ni = R->ni, nt = RT_LIN_NTAB;
+	int ni = R->nout, nt = RT_LIN_NTAB;
 	double *a = work, *fp = a + nt * nt * ni, *fm = fp + ni;
 	double c2 = RT_LIN_CON * RT_LIN_CON;
 	/* a first step at which both sides are consistent */
@@ -583,6 +615,88 @@ static int choose_independent(RtLinear *L, Red *R, const RtLinOptions *o, const 
 	return 0;
 }
 
+/* The independent speeds of a model with velocity constraints at R->q (R->sind, R->sdep,
+ * both in the model's order): those of o->independent_speeds, or the columns of the stacked
+ * [Phi_q; A] that QR with column pivoting (dgeqp3) does not take as pivots, the dependent
+ * coordinates' rates taken first (they must be dependent), the columns scaled so that the
+ * rates of the states named (by 1e-4) and those a velocities line gives (by 1e-2) are taken
+ * last: they stay independent where the constraints allow.  The dependent columns must be
+ * invertible.  0, or -1 with L->error. */
+static int choose_speeds(RtLinear *L, Red *R, const RtLinOptions *o, int *sind, int *sdep)
+{
+	const RtModel *m = R->m;
+	int nq = R->nq, nk = R->nc + R->nv, ns = R->ns;
+	int lwork = 3 * nq + 64 + 64 * nq, info;
+	double *a = malloc(sizeof *a * (size_t)(nk * nq + nq + lwork + nk * nk) + 1);
+	int *jpvt = calloc((size_t)nq + 1, sizeof *jpvt), *is_dep = calloc((size_t)nq + 1,
+	                                                                   sizeof *is_dep);
+	if (!a || !jpvt || !is_dep) {
+		free(a);
+		free(jpvt);
+		free(is_dep);
+		snprintf(L->error, sizeof L->error, "out of memory");
+		return -1;
+	}
+	stacked(R);
+	if (o->independent_speeds) {
+		for (int i = 0; i < nq; i++)
+			is_dep[i] = 1;
+		for (int k = 0; k < o->nindependent_speeds; k++)
+			is_dep[o->independent_speeds[k]] = 0;
+	} else {
+		for (int j = 0; j < nq; j++) {
+			double scale = 1;
+			if (m->velocity_given && m->velocity_given[j])
+				scale = 1e-2;
+			for (int k = 0; k < o->nstates; k++)
+				if (o->states[k] == j)
+					scale = 1e-4;
+			for (int i = 0; i < nk; i++)
+				a[i + j * nk] = R->G[i * nq + j] * scale;
+		}
+		for (int k = 0; k < R->nc; k++)
+			jpvt[R->dep[k]] = 1;
+		dgeqp3_(&nk, &nq, a, &nk, jpvt, a + nk * nq, a + nk * nq + nq, &lwork, &info);
+		for (int k = 0; k < nk && !info; k++)
+			is_dep[jpvt[k] - 1] = 1;
+	}
+	int given = 0;
+	for (int i = 0, x = 0, y = 0; i < nq; i++) {
+		if (is_dep[i] && y < nk)
+			sdep[y++] = i;
+		else if (!is_dep[i] && x < ns)
+			sind[x++] = i;
+		given += !is_dep[i];
+	}
+	int status = 0;
+	if (given != ns) {
+		L->error_opt = "--independent";
+		snprintf(L->error, sizeof L->error, "model '%s' has %d independent speeds (%d "
+		         "coordinates, %d constraints on positions and %d on velocities), not %d",
+		         m->name, ns, nq, R->nc, R->nv, given);
+		status = -1;
+	} else {
+		double *Gd = a + nk * nq + nq + lwork;
+		for (int i = 0; i < nk; i++)
+			for (int j = 0; j < nk; j++)
+				Gd[i * nk + j] = R->G[i * nq + sdep[j]];
+		double cond = dep_condition(nk, Gd);
+		if (!(cond > RT_LIN_RANK_TOL)) {
+			char d[256];
+			names_of(d, sizeof d, m, sdep, nk);
+			snprintf(L->error, sizeof L->error, "the constraints of model '%s' on positions "
+			         "and velocities do not determine the rates of %s at this state ([Phi_q; "
+			         "A] restricted to them: smallest singular value / largest = %.3g): they "
+			         "are redundant or singular", m->name, d, cond);
+			status = -1;
+		}
+	}
+	free(a);
+	free(jpvt);
+	free(is_dep);
+	return status;
+}
+
 /* Whether the dependent coordinates are determined by the independent ones at R->q's
  * configuration q: Phi_q restricted to them invertible (condition above RT_LIN_RANK_TOL).
  * 0, or -1 with L->error naming them. */
@@ -610,26 +724,28 @@ static int check_dependent(RtLinear *L, Red *R, const double *q)
  * relative to the largest entry.  R->q0 is the consistent base state. */
 static int numeric(RtLinear *L, Red *R, double *Af, double *Bf, double *xf)
 {
-	int ni = R->ni, n = 2 * ni, nu = R->m->nu, nt = RT_LIN_NTAB;
-	double *w = calloc((size_t)(n + ni + nt * nt * ni + 2 * ni) + 1, sizeof *w);
+	int ni = R->ni, n = ni + R->ns, nu = R->m->nu, nt = RT_LIN_NTAB, no = R->nout;
+	int off = n - no;   /* the first row of A that f gives: ni, or 0 with velocity constraints */
+	double *w = calloc((size_t)(n + no + nt * nt * no + 2 * no) + 1, sizeof *w);
 	if (!w) {
 		snprintf(L->error, sizeof L->error, "out of memory");
 		return -1;
 	}
-	double *xi = w, *d = xi + n, *work = d + ni;
-	for (int k = 0; k < ni; k++) {
+	double *xi = w, *d = xi + n, *work = d + no;
+	for (int k = 0; k < ni; k++)
 		xi[k] = R->q0[R->ind[k]];
-		xi[ni + k] = R->qd0[R->ind[k]];
-	}
-	if (red_qdd(R, xi, xi + ni, xf + ni)) {
+	for (int k = 0; k < R->ns; k++)
+		xi[ni + k] = R->qd0[R->sind[k]];
+	if (red_qdd(R, xi, xi + ni, xf + off)) {
 		snprintf(L->error, sizeof L->error, "the index-1 system [[M, -Phi_q'], [Phi_q, 0]] is "
 		         "singular at the state of the linearization");
 		free(w);
 		return -1;
 	}
-	memcpy(xf, xi + ni, sizeof *xf * (size_t)ni);
+	if (off)
+		memcpy(xf, xi + ni, sizeof *xf * (size_t)ni);
 	double worst = 0, big = 0;
-	for (int i = 0; i < ni; i++)
+	for (int i = 0; i < off; i++)
 		Af[i * n + ni + i] = 1;
 	for (int k = 0; k < n + nu; k++) {
 		double x0 = k < n ? xi[k] : R->u[k - n], err;
@@ -640,11 +756,11 @@ static int numeric(RtLinear *L, Red *R, double *Af, double *Bf, double *xf)
 			return -1;
 		}
 		worst = fmax(worst, err);
-		for (int i = 0; i < ni; i++) {
+		for (int i = 0; i < no; i++) {
 			if (k < n)
-				Af[(ni + i) * n + k] = d[i];
+				Af[(off + i) * n + k] = d[i];
 			else
-				Bf[(ni + i) * nu + k - n] = d[i];
+				Bf[(off + i) * nu + k - n] = d[i];
 			big = fmax(big, fabs(d[i]));
 		}
 	}
@@ -659,7 +775,8 @@ static int numeric(RtLinear *L, Red *R, double *Af, double *Bf, double *xf)
  * independent coordinates and every state kept.  A coordinate whose effect only vanishes to
  * first order at the state (a slider-crank at its dead centre) is then kept.  1: cyclic. */
 static int cyclic_elsewhere(const RtLinear *L, const RtModel *m, int method, const double *p,
-                            const double *u, const int *ind, int ni, int k)
+                            const double *u, const int *ind, int ni, const int *sind, int ns,
+                            const int *rows, int k)
 {
 	int nq = m->nq;
 	double *q = calloc((size_t)(2 * nq) + 1, sizeof *q), *qd = q ? q + nq : NULL;
@@ -677,13 +794,19 @@ static int cyclic_elsewhere(const RtLinear *L, const RtModel *m, int method, con
 		o2.independent = ind;
 		o2.nindependent = ni;
 	}
+	if (m->nvelocity) {
+		o2 = (RtLinOptions){.independent = o2.independent, .nindependent = o2.nindependent,
+		                    .independent_speeds = sind, .nindependent_speeds = ns,
+		                    .keep_q = ind, .nkeep_q = ni};
+	}
 	RtLinear L2;
 	int cyclic = 0;
-	if (!rt_linearize_with(&L2, m, method, p, u, q, qd, &o2) && L2.n == 2 * ni) {
+	if (!rt_linearize_with(&L2, m, method, p, u, q, qd, &o2) && L2.n == ni + ns) {
 		double scale = fmax(norm1(L2.n, L2.A), 1);
 		double tol = RT_LIN_CYCLIC_TOL * scale + 100 * L2.fd_error * scale, col = 0;
 		for (int i = 0; i < L2.n; i++)
-			col = fmax(col, fabs(L2.A[i * L2.n + k]));
+			if (rows[i])
+				col = fmax(col, fabs(L2.A[i * L2.n + k]));
 		cyclic = col <= tol;
 	}
 	rt_linear_free(&L2);
@@ -706,11 +829,10 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 		o = &none;
 	const RtMethod *me = &m->methods[method];
 	int nq = m->nq, nu = m->nu, nc = m->nconstraints;
-	if (m->nvelocity > 0) {
-		snprintf(L->error, sizeof L->error, "model '%s' has velocity constraints (%s%s); the "
-		         "linearization of models with velocity constraints is not supported yet (that "
-		         "of the unconstrained speeds would be wrong)", m->name, m->velocity_names[0],
-		         m->nvelocity > 1 ? ", ..." : "");
+	int nv = m->nvelocity, constrained = nc + nv > 0;
+	if (nv && (!m->velocity_jacobian || !m->velocity_bias)) {
+		snprintf(L->error, sizeof L->error, "model '%s' has velocity constraints but not their "
+		         "functions (regenerate it)", m->name);
 		return -1;
 	}
 	if (!nc && o->independent) {
@@ -724,7 +846,7 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 		         "functions (regenerate it)", m->name);
 		return -1;
 	}
-	if (!nc && !me->jacobians) {
+	if (!constrained && !me->jacobians) {
 		snprintf(L->error, sizeof L->error, "model '%s' has no Jacobians (regenerate it)",
 		         m->name);
 		return -1;
@@ -734,11 +856,17 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 		         "no degree of freedom to linearize", m->name, nc, nq);
 		return -1;
 	}
-	int ni = nq - nc, N = 2 * ni;
+	int ni = nq - nc, ns = ni - nv, N = ni + ns;
+	if (ns < 1) {
+		snprintf(L->error, sizeof L->error, "model '%s' has %d constraints on positions and %d "
+		         "on velocities of %d coordinates: no free speed to linearize", m->name, nc, nv,
+		         nq);
+		return -1;
+	}
 	size_t need = (size_t)(N * N + N * nu + 2 * N + 2 * N + nu * N + 2 * N + 2 * nq) +
 	              (size_t)(N * N + N * nu + N) + 1;
 	double *w = calloc(need, sizeof *w);
-	int *iw = calloc((size_t)(2 * N + nq) + 1, sizeof *iw);
+	int *iw = calloc((size_t)(2 * N + 2 * nq) + 1, sizeof *iw);
 	L->mem = w;
 	L->imem = iw;
 	if (!w || !iw) {
@@ -757,22 +885,25 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 	L->qd = w, w += nq;
 	double *Af = w, *Bf = Af + N * N, *xf = Bf + N * nu;
 	L->state_q = iw;
-	int *ind = iw + N, *dep = ind + ni;
+	int *ind = iw + N, *dep = ind + ni, *sind = dep + nc + N, *sdep = sind + ns;
 	L->independent = ind;
 	L->nind = ni;
+	L->speeds = nv ? sind : ind;
+	L->nspeeds = ns;
 	memcpy(L->q, q, sizeof *q * (size_t)nq);
 	memcpy(L->qd, qd, sizeof *qd * (size_t)nq);
-	if (!nc) {
+	if (!constrained) {
 		for (int i = 0; i < nq; i++)
 			ind[i] = i;
 		if (analytic(L, m, me, p, u, q, qd, Af, Bf, xf))
 			return -1;
 	} else {
 		Red R = {.m = m, .me = me, .p = p, .nq = nq, .nc = nc, .ni = ni, .ind = ind,
-		         .dep = dep};
-		int nk = nq + nc;
-		double *rw = calloc((size_t)(nu + 1 + 4 * nq + nq * nq + nc * nq + nc + nk * nk +
-		                             nk + nc * nc + nc) + 1, sizeof *rw);
+		         .dep = dep, .nv = nv, .ns = ns, .nout = nv ? N : ni, .sind = nv ? sind : ind,
+		         .sdep = nv ? sdep : dep};
+		int nh = nc + nv, nk = nq + nh;
+		double *rw = calloc((size_t)(nu + 1 + 4 * nq + nq * nq + nh * nq + nh + nk * nk +
+		                             nk + nh * nh + nh) + 1, sizeof *rw);
 		int *ipiv = calloc((size_t)nk + 1, sizeof *ipiv);
 		if (!rw || !ipiv) {
 			free(rw);
@@ -787,28 +918,37 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 		R.qd = r, r += nq;
 		R.rhs = r, r += nk;
 		R.M = r, r += nq * nq;
-		R.G = r, r += nc * nq;
-		R.phi = r, r += nc;
+		R.G = r, r += nh * nq;
+		R.phi = r, r += nh;
 		R.K = r, r += nk * nk;
-		R.Gd = r, r += nc * nc;
-		R.y = r, r += nc;
+		R.Gd = r, r += nh * nh;
+		R.y = r, r += nh;
 		R.ipiv = ipiv;
 		R.q0 = L->q;
 		memcpy(R.u, u, sizeof *u * (size_t)(nu + 1));
-		int bad = choose_independent(L, &R, o, q, ind, dep) ||
-		          (o->independent && check_dependent(L, &R, q));
-		double qi[RT_LIN_STACK], *qip = ni <= RT_LIN_STACK / 2 ? qi : NULL;
+		int bad = 0;
+		if (nc)
+			bad = choose_independent(L, &R, o, q, ind, dep) ||
+			      (o->independent && check_dependent(L, &R, q));
+		else
+			for (int i = 0; i < nq; i++)
+				ind[i] = i;
+		if (!bad && nv) {
+			memcpy(R.q, q, sizeof *q * (size_t)nq);
+			bad = choose_speeds(L, &R, o, sind, sdep);
+		}
+		double qi[RT_LIN_STACK], *qip = N <= RT_LIN_STACK ? qi : NULL;
 		if (!bad && !qip) {
 			snprintf(L->error, sizeof L->error, "model '%s' has more than %d degrees of "
 			         "freedom", m->name, RT_LIN_STACK / 2);
 			bad = 1;
 		}
 		if (!bad) {
-			for (int k = 0; k < ni; k++) {
+			for (int k = 0; k < ni; k++)
 				qi[k] = q[ind[k]];
-				qi[ni + k] = qd[ind[k]];
-			}
-			if (red_state(&R, qi, qi + ni) || check_dependent(L, &R, R.q)) {
+			for (int k = 0; k < ns; k++)
+				qi[ni + k] = qd[R.sind[k]];
+			if (red_state(&R, qi, qi + ni) || (nc && check_dependent(L, &R, R.q))) {
 				if (!L->error[0]) {
 					char d[256];
 					names_of(d, sizeof d, m, dep, nc);
@@ -853,8 +993,10 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 	L->equilibrium = L->xdot_max <= RT_EQUILIBRIUM_TOL;
 	/* the states kept: sel[i] is state i's index in the full x */
 	int *sel = dep + nc, nxq = 0, nxs = 0;
-	int *keepq = calloc((size_t)(2 * ni) + 1, sizeof *keepq), *keeps = keepq ? keepq + ni : NULL;
-	int *order = calloc((size_t)ni + 1, sizeof *order);
+	const int *spd = L->speeds;
+	int *keepq = calloc((size_t)(2 * N) + 1, sizeof *keepq), *keeps = keepq ? keepq + ni : NULL;
+	int *order = calloc((size_t)(N + ni) + 1, sizeof *order), *sorder = order ? order + ni : NULL;
+	int *rows = keeps ? keeps + ns : NULL;
 	if (!keepq || !order) {
 		free(keepq);
 		free(order);
@@ -863,12 +1005,25 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 	}
 	double scale = fmax(norm1(N, Af), 1), tol = RT_LIN_CYCLIC_TOL * scale +
 	               100 * L->fd_error * scale;
-	int norder = 0;
+	int norder = 0, nsorder = 0;
 	if (o->states) {
 		for (int s = 0; s < o->nstates; s++) {
-			int k = 0;
+			int k = 0, ks = 0;
 			while (k < ni && ind[k] != o->states[s])
 				k++;
+			while (ks < ns && spd[ks] != o->states[s])
+				ks++;
+			if (k < ni && ks == ns) {
+				char i[256];
+				names_of(i, sizeof i, m, spd, ns);
+				L->error_opt = "--states";
+				snprintf(L->error, sizeof L->error, "%s_dot is a dependent speed at this state "
+				         "(the independent ones are the rates of %s)", m->q_names[o->states[s]],
+				         i);
+				free(keepq);
+				free(order);
+				return -1;
+			}
 			if (k == ni) {
 				char i[256];
 				names_of(i, sizeof i, m, ind, ni);
@@ -882,24 +1037,44 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 			}
 			if (!keepq[k])
 				order[norder++] = k;
-			keepq[k] = keeps[k] = 1;
+			if (!keeps[ks])
+				sorder[nsorder++] = ks;
+			keepq[k] = keeps[ks] = 1;
 		}
 	} else {
 		char left[256];
 		size_t len = 0;
 		left[0] = 0;
+		/* the candidates for cyclic: the coordinates whose columns are zero in the rows of
+		 * every state that is not a candidate (the speeds' rows always count; a coordinate's
+		 * rate may depend on another candidate's value, as the bicycle's x_dot on its yaw),
+		 * until no more drop out */
+		for (int i = 0; i < N; i++)
+			rows[i] = 1;
+		for (int k = 0; k < ni; k++)
+			rows[k] = !(!L->equilibrium && !o->keep_q);
+		for (int changed = 1; changed;) {
+			changed = 0;
+			for (int k = 0; k < ni; k++) {
+				if (rows[k])
+					continue;
+				double col = 0;
+				for (int i = 0; i < N; i++)
+					if (rows[i])
+						col = fmax(col, fabs(Af[i * N + k]));
+				if (col > tol)
+					rows[k] = changed = 1;
+			}
+		}
 		for (int k = 0; k < ni; k++) {
-			double col = 0;
-			for (int i = 0; i < N; i++)
-				col = fmax(col, fabs(Af[i * N + k]));
-			keepq[k] = L->equilibrium || col > tol ||
-			           (!o->keep_q && !cyclic_elsewhere(L, m, method, p, u, ind, ni, k));
+			keepq[k] = L->equilibrium || rows[k] ||
+			           (!o->keep_q && !cyclic_elsewhere(L, m, method, p, u, ind, ni, spd, ns,
+			                                            rows, k));
 			if (o->keep_q) {
 				keepq[k] = 0;
 				for (int j = 0; j < o->nkeep_q; j++)
 					keepq[k] |= o->keep_q[j] == ind[k];
 			}
-			keeps[k] = 1;
 			order[norder++] = k;
 			if (!keepq[k] && len < sizeof left)
 				len += (size_t)snprintf(left + len, sizeof left - len, "%s%s", len ? ", " : "",
@@ -912,13 +1087,16 @@ int rt_linearize_with(RtLinear *L, const RtModel *m, int method, const double *p
 			         nl ? "; " : "", left);
 		}
 	}
+	if (!o->states)
+		for (int k = 0; k < ns; k++)
+			keeps[k] = 1, sorder[nsorder++] = k;
 	for (int s = 0; s < norder; s++)
 		if (keepq[order[s]])
 			sel[nxq++] = order[s], L->state_q[nxq - 1] = ind[order[s]];
-	for (int s = 0; s < norder; s++)
-		if (keeps[order[s]]) {
-			sel[nxq + nxs] = ni + order[s];
-			L->state_q[nxq + nxs++] = ind[order[s]];
+	for (int s = 0; s < nsorder; s++)
+		if (keeps[sorder[s]]) {
+			sel[nxq + nxs] = ni + sorder[s];
+			L->state_q[nxq + nxs++] = spd[sorder[s]];
 		}
 	free(keepq);
 	free(order);

@@ -843,6 +843,12 @@ static int linearize(Run *r)
 	RtLinear *L = &r->lin;
 	int status = 0;
 	r->have_lin = 1;
+	char msg[1024];
+	if (r->qd0_model && linreport_model_rates(m, meth, r->p, r->u, r->q0, r->qd0, msg,
+	                                          sizeof msg)) {
+		fprintf(stderr, "eomsim: error: --linearize: %s\n", msg);
+		return 1;
+	}
 	if (rt_linearize_with(L, m, meth, r->p, r->u, r->q0, r->qd0, &r->lino)) {
 		fprintf(stderr, "eomsim: error: %s: %s\n", L->error_opt ? L->error_opt : "--linearize",
 		        L->error);
@@ -878,7 +884,7 @@ static int linearize(Run *r)
 	LinSweep sw = {0};
 	if (r->lin_sweep) {
 		if (linreport_sweep(&sw, m, meth, r->p, r->u, r->q0, r->qd0, &r->lino, r->sweep_param,
-		                    r->sweep[0], r->sweep[1], r->sweep[2])) {
+		                    r->sweep[0], r->sweep[1], r->sweep[2], r->qd0_model)) {
 			fprintf(stderr, "eomsim: error: --sweep: %s\n", sw.error);
 			linreport_sweep_free(&sw);
 			return 1;

@@ -49,13 +49,20 @@ void linreport_print(FILE *f, const RtModel *m, int method, const RtLinear *L)
 	for (int i = 0; i < nu; i++)
 		fprintf(f, "%s%s", i ? ", " : "", m->u_names[i]);
 	fputs(")\n", f);
-	if (m->nconstraints) {
+	if (m->nconstraints || m->nvelocity) {
 		fputs("independent coordinates: ", f);
 		for (int i = 0; i < L->nind; i++)
 			fprintf(f, "%s%s", i ? ", " : "", m->q_names[L->independent[i]]);
 		fprintf(f, " (of %d, under %d constraints); A and B by Ridders' extrapolation of "
 		        "central differences, estimated error %.2g of their largest entry\n", m->nq,
 		        m->nconstraints, L->fd_error);
+	}
+	if (m->nvelocity) {
+		fputs("independent speeds: the rates of ", f);
+		for (int i = 0; i < L->nspeeds; i++)
+			fprintf(f, "%s%s", i ? ", " : "", m->q_names[L->speeds[i]]);
+		fprintf(f, " (under %d constraints on positions and %d on velocities; x's coordinates' "
+		        "rates follow from them and the coordinates)\n", m->nconstraints, m->nvelocity);
 	}
 	fprintf(f, "equilibrium: %s (largest |xdot| %.3g, tolerance %g)\n",
 	        L->equilibrium ? "true" : "false", L->xdot_max, RT_EQUILIBRIUM_TOL);
@@ -179,6 +186,24 @@ void linreport_json(FILE *f, const RtModel *m, int method, const RtLinear *L, co
 	fputc('\n', f);
 }
 
+int linreport_model_rates(const RtModel *m, int method, const double *p, const double *u,
+                          const double *q, double *qd, char *err, size_t errsize)
+{
+	if (!m->velocities)
+		return 0;
+	m->velocities(p, qd);
+	if (!m->nconstraints && !m->nvelocity)
+		return 0;
+	RtSim sim;
+	int bad = rt_sim_init(&sim, m, method, p, u, q, NULL, NULL);
+	if (bad)
+		snprintf(err, errsize, "the initial rates of the velocities lines: %s", sim.error);
+	else
+		memcpy(qd, sim.x + m->nq, sizeof *qd * (size_t)m->nq);
+	rt_sim_free(&sim);
+	return bad ? -1 : 0;
+}
+
 /* ---- --linearize --sweep ---- */
 
 static int by_eigenvalue(const void *a, const void *b)
@@ -198,7 +223,16 @@ static int at_value(LinSweep *s, const RtModel *m, int method, double *p, const 
 	RtLinear L;
 	double keep = p[s->param];
 	p[s->param] = v;
-	int bad = rt_linearize_with(&L, m, method, p, u, q, qd, o);
+	double rates[RT_SWEEP_NQ];
+	int bad = 0;
+	memset(&L, 0, sizeof L);
+	if (s->qd_model) {
+		memcpy(rates, qd, sizeof *rates * (size_t)m->nq);
+		bad = linreport_model_rates(m, method, p, u, q, rates, L.error, sizeof L.error);
+		qd = rates;
+	}
+	if (!bad)
+		bad = rt_linearize_with(&L, m, method, p, u, q, qd, o);
 	p[s->param] = keep;
 	if (!bad && s->n && L.n != s->n) {
 		snprintf(L.error, sizeof L.error, "x has %d states here, %d at the first value", L.n,
@@ -223,10 +257,16 @@ static int at_value(LinSweep *s, const RtModel *m, int method, double *p, const 
 
 int linreport_sweep(LinSweep *s, const RtModel *m, int method, double *p, const double *u,
                     const double *q, const double *qd, const RtLinOptions *o, int param,
-                    double from, double to, double step)
+                    double from, double to, double step, int qd_model)
 {
 	memset(s, 0, sizeof *s);
 	s->param = param;
+	s->qd_model = qd_model && m->velocities;
+	if (s->qd_model && m->nq > RT_SWEEP_NQ) {
+		snprintf(s->error, sizeof s->error, "model '%s' has more than %d coordinates",
+		         m->name, RT_SWEEP_NQ);
+		return -1;
+	}
 	long count = rt_sweep_count(from, to, step);
 	if (count < 1) {
 		snprintf(s->error, sizeof s->error, "no values to sweep");
@@ -236,7 +276,15 @@ int linreport_sweep(LinSweep *s, const RtModel *m, int method, double *p, const 
 	RtLinear L0;
 	double keep = p[param];
 	p[param] = from;
-	int bad = rt_linearize_with(&L0, m, method, p, u, q, qd, o);
+	double rates[RT_SWEEP_NQ];
+	int bad = 0;
+	memset(&L0, 0, sizeof L0);
+	if (s->qd_model) {
+		memcpy(rates, qd, sizeof *rates * (size_t)m->nq);
+		bad = linreport_model_rates(m, method, p, u, q, rates, L0.error, sizeof L0.error);
+	}
+	if (!bad)
+		bad = rt_linearize_with(&L0, m, method, p, u, q, s->qd_model ? rates : qd, o);
 	p[param] = keep;
 	if (bad) {
 		snprintf(s->error, sizeof s->error, "%s=%.17g: %s", m->p_names[param], from, L0.error);
@@ -260,6 +308,19 @@ int linreport_sweep(LinSweep *s, const RtModel *m, int method, double *p, const 
 		fixed.independent = idx;
 		fixed.nindependent = L0.nind;
 	}
+	int *sidx = NULL;
+	if (m->nvelocity) {
+		sidx = calloc((size_t)L0.nspeeds + 1, sizeof *sidx);
+		if (!sidx) {
+			free(idx);
+			rt_linear_free(&L0);
+			snprintf(s->error, sizeof s->error, "out of memory");
+			return -1;
+		}
+		memcpy(sidx, L0.speeds, sizeof *sidx * (size_t)L0.nspeeds);
+		fixed.independent_speeds = sidx;
+		fixed.nindependent_speeds = L0.nspeeds;
+	}
 	if (!fixed.states) {
 		memcpy(idx + nq, L0.state_q, sizeof *idx * (size_t)L0.nxq);
 		fixed.keep_q = idx + nq;
@@ -275,6 +336,7 @@ int linreport_sweep(LinSweep *s, const RtModel *m, int method, double *p, const 
 	double *pairs = w, *maxre = calloc((size_t)count, sizeof *maxre);
 	if (!maxre) {
 		free(idx);
+		free(sidx);
 		snprintf(s->error, sizeof s->error, "out of memory");
 		return -1;
 	}
@@ -325,6 +387,7 @@ int linreport_sweep(LinSweep *s, const RtModel *m, int method, double *p, const 
 	}
 	free(maxre);
 	free(idx);
+	free(sidx);
 	return status;
 }
 

@@ -27,9 +27,13 @@ typedef struct {
 	double *wr, *wi;        /* count * n: value k's eigenvalues, by real part then imaginary */
 	int nintervals;
 	double *intervals;      /* 2 * nintervals: [from, to] where every real part is negative */
+	int qd_model;           /* the rates from the velocities lines at every value */
 	char error[1200];
 	void *mem;
 } LinSweep;
+
+/* The most coordinates a sweep that takes its rates from the velocities lines handles. */
+#define RT_SWEEP_NQ 256
 
 /* The bisection's tolerance on the parameter at each end of a stable interval. */
 #define LINREPORT_BISECT_TOL 1e-10
@@ -41,7 +45,14 @@ typedef struct {
  * and why).  linreport_sweep_free either way. */
 int linreport_sweep(LinSweep *s, const RtModel *m, int method, double *p, const double *u,
                     const double *q, const double *qd, const RtLinOptions *o, int param,
-                    double from, double to, double step);
+                    double from, double to, double step, int qd_model);
+/* qd (m->nq) from the model's velocities lines at p, the rates left out solved from the
+ * constraints at q with the given ones held (what a simulation starts from: rt_sim_init with
+ * qd0 NULL); what --linearize takes without --qd0, and a sweep (qd_model) at every value, so
+ * that a parameter of those lines (the bicycle's speed v) sets the steady motion.  0, or -1
+ * with err. */
+int linreport_model_rates(const RtModel *m, int method, const double *p, const double *u,
+                          const double *q, double *qd, char *err, size_t errsize);
 void linreport_sweep_free(LinSweep *s);
 /* The sweep in words (its size and the stable intervals). */
 void linreport_sweep_print(FILE *f, const RtModel *m, const LinSweep *s);
