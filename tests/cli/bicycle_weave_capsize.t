@@ -1,0 +1,4 @@
+# The shipped bicycle's linearization swept over the speed v = 0 .. 10 m/s (x = (phi, delta, phi_dot, delta_dot)) is stable exactly between the benchmark's weave speed 4.2923825363411 and capsize speed 6.02426201538836 m/s, each end to 1e-8, by both methods: the source is Meijaard, Papadopoulos, Ruina & Schwab 2007 (Proc. R. Soc. A 463:1955), the speeds as in tests/whipple_benchmark.txt
+# run: for m in lagrange tmt; do $EOMSIM bicycle --method $m --linearize --sweep v=0:10:0.01 --states phi,delta --json $W/$m.json | grep '<= v <='; done >$W/got
+# then: awk 'function abs(x) { return x < 0 ? -x : x } FNR == NR { if (/^weave speed/) wv = $3; if (/^capsize speed/) cv = $3; next } { n++; if (!($2 == "<=" && abs($1 - wv) < 1e-8 && abs($5 - cv) < 1e-8)) bad = 1 } END { exit bad || n != 2 || wv == "" || cv == "" }' tests/whipple_benchmark.txt $W/got
+# then: grep -q '"stable_intervals": *\[\[4.29238253' $W/lagrange.json
