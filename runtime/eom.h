@@ -439,7 +439,10 @@ typedef struct {
  * constraint manifold, x = (q_ind, qd_ind), the dependent coordinates by Newton on phi = 0 and
  * their speeds -Phi_dep^-1 Phi_ind qd_ind, qdd from the index-1 solve [[M, -Phi_q'], [Phi_q, 0]]
  * (qdd, lambda) = (F, gamma), differentiated by Ridders' extrapolation of central differences
- * (L->fd_error); a state off the constraints is projected first (L->note says so).  0, or -1
+ * (L->fd_error); a state off the constraints is projected first (L->note says so).  One with
+ * velocity constraints: x = (q_ind, u_ind), u_ind its independent speeds (L->speeds), the other
+ * rates from [Phi_q; A] qd = 0, the same solve on the stacked constraints, q_ind's rates
+ * differentiated too.  0, or -1
  * with L->error (and L->error_opt when an option is at fault: the independent coordinates
  * named are not nq - nc or leave Phi_q singular, a state named is dependent; a model without
  * Jacobians, M not positive definite, singular constraints, a linearization that is not

@@ -14,8 +14,11 @@
  *   the reduced dynamics (q_dep by Newton on phi = 0, qd_dep = -Phi_dep^-1 Phi_ind qd_ind, qdd
  *   from the index-1 KKT solve by dgesv) differentiated by Ridders' extrapolation of central
  *   differences, with its error estimate; a state off the constraints projected first (a
- *   note).  Then the states kept (named, or all less the cyclic coordinates off an
- *   equilibrium), its eigenvalues, whether the state is an equilibrium (and steady in the
+ *   note).  With velocity constraints A(q) qd = 0 x = (q_ind, u_ind), the independent speeds
+ *   those QR with column pivoting of [Phi_q; A] leaves (or named), the dependent rates from
+ *   [Phi_q; A] qd = 0, the KKT solve on the stacked constraints, and q_ind's rates
+ *   differentiated with the accelerations.  Then the states kept (named, or all less the
+ *   cyclic coordinates off an equilibrium: those no kept state's row depends on), its eigenvalues, whether the state is an equilibrium (and steady in the
  *   states kept), the rank of [B, AB, ..., A^(n-1) B], stabilisability (the PBH
  *   test, rank [A - lambda I, B] = n by zgesvd, at every eigenvalue that is not stable, stable
  *   meaning a real part below -RT_STABILITY_TOL |A|_1, and the mode that fails named by the
@@ -25,7 +28,7 @@
  *   U21 U11^-1), the closed loop's eigenvalues (stable by the same tolerance, on |A - B K|_1);
  *   rt_linear_state_name.
  * Breaks: independent coordinates whose complement leaves Phi_q singular, a state named that is
- *   dependent, singular constraints: errors naming them (L->error, L->error_opt), never a NaN.
+ *   dependent (or whose speed is), singular constraints (on positions or velocities): errors naming them (L->error, L->error_opt), never a NaN.
  * Every matrix of the interface is row-major; the conversions to LAPACK's order are here.
  * Nothing is printed (the text and the JSON of both are eomsim's: runtime/eomsim/linreport.c).
  */
