@@ -3,11 +3,15 @@
  * --linearize, and --linearize --sweep.
  *
  * Requires: linreport.h, json.h (the JSON), gnuplot.h (the sweep's picture), gait.h
- *   (rt_sweep_count), an RtLinear filled by rt_linearize_with (and rt_lqr).
+ *   (rt_sweep_count), an RtLinear filled by rt_linearize_with (and rt_lqr), rt_sim_init (the
+ *   velocities lines' consistent rates).
  * Produces: the text (matrices row by row with %.17g, -0 written as 0; eigenvalues as re or
- *   re +- im i; K also as a C array to paste into a controller) and the JSON object; the sweep
- *   of a parameter (linreport_sweep: the eigenvalues sorted at every value, the stable
- *   intervals' ends by bisection) and its text, CSV, picture and JSON key.
+ *   re +- im i; the independent coordinates and speeds of a constrained model; K also as a C
+ *   array to paste into a controller) and the JSON object; the rates a model's velocities
+ *   lines start from (linreport_model_rates); the sweep of a parameter (linreport_sweep: the
+ *   eigenvalues sorted at every value, with those rates re-evaluated at each when they are
+ *   the model's, the stable intervals' ends by bisection) and its text, CSV, picture and JSON
+ *   key.
  * Breaks: nothing.
  */
 #include "linreport.h"

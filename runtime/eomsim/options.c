@@ -126,7 +126,12 @@ const OptSpec sim_options[SO_COUNT] = {
 		"by Ridders' extrapolation of central differences, every perturbed state made "
 		"consistent (the text gives the error estimate); a state off the constraints is "
 		"projected first, the dependent coordinates solved from the independent ones, with a "
-		"warning.  At a state that is not an equilibrium, the cyclic coordinates (the "
+		"warning.  With velocity constraints x holds the independent coordinates and the "
+		"independent speeds, by pivoting on [Phi_q; A] (the rates of --states and of the "
+		"velocities lines kept independent where the constraints allow), the other rates "
+		"following from the constraints; without --qd0 the state is the velocities lines' "
+		"(the rates left out solved), re-evaluated at every value of a sweep.  "
+		"At a state that is not an equilibrium, the cyclic coordinates (the "
 		"equations do not depend on them: their columns of A zero) are left out of x, their "
 		"speeds kept, so that a steady motion has its eigenvalues (--states chooses instead).  "
 		"With --sweep \\fINAME\\fB=\\fIFROM\\fB:\\fITO\\fB:\\fISTEP\\fR: A's "
@@ -147,7 +152,8 @@ const OptSpec sim_options[SO_COUNT] = {
 		"its speed (default: all but the cyclic ones off an\n"
 		"equilibrium)",
 		"With --linearize: the coordinates kept in x, comma-separated, each with its speed "
-		"(--states phi,delta: x = (phi, delta, phi_dot, delta_dot)); each must be independent.  "
+		"(--states phi,delta: x = (phi, delta, phi_dot, delta_dot)); each must be independent "
+		"(with velocity constraints, its speed too).  "
 		"The others are held at the state; when they enter the kept states' equations, a "
 		"warning says so."),
 	[SO_JSON] = VALUE("--json", "FILE",
