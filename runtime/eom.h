@@ -396,6 +396,12 @@ typedef struct {
 	 * is the same at every value.  NULL: searched. */
 	const int *keep_q;
 	int nkeep_q;
+	/* A model with velocity constraints: its independent speeds, nq - nconstraints -
+	 * nvelocity of them (what a sweep passes on from its first value); NULL: the columns of
+	 * [Phi_q; A] that QR with column pivoting leaves, the dependent coordinates' rates taken
+	 * first, the rates of the states named and then those of the velocities lines last. */
+	const int *independent_speeds;
+	int nindependent_speeds;
 } RtLinOptions;
 
 typedef struct {
@@ -405,8 +411,10 @@ typedef struct {
 	 * follow), less those left out */
 	int n, nu;
 	int nxq, *state_q;
-	int full_n;             /* 2 * nind: x before states were left out */
+	int full_n;             /* nind + nspeeds: x before states were left out */
 	int nind, *independent; /* the independent coordinates (all of them without constraints) */
+	int nspeeds, *speeds;   /* the independent speeds (the rates of these coordinates): the
+	                         * independent coordinates' without velocity constraints */
 	double *q, *qd;         /* the state linearized about (nq each): on the constraints */
 	double fd_error;        /* constrained: the difference quotients' error estimate (Ridders),
 	                         * relative to the largest entry of A and B; 0: analytic */
@@ -445,7 +453,10 @@ typedef struct {
  * constraint manifold, x = (q_ind, qd_ind), the dependent coordinates by Newton on phi = 0 and
  * their speeds -Phi_dep^-1 Phi_ind qd_ind, qdd from the index-1 solve [[M, -Phi_q'], [Phi_q, 0]]
  * (qdd, lambda) = (F, gamma), differentiated by Ridders' extrapolation of central differences
- * (L->fd_error); a state off the constraints is projected first (L->note says so).  0, or -1
+ * (L->fd_error); a state off the constraints is projected first (L->note says so).  One with
+ * velocity constraints: x = (q_ind, u_ind), u_ind its independent speeds (L->speeds), the other
+ * rates from [Phi_q; A] qd = 0, the same solve on the stacked constraints, q_ind's rates
+ * differentiated too.  0, or -1
  * with L->error (and L->error_opt when an option is at fault: the independent coordinates
  * named are not nq - nc or leave Phi_q singular, a state named is dependent; a model without
  * Jacobians, M not positive definite, singular constraints, a linearization that is not
