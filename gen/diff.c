@@ -5,7 +5,8 @@
  * derivative along the motion with velocities held fixed, sum_k de/dq_k qd_k: for a velocity-free
  * e that is de/dt, and for the momenta of Lagrange's equations it is (d2T/dqd dq) qd.  Results
  * are memoised per (node, variable), so differentiating a shared DAG costs its size, not the
- * size of its tree.
+ * size of its tree, and a subgraph whose symbol bits (Node.syms) rule the variable out is not
+ * visited at all.
  *
  * Requires: nodes of the DAG (expr.c).  Produces: derivative nodes, unsimplified beyond what the
  * constructors do.  Breaks nothing; diff_reset (called by the pipeline) empties the memo.
@@ -124,7 +125,8 @@ static Node *d_uncached(Node *e, int var)
 
 static Node *d(Node *e, int var)
 {
-	if (e->kind == EX_NUM)
+	/* no coordinate (along the motion), or not the variable: nothing to visit */
+	if (e->kind == EX_NUM || !(e->syms & (var == TIME ? EX_SYMS_Q : ex_sym_bit(var))))
 		return ex_int(0);
 	Node *r = map_get(&memo, memo_key(e, var));
 	if (!r) {

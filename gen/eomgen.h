@@ -171,6 +171,7 @@ struct Node {
 	int nargs;
 	Rat num;            /* EX_NUM */
 	Node **args;
+	uint64_t syms;      /* a bit per symbol it contains (ex_sym_bit): no bit, no symbol */
 };
 
 typedef struct {
@@ -187,6 +188,11 @@ int ex_symbol(const char *name, SymClass cls, int index);
 Symbol *ex_sym_info(int sym);
 int ex_nsyms(void);
 uint32_t ex_count(void);
+/* The bit of Node.syms that stands for symbol sym: coordinates and velocities by index in
+ * bits 0-23 and 24-47, other symbols in 48-63, so that a node without the bit cannot contain
+ * the symbol, and one without any of EX_SYMS_Q contains no coordinate. */
+uint64_t ex_sym_bit(int sym);
+#define EX_SYMS_Q ((uint64_t)0xffffff)
 
 Node *ex_num(Rat r);
 Node *ex_int(int64_t n);

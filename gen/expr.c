@@ -288,9 +288,13 @@ static Node *intern(ExKind kind, int op, Rat num, Node **args, int nargs)
 		fatal("expression too large: more than %u nodes", EX_MAX_NODES);
 	n->id = tcount++;
 	n->nargs = nargs;
-	for (int k = 0; k < nargs; k++)
+	if (kind == EX_SYM)
+		n->syms = ex_sym_bit(op);
+	for (int k = 0; k < nargs; k++) {
 		if (args[k]->depth >= n->depth)
 			n->depth = args[k]->depth + 1;
+		n->syms |= args[k]->syms;
+	}
 	if (nargs) {
 		n->args = arena_alloc((size_t)nargs * sizeof *args);
 		memcpy(n->args, args, (size_t)nargs * sizeof *args);
@@ -317,6 +321,15 @@ int ex_symbol(const char *name, SymClass cls, int index)
 	s->index = index;
 	s->node = intern(EX_SYM, nsyms, rat(0, 1), NULL, 0);
 	return nsyms++;
+}
+
+uint64_t ex_sym_bit(int sym)
+{
+	assert(sym >= 0 && sym <= nsyms);
+	const Symbol *s = &syms[sym];
+	int bit = s->cls == SYM_Q ? s->index % 24 : s->cls == SYM_QD ? 24 + s->index % 24
+	        : 48 + sym % 16;
+	return (uint64_t)1 << bit;
 }
 
 Symbol *ex_sym_info(int sym)
