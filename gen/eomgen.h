@@ -579,11 +579,13 @@ typedef struct {
  * may be split (CseSplit) is: past CSE_PIECE_BYTES its statements go on in a static function of
  * their own, so no function of the output is much larger, and only one statement over
  * CSE_MAX_BYTES is refused (the 20 MB of a product of 10 sums of powers); the others are refused
- * whole past CSE_MAX_BYTES.
+ * whole past CSE_MAX_BYTES.  Small pieces compile fastest at no cost at run time: a 50-link
+ * chain's method file takes gcc -O2 113 s of CPU in pieces of 256 KB, 51 s in 64 KB, 37 s in
+ * 32 KB, 24 s in 8 KB and 20 s in 4 KB, with dynamics and accel as fast (accel faster).
  * CSE_ZERO_LINES: an output array with more zero cells than this writes them by one loop. */
 #define CSE_MAX_NESTING 32
 #define CSE_MAX_BYTES 1048576
-#define CSE_PIECE_BYTES 262144
+#define CSE_PIECE_BYTES 4096
 #define CSE_ZERO_LINES 3
 
 /* How a generated function is split into pieces: its C name (the pieces are static

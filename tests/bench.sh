@@ -70,7 +70,7 @@ if /usr/bin/time -f '%e %U %S %M' -o "$D/chain100/time" "$B/eomgen" -d --time-li
 	grep 'after' "$D/chain100/phases" | sed 's/^eomgen: /    /'
 	big=$(awk '/^(void|int|static void|static int) / { b = 0 } { b += length($0) + 1 }
 		/^}/ { if (b > m) m = b } END { print m }' "$D/chain100"/*.c)
-	echo "    largest function of its files: $big bytes of C (split past 262144; limit 1048576)"
+	echo "    largest function of its files: $big bytes of C (split past 4096; limit 1048576)"
 else
 	echo "  chain100: $(grep -v after "$D/chain100/phases" | head -n 1)"
 fi
