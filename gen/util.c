@@ -43,7 +43,10 @@ void *arena_alloc(size_t size)
 		if (total_used + scratch_total + cap > util_max_memory)
 			fatal("model too large: the derivation needs more than %zu MiB (the limit)",
 			      util_max_memory >> 20);
-		Chunk *c = malloc(sizeof(Chunk) + cap);
+		/* calloc: fresh pages come zeroed from the system, and a chunk is never reused, so
+		 * the allocations need no memset of their own (writing zeros would touch each page
+		 * twice) */
+		Chunk *c = calloc(1, sizeof(Chunk) + cap);
 		if (!c)
 			fatal("out of memory (%zu bytes in use)", total_used);
 		c->next = chunks;
@@ -54,7 +57,6 @@ void *arena_alloc(size_t size)
 	void *p = (char *)chunks->data + chunks->used;
 	chunks->used += size;
 	total_used += size;
-	memset(p, 0, size);
 	return p;
 }
 
