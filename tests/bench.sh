@@ -6,7 +6,8 @@
 # with SymPy is installed; its files are kept in build/bench/peer and reused), sin/cos calls,
 # operators and cc -O2 compile time per file; the method file of 80 independent point masses
 # (its size and compile time: structural zeros) and the generation of a 100-link chain (time,
-# peak memory, the sizes per phase); and the firmware loop's size on a Cortex-M4.
+# peak memory, the sizes per phase); the cc -O2 time of chains' files against n and eomsim's
+# first run of the 50-link chain (cold cache); and the firmware loop's size on a Cortex-M4.
 # Times are thread CPU time, so that other work on the machine counts little; nothing else
 # depends on them.  BENCH_SYMPY_MAX: seconds SymPy may take for one chain (default 600).
 set -u
@@ -76,6 +77,38 @@ else
 fi
 
 echo
+echo "compile time against n: chains of n links (cc -O2 CPU seconds per file; functions split into"
+echo "pieces past 4 KB of C; the 50-link chain's method file took 113 s in pieces of 256 KB)"
+printf '  %-8s %9s %9s %9s %9s\n' chain lagrange tmt model total
+mkdir -p "$D/ct"
+for n in 10 20 30 50; do
+	sh tests/chain_model.sh "$n" >"$D/ct/chain$n.model"
+	"$B/eomgen" "$D/ct/chain$n.model" -o "$D/ct" || continue
+	row=""
+	for f in lagrange tmt model; do
+		/usr/bin/time -f '%U %S' -o "$D/ct/time" cc -O2 -c "$D/ct/chain${n}_$f.c" \
+			-o "$D/ct/$f.o" 2>/dev/null
+		row="$row $(awk '{ printf "%.2f", $1 + $2 }' "$D/ct/time")"
+	done
+	echo "$n$row" | awk '{ t = $2 + $3 + $4; printf "  %-8s %9.2f %9.2f %9.2f %9.2f", "chain" $1, $2, $3, $4, t
+		if ($1 == 50) printf "   method file target < 20 s   %s", $2 < 20 ? "ok" : "SLOW"
+		printf "\n" }'
+done
+echo "  (time grows about as n^2 here: the files' C grows so, from M's n^2 cells and the"
+echo "  Jacobians' 2 n^2)"
+if [ -x "$B/eomsim" ]; then
+	cache=$(mktemp -d)
+	if XDG_CACHE_HOME=$cache /usr/bin/time -f '%e %U %S' -o "$D/ct/sim.time" "$B/eomsim" \
+		"$D/ct/chain50.model" --t-end 1 --quiet >"$D/ct/sim.log" 2>&1; then
+		awk '{ printf "  eomsim chain50.model --t-end 1, cold cache: %6.1f s wall (%.1f s CPU, generation and cc included)   target < 30 s   %s\n",
+			$1, $2 + $3, $1 < 30 ? "ok" : "SLOW" }' "$D/ct/sim.time"
+	else
+		echo "  eomsim chain50.model --t-end 1: $(head -n 1 "$D/ct/sim.log")"
+	fi
+	rm -rf "$cache"
+fi
+
+echo
 echo "operations of the emitted code"
 for m in models/*.model "$D/chain20.model" "$D/chain50.model"; do ops "$m"; done
 
@@ -92,7 +125,8 @@ cpu() { # command...: its user + system CPU seconds
 	awk '{ printf "%.2f", $1 + $2 }' "$S/time"
 }
 fn_text() { # file function: the function's text
-	awk -v f="_$2(" 'index($0, f) && /^(void|int)/ { on = 1 } on && /^}/ { on = 0 } on' "$1"
+	awk -v f="_$2(" -v g="_$2_part" '(index($0, f) || index($0, g)) && /^(static )?(void|int) / {
+		on = 1 } on && /^}/ { on = 0 } on' "$1"
 }
 calls() { grep -oE '(^|[^a-z_])(sin|cos)\(' | wc -l | tr -d ' '; }
 opers() { grep -E '^	' | sed 's/^[^=]*=//' | tr -cd '+*/-' | wc -c | tr -d ' '; }
@@ -166,7 +200,7 @@ echo "CVODE with and without the analytic Jacobian (eomsim --jacobian analytic|f
 echo "chains 10 s from 0.5 rad at rtol 1e-10, atol 1e-12; the stiff spring pendulum (k = 1e6) 100 s at"
 echo "rtol 1e-6, atol 1e-8;"
 echo "rhs: CVODE's own plus those of its difference quotients; time: user CPU of the whole run;"
-echo "the model's first run compiles it into eomsim's cache (the 50-link chain: about 260 s of cc -O2"
+echo "the model's first run compiles it into eomsim's cache (the 50-link chain: about 50 s of cc -O2"
 echo "CPU), later runs of the bench load it from there)"
 printf '  %-14s %-5s %-9s %8s %6s %9s %8s\n' model lmm jacobian steps jacs rhs "time s"
 for f in "$D/chain20.model" "$D/chain50.model" tests/models/stiff_spring.model; do
