@@ -40,8 +40,10 @@ void bicycle_tmt_dynamics(const double *q, const double *qd, const double *p,
 
 /* qdd = M^-1 F (NQ values): M and F by dynamics, then an unrolled L D L' factorisation and solve:
  * no square root, no allocation, no static state.  work: ACCEL_WORK reals owned by the caller;
- * M is written there (and left there).  Returns 0, or k >= 1 when the k-th pivot D_k is not
- * positive (M is not positive definite, or not finite): qdd then holds F, not the solution. */
+ * M is written there (and left there).  The solve runs over M's cells that are not identically
+ * zero, in a minimum-degree order.  Returns 0, or k >= 1 when the k-th pivot D_k of that order
+ * is not positive (M is not positive definite, or not finite): qdd then holds F, not the
+ * solution. */
 int bicycle_tmt_accel(const double *q, const double *qd, const double *p,
         const double *u, double *qdd, double *work);
 

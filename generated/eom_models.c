@@ -113,6 +113,13 @@ static const RtModel bicycle_model = {
 #else
 	0, NULL, NULL, NULL, NULL, NULL,
 #endif
+#ifdef BICYCLE_DIM
+	BICYCLE_DIM,
+	bicycle_orientations,
+#else
+	2,
+	NULL,
+#endif
 };
 
 #include "biped_lagrange.h"
