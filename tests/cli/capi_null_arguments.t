@@ -7,7 +7,7 @@
 # needs: pkg-config apt-get install pkgconf
 # setup: make -s install B=$B PREFIX=$(realpath $W)/p >$W/make.log
 # setup: sed -n '/^#include/,$p' $CASE >$W/nulls.c
-# run: export PKG_CONFIG_PATH=$(realpath $W)/p/lib/pkgconfig && $CC $STRICT $W/nulls.c $(pkg-config --cflags --libs eomrt) -o $W/nulls && $W/nulls
+# run: export PKG_CONFIG_PATH=$(realpath $W)/p/lib/pkgconfig && $CC $STRICT $([ "${SANITIZE:-0}" = 1 ] && echo -fsanitize=address,undefined) $W/nulls.c $(pkg-config --cflags --libs eomrt) -o $W/nulls && $W/nulls
 # stdout: pendulum: NULL velocities: same state at t = 0.5
 # stdout: pendulum: all NULL: same state at t = 0.5
 # stdout: cartpole: NULL velocities: same state at t = 0.5

@@ -9,7 +9,7 @@
 # setup: awk '/^## Using the runtime library$/ { s = 1; next } s && p && /^```$/ { exit } p { print } s && /^```c$/ { p = 1 }' README.md >$W/prog.c && [ "$(wc -l <$W/prog.c)" -ge 15 ]
 # setup: make -s install B=$B PREFIX=$(realpath $W)/p >$W/make.log
 # setup: sed -n '/^function asin/,$p' $CASE >$W/exact.awk
-# run: export PKG_CONFIG_PATH=$(realpath $W)/p/lib/pkgconfig && $CC $STRICT $W/prog.c $(pkg-config --cflags --libs eomrt) -o $W/prog && $W/prog >$W/out && cat $W/out && awk -f $W/exact.awk $W/out
+# run: export PKG_CONFIG_PATH=$(realpath $W)/p/lib/pkgconfig && $CC $STRICT $([ "${SANITIZE:-0}" = 1 ] && echo -fsanitize=address,undefined) $W/prog.c $(pkg-config --cflags --libs eomrt) -o $W/prog && $W/prog >$W/out && cat $W/out && awk -f $W/exact.awk $W/out
 # stdout: t = 1.0  theta = -0.0999934
 # stdout: 10 rows, t = 0.1 k, theta within 1e-8 of the exact solution
 function asin(x) { return atan2(x, sqrt(1 - x * x)) }
