@@ -452,8 +452,10 @@ job_gait() {
 }
 
 # ---- RK4 alone, in a build without SUNDIALS: no CVODE symbol, the same trajectory as CVODE's ----
+# (-o: its own eomgen, newer than generated/, must not make that build regenerate generated/,
+# which would make the install cases running beside it relink build/eomsim under their feet)
 job_nosun() {
-	if make -s B="$T/nosun" SUNDIALS=0 "$T/nosun/eomsim" >"$T/nosun.log" 2>&1; then
+	if make -s B="$T/nosun" SUNDIALS=0 -o "$T/nosun/eomgen" "$T/nosun/eomsim" >"$T/nosun.log" 2>&1; then
 		! nm "$T/nosun/eomsim" | grep -q CVode &&
 			"$T/nosun/eomsim" biped --integrator rk4 --step 1e-3 --csv "$T/rk4.csv" --method lagrange >/dev/null &&
 			"$B/eomsim" biped --csv "$T/cv.csv" --method lagrange >/dev/null &&
