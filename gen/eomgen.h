@@ -422,7 +422,8 @@ typedef struct {
 } Model;
 
 Model *read_model(const char *path, Bake *bake, int nbake);
-void read_reset(void);      /* free what a failed read left */
+void read_reset(void);      /* free what a failed read left, and the products of rotations */
+void read_parse_done(void); /* the end of a read: free its names, keep the products */
 /* The rotation r (9 nodes) as a product a * b the model wrote, or 0 when it was not one. */
 int read_rotation_factors(Node *const *r, Node **a, Node **b);
 Model *read_model_text(const char *path, const char *text, size_t len, Bake *bake, int nbake);

@@ -919,7 +919,7 @@ Model *read_model_text(const char *path, const char *text, size_t len, Bake *bak
 		if (!m->force[i])
 			m->force[i] = ex_int(0);
 	warn_unused(m);
-	read_reset();
+	read_parse_done();
 	/* The phases after work on the whole model: until they enter a context of their own, their
 	 * errors point at its model line. */
 	ctx_enter(m->name_loc);

@@ -310,8 +310,15 @@ static int constants_on;
 
 void read_reset(void)
 {
-	map_clear(&by_hash);
+	read_parse_done();
 	map_clear(&factors);
+}
+
+/* The end of a read: the names and the constants' values go; the products of rotations stay
+ * for the derivations (read_rotation_factors) until the next read_reset. */
+void read_parse_done(void)
+{
+	map_clear(&by_hash);
 	if (constants_on)
 		eval_end(&constants);
 	constants_on = 0;

@@ -202,7 +202,7 @@ static void biped3d_lagrange_jac_q(const double *q, const double *qd, const doub
 	const double t37 = -0.5*t1 + t36;
 	const double t38 = t3*t3;
 	const double t39 = 0.5*t23 + 0.5*t24;
-	const double t40 = -0.5*t7*t2 + 0.5*t6*t3;
+	const double t40 = 0.5*t6*t3 - 0.5*t7*t2;
 	const double t41 = p[3]*t4*t40;
 	const double t42 = -t9;
 	const double t43 = -t13;
@@ -213,7 +213,7 @@ static void biped3d_lagrange_jac_q(const double *q, const double *qd, const doub
 	const double t48 = qd[2]*(qd[0]*t8*(p[1]*(t7*(t7*(t1*(-10.666666666666666*t1 + t3) + 5.333333333333333 + t9) + t6*(t0*(10.666666666666666*t1 - t3) + t13)) + -2.6666666666666665 + t42 + 5.333333333333333*t15) + p[2]*(t7*(t7*(-8.0*t15 + 4.0) + 8.0*t18) + -2.0 + t17)) + qd[1]*t44) + qd[0]*qd[0]*p[0]*p[5]*(p[1]*t34 + p[2]*(0.5*t32 + 0.5*t33)) + p[0]*(t7*(p[0]*qdd[2]*(p[1]*(t6*(t1*t45 + 2.6666666666666665 + t9) + t7*(t0*t45 + t43)) + p[2]*(t6*(-4.0*t15 + 2.0) - 4.0*t7*t0*t1)) + p[1]*(1.5*t46 - t47) + p[2]*(t46 - 0.5*t47)) + t1*(p[0]*qdd[2]*(p[1]*(2.6666666666666665*t0 + t2) + 2.0*p[2]*t0) + p[3]*t4*t6*(p[2] + 1.5*p[1])) + p[5]*t6*t0*qdd[0]*(0.5*p[2] + p[1]));
 	const double t49 = t1 - 2.6666666666666665*t3;
 	const double t50 = -t28;
-	const double t51 = qd[2]*(qd[1]*t8*p[1]*(t7*(t7*(t3*t49 + t9 + 1.3333333333333333) + t6*(t2*t49 + t50)) + -0.6666666666666666 + t42 + 1.3333333333333333*t38) + qd[0]*t44) + qd[1]*qd[1]*p[0]*p[1]*p[5]*t40 + p[0]*p[1]*(p[0]*qdd[2]*(t7*(t6*(t3*(-t1 + t36) + -0.6666666666666666 + t42) + t7*(t2*(t1 - 1.3333333333333333*t3) + t50)) + t3*(t0 + 0.6666666666666666*t2)) + t41 + p[5]*qdd[1]*(0.5*t7*t3 + 0.5*t6*t2));
+	const double t51 = qd[2]*(qd[1]*t8*p[1]*(t7*(t7*(t3*t49 + t9 + 1.3333333333333333) + t6*(t2*t49 + t50)) + -0.6666666666666666 + t42 + 1.3333333333333333*t38) + qd[0]*t44) + qd[1]*qd[1]*p[0]*p[1]*p[5]*t40 + p[0]*p[1]*(p[0]*qdd[2]*(t7*(t6*(t3*(-t1 + t36) + -0.6666666666666666 + t42) + t7*(t2*(t1 - 1.3333333333333333*t3) + t50)) + t3*(t0 + 0.6666666666666666*t2)) + t41 + p[5]*qdd[1]*(0.5*t6*t2 + 0.5*t7*t3));
 	Rq[0] = qd[2]*qd[2]*t8*(p[1]*(t7*(t7*(t1*(5.333333333333333*t1 - 0.5*t3) + -2.6666666666666665 + t10) + t6*(t0*(t11 + t12) + t14)) + 1.3333333333333333 - 2.6666666666666665*t15 + t16) + p[2]*(t7*(t7*(t17 - 2.0) - 4.0*t18) + 1.0 - 2.0*t15)) + t22 + p[0]*(p[1]*(t0*(t6*(1.5*t23 + t24) - 0.5*p[0]*t3*qdd[1]) + t1*(t7*(-1.5*t23 - t24) - 0.5*p[0]*t2*qdd[1])) + p[2]*(p[3]*t5*t27 + p[5]*qdd[2]*(-0.5*t25 + 0.5*t26)));
 	Rq[1] = t30 + t22 + t8*p[1]*qdd[1]*t31;
 	Rq[2] = p[0]*p[3]*t4*(p[1]*(1.5*t32 + 1.5*t33) + p[2]*t34);
@@ -346,8 +346,8 @@ static void biped3d_lagrange_event_heelstrike_terms(const double *q, const doubl
 	const double t10 = t6*t0;
 	const double t11 = t9 - t10;
 	const double t12 = p[0]*(p[1]*(1.5*t9 - 1.5*t10) + p[2]*t11);
-	const double t13 = t7*t3;
-	const double t14 = t6*t2;
+	const double t13 = t6*t2;
+	const double t14 = t7*t3;
 	const double t15 = p[0]*p[1]*(0.5*t13 + 0.5*t14);
 	const double t16 = t7*t0;
 	const double t17 = t6*t1;
@@ -422,7 +422,7 @@ static void biped3d_lagrange_event_heelstrike_terms(const double *q, const doubl
 	G[15] = p[0]*t5*t26;
 	G[16] = p[0]*t5*t43;
 	G[17] = p[0]*t4*t41 + t44;
-	b[0] = qd[0]*p[0]*t23 + qd[1]*p[0]*(-t14 - t13);
+	b[0] = qd[0]*p[0]*t23 + qd[1]*p[0]*(-t13 - t14);
 	b[1] = qd[2]*(p[0]*t5*t45 + t42) + qd[0]*p[0]*t4*t26 + qd[1]*p[0]*t4*t43;
 	b[2] = qd[2]*(p[0]*t4*t45 - t44) + qd[0]*p[0]*t5*t18 + qd[1]*p[0]*t5*t40;
 }
