@@ -1012,6 +1012,8 @@ static Poly *to_poly(Node *e)
 
 /* ---- interface ---- */
 
+static int structured;     /* canon_set_structured */
+
 void canon_reset(void)
 {
 	map_clear(&mono_tab);
@@ -1020,6 +1022,7 @@ void canon_reset(void)
 	map_clear(&lin_cache);
 	map_clear(&elem_tab);
 	product_mode = 0;
+	structured = 0;
 	free(memo);
 	memo = NULL;
 	memo_cap = 0;
@@ -1033,14 +1036,25 @@ void canon_set_product(int on)
 	product_mode = on;
 }
 
+void canon_set_structured(int on)
+{
+	structured = on;
+	product_mode = on;      /* for canon_expand, which --print still uses */
+}
+
+int canon_structured(void)
+{
+	return structured;
+}
+
 Node *canon(Node *e)
 {
-	return poly_node(to_poly(e));
+	return structured ? e : poly_node(to_poly(e));
 }
 
 size_t canon_terms(Node *e)
 {
-	return (size_t)to_poly(e)->n;
+	return structured ? 0 : (size_t)to_poly(e)->n;
 }
 
 int canon_expand(Node *e, CanonTerm **out)
@@ -1066,6 +1080,8 @@ int canon_expand(Node *e, CanonTerm **out)
 
 int canon_has_atoms(Node *e)
 {
+	if (structured)
+		return 1;
 	Poly *p = to_poly(e);
 	for (int i = 0; i < p->n; i++)
 		for (int k = 0; k < p->t[i].m->n; k++)

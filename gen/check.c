@@ -7,7 +7,10 @@
  * coordinates) and per event (event.c: its extended mass matrix by both methods).
  * Canonical forms decide equality exactly for trig polynomials; where a form holds atoms (sqrt,
  * exp, ...), unequal forms may still be equal expressions, and the raw cells are then compared
- * at random points.  Breaks nothing.
+ * at random points.  In the structured form (canon_set_structured) the cells are not
+ * expanded: identity.c compares them by exact arithmetic modulo a prime at random points, which
+ * proves them different, or equal but for a chance it bounds; cells outside its class are compared
+ * in floating point as above.  Breaks nothing.
  */
 #include "eomgen.h"
 
@@ -68,6 +71,12 @@ int check_numeric_agree(Node *a, Node *b)
 	return ok;
 }
 
+/* The printed bound: never 0, as the bound underflows for small degrees. */
+double check_chance(double c)
+{
+	return c > 1e-300 ? c : 1e-300;
+}
+
 static void cell_name(Str *s, const Model *m, int i, int j)
 {
 	if (j < 0)
@@ -82,25 +91,65 @@ static Node *cell(const Eom *e, int c)
 	return c < e->n * e->n ? e->M[c] : e->F[c - e->n * e->n];
 }
 
+static void numeric_verdict(CellCheck *k, Node *ra, Node *rb, Check *r)
+{
+	k->points = check_numeric_agree(ra, rb);
+	k->verdict = k->points > 0 ? CELL_NUMERIC : k->points < 0 ? CELL_NUMERIC_DIFFER
+	                                                          : CELL_UNDECIDED;
+	r->numeric++;
+}
+
+int check_cells(Node **ca, Node **cb, Node **ra, Node **rb, int n, CellCheck *out, Check *r)
+{
+	int differ = 0;
+	if (canon_structured()) {
+		size_t top = scratch_mark();
+		signed char *v = scratch_alloc((size_t)(n ? n : 1));
+		double chance = ident_compare(ca, cb, n, v);
+		int exact = 0;
+		for (int c = 0; c < n; c++) {
+			if (v[c] > 0) {
+				out[c].verdict = CELL_EXACT;
+				exact++;
+			} else if (v[c] == 0) {
+				out[c].verdict = CELL_DIFFER;
+			} else {
+				numeric_verdict(&out[c], ra[c], rb[c], r);
+			}
+		}
+		if (exact) {
+			r->exact += exact;
+			r->chance += chance;
+		}
+		scratch_release(top);
+	} else {
+		for (int c = 0; c < n; c++) {
+			if (ca[c] == cb[c])
+				out[c].verdict = CELL_EQUAL;
+			else if (!canon_has_atoms(ca[c]) && !canon_has_atoms(cb[c]))
+				out[c].verdict = CELL_DIFFER;
+			else
+				numeric_verdict(&out[c], ra[c], rb[c], r);
+		}
+	}
+	for (int c = 0; c < n; c++)
+		differ += out[c].verdict != CELL_EQUAL && out[c].verdict != CELL_NUMERIC &&
+		          out[c].verdict != CELL_EXACT;
+	return differ;
+}
+
 Check check_eoms(const Eom *a, const Eom *b, const Eom *ca, const Eom *cb)
 {
-	int n = a->n;
-	Check r = {n * n + n, 0, 0, arena_alloc(sizeof(CellCheck) * (size_t)(n * n + n)), 0};
-	for (int c = 0; c < r.ncells; c++) {
-		Node *xa = cell(ca, c), *xb = cell(cb, c);
-		CellCheck *k = &r.cells[c];
-		if (xa == xb) {
-			k->verdict = CELL_EQUAL;
-		} else if (!canon_has_atoms(xa) && !canon_has_atoms(xb)) {
-			k->verdict = CELL_DIFFER;
-		} else {
-			k->points = check_numeric_agree(cell(a, c), cell(b, c));
-			k->verdict = k->points > 0 ? CELL_NUMERIC : k->points < 0 ? CELL_NUMERIC_DIFFER
-			                                                          : CELL_UNDECIDED;
-			r.numeric++;
-		}
-		r.differ += k->verdict != CELL_EQUAL && k->verdict != CELL_NUMERIC;
+	int n = a->n, nc = n * n + n;
+	Check r = {nc, 0, 0, arena_alloc(sizeof(CellCheck) * (size_t)nc), 0, 0, 0};
+	Node **x[4];
+	const Eom *e[4] = {ca, cb, a, b};
+	for (int k = 0; k < 4; k++) {
+		x[k] = arena_alloc(sizeof(Node *) * (size_t)nc);
+		for (int c = 0; c < nc; c++)
+			x[k][c] = cell(e[k], c);
 	}
+	r.differ = check_cells(x[0], x[1], x[2], x[3], nc, r.cells, &r);
 	return r;
 }
 
@@ -129,11 +178,14 @@ static int check_constraints(FILE *out, const Model *m)
 				                     ex_mul(ex_sym(m->qd[j]), ex_sym(m->qd[k]))));
 		Node *g1 = ex_neg(diff_time(diff_time(phi))), *g2 = ex_neg(h);
 		Node *c1 = canon(g1), *c2 = canon(g2);
-		const char *verdict = "equal (canonical form)";
-		if (c1 != c2 && (canon_has_atoms(c1) || canon_has_atoms(c2)))
-			verdict = check_numeric_agree(g1, g2) >= 0 ? "equal numerically" : "DIFFER numerically";
-		else if (c1 != c2)
-			verdict = "DIFFER";
+		CellCheck k;
+		Check r = {0};
+		check_cells(&c1, &c2, &g1, &g2, 1, &k, &r);
+		const char *verdict = k.verdict == CELL_EQUAL ? "equal (canonical form)"
+		                      : k.verdict == CELL_EXACT ? "equal (exact modular arithmetic)"
+		                      : k.verdict == CELL_DIFFER ? "DIFFER"
+		                      : k.verdict == CELL_NUMERIC_DIFFER ? "DIFFER numerically"
+		                      : "equal numerically";
 		bad += verdict[0] == 'D';
 		Eval ev;
 		eval_begin(&ev, vals);
@@ -180,9 +232,14 @@ void check_print(FILE *out, const Model *m, const Eom *a, const Eom *b, const Eo
 			break;
 		case CELL_NUMERIC_DIFFER: verdict = "DIFFER numerically"; break;
 		case CELL_UNDECIDED: verdict = "UNDECIDED (no finite point)"; break;
+		case CELL_EXACT: verdict = "equal (exact modular arithmetic)"; break;
 		}
-		fprintf(out, "%-*s  %9zu  %9zu  %6zu  %s\n", width, name.buf, ex_size(&ra, 1),
-		        ex_size(&rb, 1), canon_terms(xa), verdict);
+		if (canon_structured())
+			fprintf(out, "%-*s  %9zu  %9zu  %6s  %s\n", width, name.buf, ex_size(&ra, 1),
+			        ex_size(&rb, 1), "-", verdict);
+		else
+			fprintf(out, "%-*s  %9zu  %9zu  %6zu  %s\n", width, name.buf, ex_size(&ra, 1),
+			        ex_size(&rb, 1), canon_terms(xa), verdict);
 	}
 	int cbad = check_constraints(out, m);
 	if (cbad)
@@ -191,6 +248,10 @@ void check_print(FILE *out, const Model *m, const Eom *a, const Eom *b, const Eo
 		fprintf(out, "\n%d of %d cells differ\n", r->differ - r->events_differ, r->ncells);
 	else if (r->numeric)
 		fprintf(out, "\nall %d cells agree (%d decided numerically)\n", r->ncells, r->numeric);
+	else if (r->exact)
+		fprintf(out, "\nall %d cells agree by exact arithmetic modulo 2^61-1 at %d random points "
+		        "(the structured form; the chance that a differing cell agrees at all of them is "
+		        "below %.1e)\n", r->ncells, IDENT_POINTS, check_chance(r->chance));
 	else
 		fprintf(out, "\nall %d cells agree symbolically\n", r->ncells);
 }

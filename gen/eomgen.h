@@ -255,6 +255,11 @@ void canon_set_product(int on); /* after canon_reset: sin, cos of single angles 
 Node *canon(Node *e);           /* a node for e's canonical form: equal forms, equal pointers */
 int canon_has_atoms(Node *e);   /* does e (canonical) contain functions outside the class? */
 size_t canon_terms(Node *e);
+/* The structured form, after canon_reset: canon leaves every expression as the derivation made
+ * it (products of rotations stay products), and the cells are compared by identity.c instead of
+ * by their forms.  For models whose expanded forms grow exponentially (pipeline.c decides). */
+void canon_set_structured(int on);
+int canon_structured(void);
 
 /* One term of a canonical form: c * v[0]^e[0] * ... * trig, trig a sin or cos node (its argument
  * a sum of rational multiples of symbols and a constant) or NULL. */
@@ -267,6 +272,14 @@ typedef struct {
 } CanonTerm;
 
 int canon_expand(Node *e, CanonTerm **terms);  /* the terms in canonical order, in the arena */
+
+/* ---- identity.c: equality by exact arithmetic modulo a prime at random points ---- */
+
+#define IDENT_POINTS 3
+/* verdict[i]: 1 when a[i] and b[i] agree at every point (equal but with the returned chance
+ * at most, over all n), 0 when they differ (certain), -1 when either is outside the class
+ * (functions other than sin and cos, negative powers of sums, non-integer powers). */
+double ident_compare(Node **a, Node **b, int n, signed char *verdict);
 
 /* ---- read.c: the model file ---- */
 
@@ -488,6 +501,7 @@ typedef enum {
 	CELL_DIFFER,            /* different trig polynomials */
 	CELL_NUMERIC_DIFFER,    /* forms with atoms, different at a random point */
 	CELL_UNDECIDED,         /* forms with atoms, no point where both are finite */
+	CELL_EXACT,             /* the structured form: equal modulo p at every point (identity.c) */
 } CellVerdict;
 
 typedef struct {
@@ -501,7 +515,15 @@ typedef struct {
 	int numeric;            /* cells decided (or not) at random points */
 	CellCheck *cells;
 	int events_differ;      /* of differ: the events' cells (event.c) */
+	int exact;              /* cells decided by identity.c */
+	double chance;          /* of these, the bound on the chance that one is wrongly equal */
 } Check;
+
+/* The verdicts of n pairs of cells: the canonical forms ca, cb by their pointers (or, in the
+ * structured form, by identity.c), the raw ra, rb at random points where the forms hold atoms.
+ * Adds to r's counts (numeric, exact, chance); returns the number not shown equal. */
+int check_cells(Node **ca, Node **cb, Node **ra, Node **rb, int n, CellCheck *out, Check *r);
+double check_chance(double c);  /* a chance as printed: at least 1e-300 */
 
 /* Points (of a fixed set) where both are finite and agree within 1e-9, or -1 at the first where
  * they do not. */
@@ -520,6 +542,8 @@ typedef struct {
 	int ncells;             /* 2 n*n + n*nu */
 	int differ;             /* cells whose canonical forms differ and do not agree numerically */
 	int numeric;            /* cells with atoms, compared at random points */
+	int exact;              /* cells decided by identity.c (the structured form) */
+	double chance;
 } JacCheck;
 
 JacCheck jac_check(const Eom *a, const Eom *b);
@@ -736,7 +760,15 @@ typedef struct {
 	int registry;               /* with emit: and eom_models.c of this one model (eomsim) */
 	const RealType *schedule;   /* schedule M and F of both methods in each of these types, */
 	int nschedule;              /* in memory (the fuzz harness) */
+	int form;                   /* FORM_AUTO, FORM_CANONICAL or FORM_STRUCTURED */
 } PipeOpts;
+
+/* ORDER Form: the values of eomgen --form (main.c).  FORM_AUTO: the structured form for a 3-D
+ * model with a body whose orientation composes more than FORM_MAX_ROTATIONS rotations that move
+ * with the coordinates (each doubles the expanded terms of everything below it), else the
+ * canonical form. */
+enum { FORM_AUTO, FORM_CANONICAL, FORM_STRUCTURED };
+#define FORM_MAX_ROTATIONS 6
 
 typedef struct {
 	Model *m;

@@ -171,17 +171,10 @@ static void impact(Model *m, Event *ev, const Eom *lag, const Eom *tmt)
 		for (int c = 0; c < ne * ne; c++)
 			ev->Me[k][c] = canon(d[k].M[c]);
 	}
-	for (int c = 0; c < ne * ne; c++) {
-		Node *a = ev->Me[0][c], *b = ev->Me[1][c];
-		if (a == b)
-			continue;
-		if (canon_has_atoms(a) || canon_has_atoms(b)) {
-			ev->numeric++;
-			if (check_numeric_agree(d[0].M[c], d[1].M[c]) > 0)
-				continue;
-		}
-		ev->differ++;
-	}
+	CellCheck *k = arena_alloc(sizeof *k * (size_t)(ne * ne));
+	Check r = {0};
+	ev->differ += check_cells(ev->Me[0], ev->Me[1], d[0].M, d[1].M, ne * ne, k, &r);
+	ev->numeric += r.numeric;
 }
 
 /* A guard whose canonical form has no coordinate is constant during a run: it never crosses

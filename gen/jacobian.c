@@ -63,18 +63,21 @@ static Node *jac_cell(const Eom *e, int c)
 
 JacCheck jac_check(const Eom *a, const Eom *b)
 {
-	JacCheck r = {2 * a->n * a->n + a->n * a->nu, 0, 0};
+	JacCheck r = {2 * a->n * a->n + a->n * a->nu, 0, 0, 0, 0};
+	size_t top = scratch_mark();
+	Node **x = scratch_alloc(sizeof *x * (size_t)(r.ncells + 1));
+	Node **y = scratch_alloc(sizeof *y * (size_t)(r.ncells + 1));
+	CellCheck *k = scratch_alloc(sizeof *k * (size_t)(r.ncells + 1));
 	for (int c = 0; c < r.ncells; c++) {
-		Node *x = jac_cell(a, c), *y = jac_cell(b, c);
-		if (x == y)
-			continue;
-		if (canon_has_atoms(x) || canon_has_atoms(y)) {
-			r.numeric++;
-			if (check_numeric_agree(x, y) > 0)
-				continue;
-		}
-		r.differ++;
+		x[c] = jac_cell(a, c);
+		y[c] = jac_cell(b, c);
 	}
+	Check cr = {0};
+	r.differ = check_cells(x, y, x, y, r.ncells, k, &cr);
+	r.numeric = cr.numeric;
+	r.exact = cr.exact;
+	r.chance = cr.chance;
+	scratch_release(top);
 	return r;
 }
 
@@ -86,6 +89,10 @@ void jac_check_print(FILE *out, const Eom *a, const Eom *b, const JacCheck *r)
 	else if (r->numeric)
 		fprintf(out, "jacobians: all %d cells of dR/dq, dR/dqd, dR/du agree (%d decided "
 		        "numerically)\n", r->ncells, r->numeric);
+	else if (r->exact)
+		fprintf(out, "jacobians: all %d cells of dR/dq, dR/dqd, dR/du agree by exact arithmetic "
+		        "modulo 2^61-1 (the chance of a wrong agreement is below %.1e)\n",
+		        r->ncells, check_chance(r->chance));
 	else
 		fprintf(out, "jacobians: all %d cells of dR/dq, dR/dqd, dR/du agree symbolically\n",
 		        r->ncells);

@@ -25,7 +25,7 @@ static const RealType real_float = {"float", "f"};
  * ORDER: gen_options, the switch in eomgen(). */
 typedef enum {
 	GO_OUT, GO_CHECK, GO_PRINT, GO_REAL, GO_TEMPLATES, GO_BAKE, GO_INCLUDE, GO_REGISTRY,
-	GO_TIME_LIMIT, GO_MAX_MEMORY, GO_DUMP, GO_DUMP_ALL, GO_VERSION, GO_HELP, GO_MAN,
+	GO_FORM, GO_TIME_LIMIT, GO_MAX_MEMORY, GO_DUMP, GO_DUMP_ALL, GO_VERSION, GO_HELP, GO_MAN,
 	GO_COUNT
 } GenOpt;
 
@@ -75,6 +75,19 @@ static const OptSpec gen_options[GO_COUNT] = {
 		       "in a file named after its model line).  Refused, naming both models and the "
 		       "name, when a name that one model's generated files define (a function, table, "
 		       "macro or file) is also one of another's."},
+	[GO_FORM] = VALUE("--form", "auto|canonical|structured",
+		"how the cells are simplified and proven equal (default: auto)",
+		"How the cells are simplified and the two derivations proven equal.  \\fBcanonical\\fR "
+		"expands every cell into the canonical form (a unique sum of terms; sin and cos of "
+		"single angles, sin^2 + cos^2 = 1 and the orthogonality of the rotations applied) and "
+		"compares the forms.  \\fBstructured\\fR keeps the cells as derived (products of "
+		"rotations stay products, shared through the DAG) and compares them by exact arithmetic "
+		"modulo the prime 2^61-1 at random points, which proves a difference and bounds the "
+		"chance of a wrong agreement (printed by \\fB--check\\fR); cells with functions other "
+		"than sin and cos are compared in floating point.  \\fBauto\\fR (the default) takes "
+		"the structured form for a 3-D model with a body whose orientation composes more than "
+		"six rotations that move with the coordinates, whose expanded terms grow as 2^n, and "
+		"the canonical form otherwise."),
 	[GO_TIME_LIMIT] = VALUE("--time-limit", "S",
 		"stop with an error after S seconds (default 60; 0: none)",
 		"Stop with an error after \\fIS\\fR seconds (default 60; 0: none)."),
@@ -256,7 +269,7 @@ static int eomgen(int argc, char **argv)
 	char tmplbuf[4096];
 	const char *outdir = "generated", *tmpldir = home_templates(tmplbuf, sizeof tmplbuf);
 	const RealType *rt = &real_double;
-	int check = 0, print = 0, dump = 0, registry = 0, nmodels = 0, nbake = 0;
+	int check = 0, print = 0, dump = 0, registry = 0, form = FORM_AUTO, nmodels = 0, nbake = 0;
 	Bake *bake = NULL;
 	Str includes = {0};
 	unsigned time_limit = 60;
@@ -292,6 +305,19 @@ static int eomgen(int argc, char **argv)
 				print = 1 + PRINT_LATEX;
 			else {
 				fprintf(stderr, "eomgen: --print takes text or latex, not '%s'\n", v ? v : "");
+				usage(2);
+			}
+			break;
+		case GO_FORM:
+			if (v && !strcmp(v, "auto"))
+				form = FORM_AUTO;
+			else if (v && !strcmp(v, "canonical"))
+				form = FORM_CANONICAL;
+			else if (v && !strcmp(v, "structured"))
+				form = FORM_STRUCTURED;
+			else {
+				fprintf(stderr, "eomgen: --form takes auto, canonical or structured, not '%s'\n",
+				        v ? v : "");
 				usage(2);
 			}
 			break;
@@ -356,7 +382,7 @@ static int eomgen(int argc, char **argv)
 			        models[1]);
 		usage(2);
 	}
-	PipeOpts po = {.path = models[0], .bake = bake, .nbake = nbake, .dump = dump,
+	PipeOpts po = {.path = models[0], .bake = bake, .nbake = nbake, .dump = dump, .form = form,
 	               .check_only = check || print, .emit = check || print ? NULL : &eo};
 	if (!strcmp(models[0], "-")) {
 		po.path = "<stdin>";

@@ -2,7 +2,8 @@
  * pipeline.c: the one owner of the engine's lifetime and of the sequence of phases.
  *
  * Requires: options (PipeOpts).  Produces: read -> (a 3-D model: the canonical form's product
- * mode, canon.c, from here on) -> derive (Lagrange, TMT) -> canonical form ->
+ * mode, canon.c, from here on; or the structured form, by --form or for a model whose
+ * orientations compose more than FORM_MAX_ROTATIONS moving rotations) -> derive (Lagrange, TMT) -> canonical form ->
  * events (event.c: their impacts' extended mass matrices by both methods) -> cross-check; then
  * with check_only the Jacobians and their cross-check; with emit the energy -> emission of M
  * and F (emit_methods) -> the Jacobians and their cross-check -> kinematics (kinematics.c) ->
@@ -94,6 +95,31 @@ static void jacobians(const PipeOpts *o, Pipe *p)
 	phase(o->dump, "jacobians");
 }
 
+/* The rotations of R that depend on the coordinates, counted through the products the model
+ * wrote (read_rotation_factors). */
+static int moving_rotations(Node *const *R)
+{
+	Node *A[9], *B[9];
+	if (read_rotation_factors(R, A, B))
+		return moving_rotations(A) + moving_rotations(B);
+	for (int k = 0; k < 9; k++)
+		if (R[k]->syms & EX_SYMS_Q)
+			return 1;
+	return 0;
+}
+
+static int structured_form(const PipeOpts *o, const Model *m)
+{
+	if (o->form != FORM_AUTO)
+		return o->form == FORM_STRUCTURED;
+	if (m->dim != 3)
+		return 0;
+	for (int b = 0; b < m->nbodies; b++)
+		if (m->bodies[b].R[0] && moving_rotations(m->bodies[b].R) > FORM_MAX_ROTATIONS)
+			return 1;
+	return 0;
+}
+
 static void run(const void *in, void *out)
 {
 	const PipeOpts *o = in;
@@ -107,11 +133,16 @@ static void run(const void *in, void *out)
 		fatal_usage("--bake: model '%s' has no parameter '%s'", m->name, unused->name);
 	ctx_enter(m->name_loc);
 	phase(o->dump, "read");
-	if (m->dim == 3) {
+	if (structured_form(o, m)) {
+		/* the cells stay as derived, compared by identity.c (canon.c) */
+		canon_reset();
+		canon_set_structured(1);
+	} else if (m->dim == 3) {
 		/* the reader's forms were planar ones: a 3-D model's are products (canon.c) */
 		canon_reset();
 		canon_set_product(1);
 	}
+	phase(o->dump, canon_structured() ? "(structured form)" : "(canonical form)");
 	lagrange_derive(m, &p->lag);
 	phase(o->dump, "lagrange");
 	tmt_derive(m, &p->tmt);

@@ -203,10 +203,11 @@ echo "2n coordinates): eomgen's CPU seconds and peak memory for the whole genera
 echo "BENCH_SPATIAL_LIMIT s, default 60, and 2048 MiB; after a failure the larger n are not tried),"
 echo "SymPy's KanesMethod with frames chained by orient_axis + cse + ccode (CPU seconds; n in"
 echo "BENCH_SPATIAL_SYMPY, default 2 3 4 5; its files kept in build/bench/peer), and the operators"
-echo "(+ - * / in the text) of eomgen's dynamics and of SymPy's mass + forcing"
+echo "(+ - * / in the text) of eomgen's dynamics (Lagrange's file / TMT's) and of SymPy's mass + forcing;"
+echo "from 4 rods on (8 moving rotations) eomgen takes the structured form (--form auto)"
 P3=$D/spatial
 mkdir -p "$P3"
-printf '  %-3s %4s %9s %9s %9s %9s   %s\n' n nq "eomgen s" "MiB" "SymPy s" "x faster" "ops eomgen/SymPy"
+printf '  %-3s %4s %9s %9s %9s %9s   %s\n' n nq "eomgen s" "MiB" "SymPy s" "x faster" "ops lagrange/tmt/SymPy"
 fail3=
 for k in 2 3 4 5 6 7 8 9 10; do
 	f=$P3/schain$k.model
@@ -234,31 +235,37 @@ for k in 2 3 4 5 6 7 8 9 10; do
 		[ -s "$pc.time" ] && pt=$(cat "$pc.time")
 	fi
 	ours=-; theirs=-
-	[ -s "$c" ] && ours=$(fn_text "$c" dynamics | opers)
+	[ -s "$c" ] && ours=$(fn_text "$c" dynamics | opers)/$(fn_text "$P3/schain${k}_tmt.c" dynamics | opers)
 	[ "$pt" != - ] && [ -s "$pc" ] && theirs=$(opers <"$pc")
 	x=$(awk -v a="$gt" -v b="$pt" 'BEGIN { if (a + 0 > 0 && b + 0 > 0) printf "%.0f", b / a; else print "-" }')
 	printf '  %-3s %4s %9s %9s %9s %9s   %s/%s\n' "$k" $((2 * k)) "$gt" "$mem" "$pt" "$x" "$ours" "$theirs"
 done
 [ -n "$fail3" ] && echo "  eomgen failed at n = $fail3"
 echo "  targets: n = 5 at least 50x faster than SymPy, n = 10 under 2 s, fewer operations than SymPy"
-echo "  ns per call (harness.c): eomgen's dynamics, SymPy's mass + forcing, the ratio, their largest"
-echo "  relative difference"
+echo "  ns per call (harness.c): eomgen's dynamics by each method's file, SymPy's mass + forcing, the"
+echo "  ratio, their largest relative difference"
 for k in 2 3 4 5; do
 	n=schain$k
-	c=$P3/${n}_lagrange.c
 	pc=$D/peer/$n.c
-	if [ ! -s "$c" ] || [ ! -s "$pc" ]; then
-		echo "  $n: skipped ($( [ -s "$c" ] || printf 'eomgen did not generate it' ; [ -s "$c" ] && printf 'no SymPy file'))"
-		continue
-	fi
-	N=$(echo "$n" | tr 'a-z' 'A-Z')
-	cc -O2 -c "$c" -o "$P3/$n.o" && cc -O2 -c "$pc" -o "$P3/$n.peer.o" &&
-		cc -O2 -DMODEL="$n" -DMODEL_UPPER="$N" -DPEER -include "$P3/${n}_lagrange.h" \
-			tests/bench/harness.c "$P3/$n.o" "$P3/$n.peer.o" -lm -o "$P3/h_$n" || continue
-	set -- $("$P3/h_$n")
-	awk -v n="$n" -v d="$1" -v pm="$4" -v diff="$6" 'BEGIN {
-		v = (pm / d >= 1.5) ? "ok" : "target 1.5x"
-		printf "  %-8s dynamics %7s ns   SymPy %7s ns   %.2fx %s   difference %s\n", n, d, pm, pm / d, v, diff }'
+	for meth in lagrange tmt; do
+		c=$P3/${n}_$meth.c
+		if [ ! -s "$c" ] || [ ! -s "$pc" ]; then
+			echo "  $n: skipped ($( [ -s "$c" ] || printf 'eomgen did not generate it' ; [ -s "$c" ] && printf 'no SymPy file'))"
+			break
+		fi
+		N=$(echo "$n" | tr 'a-z' 'A-Z')
+		# the harness calls NAME_lagrange_...: the TMT file's functions renamed to those
+		M=$(echo "$meth" | tr 'a-z' 'A-Z')
+		sed "s/${n}_${meth}_/${n}_lagrange_/g; s/${N}_${M}_/${N}_LAGRANGE_/g" "$c" >"$P3/h_$meth.c"
+		sed "s/${n}_${meth}_/${n}_lagrange_/g; s/${N}_${M}_/${N}_LAGRANGE_/g" "$P3/${n}_$meth.h" >"$P3/h_$meth.h"
+		cc -O2 -include "$P3/h_$meth.h" -c "$P3/h_$meth.c" -o "$P3/$n.o" && cc -O2 -c "$pc" -o "$P3/$n.peer.o" &&
+			cc -O2 -DMODEL="$n" -DMODEL_UPPER="$N" -DPEER -include "$P3/h_$meth.h" \
+				tests/bench/harness.c "$P3/$n.o" "$P3/$n.peer.o" -lm -o "$P3/h_$n" || continue
+		set -- $("$P3/h_$n")
+		awk -v n="$n" -v meth="$meth" -v d="$1" -v pm="$4" -v diff="$6" 'BEGIN {
+			v = (pm / d >= 1.5) ? "ok" : "target 1.5x"
+			printf "  %-8s %-8s dynamics %7s ns   SymPy %7s ns   %.2fx %-11s difference %s\n", n, meth, d, pm, pm / d, v, diff }'
+	done
 done
 echo "  one orientation written three ways (tests/models/ways_*.model): the operations of M and F"
 w3=

@@ -552,6 +552,34 @@ job_sympy() {
 	fi
 }
 
+# ---- the structured form (eomgen --form structured) on every 3-D model and a few planar ones ----
+# The cells stay as derived and are compared by exact arithmetic modulo a prime (gen/identity.c):
+# --check must prove them all equal that way, and the code generated from them must agree with
+# the independent numeric derivation (tests/numeric.c) as the canonical form's does.
+job_structured() {
+	D=$T/structured
+	mkdir -p "$D"
+	for m in $(grep -lE '^[[:space:]]*(R|pos|z)[[:space:]]*=' models/*.model tests/models/*.model) \
+		models/fourbar.model models/cartpole.model tests/models/chain5.model; do
+		n=$(basename "$m" .model)
+		"$B/eomgen" --form structured --check "$m" >"$D/$n.check" 2>&1
+		st=$?
+		[ $st = 0 ] && grep -q "^all [0-9]* cells agree" "$D/$n.check" || st=1
+		result $st "structured-check-$n" "$(tail -n 2 "$D/$n.check")"
+		if "$B/eomgen" --form structured "$m" -o "$D" >"$D/$n.gen.log" 2>&1 &&
+			$CC $CFLAGS -DMODEL="$n" -DMODEL_UPPER="$(upper "$n")" -include "$D/${n}_lagrange.h" \
+			-include "$D/${n}_tmt.h" tests/numeric.c "$D/${n}_lagrange.c" "$D/${n}_tmt.c" \
+			"$B/libeomgen.a" -lm -o "$T/bin/structured_$n" 2>"$D/$n.build.log"; then
+			# its cases named structured-..., apart from the canonical form's of job_model
+			cases "structured-$n" sh -c 'out=$("$1" "$2" 20); st=$?
+				printf "%s\n" "$out" | sed "s/^\(not \)\{0,1\}ok /&structured-/"; exit $st' \
+				sh "$T/bin/structured_$n" "$m"
+		else
+			result 1 "structured-$n" "$(head -n 3 "$D/$n.gen.log" "$D/$n.build.log")"
+		fi
+	done
+}
+
 # ---- optional: SymPy on the 3-D models, tests/sympy_spatial.py ----
 # tests/spatial/*.model and the 3-D models of tests/models (those with an R, pos or z line), each
 # generated into a scratch folder of its own set (the two sets share model names), then derived
@@ -627,6 +655,7 @@ plan() {
 	echo "1 9 valgrind"
 	echo "2 8 sympy"
 	echo "1 9 sympy_spatial"
+	echo "1 5 structured"
 }
 
 rm -rf "$T"

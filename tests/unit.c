@@ -311,6 +311,83 @@ static void test_canon_unique_random(void)
 	}
 }
 
+/* identity.c: equal pairs agree modulo p, unequal ones are told apart, and expressions outside
+ * its class are said to be so.  The equal pairs are the canonical form's identities and more
+ * that its expansion would need many terms for: the orthogonality of a product of three
+ * rotations, half angles, negative powers of parameters. */
+static void test_identity(void)
+{
+	static const char *const same[][2] = {
+		{"sin(a)^2 + cos(a)^2", "1"},
+		{"sin(a + b)", "sin(a)*cos(b) + cos(a)*sin(b)"},
+		{"cos(2*a)", "cos(a)^2 - sin(a)^2"},
+		{"sin(a)*cos(a)", "sin(2*a)/2"},
+		{"cos(b - a)", "cos(a - b)"},
+		{"cos(a + pi)", "-cos(a)"},
+		{"sin(a + pi/2)", "cos(a)"},
+		{"cos(a - 5*pi/2)", "sin(a)"},
+		{"sin(a/2)^2", "(1 - cos(a))/2"},
+		{"sin(a/3)*(3 - 4*sin(a/3)^2)", "sin(a)"},
+		{"sin(a + b/2 + k)", "sin(a)*cos(b/2 + k) + cos(a)*sin(b/2 + k)"},
+		{"k*a/a", "k"},
+		{"(a + k)^3/k^2", "a^3/k^2 + 3*a^2/k + 3*a + k"},
+		{"cos(a)^3", "(3*cos(a) + cos(3*a))/4"},
+		{"0.5*k", "k/2"},
+		{"sin(a + pi/3)*cos(b) - cos(a + pi/3)*sin(b)", "sin(a - b + pi/3)"},
+		/* column 1 of R = rotz(a) roty(b) rotx(c), dotted with itself and with column 2 */
+		{"(cos(a)*cos(b))^2 + (sin(a)*cos(b))^2 + sin(b)^2", "1"},
+		{"cos(a)*cos(b)*(cos(a)*sin(b)*sin(c) - sin(a)*cos(c)) + "
+		 "sin(a)*cos(b)*(sin(a)*sin(b)*sin(c) + cos(a)*cos(c)) - sin(b)*cos(b)*sin(c)", "0"},
+	};
+	static const char *const other[][2] = {
+		{"sin(a)^2", "cos(a)^2"},
+		{"a", "sin(a)"},
+		{"(a + b)^2", "a^2 + b^2"},
+		{"sin(a/2)", "sin(a)/2"},
+		{"cos(a + pi/3)", "cos(a)/2"},
+		{"k*a", "w*a"},
+		{"sin(a)*cos(b)", "sin(b)*cos(a)"},
+		{"1/k", "1/w"},
+	};
+	static const char *const outside[] = {"sqrt(a)", "exp(a)", "1/(a + k)", "sin(a^2)", "a^(1/2)"};
+	int ns = (int)(sizeof same / sizeof *same), no = (int)(sizeof other / sizeof *other);
+	int nx = (int)(sizeof outside / sizeof *outside), n = 2 * (ns + no) + nx;
+	const char **flat = malloc(sizeof *flat * (size_t)n);
+	for (int i = 0; i < ns; i++) {
+		flat[2 * i] = same[i][0];
+		flat[2 * i + 1] = same[i][1];
+	}
+	for (int i = 0; i < no; i++) {
+		flat[2 * (ns + i)] = other[i][0];
+		flat[2 * (ns + i) + 1] = other[i][1];
+	}
+	for (int i = 0; i < nx; i++)
+		flat[2 * (ns + no) + i] = outside[i];
+	Node **e = parse(flat, n);
+	int np = ns + no;
+	Node **a = malloc(sizeof *a * (size_t)(np + nx)), **b = malloc(sizeof *b * (size_t)(np + nx));
+	for (int i = 0; i < np; i++) {
+		a[i] = e[2 * i];
+		b[i] = e[2 * i + 1];
+	}
+	for (int i = 0; i < nx; i++)
+		a[np + i] = b[np + i] = e[2 * np + i];
+	signed char *v = malloc((size_t)(np + nx));
+	double chance = ident_compare(a, b, np + nx, v);
+	for (int i = 0; i < ns; i++)
+		EXPECT(v[i] == 1, "'%s' and '%s' agree modulo p (verdict %d)", same[i][0], same[i][1], v[i]);
+	for (int i = 0; i < no; i++)
+		EXPECT(v[ns + i] == 0, "'%s' and '%s' differ modulo p (verdict %d)", other[i][0],
+		       other[i][1], v[ns + i]);
+	for (int i = 0; i < nx; i++)
+		EXPECT(v[np + i] == -1, "'%s' is outside the class (verdict %d)", outside[i], v[np + i]);
+	EXPECT(chance > 0 && chance < 1e-30, "the chance of a wrong agreement is small (%g)", chance);
+	free(v);
+	free(a);
+	free(b);
+	free(flat);
+}
+
 static Eom eom_of(Node **cells, int n, const char *method)
 {
 	Eom e = {method, n, arena_alloc(sizeof(Node *) * (size_t)(n * n)),
@@ -400,6 +477,7 @@ int main(void)
 	run("canonical-form-identities", test_canon_identities);
 	run("canonical-form-unique-random", test_canon_unique_random);
 	run("check-detects-differences", test_check_detects);
+	run("identity-modulo-a-prime", test_identity);
 	engine_free();
 	return failures != 0;
 }
