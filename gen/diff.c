@@ -8,12 +8,18 @@
  * size of its tree, and a subgraph whose symbol bits (Node.syms) rule the variable out is not
  * visited at all.
  *
+ * diff_gradient(e, syms) is every partial derivative of e at once, by the reverse mode: one sweep
+ * from e down to the symbols accumulates each node's adjoint (de/dnode) from its parents', so the
+ * gradient costs a small multiple of e's own size however many symbols there are, where n calls
+ * of diff would cost n times that (Lagrange's dT/dq of a long spatial chain).
+ *
  * Requires: nodes of the DAG (expr.c).  Produces: derivative nodes, unsimplified beyond what the
  * constructors do.  Breaks nothing; diff_reset (called by the pipeline) empties the memo.
  */
 #include "eomgen.h"
 
 #include <assert.h>
+#include <stdlib.h>
 
 #define TIME (-1)
 
@@ -145,6 +151,132 @@ Node *diff(Node *e, int sym)
 Node *diff_time(Node *e)
 {
 	return d(e, TIME);
+}
+
+/* ---- the gradient by the reverse mode ---- */
+
+typedef struct Contrib Contrib;
+struct Contrib {
+	Node *v;
+	Contrib *next;
+};
+
+typedef struct {
+	Node **order;           /* the nodes to visit, by decreasing id (parents before arguments) */
+	int n, cap;
+	int32_t *at;            /* node id -> index in order + 1, 0 when not visited */
+	Contrib **adj;          /* per index: the terms of the node's adjoint */
+	uint64_t mask;
+} Sweep;
+
+static void collect_nodes(Sweep *w, Node *e)
+{
+	if (e->kind == EX_NUM || !(e->syms & w->mask) || w->at[e->id])
+		return;
+	w->at[e->id] = -1;
+	for (int i = 0; i < e->nargs; i++)
+		collect_nodes(w, e->args[i]);
+	if (w->n == w->cap) {
+		int ncap = w->cap ? 2 * w->cap : 256;
+		w->order = scratch_grow(w->order, sizeof *w->order * (size_t)w->cap,
+		                        sizeof *w->order * (size_t)ncap);
+		w->cap = ncap;
+	}
+	w->order[w->n++] = e;
+}
+
+static int by_id_down(const void *a, const void *b)
+{
+	uint32_t x = (*(Node *const *)a)->id, y = (*(Node *const *)b)->id;
+	return x < y ? 1 : x > y ? -1 : 0;
+}
+
+static void add_to(Sweep *w, Node *e, Node *v)
+{
+	if (e->kind == EX_NUM || !(e->syms & w->mask) || ex_is_zero(v))
+		return;
+	Contrib *c = scratch_alloc(sizeof *c);
+	int k = w->at[e->id] - 1;
+	c->v = v;
+	c->next = w->adj[k];
+	w->adj[k] = c;
+}
+
+void diff_gradient(Node *e, const int *syms, int n, Node **out)
+{
+	size_t top = scratch_mark();
+	Sweep w = {0};
+	for (int j = 0; j < n; j++)
+		w.mask |= ex_sym_bit(syms[j]);
+	uint32_t count = ex_count();
+	w.at = scratch_alloc(sizeof *w.at * count);
+	collect_nodes(&w, e);
+	qsort(w.order, (size_t)w.n, sizeof *w.order, by_id_down);
+	for (int k = 0; k < w.n; k++)
+		w.at[w.order[k]->id] = k + 1;
+	w.adj = scratch_alloc(sizeof *w.adj * (size_t)(w.n ? w.n : 1));
+	Node **adjoint = scratch_alloc(sizeof *adjoint * (size_t)(w.n ? w.n : 1));
+	for (int j = 0; j < n; j++)
+		out[j] = ex_int(0);
+	if (w.n)
+		add_to(&w, e, ex_int(1));
+	for (int k = 0; k < w.n; k++) {
+		Node *x = w.order[k];
+		int nt = 0;
+		for (Contrib *c = w.adj[k]; c; c = c->next)
+			nt++;
+		if (!nt)
+			continue;
+		Node **t = scratch_alloc(sizeof *t * (size_t)nt);
+		nt = 0;
+		for (Contrib *c = w.adj[k]; c; c = c->next)
+			t[nt++] = c->v;
+		Node *A = adjoint[k] = ex_addv(t, nt);
+		switch (x->kind) {
+		case EX_NUM:
+			break;
+		case EX_SYM:
+			for (int j = 0; j < n; j++)
+				if (syms[j] == x->op)
+					out[j] = A;
+			break;
+		case EX_ADD:
+			for (int i = 0; i < x->nargs; i++)
+				add_to(&w, x->args[i], A);
+			break;
+		case EX_MUL: {
+			Node **f = scratch_alloc(sizeof *f * (size_t)x->nargs);
+			for (int i = 0; i < x->nargs; i++) {
+				Node *a = x->args[i];
+				if (a->kind == EX_NUM || !(a->syms & w.mask))
+					continue;
+				int nf = 0;
+				f[nf++] = A;
+				for (int m = 0; m < x->nargs; m++)
+					if (m != i)
+						f[nf++] = x->args[m];
+				add_to(&w, a, ex_mulv(f, nf));
+			}
+			break;
+		}
+		case EX_POW: {
+			Node *b = x->args[0], *p = x->args[1];
+			add_to(&w, b, ex_mulv((Node *[]){A, p, ex_pow(b, ex_sub(p, ex_int(1)))}, 3));
+			if (p->syms & w.mask)
+				add_to(&w, p, ex_mulv((Node *[]){A, x, ex_fn(FN_LOG, b)}, 3));
+			break;
+		}
+		case EX_FN:
+			if (x->nargs == 2) {
+				add_to(&w, x->args[0], chain(x, A, ex_int(0)));
+				add_to(&w, x->args[1], chain(x, ex_int(0), A));
+			} else {
+				add_to(&w, x->args[0], chain(x, A, NULL));
+			}
+			break;
+		}
+	}
+	scratch_release(top);
 }
 
 void diff_reset(void)

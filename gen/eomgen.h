@@ -246,6 +246,7 @@ int ex_constant(Node *e, double *v);
 
 Node *diff(Node *e, int sym);
 Node *diff_time(Node *e);       /* sum_k de/dq_k * qd_k, velocities held fixed */
+void diff_gradient(Node *e, const int *syms, int n, Node **out);   /* de/dsyms[j], reverse mode */
 void diff_reset(void);
 
 /* ---- canon.c: canonical form of trig polynomials ---- */

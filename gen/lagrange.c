@@ -175,14 +175,34 @@ void lagrange_derive(const Model *m, Eom *out)
 	out->n = n;
 	out->M = arena_alloc(sizeof(Node *) * (size_t)(n * n));
 	out->F = arena_alloc(sizeof(Node *) * (size_t)n);
+	/* In the structured form the gradients dT/dq, dV/dq and the momenta dT/dqd come from one
+	 * reverse sweep each (diff_gradient): n forward derivatives of a chain's T would each rebuild
+	 * its Hessians, an order of n more operations.  The canonical form keeps the forward ones,
+	 * which make its nodes in the order its files were always printed in. */
+	Node **dTq = NULL, **dVq = NULL, **mom = NULL;
+	if (canon_structured()) {
+		int *qs = arena_alloc(sizeof *qs * (size_t)n), *qds = arena_alloc(sizeof *qds * (size_t)n);
+		for (int j = 0; j < n; j++) {
+			qs[j] = m->q[j].sym;
+			qds[j] = m->qd[j];
+		}
+		dTq = arena_alloc(sizeof *dTq * (size_t)n);
+		dVq = arena_alloc(sizeof *dVq * (size_t)n);
+		mom = arena_alloc(sizeof *mom * (size_t)n);
+		diff_gradient(T, qs, n, dTq);
+		diff_gradient(V, qs, n, dVq);
+		diff_gradient(T, qds, n, mom);
+	}
 	for (int j = 0; j < n; j++) {
 		int q = m->q[j].sym;
 		Node *p = diff(T, m->qd[j]);            /* momentum dT/dqd_j */
 		for (int k = 0; k < n; k++)
 			out->M[j * n + k] = diff(p, m->qd[k]);
+		if (mom)
+			p = mom[j];     /* the same momentum, as the sweep made it: its dp/dt is shorter */
 		Node *F = generalized_force(m, j);
-		F = ex_add(F, diff(T, q));
-		F = ex_sub(F, diff(V, q));
+		F = ex_add(F, dTq ? dTq[j] : diff(T, q));
+		F = ex_sub(F, dVq ? dVq[j] : diff(V, q));
 		F = ex_sub(F, diff_time(p));
 		out->F[j] = F;
 	}

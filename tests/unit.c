@@ -141,6 +141,39 @@ static void test_diff_vs_finite_differences(void)
 		}
 }
 
+/* The reverse mode's gradient against central differences, every expression at once by the
+ * symbols a, b and k: every function's partials (two-argument ones included) and sums and
+ * products met by several paths. */
+static void test_gradient_vs_finite_differences(void)
+{
+	enum { N = NEXPR + 2 };
+	const char *all[N];
+	for (int i = 0; i < NEXPR; i++)
+		all[i] = exprs[i];
+	all[NEXPR] = "atan2(a, b*k) + max(a, k*b) - min(b, 2*a)*abs(a - 2*b)";
+	all[NEXPR + 1] = "(a*b + sin(a*b))*(a*b - k)^2 + (a*b)^a";
+	Node **e = parse(all, N);
+	double v[64];
+	int vars[3] = {model->q[0].sym, model->q[1].sym, model->p[0].sym};
+	for (int i = 0; i < N; i++) {
+		Node *g[3];
+		diff_gradient(e[i], vars, 3, g);
+		for (int k = 0; k < 3; k++)
+			for (int t = 0; t < 20; t++) {
+				point(v);
+				double h = 1e-5, x0 = v[vars[k]];
+				v[vars[k]] = x0 + h;
+				double fp = value(e[i], v);
+				v[vars[k]] = x0 - h;
+				double fm = value(e[i], v);
+				v[vars[k]] = x0;
+				double fd = (fp - fm) / (2 * h), an = value(g[k], v);
+				EXPECT(close_to(an, fd, 1e-6), "gradient of '%s' along %s: %.12g, differences "
+				       "%.12g", all[i], ex_sym_info(vars[k])->name, an, fd);
+			}
+	}
+}
+
 /* abs, sign, min, max, atan2: exact constant folding where the value is rational, and
  * derivatives and canonical forms against finite differences and values. */
 static void test_functions_of_two_kinds(void)
@@ -472,6 +505,7 @@ int main(void)
 	run("hash-consing", test_hash_consing);
 	run("derivatives-vs-finite-differences", test_diff_vs_finite_differences);
 	run("diff-time", test_diff_time);
+	run("gradient-vs-finite-differences", test_gradient_vs_finite_differences);
 	run("functions-of-two-kinds", test_functions_of_two_kinds);
 	run("canonical-form-keeps-value", test_canon_preserves_value);
 	run("canonical-form-identities", test_canon_identities);
