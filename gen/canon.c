@@ -1013,6 +1013,7 @@ static Poly *to_poly(Node *e)
 /* ---- interface ---- */
 
 static int structured;     /* canon_set_structured */
+static Map tidy_memo;       /* the structured form's rewritings (tidy) */
 
 void canon_reset(void)
 {
@@ -1021,6 +1022,7 @@ void canon_reset(void)
 	map_clear(&mono_mul_cache);
 	map_clear(&lin_cache);
 	map_clear(&elem_tab);
+	map_clear(&tidy_memo);
 	product_mode = 0;
 	structured = 0;
 	free(memo);
@@ -1047,9 +1049,142 @@ int canon_structured(void)
 	return structured;
 }
 
+/* The structured form's one rewriting: the sign of a trig argument out, sin(-x) = -sin(x) and
+ * cos(-x) = cos(x), so that roty(-lam) and roty(lam) share their sines and cosines.  Memoised
+ * per node; canon_reset forgets them. */
+
+static int negative(Node *a, Node **pos)
+{
+	if (a->kind == EX_NUM && a->num.num < 0) {
+		*pos = ex_num(rat_neg(a->num));
+		return 1;
+	}
+	if (a->kind == EX_MUL && a->args[0]->kind == EX_NUM && a->args[0]->num.num < 0) {
+		*pos = ex_mul(ex_num(rat_neg(a->args[0]->num)), ex_mulv(a->args + 1, a->nargs - 1));
+		return 1;
+	}
+	return 0;
+}
+
+/* t / f for a term t that has f as a factor. */
+static Node *without_factor(Node *t, Node *f)
+{
+	if (t == f)
+		return ex_int(1);
+	Node *buf[64];
+	Node **a = t->nargs > 64 ? arena_alloc(sizeof *a * (size_t)t->nargs) : buf;
+	int n = 0, dropped = 0;
+	for (int i = 0; i < t->nargs; i++) {
+		if (!dropped && t->args[i] == f)
+			dropped = 1;
+		else
+			a[n++] = t->args[i];
+	}
+	return ex_mulv(a, n);
+}
+
+static int has_factor(Node *t, Node *f)
+{
+	if (t == f)
+		return 1;
+	if (t->kind != EX_MUL)
+		return 0;
+	for (int i = 0; i < t->nargs; i++)
+		if (t->args[i] == f)
+			return 1;
+	return 0;
+}
+
+/* The factors taken out of sums: symbols, and sin and cos of symbols (the products of larger
+ * shared subexpressions are left to the emitter's CSE, which factoring would defeat). */
+static int leaf_factor(const Node *f)
+{
+	return f->kind == EX_SYM ||
+	       (f->kind == EX_FN && (f->op == FN_SIN || f->op == FN_COS) && f->args[0]->kind == EX_SYM);
+}
+
+/* A sum with the factor that most of its terms share taken out, greedily, as
+ * a b c + a b d + e = a (b (c + d)) + e: the emitter then multiplies once per factor. */
+static Node *factor_terms(Node **t, int n)
+{
+	if (n < 2)
+		return n ? t[0] : ex_int(0);
+	Map count = {0};
+	Node *best = NULL;
+	intptr_t most = 1;
+	for (int i = 0; i < n; i++) {
+		int nf = t[i]->kind == EX_MUL ? t[i]->nargs : 1;
+		for (int k = 0; k < nf; k++) {
+			Node *f = t[i]->kind == EX_MUL ? t[i]->args[k] : t[i];
+			if (!leaf_factor(f) || (k && t[i]->args[k - 1] == f))
+				continue;
+			intptr_t c = (intptr_t)map_get(&count, f->id) + 1;
+			map_put(&count, f->id, (void *)c);
+			if (c > most || (c == most && best && f->id < best->id)) {
+				most = c;
+				best = f;
+			}
+		}
+	}
+	map_clear(&count);
+	if (!best)
+		return ex_addv(t, n);
+	size_t top = scratch_mark();
+	Node **with = scratch_alloc(sizeof *with * (size_t)n), **rest = scratch_alloc(sizeof *rest * (size_t)n);
+	int nw = 0, nr = 0;
+	for (int i = 0; i < n; i++) {
+		if (has_factor(t[i], best))
+			with[nw++] = without_factor(t[i], best);
+		else
+			rest[nr++] = t[i];
+	}
+	Node *r = ex_add(ex_mul(best, factor_terms(with, nw)), factor_terms(rest, nr));
+	scratch_release(top);
+	return r;
+}
+
+static Node *tidy(Node *e)
+{
+	if (e->kind == EX_NUM || e->kind == EX_SYM)
+		return e;
+	Node *r = map_get(&tidy_memo, e->id);
+	if (r)
+		return r;
+	size_t top = scratch_mark();
+	Node **a = scratch_alloc(sizeof *a * (size_t)e->nargs);
+	int same = 1;
+	for (int i = 0; i < e->nargs; i++) {
+		a[i] = tidy(e->args[i]);
+		same &= a[i] == e->args[i];
+	}
+	Node *pos;
+	if (e->kind == EX_FN && (e->op == FN_SIN || e->op == FN_COS) && negative(a[0], &pos))
+		r = e->op == FN_SIN ? ex_neg(ex_fn(FN_SIN, pos)) : ex_fn(FN_COS, pos);
+	else if (e->kind == EX_ADD)
+		r = factor_terms(a, e->nargs);
+	else if (same)
+		r = e;
+	else if (e->kind == EX_MUL)
+		r = ex_mulv(a, e->nargs);
+	else if (e->kind == EX_POW)
+		r = ex_pow(a[0], a[1]);
+	else if (e->nargs == 2)
+		r = ex_fn2((FnKind)e->op, a[0], a[1]);
+	else
+		r = ex_fn((FnKind)e->op, a[0]);
+	scratch_release(top);
+	map_put(&tidy_memo, e->id, r);
+	return r;
+}
+
 Node *canon(Node *e)
 {
 	return structured ? e : poly_node(to_poly(e));
+}
+
+Node *canon_cell(Node *e)
+{
+	return structured ? tidy(e) : poly_node(to_poly(e));
 }
 
 size_t canon_terms(Node *e)

@@ -34,9 +34,9 @@ Eom eom_copy(const Eom *e)
 void eom_canon(Eom *e)
 {
 	for (int i = 0; i < e->n * e->n; i++)
-		e->M[i] = canon(e->M[i]);
+		e->M[i] = canon_cell(e->M[i]);
 	for (int i = 0; i < e->n; i++)
-		e->F[i] = canon(e->F[i]);
+		e->F[i] = canon_cell(e->F[i]);
 }
 
 void eom_dump(FILE *f, const Model *m, const Eom *e)

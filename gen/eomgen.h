@@ -261,6 +261,10 @@ size_t canon_terms(Node *e);
  * by their forms.  For models whose expanded forms grow exponentially (pipeline.c decides). */
 void canon_set_structured(int on);
 int canon_structured(void);
+/* A cell of M or F as emitted: its canonical form, or in the structured form the cell tidied
+ * (the signs of trig arguments out, shared symbols and their sines and cosines factored out of
+ * sums); canon is the identity there, for everything the derivations build on. */
+Node *canon_cell(Node *e);
 
 /* One term of a canonical form: c * v[0]^e[0] * ... * trig, trig a sin or cos node (its argument
  * a sum of rational multiples of symbols and a constant) or NULL. */
@@ -769,7 +773,7 @@ typedef struct {
  * with the coordinates (each doubles the expanded terms of everything below it), else the
  * canonical form. */
 enum { FORM_AUTO, FORM_CANONICAL, FORM_STRUCTURED };
-#define FORM_MAX_ROTATIONS 6
+#define FORM_MAX_ROTATIONS 4
 
 typedef struct {
 	Model *m;

@@ -86,8 +86,9 @@ static const OptSpec gen_options[GO_COUNT] = {
 		"chance of a wrong agreement (printed by \\fB--check\\fR); cells with functions other "
 		"than sin and cos are compared in floating point.  \\fBauto\\fR (the default) takes "
 		"the structured form for a 3-D model with a body whose orientation composes more than "
-		"six rotations that move with the coordinates, whose expanded terms grow as 2^n, and "
-		"the canonical form otherwise."),
+		"four rotations that move with the coordinates (each doubles the expanded terms below "
+		"it: past four the structured cells are the shorter, the bicycle's 2206 operations "
+		"against 8301), and the canonical form otherwise."),
 	[GO_TIME_LIMIT] = VALUE("--time-limit", "S",
 		"stop with an error after S seconds (default 60; 0: none)",
 		"Stop with an error after \\fIS\\fR seconds (default 60; 0: none)."),

@@ -38,6 +38,78 @@ static Node *sum_of(Node **t, int n)
 	return n ? ex_addv(t, n) : ex_int(0);
 }
 
+/* a b: in the structured form a node that keeps a and b whole (ex_raw), so that the emitter
+ * computes each once, where the constructor would flatten their factors into one product. */
+static Node *product(Node *a, Node *b)
+{
+	return canon_structured() ? ex_raw(EX_MUL, 0, (Node *[]){a, b}, 2) : ex_mul(a, b);
+}
+
+/* M[j,k] = sum m Jv_j . Jv_k + Jw_j' I Jw_k, the products of the Jacobians' entries. */
+static Node *mass_cell3(const Model *m, const Spatial *sp, int j, int k, Node **terms)
+{
+	int n = m->nq, nt = 0;
+	for (int b = 0; b < m->nbodies; b++) {
+		const Spatial *s = &sp[b];
+		ctx_enter(m->bodies[b].loc);
+		for (int c = 0; c < 3; c++)
+			if (!ex_is_zero(s->jv[c * n + j]) && !ex_is_zero(s->jv[c * n + k]))
+				terms[nt++] = ex_mulv((Node *[]){m->bodies[b].mass, s->jv[c * n + j],
+				                                 s->jv[c * n + k]}, 3);
+		if (!s->rigid)
+			continue;
+		for (int a = 0; a < 3; a++)
+			for (int c = 0; c < 3; c++)
+				if (!ex_is_zero(s->jw[a * n + j]) && !ex_is_zero(s->jw[c * n + k]) &&
+				    !ex_is_zero(s->I[3 * a + c]))
+					terms[nt++] = ex_mulv((Node *[]){s->I[3 * a + c], s->jw[a * n + j],
+					                                 s->jw[c * n + k]}, 3);
+	}
+	ctx_enter(m->name_loc);
+	return sum_of(terms, nt);
+}
+
+/* The structured form's M, its products shared: per body the columns m Jv_k and I Jw_k once,
+ * then M[j,k] = sum Jv_j . (m Jv_k) + Jw_j . (I Jw_k) for j <= k, and M[k,j] the same cell
+ * (a product of the same two columns), each product kept whole (product).  The expanded form needs none of it: its terms are
+ * collected whatever the products. */
+static void mass3_structured(const Model *m, const Spatial *sp, Eom *out, Node **terms)
+{
+	int n = m->nq, nb = m->nbodies;
+	Node ***mjv = arena_alloc(sizeof *mjv * (size_t)nb), ***ijw = arena_alloc(sizeof *ijw * (size_t)nb);
+	for (int b = 0; b < nb; b++) {
+		const Spatial *s = &sp[b];
+		ctx_enter(m->bodies[b].loc);
+		mjv[b] = arena_alloc(sizeof **mjv * (size_t)(3 * n));
+		for (int i = 0; i < 3 * n; i++)
+			mjv[b][i] = ex_mul(m->bodies[b].mass, s->jv[i]);
+		if (!s->rigid)
+			continue;
+		ijw[b] = arena_alloc(sizeof **ijw * (size_t)(3 * n));
+		for (int a = 0; a < 3; a++)
+			for (int k = 0; k < n; k++)
+				ijw[b][a * n + k] = ex_addv((Node *[]){ex_mul(s->I[3 * a], s->jw[k]),
+				                                       ex_mul(s->I[3 * a + 1], s->jw[n + k]),
+				                                       ex_mul(s->I[3 * a + 2], s->jw[2 * n + k])}, 3);
+	}
+	for (int j = 0; j < n; j++)
+		for (int k = j; k < n; k++) {
+			int nt = 0;
+			for (int b = 0; b < nb; b++) {
+				const Spatial *s = &sp[b];
+				ctx_enter(m->bodies[b].loc);
+				for (int c = 0; c < 3; c++)
+					if (!ex_is_zero(s->jv[c * n + j]) && !ex_is_zero(s->jv[c * n + k]))
+						terms[nt++] = product(s->jv[c * n + j], mjv[b][c * n + k]);
+				for (int a = 0; a < 3 && s->rigid; a++)
+					if (!ex_is_zero(s->jw[a * n + j]) && !ex_is_zero(ijw[b][a * n + k]))
+						terms[nt++] = product(s->jw[a * n + j], ijw[b][a * n + k]);
+			}
+			ctx_enter(m->name_loc);
+			out->M[j * n + k] = out->M[k * n + j] = sum_of(terms, nt);
+		}
+}
+
 static void tmt_derive3(const Model *m, Eom *out)
 {
 	int n = m->nq, nb = m->nbodies;
@@ -98,28 +170,13 @@ static void tmt_derive3(const Model *m, Eom *out)
 	out->M = arena_alloc(sizeof(Node *) * (size_t)(n * n));
 	out->F = arena_alloc(sizeof(Node *) * (size_t)n);
 	Node **terms = arena_alloc(sizeof *terms * (size_t)(12 * nb + 2));
-	for (int j = 0; j < n; j++)
-		for (int k = 0; k < n; k++) {
-			int nt = 0;
-			for (int b = 0; b < nb; b++) {
-				const Spatial *s = &sp[b];
-				ctx_enter(m->bodies[b].loc);
-				for (int c = 0; c < 3; c++)
-					if (!ex_is_zero(s->jv[c * n + j]) && !ex_is_zero(s->jv[c * n + k]))
-						terms[nt++] = ex_mulv((Node *[]){m->bodies[b].mass, s->jv[c * n + j],
-						                                 s->jv[c * n + k]}, 3);
-				if (!s->rigid)
-					continue;
-				for (int a = 0; a < 3; a++)
-					for (int c = 0; c < 3; c++)
-						if (!ex_is_zero(s->jw[a * n + j]) && !ex_is_zero(s->jw[c * n + k]) &&
-						    !ex_is_zero(s->I[3 * a + c]))
-							terms[nt++] = ex_mulv((Node *[]){s->I[3 * a + c], s->jw[a * n + j],
-							                                 s->jw[c * n + k]}, 3);
-			}
-			ctx_enter(m->name_loc);
-			out->M[j * n + k] = sum_of(terms, nt);
-		}
+	if (canon_structured()) {
+		mass3_structured(m, sp, out, terms);
+	} else {
+		for (int j = 0; j < n; j++)
+			for (int k = 0; k < n; k++)
+				out->M[j * n + k] = mass_cell3(m, sp, j, k, terms);
+	}
 	for (int j = 0; j < n; j++) {
 		int nt = 0;
 		for (int b = 0; b < nb; b++) {
@@ -127,10 +184,10 @@ static void tmt_derive3(const Model *m, Eom *out)
 			ctx_enter(m->bodies[b].loc);
 			for (int c = 0; c < 3; c++)
 				if (!ex_is_zero(s->jv[c * n + j]))
-					terms[nt++] = ex_mul(s->jv[c * n + j], s->fv[c]);
+					terms[nt++] = product(s->jv[c * n + j], s->fv[c]);
 			for (int a = 0; a < 3 && s->rigid; a++)
 				if (!ex_is_zero(s->jw[a * n + j]))
-					terms[nt++] = ex_mul(s->jw[a * n + j], s->fw[a]);
+					terms[nt++] = product(s->jw[a * n + j], s->fw[a]);
 		}
 		ctx_enter(m->name_loc);
 		Node *F = ex_add(sum_of(terms, nt), m->force[j]);

@@ -9,7 +9,8 @@
 # peak memory, the sizes per phase); the cc -O2 time of chains' files against n and eomsim's
 # first run of the 50-link chain (cold cache); a spatial chain of rods on universal joints
 # against SymPy (generation time, memory, operators, ns per call) and the three ways of writing
-# one orientation; and the firmware loop's size on a Cortex-M4.
+# one orientation; the Whipple bicycle (generation, operators, compile time, ns per right-hand
+# side, against SymPy's and PyDy's published figures); and the firmware loop's size on a Cortex-M4.
 # Times are thread CPU time, so that other work on the machine counts little; nothing else
 # depends on them.  BENCH_SYMPY_MAX: seconds SymPy may take for one chain (default 600).
 set -u
@@ -277,6 +278,33 @@ for w in product chain axis; do
 "
 done
 [ "$(printf '%s' "$w3" | sort -u | wc -l)" = 1 ] && echo "  the three are equal: ok" || echo "  the three DIFFER"
+echo
+echo "the Whipple bicycle (models/bicycle.model: 9 coordinates, 2 constraints on positions and 4 on"
+echo "velocities; the structured form): eomgen's whole generation (CPU s, peak MiB; target under"
+echo "0.5 s; SymPy's: 530 s in its test, sympy#15547, 3.5 s at its best, symbrim#104), the operators"
+echo "of each method's dynamics after CSE (target at most 2000; SymPy's best: 2198, symbrim#104), cc"
+echo "-O2 of each method's file (CPU s; target under 5 s) and the right-hand side with the constraints"
+echo "solved, rt_rhs at the initial state (tests/bench/rhs_ns.c; PyDy's Cython: 8.34 us, pydy#122)"
+P4=$D/bicycle
+mkdir -p "$P4"
+if /usr/bin/time -f '%U %S %M' -o "$P4/time" "$B/eomgen" models/bicycle.model -o "$P4" >"$P4/gen.log" 2>&1; then
+	awk '{ v = ($1 + $2 < 0.5) ? "ok" : "target 0.5 s"; printf "  generation %.2f s CPU, %.0f MiB   %s\n", $1 + $2, $3 / 1024, v }' "$P4/time"
+	for meth in lagrange tmt; do
+		ops=$(fn_text "$P4/bicycle_$meth.c" dynamics | opers)
+		/usr/bin/time -f '%U %S' -o "$P4/cc.time" cc -O2 -c "$P4/bicycle_$meth.c" -o "$P4/$meth.o" || continue
+		awk -v m="$meth" -v ops="$ops" '{ c = $1 + $2; printf "  %-8s dynamics %5d operators (%s)   cc -O2 %.2f s (%s)\n", m, ops,
+			ops <= 2000 ? "ok" : "target 2000", c, c < 5 ? "ok" : "target 5 s" }' "$P4/cc.time"
+	done
+else
+	echo "  generation failed: $(head -n 1 "$P4/gen.log")"
+fi
+# shellcheck disable=SC2086
+if cc -O2 -Iruntime tests/bench/rhs_ns.c "$B/libeomrt.a" ${RT_LIBS:--lsundials_cvode -llapack} -lm -ldl -o "$P4/rhs_ns" 2>"$P4/rhs.log"; then
+	"$P4/rhs_ns" bicycle | awk '/^difference/ { d = $2; next } { printf "  rhs %-8s %6d ns per call\n", $1, $2 } END { printf "  the methods differ by %s\n", d }'
+else
+	echo "  rhs: skipped ($(head -n 1 "$P4/rhs.log"))"
+fi
+
 echo
 echo "CVODE with and without the analytic Jacobian (eomsim --jacobian analytic|fd, lagrange;"
 echo "chains 10 s from 0.5 rad at rtol 1e-10, atol 1e-12; the stiff spring pendulum (k = 1e6) 100 s at"

@@ -4,8 +4,8 @@ test: $(B)/eomgen $(B)/libeomgen.a $(B)/eomsim $(B)/libeomrt.a
 	@CC="$(CC)" CFLAGS="-std=c11 -O1 -g -D_POSIX_C_SOURCE=200809L $(SAN)" RT_LIBS="$(RT_LIBS)" \
 		SUNDIALS=$(SUNDIALS) SANITIZE=$(SANITIZE) B=$(B) sh tests/run.sh
 
-bench: $(B)/eomgen
-	@B=$(B) sh tests/bench.sh
+bench: $(B)/eomgen $(B)/eomsim $(B)/libeomrt.a
+	@B=$(B) RT_LIBS="$(RT_LIBS)" sh tests/bench.sh
 
 # make fuzz [FUZZ_TIME=seconds]: libFuzzer on the whole generator, from the committed corpus;
 # new inputs stay in build/fuzz/corpus, findings are written to build/fuzz/ as crash-* files.
