@@ -26,8 +26,9 @@
  *   Every later path under CACHE goes through /proc/self/fd/N of CACHE's descriptor, never
  *   through its name again.  A built object is made writable by the user alone before its hash
  *   is taken.  The compiler runs from an argument vector (fork, execvp; no shell): --cc's and
- *   --cflags' words split at white space (no quoting), then -fPIC -shared -I EOM.H'S FOLDER
- *   -o model.so and the generated C, by the build folder's own path (the object is then
+ *   --cflags' words split at white space (no quoting), then -fPIC -I EOM.H'S FOLDER -c for
+ *   each generated C file (as many at once as there are processors), then -fPIC -shared -o
+ *   model.so with their objects (removed after), by the build folder's own path (the object is then
  *   opened from the folder's descriptor: a path swapped meanwhile cannot put another there),
  *   in the caller's working directory.  A compiler that fails is reported by its exit status
  *   or its signal; one that succeeds without a loadable model.so (--cflags -E,
@@ -861,15 +862,21 @@ static int words_split(Words *a, char *s)
 	}
 }
 
-/* The program argv[0] (found on PATH) run on argv, no shell between; its wait status, or -1
- * with err when it could not be started. */
-static int run_argv(char *const *argv, char *err, size_t errsize)
+/* A started compiler: its process and the pipe on which exec's errno comes back. */
+typedef struct {
+	pid_t pid;
+	int fd;
+} Child;
+
+/* Start the program argv[0] (found on PATH) on argv, no shell between: 0, or -1 with err. */
+static int spawn(char *const *argv, Child *c, char *err, size_t errsize)
 {
-	int pfd[2], e = 0, status;
+	int pfd[2], e;
 	if (pipe(pfd) != 0) {
 		snprintf(err, errsize, "cannot run the C compiler: %s", strerror(errno));
 		return -1;
 	}
+	fcntl(pfd[0], F_SETFD, FD_CLOEXEC);
 	fcntl(pfd[1], F_SETFD, FD_CLOEXEC);
 	fflush(NULL);
 	pid_t pid = fork();
@@ -889,20 +896,65 @@ static int run_argv(char *const *argv, char *err, size_t errsize)
 		_exit(127);
 	}
 	close(pfd[1]);
+	*c = (Child){pid, pfd[0]};
+	return 0;
+}
+
+/* Wait for a started compiler: its wait status, or -1 with err when it could not be run. */
+static int reap(Child c, const char *prog, char *err, size_t errsize)
+{
+	int e = 0, status;
 	ssize_t n;
-	while ((n = read(pfd[0], &e, sizeof e)) < 0 && errno == EINTR)
+	while ((n = read(c.fd, &e, sizeof e)) < 0 && errno == EINTR)
 		continue;
-	close(pfd[0]);
-	while (waitpid(pid, &status, 0) < 0)
+	close(c.fd);
+	while (waitpid(c.pid, &status, 0) < 0)
 		if (errno != EINTR) {
 			snprintf(err, errsize, "cannot wait for the C compiler: %s", strerror(errno));
 			return -1;
 		}
 	if (n == (ssize_t)sizeof e) {
-		snprintf(err, errsize, "cannot run the C compiler '%s': %s", argv[0], strerror(e));
+		snprintf(err, errsize, "cannot run the C compiler '%s': %s", prog, strerror(e));
 		return -1;
 	}
 	return status;
+}
+
+/* The compilers of the njobs (at most 8) argument vectors, at most at_once running together
+ * (the machine's processors), started in order; after a failure no more are started, and
+ * those running are waited for.  The wait status of the first that failed, else 0; -1 with err
+ * when one could not be run. */
+static int run_jobs(char **const *argv, int njobs, int at_once, char *err, size_t errsize)
+{
+	Child c[8];
+	char why[1024];
+	int next = 0, result = 0, failed = 0;
+	at_once = at_once < 1 ? 1 : at_once;
+	for (int k = 0; k < njobs && k < 8; k++) {
+		while (!failed && next < njobs && next < 8 && next - k < at_once) {
+			if (spawn(argv[next], &c[next], why, sizeof why)) {
+				snprintf(err, errsize, "%s", why);
+				result = -1;
+				failed = 1;
+				break;
+			}
+			next++;
+		}
+		if (k >= next)
+			break;
+		int st = reap(c[k], argv[k][0], why, sizeof why);
+		if (failed)
+			continue;
+		if (st == -1) {
+			snprintf(err, errsize, "%s", why);
+			result = -1;
+			failed = 1;
+		} else if (!WIFEXITED(st) || WEXITSTATUS(st) != 0) {
+			result = st;
+			failed = 1;
+		}
+	}
+	return result;
 }
 
 /* Generate the model (its path in messages) and compile it into the empty folder dir (at: its
@@ -951,28 +1003,50 @@ static int build(int at, const char *dir, const char *shown, const char *model,
 	}
 	snprintf(name, namesize, "%s", j.name);
 
-	/* cc and cflags split into words, then the fixed arguments: no shell ever sees them */
-	static const char *const parts[] = {"eom_models.c", "_lagrange.c", "_tmt.c", "_model.c"};
-	char files[5][LOAD_FILE];
+	/* cc and cflags split into words, then the fixed arguments: no shell ever sees them.  The
+	 * four files compile to objects side by side, as many at once as there are processors (a
+	 * big model's two method files take most of the time, about equally), then link. */
+	static const char *const parts[] = {"eom_models", "_lagrange", "_tmt", "_model"};
+	char files[5][LOAD_FILE], objs[4][LOAD_FILE], names[4][LOAD_FILE];
 	char *ccw = strdup(cc), *flagw = strdup(cflags);
-	Words a = {0};
-	int bad = !ccw || !flagw || words_split(&a, ccw), nocc = !bad && !a.n;
-	bad = bad || words_split(&a, flagw);
-	for (int k = 0; k < 4; k++)
-		snprintf(files[k], sizeof files[k], "%s/%s%s", shown, k ? j.name : "", parts[k]);
+	Words base = {0}, w[5] = {{0}};
+	int bad = !ccw || !flagw || words_split(&base, ccw), nocc = !bad && !base.n;
+	bad = bad || words_split(&base, flagw);
+	for (int k = 0; k < 4; k++) {
+		snprintf(files[k], sizeof files[k], "%s/%s%s.c", shown, k ? j.name : "", parts[k]);
+		snprintf(objs[k], sizeof objs[k], "%s/%s%s.o", shown, k ? j.name : "", parts[k]);
+		snprintf(names[k], sizeof names[k], "%s%s.o", k ? j.name : "", parts[k]);
+	}
 	snprintf(files[4], sizeof files[4], "%s/model.so", shown);
-	char *fixed[] = {"-fPIC", "-shared", "-I", (char *)inc, "-o", files[4],
-	                 files[0], files[1], files[2], files[3], "-lm"};
-	for (size_t k = 0; !bad && k < sizeof fixed / sizeof *fixed; k++)
-		bad = words_add(&a, fixed[k]);
+	for (int k = 0; k < 5 && !bad; k++)
+		for (size_t i = 0; !bad && i < base.n; i++)
+			bad = words_add(&w[k], base.v[i]);
+	for (int k = 0; k < 4 && !bad; k++) {
+		char *fixed[] = {"-fPIC", "-I", (char *)inc, "-c", files[k], "-o", objs[k]};
+		for (size_t i = 0; !bad && i < sizeof fixed / sizeof *fixed; i++)
+			bad = words_add(&w[k], fixed[i]);
+	}
+	char *link[] = {"-fPIC", "-shared", "-o", files[4], objs[0], objs[1], objs[2], objs[3], "-lm"};
+	for (size_t i = 0; !bad && i < sizeof link / sizeof *link; i++)
+		bad = words_add(&w[4], link[i]);
 	int st = -1;
-	if (bad)
+	if (bad) {
 		snprintf(err, errsize, "out of memory");
-	else if (nocc)
+	} else if (nocc) {
 		snprintf(err, errsize, "--cc: no compiler named (it is empty)");
-	else
-		st = run_argv(a.v, err, errsize);
-	free(a.v);
+	} else {
+		long cpus = sysconf(_SC_NPROCESSORS_ONLN);
+		char **const compile[4] = {w[0].v, w[1].v, w[2].v, w[3].v};
+		st = run_jobs(compile, 4, cpus > 0 ? (int)cpus : 1, err, errsize);
+		if (st == 0)
+			st = run_jobs(&w[4].v, 1, 1, err, errsize);
+		/* the objects are in model.so now (or of no use): the entry keeps the C and it */
+		for (int k = 0; k < 4; k++)
+			unlinkat(at, names[k], 0);
+	}
+	for (int k = 0; k < 5; k++)
+		free(w[k].v);
+	free(base.v);
 	free(ccw);
 	free(flagw);
 	if (st == -1)
