@@ -196,8 +196,14 @@ void lagrange_derive(const Model *m, Eom *out)
 	for (int j = 0; j < n; j++) {
 		int q = m->q[j].sym;
 		Node *p = diff(T, m->qd[j]);            /* momentum dT/dqd_j */
-		for (int k = 0; k < n; k++)
-			out->M[j * n + k] = diff(p, m->qd[k]);
+		for (int k = 0; k < n; k++) {
+			/* the structured form takes d2T/dqd_j dqd_k once for both cells (Schwarz): the
+			 * two orders of differentiation would make two different DAGs of one value */
+			if (mom && k < j)
+				out->M[j * n + k] = out->M[k * n + j];
+			else
+				out->M[j * n + k] = diff(p, m->qd[k]);
+		}
 		if (mom)
 			p = mom[j];     /* the same momentum, as the sweep made it: its dp/dt is shorter */
 		Node *F = generalized_force(m, j);

@@ -2972,7 +2972,7 @@ static void bicycle_tmt_jac_q_part17(const double *q, const double *qd, const do
 	Rq[67] = p[7]*w[10]*w[180]*w[215]*qdd[3] - qd[3]*qd[4]*p[7]*w[13]*w[180]*w[215];
 	Rq[76] = p[25]*w[230]*qdd[3]*w[182] + p[25]*w[230]*w[229];
 	Rq[77] = p[25]*w[10]*w[230]*w[12]*qdd[3]*w[516] + p[25]*w[230]*w[12]*qdd[4]*w[378] + p[25]*w[230]*w[526];
-	Rq[78] = p[25]*w[230]*w[1]*w[241]*qdd[4] - p[25]*w[262]*w[230]*w[12]*qdd[5] + p[25]*w[230]*w[311]*qdd[3] + p[25]*w[230]*w[325];
+	Rq[78] = p[25]*w[230]*w[311]*qdd[3] + p[25]*w[230]*w[1]*w[241]*qdd[4] - p[25]*w[262]*w[230]*w[12]*qdd[5] + p[25]*w[230]*w[325];
 }
 
 /* part 1 of 7 of bicycle_tmt_jac_qd */
