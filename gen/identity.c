@@ -192,50 +192,31 @@ static int is_pi(int sym)
 	return sym < ex_nsyms() && ex_sym_info(sym)->cls == SYM_PI;
 }
 
+/* Which nodes are outside the class, and the common denominator of each symbol's
+ * coefficients in the arguments of sin and cos. */
 static void scan(Pass *ps, Node *e)
 {
 	uint32_t id = e->id;
 	if (ps->seen[id])
 		return;
 	ps->seen[id] = 1;
-	uint64_t deg = 0, neg = 0;
 	int out = 0;
 	switch (e->kind) {
 	case EX_NUM:
-		break;
 	case EX_SYM:
-		deg = 1;
 		break;
 	case EX_ADD:
 	case EX_MUL:
 		for (int i = 0; i < e->nargs; i++) {
-			Node *a = e->args[i];
-			scan(ps, a);
-			out |= ps->outside[a->id];
-			if (e->kind == EX_ADD) {
-				deg = deg > ps->deg[a->id] ? deg : ps->deg[a->id];
-				neg = neg > ps->neg[a->id] ? neg : ps->neg[a->id];
-			} else {
-				deg = sat_add(deg, ps->deg[a->id]);
-				neg = sat_add(neg, ps->neg[a->id]);
-			}
+			scan(ps, e->args[i]);
+			out |= ps->outside[e->args[i]->id];
 		}
 		break;
 	case EX_POW: {
 		Node *b = e->args[0], *k = e->args[1];
 		scan(ps, b);
-		if (k->kind != EX_NUM || k->num.den != 1 || (k->num.num < 0 && b->kind != EX_SYM)) {
-			out = 1;
-			break;
-		}
-		out = ps->outside[b->id];
-		uint64_t n = (uint64_t)(k->num.num < 0 ? -k->num.num : k->num.num);
-		if (k->num.num < 0)
-			neg = n;
-		else {
-			deg = sat_mul(ps->deg[b->id], n);
-			neg = sat_mul(ps->neg[b->id], n);
-		}
+		out = ps->outside[b->id] || k->kind != EX_NUM || k->num.den != 1 ||
+		      (k->num.num < 0 && b->kind != EX_SYM);
 		break;
 	}
 	case EX_FN: {
@@ -244,25 +225,20 @@ static void scan(Pass *ps, Node *e)
 			out = 1;
 			break;
 		}
-		for (int i = 0; i < l.n; i++) {
+		for (int i = 0; i < l.n && !out; i++) {
 			int s = l.sym[i];
 			if (!l.c[i].num || (is_pi(s) && l.c[i].den <= 2))
 				continue;
 			int64_t d = ps->den[s], g = gcd64(d, l.c[i].den);
-			if (d / g > INT64_MAX / l.c[i].den) {
+			if (d / g > INT64_MAX / l.c[i].den)
 				out = 1;
-				break;
-			}
-			ps->den[s] = d / g * l.c[i].den;
+			else
+				ps->den[s] = d / g * l.c[i].den;
 		}
-		/* the degree needs the final denominators: bounded at evaluation (trig_degree) */
-		deg = 0;
 		break;
 	}
 	}
 	ps->outside[id] = (unsigned char)out;
-	ps->deg[id] = deg;
-	ps->neg[id] = neg;
 }
 
 /* The degree of sin or cos of l in the circle variables, once every denominator is known. */
@@ -279,8 +255,9 @@ static uint64_t trig_degree(const Pass *ps, const Lin *l)
 	return d;
 }
 
-/* The degree bounds again, with the trig nodes' own now that the denominators are final. */
-static void rescan(Pass *ps, Node *e, unsigned char *done)
+/* The degree bounds of a node of the class, once the denominators are final: deg, the total
+ * degree in the symbols and the circle variables, and neg, the symbols' negative exponents. */
+static void degree(Pass *ps, Node *e, unsigned char *done)
 {
 	if (done[e->id] || ps->outside[e->id])
 		return;
@@ -288,13 +265,15 @@ static void rescan(Pass *ps, Node *e, unsigned char *done)
 	uint64_t deg = 0, neg = 0;
 	switch (e->kind) {
 	case EX_NUM:
+		break;
 	case EX_SYM:
-		return;
+		deg = 1;
+		break;
 	case EX_ADD:
 	case EX_MUL:
 		for (int i = 0; i < e->nargs; i++) {
 			Node *a = e->args[i];
-			rescan(ps, a, done);
+			degree(ps, a, done);
 			if (e->kind == EX_ADD) {
 				deg = deg > ps->deg[a->id] ? deg : ps->deg[a->id];
 				neg = neg > ps->neg[a->id] ? neg : ps->neg[a->id];
@@ -307,7 +286,7 @@ static void rescan(Pass *ps, Node *e, unsigned char *done)
 	case EX_POW: {
 		Node *b = e->args[0];
 		int64_t k = e->args[1]->num.num;
-		rescan(ps, b, done);
+		degree(ps, b, done);
 		if (k < 0) {
 			neg = (uint64_t)-k;
 		} else {
@@ -433,8 +412,8 @@ double ident_compare(Node **a, Node **b, int n, signed char *verdict)
 	unsigned char *done = scratch_alloc(cap);
 	uint64_t worst = 0;
 	for (int i = 0; i < n; i++) {
-		rescan(&ps, a[i], done);
-		rescan(&ps, b[i], done);
+		degree(&ps, a[i], done);
+		degree(&ps, b[i], done);
 		int out = ps.outside[a[i]->id] || ps.outside[b[i]->id];
 		verdict[i] = out ? -1 : a[i] == b[i] ? 1 : 2;   /* 2: undecided yet */
 		if (verdict[i] != 2)

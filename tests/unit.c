@@ -118,27 +118,31 @@ static const char *const exprs[] = {
 };
 #define NEXPR ((int)(sizeof exprs / sizeof *exprs))
 
+/* d, said to be d e / d var, against e's central differences at 20 random points. */
+static void expect_derivative(Node *e, int var, Node *d, const char *text, const char *how)
+{
+	double v[64];
+	for (int t = 0; t < 20; t++) {
+		point(v);
+		double h = 1e-5, x0 = v[var];
+		v[var] = x0 + h;
+		double fp = value(e, v);
+		v[var] = x0 - h;
+		double fm = value(e, v);
+		v[var] = x0;
+		double fd = (fp - fm) / (2 * h), an = value(d, v);
+		EXPECT(close_to(an, fd, 1e-6), "%s d/d%s of '%s': %.12g, differences %.12g", how,
+		       ex_sym_info(var)->name, text, an, fd);
+	}
+}
+
 static void test_diff_vs_finite_differences(void)
 {
 	Node **e = parse((const char **)exprs, NEXPR);
-	double v[64];
 	int vars[3] = {model->q[0].sym, model->q[1].sym, model->p[0].sym};
 	for (int i = 0; i < NEXPR; i++)
-		for (int k = 0; k < 3; k++) {
-			Node *d = diff(e[i], vars[k]);
-			for (int t = 0; t < 20; t++) {
-				point(v);
-				double h = 1e-5, x0 = v[vars[k]];
-				v[vars[k]] = x0 + h;
-				double fp = value(e[i], v);
-				v[vars[k]] = x0 - h;
-				double fm = value(e[i], v);
-				v[vars[k]] = x0;
-				double fd = (fp - fm) / (2 * h), an = value(d, v);
-				EXPECT(close_to(an, fd, 1e-6), "d/d%s of '%s': %.12g, differences %.12g",
-				       ex_sym_info(vars[k])->name, exprs[i], an, fd);
-			}
-		}
+		for (int k = 0; k < 3; k++)
+			expect_derivative(e[i], vars[k], diff(e[i], vars[k]), exprs[i], "forward");
 }
 
 /* The reverse mode's gradient against central differences, every expression at once by the
@@ -153,24 +157,12 @@ static void test_gradient_vs_finite_differences(void)
 	all[NEXPR] = "atan2(a, b*k) + max(a, k*b) - min(b, 2*a)*abs(a - 2*b)";
 	all[NEXPR + 1] = "(a*b + sin(a*b))*(a*b - k)^2 + (a*b)^a";
 	Node **e = parse(all, N);
-	double v[64];
 	int vars[3] = {model->q[0].sym, model->q[1].sym, model->p[0].sym};
 	for (int i = 0; i < N; i++) {
 		Node *g[3];
 		diff_gradient(e[i], vars, 3, g);
 		for (int k = 0; k < 3; k++)
-			for (int t = 0; t < 20; t++) {
-				point(v);
-				double h = 1e-5, x0 = v[vars[k]];
-				v[vars[k]] = x0 + h;
-				double fp = value(e[i], v);
-				v[vars[k]] = x0 - h;
-				double fm = value(e[i], v);
-				v[vars[k]] = x0;
-				double fd = (fp - fm) / (2 * h), an = value(g[k], v);
-				EXPECT(close_to(an, fd, 1e-6), "gradient of '%s' along %s: %.12g, differences "
-				       "%.12g", all[i], ex_sym_info(vars[k])->name, an, fd);
-			}
+			expect_derivative(e[i], vars[k], g[k], all[i], "reverse-mode");
 	}
 }
 
