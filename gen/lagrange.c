@@ -175,12 +175,15 @@ void lagrange_derive(const Model *m, Eom *out)
 	out->n = n;
 	out->M = arena_alloc(sizeof(Node *) * (size_t)(n * n));
 	out->F = arena_alloc(sizeof(Node *) * (size_t)n);
-	/* In the structured form the gradients dT/dq, dV/dq and the momenta dT/dqd come from one
-	 * reverse sweep each (diff_gradient): n forward derivatives of a chain's T would each rebuild
-	 * its Hessians, an order of n more operations.  The canonical form keeps the forward ones,
-	 * which make its nodes in the order its files were always printed in. */
+	/* In the structured form the gradients dT/dq, dV/dq and the momenta dT/dqd whose time
+	 * derivative F takes come from one reverse sweep each (diff_gradient): n forward derivatives
+	 * of a chain's T would each rebuild its Hessians, an order of n more operations (M keeps the
+	 * forward momenta: their second derivatives are the shorter).  The canonical form keeps the
+	 * forward ones throughout, which make its nodes in the order its files were always printed
+	 * in. */
+	int structured = canon_structured();
 	Node **dTq = NULL, **dVq = NULL, **mom = NULL;
-	if (canon_structured()) {
+	if (structured) {
 		int *qs = arena_alloc(sizeof *qs * (size_t)n), *qds = arena_alloc(sizeof *qds * (size_t)n);
 		for (int j = 0; j < n; j++) {
 			qs[j] = m->q[j].sym;
@@ -199,12 +202,12 @@ void lagrange_derive(const Model *m, Eom *out)
 		for (int k = 0; k < n; k++) {
 			/* the structured form takes d2T/dqd_j dqd_k once for both cells (Schwarz): the
 			 * two orders of differentiation would make two different DAGs of one value */
-			if (mom && k < j)
+			if (structured && k < j)
 				out->M[j * n + k] = out->M[k * n + j];
 			else
 				out->M[j * n + k] = diff(p, m->qd[k]);
 		}
-		if (mom)
+		if (structured)
 			p = mom[j];     /* the same momentum, as the sweep made it: its dp/dt is shorter */
 		Node *F = generalized_force(m, j);
 		F = ex_add(F, dTq ? dTq[j] : diff(T, q));
