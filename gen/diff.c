@@ -211,7 +211,8 @@ void diff_gradient(Node *e, const int *syms, int n, Node **out)
 	uint32_t count = ex_count();
 	w.at = scratch_alloc(sizeof *w.at * count);
 	collect_nodes(&w, e);
-	qsort(w.order, (size_t)w.n, sizeof *w.order, by_id_down);
+	if (w.n)
+		qsort(w.order, (size_t)w.n, sizeof *w.order, by_id_down);
 	for (int k = 0; k < w.n; k++)
 		w.at[w.order[k]->id] = k + 1;
 	w.adj = scratch_alloc(sizeof *w.adj * (size_t)(w.n ? w.n : 1));
