@@ -1182,6 +1182,11 @@ Node *canon(Node *e)
 	return structured ? e : poly_node(to_poly(e));
 }
 
+Node *canon_exact(Node *e)
+{
+	return poly_node(to_poly(e));
+}
+
 Node *canon_cell(Node *e)
 {
 	return structured ? tidy(e) : poly_node(to_poly(e));

@@ -265,6 +265,9 @@ int canon_structured(void);
  * (the signs of trig arguments out, shared symbols and their sines and cosines factored out of
  * sums); canon is the identity there, for everything the derivations build on. */
 Node *canon_cell(Node *e);
+/* The canonical form also in the structured form: for small expressions whose identities the
+ * structured form would otherwise carry (the angular velocity of one elementary rotation). */
+Node *canon_exact(Node *e);
 
 /* One term of a canonical form: c * v[0]^e[0] * ... * trig, trig a sin or cos node (its argument
  * a sum of rational multiples of symbols and a constant) or NULL. */

@@ -42,7 +42,7 @@ static void omega_of(Node *const *R, Node **w)
 		Node *t[3];
 		for (int k = 0; k < 3; k++)
 			t[k] = ex_mul(R[3 * k + ij[a][0]], Rd[3 * k + ij[a][1]]);
-		w[a] = canon(ex_addv(t, 3));
+		w[a] = canon_exact(ex_addv(t, 3));
 	}
 }
 

@@ -3,7 +3,7 @@
 
 #include <math.h>
 
-/* energy: 249 additions, 391 multiplications, 0 divisions, 16 function calls */
+/* energy: 239 additions, 359 multiplications, 0 divisions, 16 function calls */
 void bicycle_energy(const double *q, const double *qd, const double *p, double *TV)
 {
 	const double t0 = cos(q[3]);
@@ -17,68 +17,64 @@ void bicycle_energy(const double *q, const double *qd, const double *p, double *
 	const double t8 = -qd[4]*p[4]*t1;
 	const double t9 = cos(q[7]);
 	const double t10 = cos(q[5]);
-	const double t11 = qd[4]*t1*t1 + qd[4]*t4*t4;
-	const double t12 = sin(q[5]);
-	const double t13 = qd[3]*t3*t3 + qd[3]*t0*t0;
-	const double t14 = t10*t11 - t4*t12*t13;
-	const double t15 = sin(q[7]);
-	const double t16 = t12*t11 + t4*t10*t13;
-	const double t17 = t1*t13;
-	const double t18 = qd[5]*t10*t10;
-	const double t19 = qd[5]*t12*t12;
-	const double t20 = -qd[3]*t3*t10 - qd[5]*t0*t12 - qd[3]*t0*t1*t12 - qd[4]*t3*t4*t12 - qd[5]*t3*t1*t10;
-	const double t21 = -p[4] - p[9];
-	const double t22 = -qd[3]*t3*t12 + qd[5]*t0*t10 + qd[3]*t0*t1*t10 + qd[4]*t3*t4*t10 - qd[5]*t3*t1*t12;
-	const double t23 = qd[3]*t0*t10 - qd[5]*t3*t12 - qd[3]*t3*t1*t12 + qd[4]*t0*t4*t12 + qd[5]*t0*t1*t10;
-	const double t24 = qd[3]*t0*t12 + qd[5]*t3*t10 + qd[3]*t3*t1*t10 - qd[4]*t0*t4*t10 + qd[5]*t0*t1*t12;
-	const double t25 = t17 + t18 + t19;
-	const double t26 = p[0] + p[1];
-	const double t27 = t26*t20;
-	const double t28 = -p[4]*t22;
-	const double t29 = p[15] - p[0] - p[1];
-	const double t30 = cos(p[2]);
-	const double t31 = cos(-q[6]);
-	const double t32 = cos(-p[2]);
-	const double t33 = sin(-p[2]);
-	const double t34 = sin(-q[6]);
-	const double t35 = t31*(t32*t20 - t33*t22) + qd[6]*((t0*t10 - t3*t1*t12)*t32 - (t0*t12 + t3*t1*t10)*t33)*t34 - qd[3]*t0*t4*t34 + qd[4]*t3*t1*t34 + qd[6]*t3*t4*t31;
-	const double t36 = sin(p[2]);
-	const double t37 = t33*t20 + t32*t22;
-	const double t38 = t30*t35 - t36*t37;
-	const double t39 = t36*t35 + t30*t37;
-	const double t40 = t26*t23;
-	const double t41 = -p[4]*t24;
-	const double t42 = t31*(t32*t23 - t33*t24) + qd[6]*((t3*t10 + t0*t1*t12)*t32 - (t3*t12 - t0*t1*t10)*t33)*t34 - qd[3]*t3*t4*t34 - qd[4]*t0*t1*t34 - qd[6]*t0*t4*t31;
-	const double t43 = t33*t23 + t32*t24;
-	const double t44 = t30*t42 - t36*t43;
-	const double t45 = t36*t42 + t30*t43;
-	const double t46 = qd[4]*t1*t12*t26;
-	const double t47 = -qd[5]*t4*t10*t26;
-	const double t48 = qd[4]*p[4]*t1*t10;
-	const double t49 = qd[5]*p[4]*t4*t12;
-	const double t50 = -t4*t12*t32 - t4*t10*t33;
-	const double t51 = t31*(qd[4]*t1*t12*t32 - qd[5]*t4*t10*t32 + qd[4]*t1*t10*t33 + qd[5]*t4*t12*t33) + qd[6]*t50*t34 + qd[4]*t4*t34 - qd[6]*t1*t31;
-	const double t52 = qd[4]*t1*t12*t33 - qd[5]*t4*t10*t33 - qd[4]*t1*t10*t32 - qd[5]*t4*t12*t32;
-	const double t53 = t30*t51 - t36*t52;
-	const double t54 = t36*t51 + t30*t52;
-	const double t55 = t32*t14 - t33*t16;
-	const double t56 = t31*t55 + t34*t25;
-	const double t57 = t33*t14 + t32*t16 - qd[6]*t34*t34 - qd[6]*t31*t31;
-	const double t58 = t30*t56 - t36*t57;
-	const double t59 = t36*t56 + t30*t57;
-	const double t60 = -t34*t55;
-	const double t61 = t31*t25;
-	const double t62 = cos(q[8]);
-	const double t63 = sin(q[8]);
-	const double t64 = p[4]*t4;
-	const double t65 = -t4*t12*t26;
-	const double t66 = -p[4]*t4*t10;
-	const double t67 = t50*t31 + t1*t34;
-	const double t68 = -t4*t12*t33 + t4*t10*t32;
-	const double t69 = t67*t30 - t68*t36;
-	const double t70 = t67*t36 + t68*t30;
-	TV[0] = 0.5*p[5]*((qd[0] + t2 + t5)*(qd[0] + t2 + t5) + (qd[1] + t6 + t7)*(qd[1] + t6 + t7) + (qd[2] + t8)*(qd[2] + t8)) + 0.5*p[6]*(t9*t14 - t15*t16)*(t9*t14 - t15*t16) + 0.5*p[7]*(t17 + t18 + t19 + qd[7]*t9*t9 + qd[7]*t15*t15)*(t17 + t18 + t19 + qd[7]*t9*t9 + qd[7]*t15*t15) + 0.5*p[6]*(t15*t14 + t9*t16)*(t15*t14 + t9*t16) + 0.5*p[10]*((qd[0] + t2 + t5 + p[8]*t20 + t21*t22)*(qd[0] + t2 + t5 + p[8]*t20 + t21*t22) + (qd[1] + t6 + t7 + p[8]*t23 + t21*t24)*(qd[1] + t6 + t7 + p[8]*t23 + t21*t24) + (qd[2] + t8 + qd[4]*p[8]*t1*t12 - qd[5]*p[8]*t4*t10 - qd[4]*t1*t10*t21 - qd[5]*t4*t12*t21)*(qd[2] + t8 + qd[4]*p[8]*t1*t12 - qd[5]*p[8]*t4*t10 - qd[4]*t1*t10*t21 - qd[5]*t4*t12*t21)) - p[14]*t14*t16 + 0.5*p[11]*t14*t14 + 0.5*p[12]*t25*t25 + 0.5*p[13]*t16*t16 + 0.5*p[17]*((qd[0] + t2 + t5 + t27 + t28 + t29*t38 - p[16]*t39)*(qd[0] + t2 + t5 + t27 + t28 + t29*t38 - p[16]*t39) + (qd[1] + t6 + t7 + t40 + t41 + t29*t44 - p[16]*t45)*(qd[1] + t6 + t7 + t40 + t41 + t29*t44 - p[16]*t45) + (qd[2] + t8 + t46 + t47 + t48 + t49 + t29*t53 - p[16]*t54)*(qd[2] + t8 + t46 + t47 + t48 + t49 + t29*t53 - p[16]*t54)) - p[21]*t58*t59 + 0.5*p[18]*t58*t58 + 0.5*p[19]*(t60 + t61)*(t60 + t61) + 0.5*p[20]*t59*t59 + 0.5*p[23]*((qd[0] + t2 + t5 + t27 + t28 - p[1]*t38 + p[22]*t39)*(qd[0] + t2 + t5 + t27 + t28 - p[1]*t38 + p[22]*t39) + (qd[1] + t6 + t7 + t40 + t41 - p[1]*t44 + p[22]*t45)*(qd[1] + t6 + t7 + t40 + t41 - p[1]*t44 + p[22]*t45) + (qd[2] + t8 + t46 + t47 + t48 + t49 - p[1]*t53 + p[22]*t54)*(qd[2] + t8 + t46 + t47 + t48 + t49 - p[1]*t53 + p[22]*t54)) + 0.5*p[24]*(t62*t58 - t63*t59)*(t62*t58 - t63*t59) + 0.5*p[25]*(t60 + t61 + qd[8]*t62*t62 + qd[8]*t63*t63)*(t60 + t61 + qd[8]*t62*t62 + qd[8]*t63*t63) + 0.5*p[24]*(t63*t58 + t62*t59)*(t63*t58 + t62*t59);
-	TV[1] = p[3]*p[5]*(q[2] + t64) + p[3]*p[10]*(q[2] + t64 - p[8]*t4*t12 + t4*t10*t21) + p[3]*p[17]*(q[2] + t64 + t65 + t66 + t69*t29 - p[16]*t70) + p[3]*p[23]*(q[2] + t64 + t65 + t66 - p[1]*t69 + p[22]*t70);
+	const double t11 = sin(q[5]);
+	const double t12 = qd[4]*t10 - qd[3]*t4*t11;
+	const double t13 = sin(q[7]);
+	const double t14 = qd[4]*t11 + qd[3]*t4*t10;
+	const double t15 = qd[3]*t1;
+	const double t16 = -qd[3]*t3*t10 - qd[5]*t0*t11 - qd[3]*t0*t1*t11 - qd[4]*t3*t4*t11 - qd[5]*t3*t1*t10;
+	const double t17 = -p[4] - p[9];
+	const double t18 = -qd[3]*t3*t11 + qd[5]*t0*t10 + qd[3]*t0*t1*t10 + qd[4]*t3*t4*t10 - qd[5]*t3*t1*t11;
+	const double t19 = qd[3]*t0*t10 - qd[5]*t3*t11 - qd[3]*t3*t1*t11 + qd[4]*t0*t4*t11 + qd[5]*t0*t1*t10;
+	const double t20 = qd[3]*t0*t11 + qd[5]*t3*t10 + qd[3]*t3*t1*t10 - qd[4]*t0*t4*t10 + qd[5]*t0*t1*t11;
+	const double t21 = qd[5] + t15;
+	const double t22 = p[0] + p[1];
+	const double t23 = t22*t16;
+	const double t24 = -p[4]*t18;
+	const double t25 = p[15] - p[0] - p[1];
+	const double t26 = cos(p[2]);
+	const double t27 = cos(-q[6]);
+	const double t28 = cos(-p[2]);
+	const double t29 = sin(-p[2]);
+	const double t30 = sin(-q[6]);
+	const double t31 = t27*(t28*t16 - t29*t18) + qd[6]*((t0*t10 - t3*t1*t11)*t28 - (t0*t11 + t3*t1*t10)*t29)*t30 - qd[3]*t0*t4*t30 + qd[4]*t3*t1*t30 + qd[6]*t3*t4*t27;
+	const double t32 = sin(p[2]);
+	const double t33 = t29*t16 + t28*t18;
+	const double t34 = t26*t31 - t32*t33;
+	const double t35 = t32*t31 + t26*t33;
+	const double t36 = t22*t19;
+	const double t37 = -p[4]*t20;
+	const double t38 = t27*(t28*t19 - t29*t20) + qd[6]*((t3*t10 + t0*t1*t11)*t28 - (t3*t11 - t0*t1*t10)*t29)*t30 - qd[3]*t3*t4*t30 - qd[4]*t0*t1*t30 - qd[6]*t0*t4*t27;
+	const double t39 = t29*t19 + t28*t20;
+	const double t40 = t26*t38 - t32*t39;
+	const double t41 = t32*t38 + t26*t39;
+	const double t42 = qd[4]*t1*t11*t22;
+	const double t43 = -qd[5]*t4*t10*t22;
+	const double t44 = qd[4]*p[4]*t1*t10;
+	const double t45 = qd[5]*p[4]*t4*t11;
+	const double t46 = -t4*t11*t28 - t4*t10*t29;
+	const double t47 = t27*(qd[4]*t1*t11*t28 - qd[5]*t4*t10*t28 + qd[4]*t1*t10*t29 + qd[5]*t4*t11*t29) + qd[6]*t46*t30 + qd[4]*t4*t30 - qd[6]*t1*t27;
+	const double t48 = qd[4]*t1*t11*t29 - qd[5]*t4*t10*t29 - qd[4]*t1*t10*t28 - qd[5]*t4*t11*t28;
+	const double t49 = t26*t47 - t32*t48;
+	const double t50 = t32*t47 + t26*t48;
+	const double t51 = t28*t12 - t29*t14;
+	const double t52 = t27*t51 + t30*t21;
+	const double t53 = -qd[6] + t29*t12 + t28*t14;
+	const double t54 = t26*t52 - t32*t53;
+	const double t55 = t32*t52 + t26*t53;
+	const double t56 = -t30*t51;
+	const double t57 = t27*t21;
+	const double t58 = cos(q[8]);
+	const double t59 = sin(q[8]);
+	const double t60 = p[4]*t4;
+	const double t61 = -t4*t11*t22;
+	const double t62 = -p[4]*t4*t10;
+	const double t63 = t46*t27 + t1*t30;
+	const double t64 = -t4*t11*t29 + t4*t10*t28;
+	const double t65 = t63*t26 - t64*t32;
+	const double t66 = t63*t32 + t64*t26;
+	TV[0] = 0.5*p[5]*((qd[0] + t2 + t5)*(qd[0] + t2 + t5) + (qd[1] + t6 + t7)*(qd[1] + t6 + t7) + (qd[2] + t8)*(qd[2] + t8)) + 0.5*p[6]*(t9*t12 - t13*t14)*(t9*t12 - t13*t14) + 0.5*p[7]*(qd[5] + qd[7] + t15)*(qd[5] + qd[7] + t15) + 0.5*p[6]*(t13*t12 + t9*t14)*(t13*t12 + t9*t14) + 0.5*p[10]*((qd[0] + t2 + t5 + p[8]*t16 + t17*t18)*(qd[0] + t2 + t5 + p[8]*t16 + t17*t18) + (qd[1] + t6 + t7 + p[8]*t19 + t17*t20)*(qd[1] + t6 + t7 + p[8]*t19 + t17*t20) + (qd[2] + t8 + qd[4]*p[8]*t1*t11 - qd[5]*p[8]*t4*t10 - qd[4]*t1*t10*t17 - qd[5]*t4*t11*t17)*(qd[2] + t8 + qd[4]*p[8]*t1*t11 - qd[5]*p[8]*t4*t10 - qd[4]*t1*t10*t17 - qd[5]*t4*t11*t17)) - p[14]*t12*t14 + 0.5*p[11]*t12*t12 + 0.5*p[12]*t21*t21 + 0.5*p[13]*t14*t14 + 0.5*p[17]*((qd[0] + t2 + t5 + t23 + t24 + t25*t34 - p[16]*t35)*(qd[0] + t2 + t5 + t23 + t24 + t25*t34 - p[16]*t35) + (qd[1] + t6 + t7 + t36 + t37 + t25*t40 - p[16]*t41)*(qd[1] + t6 + t7 + t36 + t37 + t25*t40 - p[16]*t41) + (qd[2] + t8 + t42 + t43 + t44 + t45 + t25*t49 - p[16]*t50)*(qd[2] + t8 + t42 + t43 + t44 + t45 + t25*t49 - p[16]*t50)) - p[21]*t54*t55 + 0.5*p[18]*t54*t54 + 0.5*p[19]*(t56 + t57)*(t56 + t57) + 0.5*p[20]*t55*t55 + 0.5*p[23]*((qd[0] + t2 + t5 + t23 + t24 - p[1]*t34 + p[22]*t35)*(qd[0] + t2 + t5 + t23 + t24 - p[1]*t34 + p[22]*t35) + (qd[1] + t6 + t7 + t36 + t37 - p[1]*t40 + p[22]*t41)*(qd[1] + t6 + t7 + t36 + t37 - p[1]*t40 + p[22]*t41) + (qd[2] + t8 + t42 + t43 + t44 + t45 - p[1]*t49 + p[22]*t50)*(qd[2] + t8 + t42 + t43 + t44 + t45 - p[1]*t49 + p[22]*t50)) + 0.5*p[24]*(t58*t54 - t59*t55)*(t58*t54 - t59*t55) + 0.5*p[25]*(qd[8] + t56 + t57)*(qd[8] + t56 + t57) + 0.5*p[24]*(t59*t54 + t58*t55)*(t59*t54 + t58*t55);
+	TV[1] = p[3]*p[5]*(q[2] + t60) + p[3]*p[10]*(q[2] + t60 - p[8]*t4*t11 + t4*t10*t17) + p[3]*p[17]*(q[2] + t60 + t61 + t62 + t65*t25 - p[16]*t66) + p[3]*p[23]*(q[2] + t60 + t61 + t62 - p[1]*t65 + p[22]*t66);
 }
 
 /* positions: 65 additions, 81 multiplications, 0 divisions, 12 function calls */
@@ -533,7 +529,7 @@ void bicycle_constraint_jacobian(const double *q, const double *p, double *Phi_q
 	Phi_q[2] = 1.0;
 	Phi_q[4] = t1 + p[4]*t2*t0/t3;
 	Phi_q[11] = 1.0;
-	Phi_q[13] = t0*t4*t5 + p[4]*t0*t6 + p[22]*(t7*t13 + t14*t15) + t1 - p[1]*(t14*t13 - t7*t15) + 0.5*p[22]*t18*(-t12*t11 + t2*t8)*t19;
+	Phi_q[13] = t0*t4*t5 + p[4]*t0*t6 + p[22]*(t7*t13 + t14*t15) + t1 - p[1]*(t14*t13 - t7*t15) + 0.5*p[22]*t18*t19*(-t12*t11 + t2*t8);
 	Phi_q[14] = p[4]*t2*t4 + p[22]*(t8*t7*t20 + t16*t14) - t2*t6*t5 - p[1]*(t8*t14*t20 - t16*t7) - 0.5*p[22]*t12*t18*t20*t19;
 	Phi_q[15] = p[22]*t7*t21 - p[1]*t14*t21 + 0.5*p[22]*(t16*t8 + t0*t12)*t18*t19;
 }
