@@ -11,7 +11,9 @@
  * diff_gradient(e, syms) is every partial derivative of e at once, by the reverse mode: one sweep
  * from e down to the symbols accumulates each node's adjoint (de/dnode) from its parents', so the
  * gradient costs a small multiple of e's own size however many symbols there are, where n calls
- * of diff would cost n times that (Lagrange's dT/dq of a long spatial chain).
+ * of diff would cost n times that (Lagrange's dT/dq of a long spatial chain).  diff_vjp(roots,
+ * seeds) is the same sweep started from several roots with the given adjoints: sum_r seed_r
+ * de_r/ds for every s at once, the seeds held constant (J' f of the TMT method's forces).
  *
  * Requires: nodes of the DAG (expr.c).  Produces: derivative nodes, unsimplified beyond what the
  * constructors do.  Breaks nothing; diff_reset (called by the pipeline) empties the memo.
@@ -167,6 +169,7 @@ typedef struct {
 	int32_t *at;            /* node id -> index in order + 1, 0 when not visited */
 	Contrib **adj;          /* per index: the terms of the node's adjoint */
 	uint64_t mask;
+	int keep;               /* adjoints that are sums of sums kept nested (diff_vjp) */
 } Sweep;
 
 static void collect_nodes(Sweep *w, Node *e)
@@ -202,15 +205,17 @@ static void add_to(Sweep *w, Node *e, Node *v)
 	w->adj[k] = c;
 }
 
-void diff_gradient(Node *e, const int *syms, int n, Node **out)
+static void sweep(Node *const *roots, Node *const *seeds, int nroots, const int *syms, int n,
+                  Node **out, int keep)
 {
 	size_t top = scratch_mark();
-	Sweep w = {0};
+	Sweep w = {.keep = keep};
 	for (int j = 0; j < n; j++)
 		w.mask |= ex_sym_bit(syms[j]);
 	uint32_t count = ex_count();
 	w.at = scratch_alloc(sizeof *w.at * count);
-	collect_nodes(&w, e);
+	for (int r = 0; r < nroots; r++)
+		collect_nodes(&w, roots[r]);
 	if (w.n)
 		qsort(w.order, (size_t)w.n, sizeof *w.order, by_id_down);
 	for (int k = 0; k < w.n; k++)
@@ -219,8 +224,8 @@ void diff_gradient(Node *e, const int *syms, int n, Node **out)
 	Node **adjoint = scratch_alloc(sizeof *adjoint * (size_t)(w.n ? w.n : 1));
 	for (int j = 0; j < n; j++)
 		out[j] = ex_int(0);
-	if (w.n)
-		add_to(&w, e, ex_int(1));
+	for (int r = 0; r < nroots; r++)
+		add_to(&w, roots[r], seeds[r]);
 	for (int k = 0; k < w.n; k++) {
 		Node *x = w.order[k];
 		int nt = 0;
@@ -232,7 +237,10 @@ void diff_gradient(Node *e, const int *syms, int n, Node **out)
 		nt = 0;
 		for (Contrib *c = w.adj[k]; c; c = c->next)
 			t[nt++] = c->v;
-		Node *A = adjoint[k] = ex_addv(t, nt);
+		int inner = 0;
+		for (int i = 0; w.keep && i < nt; i++)
+			inner |= t[i]->kind == EX_ADD;
+		Node *A = adjoint[k] = nt == 1 ? t[0] : inner ? ex_raw(EX_ADD, 0, t, nt) : ex_addv(t, nt);
 		switch (x->kind) {
 		case EX_NUM:
 			break;
@@ -278,6 +286,18 @@ void diff_gradient(Node *e, const int *syms, int n, Node **out)
 		}
 	}
 	scratch_release(top);
+}
+
+void diff_gradient(Node *e, const int *syms, int n, Node **out)
+{
+	Node *one = ex_int(1);
+	sweep(&e, &one, 1, syms, n, out, 0);
+}
+
+void diff_vjp(Node *const *roots, Node *const *seeds, int nroots, const int *syms, int n,
+              Node **out)
+{
+	sweep(roots, seeds, nroots, syms, n, out, 1);
 }
 
 void diff_reset(void)

@@ -301,6 +301,19 @@ static char *lowered_body(Node **roots, const int *counts, const char *const *ou
 	return s.buf;
 }
 
+long emit_cost(Node **roots, int n)
+{
+	static const RealType rt = {"double", ""};
+	static const char *const outs[] = {"F"};
+	Lowered lw;
+	lower_trig(roots, n, &lw);
+	Str code = {0}, pieces = {0};
+	OpCount ops = {0};
+	CseSplit split = {"cost", "", "", &pieces};
+	cse_emit_parts(&code, lw.pre, lw.npre, lw.roots, &n, outs, 1, "cost", &rt, &ops, &split);
+	return (long)ops.adds + ops.muls + ops.divs + ops.calls;
+}
+
 static SplitTo *split_to(Str *pieces, const char *prefix, const char *what)
 {
 	SplitTo *to = arena_alloc(sizeof *to);

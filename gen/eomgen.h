@@ -7,7 +7,7 @@
  * the emitter schedules the canonical DAG into flat C through the templates.
  *
  * Requires: C11.  Produces: one section per file of gen/, in the order of the layers, lowest
- * first (util, expr, diff, canon, read, the derivations, events, eom, check, jacobian,
+ * first (util, expr, diff, share, canon, read, the derivations, events, eom, check, jacobian,
  * kinematics, print, cse, lower, stage, emit, pipeline); a file uses only the sections above
  * its own.  outset.h and number.h stand alone so the runtime
  * can use them too.
@@ -247,7 +247,17 @@ int ex_constant(Node *e, double *v);
 Node *diff(Node *e, int sym);
 Node *diff_time(Node *e);       /* sum_k de/dq_k * qd_k, velocities held fixed */
 void diff_gradient(Node *e, const int *syms, int n, Node **out);   /* de/dsyms[j], reverse mode */
+/* out[j] = sum_r seeds[r] droots[r]/dsyms[j], the seeds held constant: one reverse sweep */
+void diff_vjp(Node *const *roots, Node *const *seeds, int nroots, const int *syms, int n,
+              Node **out);
 void diff_reset(void);
+
+/* ---- share.c: sums that share their common terms ---- */
+
+/* out[i]: e[i] with the parts its sum has in common with the others' nested into it (ex_raw) */
+void share_sums(Node *const *e, int n, Node **out);
+Node *share_time(Node *e);      /* diff_time that keeps share_sums' nesting */
+void share_reset(void);
 
 /* ---- canon.c: canonical form of trig polynomials ---- */
 
@@ -740,6 +750,9 @@ typedef struct {
  * printed: the pipeline runs the steps between the derivations in the order emission always
  * made its nodes in, so that the files stay as they were. */
 typedef struct EmitFiles EmitFiles;
+/* The + - * / and calls of the flat C for roots, lowered and scheduled as the files are (the
+ * text is dropped): for choosing the cheaper of two equal forms of one output. */
+long emit_cost(Node **roots, int n);
 EmitFiles *emit_methods(const Model *m, const Eom *lag, const Eom *tmt, const EmitOpts *o);
 void emit_model(EmitFiles *files, const Model *m, const Eom *lag, const Eom *tmt,
                 const Kinematics *kin, const EmitOpts *o);
@@ -785,6 +798,10 @@ typedef struct {
 	Check check;
 	JacCheck jcheck;            /* the Jacobians of clag and ctmt, with check_only or emit */
 	Kinematics kin;             /* with emit; all NULL without */
+	/* the TMT file's forces: as derived (tmt.F) where that costs at most half the operations of
+	 * the canonical cells, with the costs (emit_cost) of both; 0 for models it is not asked of */
+	int forces_as_derived;
+	long forces_cost[2];        /* as derived, canonical */
 } Pipe;
 
 void engine_init(void);         /* a fresh engine; the arena is kept */

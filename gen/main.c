@@ -397,6 +397,11 @@ static int eomgen(int argc, char **argv)
 		check_print(stdout, p.m, &p.lag, &p.tmt, &p.clag, &p.check);
 		event_check_print(stdout, p.m);
 		jac_check_print(stdout, &p.clag, &p.ctmt, &p.jcheck);
+		if (p.forces_as_derived)
+			printf("the TMT file prints its forces as derived, %ld operations against %ld for the "
+			       "canonical cells (their canonical forms are the cells compared above): its "
+			       "forces, dynamics and accel differ in text from the Lagrange file's\n",
+			       p.forces_cost[0], p.forces_cost[1]);
 	}
 	if (print) {
 		if (p.check.differ)

@@ -24,6 +24,7 @@ void engine_init(void)
 {
 	read_reset();
 	diff_reset();
+	share_reset();
 	canon_reset();
 	scratch_free_all();
 	ex_init();
@@ -34,6 +35,7 @@ void engine_free(void)
 {
 	read_reset();
 	diff_reset();
+	share_reset();
 	canon_reset();
 	scratch_free_all();
 	ex_reset();
@@ -120,6 +122,26 @@ static int structured_form(const PipeOpts *o, const Model *m)
 	return 0;
 }
 
+/* The forces the TMT file prints: the canonical cells, or the derivation's own DAG where that
+ * costs at most half their operations: its sweep over a chain's shared prefix sums (tmt.c)
+ * grows as the number of links, where the expanded cells grow as its square.  The two are one
+ * value: the cross-check compared the canonical forms of exactly these cells.  Where the
+ * saving is smaller the canonical cells are kept, so that the two files stay equal but for the
+ * method's name, and diff remains the user's check.  Models of fewer than TMT_DAG_MIN_Q
+ * coordinates are not asked (their expanded forms are the shorter, and asking makes nodes that
+ * would reorder their files' temporaries). */
+#define TMT_DAG_MIN_Q 4
+
+static void tmt_forces(Pipe *p)
+{
+	int n = p->m->nq;
+	if (canon_structured() || n < TMT_DAG_MIN_Q)
+		return;
+	p->forces_cost[0] = emit_cost(p->tmt.F, n);
+	p->forces_cost[1] = emit_cost(p->ctmt.F, n);
+	p->forces_as_derived = 2 * p->forces_cost[0] <= p->forces_cost[1];
+}
+
 static void run(const void *in, void *out)
 {
 	const PipeOpts *o = in;
@@ -164,6 +186,7 @@ static void run(const void *in, void *out)
 	p->check.differ += p->check.events_differ;
 	if (o->check_only) {
 		jacobians(o, p);
+		tmt_forces(p);
 		return;
 	}
 	if (p->check.differ)
@@ -175,7 +198,11 @@ static void run(const void *in, void *out)
 		 * the Jacobians' derivation, and so that the nodes are made in the order that keeps the
 		 * files as they were (see emit_methods in eomgen.h). */
 		kin_energy(m, &p->kin);
-		EmitFiles *files = emit_methods(m, &p->clag, &p->ctmt, o->emit);
+		tmt_forces(p);
+		Eom etmt = p->ctmt;
+		if (p->forces_as_derived)
+			etmt.F = p->tmt.F;
+		EmitFiles *files = emit_methods(m, &p->clag, &etmt, o->emit);
 		phase(o->dump, "emit M, F");
 		jacobians(o, p);
 		if (p->jcheck.differ)

@@ -6,7 +6,12 @@
  *   M = T' diag(m, m, I) T,
  *   g_i = sum_jk d2x_i/dq_j dq_k qd_j qd_k     (the full Hessian: cross terms included),
  *   F = Q + T' (f - diag(m) g),
- * f being gravity and the loads, and -dV/dq of the extra potential part of Q.  In a 3-D model,
+ * f being gravity and the loads, and -dV/dq of the extra potential part of Q.  T' (f - diag(m) g)
+ * is not formed from T: it is the gradient over q of sum_i (f - diag(m) g)_i x_i with the
+ * weights held, one reverse sweep (diff_vjp), g the coordinates' derivative along the motion
+ * taken twice, over coordinates whose common sums are shared first (share.c): for a chain, the
+ * prefix sums over its links, so that F costs the order of the number of links where n
+ * Jacobian columns would cost its square.  In a 3-D model,
  * from the Jacobians Jv = dpos/dq and Jw = dw/dqd (w in body axes, lagrange_omega):
  *   M = sum m Jv'Jv + Jw' I Jw,
  *   F = Q + sum Jv' (f - m (dJv/dt) qd) + Jw' (R' tau - I (dJw/dt) qd - w x (I w)) - dV/dq,
@@ -43,6 +48,14 @@ static Node *sum_of(Node **t, int n)
 static Node *product(Node *a, Node *b)
 {
 	return canon_structured() ? ex_raw(EX_MUL, 0, (Node *[]){a, b}, 2) : ex_mul(a, b);
+}
+
+static int *qsyms(const Model *m)
+{
+	int *s = arena_alloc(sizeof *s * (size_t)(m->nq ? m->nq : 1));
+	for (int j = 0; j < m->nq; j++)
+		s[j] = m->q[j].sym;
+	return s;
 }
 
 /* M[j,k] = sum m Jv_j . Jv_k + Jw_j' I Jw_k, the products of the Jacobians' entries. */
@@ -244,40 +257,23 @@ void tmt_derive(const Model *m, Eom *out)
 			out->M[j * n + k] = ex_addv(terms, nt);
 		}
 
-	/* Convective accelerations, d2x_i/dq_j dq_k qd_j qd_k over j <= k, twice off the diagonal. */
-	Node **g = arena_alloc(sizeof *g * (size_t)nr);
-	Node *two = ex_int(2);
+	/* F = T' (f - diag(m) g) by one sweep of (f - diag(m) g) . x over q, g the convective
+	 * accelerations d2x/dt2 with qdd = 0 (d2x_i/dq_j dq_k qd_j qd_k), the coordinates' common
+	 * sums shared so that a chain's cost grows as its length */
+	Node **x = arena_alloc(sizeof *x * (size_t)(nr ? nr : 1));
+	Node **lam = arena_alloc(sizeof *lam * (size_t)(nr ? nr : 1));
+	for (int i = 0; i < nr; i++)
+		x[i] = rows[i].x;
+	share_sums(x, nr, x);
 	for (int i = 0; i < nr; i++) {
-		int nt = 0;
 		ctx_enter(rows[i].loc);
-		for (int j = 0; j < n; j++) {
-			if (ex_is_zero(T[i * n + j]))
-				continue;
-			Node *qdj = ex_sym(m->qd[j]);
-			for (int k = j; k < n; k++) {
-				Node *h = diff(T[i * n + j], m->q[k].sym);
-				if (ex_is_zero(h))
-					continue;
-				Node *qdk = ex_sym(m->qd[k]);
-				terms[nt++] = j == k ? ex_mulv((Node *[]){h, qdj, qdj}, 3)
-				                     : ex_mulv((Node *[]){two, h, qdj, qdk}, 4);
-			}
-		}
-		g[i] = ex_addv(terms, nt);
+		lam[i] = ex_sub(rows[i].f, ex_mul(rows[i].mass, share_time(share_time(x[i]))));
 	}
-
+	Node **fq = arena_alloc(sizeof *fq * (size_t)(n ? n : 1));
+	diff_vjp(x, lam, nr, qsyms(m), n, fq);
 	for (int j = 0; j < n; j++) {
-		int nt = 0;
-		for (int i = 0; i < nr; i++) {
-			if (ex_is_zero(T[i * n + j]))
-				continue;
-			ctx_enter(rows[i].loc);
-			Node *fi = ex_sub(rows[i].f, ex_mul(rows[i].mass, g[i]));
-			terms[nt++] = ex_mul(T[i * n + j], fi);
-		}
 		ctx_enter(m->name_loc);
-		Node *F = ex_addv(terms, nt);
-		F = ex_add(F, m->force[j]);
+		Node *F = ex_add(fq[j], m->force[j]);
 		ctx_enter(m->potential_loc.src ? m->potential_loc : m->name_loc);
 		F = ex_sub(F, diff(m->potential, m->q[j].sym));
 		out->F[j] = F;

@@ -10,7 +10,7 @@ void fourbar_energy(const double *q, const double *qd, const double *p, double *
 	const double t1 = sin(q[0]);
 	const double t2 = sin(q[1]);
 	const double t3 = sin(q[2]);
-	TV[0] = qd[0]*qd[0]*p[0]*p[0]*(0.16666666666666666*p[4] + 0.5*p[5]) + 0.16666666666666666*qd[1]*qd[1]*p[1]*p[1]*p[5] + 0.16666666666666666*qd[2]*qd[2]*p[2]*p[2]*p[6] + 0.5*qd[0]*qd[1]*p[0]*p[1]*p[5]*t0;
+	TV[0] = qd[0]*qd[0]*p[0]*p[0]*(0.5*p[5] + 0.16666666666666666*p[4]) + 0.16666666666666666*qd[1]*qd[1]*p[1]*p[1]*p[5] + 0.16666666666666666*qd[2]*qd[2]*p[2]*p[2]*p[6] + 0.5*qd[0]*qd[1]*p[0]*p[1]*p[5]*t0;
 	TV[1] = p[0]*p[7]*(0.5*p[4] + p[5])*t1 + 0.5*p[1]*p[5]*p[7]*t2 + 0.5*p[2]*p[6]*p[7]*t3;
 }
 

@@ -9,7 +9,7 @@ void slider_crank_energy(const double *q, const double *qd, const double *p, dou
 	const double t0 = cos(q[0] - q[1]);
 	const double t1 = sin(q[0]);
 	const double t2 = sin(q[1]);
-	TV[0] = qd[0]*qd[0]*p[0]*p[0]*(0.16666666666666666*p[2] + 0.5*p[3]) + 0.16666666666666666*qd[1]*qd[1]*p[1]*p[1]*p[3] + 0.5*qd[2]*qd[2]*p[4] + 0.5*qd[0]*qd[1]*p[0]*p[1]*p[3]*t0;
+	TV[0] = qd[0]*qd[0]*p[0]*p[0]*(0.5*p[3] + 0.16666666666666666*p[2]) + 0.16666666666666666*qd[1]*qd[1]*p[1]*p[1]*p[3] + 0.5*qd[2]*qd[2]*p[4] + 0.5*qd[0]*qd[1]*p[0]*p[1]*p[3]*t0;
 	TV[1] = p[0]*p[5]*(0.5*p[2] + p[3])*t1 + 0.5*p[1]*p[3]*p[5]*t2;
 }
 

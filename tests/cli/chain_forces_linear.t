@@ -1,0 +1,6 @@
+# The forces of a chain of rods with absolute angles cost operations in proportion to its length in the TMT file, printed as derived (one sweep of the virtual power over the links' shared prefix sums), where the canonical cells grow as its square: from 20 to 40 links (tests/chain_model.sh) the TMT file's forces grow at most 2.5 times (linear: 2, quadratic: 4) while the Lagrange file's grow more than 3.5 times; both are the same values, as --check proves (the independent derivation of tests/models/chain12.model checks the printed code)
+# setup: sh tests/chain_model.sh 20 >$W/chain20.model && sh tests/chain_model.sh 40 >$W/chain40.model
+# run: $EOMGEN --check $W/chain40.model && $EOMGEN $W/chain20.model -o $W && $EOMGEN $W/chain40.model -o $W
+# stdout: all 1640 cells agree symbolically
+# stdout: the TMT file prints its forces as derived
+# then: ops() { sed -n 's|^/\* forces: \([0-9]*\) additions, \([0-9]*\) multiplications, \([0-9]*\) divisions, \([0-9]*\) function calls \*/$|\1 \2 \3 \4|p' "$1" | awk '{ print $1 + $2 + $3 + $4 }'; }; t20=$(ops $W/chain20_tmt.c); t40=$(ops $W/chain40_tmt.c); l20=$(ops $W/chain20_lagrange.c); l40=$(ops $W/chain40_lagrange.c); awk -v a="$t20" -v b="$t40" -v c="$l20" -v d="$l40" 'BEGIN { exit !(a > 0 && c > 0 && b <= 2.5 * a && d > 3.5 * c) }'
