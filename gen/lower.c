@@ -479,29 +479,61 @@ static int has(const Pattern *pt, int i, int j)
 	return pt->l[i * pt->n + j];
 }
 
+/* The sum of the products a{i}_{k}*b{j}_{k} (flip 1: a{k}_{i}*b{k}; 2: a{i}_{k}*b{k}) over the ks
+ * of ks[0..n), as a
+ * balanced tree of additions: a long sum printed left to right is one chain of dependent
+ * additions, which the compiler may not reorder and the processor then waits on one by one; the
+ * tree's halves are independent.  Three terms or fewer print left to right. */
+static void products(Str *s, const char *a, const char *b, int i, int j, const int *ks, int n,
+                     int flip, int top)
+{
+	if (n == 1) {
+		if (flip == 1)
+			str_printf(s, "%s%d_%d*%s%d", a, ks[0], i, b, ks[0]);
+		else if (flip == 2)
+			str_printf(s, "%s%d_%d*%s%d", a, i, ks[0], b, ks[0]);
+		else
+			str_printf(s, "%s%d_%d*%s%d_%d", a, i, ks[0], b, j, ks[0]);
+		return;
+	}
+	if (n <= 3) {
+		if (!top)
+			str_putc(s, '(');
+		for (int t = 0; t < n; t++) {
+			if (t)
+				str_puts(s, " + ");
+			products(s, a, b, i, j, ks + t, 1, flip, 0);
+		}
+		if (!top)
+			str_putc(s, ')');
+		return;
+	}
+	int h = n / 2;
+	if (!top)
+		str_putc(s, '(');
+	products(s, a, b, i, j, ks, h, flip, 0);
+	str_puts(s, " + ");
+	products(s, a, b, i, j, ks + h, n - h, flip, 0);
+	if (!top)
+		str_putc(s, ')');
+}
+
 /* "A - sum_k x_k y_k" over the k < m where L_ik and L_jk are not zero, for x_k = e{i}_{k} and
  * y_k = l{j}_{k}. */
 static void minus_dot(Str *s, const Pattern *pt, const char *a, int m, int i, int j, OpCount *ops)
 {
 	int terms = 0;
+	int *ks = scratch_alloc(sizeof *ks * (size_t)(m ? m : 1));
 	for (int k = 0; k < m; k++)
-		terms += has(pt, i, k) && (i == j || has(pt, j, k));
+		if (has(pt, i, k) && (i == j || has(pt, j, k)))
+			ks[terms++] = k;
 	str_puts(s, a);
 	if (!terms)
 		return;
 	str_puts(s, terms > 1 ? " - (" : " - ");
-	ops->adds++;
-	int t = 0;
-	for (int k = 0; k < m; k++) {
-		if (!has(pt, i, k) || (i != j && !has(pt, j, k)))
-			continue;
-		if (t++) {
-			str_puts(s, " + ");
-			ops->adds++;
-		}
-		str_printf(s, "e%d_%d*l%d_%d", i, k, j, k);
-		ops->muls++;
-	}
+	ops->adds += terms;
+	ops->muls += terms;
+	products(s, "e", "l", i, j, ks, terms, 0, 1);
 	if (terms > 1)
 		str_putc(s, ')');
 }
@@ -565,17 +597,18 @@ void lower_ldlt(Str *s, int n, const unsigned char *nz, const RealType *rt, OpCo
 	Pattern pt;
 	pattern_of(&pt, n, nz);
 	factor(s, &pt, rt, ops);
+	int *ks = scratch_alloc(sizeof *ks * (size_t)(n ? n : 1));
 	for (int i = 0; i < n; i++) {
 		str_printf(s, "\tconst %s y%d = qdd[%d]", r, i, pt.perm[i]);
 		int m = 0;
 		for (int k = 0; k < i; k++)
-			m += has(&pt, i, k);
-		for (int k = 0, t = 0; k < i; k++) {
-			if (!has(&pt, i, k))
-				continue;
-			str_printf(s, "%sl%d_%d*y%d", t++ ? " + " : m > 1 ? " - (" : " - ", i, k, k);
-			ops->adds++;
-			ops->muls++;
+			if (has(&pt, i, k))
+				ks[m++] = k;
+		if (m) {
+			str_puts(s, m > 1 ? " - (" : " - ");
+			products(s, "l", "y", i, i, ks, m, 2, 1);
+			ops->adds += m;
+			ops->muls += m;
 		}
 		str_puts(s, m > 1 ? ");\n" : ";\n");
 	}
@@ -584,13 +617,13 @@ void lower_ldlt(Str *s, int n, const unsigned char *nz, const RealType *rt, OpCo
 		ops->muls++;
 		int m = 0;
 		for (int k = i + 1; k < n; k++)
-			m += has(&pt, k, i);
-		for (int k = i + 1, t = 0; k < n; k++) {
-			if (!has(&pt, k, i))
-				continue;
-			str_printf(s, "%sl%d_%d*x%d", t++ ? " + " : m > 1 ? " - (" : " - ", k, i, k);
-			ops->adds++;
-			ops->muls++;
+			if (has(&pt, k, i))
+				ks[m++] = k;
+		if (m) {
+			str_puts(s, m > 1 ? " - (" : " - ");
+			products(s, "l", "x", i, i, ks, m, 1, 1);
+			ops->adds += m;
+			ops->muls += m;
 		}
 		str_puts(s, m > 1 ? ");\n" : ";\n");
 	}

@@ -3670,7 +3670,7 @@ int bicycle_tmt_accel(const double *q, const double *qd, const double *p,
 	const double l5_2 = e5_2*r2;
 	const double l5_3 = e5_3*r3;
 	const double l5_4 = e5_4*r4;
-	const double d5 = M[30] - (e5_0*l5_0 + e5_2*l5_2 + e5_3*l5_3 + e5_4*l5_4);
+	const double d5 = M[30] - ((e5_0*l5_0 + e5_2*l5_2) + (e5_3*l5_3 + e5_4*l5_4));
 	if (!(d5 > 0))
 		return 6;
 	const double r5 = 1.0/d5;
@@ -3684,7 +3684,7 @@ int bicycle_tmt_accel(const double *q, const double *qd, const double *p,
 	const double l6_3 = e6_3*r3;
 	const double l6_4 = e6_4*r4;
 	const double l6_5 = e6_5*r5;
-	const double d6 = M[40] - (e6_1*l6_1 + e6_2*l6_2 + e6_3*l6_3 + e6_4*l6_4 + e6_5*l6_5);
+	const double d6 = M[40] - ((e6_1*l6_1 + e6_2*l6_2) + (e6_3*l6_3 + e6_4*l6_4 + e6_5*l6_5));
 	if (!(d6 > 0))
 		return 7;
 	const double r6 = 1.0/d6;
@@ -3693,8 +3693,8 @@ int bicycle_tmt_accel(const double *q, const double *qd, const double *p,
 	const double e7_2 = M[77];
 	const double e7_3 = M[45];
 	const double e7_4 = M[46];
-	const double e7_5 = M[48] - (e7_0*l5_0 + e7_2*l5_2 + e7_3*l5_3 + e7_4*l5_4);
-	const double e7_6 = M[49] - (e7_1*l6_1 + e7_2*l6_2 + e7_3*l6_3 + e7_4*l6_4 + e7_5*l6_5);
+	const double e7_5 = M[48] - ((e7_0*l5_0 + e7_2*l5_2) + (e7_3*l5_3 + e7_4*l5_4));
+	const double e7_6 = M[49] - ((e7_1*l6_1 + e7_2*l6_2) + (e7_3*l6_3 + e7_4*l6_4 + e7_5*l6_5));
 	const double l7_0 = e7_0*r0;
 	const double l7_1 = e7_1*r1;
 	const double l7_2 = e7_2*r2;
@@ -3702,7 +3702,7 @@ int bicycle_tmt_accel(const double *q, const double *qd, const double *p,
 	const double l7_4 = e7_4*r4;
 	const double l7_5 = e7_5*r5;
 	const double l7_6 = e7_6*r6;
-	const double d7 = M[50] - (e7_0*l7_0 + e7_1*l7_1 + e7_2*l7_2 + e7_3*l7_3 + e7_4*l7_4 + e7_5*l7_5 + e7_6*l7_6);
+	const double d7 = M[50] - ((e7_0*l7_0 + e7_1*l7_1 + e7_2*l7_2) + ((e7_3*l7_3 + e7_4*l7_4) + (e7_5*l7_5 + e7_6*l7_6)));
 	if (!(d7 > 0))
 		return 8;
 	const double r7 = 1.0/d7;
@@ -3710,15 +3710,15 @@ int bicycle_tmt_accel(const double *q, const double *qd, const double *p,
 	const double e8_3 = M[54];
 	const double e8_4 = M[55];
 	const double e8_5 = M[57] - (e8_3*l5_3 + e8_4*l5_4);
-	const double e8_6 = M[58] - (e8_1*l6_1 + e8_3*l6_3 + e8_4*l6_4 + e8_5*l6_5);
-	const double e8_7 = M[59] - (e8_1*l7_1 + e8_3*l7_3 + e8_4*l7_4 + e8_5*l7_5 + e8_6*l7_6);
+	const double e8_6 = M[58] - ((e8_1*l6_1 + e8_3*l6_3) + (e8_4*l6_4 + e8_5*l6_5));
+	const double e8_7 = M[59] - ((e8_1*l7_1 + e8_3*l7_3) + (e8_4*l7_4 + e8_5*l7_5 + e8_6*l7_6));
 	const double l8_1 = e8_1*r1;
 	const double l8_3 = e8_3*r3;
 	const double l8_4 = e8_4*r4;
 	const double l8_5 = e8_5*r5;
 	const double l8_6 = e8_6*r6;
 	const double l8_7 = e8_7*r7;
-	const double d8 = M[60] - (e8_1*l8_1 + e8_3*l8_3 + e8_4*l8_4 + e8_5*l8_5 + e8_6*l8_6 + e8_7*l8_7);
+	const double d8 = M[60] - ((e8_1*l8_1 + e8_3*l8_3 + e8_4*l8_4) + (e8_5*l8_5 + e8_6*l8_6 + e8_7*l8_7));
 	if (!(d8 > 0))
 		return 9;
 	const double r8 = 1.0/d8;
@@ -3727,16 +3727,16 @@ int bicycle_tmt_accel(const double *q, const double *qd, const double *p,
 	const double y2 = qdd[8];
 	const double y3 = qdd[0];
 	const double y4 = qdd[1];
-	const double y5 = qdd[3] - (l5_0*y0 + l5_2*y2 + l5_3*y3 + l5_4*y4);
-	const double y6 = qdd[4] - (l6_1*y1 + l6_2*y2 + l6_3*y3 + l6_4*y4 + l6_5*y5);
-	const double y7 = qdd[5] - (l7_0*y0 + l7_1*y1 + l7_2*y2 + l7_3*y3 + l7_4*y4 + l7_5*y5 + l7_6*y6);
-	const double y8 = qdd[6] - (l8_1*y1 + l8_3*y3 + l8_4*y4 + l8_5*y5 + l8_6*y6 + l8_7*y7);
+	const double y5 = qdd[3] - ((l5_0*y0 + l5_2*y2) + (l5_3*y3 + l5_4*y4));
+	const double y6 = qdd[4] - ((l6_1*y1 + l6_2*y2) + (l6_3*y3 + l6_4*y4 + l6_5*y5));
+	const double y7 = qdd[5] - ((l7_0*y0 + l7_1*y1 + l7_2*y2) + ((l7_3*y3 + l7_4*y4) + (l7_5*y5 + l7_6*y6)));
+	const double y8 = qdd[6] - ((l8_1*y1 + l8_3*y3 + l8_4*y4) + (l8_5*y5 + l8_6*y6 + l8_7*y7));
 	const double x8 = y8*r8;
 	const double x7 = y7*r7 - l8_7*x8;
 	const double x6 = y6*r6 - (l7_6*x7 + l8_6*x8);
 	const double x5 = y5*r5 - (l6_5*x6 + l7_5*x7 + l8_5*x8);
-	const double x4 = y4*r4 - (l5_4*x5 + l6_4*x6 + l7_4*x7 + l8_4*x8);
-	const double x3 = y3*r3 - (l5_3*x5 + l6_3*x6 + l7_3*x7 + l8_3*x8);
+	const double x4 = y4*r4 - ((l5_4*x5 + l6_4*x6) + (l7_4*x7 + l8_4*x8));
+	const double x3 = y3*r3 - ((l5_3*x5 + l6_3*x6) + (l7_3*x7 + l8_3*x8));
 	const double x2 = y2*r2 - (l5_2*x5 + l6_2*x6 + l7_2*x7);
 	const double x1 = y1*r1 - (l6_1*x6 + l7_1*x7 + l8_1*x8);
 	const double x0 = y0*r0 - (l5_0*x5 + l7_0*x7);

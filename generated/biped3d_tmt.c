@@ -507,7 +507,7 @@ int biped3d_tmt_event_heelstrike(const double *q, const double *qd, const double
 	const double l4_1 = e4_1*r1;
 	const double l4_2 = e4_2*r2;
 	const double l4_3 = e4_3*r3;
-	const double d4 = M[28] - (e4_0*l4_0 + e4_1*l4_1 + e4_2*l4_2 + e4_3*l4_3);
+	const double d4 = M[28] - ((e4_0*l4_0 + e4_1*l4_1) + (e4_2*l4_2 + e4_3*l4_3));
 	if (!(d4 > 0))
 		return 5;
 	const double r4 = 1.0/d4;
@@ -515,13 +515,13 @@ int biped3d_tmt_event_heelstrike(const double *q, const double *qd, const double
 	const double e5_1 = M[31] - e5_0*l1_0;
 	const double e5_2 = M[32] - (e5_0*l2_0 + e5_1*l2_1);
 	const double e5_3 = M[33] - (e5_0*l3_0 + e5_1*l3_1 + e5_2*l3_2);
-	const double e5_4 = M[34] - (e5_0*l4_0 + e5_1*l4_1 + e5_2*l4_2 + e5_3*l4_3);
+	const double e5_4 = M[34] - ((e5_0*l4_0 + e5_1*l4_1) + (e5_2*l4_2 + e5_3*l4_3));
 	const double l5_0 = e5_0*r0;
 	const double l5_1 = e5_1*r1;
 	const double l5_2 = e5_2*r2;
 	const double l5_3 = e5_3*r3;
 	const double l5_4 = e5_4*r4;
-	const double d5 = M[35] - (e5_0*l5_0 + e5_1*l5_1 + e5_2*l5_2 + e5_3*l5_3 + e5_4*l5_4);
+	const double d5 = M[35] - ((e5_0*l5_0 + e5_1*l5_1) + (e5_2*l5_2 + e5_3*l5_3 + e5_4*l5_4));
 	if (!(d5 > 0))
 		return 6;
 	const double r5 = 1.0/d5;
