@@ -116,13 +116,15 @@ echo "operations of the emitted code"
 for m in models/*.model "$D/chain20.model" "$D/chain50.model"; do ops "$m"; done
 
 echo
-echo "emitted code at run time (gcc -O2; ns per call; SymPy: KanesMethod + cse + ccode, accel = its"
-echo "mass + forcing then a plain loop L D L' solve; calls: sin and cos in the text; ops: + - * / in"
-echo "the text; compile: cc -O2 CPU seconds of the whole file, measured when it last changed)"
+echo "emitted code at run time (gcc -O2; ns per call; SymPy: KanesMethod + cse + ccode, sym dyn = its"
+echo "mass and forcing through one cse, sym m+f = each through its own, sym acc = the latter then a plain"
+echo "loop L D L' solve; calls: sin and cos in the text; ops: + - * / in the text; compile: cc -O2 CPU"
+echo "seconds of the whole file, measured when it last changed); chainN: a length and a mass per link,"
+echo "ichainN: one l and one m for all (tests/chain_model.sh N same); each method's file"
 S=$D/speed
 mkdir -p "$S" "$D/peer"
 if python3 -c 'import sympy' 2>/dev/null; then peer=1; else
-	peer=0; echo "  SymPy column skipped: python3 with sympy not installed"; fi
+	peer=0; echo "  SymPy columns skipped: python3 with sympy not installed"; fi
 cpu() { # command...: its user + system CPU seconds
 	/usr/bin/time -f '%U %S' -o "$S/time" "$@" >/dev/null 2>&1 || { echo fail; return; }
 	awk '{ printf "%.2f", $1 + $2 }' "$S/time"
@@ -131,72 +133,116 @@ fn_text() { # file function: the function's text
 	awk -v f="_$2(" -v g="_$2_part" '(index($0, f) || index($0, g)) && /^(static )?(void|int) / {
 		on = 1 } on && /^}/ { on = 0 } on' "$1"
 }
+# timed BIN MODEL HEADER OURS.o [PEER.o]: harness.c's line, linked twice when there is a peer, its
+# object before ours and after: where code falls in memory moves a function's time by up to a half,
+# so each time is the better of the two layouts (the difference the larger)
+timed() {
+	set -- "$1" "$2" "$(echo "$2" | tr 'a-z' 'A-Z')" "$3" "$4" "${5:-}"
+	if [ -z "$6" ]; then
+		cc -O2 -DMODEL="$2" -DMODEL_UPPER="$3" -include "$4" tests/bench/harness.c "$5" -lm -o "$1" &&
+			"$1"
+		return
+	fi
+	cc -O2 -DMODEL="$2" -DMODEL_UPPER="$3" -DPEER -include "$4" tests/bench/harness.c "$5" "$6" -lm -o "$1" &&
+		cc -O2 -DMODEL="$2" -DMODEL_UPPER="$3" -DPEER -include "$4" tests/bench/harness.c "$6" "$5" -lm -o "$1.b" &&
+		{ "$1"; "$1.b"; } | awk 'NR == 1 { for (i = 1; i <= NF; i++) v[i] = $i; next }
+			{ for (i = 1; i <= NF; i++) v[i] = (i == 6) ? (($i > v[i]) ? $i : v[i]) : (($i < v[i]) ? $i : v[i]) }
+			END { print v[1], v[2], v[3], v[4], v[5], v[6], v[7] }'
+}
 calls() { grep -oE '(^|[^a-z_])(sin|cos)\(' | wc -l | tr -d ' '; }
 opers() { grep -E '^	' | sed 's/^[^=]*=//' | tr -cd '+*/-' | wc -c | tr -d ' '; }
-printf '  %-8s %9s %9s %9s %9s %9s   %-17s %-13s %-11s %s\n' model dynamics "mass+frc" accel \
-	"sym m+f" "sym acc" "calls dyn/m+f/sym" "ops dyn/sym" "compile/sym" verdict
-for m in models/biped.model 10 20 50; do
+fops() { # file: the + - * / and calls of its forces, as its comment states them
+	sed -n 's|^/\* forces: \([0-9]*\) additions, \([0-9]*\) multiplications, \([0-9]*\) divisions, \([0-9]*\) function calls \*/$|\1 \2 \3 \4|p' "$1" |
+		awk '{ print $1 + $2 + $3 + $4 }'
+}
+printf '  %-8s %-8s %9s %9s %9s %9s %9s %9s   %-17s %-13s %-11s %s\n' model file dynamics "mass+frc" accel \
+	"sym dyn" "sym m+f" "sym acc" "calls dyn/m+f/sym" "ops dyn/sym" "compile/sym" verdict
+for m in models/biped.model 10 20 50 i20 i50; do
 	case $m in
 	*.model) n=$(basename "$m" .model); f=$m ;;
+	i*) n=ichain${m#i}; f=$S/$n.model; sh tests/chain_model.sh "${m#i}" same >"$f" ;;
 	*) n=chain$m; f=$S/$n.model; sh tests/chain_model.sh "$m" >"$f" ;;
 	esac
 	N=$(echo "$n" | tr 'a-z' 'A-Z')
 	"$B/eomgen" "$f" -o "$S" || continue
-	c=$S/${n}_lagrange.c
-	# the object of an unchanged file is kept, with its compile time (chain50: minutes)
-	sum=$(md5sum <"$c")
-	if [ -s "$S/$n.o" ] && [ -s "$S/$n.ct" ] && [ "$(cat "$S/$n.sum" 2>/dev/null)" = "$sum" ]; then
-		ct=$(cat "$S/$n.ct")
-	else
-		ct=$(cpu cc -O2 -c "$c" -o "$S/$n.o")
-		rm -f "$S/$n.sum"
-		[ "$ct" = fail ] || { echo "$sum" >"$S/$n.sum"; echo "$ct" >"$S/$n.ct"; }
-	fi
 	pc=$D/peer/$n.c
 	have=0
 	if [ $peer = 1 ] && [ "$n" != biped ]; then
 		if [ ! -s "$pc" ] || [ "$pc" -ot tests/bench/sympy_peer.py ]; then
-			timeout "${BENCH_SYMPY_MAX:-600}" python3 tests/bench/sympy_peer.py "${n#chain}" "$pc.tmp" >"$S/sympy.log" 2>&1 &&
+			timeout "${BENCH_SYMPY_MAX:-600}" python3 tests/bench/sympy_peer.py "${m}" "$pc.tmp" >"$S/sympy.log" 2>&1 &&
 				mv "$pc.tmp" "$pc" || { rm -f "$pc" "$pc.tmp"; echo "  $n: SymPy did not finish in ${BENCH_SYMPY_MAX:-600} s"; }
 		fi
 		[ -s "$pc" ] && have=1
 	fi
+	pt=-; pcalls=-; pops=-
 	if [ $have = 1 ]; then
-		pt=$(cpu cc -O2 -c "$pc" -o "$S/$n.peer.o")
-		cc -O2 -DMODEL="$n" -DMODEL_UPPER="$N" -DPEER -include "$S/${n}_lagrange.h" \
-			tests/bench/harness.c "$S/$n.o" "$S/$n.peer.o" -lm -o "$S/h_$n" || continue
+		pt=$(cat "$pc.ct" 2>/dev/null)
+		[ -n "$pt" ] && [ ! "$pc.ct" -ot "$pc" ] || { pt=$(cpu cc -O2 -c "$pc" -o "$S/$n.peer.o"); echo "$pt" >"$pc.ct"; }
+		[ -s "$S/$n.peer.o" ] && [ ! "$S/$n.peer.o" -ot "$pc" ] || cc -O2 -c "$pc" -o "$S/$n.peer.o"
 		pcalls=$(calls <"$pc")
-		pops=$(opers <"$pc")
-	else
-		pt=-; pcalls=-; pops=-
-		cc -O2 -DMODEL="$n" -DMODEL_UPPER="$N" -include "$S/${n}_lagrange.h" \
-			tests/bench/harness.c "$S/$n.o" -lm -o "$S/h_$n" || continue
+		pops=$(awk '/^void peer_dynamics\(.*\)$/ { on = 1 } on' "$pc" | opers)
 	fi
-	set -- $("$S/h_$n")
-	dc=$(fn_text "$c" dynamics | calls)
-	mc=$(( $(fn_text "$c" mass | calls) + $(fn_text "$c" forces | calls) ))
-	dops=$(fn_text "$c" dynamics | opers)
-	verdict=$(awk -v d="$1" -v mf="$2" -v a="$3" -v pm="$4" -v pa="$5" -v ct="$ct" -v pt="$pt" \
-		-v n="$n" -v calls="$dc" 'BEGIN {
-		v = ""
-		if (n == "chain20" && calls > 40) v = v " calls>40"
-		if (n == "biped" && calls > 4) v = v " calls>4"
-		if (pm != "-") {
-			if (pm / d < 1.5) v = v " dyn<1.5x"
-			if (mf > pm) v = v " m+f>sympy"
-			if (pa / a < 1.5) v = v " accel<1.5x"
-			if (n ~ /chain50/ && ct >= pt) v = v " compile"
-			printf "%.1fx/%.1fx/%.1fx%s", pm / d, pm / mf, pa / a, v == "" ? " ok" : v
-		} else {
-			if (n ~ /chain50/ && ct >= 5) v = v " compile>=5s"
-			printf "%s", v == "" ? "ok" : v
-		}
-	}')
-	printf '  %-8s %9s %9s %9s %9s %9s   %-17s %-13s %-11s %s\n' "$n" "$1" "$2" "$3" "$4" "$5" \
-		"$dc/$mc/$pcalls" "$dops/$pops" "$ct/$pt" "$verdict"
-	[ "$6" = - ] || awk -v d="$6" 'BEGIN { if (d > 1e-9) print "  (the peer differs from eomgen by " d ")" }'
+	for meth in lagrange tmt; do
+		M=$(echo "$meth" | tr 'a-z' 'A-Z')
+		c=$S/${n}_$meth.c
+		# the harness calls NAME_lagrange_...: the TMT file's functions renamed to those
+		sed "s/${n}_${meth}_/${n}_lagrange_/g; s/${N}_${M}_/${N}_LAGRANGE_/g" "$c" >"$S/h_$meth.c"
+		sed "s/${n}_${meth}_/${n}_lagrange_/g; s/${N}_${M}_/${N}_LAGRANGE_/g" "$S/${n}_$meth.h" >"$S/h_$meth.h"
+		# the object of an unchanged file is kept, with its compile time (chain50: 15 s)
+		o=$S/${n}_$meth.o
+		sum=$(md5sum <"$S/h_$meth.c")
+		if [ -s "$o" ] && [ -s "$o.ct" ] && [ "$(cat "$o.sum" 2>/dev/null)" = "$sum" ]; then
+			ct=$(cat "$o.ct")
+		else
+			ct=$(cpu cc -O2 -include "$S/h_$meth.h" -c "$S/h_$meth.c" -o "$o")
+			rm -f "$o.sum"
+			[ "$ct" = fail ] || { echo "$sum" >"$o.sum"; echo "$ct" >"$o.ct"; }
+		fi
+		if [ $have = 1 ]; then
+			set -- $(timed "$S/h_$n" "$n" "$S/h_$meth.h" "$o" "$S/$n.peer.o") || continue
+		else
+			set -- $(timed "$S/h_$n" "$n" "$S/h_$meth.h" "$o") || continue
+		fi
+		dc=$(fn_text "$c" dynamics | calls)
+		mc=$(( $(fn_text "$c" mass | calls) + $(fn_text "$c" forces | calls) ))
+		dops=$(fn_text "$c" dynamics | opers)
+		verdict=$(awk -v d="$1" -v mf="$2" -v a="$3" -v pm="$4" -v pa="$5" -v pd="$7" -v ct="$ct" -v pt="$pt" \
+			-v n="$n" -v calls="$dc" 'BEGIN {
+			v = ""
+			if (n == "chain20" && calls > 40) v = v " calls>40"
+			if (n == "biped" && calls > 4) v = v " calls>4"
+			if (n ~ /^chain50/ && a >= 8000) v = v " accel>=8us"
+			if (pm != "-") {
+				if (n ~ /^ichain/) {
+					# identical links: against the one cse over M and F
+					if (pd / d < 1.5) v = v " dyn<1.5x"
+					if (mf > pd) v = v " m+f>sympy"
+				} else {
+					if (pm / d < 1.5) v = v " dyn<1.5x"
+					if (mf > pm) v = v " m+f>sympy"
+				}
+				if (pa / a < 1.5) v = v " accel<1.5x"
+				if (n ~ /chain50/ && ct >= pt) v = v " compile"
+				printf "%.1fx/%.1fx/%.1fx%s", (n ~ /^ichain/ ? pd : pm) / d, (n ~ /^ichain/ ? pd : pm) / mf,
+					pa / a, v == "" ? " ok" : v
+			} else {
+				if (n ~ /chain50/ && ct >= 5) v = v " compile>=5s"
+				printf "%s", v == "" ? "ok" : v
+			}
+		}')
+		printf '  %-8s %-8s %9s %9s %9s %9s %9s %9s   %-17s %-13s %-11s %s\n' "$n" "$meth" "$1" "$2" "$3" \
+			"${7:--}" "$4" "$5" "$dc/$mc/$pcalls" "$dops/$pops" "$ct/$pt" "$verdict"
+		[ "$6" = - ] || awk -v d="$6" 'BEGIN { if (d > 1e-9) print "  (the peer differs from eomgen by " d ")" }'
+		[ "$n" = biped ] && break   # its two files are one text
+	done
 done
-echo "  verdict: SymPy's mass+forcing over dynamics, over mass+forces, SymPy's accel over accel"
+echo "  verdict: SymPy's mass+forcing (ichainN: SymPy's dynamics, one cse) over dynamics, over"
+echo "  mass+forces, SymPy's accel over accel; targets: 1.5x, 1x, 1.5x, chain50 accel under 8 us"
+for meth in lagrange tmt; do
+	a=$(fops "$S/chain20_$meth.c"); b=$(fops "$S/chain50_$meth.c")
+	awk -v m="$meth" -v a="$a" -v b="$b" 'BEGIN { if (a > 0) printf "  forces of chain50 over chain20, %-8s %6d / %5d operations = %.1f   target at most 3   %s\n",
+		m, b, a, b / a, b / a <= 3 ? "ok" : "GROWS" }'
+done
 
 echo
 echo "spatial chain of n rods on universal joints, about x then the rotated y (tests/spatial_chain_model.sh n,"
@@ -244,7 +290,7 @@ done
 [ -n "$fail3" ] && echo "  eomgen failed at n = $fail3"
 echo "  targets: n = 5 at least 50x faster than SymPy, n = 10 under 2 s, fewer operations than SymPy"
 echo "  ns per call (harness.c): eomgen's dynamics by each method's file, SymPy's mass + forcing, the"
-echo "  ratio, their largest relative difference"
+echo "  ratio, SymPy's mass and forcing through one cse, and the largest relative difference"
 for k in 2 3 4 5; do
 	n=schain$k
 	pc=$D/peer/$n.c
@@ -260,12 +306,11 @@ for k in 2 3 4 5; do
 		sed "s/${n}_${meth}_/${n}_lagrange_/g; s/${N}_${M}_/${N}_LAGRANGE_/g" "$c" >"$P3/h_$meth.c"
 		sed "s/${n}_${meth}_/${n}_lagrange_/g; s/${N}_${M}_/${N}_LAGRANGE_/g" "$P3/${n}_$meth.h" >"$P3/h_$meth.h"
 		cc -O2 -include "$P3/h_$meth.h" -c "$P3/h_$meth.c" -o "$P3/$n.o" && cc -O2 -c "$pc" -o "$P3/$n.peer.o" &&
-			cc -O2 -DMODEL="$n" -DMODEL_UPPER="$N" -DPEER -include "$P3/h_$meth.h" \
-				tests/bench/harness.c "$P3/$n.o" "$P3/$n.peer.o" -lm -o "$P3/h_$n" || continue
-		set -- $("$P3/h_$n")
-		awk -v n="$n" -v meth="$meth" -v d="$1" -v pm="$4" -v diff="$6" 'BEGIN {
+			set -- $(timed "$P3/h_$n" "$n" "$P3/h_$meth.h" "$P3/$n.o" "$P3/$n.peer.o") || continue
+		awk -v n="$n" -v meth="$meth" -v d="$1" -v pm="$4" -v diff="$6" -v pd="$7" 'BEGIN {
 			v = (pm / d >= 1.5) ? "ok" : "target 1.5x"
-			printf "  %-8s %-8s dynamics %7s ns   SymPy %7s ns   %.2fx %-11s difference %s\n", n, meth, d, pm, pm / d, v, diff }'
+			printf "  %-8s %-8s dynamics %7s ns   SymPy %7s ns   %.2fx %-11s (one cse: %s ns, %.2fx)   difference %s\n",
+				n, meth, d, pm, pm / d, v, pd, pd / d, diff }'
 	done
 done
 echo "  one orientation written three ways (tests/models/ways_*.model): the operations of M and F"

@@ -7,7 +7,10 @@
  * the timing loops.  Prints one line: dynamics, mass+forces, accel, the peer's mass+forces and
  * the peer's accel (its mass and forcing, then a plain loop L D L' solve) in ns of thread CPU time
  * per call over 8 states, the best of 7 rounds in which the functions take turns ("-" without a
- * peer), and the largest relative difference between the peer's M, F and ours (rounding).
+ * peer), the largest relative difference between the peer's M, F and ours (rounding), and the
+ * peer's dynamics (M and F through one cse).  Where the functions' code falls in memory changes
+ * their times by up to a half (the same object linked at another address); make bench links
+ * the harness twice, the peer's object before and after ours, and keeps each function's best.
  */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -29,6 +32,8 @@
 
 void peer_mass(const double *q, const double *p, double *M);
 void peer_forces(const double *q, const double *qd, const double *p, const double *u, double *F);
+void peer_dynamics(const double *q, const double *qd, const double *p, const double *u,
+		   double *M, double *F);
 
 static double q[STATES][NQ], qd[STATES][NQ], p[NP + 1], u[NU + 1];
 static double M[NQ * NQ], F[NQ], qdd[NQ], work[WORK];
@@ -83,6 +88,7 @@ static void run(int what, int s)
 		peer_forces(q[s], qd[s], p, u, F);
 		sink += loop_solve(M, F);
 		break;
+	case 5: peer_dynamics(q[s], qd[s], p, u, M, F); break;
 #endif
 	}
 	sink += M[NQ * NQ - 1] + F[NQ - 1];
@@ -106,7 +112,7 @@ static long calibrate(int what)
  * machine spoils one round of each rather than every run of one. */
 static void measure(int nwhat, double *ns)
 {
-	long calls[5];
+	long calls[6];
 	for (int w = 0; w < nwhat; w++) {
 		calls[w] = calibrate(w);
 		ns[w] = 1e30;
@@ -133,28 +139,29 @@ int main(void)
 	double diff = 0;
 #ifdef PEER
 	for (int s = 0; s < STATES; s++) {
-		double M2[NQ * NQ], F2[NQ], scale = 1e-300;
+		double M2[NQ * NQ], F2[NQ], M3[NQ * NQ], F3[NQ], scale = 1e-300;
 		MASS(q[s], p, M);
 		FORCES(q[s], qd[s], p, u, F);
 		peer_mass(q[s], p, M2);
 		peer_forces(q[s], qd[s], p, u, F2);
+		peer_dynamics(q[s], qd[s], p, u, M3, F3);
 		for (int i = 0; i < NQ * NQ; i++)
 			scale = fmax(scale, fabs(M[i]));
 		for (int i = 0; i < NQ; i++)
 			scale = fmax(scale, fabs(F[i]));
 		for (int i = 0; i < NQ * NQ; i++)
-			diff = fmax(diff, fabs(M[i] - M2[i]) / scale);
+			diff = fmax(diff, fmax(fabs(M[i] - M2[i]), fabs(M[i] - M3[i])) / scale);
 		for (int i = 0; i < NQ; i++)
-			diff = fmax(diff, fabs(F[i] - F2[i]) / scale);
+			diff = fmax(diff, fmax(fabs(F[i] - F2[i]), fabs(F[i] - F3[i])) / scale);
 	}
 #endif
-	double ns[5];
+	double ns[6];
 #ifdef PEER
-	measure(5, ns);
-	printf("%.0f %.0f %.0f %.0f %.0f %.2g\n", ns[0], ns[1], ns[2], ns[3], ns[4], diff);
+	measure(6, ns);
+	printf("%.0f %.0f %.0f %.0f %.0f %.2g %.0f\n", ns[0], ns[1], ns[2], ns[3], ns[4], diff, ns[5]);
 #else
 	measure(3, ns);
-	printf("%.0f %.0f %.0f - - -\n", ns[0], ns[1], ns[2]);
+	printf("%.0f %.0f %.0f - - - -\n", ns[0], ns[1], ns[2]);
 	(void)diff;
 #endif
 	return 0;
