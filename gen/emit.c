@@ -314,11 +314,49 @@ long emit_cost(Node **roots, int n)
 	return (long)ops.adds + ops.muls + ops.divs + ops.calls;
 }
 
+long emit_solve_cost(Node **M, int n)
+{
+	static const RealType rt = {"double", ""};
+	unsigned char *nz = arena_alloc((size_t)(n * n + 1));
+	for (int i = 0; i < n * n; i++)
+		nz[i] = !ex_is_zero(M[i]);
+	Str code = {0};
+	OpCount ops = {0};
+	lower_ldlt(&code, n, nz, &rt, &ops);
+	return (long)ops.adds + ops.muls + ops.divs + ops.calls;
+}
+
 static SplitTo *split_to(Str *pieces, const char *prefix, const char *what)
 {
 	SplitTo *to = arena_alloc(sizeof *to);
 	*to = (SplitTo){fn_name(prefix, what), pieces};
 	return to;
+}
+
+/* accel by the articulated-body recursion (aba.c): qdd and each coordinate's pivot (into work)
+ * in one pass from q, qd, p, u, then the pivots checked. */
+static void accel_aba_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char *prefix,
+                           const char *const *in, Str *pieces, OpCount *ops)
+{
+	static const char *const outs[] = {"qdd", "work"};
+	int n = e->n, counts[2] = {n, n};
+	Node **roots = arena_alloc(sizeof *roots * (size_t)(2 * n));
+	memcpy(roots, e->accel, sizeof *roots * (size_t)n);
+	memcpy(roots + n, e->pivot, sizeof *roots * (size_t)n);
+	Str body = {0};
+	str_puts(&body, lowered_body(roots, counts, outs, 2, in, fn_name(prefix, "accel"),
+	                             split_to(pieces, prefix, "accel"), o->rt, ops));
+	str_printf(&body, "\tfor (int k = 0; k < %d; k++)\n\t\tif (!(work[k] > 0))\n\t\t\treturn k + 1;\n", n);
+	set(vs, "ACCEL_PRELUDE", "");
+	set(vs, "ACCEL_BODY", body.buf);
+	set(vs, "ACCEL_OPS", ops_text("the articulated-body recursion", ops));
+	set(vs, "ACCEL_WORK", fmt_int(n * n));     /* as the other file's: both define the macro */
+	set(vs, "ACCEL_DOC", "the articulated-body recursion over the model's tree of bodies (Featherstone's\n"
+	    " * algorithm, emitted flat: its operations grow as the number of bodies), from q, qd, p and u\n"
+	    " * directly: no allocation, no static state.  work: ACCEL_WORK reals owned by the caller; the\n"
+	    " * first NQ take each coordinate's pivot (its joint's articulated inertia).  Returns 0, or k >= 1\n"
+	    " * when the pivot of coordinate k - 1 is not positive (M is not positive definite, or not\n"
+	    " * finite): qdd is then not the solution.");
 }
 
 /* DYNAMICS_BODY, DYNAMICS_OPS, ACCEL_BODY, ACCEL_OPS, ACCEL_WORK of one method's files. */
@@ -334,16 +372,29 @@ static void dynamics_vars(Vars *vs, const Eom *e, const EmitOpts *o, const char 
 	set(vs, "DYNAMICS_BODY", lowered_body(roots, counts, outs, 2, in, fn_name(prefix, "dynamics"),
 	                                      split_to(pieces, prefix, "dynamics"), o->rt, &dyn));
 	set(vs, "DYNAMICS_OPS", ops_text("mass matrix and forces", &dyn));
-	Str code = {0};
-	unsigned char *nz = arena_alloc((size_t)(n * n + 1));
-	for (int i = 0; i < n * n; i++)
-		nz[i] = !(e->M[i]->kind == EX_NUM && e->M[i]->num.num == 0);
-	lower_ldlt(&code, n, nz, o->rt, &solve);
-	Str body = {0};
-	lower_split_solve(&body, code.buf ? code.buf : "", fn_name(prefix, "accel"), o->rt, pieces);
-	set(vs, "ACCEL_BODY", body.buf ? body.buf : "");
-	set(vs, "ACCEL_OPS", ops_text("the L D L' solve after dynamics", &solve));
-	set(vs, "ACCEL_WORK", fmt_int(n * n));
+	if (e->accel) {
+		accel_aba_vars(vs, e, o, prefix, in, pieces, &solve);
+	} else {
+		Str code = {0};
+		unsigned char *nz = arena_alloc((size_t)(n * n + 1));
+		for (int i = 0; i < n * n; i++)
+			nz[i] = !(e->M[i]->kind == EX_NUM && e->M[i]->num.num == 0);
+		lower_ldlt(&code, n, nz, o->rt, &solve);
+		Str body = {0}, pre = {0};
+		lower_split_solve(&body, code.buf ? code.buf : "", fn_name(prefix, "accel"), o->rt, pieces);
+		str_printf(&pre, "\t%s *M = work;\n\t%s_dynamics(%sq, qd, p, u, M, qdd);\n", o->rt->real,
+		           prefix, in[0] && !strcmp(in[0], "t") ? "t, " : "");
+		set(vs, "ACCEL_PRELUDE", pre.buf);
+		set(vs, "ACCEL_BODY", body.buf ? body.buf : "");
+		set(vs, "ACCEL_OPS", ops_text("the L D L' solve after dynamics", &solve));
+		set(vs, "ACCEL_WORK", fmt_int(n * n));
+		set(vs, "ACCEL_DOC", "M and F by dynamics, then an unrolled L D L' factorisation and solve:\n"
+		    " * no square root, no allocation, no static state.  work: ACCEL_WORK reals owned by the caller;\n"
+		    " * M is written there (and left there).  The solve runs over M's cells that are not identically\n"
+		    " * zero, in a minimum-degree order.  Returns 0, or k >= 1 when the k-th pivot D_k of that order\n"
+		    " * is not positive (M is not positive definite, or not finite): qdd then holds F, not the\n"
+		    " * solution.");
+	}
 	if (o->verbose)
 		fprintf(util_deferred(), "%s: %s; %s\n", prefix, ops_text("dynamics", &dyn),
 		        ops_text("solve", &solve));

@@ -7,7 +7,7 @@
  * the emitter schedules the canonical DAG into flat C through the templates.
  *
  * Requires: C11.  Produces: one section per file of gen/, in the order of the layers, lowest
- * first (util, expr, diff, share, canon, read, the derivations, events, eom, check, jacobian,
+ * first (util, expr, diff, share, canon, read, the derivations, aba, events, eom, check, jacobian,
  * kinematics, print, cse, lower, stage, emit, pipeline); a file uses only the sections above
  * its own.  outset.h and number.h stand alone so the runtime
  * can use them too.
@@ -483,6 +483,9 @@ typedef struct {
 	Node **Rq, **Rqd;       /* n*n: dR_i/dq_k, dR_i/dqd_k */
 	Node **Ru;              /* n*nu: dR_i/du_k */
 	int nu;
+	/* for emission only: qdd = M^-1 F and each coordinate's pivot by the articulated-body
+	 * recursion (aba.c), which accel then prints instead of the L D L' solve; NULL: the solve */
+	Node **accel, **pivot;
 } Eom;
 
 void lagrange_derive(const Model *m, Eom *out);
@@ -494,6 +497,18 @@ void lagrange_omega(const Body *b, Node **w);
 void lagrange_inertia(const Body *b, Node **I);
 void lagrange_torque_body(const Body *b, Node **tb);
 void tmt_derive(const Model *m, Eom *out);
+
+/* ---- aba.c: accelerations of a planar tree by the articulated-body recursion ---- */
+
+typedef struct {
+	int n;
+	Node **qdd;             /* n: M^-1 F, raw */
+	Node **pivot;           /* n: the pivot of each coordinate's joint, positive where M is */
+} Aba;
+
+/* 1 and out filled when m is a planar tree of bodies with a joint of one coordinate or none
+ * each (aba.c says how it is found); 0 otherwise. */
+int aba_derive(const Model *m, Aba *out);
 
 /* ---- event.c: the events' derivations ---- */
 
@@ -753,6 +768,7 @@ typedef struct EmitFiles EmitFiles;
 /* The + - * / and calls of the flat C for roots, lowered and scheduled as the files are (the
  * text is dropped): for choosing the cheaper of two equal forms of one output. */
 long emit_cost(Node **roots, int n);
+long emit_solve_cost(Node **M, int n);  /* accel's L D L' solve over M's pattern */
 EmitFiles *emit_methods(const Model *m, const Eom *lag, const Eom *tmt, const EmitOpts *o);
 void emit_model(EmitFiles *files, const Model *m, const Eom *lag, const Eom *tmt,
                 const Kinematics *kin, const EmitOpts *o);
@@ -782,7 +798,11 @@ typedef struct {
 	const RealType *schedule;   /* schedule M and F of both methods in each of these types, */
 	int nschedule;              /* in memory (the fuzz harness) */
 	int form;                   /* FORM_AUTO, FORM_CANONICAL or FORM_STRUCTURED */
+	int accel;                  /* ACCEL_AUTO, ACCEL_SOLVE or ACCEL_RECURSION (eomgen --accel) */
 } PipeOpts;
+
+/* ORDER Accel: the values of eomgen --accel (main.c), for the TMT file's accel. */
+enum { ACCEL_AUTO, ACCEL_SOLVE, ACCEL_RECURSION };
 
 /* ORDER Form: the values of eomgen --form (main.c).  FORM_AUTO: the structured form for a 3-D
  * model with a body whose orientation composes more than FORM_MAX_ROTATIONS rotations that move
@@ -802,6 +822,11 @@ typedef struct {
 	 * the canonical cells, with the costs (emit_cost) of both; 0 for models it is not asked of */
 	int forces_as_derived;
 	long forces_cost[2];        /* as derived, canonical */
+	/* the TMT file's accel by the articulated-body recursion where the model is a tree it
+	 * serves and that costs fewer operations than dynamics and the solve (costs of both) */
+	Aba aba;
+	int accel_by_aba;
+	long accel_cost[2];         /* the recursion, dynamics and the solve */
 } Pipe;
 
 void engine_init(void);         /* a fresh engine; the arena is kept */

@@ -25,7 +25,7 @@ static const RealType real_float = {"float", "f"};
  * ORDER: gen_options, the switch in eomgen(). */
 typedef enum {
 	GO_OUT, GO_CHECK, GO_PRINT, GO_REAL, GO_TEMPLATES, GO_BAKE, GO_INCLUDE, GO_REGISTRY,
-	GO_FORM, GO_TIME_LIMIT, GO_MAX_MEMORY, GO_DUMP, GO_DUMP_ALL, GO_VERSION, GO_HELP, GO_MAN,
+	GO_FORM, GO_ACCEL, GO_TIME_LIMIT, GO_MAX_MEMORY, GO_DUMP, GO_DUMP_ALL, GO_VERSION, GO_HELP, GO_MAN,
 	GO_COUNT
 } GenOpt;
 
@@ -89,6 +89,21 @@ static const OptSpec gen_options[GO_COUNT] = {
 		"four rotations that move with the coordinates (each doubles the expanded terms below "
 		"it: past four the structured cells are the shorter, the bicycle's 2206 operations "
 		"against 8301), and the canonical form otherwise."),
+	[GO_ACCEL] = VALUE("--accel", "auto|solve|recursion",
+		"how the TMT file's accel solves M qdd = F (default: auto)",
+		"How the TMT file's \fBaccel\fR solves M qdd = F (the Lagrange file's always takes the "
+		"solve).  \fBsolve\fR: M and F by dynamics, then an unrolled L D L' factorisation "
+		"over M's nonzero pattern.  \fBrecursion\fR: the articulated-body recursion "
+		"(Featherstone's algorithm, emitted flat) over the model's tree of bodies, found from "
+		"their coordinates: each body's parent the one whose coordinates are the largest part "
+		"of its own, one coordinate or none per joint, and the parent's velocity carried over "
+		"rigidly (absolute angles allowed); its operations grow as the number of bodies, where "
+		"the solve's grow as the cube of the coordinates.  A planar model only; refused, with "
+		"the reason, for one that is not such a tree (a closed loop, a coordinate two branches "
+		"share, a joint of two coordinates).  \fBauto\fR (the default) takes the recursion "
+		"where it serves the model and costs fewer operations (a chain of 10 links or more), "
+		"for models of 4 coordinates or more.  The recursion's result is checked against M and "
+		"F at random points before it is written; \fB--check\fR says when it is taken."),
 	[GO_TIME_LIMIT] = VALUE("--time-limit", "S",
 		"stop with an error after S seconds (default 60; 0: none)",
 		"Stop with an error after \\fIS\\fR seconds (default 60; 0: none)."),
@@ -271,6 +286,7 @@ static int eomgen(int argc, char **argv)
 	const char *outdir = "generated", *tmpldir = home_templates(tmplbuf, sizeof tmplbuf);
 	const RealType *rt = &real_double;
 	int check = 0, print = 0, dump = 0, registry = 0, form = FORM_AUTO, nmodels = 0, nbake = 0;
+	int accel = ACCEL_AUTO;
 	Bake *bake = NULL;
 	Str includes = {0};
 	unsigned time_limit = 60;
@@ -318,6 +334,19 @@ static int eomgen(int argc, char **argv)
 				form = FORM_STRUCTURED;
 			else {
 				fprintf(stderr, "eomgen: --form takes auto, canonical or structured, not '%s'\n",
+				        v ? v : "");
+				usage(2);
+			}
+			break;
+		case GO_ACCEL:
+			if (v && !strcmp(v, "auto"))
+				accel = ACCEL_AUTO;
+			else if (v && !strcmp(v, "solve"))
+				accel = ACCEL_SOLVE;
+			else if (v && !strcmp(v, "recursion"))
+				accel = ACCEL_RECURSION;
+			else {
+				fprintf(stderr, "eomgen: --accel takes auto, solve or recursion, not '%s'\n",
 				        v ? v : "");
 				usage(2);
 			}
@@ -384,6 +413,7 @@ static int eomgen(int argc, char **argv)
 		usage(2);
 	}
 	PipeOpts po = {.path = models[0], .bake = bake, .nbake = nbake, .dump = dump, .form = form,
+	               .accel = accel,
 	               .check_only = check || print, .emit = check || print ? NULL : &eo};
 	if (!strcmp(models[0], "-")) {
 		po.path = "<stdin>";
@@ -402,6 +432,11 @@ static int eomgen(int argc, char **argv)
 			       "canonical cells (their canonical forms are the cells compared above): its "
 			       "forces, dynamics and accel differ in text from the Lagrange file's\n",
 			       p.forces_cost[0], p.forces_cost[1]);
+		if (p.accel_by_aba)
+			printf("the TMT file's accel is the articulated-body recursion over the model's tree, "
+			       "%ld operations against %ld for dynamics and the L D L' solve (it agrees with M "
+			       "and F at random points): its accel differs in text from the Lagrange file's\n",
+			       p.accel_cost[0], p.accel_cost[1]);
 	}
 	if (print) {
 		if (p.check.differ)

@@ -142,6 +142,51 @@ static void tmt_forces(Pipe *p)
 	p->forces_as_derived = 2 * p->forces_cost[0] <= p->forces_cost[1];
 }
 
+/* The TMT file's accel: by the articulated-body recursion (aba.c) where the model is a tree it
+ * serves, its result agrees with M and F (r'(M qdd - F) = 0 at random points, r random) and,
+ * under --accel auto, it costs fewer operations than dynamics and the solve (models of fewer
+ * than TMT_DAG_MIN_Q coordinates keep the solve without asking); --accel recursion insists,
+ * --accel solve never asks. */
+static void tmt_accel(const PipeOpts *o, Pipe *p)
+{
+	int n = p->m->nq, insist = o->accel == ACCEL_RECURSION;
+	if (o->accel == ACCEL_SOLVE || (!insist && n < TMT_DAG_MIN_Q))
+		return;
+	if (!aba_derive(p->m, &p->aba)) {
+		if (insist)
+			fatal_usage("--accel recursion: model '%s' is %s", p->m->name,
+			            p->m->dim == 3 ? "3-D (the recursion is for planar models)"
+			            : "not a tree of bodies with one coordinate or none per joint, each "
+			              "carried rigidly by its parent (a closed loop, a coordinate two branches "
+			              "share, or a joint of two coordinates)");
+		return;
+	}
+	Node **mq = arena_alloc(sizeof *mq * (size_t)n), **f = arena_alloc(sizeof *f * (size_t)n);
+	for (int i = 0; i < n; i++) {
+		Node **t = arena_alloc(sizeof *t * (size_t)n);
+		for (int k = 0; k < n; k++)
+			t[k] = ex_mul(p->ctmt.M[i * n + k], p->aba.qdd[k]);
+		Node *r = ex_int(1 + (7 * i + 3) % 9);
+		mq[i] = ex_mul(r, ex_addv(t, n));
+		f[i] = ex_mul(r, p->ctmt.F[i]);
+	}
+	if (check_numeric_agree(ex_addv(mq, n), ex_addv(f, n)) <= 0) {
+		if (insist)
+			fatal_usage("--accel recursion: model '%s': the recursion's accelerations do not "
+			            "solve M qdd = F at random points", p->m->name);
+		return;
+	}
+	Node **both = arena_alloc(sizeof *both * (size_t)(2 * n));
+	memcpy(both, p->aba.qdd, sizeof *both * (size_t)n);
+	memcpy(both + n, p->aba.pivot, sizeof *both * (size_t)n);
+	Node **mf = arena_alloc(sizeof *mf * (size_t)(n * n + n));
+	memcpy(mf, p->ctmt.M, sizeof *mf * (size_t)(n * n));
+	memcpy(mf + n * n, p->forces_as_derived ? p->tmt.F : p->ctmt.F, sizeof *mf * (size_t)n);
+	p->accel_cost[0] = emit_cost(both, 2 * n);
+	p->accel_cost[1] = emit_cost(mf, n * n + n) + emit_solve_cost(p->ctmt.M, n);
+	p->accel_by_aba = insist || p->accel_cost[0] < p->accel_cost[1];
+}
+
 static void run(const void *in, void *out)
 {
 	const PipeOpts *o = in;
@@ -187,6 +232,7 @@ static void run(const void *in, void *out)
 	if (o->check_only) {
 		jacobians(o, p);
 		tmt_forces(p);
+		tmt_accel(o, p);
 		return;
 	}
 	if (p->check.differ)
@@ -199,9 +245,14 @@ static void run(const void *in, void *out)
 		 * files as they were (see emit_methods in eomgen.h). */
 		kin_energy(m, &p->kin);
 		tmt_forces(p);
+		tmt_accel(o, p);
 		Eom etmt = p->ctmt;
 		if (p->forces_as_derived)
 			etmt.F = p->tmt.F;
+		if (p->accel_by_aba) {
+			etmt.accel = p->aba.qdd;
+			etmt.pivot = p->aba.pivot;
+		}
 		EmitFiles *files = emit_methods(m, &p->clag, &etmt, o->emit);
 		phase(o->dump, "emit M, F");
 		jacobians(o, p);

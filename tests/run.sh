@@ -185,19 +185,21 @@ job_model() { # model file
 		sed -e 's/_tmt/_METHOD/g; s/TMT_H/METHOD_H/g; s/TMT_EVENTS/METHOD_EVENTS/g; s/by the TMT method (virtual power)/by METHOD/g' \
 			"$T/gen/${n}_tmt.$f" >"$T/$n.tmt.$f"
 	done
-	# Where the TMT file prints its forces as derived (--check says so), the functions that print
-	# them (forces, dynamics, accel, their pieces and their operation counts) are set aside from
-	# both files, and the rest must still be one text.
-	if grep -q "prints its forces as derived" "$T/$n.check"; then
-		for f in lag tmt; do
-			awk '/^(static )?(void|int) [A-Za-z0-9_]*_(forces|dynamics|accel)(_part[0-9]+)?\(/ { skip = 1 }
-				/^\/\* (forces|mass matrix and forces|solve|part [0-9]+ of [0-9]+ of [A-Za-z0-9_]*_(forces|dynamics|accel))[: ]/ { next }
-				!skip && NF { print } skip && /^}/ { skip = 0 }' "$T/$n.$f.c" >"$T/$n.$f.rest.c"
+	# Where the TMT file prints its forces as derived or its accel by the articulated-body
+	# recursion (--check says so), the functions that print them (forces, dynamics, accel, their
+	# pieces and their operation counts) are set aside from both files, and the rest must still
+	# be one text.
+	if grep -qE "prints its forces as derived|accel is the articulated-body recursion" "$T/$n.check"; then
+		for f in lag.c tmt.c lag.h tmt.h; do
+			awk '/^(static )?(void|int) [A-Za-z0-9_]*_(forces|dynamics|accel)(_part[0-9]+)?\(/ && !/;$/ { skip = 1 }
+				/^\/\* (forces|mass matrix and forces|the L D L. solve|the articulated-body recursion|part [0-9]+ of [0-9]+ of [A-Za-z0-9_]*_(forces|dynamics|accel))[: ]/ { next }
+				/^\/\* qdd = M\^-1 F/ { doc = 1 } doc { if (/\*\/$/) doc = 0; next }
+				!skip && NF { print } skip && /^}/ { skip = 0 }' "$T/$n.$f" >"$T/$n.rest.$f"
 		done
-		cmp -s "$T/$n.lag.rest.c" "$T/$n.tmt.rest.c" && cmp -s "$T/$n.lag.h" "$T/$n.tmt.h" &&
+		cmp -s "$T/$n.rest.lag.c" "$T/$n.rest.tmt.c" && cmp -s "$T/$n.rest.lag.h" "$T/$n.rest.tmt.h" &&
 			! cmp -s "$T/$n.lag.c" "$T/$n.tmt.c"
 		result $? "methods-differ-only-in-name-and-forces-$n" \
-			"diff $T/$n.lag.rest.c $T/$n.tmt.rest.c"
+			"diff $T/$n.rest.lag.c $T/$n.rest.tmt.c; diff $T/$n.rest.lag.h $T/$n.rest.tmt.h"
 	elif grep -q "agree symbolically" "$T/$n.check"; then
 		cmp -s "$T/$n.lag.c" "$T/$n.tmt.c" && cmp -s "$T/$n.lag.h" "$T/$n.tmt.h"
 		result $? "methods-differ-only-in-name-$n" "diff $T/gen/${n}_lagrange.c $T/gen/${n}_tmt.c"
