@@ -48,12 +48,17 @@ static void random_point(double *vals, int n)
 /* Number of points where both are finite and agree, or -1 at the first disagreement. */
 int check_numeric_agree(Node *a, Node *b)
 {
+	return check_numeric_agree_at(a, b, POINTS);
+}
+
+int check_numeric_agree_at(Node *a, Node *b, int points)
+{
 	int n = ex_nsyms(), ok = 0;
 	size_t top = scratch_mark();
 	double *vals = scratch_alloc(sizeof *vals * (size_t)n);
 	Eval ev;
 	eval_begin(&ev, vals);
-	for (int k = 0; k < POINTS; k++) {
+	for (int k = 0; k < points; k++) {
 		random_point(vals, n);
 		ev.cur++;
 		double x = eval(&ev, a), y = eval(&ev, b);

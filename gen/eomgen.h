@@ -561,6 +561,7 @@ double check_chance(double c);  /* a chance as printed: at least 1e-300 */
 /* Points (of a fixed set) where both are finite and agree within 1e-9, or -1 at the first where
  * they do not. */
 int check_numeric_agree(Node *a, Node *b);
+int check_numeric_agree_at(Node *a, Node *b, int points);      /* at that many points */
 Check check_eoms(const Eom *a, const Eom *b, const Eom *ca, const Eom *cb);
 void check_print(FILE *out, const Model *m, const Eom *a, const Eom *b, const Eom *ca,
                  const Check *r);

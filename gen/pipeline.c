@@ -147,6 +147,8 @@ static void tmt_forces(Pipe *p)
  * under --accel auto, it costs fewer operations than dynamics and the solve (models of fewer
  * than TMT_DAG_MIN_Q coordinates keep the solve without asking); --accel recursion insists,
  * --accel solve never asks. */
+#define TMT_ACCEL_POINTS 8
+
 static void tmt_accel(const PipeOpts *o, Pipe *p)
 {
 	int n = p->m->nq, insist = o->accel == ACCEL_RECURSION;
@@ -154,11 +156,9 @@ static void tmt_accel(const PipeOpts *o, Pipe *p)
 		return;
 	if (!aba_derive(p->m, &p->aba)) {
 		if (insist)
-			fatal_usage("--accel recursion: model '%s' is %s", p->m->name,
-			            p->m->dim == 3 ? "3-D (the recursion is for planar models)"
-			            : "not a tree of bodies with one coordinate or none per joint, each "
-			              "carried rigidly by its parent (a closed loop, a coordinate two branches "
-			              "share, or a joint of two coordinates)");
+			fatal_usage("--accel recursion: model '%s' is not a tree of bodies, each carried "
+			            "rigidly by its parent and moved by coordinates of its own (a closed "
+			            "loop's coordinates, or a coordinate two branches share)", p->m->name);
 		return;
 	}
 	Node **mq = arena_alloc(sizeof *mq * (size_t)n), **f = arena_alloc(sizeof *f * (size_t)n);
@@ -170,7 +170,7 @@ static void tmt_accel(const PipeOpts *o, Pipe *p)
 		mq[i] = ex_mul(r, ex_addv(t, n));
 		f[i] = ex_mul(r, p->ctmt.F[i]);
 	}
-	if (check_numeric_agree(ex_addv(mq, n), ex_addv(f, n)) <= 0) {
+	if (check_numeric_agree_at(ex_addv(mq, n), ex_addv(f, n), TMT_ACCEL_POINTS) <= 0) {
 		if (insist)
 			fatal_usage("--accel recursion: model '%s': the recursion's accelerations do not "
 			            "solve M qdd = F at random points", p->m->name);

@@ -2963,7 +2963,7 @@ static void bicycle_lagrange_jac_q_part6(const double *q, const double *qd, cons
 	const double t563 = p[4]*w[6]*w[16] + t561 + t562;
 	const double t564 = p[8]*w[148];
 	const double t565 = w[23]*w[47];
-	const double t566 = t564 + t565 - p[4]*w[1]*w[16];
+	const double t566 = -p[4]*w[1]*w[16] + t564 + t565;
 	const double t567 = p[4]*w[1]*w[16] + p[8]*w[72] + w[149]*w[23];
 	const double t568 = 2.0*p[4]*w[1]*w[16] + 2.0*p[8]*w[72] + 2.0*w[149]*w[23];
 	const double t569 = w[24]*w[69];
@@ -3551,7 +3551,7 @@ static void bicycle_lagrange_jac_q_part10(const double *q, const double *qd, con
 	const double t889 = w[2]*w[2];
 	const double t890 = -w[6]*w[3]*w[4]*w[24];
 	const double t891 = p[4]*(w[6]*w[3] - w[6]*w[3]*w[2]);
-	const double t892 = w[22]*w[299] + t890 - p[16]*w[300] + t891;
+	const double t892 = t890 + w[22]*w[299] - p[16]*w[300] + t891;
 	const double t893 = -w[1]*w[3]*w[4]*w[24];
 	const double t894 = p[4]*(w[1]*w[3] - w[1]*w[3]*w[2]);
 	const double t895 = t893 + w[22]*w[301] - p[16]*w[302] + t894;
@@ -3637,7 +3637,7 @@ static void bicycle_lagrange_jac_q_part11(const double *q, const double *qd, con
 	(void)qdd;
 	(void)u;
 	(void)Rq;
-	const double t902 = p[22]*w[300] + w[305] + w[306] - p[1]*w[299];
+	const double t902 = w[305] + p[22]*w[300] + w[306] - p[1]*w[299];
 	const double t903 = w[307] + p[22]*w[302] + w[308] - p[1]*w[301];
 	const double t904 = 2.0*w[309]*w[310] - 2.0*w[311]*w[312];
 	const double t905 = w[309]*w[313] - w[311]*w[314];
