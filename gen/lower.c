@@ -518,6 +518,20 @@ static void products(Str *s, const char *a, const char *b, int i, int j, const i
 		str_putc(s, ')');
 }
 
+/* " - (sum)" of those products (" - p" for one, nothing for none), counted. */
+static void minus_products(Str *s, const char *a, const char *b, int i, int j, const int *ks,
+                           int m, int flip, OpCount *ops)
+{
+	if (!m)
+		return;
+	str_puts(s, m > 1 ? " - (" : " - ");
+	products(s, a, b, i, j, ks, m, flip, 1);
+	if (m > 1)
+		str_putc(s, ')');
+	ops->adds += m;
+	ops->muls += m;
+}
+
 /* "A - sum_k x_k y_k" over the k < m where L_ik and L_jk are not zero, for x_k = e{i}_{k} and
  * y_k = l{j}_{k}. */
 static void minus_dot(Str *s, const Pattern *pt, const char *a, int m, int i, int j, OpCount *ops)
@@ -528,14 +542,7 @@ static void minus_dot(Str *s, const Pattern *pt, const char *a, int m, int i, in
 		if (has(pt, i, k) && (i == j || has(pt, j, k)))
 			ks[terms++] = k;
 	str_puts(s, a);
-	if (!terms)
-		return;
-	str_puts(s, terms > 1 ? " - (" : " - ");
-	ops->adds += terms;
-	ops->muls += terms;
-	products(s, "e", "l", i, j, ks, terms, 0, 1);
-	if (terms > 1)
-		str_putc(s, ')');
+	minus_products(s, "e", "l", i, j, ks, terms, 0, ops);
 }
 
 /*
@@ -604,13 +611,8 @@ void lower_ldlt(Str *s, int n, const unsigned char *nz, const RealType *rt, OpCo
 		for (int k = 0; k < i; k++)
 			if (has(&pt, i, k))
 				ks[m++] = k;
-		if (m) {
-			str_puts(s, m > 1 ? " - (" : " - ");
-			products(s, "l", "y", i, i, ks, m, 2, 1);
-			ops->adds += m;
-			ops->muls += m;
-		}
-		str_puts(s, m > 1 ? ");\n" : ";\n");
+		minus_products(s, "l", "y", i, i, ks, m, 2, ops);
+		str_puts(s, ";\n");
 	}
 	for (int i = n - 1; i >= 0; i--) {
 		str_printf(s, "\tconst %s x%d = y%d*r%d", r, i, i, i);
@@ -619,13 +621,8 @@ void lower_ldlt(Str *s, int n, const unsigned char *nz, const RealType *rt, OpCo
 		for (int k = i + 1; k < n; k++)
 			if (has(&pt, k, i))
 				ks[m++] = k;
-		if (m) {
-			str_puts(s, m > 1 ? " - (" : " - ");
-			products(s, "l", "x", i, i, ks, m, 1, 1);
-			ops->adds += m;
-			ops->muls += m;
-		}
-		str_puts(s, m > 1 ? ");\n" : ";\n");
+		minus_products(s, "l", "x", i, i, ks, m, 1, ops);
+		str_puts(s, ";\n");
 	}
 	for (int i = 0; i < n; i++)
 		str_printf(s, "\tqdd[%d] = x%d;\n", pt.perm[i], i);

@@ -1,9 +1,10 @@
 #!/bin/sh
 # bench.sh: generation time (both derivations, canonical form, cross-check, emission) against the
 # targets, the operation counts of the emitted code per model; the emitted code at run time (ns
-# per call of dynamics, mass + forces and accel for the biped and 10-, 20- and 50-link chains)
-# against SymPy's KanesMethod + cse for the same chains (tests/bench/sympy_peer.py, when python3
-# with SymPy is installed; its files are kept in build/bench/peer and reused), sin/cos calls,
+# per call of dynamics, mass + forces and accel of both method files for the biped, 10-, 20- and
+# 50-link chains, and 20- and 50-link chains of identical links) against SymPy's KanesMethod +
+# cse for the same chains (tests/bench/sympy_peer.py, when python3 with SymPy is installed; its
+# files are kept in build/bench/peer and reused), the forces' growth from 20 to 50 links, sin/cos calls,
 # operators and cc -O2 compile time per file; the method file of 80 independent point masses
 # (its size and compile time: structural zeros) and the generation of a 100-link chain (time,
 # peak memory, the sizes per phase); the cc -O2 time of chains' files against n and eomsim's
