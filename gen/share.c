@@ -174,7 +174,8 @@ void share_sums(Node *const *e, int n, Node **out)
 			if (nc >= 2 && nc < s->n && find(&known, c, nc) < 0 && find(&fresh, c, nc) < 0)
 				push(&fresh, c, nc, NULL);
 		}
-		qsort(fresh.p, (size_t)fresh.n, sizeof *fresh.p, by_size);
+		if (fresh.n)
+			qsort(fresh.p, (size_t)fresh.n, sizeof *fresh.p, by_size);
 		for (int i = 0; i < fresh.n; i++)
 			push(&known, fresh.p[i].t, fresh.p[i].n, cover(&known, fresh.p[i].t, fresh.p[i].n));
 		Node *node = cover(&known, s->t, s->n);
