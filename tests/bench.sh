@@ -119,7 +119,8 @@ for m in models/*.model "$D/chain20.model" "$D/chain50.model"; do ops "$m"; done
 echo
 echo "emitted code at run time (gcc -O2; ns per call; SymPy: KanesMethod + cse + ccode, sym dyn = its"
 echo "mass and forcing through one cse, sym m+f = each through its own, sym acc = the latter then a plain"
-echo "loop L D L' solve; calls: sin and cos in the text; ops: + - * / in the text; compile: cc -O2 CPU"
+echo "loop L D L' solve; calls: sin and cos in the text; ops: + - * / in the text of dynamics and of"
+echo "SymPy's one cse; compile: cc -O2 CPU"
 echo "seconds of the whole file, measured when it last changed); chainN: a length and a mass per link,"
 echo "ichainN: one l and one m for all (tests/chain_model.sh N same); each method's file"
 S=$D/speed
@@ -284,7 +285,8 @@ for k in 2 3 4 5 6 7 8 9 10; do
 	fi
 	ours=-; theirs=-
 	[ -s "$c" ] && ours=$(fn_text "$c" dynamics | opers)/$(fn_text "$P3/schain${k}_tmt.c" dynamics | opers)
-	[ "$pt" != - ] && [ -s "$pc" ] && theirs=$(opers <"$pc")
+	# mass + forcing: the peer's file up to its third function, M and F through one cse
+	[ "$pt" != - ] && [ -s "$pc" ] && theirs=$(awk '/^void peer_dynamics\(.*\)$/ { exit } { print }' "$pc" | opers)
 	x=$(awk -v a="$gt" -v b="$pt" 'BEGIN { if (a + 0 > 0 && b + 0 > 0) printf "%.0f", b / a; else print "-" }')
 	printf '  %-3s %4s %9s %9s %9s %9s   %s/%s\n' "$k" $((2 * k)) "$gt" "$mem" "$pt" "$x" "$ours" "$theirs"
 done
