@@ -272,6 +272,10 @@ static double number(const char *opt, const char *s)
 		die("%s: '%s' is not a finite number (%s)", opt, s, why);
 	if (!isfinite(n.value))
 		die("%s: '%s' is not a finite number (out of the range of a double)", opt, s);
+	/* a nonzero mantissa that rounds to 0: below the smallest double, a typo more likely than 0 */
+	for (const char *c = s; n.value == 0 && *c && *c != 'e' && *c != 'E'; c++)
+		if (*c >= '1' && *c <= '9')
+			die("%s: '%s' is below the smallest double (it would be taken as 0)", opt, s);
 	return n.value;
 }
 
