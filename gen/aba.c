@@ -395,7 +395,6 @@ static void body_rows(const Model *m, const Body *bd, Link *l, int d)
 			Node *gyro = ex_sub(ex_mul(w[b1], Iw[b2]), ex_mul(w[b2], Iw[b1]));
 			l->f.v[3 + a] = ex_sub(tb[0] ? tb[a] : ex_int(0), gyro);
 		}
-		/* a point mass without R: its position's coordinates are those of its velocity */
 	}
 	l->deps = scratch_alloc((size_t)n);
 	for (int k = 0; k < n; k++) {
