@@ -304,13 +304,10 @@ static char *lowered_body(Node **roots, const int *counts, const char *const *ou
 long emit_cost(Node **roots, int n)
 {
 	static const RealType rt = {"double", ""};
-	static const char *const outs[] = {"F"};
-	Lowered lw;
-	lower_trig(roots, n, &lw);
-	Str code = {0}, pieces = {0};
+	static const char *const outs[] = {"F"}, *const ins[] = {NULL};
+	Str pieces = {0};
 	OpCount ops = {0};
-	CseSplit split = {"cost", "", "", &pieces};
-	cse_emit_parts(&code, lw.pre, lw.npre, lw.roots, &n, outs, 1, "cost", &rt, &ops, &split);
+	lowered_body(roots, &n, outs, 1, ins, "cost", &(SplitTo){"cost", &pieces}, &rt, &ops);
 	return (long)ops.adds + ops.muls + ops.divs + ops.calls;
 }
 
