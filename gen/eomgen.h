@@ -7,7 +7,7 @@
  * the emitter schedules the canonical DAG into flat C through the templates.
  *
  * Requires: C11.  Produces: one section per file of gen/, in the order of the layers, lowest
- * first (util, expr, diff, share, canon, read, the derivations, aba, events, eom, check, jacobian,
+ * first (util, expr, diff, share, canon, read, the derivations, aba, eom, check, events, jacobian,
  * kinematics, print, cse, lower, stage, emit, pipeline); a file uses only the sections above
  * its own.  outset.h and number.h stand alone so the runtime
  * can use them too.
@@ -478,7 +478,7 @@ typedef struct {
 	int n;
 	Node **M;               /* n*n, row-major, raw (not canonical) */
 	Node **F;               /* n */
-	size_t raw_size;        /* DAG nodes of the raw M and F */
+	size_t raw_size;        /* DAG nodes of the raw M and F (eom_measure) */
 	/* jacobian.c, canonical, NULL until jac_derive: R = M qdd - F differentiated, row-major */
 	Node **Rq, **Rqd;       /* n*n: dR_i/dq_k, dR_i/dqd_k */
 	Node **Ru;              /* n*nu: dR_i/du_k */
@@ -498,7 +498,7 @@ void lagrange_inertia(const Body *b, Node **I);
 void lagrange_torque_body(const Body *b, Node **tb);
 void tmt_derive(const Model *m, Eom *out);
 
-/* ---- aba.c: accelerations of a planar tree by the articulated-body recursion ---- */
+/* ---- aba.c: accelerations of a tree of bodies by the articulated-body recursion ---- */
 
 typedef struct {
 	int n;
@@ -506,17 +506,9 @@ typedef struct {
 	Node **pivot;           /* n: the pivot of each coordinate's joint, positive where M is */
 } Aba;
 
-/* 1 and out filled when m is a planar tree of bodies with a joint of one coordinate or none
- * each (aba.c says how it is found); 0 otherwise. */
+/* 1 and out filled when m's bodies, planar or 3-D, form a tree with joints of no more
+ * coordinates than a body has freedoms (aba.c says how it is found); 0 otherwise. */
 int aba_derive(const Model *m, Aba *out);
-
-/* ---- event.c: the events' derivations ---- */
-
-/* Every event's Me (both methods), G, b, S and Sd; lag and tmt are the canonical Eoms. */
-void event_derive(Model *m, const Eom *lag, const Eom *tmt);
-/* The event cells (Me) that differ between the methods, over all events. */
-int event_differ(const Model *m);
-void event_check_print(FILE *out, const Model *m);
 
 /* ---- eom.c: operations on either derivation's result ---- */
 
@@ -565,6 +557,14 @@ int check_numeric_agree_at(Node *a, Node *b, int points);      /* at that many p
 Check check_eoms(const Eom *a, const Eom *b, const Eom *ca, const Eom *cb);
 void check_print(FILE *out, const Model *m, const Eom *a, const Eom *b, const Eom *ca,
                  const Check *r);
+
+/* ---- event.c: the events' derivations ---- */
+
+/* Every event's Me (both methods), G, b, S and Sd; lag and tmt are the canonical Eoms. */
+void event_derive(Model *m, const Eom *lag, const Eom *tmt);
+/* The event cells (Me) that differ between the methods, over all events. */
+int event_differ(const Model *m);
+void event_check_print(FILE *out, const Model *m);
 
 /* ---- jacobian.c: dR/dq, dR/dqd, dR/du of R = M(q) qdd - F(q, qd, u) ---- */
 

@@ -215,6 +215,5 @@ void lagrange_derive(const Model *m, Eom *out)
 		F = ex_sub(F, diff_time(p));
 		out->F[j] = F;
 	}
-	eom_measure(out);
 	ctx_leave(outer);
 }

@@ -211,8 +211,10 @@ static void run(const void *in, void *out)
 	}
 	phase(o->dump, canon_structured() ? "(structured form)" : "(canonical form)");
 	lagrange_derive(m, &p->lag);
+	eom_measure(&p->lag);
 	phase(o->dump, "lagrange");
 	tmt_derive(m, &p->tmt);
+	eom_measure(&p->tmt);
 	phase(o->dump, "tmt");
 
 	canon_sources(m);

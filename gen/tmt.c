@@ -207,7 +207,6 @@ static void tmt_derive3(const Model *m, Eom *out)
 		ctx_enter(m->potential_loc.src ? m->potential_loc : m->name_loc);
 		out->F[j] = ex_sub(F, diff(m->potential, m->q[j].sym));
 	}
-	eom_measure(out);
 	ctx_leave(outer);
 }
 
@@ -278,6 +277,5 @@ void tmt_derive(const Model *m, Eom *out)
 		F = ex_sub(F, diff(m->potential, m->q[j].sym));
 		out->F[j] = F;
 	}
-	eom_measure(out);
 	ctx_leave(outer);
 }
