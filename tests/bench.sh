@@ -119,7 +119,7 @@ for m in models/*.model "$D/chain20.model" "$D/chain50.model"; do ops "$m"; done
 echo
 echo "emitted code at run time (gcc -O2; ns per call; SymPy: KanesMethod + cse + ccode, sym dyn = its"
 echo "mass and forcing through one cse, sym m+f = each through its own, sym acc = the latter then a plain"
-echo "loop L D L' solve; calls: sin and cos in the text; ops: + - * / in the text of dynamics and of"
+echo "loop L D L' solve; calls: sin and cos in the text; ops: + - * / in the text (pow(x, N): N - 1) of dynamics and of"
 echo "SymPy's one cse; compile: cc -O2 CPU"
 echo "seconds of the whole file, measured when it last changed); chainN: a length and a mass per link,"
 echo "ichainN: one l and one m for all (tests/chain_model.sh N same); each method's file"
@@ -152,7 +152,14 @@ timed() {
 			END { print v[1], v[2], v[3], v[4], v[5], v[6], v[7] }'
 }
 calls() { grep -oE '(^|[^a-z_])(sin|cos)\(' | wc -l | tr -d ' '; }
-opers() { grep -E '^	' | sed 's/^[^=]*=//' | tr -cd '+*/-' | wc -c | tr -d ' '; }
+# the + - * / of a function's statements, and pow(X, N) as the N - 1 multiplications it is
+# (SymPy prints x^2 as pow(x, 2), which compilers make x*x; eomgen prints x*x)
+opers() {
+	grep -E '^	' | sed 's/^[^=]*=//' | awk '{ s = $0; n += gsub(/[-+*\/]/, "", s); t = $0
+		while (match(t, /pow\([^,()]*, [0-9]+\)/)) {
+			e = substr(t, RSTART, RLENGTH); sub(/.*, /, "", e); sub(/\)/, "", e)
+			n += e - 1; t = substr(t, RSTART + RLENGTH) } } END { print n + 0 }'
+}
 fops() { # file: the + - * / and calls of its forces, as its comment states them
 	sed -n 's|^/\* forces: \([0-9]*\) additions, \([0-9]*\) multiplications, \([0-9]*\) divisions, \([0-9]*\) function calls \*/$|\1 \2 \3 \4|p' "$1" |
 		awk '{ print $1 + $2 + $3 + $4 }'
@@ -252,7 +259,7 @@ echo "2n coordinates): eomgen's CPU seconds and peak memory for the whole genera
 echo "BENCH_SPATIAL_LIMIT s, default 60, and 2048 MiB; after a failure the larger n are not tried),"
 echo "SymPy's KanesMethod with frames chained by orient_axis + cse + ccode (CPU seconds; n in"
 echo "BENCH_SPATIAL_SYMPY, default 2 3 4 5; its files kept in build/bench/peer), and the operators"
-echo "(+ - * / in the text) of eomgen's dynamics (Lagrange's file / TMT's) and of SymPy's mass + forcing;"
+echo "(+ - * / in the text, pow(x, N) as N - 1) of eomgen's dynamics (Lagrange's file / TMT's) and of SymPy's mass + forcing;"
 echo "from 3 rods on (6 moving rotations, more than four) eomgen takes the structured form (--form auto)"
 P3=$D/spatial
 mkdir -p "$P3"
