@@ -376,6 +376,11 @@ void rt_describe_state(RtSim *sim, double t, const double *x, const char *msg);
  * [A - lambda I, B] has full rank when its smallest singular value is above RT_STABILITY_TOL
  * times its largest. */
 #define RT_STABILITY_TOL 1e-7
+/* Above this relative residual of the Riccati equation, |A'P + PA - P B R^-1 B' P + Q|_1 /
+ * (|A'P|_1 + |PA|_1 + |P B R^-1 B' P|_1 + |Q|_1), an LQR gain is called inaccurate
+ * (rt_lqr_warning; MATLAB's lqr warns so too); a well-scaled problem leaves about 1e-15, and a
+ * residual of 1 or more is refused. */
+#define RT_RICCATI_TOL 1e-8
 
 /* What rt_linearize_with is told (indices into the model's q_names); every field 0 or NULL:
  * the defaults. */
@@ -438,6 +443,7 @@ typedef struct {
 	double stab_scale;      /* |A|_1: stable means a real part below -RT_STABILITY_TOL * this */
 	char stab_why[640];
 	int have_lqr, cl_stable; /* cl_stable: every eigenvalue of A - B K stable (RT_STABILITY_TOL) */
+	double riccati_residual; /* have_lqr: the relative residual of P (RT_RICCATI_TOL) */
 	double *K;              /* nu*n, row-major: u = -K x (rt_lqr) */
 	double *cl_wr, *cl_wi;  /* eigenvalues of A - B K */
 	void *mem;
@@ -471,9 +477,12 @@ const char *rt_linear_state_name(const RtLinear *L, const RtModel *m, int i, cha
                                  size_t size);
 /* After a successful rt_linearize: K from the continuous algebraic Riccati equation with
  * Q = diag(Qd) (n reals, >= 0) and R = diag(Rd) (nu reals, > 0), neither NULL; L->K, the
- * closed loop's eigenvalues L->cl_wr, L->cl_wi and L->cl_stable filled, L->have_lqr set.  0, or
- * -1 with L->error (no inputs, (A, B) not stabilisable, LAPACK failed). */
+ * closed loop's eigenvalues L->cl_wr, L->cl_wi, L->cl_stable and L->riccati_residual filled,
+ * L->have_lqr set.  0, or -1 with L->error (no inputs, (A, B) not stabilisable, the Hamiltonian's
+ * eigenvalues not split into n stable ones, a residual of 1 or more, LAPACK failed). */
 int rt_lqr(RtLinear *L, const double *Qd, const double *Rd);
+/* After rt_lqr: NULL, or into b why the gain is inaccurate (its residual above RT_RICCATI_TOL). */
+const char *rt_lqr_warning(const RtLinear *L, char *b, size_t size);
 /* Release L's arrays (L itself is the caller's). */
 void rt_linear_free(RtLinear *L);
 

@@ -1185,6 +1185,118 @@ static int stable(const double *wr, const double *wi)
 	return *wr < 0;
 }
 
+/* The spread of the weights, for the messages below: "Q 1 to 1e+300, R 1". */
+static void weights_text(char *b, size_t size, const RtLinear *L, const double *Qd,
+                         const double *Rd)
+{
+	double qlo = INFINITY, qhi = 0, rlo = INFINITY, rhi = 0;
+	for (int i = 0; i < L->n; i++) {
+		qlo = fmin(qlo, Qd[i]);
+		qhi = fmax(qhi, Qd[i]);
+	}
+	for (int k = 0; k < L->nu; k++) {
+		rlo = fmin(rlo, Rd[k]);
+		rhi = fmax(rhi, Rd[k]);
+	}
+	int w = qlo == qhi ? snprintf(b, size, "Q %g", qlo) : snprintf(b, size, "Q %g to %g", qlo, qhi);
+	if (w < 0 || (size_t)w >= size)
+		return;
+	if (rlo == rhi)
+		snprintf(b + w, size - (size_t)w, ", R %g", rlo);
+	else
+		snprintf(b + w, size - (size_t)w, ", R %g to %g", rlo, rhi);
+}
+
+/* The Hamiltonian did not give n stable eigenvalues.  With (A, B) stabilisable (checked first)
+ * and Q > 0 the Riccati equation has a stabilising solution, so the cause is then the
+ * arithmetic; a zero weight may leave an undamped mode unseen ((Q, A) not detectable). */
+static void weights_failed(RtLinear *L, const double *Qd, const double *Rd, int sdim)
+{
+	char w[160];
+	weights_text(w, sizeof w, L, Qd, Rd);
+	int zero = 0;
+	for (int i = 0; i < L->n; i++)
+		zero |= Qd[i] == 0;
+	if (zero)
+		snprintf(L->error, sizeof L->error, "the Hamiltonian has %d stable eigenvalues, not %d: "
+		         "a mode that Q does not weigh is on the imaginary axis ((Q, A) is not "
+		         "detectable), or the weights (%s) are too far apart for double precision",
+		         sdim, L->n, w);
+	else
+		snprintf(L->error, sizeof L->error, "the Hamiltonian's eigenvalues did not split into %d "
+		         "stable ones in double precision (it has %d): (A, B) is stabilisable and "
+		         "the weights positive, so the gain exists, but the weights (%s) are too far "
+		         "apart from each other or from A and B; scale them closer", L->n, sdim, w);
+}
+
+/* A solution with a relative residual of 1 or more (or NaN) is no solution: refused.  Below,
+ * the gain is kept and L->riccati_residual says how good it is (rt_lqr_warning). */
+static void inaccurate(RtLinear *L, const double *Qd, const double *Rd, double res)
+{
+	char w[160];
+	weights_text(w, sizeof w, L, Qd, Rd);
+	snprintf(L->error, sizeof L->error, "the Riccati equation has no solution in double precision "
+	         "(relative residual %.1e): the weights (%s) are too far apart from each other or "
+	         "from A and B; scale them closer", res, w);
+}
+
+const char *rt_lqr_warning(const RtLinear *L, char *b, size_t size)
+{
+	if (!L->have_lqr || L->riccati_residual <= RT_RICCATI_TOL)
+		return NULL;
+	snprintf(b, size, "the gain is inaccurate: the Riccati equation's relative residual is %.1e "
+	         "(above %g; a well-scaled problem leaves about 1e-15): the weights are far apart "
+	         "from each other or from A and B", L->riccati_residual, RT_RICCATI_TOL);
+	return b;
+}
+
+/* |A'P + PA - P G P + Q|_1 over |A'P|_1 + |PA|_1 + |P G P|_1 + |Q|_1, G = B R^-1 B', P
+ * symmetric (column-major as dgesv left it, the same row-major); NaN when out of memory. */
+static double riccati_residual(const RtLinear *L, const double *P, const double *Rd,
+                               const double *Qd)
+{
+	int n = L->n, nu = L->nu;
+	double *t = calloc((size_t)(4 * n * n), sizeof *t);
+	if (!t)
+		return NAN;
+	double *AP = t, *GP = t + n * n, *PGP = GP + n * n, *Res = PGP + n * n;
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++) {
+			double a = 0, g = 0;
+			for (int k = 0; k < n; k++) {
+				a += L->A[k * n + i] * P[k * n + j];        /* (A'P)_ij */
+				double gik = 0;
+				for (int r = 0; r < nu; r++)
+					gik += L->B[i * nu + r] * L->B[k * nu + r] / Rd[r];
+				g += gik * P[k * n + j];                    /* (G P)_ij */
+			}
+			AP[i * n + j] = a;
+			GP[i * n + j] = g;
+		}
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++) {
+			double s = 0;
+			for (int k = 0; k < n; k++)
+				s += P[i * n + k] * GP[k * n + j];
+			PGP[i * n + j] = s;
+			/* PA = (A'P)' */
+			Res[i * n + j] = AP[i * n + j] + AP[j * n + i] - s + (i == j ? Qd[i] : 0);
+		}
+	double q = 0;
+	for (int i = 0; i < n; i++)
+		q = fmax(q, Qd[i]);
+	double ap_inf = 0;      /* |PA|_1 = |(A'P)'|_1, the largest row sum of A'P */
+	for (int i = 0; i < n; i++) {
+		double s = 0;
+		for (int j = 0; j < n; j++)
+			s += fabs(AP[i * n + j]);
+		ap_inf = fmax(ap_inf, s);
+	}
+	double scale = norm1(n, AP) + ap_inf + norm1(n, PGP) + q, r = norm1(n, Res);
+	free(t);
+	return scale > 0 ? r / scale : r;
+}
+
 int rt_lqr(RtLinear *L, const double *Qd, const double *Rd)
 {
 	int n = L->n, nu = L->nu, h = 2 * n;
@@ -1226,8 +1338,7 @@ int rt_lqr(RtLinear *L, const double *Qd, const double *Rd)
 		snprintf(L->error, sizeof L->error, "LAPACK dgees failed on the Hamiltonian (info %d)",
 		         info);
 	else if (sdim != n)
-		snprintf(L->error, sizeof L->error, "the Hamiltonian has %d stable eigenvalues, not %d: "
-		         "(A, B) is not stabilisable with these weights", sdim, n);
+		weights_failed(L, Qd, Rd, sdim);
 	else {
 		/* P = U21 U11^-1: U11' P = U21' (P symmetric), column-major */
 		for (int i = 0; i < n; i++)
@@ -1236,9 +1347,13 @@ int rt_lqr(RtLinear *L, const double *Qd, const double *Rd)
 				U21[j + i * n] = U[n + i + j * h];  /* U21' */
 			}
 		dgesv_(&n, &n, U11, &n, iw, U21, &n, &info);
+		double res = info ? 0 : riccati_residual(L, U21, Rd, Qd);
 		if (info)
 			snprintf(L->error, sizeof L->error, "U11 of the Riccati equation is singular");
+		else if (!(res < 1))
+			inaccurate(L, Qd, Rd, res);
 		else {
+			L->riccati_residual = res;
 			/* U21 now holds P' = P (column-major P[i + j*n]); K = R^-1 B' P */
 			for (int k = 0; k < nu; k++)
 				for (int j = 0; j < n; j++) {

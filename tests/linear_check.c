@@ -159,14 +159,16 @@ static void test_lqr(void)
 	st = st ? st : rt_lqr(&L, Qd, Rd);
 	EXPECT(!st, "rt_lqr: %s", L.error);
 	EXPECT(st || L.cl_stable, "closed loop not stable");
+	EXPECT(st || L.riccati_residual < 1e-12, "Riccati residual %g", L.riccati_residual);
+	EXPECT(st || !rt_lqr_warning(&L, (char[160]){0}, 160), "the gain called inaccurate");
 	EXPECT(st || L.ctrb_rank == 4, "controllability rank %d", L.ctrb_rank);
 	EXPECT(st || L.stabilisable, "not stabilisable: %s", L.stab_why);
 	if (st) {
 		rt_linear_free(&L);
 		return;
 	}
-	/* the Riccati residual is small: K solves it when P does; check K via A - BK stable above
-	 * and here that the nonlinear loop stays up */
+	/* the Riccati residual is small (above): K solves it when P does; and here the nonlinear
+	 * loop stays up */
 	double x[4] = {0, PI + 0.2, 0, 0}, xs[4] = {0, PI, 0, 0}, h = 1e-3, worst = 0;
 	for (int step = 0; step < 10000; step++) {
 		double k[4][4], y[4];

@@ -908,6 +908,9 @@ static int linearize(Run *r)
 			fprintf(stderr, "eomsim: error: --lqr-q and --lqr-r: %s\n", L->error);
 			return 1;
 		}
+		char why[256];
+		if (rt_lqr_warning(L, why, sizeof why))
+			fprintf(stderr, "eomsim: warning: --lqr-q and --lqr-r: %s\n", why);
 	}
 	if (!r->quiet)
 		linreport_print(stdout, m, meth, L);

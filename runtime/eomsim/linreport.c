@@ -97,6 +97,7 @@ void linreport_print(FILE *f, const RtModel *m, int method, const RtLinear *L)
 	fprintf(f, "LQR gain K (%d x %d), u = -K x:\n", nu, n);
 	for (int k = 0; k < nu; k++)
 		row(f, L->K + k * n, n, "  ", "  ", "\n");
+	fprintf(f, "Riccati residual: %.1e (relative)\n", L->riccati_residual);
 	fprintf(f, "closed-loop eigenvalues of A - B K (%s):\n", L->cl_stable ? "all stable" :
 	        "NOT all stable");
 	eig_text(f, L->cl_wr, L->cl_wi, n);
