@@ -25,7 +25,8 @@
  *   state); rt_lqr (refused when (A, B) is not stabilisable; K = R^-1 B' P, P
  *   the stabilising solution of A'P + PA - P B R^-1 B' P + Q = 0 by the Schur method: the
  *   Hamiltonian's real Schur form ordered by dgees with its stable eigenvalues first, P =
- *   U21 U11^-1), the closed loop's eigenvalues (stable by the same tolerance, on |A - B K|_1);
+ *   U21 U11^-1, its relative residual checked: rt_lqr_warning above RT_RICCATI_TOL, refused at 1 or
+ *   more), the closed loop's eigenvalues (stable by the same tolerance, on |A - B K|_1);
  *   rt_linear_state_name.
  * Breaks: independent coordinates whose complement leaves Phi_q singular, a state named that is
  *   dependent (or whose speed is), singular constraints (on positions or velocities): errors naming them (L->error, L->error_opt), never a NaN.
