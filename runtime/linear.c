@@ -1260,40 +1260,44 @@ static double riccati_residual(const RtLinear *L, const double *P, const double 
 	double *t = calloc((size_t)(4 * n * n), sizeof *t);
 	if (!t)
 		return NAN;
-	double *AP = t, *GP = t + n * n, *PGP = GP + n * n, *Res = PGP + n * n;
+	double *G = t, *AP = G + n * n, *GP = AP + n * n, *E = GP + n * n;
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++) {
+			double g = 0;
+			for (int r = 0; r < nu; r++)
+				g += L->B[i * nu + r] * L->B[j * nu + r] / Rd[r];
+			G[i * n + j] = g;
+		}
 	for (int i = 0; i < n; i++)
 		for (int j = 0; j < n; j++) {
 			double a = 0, g = 0;
 			for (int k = 0; k < n; k++) {
 				a += L->A[k * n + i] * P[k * n + j];        /* (A'P)_ij */
-				double gik = 0;
-				for (int r = 0; r < nu; r++)
-					gik += L->B[i * nu + r] * L->B[k * nu + r] / Rd[r];
-				g += gik * P[k * n + j];                    /* (G P)_ij */
+				g += G[i * n + k] * P[k * n + j];           /* (G P)_ij */
 			}
 			AP[i * n + j] = a;
 			GP[i * n + j] = g;
 		}
+	/* G is no longer needed: P G P into it */
+	double *PGP = G;
 	for (int i = 0; i < n; i++)
 		for (int j = 0; j < n; j++) {
 			double s = 0;
 			for (int k = 0; k < n; k++)
 				s += P[i * n + k] * GP[k * n + j];
 			PGP[i * n + j] = s;
-			/* PA = (A'P)' */
-			Res[i * n + j] = AP[i * n + j] + AP[j * n + i] - s + (i == j ? Qd[i] : 0);
 		}
-	double q = 0;
-	for (int i = 0; i < n; i++)
-		q = fmax(q, Qd[i]);
-	double ap_inf = 0;      /* |PA|_1 = |(A'P)'|_1, the largest row sum of A'P */
+	double q = 0, ap_inf = 0;       /* |PA|_1 = |(A'P)'|_1, the largest row sum of A'P */
 	for (int i = 0; i < n; i++) {
-		double s = 0;
-		for (int j = 0; j < n; j++)
-			s += fabs(AP[i * n + j]);
-		ap_inf = fmax(ap_inf, s);
+		double row = 0;
+		for (int j = 0; j < n; j++) {
+			E[i * n + j] = AP[i * n + j] + AP[j * n + i] - PGP[i * n + j] + (i == j ? Qd[i] : 0);
+			row += fabs(AP[i * n + j]);
+		}
+		ap_inf = fmax(ap_inf, row);
+		q = fmax(q, Qd[i]);
 	}
-	double scale = norm1(n, AP) + ap_inf + norm1(n, PGP) + q, r = norm1(n, Res);
+	double scale = norm1(n, AP) + ap_inf + norm1(n, PGP) + q, r = norm1(n, E);
 	free(t);
 	return scale > 0 ? r / scale : r;
 }
