@@ -91,20 +91,20 @@ static const OptSpec gen_options[GO_COUNT] = {
 		"against 8301), and the canonical form otherwise."),
 	[GO_ACCEL] = VALUE("--accel", "auto|solve|recursion",
 		"how the TMT file's accel solves M qdd = F (default: auto)",
-		"How the TMT file's \fBaccel\fR solves M qdd = F (the Lagrange file's always takes the "
-		"solve).  \fBsolve\fR: M and F by dynamics, then an unrolled L D L' factorisation "
-		"over M's nonzero pattern.  \fBrecursion\fR: the articulated-body recursion "
+		"How the TMT file's \\fBaccel\\fR solves M qdd = F (the Lagrange file's always takes "
+		"the solve).  \\fBsolve\\fR: M and F by dynamics, then an unrolled L D L' factorisation "
+		"over M's nonzero pattern.  \\fBrecursion\\fR: the articulated-body recursion "
 		"(Featherstone's algorithm, emitted flat) over the model's tree of bodies, planar or "
 		"3-D, found from their coordinates: each body's parent the one whose coordinates are "
 		"the largest part of its own, the rest its joint's (none to the body's freedoms), and "
 		"the parent's velocity carried over rigidly (absolute angles allowed in the plane); its "
 		"operations grow as the number of bodies, where the solve's grow as the cube of the "
 		"coordinates.  Refused, with the reason, for a model that is not such a tree (a closed "
-		"loop's coordinates, a coordinate two branches share).  \fBauto\fR (the default) takes the recursion "
-		"where it serves the model and costs fewer operations (a planar chain of 10 links or "
-		"more, a spatial chain of 10 rods), "
-		"for models of 4 coordinates or more.  The recursion's result is checked against M and "
-		"F at random points before it is written; \fB--check\fR says when it is taken."),
+		"loop's coordinates, a coordinate two branches share).  \\fBauto\\fR (the default) "
+		"takes the recursion where it serves the model and costs fewer operations (a planar "
+		"chain of 10 links or more, a spatial chain of 10 rods), for models of 4 coordinates "
+		"or more.  The recursion's result is checked against M and F at random points before "
+		"it is written; \\fB--check\\fR says when it is taken."),
 	[GO_TIME_LIMIT] = VALUE("--time-limit", "S",
 		"stop with an error after S seconds (default 60; 0: none)",
 		"Stop with an error after \\fIS\\fR seconds (default 60; 0: none)."),
