@@ -1,6 +1,7 @@
 # tests.mk: included by the Makefile.
 
-test: $(B)/eomgen $(B)/libeomgen.a $(B)/eomsim $(B)/libeomrt.a
+# the man pages too: cases read them, and cases that install would otherwise remake them at once
+test: $(B)/eomgen $(B)/libeomgen.a $(B)/eomsim $(B)/libeomrt.a $(MANS)
 	@CC="$(CC)" CFLAGS="-std=c11 -O1 -g -D_POSIX_C_SOURCE=200809L $(SAN)" RT_LIBS="$(RT_LIBS)" \
 		SUNDIALS=$(SUNDIALS) SANITIZE=$(SANITIZE) B=$(B) sh tests/run.sh
 
