@@ -22,6 +22,7 @@
 
 #include <assert.h>
 #include <stdlib.h>
+#include <string.h>
 
 #define TIME (-1)
 
@@ -172,6 +173,27 @@ typedef struct {
 	int keep;               /* adjoints that are sums of sums kept nested (diff_vjp) */
 } Sweep;
 
+/* The sweeps' node index, all zeros between sweeps: each sweep clears the entries it set, so
+ * that a sweep costs the nodes it visits, not the whole DAG (a large model's Jacobians take a
+ * sweep per row).  An error inside a sweep leaves entries set; diff_reset, which the engine
+ * calls before the next model, frees it. */
+static int32_t *index_of;
+static uint32_t index_cap;
+
+static int32_t *sweep_index(uint32_t count)
+{
+	if (count > index_cap) {
+		uint32_t cap = count + count / 2 + 1024;
+		int32_t *a = realloc(index_of, sizeof *a * cap);
+		if (!a)
+			fatal("out of memory (a sweep over %u nodes)", count);
+		memset(a + index_cap, 0, sizeof *a * (cap - index_cap));
+		index_of = a;
+		index_cap = cap;
+	}
+	return index_of;
+}
+
 static void collect_nodes(Sweep *w, Node *e)
 {
 	if (e->kind == EX_NUM || !(e->syms & w->mask) || w->at[e->id])
@@ -212,8 +234,7 @@ static void sweep(Node *const *roots, Node *const *seeds, int nroots, const int 
 	Sweep w = {.keep = keep};
 	for (int j = 0; j < n; j++)
 		w.mask |= ex_sym_bit(syms[j]);
-	uint32_t count = ex_count();
-	w.at = scratch_alloc(sizeof *w.at * count);
+	w.at = sweep_index(ex_count());
 	for (int r = 0; r < nroots; r++)
 		collect_nodes(&w, roots[r]);
 	if (w.n)
@@ -285,6 +306,8 @@ static void sweep(Node *const *roots, Node *const *seeds, int nroots, const int 
 			break;
 		}
 	}
+	for (int k = 0; k < w.n; k++)
+		w.at[w.order[k]->id] = 0;
 	scratch_release(top);
 }
 
@@ -303,4 +326,7 @@ void diff_vjp(Node *const *roots, Node *const *seeds, int nroots, const int *sym
 void diff_reset(void)
 {
 	map_clear(&memo);
+	free(index_of);
+	index_of = NULL;
+	index_cap = 0;
 }
