@@ -1012,8 +1012,11 @@ static Poly *to_poly(Node *e)
 
 /* ---- interface ---- */
 
+#define FP_P ((1ull << 61) - 1)
+
 static int structured;     /* canon_set_structured */
 static Map tidy_memo;       /* the structured form's rewritings (tidy) */
+static Map value_tab;       /* tidy's nodes by their fingerprint: one node per value */
 
 void canon_reset(void)
 {
@@ -1023,6 +1026,8 @@ void canon_reset(void)
 	map_clear(&lin_cache);
 	map_clear(&elem_tab);
 	map_clear(&tidy_memo);
+	map_clear(&value_tab);
+	ident_fp_reset();
 	product_mode = 0;
 	structured = 0;
 	free(memo);
@@ -1105,6 +1110,8 @@ static int leaf_factor(const Node *f)
 
 /* A sum with the factor that most of its terms share taken out, greedily, as
  * a b c + a b d + e = a (b (c + d)) + e: the emitter then multiplies once per factor. */
+static Node *tidy_sum(Node **t, int n);
+
 static Node *factor_terms(Node **t, int n)
 {
 	if (n < 2)
@@ -1138,9 +1145,102 @@ static Node *factor_terms(Node **t, int n)
 		else
 			rest[nr++] = t[i];
 	}
-	Node *r = ex_add(ex_mul(best, factor_terms(with, nw)), factor_terms(rest, nr));
+	Node *r = ex_add(ex_mul(best, tidy_sum(with, nw)), tidy_sum(rest, nr));
 	scratch_release(top);
 	return r;
+}
+
+/* The factors of a term but its number, and that number's sign. */
+static Node **term_factors(Node *t, int *nf, int *negative)
+{
+	int num = t->kind == EX_MUL && t->args[0]->kind == EX_NUM;
+	*negative = num && t->args[0]->num.num < 0;
+	if (t->kind != EX_MUL) {
+		*nf = 1;
+		return NULL;
+	}
+	*nf = t->nargs - num;
+	return t->args + num;
+}
+
+/* Is term a before term b in an order that a term's sign does not change: their factors but
+ * the number, by id, compared as words. */
+static int term_before(Node *a, Node *b)
+{
+	int na, nb, sa, sb;
+	Node **fa = term_factors(a, &na, &sa), **fb = term_factors(b, &nb, &sb);
+	for (int i = 0; i < na && i < nb; i++) {
+		uint32_t x = fa ? fa[i]->id : a->id, y = fb ? fb[i]->id : b->id;
+		if (x != y)
+			return x < y;
+	}
+	return na < nb;
+}
+
+/* A sum's sign out: where its first term in that order is negative, the sum of the negated
+ * terms, negated as a whole and kept so (ex_raw: the constructor would distribute the -1
+ * again), so that X and -X are one sum, which the emitter computes once. */
+static Node *sign_out(Node *s)
+{
+	if (s->kind != EX_ADD)
+		return s;
+	Node *lead = NULL;
+	for (int i = 0; i < s->nargs; i++)
+		if (s->args[i]->kind != EX_NUM && (!lead || term_before(s->args[i], lead)))
+			lead = s->args[i];
+	int nf, negative;
+	if (!lead || (term_factors(lead, &nf, &negative), !negative))
+		return s;
+	size_t top = scratch_mark();
+	Node **t = scratch_alloc(sizeof *t * (size_t)s->nargs);
+	for (int i = 0; i < s->nargs; i++)
+		t[i] = ex_neg(s->args[i]);
+	Node *pos = ex_addv(t, s->nargs);
+	scratch_release(top);
+	return ex_raw(EX_MUL, 0, (Node *[]){ex_int(-1), pos}, 2);
+}
+
+/* One node per value: r, or the node of the same value that tidy made first in this scope (or
+ * minus the node of minus that value, or 0).  Values are fingerprints, exact values modulo
+ * p = 2^61 - 1 at two random points (identity.c, ident_fp): two different expressions of total
+ * degree at most d agree at both with probability at most (d / p)^2, below 2e-29 for d up to
+ * 10^4, so that among the N nodes of a model a wrong merge has a chance below N^2 (d / p)^2,
+ * 2e-17 for a million; and it would not pass unseen: each derivation has a scope of its own
+ * (canon_scope), and the cross-check compares the two at points of its own.  Nodes outside
+ * the fingerprints' class (sqrt, atan2, ...) are left as they are.  The derivations make many
+ * such pairs: X and -X from the constructors' distribution of numbers over sums, and one value
+ * reached by two orders of differentiation (the Hessian's d2x/dq_j dq_k and d2x/dq_k dq_j),
+ * which the emitter's CSE, comparing nodes, would compute twice. */
+static Node *value_number(Node *r)
+{
+	uint64_t v[2], o[2];
+	if (r->kind == EX_NUM || r->kind == EX_SYM || !ident_fp(r, v))
+		return r;
+	if (!v[0] && !v[1])
+		return ex_int(0);
+	Node *same = map_get(&value_tab, v[0]);
+	if (same && ident_fp(same, o) && o[1] == v[1])
+		return same;
+	uint64_t n0 = v[0] ? FP_P - v[0] : 0, n1 = v[1] ? FP_P - v[1] : 0;
+	Node *neg = map_get(&value_tab, n0);
+	if (neg && ident_fp(neg, o) && o[1] == n1)
+		return neg->kind == EX_ADD ? ex_raw(EX_MUL, 0, (Node *[]){ex_int(-1), neg}, 2) : ex_neg(neg);
+	if (!same)
+		map_put(&value_tab, v[0], r);
+	return r;
+}
+
+/* A sum of tidied terms, factored, its sign out, numbered by its value. */
+static Node *tidy_sum(Node **t, int n)
+{
+	return value_number(sign_out(factor_terms(t, n)));
+}
+
+/* A new scope for value_number: each derivation's cells are tidied in one of their own. */
+void canon_scope(void)
+{
+	map_clear(&tidy_memo);
+	map_clear(&value_tab);
 }
 
 static Node *tidy(Node *e)
@@ -1161,7 +1261,7 @@ static Node *tidy(Node *e)
 	if (e->kind == EX_FN && (e->op == FN_SIN || e->op == FN_COS) && negative(a[0], &pos))
 		r = e->op == FN_SIN ? ex_neg(ex_fn(FN_SIN, pos)) : ex_fn(FN_COS, pos);
 	else if (e->kind == EX_ADD)
-		r = factor_terms(a, e->nargs);
+		r = tidy_sum(a, e->nargs);
 	else if (same)
 		r = e;
 	else if (e->kind == EX_MUL)
@@ -1173,6 +1273,7 @@ static Node *tidy(Node *e)
 	else
 		r = ex_fn((FnKind)e->op, a[0]);
 	scratch_release(top);
+	r = value_number(r);
 	map_put(&tidy_memo, e->id, r);
 	return r;
 }

@@ -33,6 +33,7 @@ Eom eom_copy(const Eom *e)
 
 void eom_canon(Eom *e)
 {
+	canon_scope();
 	for (int i = 0; i < e->n * e->n; i++)
 		e->M[i] = canon_cell(e->M[i]);
 	for (int i = 0; i < e->n; i++)

@@ -7,10 +7,9 @@
  * the emitter schedules the canonical DAG into flat C through the templates.
  *
  * Requires: C11.  Produces: one section per file of gen/, in the order of the layers, lowest
- * first (util, expr, diff, share, canon, read, the derivations, aba, eom, check, events, jacobian,
- * kinematics, print, cse, lower, stage, emit, pipeline); a file uses only the sections above
- * its own.  outset.h and number.h stand alone so the runtime
- * can use them too.
+ * first (util, expr, diff, share, identity, canon, read, the derivations, aba, eom, check,
+ * events, jacobian, kinematics, print, cse, lower, stage, emit, pipeline); a file uses only the
+ * sections above its own.  outset.h and number.h stand alone so the runtime can use them too.
  */
 #ifndef EOMGEN_H
 #define EOMGEN_H
@@ -259,6 +258,17 @@ void share_sums(Node *const *e, int n, Node **out);
 Node *share_time(Node *e);      /* diff_time that keeps share_sums' nesting */
 void share_reset(void);
 
+/* ---- identity.c: equality by exact arithmetic modulo a prime at random points ---- */
+
+#define IDENT_POINTS 3
+/* verdict[i]: 1 when a[i] and b[i] agree at every point (equal but with the returned chance
+ * at most, over all n), 0 when they differ (certain), -1 when either is outside the class
+ * (functions other than sin and cos, negative powers of sums, non-integer powers). */
+double ident_compare(Node **a, Node **b, int n, signed char *verdict);
+/* e's values at two fixed random points, of the same class; 0 for a node outside it. */
+int ident_fp(Node *e, uint64_t v[2]);
+void ident_fp_reset(void);      /* forget them (canon_reset) */
+
 /* ---- canon.c: canonical form of trig polynomials ---- */
 
 void canon_reset(void);
@@ -272,9 +282,12 @@ size_t canon_terms(Node *e);
 void canon_set_structured(int on);
 int canon_structured(void);
 /* A cell of M or F as emitted: its canonical form, or in the structured form the cell tidied
- * (the signs of trig arguments out, shared symbols and their sines and cosines factored out of
- * sums); canon is the identity there, for everything the derivations build on. */
+ * (the signs of trig arguments and of sums out, shared symbols and their sines and cosines
+ * factored out of sums, one node per value by fingerprints); canon is the identity there, for
+ * everything the derivations build on.  canon_scope starts a new scope of tidy's values: each
+ * derivation's cells in their own (eom_canon), so that the cross-check compares two. */
 Node *canon_cell(Node *e);
+void canon_scope(void);
 /* The canonical form also in the structured form: for small expressions whose identities the
  * structured form would otherwise carry (the angular velocity of one elementary rotation). */
 Node *canon_exact(Node *e);
@@ -290,14 +303,6 @@ typedef struct {
 } CanonTerm;
 
 int canon_expand(Node *e, CanonTerm **terms);  /* the terms in canonical order, in the arena */
-
-/* ---- identity.c: equality by exact arithmetic modulo a prime at random points ---- */
-
-#define IDENT_POINTS 3
-/* verdict[i]: 1 when a[i] and b[i] agree at every point (equal but with the returned chance
- * at most, over all n), 0 when they differ (certain), -1 when either is outside the class
- * (functions other than sin and cos, negative powers of sums, non-integer powers). */
-double ident_compare(Node **a, Node **b, int n, signed char *verdict);
 
 /* ---- read.c: the model file ---- */
 

@@ -5,7 +5,10 @@
  * different, or outside the class this test decides; and the bound on the probability that
  * "equal" is wrong.  This is how the structured form (canon.c, canon_set_structured) proves the
  * derivations equal where the expanded canonical form would grow exponentially (a chain of
- * rotations: every joint doubles the terms of the orientations below it).
+ * rotations: every joint doubles the terms of the orientations below it).  And ident_fp, a
+ * node's fingerprint: its values at two fixed random points of its own (integer multiples of
+ * the symbols in sin and cos only), memoised per node until ident_fp_reset, by which the
+ * structured form keeps one node per value (canon.c).
  *
  * The class: polynomials in the symbols, their integer powers (negative ones of symbols only)
  * and sin and cos of linear combinations of symbols with rational coefficients, pi and 1.  Each
@@ -25,11 +28,13 @@
  * values (never claim a false one): such cells compare different here, and callers fall back
  * on the canonical form or on floating point only for the cells outside the class.
  *
- * Breaks nothing: reads the DAG, allocates only scratch memory.
+ * Breaks nothing: reads the DAG; ident_compare allocates only scratch memory, the fingerprints
+ * malloc'ed tables that ident_fp_reset (canon_reset, called by the engine) frees.
  */
 #include "eomgen.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #define P ((1ull << 61) - 1)
@@ -308,34 +313,63 @@ static void degree(Pass *ps, Node *e, unsigned char *done)
 
 /* ---- evaluation at one point ---- */
 
-static uint64_t next(Pass *ps)
+static uint64_t next(uint64_t *rng)
 {
-	uint64_t z = (ps->rng += 0x9e3779b97f4a7c15ull);
+	uint64_t z = (*rng += 0x9e3779b97f4a7c15ull);
 	z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
 	z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
 	return z ^ (z >> 31);
 }
 
-static uint64_t uniform(Pass *ps)
+static uint64_t uniform(uint64_t *rng)
 {
 	uint64_t v;
 	do
-		v = next(ps) >> 3;
+		v = next(rng) >> 3;
 	while (v >= P);
 	return v;
 }
 
-/* A new point: every symbol's value (nonzero, as a negative power may need it) and its angle. */
+/* A symbol's random value, nonzero (a negative power may need it), and its random angle. */
+static void random_symbol(uint64_t *rng, uint64_t *x, Circ *w)
+{
+	do
+		*x = uniform(rng);
+	while (!*x);
+	uint64_t t = uniform(rng), t2 = mulm(t, t), r = invm(addm(1, t2));
+	*w = (Circ){mulm(subm(1, t2), r), mulm(addm(t, t), r)};
+}
+
+/* A new point: every symbol's value and angle, and the constant 1's angle. */
 static void new_point(Pass *ps, int nsyms)
 {
-	for (int s = 0; s <= nsyms; s++) {
-		do
-			ps->x[s] = uniform(ps);
-		while (!ps->x[s]);
-		uint64_t t = uniform(ps), t2 = mulm(t, t), r = invm(addm(1, t2));
-		ps->w[s] = (Circ){mulm(subm(1, t2), r), mulm(addm(t, t), r)};
-	}
+	for (int s = 0; s <= nsyms; s++)
+		random_symbol(&ps->rng, &ps->x[s], &ps->w[s]);
 	ps->cur++;
+}
+
+/* The point of the circle at the angle l: each symbol's angle w[s] taken k times, k its
+ * coefficient times den[s] (den NULL: 1), the constant 1's angle one, half-integer multiples of
+ * pi as quarter turns.  0 where a k is not an integer. */
+static int angle(const Lin *l, const int64_t *den, const Circ *w, Circ one, Circ *z)
+{
+	*z = (Circ){1, 0};
+	for (int i = 0; i < l->n; i++) {
+		int s = l->sym[i];
+		if (!l->c[i].num)
+			continue;
+		if (is_pi(s) && l->c[i].den <= 2) {
+			/* a multiple of pi/2: a quarter turn i^k */
+			int64_t k = (l->c[i].num * (2 / l->c[i].den)) % 4;
+			*z = circ_mul(*z, circ_pow((Circ){0, 1}, k < 0 ? k + 4 : k));
+			continue;
+		}
+		Rat k = den ? rat_mul(l->c[i], rat(den[s], 1)) : l->c[i];
+		if (k.den != 1)
+			return 0;
+		*z = circ_mul(*z, circ_pow(s == ex_nsyms() ? one : w[s], k.num));
+	}
+	return 1;
 }
 
 static uint64_t value(Pass *ps, Node *e)
@@ -368,21 +402,9 @@ static uint64_t value(Pass *ps, Node *e)
 	}
 	case EX_FN: {
 		Lin l = {0};
+		Circ z;
 		linear(e->args[0], rat(1, 1), &l);
-		Circ z = {1, 0};
-		for (int i = 0; i < l.n; i++) {
-			int s = l.sym[i];
-			if (!l.c[i].num)
-				continue;
-			if (is_pi(s) && l.c[i].den <= 2) {
-				/* a multiple of pi/2: a quarter turn i^k */
-				int64_t k = (l.c[i].num * (2 / l.c[i].den)) % 4;
-				z = circ_mul(z, circ_pow((Circ){0, 1}, k < 0 ? k + 4 : k));
-				continue;
-			}
-			Rat k = rat_mul(l.c[i], rat(ps->den[s], 1));
-			z = circ_mul(z, circ_pow(ps->w[s], k.num));
-		}
+		angle(&l, ps->den, ps->w, ps->w[ex_nsyms()], &z);
 		v = e->op == FN_SIN ? z.s : z.c;
 		break;
 	}
@@ -440,4 +462,127 @@ double ident_compare(Node **a, Node **b, int n, signed char *verdict)
 	/* the chance that some "equal" is wrong: at most n (d / p)^points */
 	double per = (double)worst / (double)P;
 	return worst ? fmin(1.0, n * pow(per, IDENT_POINTS)) : 0.0;
+}
+
+
+/* ---- fingerprints: every node's values at two fixed random points ---- */
+
+enum { FP_UNKNOWN, FP_KNOWN, FP_OUTSIDE };
+
+static struct {
+	uint32_t cap;               /* nodes that state and val hold */
+	unsigned char *state;       /* per node: FP_UNKNOWN, FP_KNOWN or FP_OUTSIDE */
+	uint64_t (*val)[2];
+	int nsyms;                  /* symbols that x and w hold */
+	uint64_t *x[2];             /* per point, per symbol: its value */
+	Circ *w[2], one[2];         /* per point: the symbols' angles, and the constant 1's */
+	uint64_t rng;
+} fp;
+
+void ident_fp_reset(void)
+{
+	free(fp.state);
+	free(fp.val);
+	for (int k = 0; k < 2; k++) {
+		free(fp.x[k]);
+		free(fp.w[k]);
+	}
+	memset(&fp, 0, sizeof fp);
+}
+
+static void *grown(void *p, size_t size)
+{
+	void *q = realloc(p, size);
+	if (!q)
+		fatal("out of memory (fingerprints of %u nodes)", ex_count());
+	return q;
+}
+
+/* Room for every node and symbol made so far; new symbols get their random values. */
+static void fp_room(void)
+{
+	if (!fp.rng) {
+		fp.rng = 0x9d2c5680a4f1b3e7ull;
+		for (int k = 0; k < 2; k++) {
+			uint64_t x;
+			random_symbol(&fp.rng, &x, &fp.one[k]);
+		}
+	}
+	if (ex_count() > fp.cap) {
+		uint32_t cap = ex_count() + ex_count() / 2 + 1024;
+		fp.state = grown(fp.state, cap);
+		memset(fp.state + fp.cap, FP_UNKNOWN, cap - fp.cap);
+		fp.val = grown(fp.val, sizeof *fp.val * cap);
+		fp.cap = cap;
+	}
+	int nsyms = ex_nsyms();
+	if (nsyms > fp.nsyms) {
+		for (int k = 0; k < 2; k++) {
+			fp.x[k] = grown(fp.x[k], sizeof *fp.x[k] * (size_t)nsyms);
+			fp.w[k] = grown(fp.w[k], sizeof *fp.w[k] * (size_t)nsyms);
+		}
+		for (int s = fp.nsyms; s < nsyms; s++)
+			for (int k = 0; k < 2; k++)
+				random_symbol(&fp.rng, &fp.x[k][s], &fp.w[k][s]);
+		fp.nsyms = nsyms;
+	}
+}
+
+static int fp_value(Node *e, uint64_t v[2])
+{
+	uint32_t id = e->id;
+	if (fp.state[id] != FP_UNKNOWN) {
+		v[0] = fp.val[id][0];
+		v[1] = fp.val[id][1];
+		return fp.state[id] == FP_KNOWN;
+	}
+	uint64_t a[2];
+	int ok = 1;
+	switch (e->kind) {
+	case EX_NUM:
+		v[0] = v[1] = mulm(of_int(e->num.num), invm(of_int(e->num.den)));
+		break;
+	case EX_SYM:
+		v[0] = fp.x[0][e->op];
+		v[1] = fp.x[1][e->op];
+		break;
+	case EX_ADD:
+	case EX_MUL:
+		v[0] = v[1] = e->kind == EX_MUL;
+		for (int i = 0; i < e->nargs && ok; i++) {
+			ok = fp_value(e->args[i], a);
+			for (int k = 0; k < 2; k++)
+				v[k] = e->kind == EX_MUL ? mulm(v[k], a[k]) : addm(v[k], a[k]);
+		}
+		break;
+	case EX_POW: {
+		Node *n = e->args[1];
+		int64_t k = n->num.num;
+		ok = n->kind == EX_NUM && n->num.den == 1 && (k >= 0 || e->args[0]->kind == EX_SYM) &&
+		     fp_value(e->args[0], a);
+		for (int j = 0; j < 2 && ok; j++)
+			v[j] = k < 0 ? invm(powm(a[j], (uint64_t)-k)) : powm(a[j], (uint64_t)k);
+		break;
+	}
+	case EX_FN: {
+		Lin l = {0};
+		Circ z[2];
+		ok = (e->op == FN_SIN || e->op == FN_COS) && linear(e->args[0], rat(1, 1), &l);
+		for (int k = 0; k < 2 && ok; k++) {
+			ok = angle(&l, NULL, fp.w[k], fp.one[k], &z[k]);
+			v[k] = e->op == FN_SIN ? z[k].s : z[k].c;
+		}
+		break;
+	}
+	}
+	fp.state[id] = ok ? FP_KNOWN : FP_OUTSIDE;
+	fp.val[id][0] = v[0];
+	fp.val[id][1] = v[1];
+	return ok;
+}
+
+int ident_fp(Node *e, uint64_t v[2])
+{
+	fp_room();
+	return fp_value(e, v);
 }

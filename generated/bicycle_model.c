@@ -856,7 +856,7 @@ void bicycle_velocity_bias(const double *q, const double *qd, const double *p,
 	const double t66 = -t7*t10*t46 - t7*t10*t52 + t0*t1*t11*t46 + t0*t1*t11*t48 + t0*t1*t11*t52 + 2.0*qd[3]*qd[5]*t0*t11 - 2.0*qd[3]*qd[4]*t7*t8*t11 - 2.0*qd[3]*qd[5]*t7*t1*t10 - 2.0*qd[4]*qd[5]*t0*t8*t10;
 	const double t67 = -t7*t11*t46 - t7*t11*t52 - t0*t1*t10*t46 - t0*t1*t10*t48 - t0*t1*t10*t52 - 2.0*qd[3]*qd[5]*t0*t10 + 2.0*qd[3]*qd[4]*t7*t8*t10 - 2.0*qd[3]*qd[5]*t7*t1*t11 - 2.0*qd[4]*qd[5]*t0*t8*t11;
 	const double t68 = t13*t66 - t12*t13*t54 - t15*t67 + t14*t15*t54 - 2.0*qd[7]*t15*t35 - 2.0*qd[7]*t13*t36;
-	const double t69 = t0*t8*t46 + t0*t8*t48 + 2.0*qd[3]*qd[4]*t7*t1;
+	const double t69 = 2.0*qd[3]*qd[4]*t7*t1 + t0*t8*t46 + t0*t8*t48;
 	const double t70 = t15*t66 - t12*t15*t54 + t13*t67 - t14*t13*t54 + 2.0*qd[7]*t13*t35 - 2.0*qd[7]*t15*t36;
 	const double t71 = t63 + t64 + t65 - qd[3]*p[4]*t7*t8*t1*t5*t40 + qd[4]*p[4]*t0*t2*t5*t40 - qd[4]*p[4]*t0*t5*t40*t44 - qd[4]*p[4]*t0*t2*t40*t44*t45 - p[4]*t0*t8*t1*t5*(t37*t37 + t16*t68 - qd[3]*t7*t8*t38 + qd[4]*t0*t1*t38 - t0*t8*t69 + t39*t39 + t23*t70) - qd[3]*p[4]*t0*t8*t1*t5*t41 - qd[4]*p[4]*t7*t2*t5*t41 + qd[4]*p[4]*t7*t5*t41*t44 + qd[4]*p[4]*t7*t2*t41*t44*t45 + p[4]*t7*t8*t1*t5*(t51 + t58 + t26*t68 - qd[3]*t0*t8*t38 - qd[4]*t7*t1*t38 + t7*t8*t69 + t27*t70) + 2.0*qd[4]*p[4]*t8*t1*t5*t42 - qd[4]*p[4]*t8*t1*t3*t42*t45 - p[4]*t3*t5*(t37*t60 + t29*t68 + qd[4]*t8*t38 + t1*t69 + t39*t61 + t30*t70);
 	const double t72 = cos(-p[2]);
