@@ -15,6 +15,8 @@
  */
 #include "eomgen.h"
 
+#define LAGRANGE_FORWARD_MAX_Q 10
+
 /* w of the rotation R: for a product R = A B that the model wrote, by the composition rule
  * w = B' w_A + w_B; otherwise from R' dR/dt. */
 static void omega_of(Node *const *R, Node **w)
@@ -175,15 +177,20 @@ void lagrange_derive(const Model *m, Eom *out)
 	out->n = n;
 	out->M = arena_alloc(sizeof(Node *) * (size_t)(n * n));
 	out->F = arena_alloc(sizeof(Node *) * (size_t)n);
-	/* In the structured form the gradients dT/dq, dV/dq and the momenta dT/dqd whose time
-	 * derivative F takes come from one reverse sweep each (diff_gradient): n forward derivatives
-	 * of a chain's T would each rebuild its Hessians, an order of n more operations (M keeps the
-	 * forward momenta: their second derivatives are the shorter).  The canonical form keeps the
-	 * forward ones throughout, which make its nodes in the order its files were always printed
-	 * in. */
+	/* In the structured form of a model of more than LAGRANGE_FORWARD_MAX_Q coordinates the
+	 * gradients dT/dq, dV/dq and the momenta dT/dqd whose time derivative F takes come from one
+	 * reverse sweep each (diff_gradient): n forward derivatives of a chain's T would each
+	 * rebuild its Hessians, an order of n more operations (M keeps the forward momenta: their
+	 * second derivatives are the shorter).  Below that the forward derivatives make the shorter
+	 * code: dT/dq and d(dT/dqd)/dt are then sums of the same products, which cancel term by term
+	 * (v . dv/dq_j against v . d(dv/dqd_j)/dt) where the sweeps' nested adjoints keep them
+	 * apart.  Measured on chains of rods on universal joints, the Lagrange file's dynamics in ns:
+	 * 3 rods (6 coordinates) 244 forward against 535 by the sweeps, 4 rods 814 against 960,
+	 * 5 rods 1312 against 1443, 6 rods 2265 against 2015.  The canonical form keeps the forward
+	 * ones throughout, which make its nodes in the order its files were always printed in. */
 	int structured = canon_structured();
 	Node **dTq = NULL, **dVq = NULL, **mom = NULL;
-	if (structured) {
+	if (structured && n > LAGRANGE_FORWARD_MAX_Q) {
 		int *qs = arena_alloc(sizeof *qs * (size_t)n), *qds = arena_alloc(sizeof *qds * (size_t)n);
 		for (int j = 0; j < n; j++) {
 			qs[j] = m->q[j].sym;
@@ -207,7 +214,7 @@ void lagrange_derive(const Model *m, Eom *out)
 			else
 				out->M[j * n + k] = diff(p, m->qd[k]);
 		}
-		if (structured)
+		if (mom)
 			p = mom[j];     /* the same momentum, as the sweep made it: its dp/dt is shorter */
 		Node *F = generalized_force(m, j);
 		F = ex_add(F, dTq ? dTq[j] : diff(T, q));
