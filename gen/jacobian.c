@@ -4,7 +4,8 @@
  * Requires: a canonical Eom (M, F) and its Model; diff.c and canon.c.  Produces: e->Rq
  *   (dR_i/dq_k, with the accelerations as symbols of class SYM_QDD: qdd enters through
  *   d(M qdd)/dq), e->Rqd (-dF_i/dqd_k) and e->Ru (-dF_i/du_k), row-major, each cell in canonical
- *   form, so that both derivations' Jacobians compare by pointer like M and F; and their
+ *   form, so that both derivations' Jacobians compare by pointer like M and F (in the structured
+ *   form as derived, by one reverse sweep per row for large models); and their
  *   cross-check (jac_check), cells outside the trig-polynomial class compared at random points
  *   as check.c does.  Breaks: nothing; the accelerations' symbols are made once per engine.
  */
@@ -25,6 +26,43 @@ static int qdd_symbol(const Model *m, int k)
 	return ex_symbol(name.buf, SYM_QDD, k);
 }
 
+/* The structured form's Jacobians of a model of more than JAC_FORWARD_MAX_Q coordinates: each
+ * row's gradient over q, qd and u by one reverse sweep (diff_gradient) of R_i = sum_j M_ij qdd_j
+ * - F_i.  Column by column, the forward derivatives of a long chain's shared DAG rebuild it once
+ * per coordinate: on a chain of 10 rods on universal joints (20 coordinates) they made 870 000
+ * nodes, the sweeps 500 000 for fewer operations (dR/dq of the TMT file 436 000 against
+ * 465 000, of the Lagrange file 533 000 against 601 000), and the generation took a fifth
+ * less.  Smaller models keep the forward derivatives, whose code is the shorter there: 8 rods,
+ * dR/dq of the TMT file 213 000 operations against 234 000; 3 rods 8 700 against 16 400; the
+ * bicycle (9 coordinates) 6 000 against 9 700. */
+#define JAC_FORWARD_MAX_Q 16
+
+static void jac_rows(const Model *m, Eom *e, Node **qdd, Node **terms)
+{
+	int n = e->n, nu = m->nu, ns = 2 * n + nu;
+	int *syms = arena_alloc(sizeof *syms * (size_t)ns);
+	Node **g = arena_alloc(sizeof *g * (size_t)ns);
+	for (int k = 0; k < n; k++) {
+		syms[k] = m->q[k].sym;
+		syms[n + k] = m->qd[k];
+	}
+	for (int k = 0; k < nu; k++)
+		syms[2 * n + k] = m->u[k].sym;
+	for (int i = 0; i < n; i++) {
+		for (int j = 0; j < n; j++)
+			terms[j] = ex_mul(e->M[i * n + j], qdd[j]);
+		terms[n] = ex_neg(e->F[i]);
+		diff_gradient(ex_addv(terms, n + 1), syms, ns, g);
+		for (int k = 0; k < n; k++) {
+			e->Rq[i * n + k] = g[k];
+			e->Rqd[i * n + k] = g[n + k];
+		}
+		for (int k = 0; k < nu; k++)
+			e->Ru[i * nu + k] = g[2 * n + k];
+		util_poll();
+	}
+}
+
 void jac_derive(const Model *m, Eom *e)
 {
 	int n = e->n, nu = m->nu;
@@ -36,6 +74,10 @@ void jac_derive(const Model *m, Eom *e)
 	e->Rqd = arena_alloc(sizeof *e->Rqd * (size_t)(n * n + 1));
 	e->Ru = arena_alloc(sizeof *e->Ru * (size_t)(n * nu + 1));
 	Node **terms = arena_alloc(sizeof *terms * (size_t)(n + 1));
+	if (canon_structured() && n > JAC_FORWARD_MAX_Q) {
+		jac_rows(m, e, qdd, terms);
+		return;
+	}
 	for (int i = 0; i < n; i++) {
 		for (int k = 0; k < n; k++) {
 			int q = m->q[k].sym, qd = m->qd[k];

@@ -574,8 +574,12 @@ job_sympy() {
 job_structured() {
 	D=$T/structured
 	mkdir -p "$D"
+	# past 10 coordinates Lagrange's gradients are reverse sweeps, past 16 the Jacobians too
+	sh tests/spatial_chain_model.sh 6 >"$D/schain6.model"
+	sh tests/chain_model.sh 17 >"$D/chain17.model"
 	for m in $(grep -lE '^[[:space:]]*(R|pos|z)[[:space:]]*=' models/*.model tests/models/*.model) \
-		models/fourbar.model models/cartpole.model tests/models/chain5.model; do
+		models/fourbar.model models/cartpole.model tests/models/chain5.model \
+		"$D/schain6.model" "$D/chain17.model"; do
 		n=$(basename "$m" .model)
 		"$B/eomgen" --form structured --check "$m" >"$D/$n.check" 2>&1
 		st=$?
