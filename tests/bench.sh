@@ -31,7 +31,7 @@ time_gen() {
 			'BEGIN { t = b - a; if (best == "" || t < best) best = t; print best }')
 	done
 	verdict=$(awk -v t="$best" -v lim="$2" 'BEGIN { print (t < lim) ? "ok" : "SLOW" }')
-	mib=$("$B/eomgen" -d "$1" -o "$D/out" 2>&1 | awk '/after emit/ { print $(NF - 1) }')
+	mib=$("$B/eomgen" -d "$1" -o "$D/out" 2>&1 | awk '$2 == "after" && $3 == "emit" && $4 ~ /^[0-9]+$/ { print $(NF - 1) }')
 	printf '%-24s %8.3f s   target < %2s s   %-4s   %7s MiB of expressions\n' "$(basename "$1")" \
 		"$best" "$2" "$verdict" "$mib"
 }
