@@ -137,6 +137,21 @@ static NORETURN void usage(int status)
 	exit(status);
 }
 
+/* The index of v among an option's names, in the order of its enum (PrintStyle, ORDER Form,
+ * ORDER Accel), or the error that names them all. */
+static int choice(const char *opt, const char *v, const char *const *names)
+{
+	int n = 0;
+	for (; names[n]; n++)
+		if (v && !strcmp(v, names[n]))
+			return n;
+	fprintf(stderr, "eomgen: %s takes ", opt);
+	for (int k = 0; k < n; k++)
+		fprintf(stderr, "%s%s", names[k], k == n - 1 ? "" : k == n - 2 ? " or " : ", ");
+	fprintf(stderr, ", not '%s'\n", v ? v : "");
+	usage(2);
+}
+
 /* An option's value, or the error that it has none. */
 static const char *need(const char *opt, const char *v)
 {
@@ -317,40 +332,13 @@ static int eomgen(int argc, char **argv)
 			check = 1;
 			break;
 		case GO_PRINT:
-			if (v && !strcmp(v, "text"))
-				print = 1 + PRINT_TEXT;
-			else if (v && !strcmp(v, "latex"))
-				print = 1 + PRINT_LATEX;
-			else {
-				fprintf(stderr, "eomgen: --print takes text or latex, not '%s'\n", v ? v : "");
-				usage(2);
-			}
+			print = 1 + choice("--print", v, (const char *[]){"text", "latex", NULL});
 			break;
 		case GO_FORM:
-			if (v && !strcmp(v, "auto"))
-				form = FORM_AUTO;
-			else if (v && !strcmp(v, "canonical"))
-				form = FORM_CANONICAL;
-			else if (v && !strcmp(v, "structured"))
-				form = FORM_STRUCTURED;
-			else {
-				fprintf(stderr, "eomgen: --form takes auto, canonical or structured, not '%s'\n",
-				        v ? v : "");
-				usage(2);
-			}
+			form = choice("--form", v, (const char *[]){"auto", "canonical", "structured", NULL});
 			break;
 		case GO_ACCEL:
-			if (v && !strcmp(v, "auto"))
-				accel = ACCEL_AUTO;
-			else if (v && !strcmp(v, "solve"))
-				accel = ACCEL_SOLVE;
-			else if (v && !strcmp(v, "recursion"))
-				accel = ACCEL_RECURSION;
-			else {
-				fprintf(stderr, "eomgen: --accel takes auto, solve or recursion, not '%s'\n",
-				        v ? v : "");
-				usage(2);
-			}
+			accel = choice("--accel", v, (const char *[]){"auto", "solve", "recursion", NULL});
 			break;
 		case GO_DUMP:
 			dump = 1;
