@@ -1205,8 +1205,8 @@ static Node *sign_out(Node *s)
  * p = 2^61 - 1 at two random points (identity.c, ident_fp): two different expressions of total
  * degree at most d agree at both with probability at most (d / p)^2, below 2e-29 for d up to
  * 10^4, so that among the N nodes of a model a wrong merge has a chance below N^2 (d / p)^2,
- * 2e-17 for a million; and it would not pass unseen: each derivation has a scope of its own
- * (canon_scope), and the cross-check compares the two at points of its own.  Nodes outside
+ * 2e-17 for a million; and one derivation's wrong merge would show: each derivation has a
+ * scope of its own (canon_scope), and the cross-check compares the two at points of its own.  Nodes outside
  * the fingerprints' class (sqrt, atan2, ...) are left as they are.  The derivations make many
  * such pairs: X and -X from the constructors' distribution of numbers over sums, and one value
  * reached by two orders of differentiation (the Hessian's d2x/dq_j dq_k and d2x/dq_k dq_j),
