@@ -1177,27 +1177,48 @@ static int term_before(Node *a, Node *b)
 	return na < nb;
 }
 
-/* A sum's sign out: where its first term in that order is negative, the sum of the negated
- * terms, negated as a whole and kept so (ex_raw: the constructor would distribute the -1
- * again), so that X and -X are one sum, which the emitter computes once. */
+/* A term's number: its coefficient, or the constant itself. */
+static Rat term_number(Node *t)
+{
+	if (t->kind == EX_NUM)
+		return t->num;
+	return t->kind == EX_MUL && t->args[0]->kind == EX_NUM ? t->args[0]->num : rat(1, 1);
+}
+
+/* A sum's sign and common number out: k S' with S''s first term in that order positive, k the
+ * number all its terms share when they share one up to sign (2 a - 2 b = 2 (a - b)), else 1
+ * or -1; kept so (ex_raw: the constructor would distribute k again), so that X, -X and 2 X are
+ * one sum, which the emitter computes once. */
 static Node *sign_out(Node *s)
 {
 	if (s->kind != EX_ADD)
 		return s;
 	Node *lead = NULL;
-	for (int i = 0; i < s->nargs; i++)
+	Rat k = term_number(s->args[0]);
+	if (k.num < 0)
+		k = rat_neg(k);
+	for (int i = 0; i < s->nargs; i++) {
+		Rat c = term_number(s->args[i]);
+		if (rat_cmp(c, k) && rat_cmp(c, rat_neg(k)))
+			k = rat(1, 1);
 		if (s->args[i]->kind != EX_NUM && (!lead || term_before(s->args[i], lead)))
 			lead = s->args[i];
-	int nf, negative;
-	if (!lead || (term_factors(lead, &nf, &negative), !negative))
+	}
+	int nf, negative = 0;
+	if (lead)
+		term_factors(lead, &nf, &negative);
+	if (negative)
+		k = rat_neg(k);
+	if (rat_is(k, 1))
 		return s;
 	size_t top = scratch_mark();
 	Node **t = scratch_alloc(sizeof *t * (size_t)s->nargs);
+	Node *inv = ex_num(rat_div(rat(1, 1), k));
 	for (int i = 0; i < s->nargs; i++)
-		t[i] = ex_neg(s->args[i]);
-	Node *pos = ex_addv(t, s->nargs);
+		t[i] = ex_mul(inv, s->args[i]);
+	Node *rest = ex_addv(t, s->nargs);
 	scratch_release(top);
-	return ex_raw(EX_MUL, 0, (Node *[]){ex_int(-1), pos}, 2);
+	return ex_raw(EX_MUL, 0, (Node *[]){ex_num(k), rest}, 2);
 }
 
 /* One node per value: r, or the node of the same value that tidy made first in this scope (or

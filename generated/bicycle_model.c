@@ -844,7 +844,7 @@ void bicycle_velocity_bias(const double *q, const double *qd, const double *p,
 	const double t54 = qd[7]*qd[7];
 	const double t55 = -t0*t11*t47 - t0*t11*t52 + t7*t1*t10*t47 + t7*t1*t10*t49 + t7*t1*t10*t52 + 2.0*qd[3]*qd[5]*t7*t10 + 2.0*qd[3]*qd[4]*t0*t8*t10 - 2.0*qd[3]*qd[5]*t0*t1*t11 + 2.0*qd[4]*qd[5]*t7*t8*t11;
 	const double t56 = t13*t53 - t18*t13*t54 - t15*t55 + t20*t15*t54 - 2.0*qd[7]*t15*t17 - 2.0*qd[7]*t13*t19;
-	const double t57 = 2.0*qd[3]*qd[4]*t0*t1 - t7*t8*t47 - t7*t8*t49;
+	const double t57 = -t7*t8*t47 - t7*t8*t49 + 2.0*qd[3]*qd[4]*t0*t1;
 	const double t58 = t39*t24;
 	const double t59 = t15*t53 - t18*t15*t54 + t13*t55 - t20*t13*t54 + 2.0*qd[7]*t13*t17 - 2.0*qd[7]*t15*t19;
 	const double t60 = qd[4]*t1*t11*t13 - qd[5]*t8*t10*t13 + qd[7]*t8*t11*t15 + qd[4]*t1*t10*t15 + qd[5]*t8*t11*t15 - qd[7]*t8*t10*t13;
