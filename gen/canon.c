@@ -1294,7 +1294,8 @@ static Node *tidy(Node *e)
 	else
 		r = ex_fn((FnKind)e->op, a[0]);
 	scratch_release(top);
-	r = value_number(r);
+	if (e->kind != EX_ADD)
+		r = value_number(r);    /* tidy_sum numbered the sums */
 	map_put(&tidy_memo, e->id, r);
 	return r;
 }

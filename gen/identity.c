@@ -464,7 +464,6 @@ double ident_compare(Node **a, Node **b, int n, signed char *verdict)
 	return worst ? fmin(1.0, n * pow(per, IDENT_POINTS)) : 0.0;
 }
 
-
 /* ---- fingerprints: every node's values at two fixed random points ---- */
 
 enum { FP_UNKNOWN, FP_KNOWN, FP_OUTSIDE };
