@@ -42,6 +42,9 @@ char *arena_strndup(const char *s, size_t n);
 void arena_free_all(void);
 size_t arena_used(void);
 extern size_t util_max_memory;          /* bytes both arenas may hold before a clear error */
+/* A module's malloc'ed table going from old to size bytes, counted against util_max_memory
+ * (an error past it, before the table grows). */
+void util_tables(size_t old, size_t size);
 void util_time_limit(unsigned seconds); /* end with an error after this long; 0: no limit */
 void util_poll(void);                   /* raise the time-limit error once it is due */
 

@@ -29,7 +29,8 @@
  * on the canonical form or on floating point only for the cells outside the class.
  *
  * Breaks nothing: reads the DAG; ident_compare allocates only scratch memory, the fingerprints
- * malloc'ed tables that ident_fp_reset (canon_reset, called by the engine) frees.
+ * malloc'ed tables, counted against the memory limit (util_tables), that ident_fp_reset
+ * (canon_reset, called by the engine) frees.
  */
 #include "eomgen.h"
 
@@ -480,6 +481,8 @@ static struct {
 
 void ident_fp_reset(void)
 {
+	util_tables((1 + sizeof *fp.val) * fp.cap +
+	            2 * (sizeof *fp.x[0] + sizeof *fp.w[0]) * (size_t)fp.nsyms, 0);
 	free(fp.state);
 	free(fp.val);
 	for (int k = 0; k < 2; k++) {
@@ -489,8 +492,10 @@ void ident_fp_reset(void)
 	memset(&fp, 0, sizeof fp);
 }
 
-static void *grown(void *p, size_t size)
+/* p from old to size bytes, counted against the memory limit */
+static void *grown(void *p, size_t old, size_t size)
 {
+	util_tables(old, size);
 	void *q = realloc(p, size);
 	if (!q)
 		fatal("out of memory (fingerprints of %u nodes)", ex_count());
@@ -509,16 +514,18 @@ static void fp_room(void)
 	}
 	if (ex_count() > fp.cap) {
 		uint32_t cap = ex_count() + ex_count() / 2 + 1024;
-		fp.state = grown(fp.state, cap);
+		fp.state = grown(fp.state, fp.cap, cap);
 		memset(fp.state + fp.cap, FP_UNKNOWN, cap - fp.cap);
-		fp.val = grown(fp.val, sizeof *fp.val * cap);
+		fp.val = grown(fp.val, sizeof *fp.val * fp.cap, sizeof *fp.val * cap);
 		fp.cap = cap;
 	}
 	int nsyms = ex_nsyms();
 	if (nsyms > fp.nsyms) {
 		for (int k = 0; k < 2; k++) {
-			fp.x[k] = grown(fp.x[k], sizeof *fp.x[k] * (size_t)nsyms);
-			fp.w[k] = grown(fp.w[k], sizeof *fp.w[k] * (size_t)nsyms);
+			fp.x[k] = grown(fp.x[k], sizeof *fp.x[k] * (size_t)fp.nsyms,
+			                sizeof *fp.x[k] * (size_t)nsyms);
+			fp.w[k] = grown(fp.w[k], sizeof *fp.w[k] * (size_t)fp.nsyms,
+			                sizeof *fp.w[k] * (size_t)nsyms);
 		}
 		for (int s = fp.nsyms; s < nsyms; s++)
 			for (int k = 0; k < 2; k++)

@@ -32,7 +32,22 @@ struct Chunk {
 static Chunk *chunks;
 static size_t total_used;
 static size_t scratch_total;    /* bytes held by scratch chunks, for the memory limit */
+static size_t table_total;      /* bytes of the modules' malloc'ed tables (util_tables) */
 size_t util_max_memory = (size_t)3 << 30;
+
+static void within_limit(size_t more)
+{
+	if (total_used + scratch_total + table_total + more > util_max_memory)
+		fatal("model too large: the derivation needs more than %zu MiB (the limit)",
+		      util_max_memory >> 20);
+}
+
+void util_tables(size_t old, size_t size)
+{
+	if (size > old)
+		within_limit(size - old);
+	table_total = table_total - old + size;
+}
 
 void *arena_alloc(size_t size)
 {
@@ -40,9 +55,7 @@ void *arena_alloc(size_t size)
 	util_poll();
 	if (!chunks || chunks->cap - chunks->used < size) {
 		size_t cap = size > (1u << 20) ? size : (1u << 20);
-		if (total_used + scratch_total + cap > util_max_memory)
-			fatal("model too large: the derivation needs more than %zu MiB (the limit)",
-			      util_max_memory >> 20);
+		within_limit(cap);
 		/* calloc: fresh pages come zeroed from the system, and a chunk is never reused, so
 		 * the allocations need no memset of their own (writing zeros would touch each page
 		 * twice) */
@@ -112,9 +125,7 @@ void *scratch_alloc(size_t size)
 	ScratchChunk *c = scratch_top;
 	if (!c || c->cap - c->used < size) {
 		size_t cap = size > (1u << 20) ? size : (1u << 20);
-		if (total_used + scratch_total + cap > util_max_memory)
-			fatal("model too large: the derivation needs more than %zu MiB (the limit)",
-			      util_max_memory >> 20);
+		within_limit(cap);
 		ScratchChunk *n = malloc(sizeof(ScratchChunk) + cap);
 		if (!n)
 			fatal("out of memory (%zu bytes in use)", total_used + scratch_total);
