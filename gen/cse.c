@@ -9,7 +9,11 @@
  * fewest digits that read back to the same value.
  *
  * Output cells that are a canonical zero are written by one loop per array when there are more
- * than CSE_ZERO_LINES of them.  Limits keep every function within what the compilers take: a
+ * than CSE_ZERO_LINES of them.  The outputs come after every temporary; in the compact schedule
+ * (cse_set_compact: 3-D models) each cell comes as soon as its value is complete instead, so
+ * that what it alone uses is not kept across the rest of the function (the compilers spill
+ * less), and a function of at most CSE_COMPACT_NODES nodes is cut into pieces of
+ * CSE_COMPACT_PIECE_BYTES.  Limits keep every function within what the compilers take: a
  * line nests at most CSE_MAX_NESTING brackets (a deeper subexpression becomes a temporary of its
  * own, so this only changes the output of deep expressions); a function that may be split
  * (CseSplit) goes on in a new static piece past CSE_PIECE_BYTES, the temporaries that a later
@@ -41,7 +45,16 @@ typedef struct {
 	int *def;           /* split: by temporary, the piece that computes it */
 	int *slot;          /* split: by temporary, its cell of w[], or -1 */
 	int nslot;
+	size_t piece_bytes; /* split: a piece ends past this */
 } Cse;
+
+/* The compact schedule (cse_set_compact), for every function from here on. */
+static int compact;
+
+void cse_set_compact(int on)
+{
+	compact = on;
+}
 
 static void print_real(Str *s, const RealType *rt, double v)
 {
@@ -244,7 +257,8 @@ static void temp_ref(Cse *c, int t)
 	str_printf(c->out, "w[%d]", c->slot[t]);
 }
 
-/* Before each statement: split, a piece past CSE_PIECE_BYTES ends and the next begins. */
+/* Before each statement: split, a piece past its size (CSE_PIECE_BYTES) ends and the next
+ * begins. */
 static void statement(Cse *c)
 {
 	if (!c->split) {
@@ -252,7 +266,7 @@ static void statement(Cse *c)
 			too_big(c);
 		return;
 	}
-	if (!c->npiece || c->out->len > CSE_PIECE_BYTES) {
+	if (!c->npiece || c->out->len > c->piece_bytes) {
 		if (c->npiece == c->cappiece) {
 			int cap = c->cappiece ? 2 * c->cappiece : 8;
 			c->piece = scratch_grow(c->piece, sizeof *c->piece * (size_t)c->cappiece,
@@ -474,27 +488,71 @@ static void assemble(Cse *c, Str *code)
 		str_printf(code, "\t%s_part%d(%s%s);\n", sp->name, k, sp->args, c->nslot ? ", w" : "");
 }
 
-/* The outputs of one array: its zero cells (more than CSE_ZERO_LINES of them) by one loop,
- * then the others; or every cell in order. */
-static void outputs(Cse *c, Node **roots, int n, const char *name)
+/* The zero cells of one output array by one loop, if it has more than CSE_ZERO_LINES of them;
+ * whether it does. */
+static int zero_loop(Cse *c, Node **roots, int n, const char *name)
 {
 	int zeros = 0;
 	for (int i = 0; i < n; i++)
 		zeros += is_zero(roots[i]);
-	int loop = zeros > CSE_ZERO_LINES;
-	if (loop) {
-		statement(c);
-		str_printf(c->out, "\tfor (int i = 0; i < %d; i++)\n\t\t%s[i] = ", n, name);
-		print_real(c->out, c->rt, 0.0);
-		str_puts(c->out, ";\n");
+	if (zeros <= CSE_ZERO_LINES)
+		return 0;
+	statement(c);
+	str_printf(c->out, "\tfor (int i = 0; i < %d; i++)\n\t\t%s[i] = ", n, name);
+	print_real(c->out, c->rt, 0.0);
+	str_puts(c->out, ";\n");
+	return 1;
+}
+
+static void cell(Cse *c, const char *name, int i, Node *e)
+{
+	statement(c);
+	str_printf(c->out, "\t%s[%d] = ", name, i);
+	expr(c, e, 0);
+	str_puts(c->out, ";\n");
+}
+
+/* The outputs of one array: its zero cells by one loop (zero_loop), then the others; or every
+ * cell in order. */
+static void outputs(Cse *c, Node **roots, int n, const char *name)
+{
+	int loop = zero_loop(c, roots, n, name);
+	for (int i = 0; i < n; i++)
+		if (!loop || !is_zero(roots[i]))
+			cell(c, name, i, roots[i]);
+}
+
+/* The compact schedule's outputs: which cells stand at each node, by node id, linked. */
+typedef struct {
+	Map first;          /* node id + 1 -> output index + 1 */
+	int *next;          /* by output: the next output of the same node + 1, or 0 */
+	int *array;         /* by output: its array */
+	int *index;         /* by output: its index in its array */
+	char *loop;         /* by array: its zero cells written by a loop */
+} Cells;
+
+static void cells_of(Cse *c, Cells *cs, Node **roots, const int *counts, const char *const *names,
+                     int nparts)
+{
+	int n = 0;
+	for (int k = 0; k < nparts; k++)
+		n += counts[k];
+	cs->first = (Map){.in_scratch = 1};
+	cs->next = scratch_alloc(sizeof *cs->next * (size_t)(n + 1));
+	cs->array = scratch_alloc(sizeof *cs->array * (size_t)(n + 1));
+	cs->index = scratch_alloc(sizeof *cs->index * (size_t)(n + 1));
+	cs->loop = scratch_alloc((size_t)nparts + 1);
+	for (int k = 0, at = 0; k < nparts; at += counts[k++]) {
+		cs->loop[k] = (char)zero_loop(c, roots + at, counts[k], names[k]);
+		for (int i = 0; i < counts[k]; i++) {
+			cs->array[at + i] = k;
+			cs->index[at + i] = i;
+		}
 	}
-	for (int i = 0; i < n; i++) {
-		if (loop && is_zero(roots[i]))
-			continue;
-		statement(c);
-		str_printf(c->out, "\t%s[%d] = ", name, i);
-		expr(c, roots[i], 0);
-		str_puts(c->out, ";\n");
+	for (int i = n - 1; i >= 0; i--) {
+		uint64_t key = (uint64_t)roots[i]->id + 1;
+		cs->next[i] = (int)(intptr_t)map_get(&cs->first, key);
+		map_put(&cs->first, key, (void *)(intptr_t)(i + 1));
 	}
 }
 
@@ -531,6 +589,11 @@ int cse_emit_parts(Str *code, Node **pre, int npre, Node **roots, const int *cou
 		c.def = scratch_alloc(sizeof *c.def * (size_t)(norder + 1));
 		c.slot = scratch_alloc(sizeof *c.slot * (size_t)(norder + 1));
 	}
+	c.piece_bytes = compact && norder <= CSE_COMPACT_NODES ? CSE_COMPACT_PIECE_BYTES
+	                                                       : CSE_PIECE_BYTES;
+	Cells cs;
+	if (compact)
+		cells_of(&c, &cs, roots, counts, names, nparts);
 	for (int i = 0; i < norder; i++) {
 		Node *e = order[i];
 		/* Inline text stays two brackets under the bound, so that the body of any temporary
@@ -538,19 +601,24 @@ int cse_emit_parts(Str *code, Node **pre, int npre, Node **roots, const int *cou
 		uint32_t d = nesting(&c, e);
 		if (!needs_temp(&c, e) && !(d > CSE_MAX_NESTING - 2 && !is_leaf(e))) {
 			c.nest[e->id] = d;
-			continue;
+		} else {
+			statement(&c);
+			str_printf(c.out, "\tconst %s t%d = ", rt->real, c.ntemp);
+			body(&c, e, 0);
+			str_puts(c.out, ";\n");
+			if (split) {
+				c.def[c.ntemp] = c.npiece - 1;
+				c.slot[c.ntemp] = -1;
+			}
+			c.temp[e->id] = c.ntemp++;
 		}
-		statement(&c);
-		str_printf(c.out, "\tconst %s t%d = ", rt->real, c.ntemp);
-		body(&c, e, 0);
-		str_puts(c.out, ";\n");
-		if (split) {
-			c.def[c.ntemp] = c.npiece - 1;
-			c.slot[c.ntemp] = -1;
-		}
-		c.temp[e->id] = c.ntemp++;
+		/* compact: the cells of this node now, while what they use is fresh */
+		for (int o = compact ? (int)(intptr_t)map_get(&cs.first, (uint64_t)e->id + 1) : 0; o;
+		     o = cs.next[o - 1])
+			if (!cs.loop[cs.array[o - 1]] || !is_zero(e))
+				cell(&c, names[cs.array[o - 1]], cs.index[o - 1], e);
 	}
-	for (int k = 0, at = npre; k < nparts; at += counts[k++])
+	for (int k = 0, at = npre; k < nparts && !compact; at += counts[k++])
 		outputs(&c, all + at, counts[k], names[k]);
 	if (!split && code->len - c.start > CSE_MAX_BYTES)
 		too_big(&c);

@@ -276,6 +276,14 @@ static CseSplit split_of(const SplitTo *to, const char *const *ins, const char *
 	return (CseSplit){to->cname, params.buf, args.buf, to->pieces};
 }
 
+static int compact;
+
+void emit_set_compact(int on)
+{
+	compact = on;
+	cse_set_compact(on);
+}
+
 /* The body of a method file's function: over CSE_PIECE_BYTES, calls of its pieces (SplitTo);
  * to NULL, one body under CSE_MAX_BYTES. */
 static char *lowered_body(Node **roots, const int *counts, const char *const *outs, int nouts,
@@ -287,6 +295,8 @@ static char *lowered_body(Node **roots, const int *counts, const char *const *ou
 		n += counts[k];
 	Lowered lw;
 	lower_trig(roots, n, &lw);
+	if (compact)
+		common_args(lw.roots, n);
 	Str code = {0};
 	CseSplit split = {0};
 	if (to)

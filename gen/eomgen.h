@@ -651,11 +651,17 @@ typedef struct {
  * CSE_MAX_BYTES is refused (the 20 MB of a product of 10 sums of powers); the others are refused
  * whole past CSE_MAX_BYTES.  Small pieces compile fastest at no cost at run time: a 50-link
  * chain's method file takes gcc -O2 113 s of CPU in pieces of 256 KB, 51 s in 64 KB, 37 s in
- * 32 KB, 24 s in 8 KB and 20 s in 4 KB, with dynamics and accel as fast (accel faster).
+ * 32 KB, 24 s in 8 KB and 20 s in 4 KB, with dynamics and accel as fast (accel faster).  A
+ * small function's pieces cost at run time where the cells are written as soon as they are
+ * complete (cse_set_compact): the 4-rod spatial chain's TMT dynamics 524 ns in 4 KB pieces,
+ * 307 ns in 32 KB, its file compiling as fast; so a function of at most CSE_COMPACT_NODES
+ * nodes in that schedule has pieces of CSE_COMPACT_PIECE_BYTES.
  * CSE_ZERO_LINES: an output array with more zero cells than this writes them by one loop. */
 #define CSE_MAX_NESTING 32
 #define CSE_MAX_BYTES 1048576
 #define CSE_PIECE_BYTES 4096
+#define CSE_COMPACT_PIECE_BYTES 32768
+#define CSE_COMPACT_NODES 8192
 #define CSE_ZERO_LINES 3
 
 /* How a generated function is split into pieces: its C name (the pieces are static
@@ -670,6 +676,9 @@ typedef struct {
 
 /* Flat C statements computing out[i] = roots[i]; the body of the generated function fname
  * (named in the size limit's error).  cse_emit names it by its output array. */
+/* From here on, each output as soon as its value is complete, and functions of at most
+ * CSE_COMPACT_NODES nodes in pieces of CSE_COMPACT_PIECE_BYTES (on: 3-D models). */
+void cse_set_compact(int on);
 void cse_function(Str *code, Node **roots, int n, const char *outname, const char *fname,
                   const RealType *rt, OpCount *ops);
 void cse_emit(Str *code, Node **roots, int n, const char *outname, const RealType *rt,
@@ -693,6 +702,12 @@ typedef struct {
 } Lowered;
 
 void lower_trig(Node **roots, int n, Lowered *out);
+
+/* ---- common.c: the arguments products and sums share, computed once (emission only) ---- */
+
+/* roots in place: equal values, ex_raw, not canonical */
+void common_args(Node **roots, int n);
+void common_reset(void);
 /* The unrolled L D L' solve of M qdd = F in place: M (work) holds M, qdd holds F on entry.  nz
  * (n * n, or NULL for dense) marks the cells of M that are not identically zero: the solve runs
  * over that pattern in a minimum-degree order and writes qdd in the coordinates' order.  The
@@ -777,6 +792,10 @@ typedef struct EmitFiles EmitFiles;
 /* The + - * / and calls of the flat C for roots, lowered and scheduled as the files are (the
  * text is dropped): for choosing the cheaper of two equal forms of one output. */
 long emit_cost(Node **roots, int n);
+/* From here on, the compact emission: every function's products and sums computing the
+ * arguments they share once (common.c) and its cells written as soon as they are complete
+ * (cse_set_compact).  On for 3-D models; the planar models' files stay as they were. */
+void emit_set_compact(int on);
 long emit_solve_cost(Node **M, int n);  /* accel's L D L' solve over M's pattern */
 EmitFiles *emit_methods(const Model *m, const Eom *lag, const Eom *tmt, const EmitOpts *o);
 void emit_model(EmitFiles *files, const Model *m, const Eom *lag, const Eom *tmt,

@@ -25,6 +25,7 @@ void engine_init(void)
 	read_reset();
 	diff_reset();
 	share_reset();
+	common_reset();
 	canon_reset();
 	scratch_free_all();
 	ex_init();
@@ -36,6 +37,7 @@ void engine_free(void)
 	read_reset();
 	diff_reset();
 	share_reset();
+	common_reset();
 	canon_reset();
 	scratch_free_all();
 	ex_reset();
@@ -200,6 +202,7 @@ static void run(const void *in, void *out)
 		fatal_usage("--bake: model '%s' has no parameter '%s'", m->name, unused->name);
 	ctx_enter(m->name_loc);
 	phase(o->dump, "read");
+	emit_set_compact(m->dim == 3);
 	if (structured_form(o, m)) {
 		/* the cells stay as derived, compared by identity.c (canon.c) */
 		canon_reset();

@@ -3,70 +3,72 @@
 
 #include <math.h>
 
-/* mass matrix: 1 additions, 11 multiplications, 0 divisions, 2 function calls */
+/* mass matrix: 1 additions, 8 multiplications, 0 divisions, 2 function calls */
 void rolling_disk_lagrange_mass(const double *q, const double *p, double *M)
 {
-	const double t0 = sin(q[4]);
-	const double t1 = cos(q[4]);
-	const double t2 = p[1]*p[1];
-	const double t3 = 0.5*p[0]*t2*t0;
-	const double t4 = p[0]*t2;
 	for (int i = 0; i < 36; i++)
 		M[i] = 0.0;
+	const double t0 = sin(q[4]);
+	const double t1 = cos(q[4]);
 	M[0] = p[0];
 	M[7] = p[0];
 	M[14] = p[0];
-	M[21] = p[0]*t2*(0.5 - 0.25*t1*t1);
-	M[23] = t3;
-	M[28] = 0.25*t4;
-	M[33] = t3;
-	M[35] = 0.5*t4;
+	const double t2 = p[0]*p[1]*p[1];
+	M[21] = (0.5 - 0.25*t1*t1)*t2;
+	const double t3 = 0.5*t2;
+	M[35] = t3;
+	const double t4 = t0*t3;
+	M[23] = t4;
+	M[33] = t4;
+	M[28] = 0.25*t2;
 }
 
-/* forces: 2 additions, 20 multiplications, 0 divisions, 2 function calls */
+/* forces: 2 additions, 15 multiplications, 0 divisions, 2 function calls */
 void rolling_disk_lagrange_forces(const double *q, const double *qd, const double *p,
         const double *u, double *F)
 {
 	(void)u;
 	const double t0 = sin(q[4]);
 	const double t1 = cos(q[4]);
-	const double t2 = p[1]*p[1];
-	const double t3 = qd[3]*t0;
 	F[0] = 0.0;
 	F[1] = 0.0;
 	F[2] = -p[0]*p[2];
-	F[3] = qd[4]*p[0]*t2*t1*(-0.5*t3 - 0.5*qd[5]);
-	F[4] = qd[3]*p[0]*t2*t1*(0.25*t3 + 0.5*qd[5]);
-	F[5] = -0.5*qd[3]*qd[4]*p[0]*t2*t1;
+	const double t2 = qd[3]*t0;
+	const double t3 = p[0]*p[1]*p[1]*t1;
+	const double t4 = qd[4]*t3;
+	F[3] = (-0.5*t2 - 0.5*qd[5])*t4;
+	F[4] = qd[3]*(0.25*t2 + 0.5*qd[5])*t3;
+	F[5] = -0.5*qd[3]*t4;
 }
 
-/* mass matrix and forces: 3 additions, 30 multiplications, 0 divisions, 2 function calls */
+/* mass matrix and forces: 3 additions, 22 multiplications, 0 divisions, 2 function calls */
 void rolling_disk_lagrange_dynamics(const double *q, const double *qd, const double *p,
         const double *u, double *M, double *F)
 {
 	(void)u;
-	const double t0 = sin(q[4]);
-	const double t1 = cos(q[4]);
-	const double t2 = p[1]*p[1];
-	const double t3 = 0.5*p[0]*t2*t0;
-	const double t4 = p[0]*t2;
-	const double t5 = qd[3]*t0;
 	for (int i = 0; i < 36; i++)
 		M[i] = 0.0;
+	const double t0 = sin(q[4]);
+	const double t1 = cos(q[4]);
 	M[0] = p[0];
 	M[7] = p[0];
 	M[14] = p[0];
-	M[21] = p[0]*t2*(0.5 - 0.25*t1*t1);
-	M[23] = t3;
-	M[28] = 0.25*t4;
-	M[33] = t3;
-	M[35] = 0.5*t4;
 	F[0] = 0.0;
 	F[1] = 0.0;
+	const double t2 = p[0]*p[1]*p[1];
+	M[21] = (0.5 - 0.25*t1*t1)*t2;
+	const double t3 = 0.5*t2;
+	M[35] = t3;
+	const double t4 = t0*t3;
+	M[23] = t4;
+	M[33] = t4;
+	M[28] = 0.25*t2;
 	F[2] = -p[0]*p[2];
-	F[3] = qd[4]*p[0]*t2*t1*(-0.5*t5 - 0.5*qd[5]);
-	F[4] = qd[3]*p[0]*t2*t1*(0.25*t5 + 0.5*qd[5]);
-	F[5] = -0.5*qd[3]*qd[4]*p[0]*t2*t1;
+	const double t5 = qd[3]*t0;
+	const double t6 = t1*t2*qd[4];
+	F[3] = (-0.5*t5 - 0.5*qd[5])*t6;
+	F[4] = t1*t2*qd[3]*(0.25*t5 + 0.5*qd[5]);
+	F[5] = -0.5*qd[3]*t6;
 }
 
 /* the L D L' solve after dynamics: 3 additions, 10 multiplications, 6 divisions, 0 function calls */
@@ -122,41 +124,42 @@ int rolling_disk_lagrange_accel(const double *q, const double *qd, const double 
 	return 0;
 }
 
-/* dR/dq: 7 additions, 29 multiplications, 0 divisions, 2 function calls; dR/dqd: 2 additions, 26 multiplications, 0 divisions, 2 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+/* dR/dq: 7 additions, 24 multiplications, 0 divisions, 2 function calls; dR/dqd: 2 additions, 16 multiplications, 0 divisions, 2 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
 static void rolling_disk_lagrange_jac_q(const double *q, const double *qd, const double *qdd,
         const double *p, const double *u, double *Rq)
 {
 	(void)u;
-	const double t0 = sin(q[4]);
-	const double t1 = cos(q[4]);
-	const double t2 = p[1]*p[1];
-	const double t3 = t1*t1;
-	const double t4 = qd[5]*p[0]*t2*t0;
 	for (int i = 0; i < 36; i++)
 		Rq[i] = 0.0;
-	Rq[22] = qd[4]*(qd[3]*p[0]*t2*(-0.5 + t3) - 0.5*t4) + p[0]*t2*t1*(0.5*t0*qdd[3] + 0.5*qdd[5]);
-	Rq[28] = qd[3]*(qd[3]*p[0]*t2*(-0.5*t3 + 0.25) + 0.5*t4);
-	Rq[34] = p[0]*t2*(0.5*t1*qdd[3] - 0.5*qd[3]*qd[4]*t0);
+	const double t0 = sin(q[4]);
+	const double t1 = cos(q[4]);
+	const double t2 = t1*t1;
+	const double t3 = p[0]*p[1]*p[1];
+	const double t4 = qd[3]*t3;
+	const double t5 = t0*qd[5]*t3;
+	Rq[22] = qd[4]*((-0.5 + t2)*t4 - 0.5*t5) + t1*(t0*0.5*qdd[3] + 0.5*qdd[5])*t3;
+	Rq[28] = qd[3]*((-0.5*t2 + 0.25)*t4 + 0.5*t5);
+	Rq[34] = (t1*0.5*qdd[3] - 0.5*qd[3]*qd[4]*t0)*t3;
 }
 
 static void rolling_disk_lagrange_jac_qd(const double *q, const double *qd, const double *p,
         const double *u, double *Rqd)
 {
 	(void)u;
-	const double t0 = sin(q[4]);
-	const double t1 = cos(q[4]);
-	const double t2 = p[1]*p[1];
-	const double t3 = qd[3]*t0;
-	const double t4 = 0.5*qd[4]*p[0]*t2*t1;
-	const double t5 = qd[3]*p[0]*t2*t1;
 	for (int i = 0; i < 36; i++)
 		Rqd[i] = 0.0;
-	Rqd[21] = 0.5*qd[4]*p[0]*t2*t1*t0;
-	Rqd[22] = p[0]*t2*t1*(0.5*qd[5] + 0.5*t3);
-	Rqd[23] = t4;
-	Rqd[27] = p[0]*t2*t1*(-0.5*qd[5] - 0.5*t3);
+	const double t0 = sin(q[4]);
+	const double t1 = cos(q[4]);
+	const double t2 = p[0]*p[1]*p[1]*t1;
+	const double t3 = 0.5*qd[4]*t2;
+	Rqd[23] = t3;
+	Rqd[33] = t3;
+	Rqd[21] = t0*t3;
+	const double t4 = qd[3]*t0;
+	Rqd[22] = (0.5*qd[5] + 0.5*t4)*t2;
+	Rqd[27] = (-0.5*qd[5] - 0.5*t4)*t2;
+	const double t5 = qd[3]*t2;
 	Rqd[29] = -0.5*t5;
-	Rqd[33] = t4;
 	Rqd[34] = 0.5*t5;
 }
 

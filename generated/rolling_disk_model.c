@@ -22,24 +22,26 @@ void rolling_disk_positions(const double *q, const double *p, double *xyz)
 	xyz[2] = q[2];
 }
 
-/* orientations: 4 additions, 16 multiplications, 0 divisions, 6 function calls */
+/* orientations: 4 additions, 14 multiplications, 0 divisions, 6 function calls */
 void rolling_disk_orientations(const double *q, const double *p, double *R)
 {
 	(void)p;
 	const double t0 = sin(q[3]);
 	const double t1 = cos(q[3]);
 	const double t2 = sin(q[4]);
+	R[7] = t2;
 	const double t3 = cos(q[4]);
 	const double t4 = sin(q[5]);
 	const double t5 = cos(q[5]);
-	R[0] = t1*t5 - t0*t2*t4;
+	const double t6 = t0*t2;
+	R[0] = t1*t5 - t4*t6;
 	R[1] = -t0*t3;
-	R[2] = t1*t4 + t0*t2*t5;
-	R[3] = t0*t5 + t1*t2*t4;
+	R[2] = t1*t4 + t5*t6;
+	const double t7 = t2*t1;
+	R[3] = t0*t5 + t4*t7;
 	R[4] = t1*t3;
-	R[5] = t0*t4 - t1*t2*t5;
+	R[5] = t0*t4 - t5*t7;
 	R[6] = -t3*t4;
-	R[7] = t2;
 	R[8] = t3*t5;
 }
 
@@ -86,12 +88,12 @@ void rolling_disk_constraints(const double *q, const double *p, double *phi)
 /* constraint Jacobian: 0 additions, 3 multiplications, 1 divisions, 3 function calls */
 void rolling_disk_constraint_jacobian(const double *q, const double *p, double *Phi_q)
 {
-	const double t0 = cos(q[4]);
-	const double t1 = sin(q[4]);
-	const double t2 = sqrt(t0*t0);
 	for (int i = 0; i < 6; i++)
 		Phi_q[i] = 0.0;
 	Phi_q[2] = 1.0;
+	const double t0 = cos(q[4]);
+	const double t1 = sin(q[4]);
+	const double t2 = sqrt(t0*t0);
 	Phi_q[4] = p[1]*t0*t1/t2;
 }
 
@@ -136,24 +138,24 @@ const char *const rolling_disk_velocity_names[] = ROLLING_DISK_VELOCITY_NAMES;
 /* velocity constraint Jacobian: 0 additions, 15 multiplications, 2 divisions, 5 function calls */
 void rolling_disk_velocity_jacobian(const double *q, const double *p, double *A)
 {
+	for (int i = 0; i < 12; i++)
+		A[i] = 0.0;
 	const double t0 = cos(q[3]);
 	const double t1 = cos(q[4]);
 	const double t2 = t1*t1;
 	const double t3 = sqrt(t2);
 	const double t4 = 1.0/t3;
 	const double t5 = t0*t1*t4;
+	A[0] = t5;
+	A[7] = t5;
 	const double t6 = sin(q[3]);
 	const double t7 = t6*t1*t4;
+	A[1] = t7;
 	const double t8 = sin(q[4]);
 	const double t9 = 1.0/(t3*t3);
-	for (int i = 0; i < 12; i++)
-		A[i] = 0.0;
-	A[0] = t5;
-	A[1] = t7;
 	A[3] = -p[1]*t2*t8*t9;
 	A[5] = -p[1]*t2*t9;
 	A[6] = -t7;
-	A[7] = t5;
 	A[10] = p[1]*t1*t1*t1*t9;
 }
 

@@ -490,6 +490,68 @@ static void test_scratch(void)
 	EXPECT(scratch_mark() == m0, "release to the first mark");
 }
 
+/* The binary operations of the DAG under roots: each node once, a sum or product of n
+ * arguments n - 1 of them. */
+static int dag_ops(Node **roots, int n)
+{
+	int ops = 0, cap = 1024, sp = 0, nseen = 0;
+	Node **stack = malloc(sizeof *stack * (size_t)cap), **seen = malloc(sizeof *seen * 4096);
+	for (int i = 0; i < n; i++)
+		stack[sp++] = roots[i];
+	while (sp) {
+		Node *e = stack[--sp];
+		int old = 0;
+		for (int k = 0; k < nseen && !old; k++)
+			old = seen[k] == e;
+		if (old || nseen == 4096)
+			continue;
+		seen[nseen++] = e;
+		if (e->kind == EX_ADD || e->kind == EX_MUL)
+			ops += e->nargs - 1;
+		for (int k = 0; k < e->nargs && sp < cap; k++)
+			stack[sp++] = e->args[k];
+	}
+	free(stack);
+	free(seen);
+	return ops;
+}
+
+/* common.c: the rewritten roots keep their values, and the arguments two products or sums
+ * share are computed once: a b c k, a b c w and a b sin(c) take 8 multiplications as written,
+ * 5 with t = a b and u = t c shared (by hand). */
+static void test_common_args(void)
+{
+	static const char *three[] = {"a*b*c*k", "a*b*c*w", "a*b*sin(c)"};
+	Node **e = parse(three, 3), *r[3];
+	memcpy(r, e, sizeof r);
+	int before = dag_ops(r, 3);
+	common_args(r, 3);
+	int after = dag_ops(r, 3);
+	EXPECT(before == 8 && after == 5, "multiplications %d -> %d, want 8 -> 5", before, after);
+	double v[64];
+	for (int t = 0; t < 20; t++) {
+		point(v);
+		for (int i = 0; i < 3; i++)
+			EXPECT(close_to(value(e[i], v), value(r[i], v), 1e-14), "'%s' keeps its value",
+			       three[i]);
+	}
+	/* the canonical forms of the whole list at once, sums and products nested */
+	Node **x = parse((const char **)exprs, NEXPR), *c[NEXPR];
+	for (int i = 0; i < NEXPR; i++)
+		c[i] = canon(x[i]);
+	Node *w[NEXPR];
+	memcpy(w, c, sizeof w);
+	common_args(w, NEXPR);
+	EXPECT(dag_ops(w, NEXPR) <= dag_ops(c, NEXPR), "no more operations than before (%d, %d)",
+	       dag_ops(w, NEXPR), dag_ops(c, NEXPR));
+	for (int t = 0; t < 20; t++) {
+		point(v);
+		for (int i = 0; i < NEXPR; i++)
+			EXPECT(close_to(value(c[i], v), value(w[i], v), 1e-12), "'%s' keeps its value",
+			       exprs[i]);
+	}
+}
+
 int main(void)
 {
 	run("scratch-arena", test_scratch);
@@ -504,6 +566,7 @@ int main(void)
 	run("canonical-form-unique-random", test_canon_unique_random);
 	run("check-detects-differences", test_check_detects);
 	run("identity-modulo-a-prime", test_identity);
+	run("common-arguments", test_common_args);
 	engine_free();
 	return failures != 0;
 }
