@@ -633,16 +633,31 @@ static int64_t exponent_of(const Mono *m, const Node *v)
 
 /*
  * sum c_i m_i as a node, factored for evaluation: a variable that every term holds is pulled out
- * (to its smallest power), otherwise the variable that most terms hold (in the product mode a
- * velocity first) splits the sum as v*(...) + (...), recursively.  Shared sub-sums are then shared nodes.  The node expands back to
- * exactly this sum, so the form stays one per polynomial.
+ * (to its smallest power), otherwise the variable that most terms hold (in the product mode the
+ * first in the order below) splits the sum as v*(...) + (...), recursively.  Shared sub-sums
+ * are then shared nodes.  The node expands back to exactly this sum, so the form stays one per
+ * polynomial.
  */
-/* Product mode: a velocity that two or more terms hold splits the sum before anything else, so
- * that the velocity terms of a force come out as sums of qd_j (sum of qd_k C_jk), the C_jk
- * shared by the rows. */
-static int rank_bonus(const Node *v, int n)
+/* Product mode: the sum is split by the first variable, in one order for every cell, that two
+ * or more of its terms hold: velocities, then sines and cosines of a symbol, other functions,
+ * parameters, the rest; within each, by the symbol's number (sin before cos), or by id.  The
+ * velocity terms of a force come out as sums of qd_j (sum of qd_k C_jk), and because every
+ * cell is split in the same order, the sub-sums two cells have in common are one node. */
+static uint64_t var_rank(const Node *v)
 {
-	return v->kind == EX_SYM && ex_sym_info(v->op)->cls == SYM_QD ? n : 0;
+	uint64_t cls = 4, key = v->id;
+	if (v->kind == EX_SYM) {
+		SymClass sc = ex_sym_info(v->op)->cls;
+		cls = sc == SYM_QD ? 0 : sc == SYM_P ? 3 : 4;
+		key = (uint64_t)v->op;
+	} else if (v->kind == EX_FN && v->args[0]->kind == EX_SYM &&
+	           (v->op == FN_SIN || v->op == FN_COS)) {
+		cls = 1;
+		key = 2 * (uint64_t)v->args[0]->op + (v->op == FN_COS);
+	} else if (v->kind == EX_FN) {
+		cls = 2;
+	}
+	return cls << 40 | key;
 }
 
 static int by_id(const void *a, const void *b)
@@ -651,8 +666,8 @@ static int by_id(const void *a, const void *b)
 	return (x > y) - (x < y);
 }
 
-/* Product mode: the variable that splits t[0..n), by the rule of factor_sum, counted by sorting
- * the variables of all terms (the sums of a chain's forces have many thousands of terms). */
+/* Product mode: the variable that splits t[0..n), by the rule above, found by sorting the
+ * variables of all terms (the sums of a chain's forces have many thousands of terms). */
 static Node *split_variable(const CoefTerm *t, int n, int *held)
 {
 	size_t nv = 0;
@@ -667,16 +682,13 @@ static Node *split_variable(const CoefTerm *t, int n, int *held)
 				v[nv++] = t[i].m->f[k].v;
 	qsort(v, nv, sizeof *v, by_id);
 	Node *best = NULL;
-	int best_count = 1;
 	for (size_t i = 0; i < nv;) {
 		size_t j = i;
 		while (j < nv && v[j] == v[i])
 			j++;
-		int count = (int)(j - i), c = count > 1 ? count + rank_bonus(v[i], n) : count;
-		if (c > best_count) {
+		if (j - i > 1 && (!best || var_rank(v[i]) < var_rank(best))) {
 			best = v[i];
-			best_count = c;
-			*held = count;
+			*held = (int)(j - i);
 		}
 		i = j;
 	}
@@ -707,8 +719,6 @@ static Node *factor_sum(CoefTerm *t, int n)
 				for (int j = i; j < n; j++)
 					count += exponent_of(t[j].m, v) > 0;
 				int held = count;
-				if (product_mode && count > 1)
-					count += rank_bonus(v, n);
 				if (count > best_count || (count == best_count && best && v->id < best->id)) {
 					best = v;
 					best_count = count;

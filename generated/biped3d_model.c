@@ -3,31 +3,26 @@
 
 #include <math.h>
 
-/* energy: 37 additions, 82 multiplications, 0 divisions, 8 function calls */
+/* energy: 35 additions, 110 multiplications, 0 divisions, 8 function calls */
 void biped3d_energy(const double *q, const double *qd, const double *p, double *TV)
 {
-	const double t0 = cos(p[4]);
-	const double t1 = cos(q[0]);
-	const double t2 = cos(q[1]);
-	const double t3 = -0.5*t2;
-	const double t4 = sin(q[0]);
-	const double t5 = sin(q[1]);
-	const double t6 = t4*t5;
-	const double t7 = -0.5*t6;
-	const double t8 = t2*t2;
-	const double t9 = sin(p[4]);
-	const double t10 = t1*t1;
-	const double t11 = t0*t4;
-	const double t12 = t9*t1;
-	const double t13 = qd[2]*(p[0]*p[0]*(p[1]*(t0*(t0*(t1*(1.3333333333333333*t1 + t3) + -0.8333333333333334 + t7 + 0.3333333333333333*t8) + t9*(t4*(-1.3333333333333333*t1 + 0.5*t2) + t5*(-0.5*t1 + 0.3333333333333333*t2))) + 0.8333333333333334 - 0.6666666666666666*t10 + 0.5*t6 - 0.16666666666666666*t8) + p[2]*(t0*(t0*(t10 - 0.5) - t9*t4*t1) + 0.5 - 0.5*t10)) + p[5]*p[5]*(0.125*p[2] + 0.5*p[1])) + qd[0]*p[0]*p[5]*(p[1]*(-t11 - t12) + p[2]*(-0.5*t11 - 0.5*t12)) + qd[1]*p[0]*p[1]*p[5]*(0.5*t0*t5 - 0.5*t9*t2);
-	const double t14 = p[0]*p[0];
-	TV[0] = qd[2]*t13 + qd[0]*(qd[0]*t14*(0.6666666666666666*p[1] + 0.5*p[2]) + qd[1]*t14*p[1]*(t7 + 0.5*t1*t2)) + 0.16666666666666666*qd[1]*qd[1]*t14*p[1];
-	const double t15 = cos(q[2]);
-	const double t16 = sin(q[2]);
-	TV[1] = p[3]*(p[0]*t15*(p[1]*(t9*(-1.5*t4 - 0.5*t5) + t0*(1.5*t1 + t3)) + p[2]*(t0*t1 - t9*t4)) + p[5]*t16*(0.5*p[2] + p[1]));
+	const double t0 = p[0]*p[0];
+	const double t1 = sin(q[0]);
+	const double t2 = sin(q[1]);
+	const double t3 = cos(q[0]);
+	const double t4 = cos(q[1]);
+	const double t5 = cos(p[4]);
+	const double t6 = p[0]*p[5]*(-0.5*p[2] - p[1]);
+	const double t7 = sin(p[4]);
+	const double t8 = t5*t5;
+	const double t9 = -0.5*t5*t4 - 0.5*t7*t2;
+	TV[0] = qd[0]*(qd[0]*t0*(0.6666666666666666*p[1] + 0.5*p[2]) + qd[1]*t0*p[1]*(-0.5*t1*t2 + 0.5*t3*t4) + qd[2]*(t1*t5*t6 + t3*t7*t6)) + qd[1]*(qd[2]*p[0]*p[1]*p[5]*(0.5*t5*t2 - 0.5*t7*t4) + 0.16666666666666666*qd[1]*t0*p[1]) + qd[2]*qd[2]*(t1*(t3*t7*t5*t0*(-1.3333333333333333*p[1] - p[2]) + t2*t0*p[1]*(0.5 - 0.5*t8) + 0.5*t0*p[1]*t7*t5*t4) + t3*(t3*(t5*t5*t0*(1.3333333333333333*p[1] + p[2]) + t0*(-0.6666666666666666*p[1] - 0.5*p[2])) + t5*t0*p[1]*t9) + t4*(t4*t0*p[1]*(0.3333333333333333*t8 - 0.16666666666666666) + 0.3333333333333333*t0*p[1]*t7*t5*t2) + t5*t5*t0*(-0.8333333333333334*p[1] - 0.5*p[2]) + p[0]*p[0]*(0.8333333333333334*p[1] + 0.5*p[2]) + p[5]*p[5]*(0.125*p[2] + 0.5*p[1]));
+	const double t10 = cos(q[2]);
+	const double t11 = sin(q[2]);
+	TV[1] = t1*t10*t7*p[0]*p[3]*(-1.5*p[1] - p[2]) + t3*t10*t5*p[0]*p[3]*(1.5*p[1] + p[2]) + t11*p[3]*p[5]*(0.5*p[2] + p[1]) + t10*p[0]*p[1]*p[3]*t9;
 }
 
-/* positions: 17 additions, 39 multiplications, 0 divisions, 8 function calls */
+/* positions: 17 additions, 40 multiplications, 0 divisions, 8 function calls */
 void biped3d_positions(const double *q, const double *p, double *xyz)
 {
 	const double t0 = cos(p[4]);
@@ -40,21 +35,21 @@ void biped3d_positions(const double *q, const double *p, double *xyz)
 	const double t6 = sin(q[2]);
 	const double t7 = t0*t4;
 	const double t8 = t3*t1;
-	xyz[1] = p[0]*t6*(-0.5*t7 + 0.5*t8);
+	xyz[1] = t6*p[0]*(-0.5*t7 + 0.5*t8);
 	const double t9 = cos(q[2]);
-	xyz[2] = p[0]*t9*(0.5*t7 - 0.5*t8);
+	xyz[2] = t9*p[0]*(0.5*t7 - 0.5*t8);
 	xyz[3] = p[0]*(t2 + t5);
 	const double t10 = p[5]*t9;
-	xyz[4] = p[0]*t6*(-t7 + t8) + 0.5*t10;
+	xyz[4] = t6*p[0]*(-t7 + t8) + 0.5*t10;
 	const double t11 = p[5]*t6;
-	xyz[5] = p[0]*t9*(t7 - t8) + 0.5*t11;
+	xyz[5] = t9*p[0]*(t7 - t8) + 0.5*t11;
 	const double t12 = cos(q[1]);
-	const double t13 = t4 - 0.5*t12;
+	const double t13 = p[0]*(t4 - 0.5*t12);
 	const double t14 = sin(q[1]);
-	const double t15 = t1 + 0.5*t14;
-	xyz[6] = p[0]*(t3*t13 + t0*t15);
-	xyz[7] = p[0]*t6*(t3*t15 + t0*(-t4 + 0.5*t12)) + t10;
-	xyz[8] = p[0]*t9*(t3*(-t1 - 0.5*t14) + t0*t13) + t11;
+	const double t15 = p[0]*(t1 + 0.5*t14);
+	xyz[6] = t3*t13 + t0*t15;
+	xyz[7] = t6*(t3*t15 + t0*p[0]*(-t4 + 0.5*t12)) + t10;
+	xyz[8] = t9*(t3*p[0]*(-t1 - 0.5*t14) + t0*t13) + t11;
 }
 
 /* orientations: 8 additions, 16 multiplications, 0 divisions, 6 function calls */
@@ -95,7 +90,7 @@ void biped3d_orientations(const double *q, const double *p, double *R)
 	R[26] = -t6*t10 + t11*t7;
 }
 
-/* points: 28 additions, 50 multiplications, 0 divisions, 8 function calls */
+/* points: 28 additions, 52 multiplications, 0 divisions, 8 function calls */
 void biped3d_points(const double *q, const double *p, double *xyz)
 {
 	const double t0 = cos(p[4]);
@@ -111,37 +106,37 @@ void biped3d_points(const double *q, const double *p, double *xyz)
 	const double t7 = sin(q[2]);
 	const double t8 = t0*t4;
 	const double t9 = t3*t1;
-	const double t10 = p[0]*t7*(-t8 + t9);
+	const double t10 = t7*p[0]*(-t8 + t9);
 	xyz[1] = t10;
 	const double t11 = cos(q[2]);
-	const double t12 = p[0]*t11*(t8 - t9);
+	const double t12 = t11*p[0]*(t8 - t9);
 	xyz[2] = t12;
 	const double t13 = p[5]*t11;
 	xyz[4] = t10 + t13;
 	const double t14 = p[5]*t7;
 	xyz[5] = t12 + t14;
 	const double t15 = cos(q[1]);
-	const double t16 = t4 - t15;
+	const double t16 = p[0]*(t4 - t15);
 	const double t17 = sin(q[1]);
-	const double t18 = t1 + t17;
-	xyz[6] = p[0]*(t3*t16 + t0*t18);
+	const double t18 = p[0]*(t1 + t17);
+	xyz[6] = t3*t16 + t0*t18;
 	const double t19 = -t4;
-	xyz[7] = p[0]*t7*(t3*t18 + t0*(t19 + t15)) + t13;
+	xyz[7] = t7*(t3*t18 + t0*p[0]*(t19 + t15)) + t13;
 	const double t20 = -t1;
-	xyz[8] = p[0]*t11*(t3*(t20 - t17) + t0*t16) + t14;
+	xyz[8] = t11*(t3*p[0]*(t20 - t17) + t0*t16) + t14;
 	xyz[9] = p[0]*(0.5*t2 + 0.5*t5);
-	xyz[10] = p[0]*t7*(-0.5*t8 + 0.5*t9);
-	xyz[11] = p[0]*t11*(0.5*t8 - 0.5*t9);
+	xyz[10] = t7*p[0]*(-0.5*t8 + 0.5*t9);
+	xyz[11] = t11*p[0]*(0.5*t8 - 0.5*t9);
 	xyz[13] = t10 + 0.5*t13;
 	xyz[14] = t12 + 0.5*t14;
-	const double t21 = t4 - 0.5*t15;
-	const double t22 = t1 + 0.5*t17;
-	xyz[15] = p[0]*(t3*t21 + t0*t22);
-	xyz[16] = p[0]*t7*(t3*t22 + t0*(t19 + 0.5*t15)) + t13;
-	xyz[17] = p[0]*t11*(t3*(t20 - 0.5*t17) + t0*t21) + t14;
+	const double t21 = p[0]*(t4 - 0.5*t15);
+	const double t22 = p[0]*(t1 + 0.5*t17);
+	xyz[15] = t3*t21 + t0*t22;
+	xyz[16] = t7*(t3*t22 + t0*p[0]*(t19 + 0.5*t15)) + t13;
+	xyz[17] = t11*(t3*p[0]*(t20 - 0.5*t17) + t0*t21) + t14;
 }
 
-/* point Jacobians: 28 additions, 68 multiplications, 0 divisions, 8 function calls */
+/* point Jacobians: 28 additions, 66 multiplications, 0 divisions, 8 function calls */
 void biped3d_point_jacobians(const double *q, const double *p, double *J)
 {
 	for (int i = 0; i < 54; i++)
@@ -161,59 +156,59 @@ void biped3d_point_jacobians(const double *q, const double *p, double *J)
 	const double t7 = sin(q[2]);
 	const double t8 = t0*t4;
 	const double t9 = t3*t1;
-	const double t10 = p[0]*t7*(t8 + t9);
+	const double t10 = t7*p[0]*(t8 + t9);
 	J[3] = t10;
 	J[12] = t10;
 	J[21] = t10;
 	J[39] = t10;
 	J[48] = t10;
 	const double t11 = cos(q[2]);
-	const double t12 = -t2 + t5;
-	const double t13 = p[0]*t11*t12;
+	const double t12 = p[0]*(-t2 + t5);
+	const double t13 = t11*t12;
 	J[5] = t13;
-	const double t14 = p[0]*t11*(-t8 - t9);
+	const double t14 = t11*p[0]*(-t8 - t9);
 	J[6] = t14;
 	J[15] = t14;
 	J[24] = t14;
 	J[42] = t14;
 	J[51] = t14;
-	const double t15 = p[0]*t7*t12;
+	const double t15 = t7*t12;
 	J[8] = t15;
 	const double t16 = p[5]*t7;
 	const double t17 = -t16;
 	J[14] = t13 + t17;
 	const double t18 = p[5]*t11;
 	J[17] = t15 + t18;
-	const double t19 = sin(q[1]);
-	const double t20 = t3*t19;
-	const double t21 = cos(q[1]);
-	const double t22 = t0*t21;
+	const double t19 = cos(q[1]);
+	const double t20 = t0*t19;
+	const double t21 = sin(q[1]);
+	const double t22 = t3*t21;
 	J[19] = p[0]*(t20 + t22);
-	const double t23 = t0*t19;
-	const double t24 = t3*t21;
-	J[22] = p[0]*t7*(-t23 + t24);
+	const double t23 = t0*t21;
+	const double t24 = t3*t19;
+	J[22] = t7*p[0]*(-t23 + t24);
 	const double t25 = -t1;
-	const double t26 = t3*(t4 + t19) + t0*(t25 + t21);
-	J[23] = p[0]*t11*t26 + t17;
-	J[25] = p[0]*t11*(t23 - t24);
-	J[26] = p[0]*t7*t26 + t18;
+	const double t26 = t3*p[0]*(t4 + t21) + t0*p[0]*(t25 + t19);
+	J[23] = t11*t26 + t17;
+	J[25] = t11*p[0]*(t23 - t24);
+	J[26] = t7*t26 + t18;
 	J[27] = p[0]*(0.5*t2 - 0.5*t5);
-	J[30] = p[0]*t7*(0.5*t8 + 0.5*t9);
-	const double t27 = -0.5*t2 + 0.5*t5;
-	J[32] = p[0]*t11*t27;
-	J[33] = p[0]*t11*(-0.5*t8 - 0.5*t9);
-	J[35] = p[0]*t7*t27;
+	J[30] = t7*p[0]*(0.5*t8 + 0.5*t9);
+	const double t27 = p[0]*(-0.5*t2 + 0.5*t5);
+	J[32] = t11*t27;
+	J[33] = t11*p[0]*(-0.5*t8 - 0.5*t9);
+	J[35] = t7*t27;
 	J[41] = t13 - 0.5*t16;
 	J[44] = t15 + 0.5*t18;
 	J[46] = p[0]*(0.5*t20 + 0.5*t22);
-	J[49] = p[0]*t7*(-0.5*t23 + 0.5*t24);
-	const double t28 = t3*(t4 + 0.5*t19) + t0*(t25 + 0.5*t21);
-	J[50] = p[0]*t11*t28 + t17;
-	J[52] = p[0]*t11*(0.5*t23 - 0.5*t24);
-	J[53] = p[0]*t7*t28 + t18;
+	J[49] = t7*p[0]*(-0.5*t23 + 0.5*t24);
+	const double t28 = t3*p[0]*(t4 + 0.5*t21) + t0*p[0]*(t25 + 0.5*t19);
+	J[50] = t11*t28 + t17;
+	J[52] = t11*p[0]*(0.5*t23 - 0.5*t24);
+	J[53] = t7*t28 + t18;
 }
 
-/* point biases: 70 additions, 139 multiplications, 0 divisions, 8 function calls */
+/* point biases: 62 additions, 129 multiplications, 0 divisions, 8 function calls */
 void biped3d_point_bias(const double *q, const double *qd, const double *p, double *b)
 {
 	const double t0 = qd[0]*qd[0];
@@ -231,56 +226,48 @@ void biped3d_point_bias(const double *q, const double *qd, const double *p, doub
 	const double t9 = sin(q[2]);
 	const double t10 = t1*t5;
 	const double t11 = t4*t2;
-	const double t12 = p[0]*t9*(t10 - t11);
-	const double t13 = qd[0]*t12;
-	const double t14 = cos(q[2]);
-	const double t15 = 2.0*t3 + 2.0*t6;
-	const double t16 = p[0]*t14*t15;
-	const double t17 = qd[2]*qd[2];
-	b[1] = qd[0]*(t13 + qd[2]*t16) + t17*t12;
-	const double t18 = p[0]*t14*(-t10 + t11);
-	const double t19 = qd[0]*t18;
-	const double t20 = p[0]*t9*t15;
-	b[2] = qd[0]*(t19 + qd[2]*t20) + t17*t18;
-	const double t21 = p[5]*t14;
+	const double t12 = t9*p[0]*(t10 - t11);
+	const double t13 = cos(q[2]);
+	const double t14 = p[0]*(2.0*t3 + 2.0*t6);
+	const double t15 = qd[0]*(qd[0]*t12 + qd[2]*t13*t14);
+	const double t16 = qd[2]*qd[2];
+	b[1] = t15 + t16*t12;
+	const double t17 = t13*p[0]*(-t10 + t11);
+	const double t18 = qd[0]*(qd[0]*t17 + qd[2]*t9*t14);
+	b[2] = t18 + t16*t17;
+	const double t19 = p[5]*t13;
+	const double t20 = -t19;
+	b[4] = t15 + t16*(t12 + t20);
+	const double t21 = p[5]*t9;
 	const double t22 = -t21;
-	const double t23 = qd[0]*t16;
-	const double t24 = t0*t12;
-	b[4] = qd[2]*(qd[2]*(t12 + t22) + t23) + t24;
-	const double t25 = p[5]*t9;
-	const double t26 = -t25;
-	const double t27 = qd[0]*t20;
-	const double t28 = t0*t18;
-	b[5] = qd[2]*(qd[2]*(t18 + t26) + t27) + t28;
-	const double t29 = qd[0]*qd[0]*t7;
-	const double t30 = qd[1]*qd[1];
-	const double t31 = cos(q[1]);
-	const double t32 = t4*t31;
-	const double t33 = sin(q[1]);
-	const double t34 = t1*t33;
-	const double t35 = -t34;
-	b[6] = t29 + t30*p[0]*(t32 + t35);
-	const double t36 = -t2;
-	const double t37 = -2.0*t34 + 2.0*t32;
-	const double t38 = qd[0]*t13;
-	const double t39 = t1*t31;
-	const double t40 = t4*t33;
-	b[7] = qd[2]*(qd[2]*(p[0]*t9*(t4*(t36 - t33) + t1*(t5 - t31)) + t22) + t23 + qd[1]*p[0]*t14*t37) + t38 + t30*p[0]*t9*(-t39 - t40);
-	const double t41 = -t5;
-	const double t42 = qd[0]*t19;
-	b[8] = qd[2]*(qd[2]*(p[0]*t14*(t4*(t2 + t33) + t1*(t41 + t31)) + t26) + t27 + qd[1]*p[0]*t9*t37) + t42 + t30*p[0]*t14*(t39 + t40);
+	b[5] = t18 + t16*(t17 + t22);
+	const double t23 = qd[0]*qd[0]*t7;
+	const double t24 = qd[1]*qd[1];
+	const double t25 = cos(q[1]);
+	const double t26 = t4*t25;
+	const double t27 = sin(q[1]);
+	const double t28 = t1*t27;
+	const double t29 = -t28;
+	b[6] = t23 + t24*p[0]*(t26 + t29);
+	const double t30 = t1*t25;
+	const double t31 = t4*t27;
+	const double t32 = p[0]*(-2.0*t28 + 2.0*t26);
+	const double t33 = -t2;
+	b[7] = t15 + qd[1]*(qd[1]*t9*p[0]*(-t30 - t31) + qd[2]*t13*t32) + t16*(t9*(t4*p[0]*(t33 - t27) + t1*p[0]*(t5 - t25)) + t20);
+	const double t34 = -t5;
+	b[8] = t18 + qd[1]*(qd[1]*t13*p[0]*(t30 + t31) + qd[2]*t9*t32) + t16*(t13*(t4*p[0]*(t2 + t27) + t1*p[0]*(t34 + t25)) + t22);
 	b[9] = t0*p[0]*(-0.5*t3 - 0.5*t6);
-	const double t43 = p[0]*t9*(0.5*t10 - 0.5*t11);
-	const double t44 = t3 + t6;
-	b[10] = qd[0]*(qd[0]*t43 + qd[2]*p[0]*t14*t44) + t17*t43;
-	const double t45 = p[0]*t14*(-0.5*t10 + 0.5*t11);
-	b[11] = qd[0]*(qd[0]*t45 + qd[2]*p[0]*t9*t44) + t17*t45;
-	b[13] = qd[2]*(qd[2]*(t12 - 0.5*t21) + t23) + t24;
-	b[14] = qd[2]*(qd[2]*(t18 - 0.5*t25) + t27) + t28;
-	b[15] = t29 + t30*p[0]*(0.5*t32 - 0.5*t34);
-	const double t46 = t35 + t32;
-	b[16] = qd[2]*(qd[2]*(p[0]*t9*(t4*(t36 - 0.5*t33) + t1*(t5 - 0.5*t31)) + t22) + t23 + qd[1]*p[0]*t14*t46) + t38 + t30*p[0]*t9*(-0.5*t39 - 0.5*t40);
-	b[17] = qd[2]*(qd[2]*(p[0]*t14*(t4*(t2 + 0.5*t33) + t1*(t41 + 0.5*t31)) + t26) + t27 + qd[1]*p[0]*t9*t46) + t42 + t30*p[0]*t14*(0.5*t39 + 0.5*t40);
+	const double t35 = t9*p[0]*(0.5*t10 - 0.5*t11);
+	const double t36 = p[0]*(t3 + t6);
+	b[10] = qd[0]*(qd[0]*t35 + qd[2]*t13*t36) + t16*t35;
+	const double t37 = t13*p[0]*(-0.5*t10 + 0.5*t11);
+	b[11] = qd[0]*(qd[0]*t37 + qd[2]*t9*t36) + t16*t37;
+	b[13] = t15 + t16*(t12 - 0.5*t19);
+	b[14] = t18 + t16*(t17 - 0.5*t21);
+	b[15] = t23 + t24*p[0]*(0.5*t26 - 0.5*t28);
+	const double t38 = p[0]*(t29 + t26);
+	b[16] = t15 + qd[1]*(qd[1]*t9*p[0]*(-0.5*t30 - 0.5*t31) + qd[2]*t13*t38) + t16*(t9*(t4*p[0]*(t33 - 0.5*t27) + t1*p[0]*(t5 - 0.5*t25)) + t20);
+	b[17] = t18 + qd[1]*(qd[1]*t13*p[0]*(0.5*t30 + 0.5*t31) + qd[2]*t9*t38) + t16*(t13*(t4*p[0]*(t2 + 0.5*t27) + t1*p[0]*(t34 + 0.5*t25)) + t22);
 }
 
 /* constraints: 0 additions, 0 multiplications, 0 divisions, 0 function calls */

@@ -3,7 +3,7 @@
 
 #include <math.h>
 
-/* mass matrix: 25 additions, 50 multiplications, 0 divisions, 6 function calls */
+/* mass matrix: 24 additions, 61 multiplications, 0 divisions, 6 function calls */
 void biped3d_tmt_mass(const double *q, const double *p, double *M)
 {
 	const double t0 = sin(q[0]);
@@ -14,27 +14,28 @@ void biped3d_tmt_mass(const double *q, const double *p, double *M)
 	const double t5 = cos(p[4]);
 	const double t6 = p[0]*p[0];
 	M[0] = t6*(1.3333333333333333*p[1] + p[2]);
-	const double t7 = t0*t2;
-	const double t8 = t6*p[1];
-	const double t9 = (-0.5*t7 + 0.5*t1*t3)*t8;
-	M[1] = t9;
-	M[3] = t9;
-	const double t10 = t5*t0;
-	const double t11 = t4*t1;
-	const double t12 = p[0]*p[5];
-	const double t13 = (p[1]*(-t10 - t11) + p[2]*(-0.5*t10 - 0.5*t11))*t12;
-	M[2] = t13;
-	M[6] = t13;
-	M[4] = 0.3333333333333333*t8;
-	const double t14 = p[1]*(0.5*t5*t2 - 0.5*t4*t3)*t12;
-	M[5] = t14;
-	M[7] = t14;
-	const double t15 = t3*t3;
-	const double t16 = t1*t1;
-	M[8] = p[0]*p[0]*(p[1]*(t5*(t5*(t1*(2.6666666666666665*t1 - t3) + -1.6666666666666667 - t7 + 0.6666666666666666*t15) + t4*(t0*(-2.6666666666666665*t1 + t3) + t2*(-t1 + 0.6666666666666666*t3))) + 1.6666666666666667 + t7 - 1.3333333333333333*t16 - 0.3333333333333333*t15) + p[2]*(t5*(t5*(2.0*t16 - 1.0) - 2.0*t0*t11) + 1.0 - t16)) + p[5]*p[5]*(0.25*p[2] + p[1]);
+	const double t7 = t6*p[1];
+	const double t8 = (-0.5*t0*t2 + 0.5*t1*t3)*t7;
+	M[1] = t8;
+	M[3] = t8;
+	const double t9 = p[0]*p[5];
+	const double t10 = (-0.5*p[2] - p[1])*t9;
+	const double t11 = t1*t4;
+	const double t12 = t0*t5*t10 + t10*t11;
+	M[2] = t12;
+	M[6] = t12;
+	M[4] = 0.3333333333333333*t7;
+	const double t13 = p[1]*(0.5*t5*t2 - 0.5*t4*t3)*t9;
+	M[5] = t13;
+	M[7] = t13;
+	const double t14 = t6*t5;
+	const double t15 = t5*t5;
+	const double t16 = t4*t5*t7;
+	const double t17 = t5*t14;
+	M[8] = t0*((-2.6666666666666665*p[1] - 2.0*p[2])*t14*t11 + t2*t7*(1.0 - t15) + t3*t16) + t1*(t1*((2.6666666666666665*p[1] + 2.0*p[2])*t17 + t6*(-1.3333333333333333*p[1] - p[2])) + t5*t7*(-t4*t2 - t5*t3)) + t3*(t3*t7*(-0.3333333333333333 + 0.6666666666666666*t15) + 0.6666666666666666*t2*t16) + (-1.6666666666666667*p[1] - p[2])*t17 + p[0]*p[0]*(1.6666666666666667*p[1] + p[2]) + p[5]*p[5]*(0.25*p[2] + p[1]);
 }
 
-/* forces: 61 additions, 125 multiplications, 0 divisions, 8 function calls */
+/* forces: 53 additions, 121 multiplications, 0 divisions, 8 function calls */
 void biped3d_tmt_forces(const double *q, const double *qd, const double *p,
         const double *u, double *F)
 {
@@ -48,32 +49,44 @@ void biped3d_tmt_forces(const double *q, const double *qd, const double *p,
 	const double t6 = sin(p[4]);
 	const double t7 = cos(p[4]);
 	const double t8 = p[0]*p[0];
-	const double t9 = 0.5*t3;
-	const double t10 = -2.6666666666666665*t1 + t9;
-	const double t11 = t0*t2;
-	const double t12 = t1*t2;
-	const double t13 = t1*t1;
-	const double t14 = t7*t1;
-	const double t15 = t0*t14;
-	const double t16 = p[2]*t0;
-	const double t17 = t0*t3;
-	const double t18 = p[1]*t8;
-	const double t19 = (0.5*t17 + 0.5*t12)*t18;
-	const double t20 = t7*t0;
-	const double t21 = t6*t1;
-	const double t22 = p[0]*p[3]*t5;
-	F[0] = qd[2]*qd[2]*t8*(t7*(p[1]*(t6*(t1*t10 + 1.3333333333333333 + 0.5*t11) + t7*(t0*t10 - 0.5*t12)) + p[2]*(t6*(-2.0*t13 + 1.0) - 2.0*t15)) + t1*(p[1]*(1.3333333333333333*t0 + 0.5*t2) + t16)) + qd[1]*qd[1]*t19 + (p[1]*(1.5*t20 + 1.5*t21) + p[2]*(t20 + t21))*t22;
-	const double t23 = -0.5*t2;
-	F[1] = qd[2]*qd[2]*(t7*(t6*(t3*(-0.5*t1 + 0.6666666666666666*t3) + -0.3333333333333333 - 0.5*t11) + t7*(t2*(0.5*t1 - 0.6666666666666666*t3) - 0.5*t17)) + t3*(0.5*t0 + 0.3333333333333333*t2))*t18 + qd[0]*qd[0]*t19 + p[1]*(t7*t23 + t6*t9)*t22;
-	const double t24 = 5.333333333333333*t1 - t3;
-	const double t25 = t6*t0;
-	const double t26 = t14 - t25;
-	const double t27 = p[0]*p[5];
-	const double t28 = -0.5*t3;
-	F[2] = qd[2]*(qd[0]*t8*(t7*(p[1]*(t6*(t1*t24 + -2.6666666666666665 - t11) + t7*(t0*t24 + t12)) + p[2]*(t6*(-2.0 + 4.0*t13) + 4.0*t15)) + t1*(p[1]*(-2.6666666666666665*t0 - t2) - 2.0*t16)) + qd[1]*(t7*(t6*(t3*(-1.3333333333333333*t3 + t1) + t11 + 0.6666666666666666) + t7*(t2*(-t1 + 1.3333333333333333*t3) + t17)) + t3*(-t0 - 0.6666666666666666*t2))*t18) + qd[0]*qd[0]*(p[1]*t26 + p[2]*(0.5*t14 - 0.5*t25))*t27 + p[1]*qd[1]*qd[1]*(t7*t28 + t6*t23)*t27 + p[3]*(p[0]*t4*(p[1]*(t6*(-1.5*t0 + t23) + t7*(1.5*t1 + t28)) + p[2]*t26) + p[5]*t5*(-0.5*p[2] - p[1]));
+	const double t9 = p[1]*t8;
+	const double t10 = (0.5*t0*t3 + 0.5*t1*t2)*t9;
+	const double t11 = t8*(-2.6666666666666665*p[1] - 2.0*p[2]);
+	const double t12 = t7*t11;
+	const double t13 = t8*(1.3333333333333333*p[1] + p[2]);
+	const double t14 = t7*t3;
+	const double t15 = t6*t2;
+	const double t16 = t7*t9;
+	const double t17 = t6*t12;
+	const double t18 = t7*t7;
+	const double t19 = (0.5 - 0.5*t18)*t9;
+	const double t20 = t6*t7;
+	const double t21 = t9*t20;
+	const double t22 = t3*t21;
+	const double t23 = p[0]*p[3];
+	const double t24 = (p[2] + 1.5*p[1])*t23;
+	const double t25 = t7*t24;
+	const double t26 = t1*t6;
+	F[0] = qd[1]*qd[1]*t10 + qd[2]*qd[2]*(t0*(t1*(t7*t12 + t13) + (0.5*t14 + 0.5*t15)*t16) + t1*(t1*t17 + t2*t19 + 0.5*t22) + t13*t20) + t0*t5*t25 + t5*t24*t26;
+	const double t27 = t2*t21;
+	const double t28 = t6*t3;
+	const double t29 = t7*t2;
+	const double t30 = t1*t7;
+	const double t31 = t9*t30;
+	const double t32 = t3*t2*t9;
+	const double t33 = t3*t3;
+	F[1] = qd[0]*qd[0]*t10 + qd[2]*qd[2]*(t0*(t3*t19 - 0.5*t27) + (-0.5*t28 + 0.5*t29)*t31 + (-0.6666666666666666*t18 + 0.3333333333333333)*t32 + (-0.3333333333333333 + 0.6666666666666666*t33)*t21) + t5*p[1]*(-0.5*t29 + 0.5*t28)*t23;
+	const double t34 = p[5]*(-0.5*p[2] - p[1]);
+	const double t35 = t6*t0;
+	const double t36 = p[0]*p[5];
+	const double t37 = t7*t8*(5.333333333333333*p[1] + 4.0*p[2]);
+	const double t38 = (-1.0 + t18)*t9;
+	const double t39 = p[1]*(-0.5*t14 - 0.5*t15);
+	const double t40 = t4*t23;
+	F[2] = qd[0]*(qd[0]*(p[0]*t34*t35 + (0.5*p[2] + p[1])*t30*t36) + qd[2]*(t0*(t1*(t7*t37 + t11) + (-t14 - t15)*t16) + t1*(t37*t26 + t2*t38 - t22) + t17)) + qd[1]*(qd[1]*t36*t39 + qd[2]*(t0*(t3*t38 + t27) + (-t29 + t28)*t31 + (1.3333333333333333*t18 - 0.6666666666666666)*t32 + (0.6666666666666666 - 1.3333333333333333*t33)*t21)) + (-1.5*p[1] - p[2])*t35*t40 + t1*t4*t25 + t39*t40 + t5*p[3]*t34;
 }
 
-/* mass matrix and forces: 86 additions, 164 multiplications, 0 divisions, 8 function calls */
+/* mass matrix and forces: 72 additions, 157 multiplications, 0 divisions, 8 function calls */
 void biped3d_tmt_dynamics(const double *q, const double *qd, const double *p,
         const double *u, double *M, double *F)
 {
@@ -87,52 +100,61 @@ void biped3d_tmt_dynamics(const double *q, const double *qd, const double *p,
 	const double t6 = sin(p[4]);
 	const double t7 = cos(p[4]);
 	const double t8 = p[0]*p[0];
-	M[0] = t8*(1.3333333333333333*p[1] + p[2]);
-	const double t9 = t0*t2;
-	const double t10 = -0.5*t9;
-	const double t11 = 0.5*t1;
-	const double t12 = t8*p[1];
-	const double t13 = (t10 + t3*t11)*t12;
-	M[1] = t13;
-	M[3] = t13;
-	const double t14 = t7*t0;
-	const double t15 = t6*t1;
-	const double t16 = p[0]*p[5];
-	const double t17 = (p[1]*(-t14 - t15) + p[2]*(-0.5*t14 - 0.5*t15))*t16;
-	M[2] = t17;
-	M[6] = t17;
-	M[4] = 0.3333333333333333*t12;
-	const double t18 = t7*t2;
-	const double t19 = t6*t3;
-	const double t20 = p[1]*t16;
-	const double t21 = (0.5*t18 - 0.5*t19)*t20;
-	M[5] = t21;
-	M[7] = t21;
-	const double t22 = -t3;
-	const double t23 = -t9;
-	const double t24 = t3*t3;
-	const double t25 = -2.6666666666666665*t1;
-	const double t26 = -t1;
-	const double t27 = 0.6666666666666666*t3;
-	const double t28 = t1*t1;
-	const double t29 = t1*t0;
-	M[8] = p[0]*p[0]*(p[1]*(t7*(t7*(t1*(2.6666666666666665*t1 + t22) + -1.6666666666666667 + t23 + 0.6666666666666666*t24) + t6*(t0*(t25 + t3) + t2*(t26 + t27))) + 1.6666666666666667 + t9 - 1.3333333333333333*t28 - 0.3333333333333333*t24) + p[2]*(t7*(t7*(2.0*t28 - 1.0) - 2.0*t6*t29) + 1.0 - t28)) + p[5]*p[5]*(0.25*p[2] + p[1]);
-	const double t30 = t25 + 0.5*t3;
-	const double t31 = t1*t2;
-	const double t32 = t7*t29;
-	const double t33 = p[2]*t0;
-	const double t34 = t0*t3;
-	const double t35 = t12*(0.5*t34 + 0.5*t31);
-	const double t36 = p[0]*p[3]*t5;
-	F[0] = qd[2]*qd[2]*t8*(t7*(p[1]*(t6*(t1*t30 + 1.3333333333333333 + 0.5*t9) + t7*(t0*t30 - 0.5*t31)) + p[2]*(t6*(-2.0*t28 + 1.0) - 2.0*t32)) + t1*(p[1]*(1.3333333333333333*t0 + 0.5*t2) + t33)) + qd[1]*qd[1]*t35 + (p[1]*(1.5*t14 + 1.5*t15) + p[2]*(t14 + t15))*t36;
-	F[1] = t12*qd[2]*qd[2]*(t7*(t6*(t3*(-0.5*t1 + t27) + -0.3333333333333333 + t10) + t7*(t2*(t11 - 0.6666666666666666*t3) - 0.5*t34)) + t3*(0.5*t0 + 0.3333333333333333*t2)) + qd[0]*qd[0]*t35 + p[1]*(-0.5*t18 + 0.5*t19)*t36;
-	const double t37 = 5.333333333333333*t1 + t22;
-	const double t38 = t7*t1;
-	const double t39 = t6*t0;
-	const double t40 = t38 - t39;
-	const double t41 = -0.5*t3;
-	const double t42 = -0.5*t2;
-	F[2] = qd[2]*(qd[0]*t8*(t7*(p[1]*(t6*(t1*t37 + -2.6666666666666665 + t23) + t7*(t0*t37 + t31)) + p[2]*(t6*(-2.0 + 4.0*t28) + 4.0*t32)) + t1*(p[1]*(-2.6666666666666665*t0 - t2) - 2.0*t33)) + t12*qd[1]*(t7*(t6*(t3*(-1.3333333333333333*t3 + t1) + t9 + 0.6666666666666666) + t7*(t2*(t26 + 1.3333333333333333*t3) + t34)) + t3*(-t0 - 0.6666666666666666*t2))) + qd[0]*qd[0]*(p[1]*t40 + p[2]*(0.5*t38 - 0.5*t39))*t16 + qd[1]*qd[1]*(t7*t41 + t6*t42)*t20 + p[3]*(p[0]*t4*(p[1]*(t6*(-1.5*t0 + t42) + t7*(1.5*t1 + t41)) + p[2]*t40) + p[5]*t5*(-0.5*p[2] - p[1]));
+	const double t9 = t8*(1.3333333333333333*p[1] + p[2]);
+	M[0] = t9;
+	const double t10 = 0.5*t1;
+	const double t11 = t8*p[1];
+	const double t12 = (-0.5*t0*t2 + t3*t10)*t11;
+	M[1] = t12;
+	M[3] = t12;
+	const double t13 = p[5]*(-0.5*p[2] - p[1]);
+	const double t14 = p[0]*t13;
+	const double t15 = t6*t14;
+	const double t16 = t0*t7*t14 + t1*t15;
+	M[2] = t16;
+	M[6] = t16;
+	M[4] = 0.3333333333333333*t11;
+	const double t17 = t7*t2;
+	const double t18 = t6*t3;
+	const double t19 = 0.5*t17 - 0.5*t18;
+	const double t20 = p[1]*p[0];
+	const double t21 = p[5]*t20;
+	const double t22 = t19*t21;
+	M[5] = t22;
+	M[7] = t22;
+	const double t23 = t8*(-2.6666666666666665*p[1] - 2.0*p[2]);
+	const double t24 = t7*t23;
+	const double t25 = t6*t24;
+	const double t26 = t1*t25;
+	const double t27 = t7*t7;
+	const double t28 = t6*t7;
+	const double t29 = t11*t28;
+	const double t30 = t3*t29;
+	const double t31 = t8*t7;
+	const double t32 = t7*t31;
+	const double t33 = t6*t2;
+	const double t34 = t7*t3;
+	const double t35 = t7*t11;
+	const double t36 = (-t33 - t34)*t35;
+	const double t37 = t2*t29;
+	M[8] = t0*(t26 + t2*t11*(1.0 - t27) + t30) + t1*(t1*((2.6666666666666665*p[1] + 2.0*p[2])*t32 + t8*(-1.3333333333333333*p[1] - p[2])) + t36) + t3*(t3*t11*(-0.3333333333333333 + 0.6666666666666666*t27) + 0.6666666666666666*t37) + (-1.6666666666666667*p[1] - p[2])*t32 + p[0]*p[0]*(1.6666666666666667*p[1] + p[2]) + p[5]*p[5]*(0.25*p[2] + p[1]);
+	const double t38 = t11*(0.5*t0*t3 + t2*t10);
+	const double t39 = t11*(0.5 - 0.5*t27);
+	const double t40 = p[0]*p[3];
+	const double t41 = (p[2] + 1.5*p[1])*t40;
+	const double t42 = t7*t41;
+	const double t43 = t1*t6;
+	F[0] = qd[1]*qd[1]*t38 + qd[2]*qd[2]*(t0*(t1*(t7*t24 + t9) + (0.5*t34 + 0.5*t33)*t35) + t1*(t26 + t2*t39 + 0.5*t30) + t9*t28) + t0*t5*t42 + t5*t41*t43;
+	const double t44 = t1*t7;
+	const double t45 = t11*t44;
+	const double t46 = t3*t2*t11;
+	const double t47 = t3*t3;
+	const double t48 = t5*p[3];
+	F[1] = qd[0]*qd[0]*t38 + qd[2]*qd[2]*(t0*(t3*t39 - 0.5*t37) + t19*t45 + (-0.6666666666666666*t27 + 0.3333333333333333)*t46 + (-0.3333333333333333 + 0.6666666666666666*t47)*t29) + (-0.5*t17 + 0.5*t18)*t20*t48;
+	const double t49 = (5.333333333333333*p[1] + 4.0*p[2])*t31;
+	const double t50 = t11*(-1.0 + t27);
+	const double t51 = -0.5*t34 - 0.5*t33;
+	F[2] = qd[0]*(qd[0]*(t0*t15 + p[0]*p[5]*(0.5*p[2] + p[1])*t44) + qd[2]*(t0*(t1*(t7*t49 + t23) + t36) + t1*(t49*t43 + t2*t50 - t30) + t25)) + qd[1]*(qd[1]*t51*t21 + qd[2]*(t0*(t3*t50 + t37) + (-t17 + t18)*t45 + (1.3333333333333333*t27 - 0.6666666666666666)*t46 + (0.6666666666666666 - 1.3333333333333333*t47)*t29)) + t0*t6*t4*(-1.5*p[1] - p[2])*t40 + t1*t4*t42 + p[3]*t4*t51*t20 + t13*t48;
 }
 
 /* the L D L' solve after dynamics: 10 additions, 16 multiplications, 3 divisions, 0 function calls */
@@ -171,7 +193,7 @@ int biped3d_tmt_accel(const double *q, const double *qd, const double *p,
 	return 0;
 }
 
-/* dR/dq: 121 additions, 211 multiplications, 0 divisions, 8 function calls; dR/dqd: 44 additions, 81 multiplications, 0 divisions, 6 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+/* dR/dq: 108 additions, 224 multiplications, 0 divisions, 8 function calls; dR/dqd: 45 additions, 89 multiplications, 0 divisions, 6 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
 static void biped3d_tmt_jac_q(const double *q, const double *qd, const double *qdd,
         const double *p, const double *u, double *Rq)
 {
@@ -184,69 +206,82 @@ static void biped3d_tmt_jac_q(const double *q, const double *qd, const double *q
 	const double t5 = cos(q[2]);
 	const double t6 = sin(p[4]);
 	const double t7 = cos(p[4]);
-	const double t8 = p[0]*p[0];
-	const double t9 = t0*t2;
-	const double t10 = -0.5*t9;
-	const double t11 = -5.333333333333333*t1;
-	const double t12 = 0.5*t3;
-	const double t13 = t1*t2;
-	const double t14 = -0.5*t13;
-	const double t15 = t1*t1;
-	const double t16 = 0.5*t9;
-	const double t17 = 4.0*t15 - 2.0;
-	const double t18 = t6*t0;
-	const double t19 = t18*t1;
-	const double t20 = t1*t3;
-	const double t21 = -0.5*t20;
-	const double t22 = p[1]*t8;
-	const double t23 = (t21 + t16)*t22;
-	const double t24 = qd[1]*qd[1]*t23;
-	const double t25 = p[3]*t5;
-	const double t26 = p[5]*qdd[2];
-	const double t27 = p[0]*(-0.5);
-	const double t28 = qdd[1]*t27;
-	const double t29 = t7*t1;
-	const double t30 = -t29 + t18;
-	Rq[0] = qd[2]*qd[2]*t8*(p[1]*(t7*(t7*(t1*(5.333333333333333*t1 - 0.5*t3) + -2.6666666666666665 + t10) + t6*(t0*(t11 + t12) + t14)) + 1.3333333333333333 - 2.6666666666666665*t15 + t16) + p[2]*(t7*(t7*t17 - 4.0*t19) + 1.0 - 2.0*t15)) + t24 + p[0]*(p[1]*(t0*(t6*(1.5*t25 + t26) + t3*t28) + t1*(t7*(-1.5*t25 - t26) + t2*t28)) + p[2]*(t30*t25 + (-0.5*t29 + 0.5*t18)*t26));
-	const double t31 = t0*t3;
-	const double t32 = -0.5*t31;
-	const double t33 = qd[2]*qd[2]*t22;
-	const double t34 = (t7*(t6*(0.5*t13 + t32) + t7*(0.5*t20 + t16)) + t21)*t33;
-	const double t35 = (t32 + t14)*t22;
-	Rq[1] = t34 + t24 + qdd[1]*t35;
-	const double t36 = t7*t0;
-	const double t37 = t6*t1;
-	const double t38 = t36 + t37;
-	const double t39 = p[3]*t4;
-	Rq[2] = p[0]*(p[1]*(1.5*t36 + 1.5*t37) + p[2]*t38)*t39;
-	const double t40 = qd[0]*qd[0]*t23;
-	Rq[3] = t34 + t40 + qdd[0]*t35;
-	const double t41 = 1.3333333333333333*t3;
-	const double t42 = -0.5*t1 + t41;
-	const double t43 = t3*t3;
-	const double t44 = 0.5*t25 + 0.5*t26;
-	const double t45 = qdd[0]*t27;
-	const double t46 = p[0]*p[1];
-	Rq[4] = (t7*(t7*(t3*t42 + -0.6666666666666666 + t10) + t6*(t2*t42 + 0.5*t31)) + 0.3333333333333333 + t16 - 0.6666666666666666*t43)*t33 + t40 + (t2*(t6*t44 + t1*t45) + t3*(t7*t44 + t0*t45))*t46;
-	const double t47 = t6*t12 - 0.5*t7*t2;
-	const double t48 = t47*t39;
-	Rq[5] = t48*t46;
-	const double t49 = -t9;
-	const double t50 = -t13;
-	const double t51 = (t7*(t6*(t50 + t31) + t7*(-t20 + t49)) + t20)*t22;
-	const double t52 = t11 + t3;
-	const double t53 = p[0]*qdd[2];
-	const double t54 = t0*t39;
-	const double t55 = p[5]*qdd[0];
-	const double t56 = t1*t55;
-	const double t57 = qd[2]*(qd[0]*t8*(p[1]*(t7*(t7*(t1*(-10.666666666666666*t1 + t3) + 5.333333333333333 + t9) + t6*(t0*(10.666666666666666*t1 - t3) + t13)) + -2.6666666666666665 + t49 + 5.333333333333333*t15) + p[2]*(t17 + t7*(t7*(-8.0*t15 + 4.0) + 8.0*t19))) + qd[1]*t51) + qd[0]*qd[0]*p[0]*p[5]*(p[1]*t38 + p[2]*(0.5*t36 + 0.5*t37)) + p[0]*(t7*((p[1]*(t6*(t1*t52 + 2.6666666666666665 + t9) + t7*(t0*t52 + t50)) + p[2]*(t6*(-4.0*t15 + 2.0) - 4.0*t1*t36))*t53 + p[1]*(1.5*t54 - t56) + p[2]*(t54 - 0.5*t56)) + t1*((p[1]*(2.6666666666666665*t0 + t2) + 2.0*p[2]*t0)*t53 + t6*(p[2] + 1.5*p[1])*t39) + t18*(0.5*p[2] + p[1])*t55);
-	Rq[6] = t57;
-	const double t58 = -0.6666666666666666 + t49;
-	const double t59 = t1 - 2.6666666666666665*t3;
-	const double t60 = -t31;
-	const double t61 = 0.5*t2;
-	Rq[7] = qd[2]*(qd[1]*(t58 + t7*(t7*(t3*t59 + t9 + 1.3333333333333333) + t6*(t2*t59 + t60)) + 1.3333333333333333*t43)*t22 + qd[0]*t51) + p[5]*qd[1]*qd[1]*t47*t46 + ((t7*(t6*(t3*(-t1 + t41) + t58) + t7*(t2*(t1 - 1.3333333333333333*t3) + t60)) + t3*(t0 + 0.6666666666666666*t2))*t53 + t48 + p[5]*qdd[1]*(t6*t61 + t7*t12))*t46;
-	Rq[8] = p[3]*(p[0]*t5*(p[1]*(t6*(1.5*t0 + t61) + t7*(-1.5*t1 + t12)) + p[2]*t30) + p[5]*t4*(-0.5*p[2] - p[1]));
+	const double t8 = t1*(-0.5);
+	const double t9 = p[0]*p[0];
+	const double t10 = t9*p[1];
+	const double t11 = (t3*t8 + 0.5*t0*t2)*t10;
+	const double t12 = qd[1]*qd[1]*t11;
+	const double t13 = t1*t6;
+	const double t14 = t9*t7;
+	const double t15 = (-5.333333333333333*p[1] - 4.0*p[2])*t14;
+	const double t16 = t7*t7;
+	const double t17 = t2*t10;
+	const double t18 = t7*t6;
+	const double t19 = t3*t10;
+	const double t20 = t18*t19;
+	const double t21 = (0.5 - 0.5*t16)*t17 + 0.5*t20;
+	const double t22 = t9*(5.333333333333333*p[1] + 4.0*p[2]);
+	const double t23 = t9*(-2.6666666666666665*p[1] - 2.0*p[2]);
+	const double t24 = t7*t7*t22 + t23;
+	const double t25 = t7*t3;
+	const double t26 = t6*t2;
+	const double t27 = t7*t10;
+	const double t28 = (-0.5*t25 - 0.5*t26)*t27;
+	const double t29 = p[0]*p[3]*(1.5*p[1] + p[2]);
+	const double t30 = t6*t29;
+	const double t31 = t5*t30;
+	const double t32 = p[0]*p[5];
+	const double t33 = (0.5*p[2] + p[1])*t32;
+	const double t34 = -0.5*t3;
+	const double t35 = qdd[1]*t10;
+	const double t36 = p[0]*t7;
+	const double t37 = t5*p[3];
+	const double t38 = (-1.5*p[1] - p[2])*t36*t37;
+	const double t39 = -0.5*p[2] - p[1];
+	const double t40 = t7*qdd[2];
+	Rq[0] = t12 + qd[2]*qd[2]*(t0*(t13*t15 + t21) + t1*(t1*t24 + t28) + t7*t7*t23 + t9*(1.3333333333333333*p[1] + p[2])) + t0*(t31 + qdd[2]*t6*t33 + t34*t35) + t1*(t38 + t39*t40*t32 - 0.5*qdd[1]*t17);
+	const double t41 = t6*t3;
+	const double t42 = t7*t2;
+	const double t43 = t7*t0;
+	const double t44 = t10*t43;
+	const double t45 = t18*t17;
+	const double t46 = qd[2]*qd[2]*((-0.5*t41 + 0.5*t42)*t44 + t1*((0.5*t16 - 0.5)*t19 + 0.5*t45));
+	const double t47 = t0*t34 + t2*t8;
+	Rq[1] = t12 + t46 + t47*t35;
+	const double t48 = t4*t7*t29;
+	const double t49 = t4*t30;
+	Rq[2] = t0*t48 + t1*t49;
+	const double t50 = qd[0]*qd[0]*t11;
+	const double t51 = qdd[0]*t10;
+	Rq[3] = t50 + t46 + t47*t51;
+	const double t52 = (1.3333333333333333*t16 - 0.6666666666666666)*t10;
+	const double t53 = p[5]*0.5;
+	const double t54 = p[1]*p[0];
+	const double t55 = (0.5*t37 + qdd[2]*t53)*t54;
+	Rq[4] = t50 + qd[2]*qd[2]*(t0*t21 + t1*t28 + t3*(t3*t52 + 1.3333333333333333*t45) + (0.3333333333333333 - 0.6666666666666666*t16)*t10) + t2*(t6*t55 + t8*t51) + t3*(t7*t55 - 0.5*t0*t51);
+	const double t56 = p[3]*t4;
+	const double t57 = (-0.5*t42 + 0.5*t41)*t54;
+	Rq[5] = t56*t57;
+	const double t58 = -t20;
+	const double t59 = (t25 + t26)*t27;
+	const double t60 = (t41 - t42)*t44;
+	const double t61 = -t16;
+	const double t62 = 1.0 + t61;
+	const double t63 = -t45;
+	const double t64 = qdd[2]*t15;
+	const double t65 = t9*qdd[2]*(2.6666666666666665*p[1] + 2.0*p[2]);
+	const double t66 = p[5]*qdd[0];
+	const double t67 = p[0]*t40;
+	const double t68 = p[2]*t66;
+	const double t69 = p[0]*t6;
+	const double t70 = qdd[2]*t3;
+	const double t71 = t10*t70;
+	Rq[6] = qd[0]*(qd[0]*(t33*t43 + t33*t13) + qd[2]*(t0*((10.666666666666666*p[1] + 8.0*p[2])*t14*t13 + (-1.0 + t16)*t17 + t58) + t1*(t1*(t7*(-10.666666666666666*p[1] - 8.0*p[2])*t14 + t22) + t59) + t24)) + qd[1]*qd[2]*(t60 + t1*(t62*t19 + t63)) + t0*(t1*(t7*t64 + t65) + t48 + (p[1]*(t66 + t2*t67) + 0.5*t68)*t69 + t16*t71) + t1*(t64*t13 + qdd[2]*t62*t17 + t49 + (p[1]*(-t66 + t70*t69) - 0.5*t68)*t36) + t65*t18;
+	const double t72 = t61 + 1.0;
+	const double t73 = t10*t40;
+	const double t74 = qdd[1]*t53;
+	Rq[7] = qd[0]*qd[2]*(t60 + t1*(t72*t19 + t63)) + qd[1]*(p[5]*qd[1]*t57 + qd[2]*(t0*((t16 - 1.0)*t17 + t58) + t1*t59 + t3*((-2.6666666666666665*t16 + 1.3333333333333333)*t19 - 2.6666666666666665*t45) + t52)) + t0*(t72*t71 - t26*t73) + t1*(-t41 + t42)*t73 + t2*((-1.3333333333333333*t16 + 0.6666666666666666)*t71 + (-0.5*t7*t56 + t6*t74)*t54) + t3*(t6*(0.5*t56 + 1.3333333333333333*t3*t67)*t54 + t7*t54*t74) - 0.6666666666666666*t6*t73;
+	Rq[8] = t0*t31 + t1*t38 + p[5]*t39*t56 + (0.5*t25 + 0.5*t26)*t54*t37;
 }
 
 static void biped3d_tmt_jac_qd(const double *q, const double *qd, const double *p,
@@ -261,34 +296,44 @@ static void biped3d_tmt_jac_qd(const double *q, const double *qd, const double *
 	const double t5 = cos(p[4]);
 	Rqd[0] = 0.0;
 	Rqd[4] = 0.0;
-	const double t6 = t0*t3;
-	const double t7 = -t6;
-	const double t8 = t1*t2;
-	const double t9 = -t8;
-	const double t10 = p[0]*p[0];
-	const double t11 = t10*p[1];
-	const double t12 = (t7 + t9)*t11;
-	Rqd[1] = qd[1]*t12;
-	const double t13 = 5.333333333333333*t1 - t3;
-	const double t14 = t0*t2;
-	const double t15 = -t14;
-	const double t16 = t1*t1;
-	const double t17 = t5*t1;
-	const double t18 = t0*t17;
-	const double t19 = p[2]*t0;
-	Rqd[2] = qd[2]*t10*(t5*(p[1]*(t4*(t1*t13 + -2.6666666666666665 + t15) + t5*(t0*t13 + t8)) + p[2]*(t4*(4.0*t16 - 2.0) + 4.0*t18)) + t1*(p[1]*(-2.6666666666666665*t0 - t2) - 2.0*t19));
-	Rqd[3] = qd[0]*t12;
-	const double t20 = t1 - 1.3333333333333333*t3;
-	const double t21 = -t1 + 1.3333333333333333*t3;
-	Rqd[5] = qd[2]*(t5*(t4*(t3*t20 + 0.6666666666666666 + t14) + t5*(t2*t21 + t6)) + t3*(-t0 - 0.6666666666666666*t2))*t11;
-	const double t22 = -5.333333333333333*t1 + t3;
-	const double t23 = t10*(t5*(p[1]*(t4*(t1*t22 + 2.6666666666666665 + t14) + t5*(t0*t22 + t9)) + p[2]*(t4*(-4.0*t16 + 2.0) - 4.0*t18)) + t1*(p[1]*(2.6666666666666665*t0 + t2) + 2.0*t19));
-	const double t24 = t4*t0;
-	const double t25 = p[0]*p[5];
-	Rqd[6] = qd[2]*t23 + qd[0]*(p[1]*(-2.0*t17 + 2.0*t24) + p[2]*(-t17 + t24))*t25;
-	const double t26 = (t5*(t4*(t3*t21 + t15 - 0.6666666666666666) + t5*(t2*t20 + t7)) + t3*(t0 + 0.6666666666666666*t2))*t11;
-	Rqd[7] = qd[2]*t26 + qd[1]*p[1]*(t5*t3 + t4*t2)*t25;
-	Rqd[8] = qd[0]*t23 + qd[1]*t26;
+	const double t6 = p[0]*p[0];
+	const double t7 = t6*p[1];
+	const double t8 = (-t0*t3 - t1*t2)*t7;
+	Rqd[1] = qd[1]*t8;
+	const double t9 = t6*t5;
+	const double t10 = (5.333333333333333*p[1] + 4.0*p[2])*t9;
+	const double t11 = t6*(-2.6666666666666665*p[1] - 2.0*p[2]);
+	const double t12 = t5*t3;
+	const double t13 = t4*t2;
+	const double t14 = t5*t7;
+	const double t15 = t1*t4;
+	const double t16 = t5*t5;
+	const double t17 = t4*t5;
+	const double t18 = t7*t17;
+	const double t19 = t3*t18;
+	Rqd[2] = qd[2]*(t0*(t1*(t5*t10 + t11) + (-t12 - t13)*t14) + t1*(t10*t15 + t2*(-1.0 + t16)*t7 - t19) + t11*t17);
+	Rqd[3] = qd[0]*t8;
+	const double t20 = t3*t7;
+	const double t21 = t2*t18;
+	const double t22 = t4*t3;
+	const double t23 = t5*t2;
+	const double t24 = t1*t5;
+	const double t25 = t7*t24;
+	const double t26 = t2*t3*t7;
+	const double t27 = t3*t3;
+	Rqd[5] = qd[2]*(t0*((t16 - 1.0)*t20 + t21) + (t22 - t23)*t25 + (1.3333333333333333*t16 - 0.6666666666666666)*t26 + (0.6666666666666666 - 1.3333333333333333*t27)*t18);
+	const double t28 = p[0]*p[5];
+	const double t29 = (-5.333333333333333*p[1] - 4.0*p[2])*t9;
+	const double t30 = t6*(2.6666666666666665*p[1] + 2.0*p[2]);
+	const double t31 = t12 + t13;
+	const double t32 = -t16;
+	const double t33 = (1.0 + t32)*t7;
+	const double t34 = t0*(t1*(t5*t29 + t30) + t31*t14) + t1*(t29*t15 + t2*t33 + t19) + t30*t17;
+	Rqd[6] = qd[0]*(t0*t4*(p[2] + 2.0*p[1])*t28 + (-p[2] - 2.0*p[1])*t24*t28) + qd[2]*t34;
+	const double t35 = -t21;
+	const double t36 = (-t22 + t23)*t25 + (-1.3333333333333333*t16 + 0.6666666666666666)*t26 + (-0.6666666666666666 + 1.3333333333333333*t27)*t18;
+	Rqd[7] = qd[1]*p[1]*t31*t28 + qd[2]*(t0*((t32 + 1.0)*t20 + t35) + t36);
+	Rqd[8] = qd[0]*t34 + qd[1]*(t0*(t3*t33 + t35) + t36);
 }
 
 static void biped3d_tmt_jac_u(const double *q, const double *qd, const double *p,
@@ -312,7 +357,7 @@ void biped3d_tmt_jacobians(const double *q, const double *qd, const double *qdd,
 		biped3d_tmt_jac_u(q, qd, p, u, Ru);
 }
 
-/* guard: 9 additions, 9 multiplications, 0 divisions, 8 function calls */
+/* guard: 8 additions, 12 multiplications, 0 divisions, 8 function calls */
 double biped3d_tmt_event_heelstrike_guard(const double *q, const double *p)
 {
 	double g[1];
@@ -324,8 +369,10 @@ double biped3d_tmt_event_heelstrike_guard(const double *q, const double *p)
 	const double t5 = cos(q[2]);
 	const double t6 = sin(p[4]);
 	const double t7 = cos(p[4]);
-	const double t8 = t1 - t3;
-	g[0] = p[0]*(t7*(t5*(t6*(-t0 - t2) + t7*t8) + t6*(t0 + t2) + t7*(-t1 + t3)) + t8) + p[5]*t4*t7;
+	const double t8 = t7*p[0];
+	const double t9 = (1.0 - t5)*t8;
+	const double t10 = t6*t9;
+	g[0] = t0*t10 + t1*(t7*(-1.0 + t5)*t8 + p[0]) + t2*t10 + t3*(t7*t9 - p[0]) + p[5]*t4*t7;
 	return g[0];
 }
 
@@ -341,14 +388,16 @@ int biped3d_tmt_event_heelstrike_enabled(const double *q, const double *qd, cons
 	const double t5 = cos(q[2]);
 	const double t6 = sin(p[4]);
 	const double t7 = cos(p[4]);
-	const double t8 = t0 + t2;
-	c[0] = p[0]*(t7*(t5*(t6*(-t1 + t3) + t7*(-t0 - t2)) + t6*(t1 - t3) + t7*t8) + t5*t8 - 0.02) - p[5]*t4*t6;
+	const double t8 = t7*t7;
+	const double t9 = t5*p[0]*(1.0 - t8) + p[0]*t8;
+	const double t10 = t6*p[0]*t7;
+	c[0] = t0*t9 + t1*(1.0 - t5)*t10 + t2*t9 + t3*(-1.0 + t5)*t10 + -0.02*p[0] - p[5]*t4*t6;
 	return c[0] > 0;
 }
 
 /* The impact's terms: M, the mass matrix (6 x 6, in the coordinates (x0, y0, z0, q)); G, the rows of
  * the constrained velocities (3 x 6); b = -(1 + e) G qd_e before the impact;
- * nrm, the normal as given (with a normal only).  impact terms: 64 additions, 125 multiplications, 0 divisions, 8 function calls */
+ * nrm, the normal as given (with a normal only).  impact terms: 61 additions, 138 multiplications, 0 divisions, 8 function calls */
 static void biped3d_tmt_event_heelstrike_terms(const double *q, const double *qd,
         const double *p, double *M, double *G, double *b, double *nrm)
 {
@@ -369,87 +418,93 @@ static void biped3d_tmt_event_heelstrike_terms(const double *q, const double *qd
 	M[0] = t8;
 	M[7] = t8;
 	M[14] = t8;
-	const double t9 = t7*t1;
-	const double t10 = t6*t0;
-	const double t11 = t9 - t10;
-	const double t12 = p[0]*(p[1]*(1.5*t9 - 1.5*t10) + p[2]*t11);
-	M[3] = t12;
-	M[18] = t12;
-	const double t13 = t6*t2;
-	const double t14 = t7*t3;
-	const double t15 = p[1]*p[0];
-	const double t16 = (0.5*t13 + 0.5*t14)*t15;
-	M[4] = t16;
-	M[24] = t16;
-	const double t17 = t7*t0;
-	const double t18 = t6*t1;
-	const double t19 = t17 + t18;
-	const double t20 = p[0]*t4;
-	const double t21 = (p[1]*(1.5*t17 + 1.5*t18) + p[2]*t19)*t20;
-	M[9] = t21;
-	M[19] = t21;
-	const double t22 = t7*t2;
-	const double t23 = t6*t3;
-	const double t24 = p[1]*(-0.5*t22 + 0.5*t23)*t20;
-	M[10] = t24;
-	M[25] = t24;
-	const double t25 = 0.5*t3;
-	const double t26 = -t9 + t10;
-	const double t27 = p[1]*(t6*(1.5*t0 + 0.5*t2) + t7*(-1.5*t1 + t25)) + p[2]*t26;
-	const double t28 = p[0]*t5;
-	const double t29 = p[5]*t4;
-	const double t30 = t27*t28 + (-0.5*p[2] - p[1])*t29;
-	M[11] = t30;
-	M[31] = t30;
-	const double t31 = -t17 - t18;
-	const double t32 = (p[1]*(-1.5*t17 - 1.5*t18) + p[2]*t31)*t28;
-	M[15] = t32;
-	M[20] = t32;
-	const double t33 = 0.5*t22 - 0.5*t23;
-	const double t34 = p[1]*t33*t28;
-	M[16] = t34;
-	M[26] = t34;
-	const double t35 = p[5]*t5;
-	const double t36 = t27*t20 + (0.5*p[2] + p[1])*t35;
-	M[17] = t36;
-	M[32] = t36;
-	const double t37 = p[0]*p[0];
-	M[21] = t37*(1.3333333333333333*p[1] + p[2]);
-	const double t38 = t0*t2;
-	const double t39 = p[1]*t37;
-	const double t40 = (-0.5*t38 + t1*t25)*t39;
-	M[22] = t40;
-	M[27] = t40;
-	const double t41 = p[0]*p[5]*(p[1]*t31 + p[2]*(-0.5*t17 - 0.5*t18));
-	M[23] = t41;
-	M[33] = t41;
-	M[28] = 0.3333333333333333*t39;
-	const double t42 = p[5]*t33*t15;
-	M[29] = t42;
-	M[34] = t42;
-	const double t43 = -t3;
-	const double t44 = t3*t3;
-	const double t45 = -t1;
-	const double t46 = t1*t1;
+	const double t9 = p[0]*(-1.5*p[1] - p[2]);
+	const double t10 = t6*t9;
+	const double t11 = p[0]*(1.5*p[1] + p[2]);
+	const double t12 = t7*t11;
+	const double t13 = t0*t10 + t1*t12;
+	M[3] = t13;
+	M[18] = t13;
+	const double t14 = t6*t2;
+	const double t15 = t7*t3;
+	const double t16 = p[1]*p[0];
+	const double t17 = (0.5*t14 + 0.5*t15)*t16;
+	M[4] = t17;
+	M[24] = t17;
+	const double t18 = t6*t11;
+	const double t19 = t4*t18;
+	const double t20 = t0*t4*t12 + t1*t19;
+	M[9] = t20;
+	M[19] = t20;
+	const double t21 = t7*t2;
+	const double t22 = t6*t3;
+	const double t23 = t4*(-0.5*t21 + 0.5*t22)*t16;
+	M[10] = t23;
+	M[25] = t23;
+	const double t24 = t7*t9;
+	const double t25 = t5*t24;
+	const double t26 = p[5]*(-0.5*p[2] - p[1]);
+	const double t27 = t0*t5*t18 + t1*t25 + t4*t26 + t5*t17;
+	M[11] = t27;
+	M[31] = t27;
+	const double t28 = t0*t25 + t1*t5*t10;
+	M[15] = t28;
+	M[20] = t28;
+	const double t29 = (0.5*t21 - 0.5*t22)*t16;
+	const double t30 = t5*t29;
+	M[16] = t30;
+	M[26] = t30;
+	const double t31 = p[5]*t5;
+	const double t32 = t0*t19 + t1*t4*t24 + t4*t17 + (0.5*p[2] + p[1])*t31;
+	M[17] = t32;
+	M[32] = t32;
+	const double t33 = p[0]*p[0];
+	M[21] = t33*(1.3333333333333333*p[1] + p[2]);
+	const double t34 = p[1]*t33;
+	const double t35 = (-0.5*t0*t2 + 0.5*t1*t3)*t34;
+	M[22] = t35;
+	M[27] = t35;
+	const double t36 = p[0]*t26;
+	const double t37 = t7*t0;
+	const double t38 = t6*t1;
+	const double t39 = t36*t37 + t36*t38;
+	M[23] = t39;
+	M[33] = t39;
+	M[28] = 0.3333333333333333*t34;
+	const double t40 = p[5]*t29;
+	M[29] = t40;
+	M[34] = t40;
+	const double t41 = t7*t33;
 	G[0] = 1.0;
 	G[7] = 1.0;
 	G[14] = 1.0;
-	M[35] = p[0]*p[0]*(p[1]*(t7*(t7*(t1*(2.6666666666666665*t1 + t43) + -1.6666666666666667 - t38 + 0.6666666666666666*t44) + t6*(t0*(-2.6666666666666665*t1 + t3) + t2*(t45 + 0.6666666666666666*t3))) + 1.6666666666666667 + t38 - 1.3333333333333333*t46 - 0.3333333333333333*t44) + p[2]*(t7*(t7*(2.0*t46 - 1.0) - 2.0*t10*t1) + 1.0 - t46)) + p[5]*p[5]*(0.25*p[2] + p[1]);
-	G[3] = p[0]*t11;
-	G[4] = p[0]*(t13 + t14);
-	G[9] = t19*t20;
-	const double t47 = -t22 + t23;
-	G[10] = t47*t20;
-	const double t48 = t6*(t0 + t2) + t7*(t45 + t3);
-	G[11] = t48*t28 - t29;
-	G[15] = t31*t28;
-	const double t49 = t22 - t23;
-	G[16] = t49*t28;
-	G[17] = t48*t20 + t35;
-	b[0] = qd[0]*p[0]*t26 + qd[1]*p[0]*(-t13 - t14);
-	const double t50 = t6*(-t0 - t2) + t7*(t1 + t43);
-	b[1] = qd[2]*(t50*t28 + t29) + t31*qd[0]*t20 + t49*qd[1]*t20;
-	b[2] = qd[2]*(t50*t20 - t35) + t19*qd[0]*t28 + t47*qd[1]*t28;
+	const double t42 = t7*t7;
+	const double t43 = t7*t6*t34;
+	const double t44 = t7*t41;
+	const double t45 = -t14 - t15;
+	M[35] = t0*((-2.6666666666666665*p[1] - 2.0*p[2])*t38*t41 + t2*(1.0 - t42)*t34 + t3*t43) + t1*(t1*((2.6666666666666665*p[1] + 2.0*p[2])*t44 + t33*(-1.3333333333333333*p[1] - p[2])) + t7*t45*t34) + t3*(t3*(-0.3333333333333333 + 0.6666666666666666*t42)*t34 + 0.6666666666666666*t2*t43) + (-1.6666666666666667*p[1] - p[2])*t44 + p[0]*p[0]*(1.6666666666666667*p[1] + p[2]) + p[5]*p[5]*(0.25*p[2] + p[1]);
+	const double t46 = t7*t1;
+	const double t47 = t6*t0;
+	G[3] = p[0]*(t46 - t47);
+	G[4] = p[0]*(t15 + t14);
+	const double t48 = p[0]*(t37 + t38);
+	G[9] = t4*t48;
+	const double t49 = p[0]*(-t21 + t22);
+	G[10] = t4*t49;
+	const double t50 = p[0]*t6;
+	const double t51 = t7*p[0];
+	const double t52 = (t0 + t2)*t50 + (-t1 + t3)*t51;
+	const double t53 = p[5]*t4;
+	G[11] = t5*t52 - t53;
+	const double t54 = p[0]*(-t37 - t38);
+	G[15] = t5*t54;
+	const double t55 = p[0]*(t21 - t22);
+	G[16] = t5*t55;
+	G[17] = t4*t52 + t31;
+	b[0] = qd[0]*p[0]*(-t46 + t47) + qd[1]*p[0]*t45;
+	const double t56 = (-t0 - t2)*t50 + (t1 - t3)*t51;
+	b[1] = qd[0]*t4*t54 + qd[1]*t4*t55 + qd[2]*(t5*t56 + t53);
+	b[2] = qd[0]*t5*t48 + qd[1]*t5*t49 + qd[2]*(t4*t56 - t31);
 }
 
 /* The relabelling: qs = S(q), qds = S_q(q) qd.  relabelling: 0 additions, 0 multiplications, 0 divisions, 0 function calls */

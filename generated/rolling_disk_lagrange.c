@@ -34,7 +34,7 @@ void rolling_disk_lagrange_forces(const double *q, const double *qd, const doubl
 	F[1] = 0.0;
 	F[2] = -p[0]*p[2];
 	const double t2 = qd[3]*t0;
-	const double t3 = p[0]*p[1]*p[1]*t1;
+	const double t3 = p[0]*t1*p[1]*p[1];
 	const double t4 = qd[4]*t3;
 	F[3] = (-0.5*t2 - 0.5*qd[5])*t4;
 	F[4] = qd[3]*(0.25*t2 + 0.5*qd[5])*t3;
@@ -124,7 +124,7 @@ int rolling_disk_lagrange_accel(const double *q, const double *qd, const double 
 	return 0;
 }
 
-/* dR/dq: 7 additions, 24 multiplications, 0 divisions, 2 function calls; dR/dqd: 2 additions, 16 multiplications, 0 divisions, 2 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
+/* dR/dq: 7 additions, 23 multiplications, 0 divisions, 2 function calls; dR/dqd: 2 additions, 16 multiplications, 0 divisions, 2 function calls; dR/du: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
 static void rolling_disk_lagrange_jac_q(const double *q, const double *qd, const double *qdd,
         const double *p, const double *u, double *Rq)
 {
@@ -136,10 +136,12 @@ static void rolling_disk_lagrange_jac_q(const double *q, const double *qd, const
 	const double t2 = t1*t1;
 	const double t3 = p[0]*p[1]*p[1];
 	const double t4 = qd[3]*t3;
-	const double t5 = t0*qd[5]*t3;
-	Rq[22] = qd[4]*((-0.5 + t2)*t4 - 0.5*t5) + t1*(t0*0.5*qdd[3] + 0.5*qdd[5])*t3;
-	Rq[28] = qd[3]*((-0.5*t2 + 0.25)*t4 + 0.5*t5);
-	Rq[34] = (t1*0.5*qdd[3] - 0.5*qd[3]*qd[4]*t0)*t3;
+	const double t5 = 0.5*t1;
+	const double t6 = qdd[3]*t5;
+	const double t7 = t0*t3;
+	Rq[22] = qd[4]*(-0.5 + t2)*t4 + (t6 + qd[5]*(-0.5*qd[4]))*t7 + qdd[5]*t3*t5;
+	Rq[28] = qd[3]*((-0.5*t2 + 0.25)*t4 + 0.5*qd[5]*t7);
+	Rq[34] = (t6 + t0*qd[3]*(-0.5*qd[4]))*t3;
 }
 
 static void rolling_disk_lagrange_jac_qd(const double *q, const double *qd, const double *p,

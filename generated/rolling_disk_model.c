@@ -97,7 +97,7 @@ void rolling_disk_constraint_jacobian(const double *q, const double *p, double *
 	Phi_q[4] = p[1]*t0*t1/t2;
 }
 
-/* constraint bias: 3 additions, 10 multiplications, 2 divisions, 2 function calls */
+/* constraint bias: 3 additions, 11 multiplications, 2 divisions, 2 function calls */
 void rolling_disk_constraint_bias(const double *q, const double *qd, const double *p,
         double *gamma)
 {
@@ -106,7 +106,7 @@ void rolling_disk_constraint_bias(const double *q, const double *qd, const doubl
 	const double t2 = sqrt(t1);
 	const double t3 = 1.0/t2;
 	const double t4 = 1.0/(t2*t2*t2);
-	gamma[0] = qd[4]*qd[4]*p[1]*(t0*t0*(-2.0*t3 - t4 + t1*t4) + t3);
+	gamma[0] = qd[4]*qd[4]*(t0*t0*p[1]*(-2.0*t3 - t4 + t1*t4) + p[1]*t3);
 }
 
 /* power: 0 additions, 0 multiplications, 0 divisions, 0 function calls */
@@ -159,28 +159,28 @@ void rolling_disk_velocity_jacobian(const double *q, const double *p, double *A)
 	A[10] = p[1]*t1*t1*t1*t9;
 }
 
-/* velocity constraint bias: 16 additions, 49 multiplications, 4 divisions, 5 function calls */
+/* velocity constraint bias: 15 additions, 49 multiplications, 4 divisions, 5 function calls */
 void rolling_disk_velocity_bias(const double *q, const double *qd, const double *p,
         double *b)
 {
-	const double t0 = cos(q[4]);
-	const double t1 = t0*t0;
-	const double t2 = sqrt(t1);
-	const double t3 = 1.0/(t2*t2);
-	const double t4 = 3.0*t3;
-	const double t5 = 1.0/(t2*t2*t2*t2);
-	const double t6 = t1*t5;
-	const double t7 = -2.0*t6;
-	const double t8 = -2.0*t3;
-	const double t9 = cos(q[3]);
-	const double t10 = sin(q[4]);
-	const double t11 = 1.0/t2;
-	const double t12 = t1/(t2*t2*t2);
-	const double t13 = t10*(t11 - t12);
-	const double t14 = t9*t13;
-	const double t15 = sin(q[3]);
-	b[0] = qd[4]*(qd[3]*p[1]*t0*(t0*t0*(t4 + 2.0*t5 + t7) + t8) + qd[0]*t14 + qd[1]*t15*t13 + qd[5]*p[1]*t0*t10*(t8 + 2.0*t6)) + qd[3]*t0*(qd[0]*t15*t11 - qd[1]*t9*t11);
-	b[1] = qd[4]*(qd[0]*t15*t10*(t12 - t11) + qd[1]*t14 + qd[4]*p[1]*t1*t10*(t7 + t4)) + qd[3]*t0*(qd[1]*t15*t11 + qd[0]*t9*t11);
+	const double t0 = cos(q[3]);
+	const double t1 = sin(q[4]);
+	const double t2 = cos(q[4]);
+	const double t3 = t2*t2;
+	const double t4 = sqrt(t3);
+	const double t5 = 1.0/t4;
+	const double t6 = t3/(t4*t4*t4);
+	const double t7 = t1*(t5 - t6);
+	const double t8 = sin(q[3]);
+	const double t9 = qd[4]*t0*t7 + qd[3]*t8*t2*t5;
+	const double t10 = qd[3]*t0*t2*t5;
+	const double t11 = 1.0/(t4*t4);
+	const double t12 = 3.0*t11;
+	const double t13 = 1.0/(t4*t4*t4*t4);
+	const double t14 = t3*t13;
+	const double t15 = -2.0*t14;
+	b[0] = qd[0]*t9 + qd[1]*(qd[4]*t8*t7 - t10) + qd[3]*qd[4]*t2*(t2*t2*p[1]*(t12 + 2.0*t13 + t15) - 2.0*p[1]*t11) + qd[4]*qd[5]*t1*t2*p[1]*(-2.0*t11 + 2.0*t14);
+	b[1] = qd[0]*(qd[4]*t8*t1*(t6 - t5) + t10) + qd[1]*t9 + qd[4]*qd[4]*t1*t3*p[1]*(t15 + t12);
 }
 
 const int rolling_disk_velocity_given[] = { 0, 0, 0, 1, 1, 1 };
