@@ -12,8 +12,8 @@
  * than CSE_ZERO_LINES of them.  The outputs come after every temporary; in the compact schedule
  * (cse_set_compact: 3-D models) each cell comes as soon as its value is complete instead, so
  * that what it alone uses is not kept across the rest of the function (the compilers spill
- * less), and a function of at most CSE_COMPACT_NODES nodes is cut into pieces of
- * CSE_COMPACT_PIECE_BYTES.  Limits keep every function within what the compilers take: a
+ * less), the output arrays are visited largest first, and a function of at most
+ * CSE_COMPACT_NODES nodes is cut into pieces of CSE_COMPACT_PIECE_BYTES.  Limits keep every function within what the compilers take: a
  * line nests at most CSE_MAX_NESTING brackets (a deeper subexpression becomes a temporary of its
  * own, so this only changes the output of deep expressions); a function that may be split
  * (CseSplit) goes on in a new static piece past CSE_PIECE_BYTES, the temporaries that a later
@@ -556,6 +556,34 @@ static void cells_of(Cse *c, Cells *cs, Node **roots, const int *counts, const c
 	}
 }
 
+/* The compact schedule visits the output arrays largest first (their DAGs' sizes): a force's
+ * cells hold most of what the mass matrix's cells use, and computed first they leave less to
+ * keep for the rest (the 2-rod chain's dynamics 71 -> 65 ns, the 4-rod's Lagrange 727 -> 707). */
+static Node **largest_first(Node **all, int npre, const int *counts, int nparts)
+{
+	int n = 0;
+	for (int k = 0; k < nparts; k++)
+		n += counts[k];
+	Node **v = scratch_alloc(sizeof *v * (size_t)(npre + n + 1));
+	int *order = scratch_alloc(sizeof *order * (size_t)(nparts + 1));
+	int *at = scratch_alloc(sizeof *at * (size_t)(nparts + 1));
+	size_t *size = scratch_alloc(sizeof *size * (size_t)(nparts + 1));
+	for (int k = 0, a = npre; k < nparts; a += counts[k++]) {
+		at[k] = a;
+		size[k] = ex_size(all + a, counts[k]);
+		order[k] = k;
+		for (int j = k; j > 0 && size[order[j - 1]] < size[order[j]]; j--) {
+			int t = order[j];
+			order[j] = order[j - 1];
+			order[j - 1] = t;
+		}
+	}
+	memcpy(v, all, sizeof *v * (size_t)npre);
+	for (int k = 0, w = npre; k < nparts; w += counts[order[k++]])
+		memcpy(v + w, all + at[order[k]], sizeof *v * (size_t)counts[order[k]]);
+	return v;
+}
+
 int cse_emit_parts(Str *code, Node **pre, int npre, Node **roots, const int *counts,
                    const char *const *names, int nparts, const char *fname, const RealType *rt,
                    OpCount *ops, const CseSplit *split)
@@ -584,7 +612,8 @@ int cse_emit_parts(Str *code, Node **pre, int npre, Node **roots, const int *cou
 		c.temp[i] = -1;
 	Node **order;
 	int norder;
-	count(&c, all, npre + n, &order, &norder);
+	count(&c, compact ? largest_first(all, npre, counts, nparts) : all, npre + n, &order,
+	      &norder);
 	if (split) {
 		c.def = scratch_alloc(sizeof *c.def * (size_t)(norder + 1));
 		c.slot = scratch_alloc(sizeof *c.slot * (size_t)(norder + 1));

@@ -50,25 +50,25 @@ void rolling_disk_lagrange_dynamics(const double *q, const double *qd, const dou
 		M[i] = 0.0;
 	const double t0 = sin(q[4]);
 	const double t1 = cos(q[4]);
+	F[0] = 0.0;
+	F[1] = 0.0;
 	M[0] = p[0];
 	M[7] = p[0];
 	M[14] = p[0];
-	F[0] = 0.0;
-	F[1] = 0.0;
-	const double t2 = p[0]*p[1]*p[1];
-	M[21] = (0.5 - 0.25*t1*t1)*t2;
-	const double t3 = 0.5*t2;
-	M[35] = t3;
-	const double t4 = t0*t3;
-	M[23] = t4;
-	M[33] = t4;
-	M[28] = 0.25*t2;
 	F[2] = -p[0]*p[2];
-	const double t5 = qd[3]*t0;
-	const double t6 = t1*t2*qd[4];
-	F[3] = (-0.5*t5 - 0.5*qd[5])*t6;
-	F[4] = t1*t2*qd[3]*(0.25*t5 + 0.5*qd[5]);
-	F[5] = -0.5*qd[3]*t6;
+	const double t2 = qd[3]*t0;
+	const double t3 = p[0]*p[1]*p[1];
+	const double t4 = t1*t3*qd[4];
+	F[3] = (-0.5*t2 - 0.5*qd[5])*t4;
+	F[4] = t1*t3*qd[3]*(0.25*t2 + 0.5*qd[5]);
+	F[5] = -0.5*qd[3]*t4;
+	M[21] = (0.5 - 0.25*t1*t1)*t3;
+	const double t5 = 0.5*t3;
+	M[35] = t5;
+	const double t6 = t0*t5;
+	M[23] = t6;
+	M[33] = t6;
+	M[28] = 0.25*t3;
 }
 
 /* the L D L' solve after dynamics: 3 additions, 10 multiplications, 6 divisions, 0 function calls */
