@@ -17,7 +17,7 @@
  * the function's size, the 10-rod chain's Jacobians being past it.
  *
  * Breaks nothing: new nodes only (ex_raw), equal in value, not canonical; the pairs' table is
- * malloc'ed for one round (common_reset empties it after an error); scratch is released.
+ * malloc'ed for one round (common_reset frees it after an error); scratch is released.
  */
 #include "eomgen.h"
 
@@ -25,7 +25,7 @@
 #include <string.h>
 
 #define COMMON_MAX_ARGS 16
-#define COMMON_MAX_NODES 30000
+#define COMMON_MAX_NODES 20000
 #define COMMON_ROUNDS 12
 
 typedef struct {
@@ -65,16 +65,46 @@ typedef struct {
 	int a, b, count;
 } Pair;
 
-static Map pair_count;  /* one round's pairs of local numbers -> index + 1 in pairs */
+/* One round's pairs, and an open-addressing table of their keys sized for the round (slot:
+ * key + 1 and index + 1 in pairs); malloc'ed, freed at the round's end or by common_reset. */
 static Pair *pairs;
-static int npairs, cappairs;
+static int npairs;
+static uint64_t *slot_key;
+static int *slot_pair;
+static uint32_t nslots;
+
+#define PAIR_BYTES(most, n) (sizeof *pairs * (most) + (sizeof *slot_key + sizeof *slot_pair) * (n))
+
+static size_t pairs_cap;
 
 void common_reset(void)
 {
-	map_clear(&pair_count);
+	util_tables(PAIR_BYTES(pairs_cap, nslots), 0);
+	pairs_cap = 0;
 	free(pairs);
+	free(slot_key);
+	free(slot_pair);
 	pairs = NULL;
-	npairs = cappairs = 0;
+	slot_key = NULL;
+	slot_pair = NULL;
+	npairs = 0;
+	nslots = 0;
+}
+
+/* Room for at most most pairs. */
+static void pairs_room(size_t most)
+{
+	uint32_t n = 1024;
+	while (n < 2 * most + 1)
+		n *= 2;
+	util_tables(0, PAIR_BYTES(most, n));
+	pairs_cap = most;
+	pairs = malloc(sizeof *pairs * (most ? most : 1));
+	slot_key = calloc(n, sizeof *slot_key);
+	slot_pair = malloc(sizeof *slot_pair * n);
+	if (!pairs || !slot_key || !slot_pair)
+		fatal("out of memory (%zu pairs of arguments)", most);
+	nslots = n;
 }
 
 static int local_of(Common *c, Node *e)
@@ -251,22 +281,16 @@ static void replace(Func *f, const int *part, int np, int with)
 
 static void count_pair(int a, int b)
 {
-	uint64_t key = (uint64_t)(uint32_t)a << 32 | (uint32_t)b;
-	intptr_t k = (intptr_t)map_get(&pair_count, key);
-	if (!k) {
-		if (npairs == cappairs) {
-			int ncap = cappairs ? 2 * cappairs : 256;
-			Pair *np = realloc(pairs, sizeof *np * (size_t)ncap);
-			if (!np)
-				fatal("out of memory");
-			pairs = np;
-			cappairs = ncap;
-		}
-		pairs[npairs] = (Pair){a, b, 0};
-		k = ++npairs;
-		map_put(&pair_count, key, (void *)k);
+	uint64_t key = ((uint64_t)(uint32_t)a << 32 | (uint32_t)b) + 1;
+	uint32_t i = (uint32_t)((key * 0x9e3779b97f4a7c15ull) >> 40) & (nslots - 1);
+	while (slot_key[i] && slot_key[i] != key)
+		i = (i + 1) & (nslots - 1);
+	if (!slot_key[i]) {
+		slot_key[i] = key;
+		slot_pair[i] = npairs;
+		pairs[npairs++] = (Pair){a, b, 0};
 	}
-	pairs[k - 1].count++;
+	pairs[slot_pair[i]].count++;
 }
 
 static int by_count(const void *x, const void *y)
@@ -317,6 +341,11 @@ static int narrow(int *part, int n, const Func *f)
 /* One round, as the header says; whether it changed anything. */
 static int round_of(Common *c)
 {
+	size_t most = 0;
+	for (int f = 0; f < c->nfn; f++)
+		if (c->fn[f].n <= COMMON_MAX_ARGS)
+			most += (size_t)c->fn[f].n * (size_t)(c->fn[f].n - 1) / 2;
+	pairs_room(most);
 	for (int f = 0; f < c->nfn; f++) {
 		const Func *fn = &c->fn[f];
 		if (fn->n > COMMON_MAX_ARGS)

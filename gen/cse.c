@@ -13,9 +13,10 @@
  * (cse_set_compact: 3-D models) each cell comes as soon as its value is complete instead, so
  * that what it alone uses is not kept across the rest of the function (the compilers spill
  * less), the output arrays are visited largest first, and a function of at most
- * CSE_COMPACT_NODES nodes is cut into pieces of CSE_COMPACT_PIECE_BYTES.  Limits keep every function within what the compilers take: a
- * line nests at most CSE_MAX_NESTING brackets (a deeper subexpression becomes a temporary of its
- * own, so this only changes the output of deep expressions); a function that may be split
+ * CSE_COMPACT_NODES nodes is cut into pieces of CSE_COMPACT_PIECE_BYTES.  Limits keep every
+ * function within what the compilers take: a line nests at most CSE_MAX_NESTING brackets (a
+ * deeper subexpression becomes a temporary of its own, so this only changes the output of deep
+ * expressions); a function that may be split
  * (CseSplit) goes on in a new static piece past CSE_PIECE_BYTES, the temporaries that a later
  * piece uses passed through a local array w[] of the calling body, and only one statement over
  * CSE_MAX_BYTES is refused; any other function holds at most CSE_MAX_BYTES of C (past that the

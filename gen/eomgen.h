@@ -8,8 +8,9 @@
  *
  * Requires: C11.  Produces: one section per file of gen/, in the order of the layers, lowest
  * first (util, expr, diff, share, identity, canon, read, the derivations, aba, eom, check,
- * events, jacobian, kinematics, print, cse, lower, stage, emit, pipeline); a file uses only the
- * sections above its own.  outset.h and number.h stand alone so the runtime can use them too.
+ * events, jacobian, kinematics, print, cse, lower, common, stage, emit, pipeline); a file uses
+ * only the sections above its own.  outset.h and number.h stand alone so the runtime can use
+ * them too.
  */
 #ifndef EOMGEN_H
 #define EOMGEN_H
@@ -653,9 +654,10 @@ typedef struct {
  * chain's method file takes gcc -O2 113 s of CPU in pieces of 256 KB, 51 s in 64 KB, 37 s in
  * 32 KB, 24 s in 8 KB and 20 s in 4 KB, with dynamics and accel as fast (accel faster).  A
  * small function's pieces cost at run time where the cells are written as soon as they are
- * complete (cse_set_compact): the 4-rod spatial chain's TMT dynamics 524 ns in 4 KB pieces,
- * 307 ns in 32 KB, its file compiling as fast; so a function of at most CSE_COMPACT_NODES
- * nodes in that schedule has pieces of CSE_COMPACT_PIECE_BYTES.
+ * complete (cse_set_compact): the spatial chain's dynamics 71 -> 66 ns at 2 rods and 749 -> 722
+ * ns in the 4-rod Lagrange file in pieces of 32 KB (the 4-rod TMT file's 325 -> 503 ns), the
+ * 5-rod files compiling as fast; so a function of at most CSE_COMPACT_NODES nodes in that
+ * schedule has pieces of CSE_COMPACT_PIECE_BYTES.
  * CSE_ZERO_LINES: an output array with more zero cells than this writes them by one loop. */
 #define CSE_MAX_NESTING 32
 #define CSE_MAX_BYTES 1048576
@@ -703,11 +705,6 @@ typedef struct {
 
 void lower_trig(Node **roots, int n, Lowered *out);
 
-/* ---- common.c: the arguments products and sums share, computed once (emission only) ---- */
-
-/* roots in place: equal values, ex_raw, not canonical */
-void common_args(Node **roots, int n);
-void common_reset(void);
 /* The unrolled L D L' solve of M qdd = F in place: M (work) holds M, qdd holds F on entry.  nz
  * (n * n, or NULL for dense) marks the cells of M that are not identically zero: the solve runs
  * over that pattern in a minimum-degree order and writes qdd in the coordinates' order.  The
@@ -719,6 +716,12 @@ void lower_ldlt_factor(Str *code, int n, const RealType *rt, OpCount *ops);
  * through a local array; each returns a failed pivot as the solve does. */
 void lower_split_solve(Str *code, const char *text, const char *name, const RealType *rt,
                        Str *pieces);
+
+/* ---- common.c: the arguments products and sums share, computed once (emission only) ---- */
+
+/* roots in place (lower.c's): equal values, ex_raw nodes, not canonical. */
+void common_args(Node **roots, int n);
+void common_reset(void);    /* the pairs' table an error left */
 
 /* ---- event.c, continued: the events' generated reset ---- */
 
