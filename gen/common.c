@@ -13,11 +13,11 @@
  * parent of the same kind (and the numbers of a product into one), so that the factored
  * forms' nesting does not hide what two cells share.  Signs (the numbers 1 and -1) are not
  * matched.  Functions of more than COMMON_MAX_ARGS arguments take parts but add no pairs, and
- * a DAG of more than COMMON_MAX_NODES nodes is left as it is: the time stays in proportion to
- * the function's size, the 10-rod chain's Jacobians being past it.
+ * a DAG of more than COMMON_MAX_NODES nodes is left as it is (the pass costs about 2 us a node:
+ * the 5-rod chain's Jacobians, of 22 000 and 29 000, took half of its generation).
  *
  * Breaks nothing: new nodes only (ex_raw), equal in value, not canonical; the pairs' table is
- * malloc'ed for one round (common_reset frees it after an error); scratch is released.
+ * malloc'ed for one round (common_reset frees what an error left); scratch is released.
  */
 #include "eomgen.h"
 
@@ -65,17 +65,17 @@ typedef struct {
 	int a, b, count;
 } Pair;
 
-/* One round's pairs, and an open-addressing table of their keys sized for the round (slot:
- * key + 1 and index + 1 in pairs); malloc'ed, freed at the round's end or by common_reset. */
+/* One round's pairs (room for pairs_cap), and an open-addressing table of them sized for the
+ * round: slot_key the pair's key + 1 (0: empty), slot_pair its index in pairs; malloc'ed,
+ * counted against the memory limit, freed at the round's end or by common_reset. */
 static Pair *pairs;
 static int npairs;
+static size_t pairs_cap;
 static uint64_t *slot_key;
 static int *slot_pair;
 static uint32_t nslots;
 
 #define PAIR_BYTES(most, n) (sizeof *pairs * (most) + (sizeof *slot_key + sizeof *slot_pair) * (n))
-
-static size_t pairs_cap;
 
 void common_reset(void)
 {
