@@ -9,8 +9,11 @@
  * product R = A B the model wrote, by the composition rule w = B' w_A + w_B), and the
  * loads' part of Q is f . dpos/dq_j + (R' tau) . dw/dqd_j.
  * The last term is computed as the derivative of the momenta dT/dqd along qd (diff_time), which is
- * that sum without forming every second partial.  Q holds the force lines and the loads mapped
- * through the body Jacobians.  Breaks nothing: the Model is read only.  Errors deep in the
+ * that sum without forming every second partial.  In the structured form of a 3-D model,
+ * dT/dq - d(dT/dqd)/dt is taken body by body from v and w, so that its terms cancel where the
+ * whole T's derivatives would keep them apart (translation_forces, rotation_forces: a rotation's
+ * part in the shorter form w x Jw that identity.c proves equal to it).  Q holds the force lines
+ * and the loads mapped through the body Jacobians.  Breaks nothing: the Model is read only.  Errors deep in the
  * algebra point at the body whose energy is being built, or at the potential.
  */
 #include "eomgen.h"
@@ -167,6 +170,111 @@ void lagrange_energy(const Model *m, Node **kinetic, Node **potential)
 	*potential = V;
 }
 
+/* dT/dq_j - d(dT/dqd_j)/dt of the bodies' translation, T = sum 1/2 m v.v, v = dpos/dt:
+ *   dT/dq_j = sum m v . dv/dq_j,   d(dT/dqd_j)/dt = sum m (a . Jv_j + v . dJv_j/dt),
+ * Jv_j = dpos/dq_j = dv/dqd_j, a = dv/dt.  The mixed partials dJv_j/dt = d2pos/dq_j dt and
+ * dv/dq_j = d2pos/dt dq_j are one value (Schwarz) and are taken as one node, so that the two
+ * sums cancel term by term: their DAGs, differentiated in the two orders, would keep apart
+ * what only the canonical form could prove equal. */
+static Node *translation_forces(const Model *m, int j)
+{
+	Node *F = ex_int(0);
+	for (int b = 0; b < m->nbodies; b++) {
+		const Body *bd = &m->bodies[b];
+		Loc prev = ctx_enter(bd->loc);
+		Node *pos[3] = {bd->x, bd->y, bd->z};
+		for (int c = 0; c < 3; c++) {
+			Node *v = diff_time(pos[c]), *jv = diff(pos[c], m->q[j].sym);
+			Node *vq = diff(v, m->q[j].sym);
+			Node *dtq = ex_mul(v, vq);
+			Node *dpdt = ex_add(ex_mul(diff_time(v), jv), ex_mul(v, vq));
+			F = ex_add(F, ex_mul(bd->mass, ex_sub(dtq, dpdt)));
+		}
+		ctx_leave(prev);
+	}
+	return F;
+}
+
+/* dT/dq_j - d(dT/dqd_j)/dt of a body's rotation, T = 1/2 w' I w, Jw_j = dw/dqd_j:
+ *   dT/dq_j = (I w) . dw/dq_j,   d(dT/dqd_j)/dt = (I dw/dt) . Jw_j + (I w) . dJw_j/dt,
+ * so the difference is (I w) . G_j - (I dw/dt) . Jw_j with G_j = dw/dq_j - dJw_j/dt.  From
+ * w~ = R' dR/dt, G_j~ = dR/dq_j' dR/dt - dR/dt' dR/dq_j = [w~, Jw_j~], that is G_j = w x Jw_j,
+ * and (I w) . (w x Jw_j) = Jw_j . ((I w) x w): the difference is Jw_j . h with one vector
+ * h = (I w) x w - I dw/dt for the body.  That form is taken once identity.c has proven
+ * G_j = w x Jw_j for every j (else G_j as derived, term by term). */
+typedef struct {
+	Node *w[3], *iw[3], *iwd[3];
+	Node *h[3];             /* proven: (I w) x w - I dw/dt; else NULL */
+	Node **g;               /* else: G_j, 3 per j */
+} Rotation;
+
+static void rotation_of(const Model *m, const Body *bd, Rotation *r)
+{
+	int n = m->nq;
+	Node *I[9];
+	lagrange_omega(bd, r->w);
+	lagrange_inertia(bd, I);
+	for (int a = 0; a < 3; a++) {
+		Node *iw[3], *iwd[3];
+		for (int c = 0; c < 3; c++) {
+			iw[c] = ex_mul(I[3 * a + c], r->w[c]);
+			iwd[c] = ex_mul(I[3 * a + c], diff_time(r->w[c]));
+		}
+		r->iw[a] = ex_addv(iw, 3);
+		r->iwd[a] = ex_addv(iwd, 3);
+	}
+	Node **g = arena_alloc(sizeof *g * (size_t)(3 * n)), **c = arena_alloc(sizeof *c * (size_t)(3 * n));
+	for (int j = 0; j < n; j++) {
+		Node *jw[3];
+		for (int a = 0; a < 3; a++)
+			jw[a] = diff(r->w[a], m->qd[j]);
+		for (int a = 0; a < 3; a++) {
+			int b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+			g[3 * j + a] = ex_sub(diff(r->w[a], m->q[j].sym), diff_time(jw[a]));
+			c[3 * j + a] = ex_sub(ex_mul(r->w[b1], jw[b2]), ex_mul(r->w[b2], jw[b1]));
+		}
+	}
+	size_t top = scratch_mark();
+	signed char *verdict = scratch_alloc((size_t)(3 * n));
+	ident_compare(g, c, 3 * n, verdict);
+	int proven = 1;
+	for (int i = 0; i < 3 * n; i++)
+		proven &= verdict[i] == 1;
+	scratch_release(top);
+	r->g = proven ? NULL : g;
+	for (int a = 0; a < 3 && proven; a++) {
+		int b1 = (a + 1) % 3, b2 = (a + 2) % 3;
+		r->h[a] = ex_sub(ex_sub(ex_mul(r->iw[b1], r->w[b2]), ex_mul(r->iw[b2], r->w[b1])),
+		                 r->iwd[a]);
+	}
+}
+
+static Node *rotation_forces(const Model *m, const Rotation *rot, int j)
+{
+	Node *F = ex_int(0);
+	for (int b = 0; b < m->nbodies; b++) {
+		const Body *bd = &m->bodies[b];
+		const Rotation *r = &rot[b];
+		if (!bd->I3[0])
+			continue;
+		Loc prev = ctx_enter(bd->loc);
+		Node *t[6];
+		for (int a = 0; a < 3; a++) {
+			Node *jw = diff(r->w[a], m->qd[j]);
+			if (r->g) {
+				t[2 * a] = ex_mul(r->iw[a], r->g[3 * j + a]);
+				t[2 * a + 1] = ex_neg(ex_mul(r->iwd[a], jw));
+			} else {
+				t[2 * a] = ex_mul(jw, r->h[a]);
+				t[2 * a + 1] = ex_int(0);
+			}
+		}
+		F = ex_add(F, ex_addv(t, 6));
+		ctx_leave(prev);
+	}
+	return F;
+}
+
 void lagrange_derive(const Model *m, Eom *out)
 {
 	int n = m->nq;
@@ -177,20 +285,30 @@ void lagrange_derive(const Model *m, Eom *out)
 	out->n = n;
 	out->M = arena_alloc(sizeof(Node *) * (size_t)(n * n));
 	out->F = arena_alloc(sizeof(Node *) * (size_t)n);
-	/* In the structured form of a model of more than LAGRANGE_FORWARD_MAX_Q coordinates the
-	 * gradients dT/dq, dV/dq and the momenta dT/dqd whose time derivative F takes come from one
-	 * reverse sweep each (diff_gradient): n forward derivatives of a chain's T would each
-	 * rebuild its Hessians, an order of n more operations (M keeps the forward momenta: their
-	 * second derivatives are the shorter).  Below that the forward derivatives make the shorter
-	 * code: dT/dq and d(dT/dqd)/dt are then sums of the same products, which cancel term by term
-	 * (v . dv/dq_j against v . d(dv/dqd_j)/dt) where the sweeps' nested adjoints keep them
-	 * apart.  Measured on chains of rods on universal joints, the Lagrange file's dynamics in ns:
-	 * 3 rods (6 coordinates) 244 forward against 535 by the sweeps, 4 rods 814 against 960,
-	 * 5 rods 1312 against 1443, 6 rods 2265 against 2015.  The canonical form keeps the forward
-	 * ones throughout, which make its nodes in the order its files were always printed in. */
+	/* The structured form keeps F as derived, so how dT/dq - d(dT/dqd)/dt is taken decides its
+	 * size.  A 3-D model takes it per body (translation_forces, rotation_forces), where the two
+	 * sums cancel term by term (the reader holds inertias constant).  Measured on chains of rods on universal joints, the Lagrange file's dynamics: 3 rods
+	 * (6 coordinates) 180 ns against 221 by the derivatives of the whole T, 5 rods 943 against
+	 * 1 169; 10 rods 20 453 operators against 23 013 by the sweeps below.  A planar model of more
+	 * than LAGRANGE_FORWARD_MAX_Q coordinates takes the gradients dT/dq, dV/dq and the momenta
+	 * dT/dqd whose time derivative F takes from one reverse sweep each (diff_gradient): n
+	 * forward derivatives of a chain's T would each rebuild its Hessians, an order of n more
+	 * operations (M keeps the forward momenta: their second derivatives are the shorter).  The
+	 * canonical form keeps the forward derivatives throughout, which make its nodes in the order
+	 * its files were always printed in. */
 	int structured = canon_structured();
 	Node **dTq = NULL, **dVq = NULL, **mom = NULL;
-	if (structured && n > LAGRANGE_FORWARD_MAX_Q) {
+	Rotation *rot = NULL;
+	if (structured && m->dim == 3) {
+		rot = arena_alloc(sizeof *rot * (size_t)(m->nbodies ? m->nbodies : 1));
+		for (int b = 0; b < m->nbodies; b++) {
+			const Body *bd = &m->bodies[b];
+			Loc prev = ctx_enter(bd->loc);
+			if (bd->I3[0])
+				rotation_of(m, bd, &rot[b]);
+			ctx_leave(prev);
+		}
+	} else if (structured && n > LAGRANGE_FORWARD_MAX_Q) {
 		int *qs = arena_alloc(sizeof *qs * (size_t)n), *qds = arena_alloc(sizeof *qds * (size_t)n);
 		for (int j = 0; j < n; j++) {
 			qs[j] = m->q[j].sym;
@@ -214,9 +332,15 @@ void lagrange_derive(const Model *m, Eom *out)
 			else
 				out->M[j * n + k] = diff(p, m->qd[k]);
 		}
+		Node *F = generalized_force(m, j);
+		if (rot) {
+			F = ex_add(F, translation_forces(m, j));
+			F = ex_add(F, rotation_forces(m, rot, j));
+			out->F[j] = ex_sub(F, diff(V, q));
+			continue;
+		}
 		if (mom)
 			p = mom[j];     /* the same momentum, as the sweep made it: its dp/dt is shorter */
-		Node *F = generalized_force(m, j);
 		F = ex_add(F, dTq ? dTq[j] : diff(T, q));
 		F = ex_sub(F, dVq ? dVq[j] : diff(V, q));
 		F = ex_sub(F, diff_time(p));

@@ -1,0 +1,5 @@
+# In the structured form of a 3-D model the Lagrange file's forces take dT/dq - d(dT/dqd)/dt body by body, so that the two sums cancel term by term and a rotation's part is Jw' ((I w) x w - I dw/dt) once identity.c has proven dw/dq_j - dJw_j/dt = w x Jw_j: on chains of 3 and 6 rods on universal joints (tests/spatial_chain_model.sh) its forces cost at most 5% more operations than the TMT file's (the derivatives of the whole T cost 51% and 24% more), and --check still proves the two derivations equal
+# setup: sh tests/spatial_chain_model.sh 3 >$W/schain3.model && sh tests/spatial_chain_model.sh 6 >$W/schain6.model
+# run: $EOMGEN --check $W/schain3.model && $EOMGEN $W/schain3.model -o $W && $EOMGEN $W/schain6.model -o $W
+# stdout: all 42 cells agree by exact arithmetic modulo 2^61-1
+# then: ops() { sed -n 's|^/\* forces: \([0-9]*\) additions, \([0-9]*\) multiplications, \([0-9]*\) divisions, \([0-9]*\) function calls \*/$|\1 \2 \3 \4|p' "$1" | awk '{ print $1 + $2 + $3 + $4 }'; }; for k in 3 6; do l=$(ops $W/schain${k}_lagrange.c); t=$(ops $W/schain${k}_tmt.c); awk -v l="$l" -v t="$t" 'BEGIN { exit !(l > 0 && t > 0 && l <= 1.05 * t) }' || exit 1; done
