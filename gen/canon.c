@@ -696,35 +696,48 @@ static Node *split_variable(const CoefTerm *t, int n, int *held)
 	return best;
 }
 
+/* The variable that the most terms of t[0..n) hold, two at least, the lowest id among equals;
+ * found, as split_variable does, by sorting the variables of all terms. */
+static Node *most_held(const CoefTerm *t, int n, int *held)
+{
+	size_t nv = 0;
+	for (int i = 0; i < n; i++)
+		nv += (size_t)t[i].m->n;
+	size_t top = scratch_mark();
+	Node **v = scratch_alloc(sizeof *v * (nv ? nv : 1));
+	nv = 0;
+	for (int i = 0; i < n; i++)
+		for (int k = 0; k < t[i].m->n; k++)
+			if (t[i].m->f[k].e > 0)
+				v[nv++] = t[i].m->f[k].v;
+	qsort(v, nv, sizeof *v, by_id);
+	Node *best = NULL;
+	int count = 1;
+	for (size_t i = 0; i < nv;) {
+		size_t j = i;
+		while (j < nv && v[j] == v[i])
+			j++;
+		if ((int)(j - i) > count) {
+			best = v[i];
+			count = (int)(j - i);
+		}
+		i = j;
+	}
+	scratch_release(top);
+	*held = count;
+	return best;
+}
+
 static Node *factor_sum(CoefTerm *t, int n)
 {
 	if (n == 1)
 		return coef_term(t[0].c, t[0].m);
 	Node *best = NULL;
-	int best_count = 1, best_held = 0;
+	int best_held = 0;
 	if (product_mode && n <= FACTOR_MAX_PRODUCT)
 		best = split_variable(t, n, &best_held);
 	else if (n <= FACTOR_MAX_TERMS)
-		for (int i = 0; i < n; i++)
-			for (int k = 0; k < t[i].m->n; k++) {
-				Node *v = t[i].m->f[k].v;
-				if (t[i].m->f[k].e <= 0)
-					continue;
-				int seen = 0;
-				for (int j = 0; j < i && !seen; j++)
-					seen = exponent_of(t[j].m, v) > 0;
-				if (seen)
-					continue;
-				int count = 0;
-				for (int j = i; j < n; j++)
-					count += exponent_of(t[j].m, v) > 0;
-				int held = count;
-				if (count > best_count || (count == best_count && best && v->id < best->id)) {
-					best = v;
-					best_count = count;
-					best_held = held;
-				}
-			}
+		best = most_held(t, n, &best_held);
 	if (!best) {
 		size_t top = scratch_mark();
 		Node **terms = scratch_alloc(sizeof *terms * (size_t)n);
