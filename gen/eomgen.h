@@ -84,8 +84,12 @@ typedef struct {
  * memo, reset by the pipeline), or, with in_scratch set, taken from the scratch arena (a
  * phase's temporary table, gone with its scratch mark). */
 typedef struct {
-	uint64_t *key;
-	void **val;
+	uint64_t key;
+	void *val;          /* NULL: an empty slot */
+} MapSlot;
+
+typedef struct {
+	MapSlot *slot;      /* a key beside its value: one cache line per probe */
 	uint32_t cap, count;
 	int in_scratch;
 } Map;

@@ -384,10 +384,8 @@ static uint32_t hash64(uint64_t k)
 void map_clear(Map *m)
 {
 	int in_scratch = m->in_scratch;
-	if (!in_scratch) {
-		free(m->key);
-		free(m->val);
-	}
+	if (!in_scratch)
+		free(m->slot);
 	memset(m, 0, sizeof *m);
 	m->in_scratch = in_scratch;
 }
@@ -395,25 +393,20 @@ void map_clear(Map *m)
 static void map_grow(Map *m)
 {
 	uint32_t ncap = m->cap ? m->cap * 2 : 1u << 12;
-	uint64_t *nk = m->in_scratch ? scratch_alloc(ncap * sizeof *nk) : calloc(ncap, sizeof *nk);
-	void **nv = m->in_scratch ? scratch_alloc(ncap * sizeof *nv) : calloc(ncap, sizeof *nv);
-	if (!nk || !nv)
+	MapSlot *ns = m->in_scratch ? scratch_alloc(ncap * sizeof *ns) : calloc(ncap, sizeof *ns);
+	if (!ns)
 		fatal("out of memory");
 	for (uint32_t i = 0; i < m->cap; i++) {
-		if (!m->val[i])
+		if (!m->slot[i].val)
 			continue;
-		uint32_t j = hash64(m->key[i]) & (ncap - 1);
-		while (nv[j])
+		uint32_t j = hash64(m->slot[i].key) & (ncap - 1);
+		while (ns[j].val)
 			j = (j + 1) & (ncap - 1);
-		nk[j] = m->key[i];
-		nv[j] = m->val[i];
+		ns[j] = m->slot[i];
 	}
-	if (!m->in_scratch) {
-		free(m->key);
-		free(m->val);
-	}
-	m->key = nk;
-	m->val = nv;
+	if (!m->in_scratch)
+		free(m->slot);
+	m->slot = ns;
 	m->cap = ncap;
 }
 
@@ -421,9 +414,9 @@ void *map_get(const Map *m, uint64_t key)
 {
 	if (!m->cap)
 		return NULL;
-	for (uint32_t i = hash64(key) & (m->cap - 1); m->val[i]; i = (i + 1) & (m->cap - 1))
-		if (m->key[i] == key)
-			return m->val[i];
+	for (uint32_t i = hash64(key) & (m->cap - 1); m->slot[i].val; i = (i + 1) & (m->cap - 1))
+		if (m->slot[i].key == key)
+			return m->slot[i].val;
 	return NULL;
 }
 
@@ -432,12 +425,11 @@ void map_put(Map *m, uint64_t key, void *val)
 	if ((m->count + 1) * 2 > m->cap)
 		map_grow(m);
 	uint32_t i = hash64(key) & (m->cap - 1);
-	while (m->val[i] && m->key[i] != key)
+	while (m->slot[i].val && m->slot[i].key != key)
 		i = (i + 1) & (m->cap - 1);
-	if (!m->val[i])
+	if (!m->slot[i].val)
 		m->count++;
-	m->key[i] = key;
-	m->val[i] = val;
+	m->slot[i] = (MapSlot){key, val};
 }
 
 /* ---- strings ---- */
