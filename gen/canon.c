@@ -352,10 +352,57 @@ static int term_order(const void *pa, const void *pb)
 	return (a->m->id > b->m->id) - (a->m->id < b->m->id);
 }
 
+/* A term's place in term_order, in two words, for sort_terms. */
+typedef struct {
+	uint64_t hi;        /* arg id + 1 (0: no trig), then trig */
+	uint32_t lo;        /* mono id */
+	uint32_t at;        /* its index before the sort */
+} TermKey;
+
+static int key_less(const TermKey *a, const TermKey *b)
+{
+	return a->hi != b->hi ? a->hi < b->hi : a->lo < b->lo;
+}
+
+/* t[0..n) in term_order: a bottom-up merge sort of 16-byte keys, the terms moved once at the
+ * end (qsort of the 40-byte terms through term_order was a tenth of a 100-link chain's
+ * generation).  Equal keys are like terms, merged by collect, so their order is free. */
+static void sort_terms(Term *t, int n)
+{
+	if (n < 2)
+		return;
+	size_t top = scratch_mark();
+	TermKey *a = scratch_alloc(sizeof *a * (size_t)n), *b = scratch_alloc(sizeof *b * (size_t)n);
+	for (int i = 0; i < n; i++) {
+		uint64_t arg = t[i].arg ? (uint64_t)t[i].arg->id + 1 : 0;
+		a[i] = (TermKey){arg << 2 | (uint64_t)t[i].trig, t[i].m->id, (uint32_t)i};
+	}
+	for (int w = 1; w < n; w *= 2) {
+		for (int lo = 0; lo < n; lo += 2 * w) {
+			int mid = lo + w < n ? lo + w : n, hi = lo + 2 * w < n ? lo + 2 * w : n;
+			int i = lo, j = mid, k = lo;
+			while (i < mid && j < hi)
+				b[k++] = key_less(&a[j], &a[i]) ? a[j++] : a[i++];
+			while (i < mid)
+				b[k++] = a[i++];
+			while (j < hi)
+				b[k++] = a[j++];
+		}
+		TermKey *s = a;
+		a = b;
+		b = s;
+	}
+	Term *sorted = scratch_alloc(sizeof *sorted * (size_t)n);
+	for (int i = 0; i < n; i++)
+		sorted[i] = t[a[i].at];
+	memcpy(t, sorted, sizeof *t * (size_t)n);
+	scratch_release(top);
+}
+
 /* Sort and merge like terms in place; returns the new count. */
 static int collect(Term *t, int n)
 {
-	qsort(t, (size_t)n, sizeof *t, term_order);
+	sort_terms(t, n);
 	int w = 0;
 	for (int i = 0; i < n; i++) {
 		if (w && term_order(&t[w - 1], &t[i]) == 0)
@@ -488,7 +535,9 @@ static Poly *reduce_squares(const Term *t, int n)
 	return p;
 }
 
-static Poly *poly_mul(const Poly *a, const Poly *b)
+/* a b; with transient set (and not in the product mode), a product that the caller is about
+ * to multiply again: left in the scratch arena, for the caller to release. */
+static Poly *poly_mul_as(const Poly *a, const Poly *b, int transient)
 {
 	if (!a->n || !b->n)
 		return poly_const(rat(0, 1));
@@ -497,12 +546,21 @@ static Poly *poly_mul(const Poly *a, const Poly *b)
 	if (pairs > (size_t)CANON_MAX_TERMS)
 		fatal("expression too large: a product of %d by %d terms has more than %d term "
 		      "products, the limit of terms in a canonical form", a->n, b->n, CANON_MAX_TERMS);
+	transient &= !product_mode;
 	size_t top = scratch_mark();
+	Poly *r = transient ? scratch_alloc(sizeof *r) : NULL;
 	Term *t = scratch_alloc(sizeof *t * cap);
 	int n = 0;
 	for (int i = 0; i < a->n; i++)
 		for (int j = 0; j < b->n; j++)
 			n += term_mul(&a->t[i], &b->t[j], t + n);
+	if (transient) {
+		n = collect(t, n);
+		if (n > CANON_MAX_TERMS)
+			fatal("expression too large: more than %d terms in canonical form", CANON_MAX_TERMS);
+		*r = (Poly){n, t, NULL};
+		return r;
+	}
 	if (product_mode) {
 		Poly *p = reduce_squares(t, n);
 		scratch_release(top);
@@ -512,6 +570,11 @@ static Poly *poly_mul(const Poly *a, const Poly *b)
 	Poly *p = poly_make(t, n);
 	scratch_release(top);
 	return p;
+}
+
+static Poly *poly_mul(const Poly *a, const Poly *b)
+{
+	return poly_mul_as(a, b, 0);
 }
 
 static Poly *poly_sum(Poly **ps, int np)
@@ -992,9 +1055,12 @@ static Poly *to_poly_uncached(Node *e)
 		return r;
 	}
 	case EX_MUL: {
+		/* the partial products are transient: only e's own is kept */
+		size_t top = scratch_mark();
 		Poly *r = to_poly(e->args[0]);
 		for (int i = 1; i < e->nargs; i++)
-			r = poly_mul(r, to_poly(e->args[i]));
+			r = poly_mul_as(r, to_poly(e->args[i]), i < e->nargs - 1);
+		scratch_release(top);
 		return r;
 	}
 	case EX_POW: {

@@ -88,16 +88,20 @@ static Node *d_uncached(Node *e, int var)
 		return d_leaf(e, var);
 	case EX_ADD: {
 		Node *buf[64];
-		Node **t = e->nargs > 64 ? arena_alloc((size_t)e->nargs * sizeof *t) : buf;
+		size_t top = scratch_mark();
+		Node **t = e->nargs > 64 ? scratch_alloc((size_t)e->nargs * sizeof *t) : buf;
 		for (int i = 0; i < e->nargs; i++)
 			t[i] = d(e->args[i], var);
-		return ex_addv(t, e->nargs);
+		Node *r = ex_addv(t, e->nargs);
+		scratch_release(top);
+		return r;
 	}
 	case EX_MUL: {
 		int n = e->nargs;
 		Node *buf[64], *fbuf[64];
-		Node **t = n > 64 ? arena_alloc((size_t)n * sizeof *t) : buf;
-		Node **f = n > 64 ? arena_alloc((size_t)n * sizeof *f) : fbuf;
+		size_t top = scratch_mark();
+		Node **t = n > 64 ? scratch_alloc((size_t)n * sizeof *t) : buf;
+		Node **f = n > 64 ? scratch_alloc((size_t)n * sizeof *f) : fbuf;
 		int nt = 0;
 		for (int i = 0; i < n; i++) {
 			Node *di = d(e->args[i], var);
@@ -107,7 +111,9 @@ static Node *d_uncached(Node *e, int var)
 				f[k] = k == i ? di : e->args[k];
 			t[nt++] = ex_mulv(f, n);
 		}
-		return ex_addv(t, nt);
+		Node *r = ex_addv(t, nt);
+		scratch_release(top);
+		return r;
 	}
 	case EX_POW: {
 		Node *b = e->args[0], *x = e->args[1];

@@ -399,10 +399,16 @@ static int pair_order(const void *a, const void *b)
 	return (x->base->id > y->base->id) - (x->base->id < y->base->id);
 }
 
-/* Scratch arrays for the constructors; they recurse only through ex_pow of a product. */
+/* Scratch arrays for the constructors, released before they return (a long chain's sums made
+ * a tenth of its arena of them); they recurse only through ex_pow of a product. */
 static Pair *scratch(int n)
 {
-	return arena_alloc((size_t)(n > 0 ? n : 1) * sizeof(Pair));
+	return scratch_alloc((size_t)(n > 0 ? n : 1) * sizeof(Pair));
+}
+
+static Node **scratch_nodes(int n)
+{
+	return scratch_alloc((size_t)(n > 0 ? n : 1) * sizeof(Node *));
 }
 
 /* Order pairs by base and add up the numbers of equal bases; returns how many remain. */
@@ -431,7 +437,7 @@ static Node *split_coef(Node *t, Rat *c)
 	return t;
 }
 
-Node *ex_addv(Node **args, int n)
+static Node *addv(Node **args, int n)
 {
 	int total = 0;
 	for (int i = 0; i < n; i++)
@@ -454,7 +460,7 @@ Node *ex_addv(Node **args, int n)
 	}
 	int w = merge_pairs(p, np);
 	Node *buf[64];
-	Node **out = w + 1 > 64 ? arena_alloc((size_t)(w + 1) * sizeof *out) : buf;
+	Node **out = w + 1 > 64 ? scratch_nodes(w + 1) : buf;
 	int no = 0;
 	if (k.num)
 		out[no++] = ex_num(k);
@@ -467,6 +473,14 @@ Node *ex_addv(Node **args, int n)
 		return out[0];
 	qsort(out, (size_t)no, sizeof *out, order);
 	return intern(EX_ADD, 0, rat(0, 1), out, no);
+}
+
+Node *ex_addv(Node **args, int n)
+{
+	size_t top = scratch_mark();
+	Node *r = addv(args, n);
+	scratch_release(top);
+	return r;
 }
 
 /* Every integer power node is made here, so the exponent limit holds for what the algebra
@@ -482,7 +496,7 @@ static Node *raw_pow(Node *b, int64_t e)
 	return intern(EX_POW, 0, rat(0, 1), args, 2);
 }
 
-Node *ex_mulv(Node **args, int n)
+static Node *mulv(Node **args, int n)
 {
 	int total = 0;
 	for (int i = 0; i < n; i++)
@@ -514,7 +528,7 @@ Node *ex_mulv(Node **args, int n)
 	}
 	int w = merge_pairs(p, np);
 	Node *buf[64];
-	Node **out = w + 1 > 64 ? arena_alloc((size_t)(w + 1) * sizeof *out) : buf;
+	Node **out = w + 1 > 64 ? scratch_nodes(w + 1) : buf;
 	int no = 0;
 	if (!rat_is(k, 1))
 		out[no++] = ex_num(k);
@@ -528,13 +542,21 @@ Node *ex_mulv(Node **args, int n)
 	if (no == 2 && out[0]->kind == EX_NUM && out[1]->kind == EX_ADD) {
 		/* k*(a + b) = k*a + k*b, so that sums cancel term by term */
 		Node *s = out[1];
-		Node **t = arena_alloc((size_t)s->nargs * sizeof *t);
+		Node **t = scratch_nodes(s->nargs);
 		for (int i = 0; i < s->nargs; i++)
 			t[i] = ex_mul(out[0], s->args[i]);
 		return ex_addv(t, s->nargs);
 	}
 	qsort(out, (size_t)no, sizeof *out, order);
 	return intern(EX_MUL, 0, rat(0, 1), out, no);
+}
+
+Node *ex_mulv(Node **args, int n)
+{
+	size_t top = scratch_mark();
+	Node *r = mulv(args, n);
+	scratch_release(top);
+	return r;
 }
 
 Node *ex_add(Node *a, Node *b)
@@ -594,10 +616,13 @@ Node *ex_pow(Node *a, Node *b)
 			return ex_powi(a->args[0], mul64(a->args[1]->num.num, n));
 		if (a->kind == EX_MUL) {
 			Node *buf[64];
-			Node **f = a->nargs > 64 ? arena_alloc((size_t)a->nargs * sizeof *f) : buf;
+			size_t top = scratch_mark();
+			Node **f = a->nargs > 64 ? scratch_nodes(a->nargs) : buf;
 			for (int i = 0; i < a->nargs; i++)
 				f[i] = ex_powi(a->args[i], n);
-			return ex_mulv(f, a->nargs);
+			Node *r = ex_mulv(f, a->nargs);
+			scratch_release(top);
+			return r;
 		}
 		return raw_pow(a, n);
 	}
