@@ -31,7 +31,8 @@
  *
  * Breaks: the order of node creation (the forms are memoised per node and built on first use),
  * which fixes the order of the terms the emitter prints: canonicalise in the same order to get
- * the same files.  canon_reset (called by the pipeline) forgets every form.
+ * the same files.  canon_reset (called by the pipeline) forgets every form; canon_forget only
+ * the polynomials (in the side arena), which come back as the same nodes.
  */
 #include "eomgen.h"
 
@@ -421,9 +422,9 @@ static Poly *poly_make(Term *t, int n)
 {
 	if (n > CANON_MAX_TERMS)
 		fatal("expression too large: more than %d terms in canonical form", CANON_MAX_TERMS);
-	Poly *p = arena_alloc(sizeof *p);
+	Poly *p = side_alloc(sizeof *p);
 	p->n = n;
-	p->t = arena_alloc(sizeof(Term) * (size_t)(n ? n : 1));
+	p->t = side_alloc(sizeof(Term) * (size_t)(n ? n : 1));
 	if (n)
 		memcpy(p->t, t, sizeof(Term) * (size_t)n);
 	return p;
@@ -498,10 +499,8 @@ static int square_of_sin(const Mono *m, int *at, Node **cosine)
  * collected. */
 static Poly *reduce_squares(const Term *t, int n)
 {
-	size_t cap = (size_t)n + 16;
-	Term *w = malloc(sizeof *w * cap);
-	if (!w)
-		fatal("out of memory");
+	size_t cap = (size_t)n + 16, top = scratch_mark();
+	Term *w = scratch_alloc(sizeof *w * cap);
 	memcpy(w, t, sizeof *w * (size_t)n);
 	size_t k = (size_t)n;
 	for (size_t i = 0; i < k;) {
@@ -512,26 +511,19 @@ static Poly *reduce_squares(const Term *t, int n)
 			continue;
 		}
 		if (k == cap) {
+			w = scratch_grow(w, sizeof *w * cap, sizeof *w * cap * 2);
 			cap *= 2;
-			Term *nw = realloc(w, sizeof *w * cap);
-			if (!nw) {
-				free(w);
-				fatal("out of memory");
-			}
-			w = nw;
 		}
 		Mono *rest = mono_divide(w[i].m, w[i].m->f[at].v, 2);
 		w[k] = (Term){rat_neg(w[i].c), mono_mul(rest, mono_var(c, 2)), TRIG_NONE, NULL};
 		w[i].m = rest;
 		k++;
 	}
-	if (k > (size_t)CANON_MAX_TERMS * 2) {
-		free(w);
+	if (k > (size_t)CANON_MAX_TERMS * 2)
 		fatal("expression too large: more than %d terms in canonical form", CANON_MAX_TERMS);
-	}
 	int m = collect(w, (int)k);
 	Poly *p = poly_make(w, m);
-	free(w);
+	scratch_release(top);
 	return p;
 }
 
@@ -1122,8 +1114,20 @@ void canon_reset(void)
 	free(memo);
 	memo = NULL;
 	memo_cap = 0;
+	side_free_all();
 	nmono = nlin = 0;
 	one = NULL;
+}
+
+/* The polynomials of the nodes seen so far, in the side arena, are most of a big model's memory
+ * (a 100-link chain's raw cells: 580 MB) and are not needed once its cells are in canonical
+ * form: dropped, and made again for a node that comes back.  The monomials and linear
+ * arguments stay, and with their ids every form comes back as the node it was. */
+void canon_forget(void)
+{
+	if (memo)
+		memset(memo, 0, sizeof *memo * memo_cap);
+	side_free_all();
 }
 
 

@@ -41,7 +41,9 @@ typedef struct {
 void *arena_alloc(size_t size);
 char *arena_strndup(const char *s, size_t n);
 void arena_free_all(void);
-size_t arena_used(void);
+size_t arena_used(void);                /* both arenas' bytes */
+void *side_alloc(size_t size);          /* zeroed, from the side arena */
+void side_free_all(void);               /* everything side_alloc gave, at once */
 extern size_t util_max_memory;          /* bytes both arenas may hold before a clear error */
 /* A module's malloc'ed table going from old to size bytes, counted against util_max_memory
  * (an error past it, before the table grows). */
@@ -282,6 +284,7 @@ void ident_fp_reset(void);      /* forget them (canon_reset) */
 void canon_reset(void);
 void canon_set_product(int on); /* after canon_reset: sin, cos of single angles as variables */
 Node *canon(Node *e);           /* a node for e's canonical form: equal forms, equal pointers */
+void canon_forget(void);        /* drop the memoised polynomials (the forms stay one per value) */
 int canon_has_atoms(Node *e);   /* does e (canonical) contain functions outside the class? */
 size_t canon_terms(Node *e);
 /* The structured form, after canon_reset: canon leaves every expression as the derivation made

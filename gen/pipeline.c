@@ -8,8 +8,11 @@
  * with check_only the Jacobians and their cross-check; with emit the energy -> emission of M
  * and F (emit_methods) -> the Jacobians and their cross-check -> kinematics (kinematics.c) ->
  * emission of the rest and the files (emit_model) -> with registry, that model's eom_models.c;
- * or scheduling; in that order, as one call.  The eomgen command, eomsim's cache (load.c), the
- * fuzz harness and the tests all run a model through it.  Every phase below it is reset from
+ * or scheduling; in that order, as one call.  The memos of a phase that the next ones hardly
+ * use are dropped after it (the derivatives' after the derivations, the polynomials of each
+ * derivation's cells after their canonical form and after the Jacobians): they were most of a
+ * big model's memory, and what is made again comes back as the same nodes.  The eomgen
+ * command, eomsim's cache (load.c), the fuzz harness and the tests all run a model through it.  Every phase below it is reset from
  * here (no phase resets another), and the one error frame is made here (guarded): after an
  * error, pipeline_run and pipeline_registry discard the output staged so far, free the engine
  * and the scratch arena and return the error's status; after pipeline_run's success the engine
@@ -96,6 +99,7 @@ static void jacobians(const PipeOpts *o, Pipe *p)
 	jac_derive(p->m, &p->clag);
 	jac_derive(p->m, &p->ctmt);
 	p->jcheck = jac_check(&p->clag, &p->ctmt);
+	canon_forget();
 	phase(o->dump, "jacobians");
 }
 
@@ -219,11 +223,14 @@ static void run(const void *in, void *out)
 	tmt_derive(m, &p->tmt);
 	eom_measure(&p->tmt);
 	phase(o->dump, "tmt");
+	/* the derivatives' memo: the phases after it make again the few they take */
+	diff_reset();
 
 	canon_sources(m);
 	p->clag = eom_copy(&p->lag);
 	p->ctmt = eom_copy(&p->tmt);
 	eom_canon(&p->clag);
+	canon_forget();         /* the two derivations' raw DAGs share little */
 	eom_canon(&p->ctmt);
 	phase(o->dump, "canon");
 	if (o->dump > 1)
@@ -234,6 +241,8 @@ static void run(const void *in, void *out)
 	p->check = check_eoms(&p->lag, &p->tmt, &p->clag, &p->ctmt);
 	p->check.events_differ = event_differ(m);
 	p->check.differ += p->check.events_differ;
+	/* the raw cells' polynomials: what comes next makes again the little it needs */
+	canon_forget();
 	if (o->check_only) {
 		jacobians(o, p);
 		tmt_forces(p);

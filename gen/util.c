@@ -2,7 +2,7 @@
  * util.c: the memory, diagnostics and strings every phase uses.
  *
  * Requires: nothing of the generator.  Produces: the arena (everything a model needs, freed
- * once), the scratch arena (temporaries of a phase, released in LIFO order, and all at once by
+ * once), the side arena (what a phase may drop whole), the scratch arena (temporaries of a phase, released in LIFO order, and all at once by
  * the pipeline when an error jumps back), the error context (which model text is being worked
  * on), diagnostics that point at the model text, the time limit, growing strings and the map of
  * 64-bit keys.  Breaks: an error longjmps to util_on_error, past every frame between; nothing a
@@ -20,7 +20,7 @@
 #include <string.h>
 #include <unistd.h>
 
-/* ---- arena ---- */
+/* ---- arenas ---- */
 
 typedef struct Chunk Chunk;
 struct Chunk {
@@ -29,15 +29,21 @@ struct Chunk {
 	max_align_t data[];
 };
 
-static Chunk *chunks;
-static size_t total_used;
+/* A bump allocator freed whole: the arena holds everything a model needs until the engine is
+ * freed; the side arena what a phase may drop at once (canon.c's polynomials). */
+typedef struct {
+	Chunk *chunks;
+	size_t used;
+} Region;
+
+static Region main_arena, side_arena;
 static size_t scratch_total;    /* bytes held by scratch chunks, for the memory limit */
 static size_t table_total;      /* bytes of the modules' malloc'ed tables (util_tables) */
 size_t util_max_memory = (size_t)3 << 30;
 
 static void within_limit(size_t more)
 {
-	if (total_used + scratch_total + table_total + more > util_max_memory)
+	if (main_arena.used + side_arena.used + scratch_total + table_total + more > util_max_memory)
 		fatal("model too large: the derivation needs more than %zu MiB (the limit)",
 		      util_max_memory >> 20);
 }
@@ -49,11 +55,11 @@ void util_tables(size_t old, size_t size)
 	table_total = table_total - old + size;
 }
 
-void *arena_alloc(size_t size)
+static void *region_alloc(Region *r, size_t size)
 {
 	size = (size + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
 	util_poll();
-	if (!chunks || chunks->cap - chunks->used < size) {
+	if (!r->chunks || r->chunks->cap - r->chunks->used < size) {
 		size_t cap = size > (1u << 20) ? size : (1u << 20);
 		within_limit(cap);
 		/* calloc: fresh pages come zeroed from the system, and a chunk is never reused, so
@@ -61,16 +67,31 @@ void *arena_alloc(size_t size)
 		 * twice) */
 		Chunk *c = calloc(1, sizeof(Chunk) + cap);
 		if (!c)
-			fatal("out of memory (%zu bytes in use)", total_used);
-		c->next = chunks;
+			fatal("out of memory (%zu bytes in use)", main_arena.used + side_arena.used);
+		c->next = r->chunks;
 		c->used = 0;
 		c->cap = cap;
-		chunks = c;
+		r->chunks = c;
 	}
-	void *p = (char *)chunks->data + chunks->used;
-	chunks->used += size;
-	total_used += size;
+	void *p = (char *)r->chunks->data + r->chunks->used;
+	r->chunks->used += size;
+	r->used += size;
 	return p;
+}
+
+static void region_free(Region *r)
+{
+	while (r->chunks) {
+		Chunk *next = r->chunks->next;
+		free(r->chunks);
+		r->chunks = next;
+	}
+	r->used = 0;
+}
+
+void *arena_alloc(size_t size)
+{
+	return region_alloc(&main_arena, size);
 }
 
 char *arena_strndup(const char *s, size_t n)
@@ -83,17 +104,23 @@ char *arena_strndup(const char *s, size_t n)
 
 void arena_free_all(void)
 {
-	while (chunks) {
-		Chunk *next = chunks->next;
-		free(chunks);
-		chunks = next;
-	}
-	total_used = 0;
+	region_free(&main_arena);
+	region_free(&side_arena);
 }
 
 size_t arena_used(void)
 {
-	return total_used;
+	return main_arena.used + side_arena.used;
+}
+
+void *side_alloc(size_t size)
+{
+	return region_alloc(&side_arena, size);
+}
+
+void side_free_all(void)
+{
+	region_free(&side_arena);
 }
 
 /* ---- scratch: temporaries, released to a mark ---- */
@@ -128,7 +155,8 @@ void *scratch_alloc(size_t size)
 		within_limit(cap);
 		ScratchChunk *n = malloc(sizeof(ScratchChunk) + cap);
 		if (!n)
-			fatal("out of memory (%zu bytes in use)", total_used + scratch_total);
+			fatal("out of memory (%zu bytes in use)",
+			      main_arena.used + side_arena.used + scratch_total);
 		n->prev = c;
 		n->start = scratch_mark();
 		n->used = 0;
