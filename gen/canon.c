@@ -721,39 +721,11 @@ static int by_id(const void *a, const void *b)
 	return (x > y) - (x < y);
 }
 
-/* Product mode: the variable that splits t[0..n), by the rule above, found by sorting the
- * variables of all terms (the sums of a chain's forces have many thousands of terms). */
-static Node *split_variable(const CoefTerm *t, int n, int *held)
-{
-	size_t nv = 0;
-	for (int i = 0; i < n; i++)
-		nv += (size_t)t[i].m->n;
-	size_t top = scratch_mark();
-	Node **v = scratch_alloc(sizeof *v * (nv ? nv : 1));
-	nv = 0;
-	for (int i = 0; i < n; i++)
-		for (int k = 0; k < t[i].m->n; k++)
-			if (t[i].m->f[k].e > 0)
-				v[nv++] = t[i].m->f[k].v;
-	qsort(v, nv, sizeof *v, by_id);
-	Node *best = NULL;
-	for (size_t i = 0; i < nv;) {
-		size_t j = i;
-		while (j < nv && v[j] == v[i])
-			j++;
-		if (j - i > 1 && (!best || var_rank(v[i]) < var_rank(best))) {
-			best = v[i];
-			*held = (int)(j - i);
-		}
-		i = j;
-	}
-	scratch_release(top);
-	return best;
-}
-
-/* The variable that the most terms of t[0..n) hold, two at least, the lowest id among equals;
- * found, as split_variable does, by sorting the variables of all terms. */
-static Node *most_held(const CoefTerm *t, int n, int *held)
+/* The variable that splits t[0..n), among those two or more of its terms hold: in the product
+ * mode (by_rank) the first by the rule above, else the one the most terms hold, the lowest id
+ * among equals.  Found by sorting the variables of all terms (the sums of a chain's forces
+ * have many thousands of terms); *held: how many terms hold it. */
+static Node *split_variable(const CoefTerm *t, int n, int by_rank, int *held)
 {
 	size_t nv = 0;
 	for (int i = 0; i < n; i++)
@@ -772,9 +744,10 @@ static Node *most_held(const CoefTerm *t, int n, int *held)
 		size_t j = i;
 		while (j < nv && v[j] == v[i])
 			j++;
-		if ((int)(j - i) > count) {
+		int c = (int)(j - i);
+		if (by_rank ? c > 1 && (!best || var_rank(v[i]) < var_rank(best)) : c > count) {
 			best = v[i];
-			count = (int)(j - i);
+			count = c;
 		}
 		i = j;
 	}
@@ -789,10 +762,8 @@ static Node *factor_sum(CoefTerm *t, int n)
 		return coef_term(t[0].c, t[0].m);
 	Node *best = NULL;
 	int best_held = 0;
-	if (product_mode && n <= FACTOR_MAX_PRODUCT)
-		best = split_variable(t, n, &best_held);
-	else if (n <= FACTOR_MAX_TERMS)
-		best = most_held(t, n, &best_held);
+	if (product_mode ? n <= FACTOR_MAX_PRODUCT : n <= FACTOR_MAX_TERMS)
+		best = split_variable(t, n, product_mode, &best_held);
 	if (!best) {
 		size_t top = scratch_mark();
 		Node **terms = scratch_alloc(sizeof *terms * (size_t)n);
