@@ -325,9 +325,9 @@ void lagrange_derive(const Model *m, Eom *out)
 		int q = m->q[j].sym;
 		Node *p = diff(T, m->qd[j]);            /* momentum dT/dqd_j */
 		for (int k = 0; k < n; k++) {
-			/* the structured form takes d2T/dqd_j dqd_k once for both cells (Schwarz): the
-			 * two orders of differentiation would make two different DAGs of one value */
-			if (structured && k < j)
+			/* d2T/dqd_j dqd_k is taken once for both cells (Schwarz): the two orders of
+			 * differentiation would make two different DAGs of one value */
+			if (k < j)
 				out->M[j * n + k] = out->M[k * n + j];
 			else
 				out->M[j * n + k] = diff(p, m->qd[k]);
