@@ -13,8 +13,9 @@
  * dT/dq - d(dT/dqd)/dt is taken body by body from v and w, so that its terms cancel where the
  * whole T's derivatives would keep them apart (translation_forces, rotation_forces: a rotation's
  * part in the shorter form w x Jw that identity.c proves equal to it).  Q holds the force lines
- * and the loads mapped through the body Jacobians.  Breaks nothing: the Model is read only.  Errors deep in the
- * algebra point at the body whose energy is being built, or at the potential.
+ * and the loads mapped through the body Jacobians.  Breaks nothing: the Model is read only.
+ * Errors deep in the algebra point at the body whose energy is being built, or at the
+ * potential.
  */
 #include "eomgen.h"
 
@@ -223,7 +224,8 @@ static void rotation_of(const Model *m, const Body *bd, Rotation *r)
 		r->iw[a] = ex_addv(iw, 3);
 		r->iwd[a] = ex_addv(iwd, 3);
 	}
-	Node **g = arena_alloc(sizeof *g * (size_t)(3 * n)), **c = arena_alloc(sizeof *c * (size_t)(3 * n));
+	Node **g = arena_alloc(sizeof *g * (size_t)(3 * n));
+	Node **c = arena_alloc(sizeof *c * (size_t)(3 * n));
 	for (int j = 0; j < n; j++) {
 		Node *jw[3];
 		for (int a = 0; a < 3; a++)
@@ -287,9 +289,10 @@ void lagrange_derive(const Model *m, Eom *out)
 	out->F = arena_alloc(sizeof(Node *) * (size_t)n);
 	/* The structured form keeps F as derived, so how dT/dq - d(dT/dqd)/dt is taken decides its
 	 * size.  A 3-D model takes it per body (translation_forces, rotation_forces), where the two
-	 * sums cancel term by term (the reader holds inertias constant).  Measured on chains of rods on universal joints, the Lagrange file's dynamics: 3 rods
-	 * (6 coordinates) 180 ns against 221 by the derivatives of the whole T, 5 rods 943 against
-	 * 1 169; 10 rods 20 453 operators against 23 013 by the sweeps below.  A planar model of more
+	 * sums cancel term by term (the reader holds inertias constant).  Measured on chains of
+	 * rods on universal joints, the Lagrange file's dynamics: 3 rods (6 coordinates) 180 ns
+	 * against 221 by the derivatives of the whole T, 5 rods 943 against 1 169; 10 rods 20 453
+	 * additions and multiplications against 23 013 by the sweeps below.  A planar model of more
 	 * than LAGRANGE_FORWARD_MAX_Q coordinates takes the gradients dT/dq, dV/dq and the momenta
 	 * dT/dqd whose time derivative F takes from one reverse sweep each (diff_gradient): n
 	 * forward derivatives of a chain's T would each rebuild its Hessians, an order of n more

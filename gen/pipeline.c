@@ -1,20 +1,20 @@
 /*
  * pipeline.c: the one owner of the engine's lifetime and of the sequence of phases.
  *
- * Requires: options (PipeOpts).  Produces: read -> (a 3-D model: the canonical form's product
- * mode, canon.c, from here on; or the structured form, by --form or for a model whose
- * orientations compose more than FORM_MAX_ROTATIONS moving rotations) -> derive (Lagrange, TMT) -> canonical form ->
- * events (event.c: their impacts' extended mass matrices by both methods) -> cross-check; then
- * with check_only the Jacobians and their cross-check; with emit the energy -> emission of M
+ * Requires: options (PipeOpts).  Produces: read -> (a 3-D model: the canonical form's product mode,
+ * canon.c, from here on; or the structured form, by --form or for a model whose orientations
+ * compose more than FORM_MAX_ROTATIONS moving rotations) -> derive (Lagrange, TMT) -> canonical
+ * form -> events (event.c: their impacts' extended mass matrices by both methods) -> cross-check;
+ * then with check_only the Jacobians and their cross-check; with emit the energy -> emission of M
  * and F (emit_methods) -> the Jacobians and their cross-check -> kinematics (kinematics.c) ->
- * emission of the rest and the files (emit_model) -> with registry, that model's eom_models.c;
- * or scheduling; in that order, as one call.  The memos of a phase that the next ones hardly
- * use are dropped after it (the derivatives' after the derivations, the polynomials of each
- * derivation's cells after their canonical form and after the Jacobians): they were most of a
- * big model's memory, and what is made again comes back as the same nodes.  The eomgen
- * command, eomsim's cache (load.c), the fuzz harness and the tests all run a model through it.  Every phase below it is reset from
- * here (no phase resets another), and the one error frame is made here (guarded): after an
- * error, pipeline_run and pipeline_registry discard the output staged so far, free the engine
+ * emission of the rest and the files (emit_model) -> with registry, that model's eom_models.c; or
+ * scheduling; in that order, as one call.  The memos of a phase that the next ones hardly use are
+ * dropped after it (the derivatives' after the derivations, the polynomials of each derivation's
+ * cells after their canonical form and after the Jacobians): they were most of a big model's
+ * memory, and what is made again comes back as the same nodes.  The eomgen command, eomsim's cache
+ * (load.c), the fuzz harness and the tests all run a model through it.  Every phase below it is
+ * reset from here (no phase resets another), and the one error frame is made here (guarded): after
+ * an error, pipeline_run and pipeline_registry discard the output staged so far, free the engine
  * and the scratch arena and return the error's status; after pipeline_run's success the engine
  * stays alive for the caller to inspect until engine_free.  Breaks: the previous model's nodes
  * (engine_init).

@@ -1,13 +1,13 @@
 /*
  * util.c: the memory, diagnostics and strings every phase uses.
  *
- * Requires: nothing of the generator.  Produces: the arena (everything a model needs, freed
- * once), the side arena (what a phase may drop whole), the scratch arena (temporaries of a phase, released in LIFO order, and all at once by
- * the pipeline when an error jumps back), the error context (which model text is being worked
- * on), diagnostics that point at the model text, the time limit, growing strings and the map of
- * 64-bit keys.  Breaks: an error longjmps to util_on_error, past every frame between; nothing a
- * frame malloc'ed may be live then (the memory rule).  The jumper cleans up: the pipeline's
- * frame discards the output staged so far (stage.c) and frees the engine.
+ * Requires: nothing of the generator.  Produces: the arena (everything a model needs, freed once),
+ * the side arena (what a phase may drop whole), the scratch arena (temporaries of a phase, released
+ * in LIFO order, and all at once by the pipeline when an error jumps back), the error context
+ * (which model text is being worked on), diagnostics that point at the model text, the time limit,
+ * growing strings and the map of 64-bit keys.  Breaks: an error longjmps to util_on_error, past
+ * every frame between; nothing a frame malloc'ed may be live then (the memory rule).  The jumper
+ * cleans up: the pipeline's frame discards the output staged so far (stage.c) and frees the engine.
  */
 #include "eomgen.h"
 
