@@ -1062,6 +1062,106 @@ static Poly *to_poly(Node *e)
 	return p;
 }
 
+/* ---- derivatives of canonical forms ---- */
+
+/* The terms of d(w t)/dv for every symbol v with a slot, for a term t of a form and the one term
+ * w, appended to out[slot[v]] (out NULL: counted in count[slot[v]] instead): the exponent of v
+ * in t's monomial comes down, and kind(L)' is the other kind of the same argument times v's
+ * coefficient in L, its sign by the kind (an argument in the normal form of trig_normalize is
+ * one for both kinds). */
+static void term_gradient(const Term *t, const Term *w, const int *slot, Term **out, int *count)
+{
+	for (int k = 0; k < t->m->n; k++) {
+		const Factor *f = &t->m->f[k];
+		int s = f->v->kind == EX_SYM ? slot[f->v->op] : -1;
+		if (s < 0)
+			continue;
+		if (!out) {
+			count[s]++;
+			continue;
+		}
+		Term d = {rat_mul(t->c, rat(f->e, 1)), mono_divide(t->m, f->v, 1), t->trig, t->arg};
+		term_mul(&d, w, out[s]++);
+	}
+	for (int k = 0; t->arg && k < t->arg->n; k++) {
+		const LinTerm *l = &t->arg->t[k];
+		int s = l->v && l->v->kind == EX_SYM ? slot[l->v->op] : -1;
+		if (s < 0)
+			continue;
+		if (!out) {
+			count[s]++;
+			continue;
+		}
+		Rat c = rat_mul(t->c, l->c);
+		Term d = {t->trig == TRIG_SIN ? c : rat_neg(c), t->m,
+		          t->trig == TRIG_SIN ? TRIG_COS : TRIG_SIN, t->arg};
+		term_mul(&d, w, out[s]++);
+	}
+}
+
+/* Does a term hold an atom (a function outside the class, 1/P) that depends on a symbol with a
+ * slot (their bits: mask)? */
+static int term_atom_depends(const Term *t, uint64_t mask)
+{
+	for (int k = 0; k < t->m->n; k++)
+		if (t->m->f[k].v->kind != EX_SYM && (t->m->f[k].v->syms & mask))
+			return 1;
+	return 0;
+}
+
+int canon_gradient(Node *const *e, Node *const *w, int n, const int *slot, int nslot, Node **out)
+{
+	if (canon_structured() || product_mode)
+		return 0;
+	uint64_t mask = 0;
+	for (int s = 0; s < ex_nsyms(); s++)
+		if (slot[s] >= 0)
+			mask |= ex_sym_bit(s);
+	size_t top = scratch_mark();
+	Poly **p = scratch_alloc(sizeof *p * (size_t)(n ? n : 1));
+	const Term **wt = scratch_alloc(sizeof *wt * (size_t)(n ? n : 1));
+	int *count = scratch_alloc(sizeof *count * (size_t)(nslot + 1));
+	memset(count, 0, sizeof *count * (size_t)(nslot + 1));
+	for (int i = 0; i < n; i++) {
+		p[i] = to_poly(e[i]);
+		Poly *pw = to_poly(w[i]);
+		if (pw->n != 1 || pw->t[0].trig != TRIG_NONE || term_atom_depends(&pw->t[0], mask)) {
+			scratch_release(top);
+			return 0;
+		}
+		wt[i] = &pw->t[0];
+		for (int k = 0; k < p[i]->n; k++) {
+			if (term_atom_depends(&p[i]->t[k], mask)) {
+				scratch_release(top);
+				return 0;
+			}
+			term_gradient(&p[i]->t[k], wt[i], slot, NULL, count);
+		}
+	}
+	/* each slot's terms in a segment of one array, then collected into its form */
+	Term **at = scratch_alloc(sizeof *at * (size_t)(nslot + 1));
+	size_t total = 0;
+	for (int s = 0; s < nslot; s++)
+		total += (size_t)count[s];
+	Term *all = scratch_alloc(sizeof *all * (total ? total : 1));
+	Term *next = all;
+	for (int s = 0; s < nslot; s++) {
+		at[s] = next;
+		next += count[s];
+	}
+	Term **fill = scratch_alloc(sizeof *fill * (size_t)(nslot + 1));
+	memcpy(fill, at, sizeof *fill * (size_t)nslot);
+	for (int i = 0; i < n; i++)
+		for (int k = 0; k < p[i]->n; k++)
+			term_gradient(&p[i]->t[k], wt[i], slot, fill, NULL);
+	for (int s = 0; s < nslot; s++) {
+		int m = collect(at[s], (int)(fill[s] - at[s]));
+		out[s] = poly_node(poly_make(at[s], m));
+	}
+	scratch_release(top);
+	return 1;
+}
+
 /* ---- interface ---- */
 
 #define FP_P ((1ull << 61) - 1)

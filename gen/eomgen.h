@@ -286,6 +286,13 @@ void canon_set_product(int on); /* after canon_reset: sin, cos of single angles 
 Node *canon(Node *e);           /* a node for e's canonical form: equal forms, equal pointers */
 void canon_forget(void);        /* drop the memoised polynomials (the forms stay one per value) */
 int canon_has_atoms(Node *e);   /* does e (canonical) contain functions outside the class? */
+/* d/dv of sum_t w[t] e[t], t < n, for every symbol v with slot[v] >= 0 (slot: one entry per
+ * symbol), into out[slot[v]] (nslot of them), in canonical form: the forms differentiated term by
+ * term, no raw derivative to expand.  Each w[t] is one term without trig (a symbol, a number).
+ * Returns 0 in the product and structured forms, and where a term holds an atom (a function
+ * outside the class, 1/P) that depends on a symbol with a slot: there the caller differentiates
+ * the nodes (diff) instead. */
+int canon_gradient(Node *const *e, Node *const *w, int n, const int *slot, int nslot, Node **out);
 size_t canon_terms(Node *e);
 /* The structured form, after canon_reset: canon leaves every expression as the derivation made
  * it (products of rotations stay products), and the cells are compared by identity.c instead of
@@ -587,6 +594,9 @@ void event_check_print(FILE *out, const Model *m);
 /* The Jacobians of a canonical Eom, each cell in canonical form; the accelerations are symbols of
  * class SYM_QDD, made on the first call. */
 void jac_derive(const Model *m, Eom *e);
+/* e's Jacobians as from's, where their M and F are the same nodes cell by cell (functions of
+ * those alone, they are the same); returns 0, and changes nothing, where a cell differs. */
+int jac_share(const Eom *from, Eom *e);
 
 typedef struct {
 	int ncells;             /* 2 n*n + n*nu */

@@ -4,10 +4,12 @@
  * Requires: a canonical Eom (M, F) and its Model; diff.c and canon.c.  Produces: e->Rq
  *   (dR_i/dq_k, with the accelerations as symbols of class SYM_QDD: qdd enters through
  *   d(M qdd)/dq), e->Rqd (-dF_i/dqd_k) and e->Ru (-dF_i/du_k), row-major, each cell in canonical
- *   form, so that both derivations' Jacobians compare by pointer like M and F (in the structured
- *   form as derived, by one reverse sweep per row for large models); and their
- *   cross-check (jac_check), cells outside the trig-polynomial class compared at random points
- *   as check.c does.  Breaks: nothing; the accelerations' symbols are made once per engine.
+ *   form, so that both derivations' Jacobians compare by pointer like M and F (the planar
+ *   canonical forms differentiated term by term, canon_gradient; in the structured form as
+ *   derived, by one reverse sweep per row for large models); jac_share, the Jacobians of an
+ *   Eom whose cells are another's; and their cross-check (jac_check), cells outside the
+ *   trig-polynomial class compared at random points as check.c does.  Breaks: nothing; the
+ *   accelerations' symbols are made once per engine.
  */
 #include "eomgen.h"
 
@@ -63,6 +65,41 @@ static void jac_rows(const Model *m, Eom *e, Node **qdd, Node **terms)
 	}
 }
 
+/* The canonical form's Jacobians from the cells' forms, differentiated term by term
+ * (canon_gradient): row i of dR/dq from M's row i (times qdd) and F_i, of dR/dqd and dR/du from
+ * F_i.  The derivatives of the cells' nodes, expanded again, made the same forms at four times
+ * the cost (a 100-link chain: a quarter of its generation).  Returns 0 where a cell holds an
+ * atom that depends on a coordinate, a velocity or an input (see canon_gradient). */
+static int jac_by_terms(const Model *m, Eom *e, Node **qdd)
+{
+	int n = e->n, nu = m->nu, ns = ex_nsyms();
+	int *by_q = arena_alloc(sizeof *by_q * (size_t)ns), *by_v = arena_alloc(sizeof *by_v * (size_t)ns);
+	for (int s = 0; s < ns; s++)
+		by_q[s] = by_v[s] = -1;
+	for (int k = 0; k < n; k++) {
+		by_q[m->q[k].sym] = k;
+		by_v[m->qd[k]] = k;
+	}
+	for (int k = 0; k < nu; k++)
+		by_v[m->u[k].sym] = n + k;
+	Node **cells = arena_alloc(sizeof *cells * (size_t)(n + 1));
+	Node **w = arena_alloc(sizeof *w * (size_t)(n + 1));
+	Node **g = arena_alloc(sizeof *g * (size_t)(n + nu + 1));
+	for (int i = 0; i < n; i++) {
+		memcpy(cells, e->M + i * n, sizeof *cells * (size_t)n);
+		memcpy(w, qdd, sizeof *w * (size_t)n);
+		cells[n] = e->F[i];
+		w[n] = ex_int(-1);
+		if (!canon_gradient(cells, w, n + 1, by_q, n, e->Rq + i * n) ||
+		    !canon_gradient(cells + n, w + n, 1, by_v, n + nu, g))
+			return 0;
+		memcpy(e->Rqd + i * n, g, sizeof *g * (size_t)n);
+		memcpy(e->Ru + i * nu, g + n, sizeof *g * (size_t)nu);
+		util_poll();
+	}
+	return 1;
+}
+
 void jac_derive(const Model *m, Eom *e)
 {
 	int n = e->n, nu = m->nu;
@@ -78,6 +115,8 @@ void jac_derive(const Model *m, Eom *e)
 		jac_rows(m, e, qdd, terms);
 		return;
 	}
+	if (jac_by_terms(m, e, qdd))
+		return;
 	for (int i = 0; i < n; i++) {
 		for (int k = 0; k < n; k++) {
 			int q = m->q[k].sym, qd = m->qd[k];
@@ -95,6 +134,24 @@ void jac_derive(const Model *m, Eom *e)
 		for (int k = 0; k < nu; k++)
 			e->Ru[i * nu + k] = canon(ex_neg(diff(e->F[i], m->u[k].sym)));
 	}
+}
+
+int jac_share(const Eom *from, Eom *e)
+{
+	int n = e->n;
+	if (from->n != n || !from->Rq)
+		return 0;
+	for (int c = 0; c < n * n; c++)
+		if (from->M[c] != e->M[c])
+			return 0;
+	for (int i = 0; i < n; i++)
+		if (from->F[i] != e->F[i])
+			return 0;
+	e->nu = from->nu;
+	e->Rq = from->Rq;
+	e->Rqd = from->Rqd;
+	e->Ru = from->Ru;
+	return 1;
 }
 
 static Node *jac_cell(const Eom *e, int c)

@@ -112,8 +112,9 @@ static const OptSpec gen_options[GO_COUNT] = {
 		"stop with an error past MIB MiB of expressions (default 3072)",
 		"Stop with an error past \\fIMIB\\fR MiB of expressions (default 3072)."),
 	[GO_DUMP] = FLAG("-d",
-		"print the size of the DAG after each phase",
-		"Print the size of the expression DAG after each phase (on stderr)."),
+		"print the DAG's size and the CPU time after each phase",
+		"Print the size of the expression DAG and the CPU time so far after each phase (on "
+		"stderr)."),
 	[GO_DUMP_ALL] = FLAG("-dd",
 		"and every cell of M and F in canonical form",
 		"As -d, and every cell of M and F in canonical form."),

@@ -22,6 +22,7 @@
 #include "eomgen.h"
 
 #include <string.h>
+#include <time.h>
 
 void engine_init(void)
 {
@@ -50,8 +51,8 @@ void engine_free(void)
 static void phase(int dump, const char *name)
 {
 	if (dump)
-		fprintf(util_deferred(), "eomgen: after %-9s %10u nodes, %8.1f MiB\n", name, ex_count(),
-		        (double)arena_used() / (1 << 20));
+		fprintf(util_deferred(), "eomgen: after %-9s %10u nodes, %7.2f s, %8.1f MiB\n", name,
+		        ex_count(), (double)clock() / CLOCKS_PER_SEC, (double)arena_used() / (1 << 20));
 }
 
 /* The model's own expressions that the cells combine, each in canonical form under its own
@@ -93,11 +94,15 @@ static void canon_sources(const Model *m)
 	ctx_leave(prev);
 }
 
-/* The Jacobians of both canonical Eoms, in place, and their cross-check. */
+/* The Jacobians of both canonical Eoms, in place, and their cross-check.  Where the check found
+ * every cell of M and F one node in both, the TMT Eom's Jacobians are the Lagrange Eom's (they
+ * are functions of those cells alone): derived again, they would come out the same nodes, at
+ * the cost of deriving them. */
 static void jacobians(const PipeOpts *o, Pipe *p)
 {
 	jac_derive(p->m, &p->clag);
-	jac_derive(p->m, &p->ctmt);
+	if (!jac_share(&p->clag, &p->ctmt))
+		jac_derive(p->m, &p->ctmt);
 	p->jcheck = jac_check(&p->clag, &p->ctmt);
 	canon_forget();
 	phase(o->dump, "jacobians");
