@@ -715,41 +715,55 @@ static uint64_t var_rank(const Node *v)
 	return cls << 40 | key;
 }
 
-static int by_id(const void *a, const void *b)
+/* How many terms hold each variable, by node id: split_variable's tally, zero between calls (it
+ * clears the entries it set).  malloc'ed, counted against the memory limit (util_tables). */
+static uint32_t *held_by;
+static uint32_t held_cap;
+
+static void held_reserve(uint32_t ids)
 {
-	uint32_t x = (*(Node *const *)a)->id, y = (*(Node *const *)b)->id;
-	return (x > y) - (x < y);
+	if (ids <= held_cap)
+		return;
+	uint32_t ncap = held_cap ? held_cap : 1u << 14;
+	while (ncap < ids)
+		ncap *= 2;
+	util_tables(sizeof *held_by * held_cap, sizeof *held_by * ncap);
+	uint32_t *nh = calloc(ncap, sizeof *nh);
+	if (!nh)
+		fatal("out of memory");
+	free(held_by);
+	held_by = nh;
+	held_cap = ncap;
 }
 
 /* The variable that splits t[0..n), among those two or more of its terms hold: in the product
  * mode (by_rank) the first by the rule above, else the one the most terms hold, the lowest id
- * among equals.  Found by sorting the variables of all terms (the sums of a chain's forces
- * have many thousands of terms); *held: how many terms hold it. */
+ * among equals; *held: how many terms hold it.  Tallied by node id in one pass (the sums of a
+ * chain's forces have many thousands of terms, and sorting their variables was a tenth of a
+ * 100-link chain's generation). */
 static Node *split_variable(const CoefTerm *t, int n, int by_rank, int *held)
 {
+	held_reserve(ex_count());
 	size_t nv = 0;
 	for (int i = 0; i < n; i++)
 		nv += (size_t)t[i].m->n;
 	size_t top = scratch_mark();
 	Node **v = scratch_alloc(sizeof *v * (nv ? nv : 1));
-	nv = 0;
+	size_t nd = 0;      /* the distinct variables, in v[0..nd) */
 	for (int i = 0; i < n; i++)
 		for (int k = 0; k < t[i].m->n; k++)
-			if (t[i].m->f[k].e > 0)
-				v[nv++] = t[i].m->f[k].v;
-	qsort(v, nv, sizeof *v, by_id);
+			if (t[i].m->f[k].e > 0 && !held_by[t[i].m->f[k].v->id]++)
+				v[nd++] = t[i].m->f[k].v;
 	Node *best = NULL;
 	int count = 1;
-	for (size_t i = 0; i < nv;) {
-		size_t j = i;
-		while (j < nv && v[j] == v[i])
-			j++;
-		int c = (int)(j - i);
-		if (by_rank ? c > 1 && (!best || var_rank(v[i]) < var_rank(best)) : c > count) {
+	for (size_t i = 0; i < nd; i++) {
+		int c = (int)held_by[v[i]->id];
+		held_by[v[i]->id] = 0;
+		if (by_rank ? c > 1 && (!best || var_rank(v[i]) < var_rank(best))
+		            : c > count || (c == count && best && v[i]->id < best->id)) {
 			best = v[i];
 			count = c;
 		}
-		i = j;
 	}
 	scratch_release(top);
 	*held = count;
@@ -1083,6 +1097,7 @@ static void term_gradient(const Term *t, const Term *w, const int *slot, Term **
 		Term d = {rat_mul(t->c, rat(f->e, 1)), mono_divide(t->m, f->v, 1), t->trig, t->arg};
 		term_mul(&d, w, out[s]++);
 	}
+	Mono *wm = NULL;    /* t's monomial times w's, the same for every term of the argument */
 	for (int k = 0; t->arg && k < t->arg->n; k++) {
 		const LinTerm *l = &t->arg->t[k];
 		int s = l->v && l->v->kind == EX_SYM ? slot[l->v->op] : -1;
@@ -1092,10 +1107,11 @@ static void term_gradient(const Term *t, const Term *w, const int *slot, Term **
 			count[s]++;
 			continue;
 		}
-		Rat c = rat_mul(t->c, l->c);
-		Term d = {t->trig == TRIG_SIN ? c : rat_neg(c), t->m,
-		          t->trig == TRIG_SIN ? TRIG_COS : TRIG_SIN, t->arg};
-		term_mul(&d, w, out[s]++);
+		if (!wm)
+			wm = mono_mul(t->m, w->m);
+		Rat c = rat_mul(rat_mul(t->c, l->c), w->c);
+		*out[s]++ = (Term){t->trig == TRIG_SIN ? c : rat_neg(c), wm,
+		                   t->trig == TRIG_SIN ? TRIG_COS : TRIG_SIN, t->arg};
 	}
 }
 
@@ -1185,6 +1201,10 @@ void canon_reset(void)
 	free(memo);
 	memo = NULL;
 	memo_cap = 0;
+	util_tables(sizeof *held_by * held_cap, 0);
+	free(held_by);
+	held_by = NULL;
+	held_cap = 0;
 	side_free_all();
 	nmono = nlin = 0;
 	one = NULL;
