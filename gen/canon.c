@@ -50,11 +50,11 @@ typedef struct {
 typedef struct Mono Mono;
 struct Mono {
 	uint32_t id;
-	uint64_t hash;
 	int n;
-	Factor *f;          /* ordered by v->id */
+	uint64_t hash;
 	Node *node;
 	Mono *chain;        /* next in its interning bucket list */
+	Factor f[];         /* ordered by v->id; in the monomial, one cache line less to compare */
 };
 
 /* ---- linear arguments of sin and cos ---- */
@@ -96,7 +96,7 @@ typedef struct {
 } Trig;
 
 static Mono *mono_divide(Mono *m, Node *v, int64_t k);
-static Map mono_tab, lin_tab, mono_mul_cache, lin_cache;
+static Map mono_tab, lin_tab, lin_cache;
 static Map elem_tab;    /* product mode: sin and cos of single angles, by node id, to their partner */
 static int product_mode;
 static uint32_t nmono, nlin;
@@ -126,11 +126,10 @@ static Mono *mono_intern(Factor *f, int n)
 		if (same)
 			return m;
 	}
-	Mono *m = arena_alloc(sizeof *m);
+	Mono *m = arena_alloc(sizeof *m + sizeof(Factor) * (size_t)n);
 	m->id = nmono++;
 	m->hash = h;
 	m->n = n;
-	m->f = arena_alloc(sizeof(Factor) * (size_t)(n ? n : 1));
 	if (n)
 		memcpy(m->f, f, sizeof(Factor) * (size_t)n);
 	m->chain = head;
@@ -154,21 +153,14 @@ static Mono *mono_var(Node *v, int64_t e)
 	return mono_intern(&f, 1);
 }
 
+/* a b, merged afresh each time: a table of the products made (1.9 million of them on a 100-link
+ * chain, 64 MB) cost more in cache misses than the merge and the interning it saved. */
 static Mono *mono_mul(Mono *a, Mono *b)
 {
 	if (a == one)
 		return b;
 	if (b == one)
 		return a;
-	if (a->id > b->id) {
-		Mono *t = a;
-		a = b;
-		b = t;
-	}
-	uint64_t key = (uint64_t)a->id << 32 | b->id;
-	Mono *r = map_get(&mono_mul_cache, key);
-	if (r)
-		return r;
 	Factor buf[32];
 	int cap = a->n + b->n;
 	Factor *f = cap > 32 ? arena_alloc(sizeof *f * (size_t)cap) : buf;
@@ -188,9 +180,7 @@ static Mono *mono_mul(Mono *a, Mono *b)
 			j++;
 		}
 	}
-	r = mono_intern(f, n);
-	map_put(&mono_mul_cache, key, r);
-	return r;
+	return mono_intern(f, n);
 }
 
 static Mono *mono_pow(Mono *a, int64_t k)
@@ -1190,7 +1180,6 @@ void canon_reset(void)
 {
 	map_clear(&mono_tab);
 	map_clear(&lin_tab);
-	map_clear(&mono_mul_cache);
 	map_clear(&lin_cache);
 	map_clear(&elem_tab);
 	map_clear(&tidy_memo);

@@ -203,16 +203,37 @@ static int nsyms, capsyms;
 
 /* ---- the node table ---- */
 
-static Node **table;
+static Node **table;     /* malloc'ed, counted against the memory limit (util_tables) */
 static uint32_t tcap, tcount;
 
-/* The node table and the symbols live in the arena: ex_init starts them afresh, ex_reset forgets
- * them before the arena is freed. */
+static Node **table_alloc(uint32_t cap)
+{
+	util_tables(0, sizeof(Node *) * cap);
+	Node **t = calloc(cap, sizeof *t);
+	if (!t) {
+		util_tables(sizeof(Node *) * cap, 0);
+		fatal("out of memory");
+	}
+	return t;
+}
+
+static void table_free(void)
+{
+	if (table)
+		util_tables(sizeof *table * tcap, 0);
+	free(table);
+	table = NULL;
+	tcap = tcount = 0;
+}
+
+/* The symbols live in the arena, the table is the module's (a grown one is freed, where in the
+ * arena the tables it outgrew stayed, as much again): ex_init starts them afresh, ex_reset
+ * forgets them before the arena is freed. */
 void ex_init(void)
 {
+	table_free();
+	table = table_alloc(1u << 16);
 	tcap = 1u << 16;
-	table = arena_alloc(tcap * sizeof *table);
-	tcount = 0;
 	syms = NULL;
 	nsyms = capsyms = 0;
 	ex_symbol("pi", SYM_PI, 0);
@@ -220,8 +241,7 @@ void ex_init(void)
 
 void ex_reset(void)
 {
-	table = NULL;
-	tcap = tcount = 0;
+	table_free();
 	syms = NULL;
 	nsyms = capsyms = 0;
 }
@@ -250,8 +270,8 @@ static uint32_t hash_of(ExKind kind, int op, Rat num, Node **args, int nargs)
 
 static void grow_table(void)
 {
-	uint32_t ncap = tcap * 2;
-	Node **nt = arena_alloc(ncap * sizeof *nt);
+	uint32_t ncap = tcap * 2, count = tcount;
+	Node **nt = table_alloc(ncap);
 	for (uint32_t i = 0; i < tcap; i++) {
 		Node *n = table[i];
 		if (!n)
@@ -261,8 +281,10 @@ static void grow_table(void)
 			j = (j + 1) & (ncap - 1);
 		nt[j] = n;
 	}
+	table_free();
 	table = nt;
 	tcap = ncap;
+	tcount = count;
 }
 
 static Node *intern(ExKind kind, int op, Rat num, Node **args, int nargs)
@@ -352,6 +374,7 @@ Node *ex_raw(ExKind kind, int op, Node **args, int n)
 		return args[0];
 	return intern(kind, op, rat(0, 1), args, n);
 }
+
 
 Node *ex_num(Rat r)
 {
