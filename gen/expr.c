@@ -217,8 +217,13 @@ static Node **table_alloc(uint32_t cap)
 	return t;
 }
 
+/* -1, 0 and 1, asked for at every step of the derivatives and the forms: kept at hand once made,
+ * forgotten with the table. */
+static Node *small_int[3];
+
 static void table_free(void)
 {
+	memset(small_int, 0, sizeof small_int);
 	if (table)
 		util_tables(sizeof *table * tcap, 0);
 	free(table);
@@ -378,6 +383,10 @@ Node *ex_raw(ExKind kind, int op, Node **args, int n)
 
 Node *ex_num(Rat r)
 {
+	if (r.den == 1 && r.num >= -1 && r.num <= 1) {
+		Node **at = &small_int[r.num + 1];
+		return *at ? *at : (*at = intern(EX_NUM, 0, r, NULL, 0));
+	}
 	return intern(EX_NUM, 0, r, NULL, 0);
 }
 
