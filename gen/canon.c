@@ -83,11 +83,12 @@ typedef struct {
 	Lin *arg;           /* NULL iff trig == TRIG_NONE */
 } Term;
 
-typedef struct {
+struct CanonForm {
 	int n;
 	Term *t;            /* ordered by (arg id, trig, mono id), like terms merged, no zeros */
 	Node *node;
-} Poly;
+};
+typedef CanonForm Poly;
 
 /* A normalised trig factor: sign * kind(arg); kind TRIG_NONE means the constant sign. */
 typedef struct {
@@ -111,7 +112,7 @@ static uint64_t hash_words(uint64_t h, uint64_t v)
 
 /* ---- interning ---- */
 
-static Mono *mono_intern(Factor *f, int n)
+static Mono *mono_intern(const Factor *f, int n)
 {
 	uint64_t h = 0xcbf29ce484222325ull;
 	for (int i = 0; i < n; i++)
@@ -363,7 +364,7 @@ static void sort_terms(Term *t, int n)
 	if (n < 2)
 		return;
 	size_t top = scratch_mark();
-	TermKey *a = scratch_alloc(sizeof *a * (size_t)n), *b = scratch_alloc(sizeof *b * (size_t)n);
+	TermKey *a = scratch_alloc_raw(sizeof *a * (size_t)n), *b = scratch_alloc_raw(sizeof *b * (size_t)n);
 	for (int i = 0; i < n; i++) {
 		uint64_t arg = t[i].arg ? (uint64_t)t[i].arg->id + 1 : 0;
 		a[i] = (TermKey){arg << 2 | (uint64_t)t[i].trig, t[i].m->id, (uint32_t)i};
@@ -383,7 +384,7 @@ static void sort_terms(Term *t, int n)
 		a = b;
 		b = s;
 	}
-	Term *sorted = scratch_alloc(sizeof *sorted * (size_t)n);
+	Term *sorted = scratch_alloc_raw(sizeof *sorted * (size_t)n);
 	for (int i = 0; i < n; i++)
 		sorted[i] = t[a[i].at];
 	memcpy(t, sorted, sizeof *t * (size_t)n);
@@ -531,11 +532,24 @@ static Poly *poly_mul_as(const Poly *a, const Poly *b, int transient)
 	transient &= !product_mode;
 	size_t top = scratch_mark();
 	Poly *r = transient ? scratch_alloc(sizeof *r) : NULL;
-	Term *t = scratch_alloc(sizeof *t * cap);
+	Term *t = scratch_alloc_raw(sizeof *t * cap);
 	int n = 0;
-	for (int i = 0; i < a->n; i++)
-		for (int j = 0; j < b->n; j++)
-			n += term_mul(&a->t[i], &b->t[j], t + n);
+	if (a == b) {
+		/* a square: each pair of distinct terms once, twice over */
+		for (int i = 0; i < a->n; i++) {
+			n += term_mul(&a->t[i], &a->t[i], t + n);
+			for (int j = i + 1; j < a->n; j++) {
+				int k = term_mul(&a->t[i], &a->t[j], t + n);
+				for (int e = n; e < n + k; e++)
+					t[e].c = rat_add(t[e].c, t[e].c);
+				n += k;
+			}
+		}
+	} else {
+		for (int i = 0; i < a->n; i++)
+			for (int j = 0; j < b->n; j++)
+				n += term_mul(&a->t[i], &b->t[j], t + n);
+	}
 	if (transient) {
 		n = collect(t, n);
 		if (n > CANON_MAX_TERMS)
@@ -565,7 +579,7 @@ static Poly *poly_sum(Poly **ps, int np)
 	for (int i = 0; i < np; i++)
 		cap += (size_t)ps[i]->n;
 	size_t top = scratch_mark();
-	Term *t = scratch_alloc(sizeof *t * cap);
+	Term *t = scratch_alloc_raw(sizeof *t * cap);
 	int n = 0;
 	for (int i = 0; i < np; i++) {
 		memcpy(t + n, ps[i]->t, sizeof *t * (size_t)ps[i]->n);
@@ -642,9 +656,13 @@ static Node *coef_term(Rat c, Mono *m)
 
 static void memo_set(Node *e, Poly *p);
 
+/* A term of a sum being factored: c times the monomial f[0..n), a monomial's own factors or,
+ * once a variable has been taken out, a copy in the scratch arena (interned again only at the
+ * leaves: the quotients of every level were most of the factoring's time). */
 typedef struct {
 	Rat c;
-	Mono *m;
+	int n;
+	const Factor *f;
 } CoefTerm;
 
 /* m / v^k; v's exponent in m is at least k > 0. */
@@ -661,14 +679,6 @@ static Mono *mono_divide(Mono *m, Node *v, int64_t k)
 			n++;
 	}
 	return mono_intern(f, n);
-}
-
-static int64_t exponent_of(const Mono *m, const Node *v)
-{
-	for (int i = 0; i < m->n; i++)
-		if (m->f[i].v == v)
-			return m->f[i].e;
-	return 0;
 }
 
 #define FACTOR_MAX_TERMS 2000
@@ -736,14 +746,14 @@ static Node *split_variable(const CoefTerm *t, int n, int by_rank, int *held)
 	held_reserve(ex_count());
 	size_t nv = 0;
 	for (int i = 0; i < n; i++)
-		nv += (size_t)t[i].m->n;
+		nv += (size_t)t[i].n;
 	size_t top = scratch_mark();
-	Node **v = scratch_alloc(sizeof *v * (nv ? nv : 1));
+	Node **v = scratch_alloc_raw(sizeof *v * (nv ? nv : 1));
 	size_t nd = 0;      /* the distinct variables, in v[0..nd) */
 	for (int i = 0; i < n; i++)
-		for (int k = 0; k < t[i].m->n; k++)
-			if (t[i].m->f[k].e > 0 && !held_by[t[i].m->f[k].v->id]++)
-				v[nd++] = t[i].m->f[k].v;
+		for (int k = 0; k < t[i].n; k++)
+			if (t[i].f[k].e > 0 && !held_by[t[i].f[k].v->id]++)
+				v[nd++] = t[i].f[k].v;
 	Node *best = NULL;
 	int count = 1;
 	for (size_t i = 0; i < nd; i++) {
@@ -760,10 +770,23 @@ static Node *split_variable(const CoefTerm *t, int n, int by_rank, int *held)
 	return best;
 }
 
+static int64_t factor_exponent(const CoefTerm *t, const Node *v)
+{
+	for (int i = 0; i < t->n; i++)
+		if (t->f[i].v == v)
+			return t->f[i].e;
+	return 0;
+}
+
+static Node *leaf_term(const CoefTerm *t)
+{
+	return coef_term(t->c, mono_intern(t->f, t->n));
+}
+
 static Node *factor_sum(CoefTerm *t, int n)
 {
 	if (n == 1)
-		return coef_term(t[0].c, t[0].m);
+		return leaf_term(&t[0]);
 	Node *best = NULL;
 	int best_held = 0;
 	if (product_mode ? n <= FACTOR_MAX_PRODUCT : n <= FACTOR_MAX_TERMS)
@@ -772,28 +795,39 @@ static Node *factor_sum(CoefTerm *t, int n)
 		size_t top = scratch_mark();
 		Node **terms = scratch_alloc(sizeof *terms * (size_t)n);
 		for (int i = 0; i < n; i++)
-			terms[i] = coef_term(t[i].c, t[i].m);
+			terms[i] = leaf_term(&t[i]);
 		Node *sum = ex_raw(EX_ADD, 0, terms, n);
 		scratch_release(top);
 		return sum;
 	}
 	size_t top = scratch_mark();
-	CoefTerm *with = scratch_alloc(sizeof *with * (size_t)n);
-	CoefTerm *rest = scratch_alloc(sizeof *rest * (size_t)n);
+	CoefTerm *with = scratch_alloc_raw(sizeof *with * (size_t)n);
+	CoefTerm *rest = scratch_alloc_raw(sizeof *rest * (size_t)n);
 	int nw = 0, nr = 0;
 	int64_t k = INT64_MAX;
 	for (int i = 0; i < n; i++) {
-		int64_t e = exponent_of(t[i].m, best);
+		int64_t e = factor_exponent(&t[i], best);
 		if (e > 0 && e < k)
 			k = e;
 	}
 	if (best_held < n)
 		k = 1;
 	for (int i = 0; i < n; i++) {
-		if (exponent_of(t[i].m, best) > 0)
-			with[nw++] = (CoefTerm){t[i].c, mono_divide(t[i].m, best, k)};
-		else
+		if (factor_exponent(&t[i], best) <= 0) {
 			rest[nr++] = t[i];
+			continue;
+		}
+		/* the term divided by best^k: its factors copied, best's exponent lowered */
+		Factor *f = scratch_alloc_raw(sizeof *f * (size_t)t[i].n);
+		int m = 0;
+		for (int j = 0; j < t[i].n; j++) {
+			f[m] = t[i].f[j];
+			if (f[m].v == best)
+				f[m].e -= k;
+			if (f[m].e)
+				m++;
+		}
+		with[nw++] = (CoefTerm){t[i].c, m, f};
 	}
 	Node *args[2] = {mono_node(mono_var(best, k)), factor_sum(with, nw)};
 	Node *prod = ex_raw(EX_MUL, 0, args, 2);
@@ -805,8 +839,9 @@ static Node *factor_sum(CoefTerm *t, int n)
 	return prod;
 }
 
-/* Terms sharing a trig factor are grouped: (sum of c*m) * trig. */
-static Node *poly_node(Poly *p)
+/* Terms sharing a trig factor are grouped: (sum of c*m) * trig.  With remember unset the node's
+ * form is not memoised (p is transient: in the scratch arena). */
+static Node *poly_node_as(Poly *p, int remember)
 {
 	if (p->node)
 		return p->node;
@@ -815,13 +850,13 @@ static Node *poly_node(Poly *p)
 		return p->node;
 	}
 	size_t top = scratch_mark();
-	Node **groups = scratch_alloc(sizeof *groups * (size_t)p->n);
-	CoefTerm *terms = scratch_alloc(sizeof *terms * (size_t)p->n);
+	Node **groups = scratch_alloc_raw(sizeof *groups * (size_t)p->n);
+	CoefTerm *terms = scratch_alloc_raw(sizeof *terms * (size_t)p->n);
 	int ng = 0;
 	for (int i = 0; i < p->n;) {
 		int j = i, nt = 0;
 		while (j < p->n && p->t[j].arg == p->t[i].arg && p->t[j].trig == p->t[i].trig) {
-			terms[nt++] = (CoefTerm){p->t[j].c, p->t[j].m};
+			terms[nt++] = (CoefTerm){p->t[j].c, p->t[j].m->n, p->t[j].m->f};
 			j++;
 		}
 		Node *coef = factor_sum(terms, nt);
@@ -843,8 +878,14 @@ static Node *poly_node(Poly *p)
 	}
 	p->node = ex_raw(EX_ADD, 0, groups, ng);
 	scratch_release(top);
-	memo_set(p->node, p);
+	if (remember)
+		memo_set(p->node, p);
 	return p->node;
+}
+
+static Node *poly_node(Poly *p)
+{
+	return poly_node_as(p, 1);
 }
 
 /* ---- from nodes ---- */
@@ -1068,40 +1109,50 @@ static Poly *to_poly(Node *e)
 
 /* ---- derivatives of canonical forms ---- */
 
-/* The terms of d(w t)/dv for every symbol v with a slot, for a term t of a form and the one term
- * w, appended to out[slot[v]] (out NULL: counted in count[slot[v]] instead): the exponent of v
- * in t's monomial comes down, and kind(L)' is the other kind of the same argument times v's
- * coefficient in L, its sign by the kind (an argument in the normal form of trig_normalize is
- * one for both kinds). */
-static void term_gradient(const Term *t, const Term *w, const int *slot, Term **out, int *count)
+/* The weights of a derivative: one term w for every symbol (canon_gradient), or one per slot,
+ * by[slot] (canon_along); and where its terms go: to the slot's bucket, or all to bucket 0. */
+typedef struct {
+	const Term *w;
+	const Term *const *by;
+	int one_bucket;
+} Weights;
+
+/* The terms of w d t/dv for every symbol v with a slot, for a term t of a form, appended to
+ * out[bucket] (out NULL: counted in count[bucket] instead): the exponent of v in t's monomial
+ * comes down, and kind(L)' is the other kind of the same argument times v's coefficient in L,
+ * its sign by the kind (an argument in the normal form of trig_normalize is one for both
+ * kinds). */
+static void term_derive(const Term *t, const Weights *ws, const int *slot, Term **out, int *count)
 {
 	for (int k = 0; k < t->m->n; k++) {
 		const Factor *f = &t->m->f[k];
 		int s = f->v->kind == EX_SYM ? slot[f->v->op] : -1;
 		if (s < 0)
 			continue;
+		int to = ws->one_bucket ? 0 : s;
 		if (!out) {
-			count[s]++;
+			count[to]++;
 			continue;
 		}
 		Term d = {rat_mul(t->c, rat(f->e, 1)), mono_divide(t->m, f->v, 1), t->trig, t->arg};
-		term_mul(&d, w, out[s]++);
+		term_mul(&d, ws->by ? ws->by[s] : ws->w, out[to]++);
 	}
-	Mono *wm = NULL;    /* t's monomial times w's, the same for every term of the argument */
+	Mono *wm = NULL;    /* with one weight: t's monomial times w's, for every term of the argument */
 	for (int k = 0; t->arg && k < t->arg->n; k++) {
 		const LinTerm *l = &t->arg->t[k];
 		int s = l->v && l->v->kind == EX_SYM ? slot[l->v->op] : -1;
 		if (s < 0)
 			continue;
+		int to = ws->one_bucket ? 0 : s;
 		if (!out) {
-			count[s]++;
+			count[to]++;
 			continue;
 		}
-		if (!wm)
-			wm = mono_mul(t->m, w->m);
+		const Term *w = ws->by ? ws->by[s] : ws->w;
+		Mono *m = ws->by ? mono_mul(t->m, w->m) : wm ? wm : (wm = mono_mul(t->m, w->m));
 		Rat c = rat_mul(rat_mul(t->c, l->c), w->c);
-		*out[s]++ = (Term){t->trig == TRIG_SIN ? c : rat_neg(c), wm,
-		                   t->trig == TRIG_SIN ? TRIG_COS : TRIG_SIN, t->arg};
+		*out[to]++ = (Term){t->trig == TRIG_SIN ? c : rat_neg(c), m,
+		                    t->trig == TRIG_SIN ? TRIG_COS : TRIG_SIN, t->arg};
 	}
 }
 
@@ -1115,57 +1166,159 @@ static int term_atom_depends(const Term *t, uint64_t mask)
 	return 0;
 }
 
-int canon_gradient(Node *const *e, Node *const *w, int n, const int *slot, int nslot, Node **out)
+static uint64_t slot_mask(const int *slot)
 {
-	if (canon_structured() || product_mode)
-		return 0;
 	uint64_t mask = 0;
 	for (int s = 0; s < ex_nsyms(); s++)
 		if (slot[s] >= 0)
 			mask |= ex_sym_bit(s);
+	return mask;
+}
+
+/* A weight's one term, or NULL where it is not one term without trig or holds an atom that
+ * depends on a symbol with a slot. */
+static const Term *weight_term(Node *w, uint64_t mask)
+{
+	Poly *p = to_poly(w);
+	if (p->n != 1 || p->t[0].trig != TRIG_NONE || term_atom_depends(&p->t[0], mask))
+		return NULL;
+	return &p->t[0];
+}
+
+/* The derivative terms of the forms p[0..n), weights ws[i] for p[i], into nbucket forms:
+ * counted, then each bucket's terms written to a segment of one array and collected into its
+ * form.  Returns 0 where a term holds an atom that depends on a symbol with a slot. */
+static int derive_forms(Poly *const *p, const Weights *ws, int n, const int *slot, uint64_t mask,
+                        int nbucket, Poly **out, int transient)
+{
 	size_t top = scratch_mark();
-	Poly **p = scratch_alloc(sizeof *p * (size_t)(n ? n : 1));
-	const Term **wt = scratch_alloc(sizeof *wt * (size_t)(n ? n : 1));
-	int *count = scratch_alloc(sizeof *count * (size_t)(nslot + 1));
-	memset(count, 0, sizeof *count * (size_t)(nslot + 1));
-	for (int i = 0; i < n; i++) {
-		p[i] = to_poly(e[i]);
-		Poly *pw = to_poly(w[i]);
-		if (pw->n != 1 || pw->t[0].trig != TRIG_NONE || term_atom_depends(&pw->t[0], mask)) {
-			scratch_release(top);
-			return 0;
-		}
-		wt[i] = &pw->t[0];
+	int *count = scratch_alloc(sizeof *count * (size_t)(nbucket + 1));
+	for (int i = 0; i < n; i++)
 		for (int k = 0; k < p[i]->n; k++) {
 			if (term_atom_depends(&p[i]->t[k], mask)) {
 				scratch_release(top);
 				return 0;
 			}
-			term_gradient(&p[i]->t[k], wt[i], slot, NULL, count);
+			term_derive(&p[i]->t[k], &ws[i], slot, NULL, count);
 		}
-	}
-	/* each slot's terms in a segment of one array, then collected into its form */
-	Term **at = scratch_alloc(sizeof *at * (size_t)(nslot + 1));
 	size_t total = 0;
-	for (int s = 0; s < nslot; s++)
-		total += (size_t)count[s];
-	Term *all = scratch_alloc(sizeof *all * (total ? total : 1));
-	Term *next = all;
-	for (int s = 0; s < nslot; s++) {
-		at[s] = next;
-		next += count[s];
+	for (int b = 0; b < nbucket; b++)
+		total += (size_t)count[b];
+	Term *all = scratch_alloc_raw(sizeof *all * (total ? total : 1));
+	Term **at = scratch_alloc(sizeof *at * (size_t)(nbucket + 1));
+	Term **fill = scratch_alloc(sizeof *fill * (size_t)(nbucket + 1));
+	for (int b = 0; b < nbucket; b++) {
+		at[b] = fill[b] = all;
+		all += count[b];
 	}
-	Term **fill = scratch_alloc(sizeof *fill * (size_t)(nslot + 1));
-	memcpy(fill, at, sizeof *fill * (size_t)nslot);
 	for (int i = 0; i < n; i++)
 		for (int k = 0; k < p[i]->n; k++)
-			term_gradient(&p[i]->t[k], wt[i], slot, fill, NULL);
-	for (int s = 0; s < nslot; s++) {
-		int m = collect(at[s], (int)(fill[s] - at[s]));
-		out[s] = poly_node(poly_make(at[s], m));
+			term_derive(&p[i]->t[k], &ws[i], slot, fill, NULL);
+	for (int b = 0; b < nbucket; b++) {
+		int m = collect(at[b], (int)(fill[b] - at[b]));
+		if (!transient) {
+			out[b] = poly_make(at[b], m);
+			continue;
+		}
+		if (m > CANON_MAX_TERMS)
+			fatal("expression too large: more than %d terms in canonical form", CANON_MAX_TERMS);
+		out[b] = scratch_alloc(sizeof *out[b]);
+		*out[b] = (Poly){m, at[b], NULL};
 	}
-	scratch_release(top);
+	if (!transient)
+		scratch_release(top);
 	return 1;
+}
+
+CanonForm *canon_form(Node *e)
+{
+	return to_poly(e);
+}
+
+Node *canon_form_node(CanonForm *f)
+{
+	return poly_node(f);
+}
+
+/* With transient set, the forms are left in the scratch arena, for the caller to release. */
+static int gradient_as(CanonForm *const *e, Node *const *w, int n, const int *slot, int nslot,
+                       CanonForm **out, int transient)
+{
+	if (canon_structured() || product_mode)
+		return 0;
+	uint64_t mask = slot_mask(slot);
+	size_t top = scratch_mark();
+	Weights *ws = scratch_alloc(sizeof *ws * (size_t)(n ? n : 1));
+	for (int i = 0; i < n; i++)
+		if (!(ws[i].w = weight_term(w[i], mask))) {
+			scratch_release(top);
+			return 0;
+		}
+	int ok = derive_forms(e, ws, n, slot, mask, nslot, out, transient);
+	if (!ok || !transient)
+		scratch_release(top);
+	return ok;
+}
+
+int canon_form_gradient(CanonForm *const *e, Node *const *w, int n, const int *slot, int nslot,
+                        CanonForm **out)
+{
+	return gradient_as(e, w, n, slot, nslot, out, 0);
+}
+
+/* The derivatives' forms are transient here: only their nodes are kept (the Jacobians' cells,
+ * each used once; their forms were a fifth of a 100-link chain's memory). */
+int canon_gradient(Node *const *e, Node *const *w, int n, const int *slot, int nslot, Node **out)
+{
+	if (canon_structured() || product_mode)
+		return 0;       /* before to_poly: the structured form's cells are not to be expanded */
+	size_t top = scratch_mark();
+	Poly **p = scratch_alloc(sizeof *p * (size_t)(n + nslot + 1)), **d = p + n;
+	for (int i = 0; i < n; i++)
+		p[i] = to_poly(e[i]);
+	int ok = gradient_as(p, w, n, slot, nslot, d, 1);
+	for (int k = 0; k < nslot && ok; k++)
+		out[k] = poly_node_as(d[k], 0);
+	scratch_release(top);
+	return ok;
+}
+
+CanonForm *canon_form_along(CanonForm *e, const int *slot, Node *const *w, int nslot)
+{
+	if (canon_structured() || product_mode)
+		return NULL;
+	uint64_t mask = slot_mask(slot);
+	size_t top = scratch_mark();
+	const Term **by = scratch_alloc(sizeof *by * (size_t)(nslot + 1));
+	for (int k = 0; k < nslot; k++)
+		if (!(by[k] = weight_term(w[k], mask))) {
+			scratch_release(top);
+			return NULL;
+		}
+	Weights ws = {NULL, by, 1};
+	Poly *r = NULL;
+	if (!derive_forms(&e, &ws, 1, slot, mask, 1, &r, 0))
+		r = NULL;
+	scratch_release(top);
+	return r;
+}
+
+CanonForm *canon_form_lin(CanonForm *const *e, const Rat *c, int n)
+{
+	size_t total = 0;
+	for (int i = 0; i < n; i++)
+		total += (size_t)e[i]->n;
+	size_t top = scratch_mark();
+	Term *t = scratch_alloc_raw(sizeof *t * (total ? total : 1));
+	int k = 0;
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < e[i]->n && c[i].num; j++) {
+			t[k] = e[i]->t[j];
+			t[k++].c = rat_mul(e[i]->t[j].c, c[i]);
+		}
+	Poly *r = poly_make(t, collect(t, k));
+	scratch_release(top);
+	return r;
 }
 
 /* ---- interface ---- */

@@ -55,6 +55,7 @@ void util_poll(void);                   /* raise the time-limit error once it is
  * order to a mark; the pipeline frees all of it after an error. */
 size_t scratch_mark(void);
 void *scratch_alloc(size_t size);                       /* zeroed */
+void *scratch_alloc_raw(size_t size);   /* not zeroed: for what is written whole before read */
 void *scratch_grow(void *p, size_t old, size_t size);   /* in place when p is the newest */
 void scratch_release(size_t mark);
 void scratch_free_all(void);
@@ -286,12 +287,23 @@ void canon_set_product(int on); /* after canon_reset: sin, cos of single angles 
 Node *canon(Node *e);           /* a node for e's canonical form: equal forms, equal pointers */
 void canon_forget(void);        /* drop the memoised polynomials (the forms stay one per value) */
 int canon_has_atoms(Node *e);   /* does e (canonical) contain functions outside the class? */
-/* d/dv of sum_t w[t] e[t], t < n, for every symbol v with slot[v] >= 0 (slot: one entry per
- * symbol), into out[slot[v]] (nslot of them), in canonical form: the forms differentiated term by
- * term, no raw derivative to expand.  Each w[t] is one term without trig (a symbol, a number).
- * Returns 0 in the product and structured forms, and where a term holds an atom (a function
+/* The forms themselves, for what derives from them before their nodes are needed: in the side
+ * arena, valid until canon_forget or canon_reset.  Differentiated term by term, no raw
+ * derivative to expand: canon_form_gradient is d/dv of sum_t w[t] e[t], t < n, for every symbol
+ * v with slot[v] >= 0 (slot: one entry per symbol), into out[slot[v]] (nslot of them), each w[t]
+ * one term without trig (a symbol, a number); canon_form_along is sum_k w[k] de/dv over the
+ * symbols v with slot[v] = k, k < nslot (Lagrange's (d2T/dqd dq) qd: the slots the
+ * coordinates, w their velocities); canon_form_lin is sum c[i] e[i].  The derivatives return 0
+ * (NULL) in the product and structured forms, and where a term holds an atom (a function
  * outside the class, 1/P) that depends on a symbol with a slot: there the caller differentiates
- * the nodes (diff) instead. */
+ * the nodes (diff) instead.  canon_gradient is canon_form_gradient from nodes to nodes. */
+typedef struct CanonForm CanonForm;
+CanonForm *canon_form(Node *e);
+Node *canon_form_node(CanonForm *f);
+int canon_form_gradient(CanonForm *const *e, Node *const *w, int n, const int *slot, int nslot,
+                        CanonForm **out);
+CanonForm *canon_form_along(CanonForm *e, const int *slot, Node *const *w, int nslot);
+CanonForm *canon_form_lin(CanonForm *const *e, const Rat *c, int n);
 int canon_gradient(Node *const *e, Node *const *w, int n, const int *slot, int nslot, Node **out);
 size_t canon_terms(Node *e);
 /* The structured form, after canon_reset: canon leaves every expression as the derivation made
@@ -502,6 +514,9 @@ typedef struct {
 	Node **M;               /* n*n, row-major, raw (not canonical) */
 	Node **F;               /* n */
 	size_t raw_size;        /* DAG nodes of the raw M and F (eom_measure) */
+	/* lagrange.c, where it took Lagrange's equations on the forms (lagrange_on_forms): T and V
+	 * in canonical form, for kin_energy; else NULL */
+	Node *T, *V;
 	/* jacobian.c, canonical, NULL until jac_derive: R = M qdd - F differentiated, row-major */
 	Node **Rq, **Rqd;       /* n*n: dR_i/dq_k, dR_i/dqd_k */
 	Node **Ru;              /* n*nu: dR_i/du_k */
@@ -512,6 +527,9 @@ typedef struct {
 } Eom;
 
 void lagrange_derive(const Model *m, Eom *out);
+/* Does lagrange_derive take Lagrange's equations on the canonical forms of T and V (a planar
+ * model of more than 10 coordinates in the canonical form), its cells then already canonical? */
+int lagrange_on_forms(const Model *m);
 void lagrange_energy(const Model *m, Node **kinetic, Node **potential);
 /* 3-D bodies (with R): w, the angular velocity in body axes from w~ = R' dR/dt, w = (W32, W13,
  * W21), each entry canonical (orthogonality and sin^2 + cos^2 = 1 applied); the inertia tensor,
@@ -636,7 +654,7 @@ typedef struct {
 	Node **A_bias;                  /* nvcons: -(d/dt A) qd */
 } Kinematics;
 
-void kin_energy(const Model *m, Kinematics *k);    /* T and V */
+void kin_energy(const Model *m, const Eom *lag, Kinematics *k);    /* T and V */
 void kin_derive(const Model *m, Kinematics *k);    /* the rest */
 
 /* ---- print.c: the equations in readable form ---- */

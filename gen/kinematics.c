@@ -73,8 +73,15 @@ static void velocity_rows(const Model *m, Kinematics *k)
 	}
 }
 
-void kin_energy(const Model *m, Kinematics *k)
+/* T and V: the Lagrange derivation's forms where it took them (lagrange_on_forms), else T and V
+ * made again and brought into canonical form. */
+void kin_energy(const Model *m, const Eom *lag, Kinematics *k)
 {
+	if (lag->T) {
+		k->T = lag->T;
+		k->V = lag->V;
+		return;
+	}
 	Node *T, *V;
 	lagrange_energy(m, &T, &V);
 	k->T = canon(T);

@@ -20,6 +20,7 @@
 #include "eomgen.h"
 
 #define LAGRANGE_FORWARD_MAX_Q 10
+#define LAGRANGE_FORMS_MIN_Q 10
 
 /* w of the rotation R: for a product R = A B that the model wrote, by the composition rule
  * w = B' w_A + w_B; otherwise from R' dR/dt. */
@@ -277,6 +278,59 @@ static Node *rotation_forces(const Model *m, const Rotation *rot, int j)
 	return F;
 }
 
+int lagrange_on_forms(const Model *m)
+{
+	return m->dim != 3 && !canon_structured() && m->nq > LAGRANGE_FORMS_MIN_Q;
+}
+
+/* Lagrange's equations on the canonical forms of T and V, differentiated term by term
+ * (canon_form_gradient, canon_form_along): the momenta p = dT/dqd, M = dp/dqd, and
+ * F = Q + dT/dq - dV/dq - (dp/dq) qd, only M and F made nodes.  The derivatives of T's DAG
+ * build for every cell of M a sum over the bodies that the canonical form then expands again
+ * (a 100-link chain: half a million nodes, a third of its generation); T's form holds each of
+ * those terms once.  Returns 0, for the DAG's derivatives to be taken instead, where a form
+ * holds an atom (a function outside the class, 1/P) that depends on a coordinate or a
+ * velocity. */
+static int lagrange_forms(const Model *m, Node *T, Node *V, Eom *out)
+{
+	int n = m->nq, ns = ex_nsyms();
+	int *by_q = arena_alloc(sizeof *by_q * (size_t)ns), *by_qd = arena_alloc(sizeof *by_qd * (size_t)ns);
+	Node **qd = arena_alloc(sizeof *qd * (size_t)n);
+	for (int s = 0; s < ns; s++)
+		by_q[s] = by_qd[s] = -1;
+	for (int j = 0; j < n; j++) {
+		by_q[m->q[j].sym] = j;
+		by_qd[m->qd[j]] = j;
+		qd[j] = ex_sym(m->qd[j]);
+	}
+	Node *one = ex_int(1);
+	CanonForm *t = canon_form(T), *v = canon_form(V);
+	CanonForm **p = arena_alloc(sizeof *p * (size_t)n), **dm = arena_alloc(sizeof *dm * (size_t)n);
+	CanonForm **dTq = arena_alloc(sizeof *dTq * (size_t)n), **dVq = arena_alloc(sizeof *dVq * (size_t)n);
+	if (!canon_form_gradient(&t, &one, 1, by_qd, n, p) ||
+	    !canon_form_gradient(&t, &one, 1, by_q, n, dTq) ||
+	    !canon_form_gradient(&v, &one, 1, by_q, n, dVq))
+		return 0;
+	static const Rat signs[4] = {{1, 1}, {1, 1}, {-1, 1}, {-1, 1}};
+	for (int j = 0; j < n; j++) {
+		CanonForm *terms[4] = {canon_form(generalized_force(m, j)), dTq[j], dVq[j],
+		                       canon_form_along(p[j], by_q, qd, n)};
+		/* d2T/dqd_j dqd_k is one form in both orders: the row's first j cells are the
+		 * column's, and the velocities before qd_j leave the row's derivative (by_qd) */
+		if (j)
+			by_qd[m->qd[j - 1]] = -1;
+		if (!terms[3] || !canon_form_gradient(&p[j], &one, 1, by_qd, n, dm))
+			return 0;
+		for (int k = 0; k < n; k++)
+			out->M[j * n + k] = k < j ? out->M[k * n + j] : canon_form_node(dm[k]);
+		out->F[j] = canon_form_node(canon_form_lin(terms, signs, 4));
+		util_poll();
+	}
+	out->T = canon_form_node(t);
+	out->V = canon_form_node(v);
+	return 1;
+}
+
 void lagrange_derive(const Model *m, Eom *out)
 {
 	int n = m->nq;
@@ -287,6 +341,11 @@ void lagrange_derive(const Model *m, Eom *out)
 	out->n = n;
 	out->M = arena_alloc(sizeof(Node *) * (size_t)(n * n));
 	out->F = arena_alloc(sizeof(Node *) * (size_t)n);
+	out->T = out->V = NULL;
+	if (lagrange_on_forms(m) && lagrange_forms(m, T, V, out)) {
+		ctx_leave(outer);
+		return;
+	}
 	/* The structured form keeps F as derived, so how dT/dq - d(dT/dqd)/dt is taken decides its
 	 * size.  A 3-D model takes it per body (translation_forces, rotation_forces), where the two
 	 * sums cancel term by term (the reader holds inertias constant).  Measured on chains of

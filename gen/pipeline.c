@@ -262,7 +262,7 @@ static void run(const void *in, void *out)
 		/* M and F are emitted first, so that their errors (a body over the limits) come before
 		 * the Jacobians' derivation, and so that the nodes are made in the order that keeps the
 		 * files as they were (see emit_methods in eomgen.h). */
-		kin_energy(m, &p->kin);
+		kin_energy(m, &p->lag, &p->kin);
 		tmt_forces(p);
 		tmt_accel(o, p);
 		Eom etmt = p->ctmt;

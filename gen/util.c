@@ -147,6 +147,13 @@ size_t scratch_mark(void)
 
 void *scratch_alloc(size_t size)
 {
+	void *p = scratch_alloc_raw(size);
+	memset(p, 0, size ? size : 1);
+	return p;
+}
+
+void *scratch_alloc_raw(size_t size)
+{
 	size = align_up(size ? size : 1);
 	util_poll();
 	ScratchChunk *c = scratch_top;
@@ -166,7 +173,6 @@ void *scratch_alloc(size_t size)
 	}
 	void *p = (char *)c->data + c->used;
 	c->used += size;
-	memset(p, 0, size);
 	return p;
 }
 

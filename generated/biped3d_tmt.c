@@ -231,13 +231,13 @@ static void biped3d_tmt_jac_q(const double *q, const double *qd, const double *q
 	const double t30 = t6*t29;
 	const double t31 = t5*t30;
 	const double t32 = p[0]*p[5];
-	const double t33 = (0.5*p[2] + p[1])*t32;
+	const double t33 = (p[1] + 0.5*p[2])*t32;
 	const double t34 = -0.5*t3;
 	const double t35 = qdd[1]*t10;
 	const double t36 = p[0]*t7;
 	const double t37 = t5*p[3];
 	const double t38 = (-1.5*p[1] - p[2])*t36*t37;
-	const double t39 = -0.5*p[2] - p[1];
+	const double t39 = -p[1] - 0.5*p[2];
 	const double t40 = t7*qdd[2];
 	Rq[0] = t12 + qd[2]*qd[2]*(t0*(t13*t15 + t21) + t1*(t1*t24 + t28) + t7*t7*t23 + t9*(1.3333333333333333*p[1] + p[2])) + t0*(t31 + qdd[2]*t6*t33 + t34*t35) + t1*(t38 + t39*t40*t32 - 0.5*qdd[1]*t17);
 	const double t41 = t6*t3;
@@ -260,10 +260,10 @@ static void biped3d_tmt_jac_q(const double *q, const double *qd, const double *q
 	const double t55 = (0.5*t37 + qdd[2]*t53)*t54;
 	Rq[4] = t50 + qd[2]*qd[2]*(t0*t21 + t1*t28 + t3*(t3*t52 + 1.3333333333333333*t45) + (0.3333333333333333 - 0.6666666666666666*t16)*t10) + t2*(t6*t55 + t8*t51) + t3*(t7*t55 - 0.5*t0*t51);
 	const double t56 = p[3]*t4;
-	const double t57 = (-0.5*t42 + 0.5*t41)*t54;
+	const double t57 = (0.5*t41 - 0.5*t42)*t54;
 	Rq[5] = t56*t57;
 	const double t58 = -t20;
-	const double t59 = (t25 + t26)*t27;
+	const double t59 = (t26 + t25)*t27;
 	const double t60 = (t41 - t42)*t44;
 	const double t61 = -t16;
 	const double t62 = 1.0 + t61;
@@ -280,7 +280,7 @@ static void biped3d_tmt_jac_q(const double *q, const double *qd, const double *q
 	const double t72 = t61 + 1.0;
 	const double t73 = t10*t40;
 	const double t74 = qdd[1]*t53;
-	Rq[7] = qd[0]*qd[2]*(t60 + t1*(t72*t19 + t63)) + qd[1]*(p[5]*qd[1]*t57 + qd[2]*(t0*((t16 - 1.0)*t17 + t58) + t1*t59 + t3*((-2.6666666666666665*t16 + 1.3333333333333333)*t19 - 2.6666666666666665*t45) + t52)) + t0*(t72*t71 - t26*t73) + t1*(-t41 + t42)*t73 + t2*((-1.3333333333333333*t16 + 0.6666666666666666)*t71 + (-0.5*t7*t56 + t6*t74)*t54) + t3*(t6*(0.5*t56 + 1.3333333333333333*t3*t67)*t54 + t7*t54*t74) - 0.6666666666666666*t6*t73;
+	Rq[7] = qd[0]*qd[2]*(t60 + t1*(t72*t19 + t63)) + qd[1]*(p[5]*qd[1]*t57 + qd[2]*(t0*((t16 - 1.0)*t17 + t58) + t1*t59 + t3*((1.3333333333333333 - 2.6666666666666665*t16)*t19 - 2.6666666666666665*t45) + t52)) + t0*(t72*t71 - t26*t73) + t1*(-t41 + t42)*t73 + t2*((-1.3333333333333333*t16 + 0.6666666666666666)*t71 + (-0.5*t7*t56 + t6*t74)*t54) + t3*(t6*(0.5*t56 + 1.3333333333333333*t3*t67)*t54 + t7*t54*t74) - 0.6666666666666666*t6*t73;
 	Rq[8] = t0*t31 + t1*t38 + p[5]*t39*t56 + (0.5*t25 + 0.5*t26)*t54*t37;
 }
 
@@ -303,8 +303,8 @@ static void biped3d_tmt_jac_qd(const double *q, const double *qd, const double *
 	const double t9 = t6*t5;
 	const double t10 = (5.333333333333333*p[1] + 4.0*p[2])*t9;
 	const double t11 = t6*(-2.6666666666666665*p[1] - 2.0*p[2]);
-	const double t12 = t5*t3;
-	const double t13 = t4*t2;
+	const double t12 = t4*t2;
+	const double t13 = t5*t3;
 	const double t14 = t5*t7;
 	const double t15 = t1*t4;
 	const double t16 = t5*t5;
@@ -329,7 +329,7 @@ static void biped3d_tmt_jac_qd(const double *q, const double *qd, const double *
 	const double t32 = -t16;
 	const double t33 = (1.0 + t32)*t7;
 	const double t34 = t0*(t1*(t5*t29 + t30) + t31*t14) + t1*(t29*t15 + t2*t33 + t19) + t30*t17;
-	Rqd[6] = qd[0]*(t0*t4*(p[2] + 2.0*p[1])*t28 + (-p[2] - 2.0*p[1])*t24*t28) + qd[2]*t34;
+	Rqd[6] = qd[0]*(t0*t4*(2.0*p[1] + p[2])*t28 + (-2.0*p[1] - p[2])*t24*t28) + qd[2]*t34;
 	const double t35 = -t21;
 	const double t36 = (-t22 + t23)*t25 + (-1.3333333333333333*t16 + 0.6666666666666666)*t26 + (-0.6666666666666666 + 1.3333333333333333*t27)*t18;
 	Rqd[7] = qd[1]*p[1]*t31*t28 + qd[2]*(t0*((t32 + 1.0)*t20 + t35) + t36);
@@ -497,7 +497,7 @@ static void biped3d_tmt_event_heelstrike_terms(const double *q, const double *qd
 	const double t55 = p[0]*(-t21 + t22);
 	b[2] = qd[0]*t5*t54 + qd[1]*t5*t55 + qd[2]*(t4*t52 - t31);
 	G[3] = p[0]*(t46 - t47);
-	G[4] = p[0]*(t15 + t14);
+	G[4] = p[0]*(t14 + t15);
 	G[9] = t4*t54;
 	G[10] = t4*t55;
 	const double t56 = (t0 + t2)*t50 + (-t1 + t3)*t51;

@@ -207,7 +207,7 @@ static void biped_foot_tmt_jac_qd(const double *q, const double *qd, const doubl
 	const double t3 = q[3] - p[4];
 	const double t4 = sin(t3);
 	const double t5 = cos(t3);
-	const double t6 = qd[2]*p[0]*(-3.0*p[1] - 2.0*p[2]);
+	const double t6 = qd[2]*p[0]*(-2.0*p[2] - 3.0*p[1]);
 	const double t7 = qd[3]*p[0]*p[1];
 	const double t8 = p[0]*p[0];
 	const double t9 = sin(q[2] + q[3]);
