@@ -2,7 +2,8 @@
  * canon.c: the canonical form.
  *
  * Requires: any DAG.  Produces: for every expression, a node that encodes its normal form, so
- * that two expressions with the same normal form give the same pointer.
+ * that two expressions with the same normal form give the same pointer; the forms themselves
+ * (CanonForm) with their derivatives taken term by term, for derivations that work on them.
  *
  * The normal form is a sum of terms  c * m * t  with c an exact rational, m a monomial (product of
  * variables with nonzero integer exponents: symbols and atoms) and t either nothing or one sin or
@@ -898,12 +899,12 @@ static void memo_set(Node *e, Poly *p)
 		uint32_t ncap = memo_cap ? memo_cap : 1u << 14;
 		while (ncap <= e->id)
 			ncap *= 2;
-		Poly **nm = calloc(ncap, sizeof *nm);
+		Poly **nm = util_table_get(sizeof *nm * ncap);
 		if (!nm)
 			fatal("out of memory");
 		if (memo_cap)
 			memcpy(nm, memo, sizeof *nm * memo_cap);
-		free(memo);
+		util_table_put(memo, sizeof *memo * memo_cap);
 		memo = nm;
 		memo_cap = ncap;
 	}
@@ -1323,6 +1324,14 @@ CanonForm *canon_form_lin(CanonForm *const *e, const Rat *c, int n)
 
 /* ---- interface ---- */
 
+/* The forms canon_keep copied into the arena, by node id (the map, so that a node is kept once)
+ * and in order (the list, to memoise them again after canon_forget). */
+static Map kept_tab;
+static Node **kept;
+static Poly **kept_form;
+static int nkept, capkept;
+
+
 #define FP_P ((1ull << 61) - 1)
 
 static int structured;     /* canon_set_structured */
@@ -1335,12 +1344,16 @@ void canon_reset(void)
 	map_clear(&lin_tab);
 	map_clear(&lin_cache);
 	map_clear(&elem_tab);
+	map_clear(&kept_tab);
+	kept = NULL;
+	kept_form = NULL;
+	nkept = capkept = 0;
 	map_clear(&tidy_memo);
 	map_clear(&value_tab);
 	ident_fp_reset();
 	product_mode = 0;
 	structured = 0;
-	free(memo);
+	util_table_put(memo, sizeof *memo * memo_cap);
 	memo = NULL;
 	memo_cap = 0;
 	util_tables(sizeof *held_by * held_cap, 0);
@@ -1352,15 +1365,45 @@ void canon_reset(void)
 	one = NULL;
 }
 
+void canon_keep(Node *const *e, int n)
+{
+	for (int i = 0; i < n; i++) {
+		if (map_get(&kept_tab, e[i]->id))
+			continue;
+		Poly *p = to_poly(e[i]), *q = arena_alloc(sizeof *q);
+		*q = (Poly){p->n, arena_alloc(sizeof(Term) * (size_t)(p->n ? p->n : 1)), p->node};
+		memcpy(q->t, p->t, sizeof(Term) * (size_t)p->n);
+		if (nkept == capkept) {
+			int ncap = capkept ? 2 * capkept : 256;
+			Node **nk = arena_alloc(sizeof *nk * (size_t)ncap);
+			Poly **nf = arena_alloc(sizeof *nf * (size_t)ncap);
+			if (nkept) {
+				memcpy(nk, kept, sizeof *nk * (size_t)nkept);
+				memcpy(nf, kept_form, sizeof *nf * (size_t)nkept);
+			}
+			kept = nk;
+			kept_form = nf;
+			capkept = ncap;
+		}
+		kept[nkept] = e[i];
+		kept_form[nkept++] = q;
+		map_put(&kept_tab, e[i]->id, q);
+		memo_set(e[i], q);
+	}
+}
+
 /* The polynomials of the nodes seen so far, in the side arena, are most of a big model's memory
  * (a 100-link chain's raw cells: 580 MB) and are not needed once its cells are in canonical
  * form: dropped, and made again for a node that comes back.  The monomials and linear
- * arguments stay, and with their ids every form comes back as the node it was. */
+ * arguments stay, and with their ids every form comes back as the node it was; the forms
+ * canon_keep copied stay memoised. */
 void canon_forget(void)
 {
 	if (memo)
 		memset(memo, 0, sizeof *memo * memo_cap);
 	side_free_all();
+	for (int i = 0; i < nkept; i++)
+		memo_set(kept[i], kept_form[i]);
 }
 
 

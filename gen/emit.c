@@ -53,36 +53,49 @@ static char *fmt_int(int v)
 	return s.buf;
 }
 
-/* Fill a template; an unknown placeholder is an error in the template file. */
+/* Fill a template; an unknown placeholder is an error in the template file.  Measured first, so
+ * that the text (a big model's file: megabytes) is written into one buffer of its size rather
+ * than into ever larger ones, each left in the arena. */
 static void fill(Str *out, const char *tmpl, const char *tname, const Vars *vs)
 {
-	const char *p = tmpl;
-	int line = 1;
-	while (*p) {
-		if (p[0] == '{' && p[1] == '{') {
-			const char *e = strstr(p + 2, "}}");
-			const char *k = p + 2;
-			if (!e) {
-				Source s = {tname, tmpl, strlen(tmpl)};
-				fatal_at((Loc){&s, line, 0}, "unterminated '{{' in template");
+	for (int pass = 0; pass < 2; pass++) {
+		const char *p = tmpl;
+		int line = 1;
+		size_t size = 0;
+		while (*p) {
+			if (p[0] == '{' && p[1] == '{') {
+				const char *e = strstr(p + 2, "}}");
+				const char *k = p + 2;
+				if (!e) {
+					Source s = {tname, tmpl, strlen(tmpl)};
+					fatal_at((Loc){&s, line, 0}, "unterminated '{{' in template");
+				}
+				size_t n = (size_t)(e - k);
+				const char *val = NULL;
+				for (int i = 0; i < vs->n; i++)
+					if (strlen(vs->v[i].key) == n && !memcmp(vs->v[i].key, k, n))
+						val = vs->v[i].val;
+				if (!val) {
+					Source s = {tname, tmpl, strlen(tmpl)};
+					fatal_at((Loc){&s, line, 0}, "unknown placeholder '{{%.*s}}' in template",
+					         (int)(n > 40 ? 40 : n), k);
+				}
+				if (pass)
+					str_puts(out, val);
+				else
+					size += strlen(val);
+				p = e + 2;
+				continue;
 			}
-			size_t n = (size_t)(e - k);
-			const char *val = NULL;
-			for (int i = 0; i < vs->n; i++)
-				if (strlen(vs->v[i].key) == n && !memcmp(vs->v[i].key, k, n))
-					val = vs->v[i].val;
-			if (!val) {
-				Source s = {tname, tmpl, strlen(tmpl)};
-				fatal_at((Loc){&s, line, 0}, "unknown placeholder '{{%.*s}}' in template",
-				         (int)(n > 40 ? 40 : n), k);
-			}
-			str_puts(out, val);
-			p = e + 2;
-			continue;
+			if (*p == '\n')
+				line++;
+			if (pass)
+				str_putc(out, *p);
+			size++;
+			p++;
 		}
-		if (*p == '\n')
-			line++;
-		str_putc(out, *p++);
+		if (!pass)
+			str_reserve(out, size);
 	}
 }
 
@@ -307,6 +320,8 @@ static char *lowered_body(Node **roots, const int *counts, const char *const *ou
 	for (const char *const *a = ins; *a && pieces == 1; a++)
 		if (!uses(&code, *a))
 			str_printf(&s, "\t(void)%s;\n", *a);
+	if (!s.len)
+		return code.buf ? code.buf : "";    /* no copy of a long body */
 	str_puts(&s, code.buf ? code.buf : "");
 	return s.buf;
 }

@@ -48,6 +48,10 @@ extern size_t util_max_memory;          /* bytes both arenas may hold before a c
 /* A module's malloc'ed table going from old to size bytes, counted against util_max_memory
  * (an error past it, before the table grows). */
 void util_tables(size_t old, size_t size);
+/* A zeroed table probed at random (on huge pages past 2 MiB), NULL when the system has none; its
+ * bytes again to give it back. */
+void *util_table_get(size_t bytes);
+void util_table_put(void *p, size_t bytes);
 void util_time_limit(unsigned seconds); /* end with an error after this long; 0: no limit */
 void util_poll(void);                   /* raise the time-limit error once it is due */
 
@@ -101,6 +105,7 @@ void *map_get(const Map *m, uint64_t key);
 void map_put(Map *m, uint64_t key, void *val);
 void map_clear(Map *m);
 
+void str_reserve(Str *s, size_t extra);     /* room for extra more bytes, at once */
 void str_putc(Str *s, char c);
 void str_putn(Str *s, const char *t, size_t n);     /* n bytes, NUL bytes too */
 void str_puts(Str *s, const char *t);
@@ -286,6 +291,7 @@ void canon_reset(void);
 void canon_set_product(int on); /* after canon_reset: sin, cos of single angles as variables */
 Node *canon(Node *e);           /* a node for e's canonical form: equal forms, equal pointers */
 void canon_forget(void);        /* drop the memoised polynomials (the forms stay one per value) */
+void canon_keep(Node *const *e, int n);  /* but these nodes' forms: copied, memoised past it */
 int canon_has_atoms(Node *e);   /* does e (canonical) contain functions outside the class? */
 /* The forms themselves, for what derives from them before their nodes are needed: in the side
  * arena, valid until canon_forget or canon_reset.  Differentiated term by term, no raw

@@ -209,7 +209,7 @@ static uint32_t tcap, tcount;
 static Node **table_alloc(uint32_t cap)
 {
 	util_tables(0, sizeof(Node *) * cap);
-	Node **t = calloc(cap, sizeof *t);
+	Node **t = util_table_get(sizeof(Node *) * cap);
 	if (!t) {
 		util_tables(sizeof(Node *) * cap, 0);
 		fatal("out of memory");
@@ -226,7 +226,7 @@ static void table_free(void)
 	memset(small_int, 0, sizeof small_int);
 	if (table)
 		util_tables(sizeof *table * tcap, 0);
-	free(table);
+	util_table_put(table, sizeof *table * tcap);
 	table = NULL;
 	tcap = tcount = 0;
 }

@@ -223,6 +223,15 @@ static void run(const void *in, void *out)
 	}
 	phase(o->dump, canon_structured() ? "(structured form)" : "(canonical form)");
 	lagrange_derive(m, &p->lag);
+	if (p->lag.T) {
+		/* Lagrange's equations taken on the forms (lagrange_on_forms): the cells' forms, T's
+		 * and V's are kept, those the derivation went through dropped */
+		canon_keep(p->lag.M, m->nq * m->nq);
+		canon_keep(p->lag.F, m->nq);
+		canon_keep(&p->lag.T, 1);
+		canon_keep(&p->lag.V, 1);
+		canon_forget();
+	}
 	eom_measure(&p->lag);
 	phase(o->dump, "lagrange");
 	tmt_derive(m, &p->tmt);

@@ -9,6 +9,7 @@
  * every frame between; nothing a frame malloc'ed may be live then (the memory rule).  The jumper
  * cleans up: the pipeline's frame discards the output staged so far (stage.c) and frees the engine.
  */
+#define _DEFAULT_SOURCE     /* MAP_ANONYMOUS, MADV_HUGEPAGE */
 #include "eomgen.h"
 
 #include <assert.h>
@@ -18,14 +19,95 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 #include <unistd.h>
+
+/* ---- pages ---- */
+
+/* The arenas' memory comes in blocks of BLOCK bytes (a larger request: a multiple of HUGE) from
+ * mmap, aligned to and advised for huge pages, and a block given back is kept for the next
+ * request rather than returned to the system.  A big model's phases free and take again
+ * hundreds of megabytes, which came back page by page, faulted in again; and its expressions are
+ * walked at random, where 4 KiB pages miss the TLB at almost every step (a 100-link chain on
+ * huge pages: a fifth less time).  Clean blocks are all zeros (the arena's promise); dirty ones
+ * held scratch.  A larger block goes back to the system (huge pages make its faults few), and
+ * so do all of them when the arena is freed (block_free_all). */
+#define HUGE ((size_t)2 << 20)
+#define BLOCK ((size_t)8 << 20)
+
+typedef struct Block Block;
+struct Block {
+	Block *next;
+	size_t size;
+};
+
+static Block *clean, *dirty;
+
+static void *block_map(size_t size)
+{
+	char *p = mmap(NULL, size + HUGE, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+	if (p == MAP_FAILED)
+		return NULL;
+	size_t head = (HUGE - (uintptr_t)p % HUGE) % HUGE;
+	if (head)
+		munmap(p, head);
+	if (HUGE - head)
+		munmap(p + head + size, HUGE - head);
+#ifdef MADV_HUGEPAGE
+	madvise(p + head, size, MADV_HUGEPAGE);
+#endif
+	return p + head;
+}
+
+/* A block of at least size bytes (*got: how many), zeroed where zero is set; NULL when the system
+ * has none. */
+static void *block_get(size_t size, int zero, size_t *got)
+{
+	size = size <= BLOCK ? BLOCK : (size + HUGE - 1) / HUGE * HUGE;
+	*got = size;
+	Block **lists[2] = {zero ? &clean : &dirty, zero ? &dirty : &clean};
+	for (int l = 0; l < 2 && size == BLOCK; l++)
+		if (*lists[l]) {
+			Block *f = *lists[l];
+			*lists[l] = f->next;
+			if (zero)
+				memset(f, 0, l ? size : sizeof *f);
+			return f;
+		}
+	return block_map(size);
+}
+
+/* Give a block back; used: how many of its bytes were written (a clean one is zeroed there). */
+static void block_put(void *p, size_t size, size_t used, int zero)
+{
+	if (size != BLOCK) {
+		munmap(p, size);
+		return;
+	}
+	if (zero)
+		memset(p, 0, used);
+	Block *b = p;
+	b->size = size;
+	b->next = zero ? clean : dirty;
+	*(zero ? &clean : &dirty) = b;
+}
+
+static void block_free_all(void)
+{
+	for (Block **l = &clean; l != NULL; l = l == &clean ? &dirty : NULL)
+		while (*l) {
+			Block *next = (*l)->next;
+			munmap(*l, (*l)->size);
+			*l = next;
+		}
+}
 
 /* ---- arenas ---- */
 
 typedef struct Chunk Chunk;
 struct Chunk {
 	Chunk *next;
-	size_t used, cap;
+	size_t used, cap, size;     /* size: the block's */
 	max_align_t data[];
 };
 
@@ -60,17 +142,16 @@ static void *region_alloc(Region *r, size_t size)
 	size = (size + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
 	util_poll();
 	if (!r->chunks || r->chunks->cap - r->chunks->used < size) {
-		size_t cap = size > (1u << 20) ? size : (1u << 20);
-		within_limit(cap);
-		/* calloc: fresh pages come zeroed from the system, and a chunk is never reused, so
-		 * the allocations need no memset of their own (writing zeros would touch each page
-		 * twice) */
-		Chunk *c = calloc(1, sizeof(Chunk) + cap);
+		within_limit(size + sizeof(Chunk));
+		/* a clean block: the allocations need no memset of their own */
+		size_t got;
+		Chunk *c = block_get(sizeof(Chunk) + size, 1, &got);
 		if (!c)
 			fatal("out of memory (%zu bytes in use)", main_arena.used + side_arena.used);
 		c->next = r->chunks;
 		c->used = 0;
-		c->cap = cap;
+		c->size = got;
+		c->cap = got - sizeof(Chunk);
 		r->chunks = c;
 	}
 	void *p = (char *)r->chunks->data + r->chunks->used;
@@ -83,7 +164,7 @@ static void region_free(Region *r)
 {
 	while (r->chunks) {
 		Chunk *next = r->chunks->next;
-		free(r->chunks);
+		block_put(r->chunks, r->chunks->size, sizeof(Chunk) + r->chunks->used, 1);
 		r->chunks = next;
 	}
 	r->used = 0;
@@ -106,6 +187,7 @@ void arena_free_all(void)
 {
 	region_free(&main_arena);
 	region_free(&side_arena);
+	block_free_all();
 }
 
 size_t arena_used(void)
@@ -129,7 +211,7 @@ typedef struct ScratchChunk ScratchChunk;
 struct ScratchChunk {
 	ScratchChunk *prev;
 	size_t start;       /* the scratch offset of data[0] */
-	size_t used, cap;
+	size_t used, cap, size;     /* size: the block's */
 	max_align_t data[];
 };
 
@@ -158,17 +240,18 @@ void *scratch_alloc_raw(size_t size)
 	util_poll();
 	ScratchChunk *c = scratch_top;
 	if (!c || c->cap - c->used < size) {
-		size_t cap = size > (1u << 20) ? size : (1u << 20);
-		within_limit(cap);
-		ScratchChunk *n = malloc(sizeof(ScratchChunk) + cap);
+		within_limit(size + sizeof(ScratchChunk));
+		size_t got;
+		ScratchChunk *n = block_get(sizeof(ScratchChunk) + size, 0, &got);
 		if (!n)
 			fatal("out of memory (%zu bytes in use)",
 			      main_arena.used + side_arena.used + scratch_total);
 		n->prev = c;
 		n->start = scratch_mark();
 		n->used = 0;
-		n->cap = cap;
-		scratch_total += cap;
+		n->size = got;
+		n->cap = got - sizeof(ScratchChunk);
+		scratch_total += n->cap;
 		scratch_top = c = n;
 	}
 	void *p = (char *)c->data + c->used;
@@ -198,7 +281,7 @@ void scratch_release(size_t mark)
 	while (scratch_top && scratch_top->start >= mark && scratch_top->prev) {
 		ScratchChunk *prev = scratch_top->prev;
 		scratch_total -= scratch_top->cap;
-		free(scratch_top);
+		block_put(scratch_top, scratch_top->size, 0, 0);
 		scratch_top = prev;
 	}
 	if (scratch_top)
@@ -209,7 +292,7 @@ void scratch_free_all(void)
 {
 	while (scratch_top) {
 		ScratchChunk *prev = scratch_top->prev;
-		free(scratch_top);
+		block_put(scratch_top, scratch_top->size, 0, 0);
 		scratch_top = prev;
 	}
 	scratch_total = 0;
@@ -415,11 +498,26 @@ static uint32_t hash64(uint64_t k)
 	return (uint32_t)k;
 }
 
+/* A table probed at random (a map's, the node table, a memo by node id), zeroed: past a huge
+ * page, on huge pages of its own (block_map). */
+void *util_table_get(size_t bytes)
+{
+	return bytes >= HUGE ? block_map((bytes + HUGE - 1) / HUGE * HUGE) : calloc(1, bytes);
+}
+
+void util_table_put(void *p, size_t bytes)
+{
+	if (p && bytes >= HUGE)
+		munmap(p, (bytes + HUGE - 1) / HUGE * HUGE);
+	else
+		free(p);
+}
+
 void map_clear(Map *m)
 {
 	int in_scratch = m->in_scratch;
 	if (!in_scratch)
-		free(m->slot);
+		util_table_put(m->slot, sizeof *m->slot * m->cap);
 	memset(m, 0, sizeof *m);
 	m->in_scratch = in_scratch;
 }
@@ -427,7 +525,7 @@ void map_clear(Map *m)
 static void map_grow(Map *m)
 {
 	uint32_t ncap = m->cap ? m->cap * 2 : 1u << 12;
-	MapSlot *ns = m->in_scratch ? scratch_alloc(ncap * sizeof *ns) : calloc(ncap, sizeof *ns);
+	MapSlot *ns = m->in_scratch ? scratch_alloc(ncap * sizeof *ns) : util_table_get(ncap * sizeof *ns);
 	if (!ns)
 		fatal("out of memory");
 	for (uint32_t i = 0; i < m->cap; i++) {
@@ -439,7 +537,7 @@ static void map_grow(Map *m)
 		ns[j] = m->slot[i];
 	}
 	if (!m->in_scratch)
-		free(m->slot);
+		util_table_put(m->slot, sizeof *m->slot * m->cap);
 	m->slot = ns;
 	m->cap = ncap;
 }
@@ -468,7 +566,7 @@ void map_put(Map *m, uint64_t key, void *val)
 
 /* ---- strings ---- */
 
-static void str_reserve(Str *s, size_t extra)
+void str_reserve(Str *s, size_t extra)
 {
 	if (s->len + extra + 1 <= s->cap)
 		return;
