@@ -3,7 +3,8 @@
  *
  * Requires: nothing of the generator.  Produces: the arena (everything a model needs, freed once),
  * the side arena (what a phase may drop whole), the scratch arena (temporaries of a phase, released
- * in LIFO order, and all at once by the pipeline when an error jumps back), the error context
+ * in LIFO order, and all at once by the pipeline when an error jumps back), all three on blocks of
+ * huge pages kept for reuse, and the tables probed at random (util_table_get); the error context
  * (which model text is being worked on), diagnostics that point at the model text, the time limit,
  * growing strings and the map of 64-bit keys.  Breaks: an error longjmps to util_on_error, past
  * every frame between; nothing a frame malloc'ed may be live then (the memory rule).  The jumper
@@ -566,6 +567,23 @@ void map_put(Map *m, uint64_t key, void *val)
 
 /* ---- strings ---- */
 
+/* p, the arena's newest allocation of old bytes, grown in place to size when its chunk has the
+ * room; else NULL. */
+static void *arena_grow_in_place(void *p, size_t old, size_t size)
+{
+	Chunk *c = main_arena.chunks;
+	size_t a = (old + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
+	size_t b = (size + sizeof(max_align_t) - 1) / sizeof(max_align_t) * sizeof(max_align_t);
+	if (!p || !c || (char *)p + a != (char *)c->data + c->used || c->cap - (c->used - a) < b)
+		return NULL;
+	c->used += b - a;
+	main_arena.used += b - a;
+	return p;
+}
+
+/* A string grows in place while it is the arena's newest allocation (most do: a function's
+ * code is written line by line), else into a buffer twice its size, the old one left in the
+ * arena. */
 void str_reserve(Str *s, size_t extra)
 {
 	if (s->len + extra + 1 <= s->cap)
@@ -573,6 +591,10 @@ void str_reserve(Str *s, size_t extra)
 	size_t cap = s->cap ? s->cap : 256;
 	while (cap < s->len + extra + 1)
 		cap *= 2;
+	if (s->cap && arena_grow_in_place(s->buf, s->cap, cap)) {
+		s->cap = cap;
+		return;
+	}
 	char *b = arena_alloc(cap);
 	if (s->len)
 		memcpy(b, s->buf, s->len);
