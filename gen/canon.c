@@ -1111,7 +1111,7 @@ static Poly *to_poly(Node *e)
 /* ---- derivatives of canonical forms ---- */
 
 /* The weights of a derivative: one term w for every symbol (canon_gradient), or one per slot,
- * by[slot] (canon_along); and where its terms go: to the slot's bucket, or all to bucket 0. */
+ * by[slot] (canon_form_along); and where its terms go: to the slot's bucket, or all to bucket 0. */
 typedef struct {
 	const Term *w;
 	const Term *const *by;

@@ -533,9 +533,6 @@ typedef struct {
 } Eom;
 
 void lagrange_derive(const Model *m, Eom *out);
-/* Does lagrange_derive take Lagrange's equations on the canonical forms of T and V (a planar
- * model of more than 10 coordinates in the canonical form), its cells then already canonical? */
-int lagrange_on_forms(const Model *m);
 void lagrange_energy(const Model *m, Node **kinetic, Node **potential);
 /* 3-D bodies (with R): w, the angular velocity in body axes from w~ = R' dR/dt, w = (W32, W13,
  * W21), each entry canonical (orthogonality and sin^2 + cos^2 = 1 applied); the inertia tensor,

@@ -12,8 +12,10 @@
  * that sum without forming every second partial.  In the structured form of a 3-D model,
  * dT/dq - d(dT/dqd)/dt is taken body by body from v and w, so that its terms cancel where the
  * whole T's derivatives would keep them apart (translation_forces, rotation_forces: a rotation's
- * part in the shorter form w x Jw that identity.c proves equal to it).  Q holds the force lines
- * and the loads mapped through the body Jacobians.  Breaks nothing: the Model is read only.
+ * part in the shorter form w x Jw that identity.c proves equal to it).  A planar model of more
+ * than LAGRANGE_FORMS_MIN_Q coordinates takes them on the canonical forms of T and V instead,
+ * differentiated term by term (lagrange_forms).  Q holds the force lines and the loads mapped
+ * through the body Jacobians.  Breaks nothing: the Model is read only.
  * Errors deep in the algebra point at the body whose energy is being built, or at the
  * potential.
  */
@@ -278,7 +280,10 @@ static Node *rotation_forces(const Model *m, const Rotation *rot, int j)
 	return F;
 }
 
-int lagrange_on_forms(const Model *m)
+/* Does lagrange_derive take Lagrange's equations on the canonical forms of T and V (a planar
+ * model of more than LAGRANGE_FORMS_MIN_Q coordinates in the canonical form), its cells then
+ * already canonical? */
+static int lagrange_on_forms(const Model *m)
 {
 	return m->dim != 3 && !canon_structured() && m->nq > LAGRANGE_FORMS_MIN_Q;
 }
@@ -356,8 +361,9 @@ void lagrange_derive(const Model *m, Eom *out)
 	 * dT/dqd whose time derivative F takes from one reverse sweep each (diff_gradient): n
 	 * forward derivatives of a chain's T would each rebuild its Hessians, an order of n more
 	 * operations (M keeps the forward momenta: their second derivatives are the shorter).  The
-	 * canonical form keeps the forward derivatives throughout, which make its nodes in the order
-	 * its files were always printed in. */
+	 * canonical form keeps the forward derivatives up to LAGRANGE_FORMS_MIN_Q coordinates (they
+	 * make its nodes in the order its files were always printed in) and past it works on the
+	 * forms (lagrange_forms, above). */
 	int structured = canon_structured();
 	Node **dTq = NULL, **dVq = NULL, **mom = NULL;
 	Rotation *rot = NULL;

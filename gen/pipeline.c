@@ -10,7 +10,8 @@
  * emission of the rest and the files (emit_model) -> with registry, that model's eom_models.c; or
  * scheduling; in that order, as one call.  The memos of a phase that the next ones hardly use are
  * dropped after it (the derivatives' after the derivations, the polynomials of each derivation's
- * cells after their canonical form and after the Jacobians): they were most of a big model's
+ * cells after their canonical form and after the Jacobians, and after Lagrange's equations taken
+ * on the forms those they went through, the cells' own kept): they were most of a big model's
  * memory, and what is made again comes back as the same nodes.  The eomgen command, eomsim's cache
  * (load.c), the fuzz harness and the tests all run a model through it.  Every phase below it is
  * reset from here (no phase resets another), and the one error frame is made here (guarded): after
